@@ -1,0 +1,7 @@
+file(GLOB FIXDEC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER FIXDEC_APP_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(fixdec_app STATIC ${FIXDEC_APP_SOURCES})
+target_include_directories(fixdec_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fixdec_app PUBLIC fixdec::core fixdec::oracle CLI11::CLI11 PRIVATE fixdec::warnings TBB::tbb)
+add_executable(fixdec main.cpp)
+target_link_libraries(fixdec PRIVATE fixdec_app fixdec::warnings)

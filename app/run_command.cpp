@@ -1,0 +1,133 @@
+// `fixdec run SCENE --out DIR`: simulate a scene with the oracles judging every frame.
+#include "app/commands.hpp"
+#include "app/run_job.hpp"
+#include "core/scene/scene.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <unistd.h>
+
+namespace fixdec::app {
+
+namespace {
+struct RunArgs {
+    std::string scene;
+    std::string out;
+    int frames = 0;
+    bool export_meshes = false;
+    std::string broadphase;
+    std::string response;
+    std::string oracles;
+    int threads = 0;
+    bool gate = false;
+    long long max_penetrations = 0;
+    long long max_missed = 0;
+    bool quiet = false;
+};
+
+std::vector<std::string> split_list(const std::string& s)
+{
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ','))
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+int run(const RunArgs& a, const CLI::App& cmd)
+{
+    Scene scene = load_scene(a.scene);
+    EffectSpec* sc = nullptr;
+    for (auto& e : scene.effects)
+        if (e.type == "self_collision") sc = &e;
+    if (!a.broadphase.empty() || !a.response.empty() || a.threads > 0) {
+        if (!sc) throw InputError(a.scene + ": --broadphase/--response/--threads given but the scene declares no "
+                                            "self_collision effect");
+        if (!a.broadphase.empty()) {
+            const auto& names = broadphase_names();
+            if (std::find(names.begin(), names.end(), a.broadphase) == names.end())
+                throw InputError("--broadphase: unknown backend '" + a.broadphase + "'");
+            sc->broadphase.backend = a.broadphase;
+        }
+        if (!a.response.empty()) {
+            if (a.response != "none" && a.response != "pcm" && a.response != "im")
+                throw InputError("--response: expected none, pcm or im, got '" + a.response + "'");
+            sc->response = a.response;
+        }
+        if (a.threads > 0) sc->broadphase.threads = a.threads;
+    }
+    if (cmd.count("--oracle")) {
+        scene.oracles.clear();
+        for (const auto& o : split_list(a.oracles))
+            if (o != "none") scene.oracles.push_back(o);
+    }
+    RunOptions opt;
+    opt.out_dir = a.out;
+    if (cmd.count("--frames")) opt.frames = a.frames;
+    opt.export_meshes = a.export_meshes;
+    opt.progress = !a.quiet && ::isatty(STDERR_FILENO);
+    opt.invocation = invocation();
+    const RunTotals t = run_scene(scene, opt);
+
+    if (!a.quiet) {
+        std::printf("fixdec run %s: %d frames, %u particles, wall %.1f ms, max strain %.4g (limit %.4g)\n",
+                    scene.name.c_str(), t.frames, scene.cloth.nx * scene.cloth.ny, t.wall_ms, t.max_strain,
+                    scene.cloth.strain_limit);
+        if (sc)
+            std::printf("  self-collision %s/%s: %llu contacts, %llu candidate tests of %llu (pair reduction %.6f), "
+                        "%llu bound violations\n",
+                        sc->broadphase.backend.c_str(), sc->response.c_str(),
+                        static_cast<unsigned long long>(t.pairs_contact),
+                        static_cast<unsigned long long>(t.pairs_candidate),
+                        static_cast<unsigned long long>(t.pairs_brute_force),
+                        t.pairs_brute_force ? 1.0 - double(t.pairs_candidate) / double(t.pairs_brute_force) : 0.0,
+                        static_cast<unsigned long long>(t.bound_violations));
+        if (!scene.oracles.empty())
+            std::printf("  oracles: %llu penetrations, %llu missed contacts, %llu oracle disagreements\n",
+                        static_cast<unsigned long long>(t.penetrations),
+                        static_cast<unsigned long long>(t.missed_contacts),
+                        static_cast<unsigned long long>(t.oracle_disagreements));
+        std::printf("  outputs in %s\n", a.out.c_str());
+    }
+    if (t.non_finite) {
+        std::fprintf(stderr, "fixdec: internal error: the simulation produced NaN or Inf (see discrepancies.jsonl)\n");
+        return 3;
+    }
+    if (a.gate && (static_cast<long long>(t.penetrations) > a.max_penetrations ||
+                   static_cast<long long>(t.missed_contacts) > a.max_missed)) {
+        std::fprintf(stderr, "fixdec: gate failed: %llu penetrations (max %lld), %llu missed contacts (max %lld)\n",
+                     static_cast<unsigned long long>(t.penetrations), a.max_penetrations,
+                     static_cast<unsigned long long>(t.missed_contacts), a.max_missed);
+        return 1;
+    }
+    return 0;
+}
+} // namespace
+
+void register_run(CLI::App& root, CommandAction& action)
+{
+    auto args = std::make_shared<RunArgs>();
+    auto* cmd = root.add_subcommand("run", "Simulate a scene; the oracles judge every frame.\n"
+                                           "Writes DIR/summary.json, DIR/frames.csv, DIR/discrepancies.jsonl.");
+    cmd->add_option("scene", args->scene, "Scene file (TOML, see README 'Scene format')")->required();
+    cmd->add_option("--out", args->out, "Output directory (created if missing)")->required();
+    cmd->add_option("--frames", args->frames, "Number of frames (overrides the scene's time.frames)")
+        ->check(CLI::Range(1, 1000000));
+    cmd->add_flag("--export-meshes", args->export_meshes, "Write DIR/meshes/frame_NNNNN.obj every frame");
+    cmd->add_option("--broadphase", args->broadphase,
+                    "Self-collision broad phase: brute, fixdec-seed, fixdec, dbscan, spatial-hash, grid, fcl, kdtree");
+    cmd->add_option("--response", args->response, "Self-collision response: none, pcm, im");
+    cmd->add_option("--threads", args->threads, "Threads for the broad phase")->check(CLI::Range(1, 256));
+    cmd->add_option("--oracle", args->oracles,
+                    "Comma-separated oracles: cgal,contacts,proximity,fcl,ccd or none (default: the scene's)");
+    cmd->add_flag("--gate", args->gate, "Exit 1 when penetrations or missed contacts exceed the maxima");
+    cmd->add_option("--max-penetrations", args->max_penetrations, "Gate threshold (default 0)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--max-missed-contacts", args->max_missed, "Gate threshold (default 0)")->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
+    cmd->callback([args, cmd, &action] { action = [args, cmd] { return run(*args, *cmd); }; });
+}
+
+} // namespace fixdec::app

@@ -1,0 +1,3 @@
+file(GLOB FIXDEC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(fixdec_bench ${FIXDEC_BENCH_SOURCES})
+target_link_libraries(fixdec_bench PRIVATE fixdec::core fixdec::oracle benchmark::benchmark fixdec::warnings)

@@ -1,0 +1,64 @@
+// One interface, many backends: each returns the contact pairs of a configuration (every
+// non-neighbour particle pair strictly closer than the thickness) and counts how many pair
+// tests it needed to find them. All backends share one narrow test
+// (geometry/exact_distance.hpp), so they return exactly the same set: the backend changes the
+// cost, never the result.
+#pragma once
+
+#include "core/cloth/grid_topology.hpp"
+#include "core/types.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fixdec {
+
+struct BroadphaseConfig {
+    std::string backend = "fixdec";  // brute | fixdec-seed | fixdec | dbscan | spatial-hash | grid | fcl | kdtree
+    int k = 2;                       // FixDeC: R = k * SL_max (seed Fig. 6); tile = (2k+1) x (2k+1)
+    int centroid_stride = 0;         // fixdec-seed: grid stride between centroids (0: 2k+1)
+    std::string radius_mode = "tight";  // fixdec: "fixed" (R = k SL_max) or "tight" (measured bound)
+    int threads = 1;                 // backends that can use more than one core
+    double dbscan_eps = 0.0;         // dbscan: neighbourhood radius (0: the thickness)
+    int dbscan_min_points = 4;
+};
+
+// What a backend is given each step. `x` is read-only.
+struct BroadphaseInput {
+    const Positions* x = nullptr;
+    GridTopology grid;
+    double thickness = 0.0;        // contact distance r: a pair is a contact when |xi - xj| < r
+    int neighbour_rings = 2;       // pairs with Chebyshev grid distance <= rings are never tested
+    double max_spring_length = 0.0;  // SL_max of the longest structural/shear spring (the shear one)
+};
+
+struct BroadphaseStats {
+    std::uint64_t candidates = 0;       // pair distance tests performed (non-neighbour pairs only)
+    std::uint64_t clusters = 0;
+    std::uint64_t border_clusters = 0;
+    std::uint64_t noise_points = 0;
+    std::uint64_t bound_violations = 0;  // particles outside their cluster's fixed sphere
+};
+
+class Broadphase {
+public:
+    virtual ~Broadphase() = default;
+    virtual std::string_view name() const = 0;
+    // Writes the contact pairs into `contacts` (cleared first) sorted ascending by (i, j), and the
+    // statistics of this call into `stats`. Must not allocate once `contacts` and the backend's
+    // own buffers have grown to the working size (after the first frames).
+    virtual void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
+                               BroadphaseStats& stats) = 0;
+};
+
+// Throws InputError naming the valid backends when `config.backend` is unknown.
+std::unique_ptr<Broadphase> make_broadphase(const BroadphaseConfig& config);
+const std::vector<std::string>& broadphase_names();
+
+// Number of non-neighbour pairs of a grid: what brute force tests (pairs_brute_force).
+std::uint64_t count_non_neighbour_pairs(const GridTopology& grid, int neighbour_rings);
+
+} // namespace fixdec

@@ -1,0 +1,84 @@
+#include "core/effects/self_collision.hpp"
+
+#include "core/response/im.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace fixdec {
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+} // namespace
+
+SelfCollision::SelfCollision(const EffectSpec& spec, const Cloth& cloth)
+    : m_broadphase(make_broadphase(spec.broadphase)), m_response(spec.response), m_iterations(spec.iterations)
+{
+    m_pcm = {cloth.thickness, spec.restitution, spec.pcm_friction};
+    m_input.x = &cloth.x;
+    m_input.grid = cloth.grid;
+    m_input.thickness = cloth.thickness;
+    m_input.neighbour_rings = cloth.neighbour_rings;
+    m_input.max_spring_length = cloth.max_spring_length();
+    m_stats.pairs_brute_force = count_non_neighbour_pairs(cloth.grid, cloth.neighbour_rings);
+}
+
+unsigned SelfCollision::phases() const
+{
+    unsigned p = kEndFrame;
+    if (m_response == "im") p |= kPositions;
+    if (m_response == "pcm") p |= kVelocities;
+    return p;
+}
+
+void SelfCollision::reset_frame_stats()
+{
+    const auto brute = m_stats.pairs_brute_force;
+    m_stats = SelfCollisionStats{};
+    m_stats.pairs_brute_force = brute;
+}
+
+void SelfCollision::detect(const Cloth& cloth, std::vector<ParticlePair>& out, BroadphaseStats& stats)
+{
+    m_input.x = &cloth.x;
+    stats = BroadphaseStats{};
+    m_broadphase->find_contacts(m_input, out, stats);
+    m_stats.bound_violations = std::max(m_stats.bound_violations, stats.bound_violations);
+}
+
+void SelfCollision::positions(StepContext& ctx)
+{
+    auto t0 = std::chrono::steady_clock::now();
+    BroadphaseStats s;
+    detect(ctx.cloth, m_contacts, s);
+    m_stats.broadphase_ms += ms_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    apply_im(ctx.cloth.x, ctx.cloth.x_rest, ctx.cloth.inv_mass, m_contacts, ctx.cloth.thickness, m_iterations);
+    m_stats.response_contacts += m_contacts.size();
+    m_stats.response_ms += ms_since(t0);
+}
+
+void SelfCollision::velocities(StepContext& ctx)
+{
+    auto t0 = std::chrono::steady_clock::now();
+    BroadphaseStats s;
+    detect(ctx.cloth, m_contacts, s);
+    m_stats.broadphase_ms += ms_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    apply_pcm(ctx.cloth.x, ctx.cloth.x_rest, ctx.cloth.v, ctx.cloth.inv_mass, m_contacts, m_pcm);
+    m_stats.response_contacts += m_contacts.size();
+    m_stats.response_ms += ms_since(t0);
+}
+
+void SelfCollision::end_frame(StepContext& ctx)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    detect(ctx.cloth, m_frame_contacts, m_stats.broadphase);
+    m_stats.contacts = m_frame_contacts.size();
+    m_stats.detect_ms += ms_since(t0);
+}
+
+} // namespace fixdec

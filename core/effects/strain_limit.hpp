@@ -1,0 +1,36 @@
+#pragma once
+#include "core/effects/effect.hpp"
+#include "core/scene/scene.hpp"
+
+#include <vector>
+
+namespace fixdec {
+
+// Provot-style strain limiting (seed Fig. 3 text, reference [9]): every stretch spring longer
+// than SL_max = (1 + s) * rest is shortened to just inside SL_max, repeated until a whole pass
+// finds no spring over the limit or `iterations` passes have run. The pass that finds none is
+// the guarantee FixDeC's cull relies on; when the limit cannot be met (both ends driven, or a
+// pin pulled away) the engine reports the strain it saw and FixDeC reports bound violations.
+//   provot: Gauss-Seidel, springs in grid order, each correction applied at once.
+//   pbd:    Jacobi, corrections of one pass averaged per particle (order-independent).
+class StrainLimit final : public Effect {
+public:
+    StrainLimit(const EffectSpec& spec, const Cloth& cloth);
+    std::string_view name() const override { return "strain_limit"; }
+    unsigned phases() const override { return kPositions; }
+    void positions(StepContext& ctx) override;
+    int last_passes() const { return m_last_passes; }
+
+private:
+    bool gauss_seidel_pass(Cloth& c) const;
+    bool jacobi_pass(Cloth& c);
+    int m_iterations;
+    bool m_jacobi;
+    std::vector<double> m_limit;   // SL_max per stretch spring
+    std::vector<double> m_target;  // the length a violating spring is projected to
+    Positions m_delta;
+    Eigen::VectorXi m_count;
+    int m_last_passes = 0;
+};
+
+} // namespace fixdec

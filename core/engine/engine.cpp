@@ -1,0 +1,138 @@
+#include "core/engine/engine.hpp"
+
+#include "core/effects/gravity.hpp"
+#include "core/effects/kinematic_drivers.hpp"
+#include "core/effects/obstacles.hpp"
+#include "core/effects/springs.hpp"
+#include "core/effects/strain_limit.hpp"
+#include "core/effects/wind.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace fixdec {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_between(Clock::time_point a, Clock::time_point b)
+{
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+std::vector<double> stretch_stiffness(const Cloth& c, double k_structural, double k_shear)
+{
+    std::vector<double> k;
+    k.reserve(c.stretch.size());
+    for (const auto& s : c.stretch) {
+        const bool diagonal = c.grid.col(s.a) != c.grid.col(s.b) && c.grid.row(s.a) != c.grid.row(s.b);
+        k.push_back(diagonal ? k_shear : k_structural);
+    }
+    return k;
+}
+} // namespace
+
+std::unique_ptr<Effect> make_effect(const EffectSpec& spec, Cloth& cloth, std::uint64_t seed)
+{
+    const std::string& t = spec.type;
+    if (t == "gravity") return std::make_unique<Gravity>(spec);
+    if (t == "damping") return std::make_unique<Damping>(spec);
+    if (t == "wind") return std::make_unique<Wind>(spec, seed);
+    if (t == "strain_limit") return std::make_unique<StrainLimit>(spec, cloth);
+    if (t == "sphere") return std::make_unique<SphereObstacle>(spec, "sphere");
+    if (t == "push") return std::make_unique<SphereObstacle>(spec, "push");
+    if (t == "plane") return std::make_unique<PlaneObstacle>(spec);
+    if (t == "twist") return std::make_unique<Twist>(spec, cloth);
+    if (t == "squeeze") return std::make_unique<Squeeze>(spec, cloth);
+    if (t == "self_collision") return std::make_unique<SelfCollision>(spec, cloth);
+    throw InputError("unknown effect type '" + t + "'");
+}
+
+Engine::Engine(const Scene& scene) : m_scene(scene), m_cloth(build_cloth(scene.cloth, scene.seed))
+{
+    if (!scene.pins.empty()) m_effects.push_back(std::make_unique<Pins>(scene.pins, m_cloth));
+    for (const auto& spec : scene.effects) {
+        if (spec.type == "springs")
+            m_effects.push_back(std::make_unique<XpbdSprings>(
+                "springs", m_cloth.stretch,
+                stretch_stiffness(m_cloth, scene.cloth.k_structural, scene.cloth.k_shear), spec.iterations));
+        else if (spec.type == "bending")
+            m_effects.push_back(std::make_unique<XpbdSprings>(
+                "bending", m_cloth.bend, std::vector<double>(m_cloth.bend.size(), scene.cloth.k_bend),
+                spec.iterations));
+        else
+            m_effects.push_back(make_effect(spec, m_cloth, scene.seed));
+        if (auto* sc = dynamic_cast<SelfCollision*>(m_effects.back().get())) m_self_collision = sc;
+    }
+    for (std::size_t e = 0; e < m_effects.size(); ++e) {
+        const unsigned p = m_effects[e]->phases();
+        if (p & kForces) m_forces.push_back(e);
+        if (p & kKinematics) m_kinematics.push_back(e);
+        if (p & kPositions) m_positions.push_back(e);
+        if (p & kVelocities) m_velocities.push_back(e);
+        if (p & kEndFrame) m_end_frame.push_back(e);
+        m_timings.push_back({std::string(m_effects[e]->name()), 0.0, 0.0});
+    }
+    m_accel = Positions::Zero(3, m_cloth.size());
+}
+
+template <class F>
+void Engine::run_phase(const std::vector<std::size_t>& list, StepContext& ctx, F&& call)
+{
+    for (std::size_t e : list) {
+        const auto t0 = Clock::now();
+        call(*m_effects[e], ctx);
+        m_timings[e].frame_ms += ms_between(t0, Clock::now());
+    }
+}
+
+void Engine::step_frame()
+{
+    const auto frame_start = Clock::now();
+    for (auto& t : m_timings) t.frame_ms = 0.0;
+    if (m_self_collision) m_self_collision->reset_frame_stats();
+    const int substeps = m_scene.time.substeps;
+    const double h = m_scene.time.dt / substeps;
+    double integrate_ms = 0.0;
+    double strain = 0.0;
+    Cloth& c = m_cloth;
+    const std::uint32_t n = c.size();
+
+    for (int s = 0; s < substeps; ++s) {
+        StepContext ctx{c, m_accel, m_time, h, m_frame.frame, s};
+        c.x_start = c.x;
+        m_accel.setZero();
+        run_phase(m_forces, ctx, [](Effect& e, StepContext& k) { e.forces(k); });
+
+        auto t0 = Clock::now();
+        for (std::uint32_t p = 0; p < n; ++p)
+            if (c.inv_mass[p] > 0.0) {
+                c.v.col(p) += h * m_accel.col(p);
+                c.x.col(p) = c.x_start.col(p) + h * c.v.col(p);
+            }
+        integrate_ms += ms_between(t0, Clock::now());
+
+        run_phase(m_kinematics, ctx, [](Effect& e, StepContext& k) { e.kinematics(k); });
+        run_phase(m_positions, ctx, [](Effect& e, StepContext& k) { e.positions(k); });
+
+        t0 = Clock::now();
+        const double inv_h = 1.0 / h;
+        c.v = (c.x - c.x_start) * inv_h;
+        integrate_ms += ms_between(t0, Clock::now());
+        run_phase(m_velocities, ctx, [](Effect& e, StepContext& k) { e.velocities(k); });
+
+        strain = std::max(strain, max_strain(c));
+        m_time += h;
+    }
+    StepContext ctx{c, m_accel, m_time, h, m_frame.frame, substeps};
+    run_phase(m_end_frame, ctx, [](Effect& e, StepContext& k) { e.end_frame(k); });
+
+    for (auto& t : m_timings) t.total_ms += t.frame_ms;
+    m_frame.frame += 1;
+    m_frame.time = m_time;
+    m_frame.integrate_ms = integrate_ms;
+    m_frame.max_strain = strain;
+    m_frame.kinetic_energy = kinetic_energy(c);
+    m_frame.step_ms = ms_between(frame_start, Clock::now());
+}
+
+} // namespace fixdec

@@ -1,0 +1,72 @@
+// The engine: builds the cloth and exactly the effects a scene declares, then advances frames.
+// Integrator: symplectic (semi-implicit) Euler prediction followed by position projections
+// (XPBD springs, obstacles, IM, Provot strain limiting) with velocities taken from the
+// positions, i.e. position-based dynamics. Chosen because strain limiting and IM are position
+// projections: PBD applies them without a stiff force that would need a tiny time step, and
+// the velocity update keeps what the projections did consistent (effects/effect.hpp gives the
+// phase order of a substep).
+#pragma once
+
+#include "core/cloth/cloth.hpp"
+#include "core/effects/effect.hpp"
+#include "core/effects/self_collision.hpp"
+#include "core/scene/scene.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fixdec {
+
+struct EffectTiming {
+    std::string name;
+    double frame_ms = 0.0;  // time spent in the last frame
+    double total_ms = 0.0;  // over the whole run
+};
+
+struct FrameStats {
+    int frame = 0;          // 1-based index of the frame just finished
+    double time = 0.0;      // simulated time at its end (s)
+    double integrate_ms = 0.0;
+    double step_ms = 0.0;   // whole frame, all stages
+    double max_strain = 0.0;      // largest stretch-spring strain at the end of any substep
+    double kinetic_energy = 0.0;
+};
+
+class Engine {
+public:
+    explicit Engine(const Scene& scene);
+    Engine(const Engine&) = delete;
+    Engine& operator=(const Engine&) = delete;
+
+    void step_frame();
+
+    const Cloth& cloth() const { return m_cloth; }
+    Cloth& cloth_mutable() { return m_cloth; }
+    const FrameStats& last_frame() const { return m_frame; }
+    const std::vector<EffectTiming>& timings() const { return m_timings; }
+    // nullptr when the scene declares no self_collision effect.
+    const SelfCollision* self_collision() const { return m_self_collision; }
+    const Scene& scene() const { return m_scene; }
+    double time() const { return m_time; }
+    int frames_done() const { return m_frame.frame; }
+
+private:
+    template <class F>
+    void run_phase(const std::vector<std::size_t>& list, StepContext& ctx, F&& call);
+
+    Scene m_scene;
+    Cloth m_cloth;
+    std::vector<std::unique_ptr<Effect>> m_effects;
+    std::vector<EffectTiming> m_timings;
+    std::vector<std::size_t> m_forces, m_kinematics, m_positions, m_velocities, m_end_frame;
+    SelfCollision* m_self_collision = nullptr;
+    Positions m_accel;
+    FrameStats m_frame;
+    double m_time = 0.0;
+};
+
+// Constructs the effect a spec declares (the one place that maps names to classes).
+std::unique_ptr<Effect> make_effect(const EffectSpec& spec, Cloth& cloth, std::uint64_t seed);
+
+} // namespace fixdec

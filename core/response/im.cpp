@@ -1,0 +1,33 @@
+#include "core/response/im.hpp"
+
+#include "core/response/separation_direction.hpp"
+
+namespace fixdec {
+
+bool im_pair(Positions& x, const Positions& x_rest, const Eigen::VectorXd& w, std::uint32_t i, std::uint32_t j,
+             double r)
+{
+    const double wsum = w[i] + w[j];
+    if (wsum == 0.0) return false;
+    double dist = 0.0;
+    const Vec3 n = separation_direction(x.col(i), x.col(j), x_rest.col(i), x_rest.col(j), r, dist);
+    if (!(dist < r)) return false;
+    // (r - D) n is the separation still missing; with equal masses each side takes half of it,
+    // which is the seed's C = 0.5 (1 - r / D)(x2 - x1) written without dividing by D.
+    const Vec3 gap = (r - dist) * n;
+    x.col(i) -= (w[i] / wsum) * gap;
+    x.col(j) += (w[j] / wsum) * gap;
+    return true;
+}
+
+void apply_im(Positions& x, const Positions& x_rest, const Eigen::VectorXd& w,
+              const std::vector<ParticlePair>& contacts, double r, int iterations)
+{
+    for (int it = 0; it < iterations; ++it) {
+        bool moved = false;
+        for (const auto& c : contacts) moved |= im_pair(x, x_rest, w, c.i, c.j, r);
+        if (!moved) break;
+    }
+}
+
+} // namespace fixdec

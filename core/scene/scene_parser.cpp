@@ -1,0 +1,523 @@
+// Scene files (core/scene/FORMAT.md): TOML read with toml++, then every key checked against the
+// schema below. A returned Scene is always complete and in range (thickness resolved to r > 0,
+// axes unit length, pins inside the grid, every number finite); anything else throws one
+// InputError "FILE:LINE:COL: key 'a.b': expected ..., got ...".
+#include "core/scene/scene.hpp"
+#include "core/scene/toml_reader.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cerrno>
+#include <cfenv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+namespace fixdec {
+namespace {
+
+using namespace scene_detail;
+
+// Implementation limits (FORMAT.md "Limits"): large enough for any case we run, small enough
+// that frames * substeps and particle indices fit their integer types.
+constexpr std::int64_t kMaxParticlesCeiling = 100'000'000;
+constexpr std::int64_t kMaxFramesCeiling = 1'000'000'000;
+constexpr std::int64_t kMaxSubstepsCeiling = 1'000'000;
+constexpr std::size_t kMaxFileBytes = 16u << 20;
+// |u x v| of the unit axes below this counts as parallel (angle below ~1e-6 rad).
+constexpr double kParallelTolerance = 1e-6;
+// `stop` may be written as large as its default, which means "never".
+constexpr double kStopMaxMagnitude = 1e300;
+
+const std::vector<std::string_view> kTopKeys = {"name",   "description", "seed",   "oracles", "export_meshes",
+                                                "cloth",  "time",        "limits", "pins",    "effects"};
+const std::vector<std::string_view> kClothKeys = {
+    "nx",     "ny",     "width",        "height",  "mass",   "origin",    "axis_u",          "axis_v",
+    "k_structural", "k_shear", "k_bend", "thickness", "strain_limit", "neighbour_rings", "jitter"};
+const std::vector<std::string_view> kTimeKeys = {"dt", "substeps", "frames"};
+const std::vector<std::string_view> kLimitKeys = {"max_particles", "max_frames", "max_substeps"};
+const std::vector<std::string_view> kPinKeys = {"node", "corner", "path"};
+const std::vector<std::string_view> kPathKeys = {"t", "offset"};
+const std::vector<std::string_view> kCorners = {"top-left", "top-right", "bottom-left", "bottom-right"};
+const std::vector<std::string_view> kEdges = {"top", "bottom", "left", "right"};
+const std::vector<std::string_view> kOracles = {"cgal", "contacts", "proximity", "fcl", "ccd", "none"};
+const std::vector<std::string_view> kBroadphases = {"brute", "fixdec-seed", "fixdec", "dbscan",
+                                                    "spatial-hash", "grid", "fcl", "kdtree"};
+
+struct EffectSchema {
+    std::string_view type;
+    std::vector<std::string_view> keys;  // including "type"
+    bool singleton;                      // a second one would be ambiguous (solver settings)
+};
+
+const std::vector<EffectSchema>& effect_schemas()
+{
+    static const std::vector<EffectSchema> schemas = {
+        {"gravity", {"type", "g"}, true},
+        {"damping", {"type", "coefficient"}, true},
+        {"springs", {"type", "iterations"}, true},
+        {"bending", {"type", "iterations"}, true},
+        {"wind", {"type", "direction", "strength", "turbulence", "frequency"}, false},
+        {"strain_limit", {"type", "iterations", "method"}, true},
+        {"sphere", {"type", "center", "radius", "friction"}, false},
+        {"plane", {"type", "point", "normal", "friction"}, false},
+        {"push", {"type", "center", "radius", "velocity", "start", "stop", "friction"}, false},
+        {"twist", {"type", "edge", "rate", "start", "stop"}, false},
+        {"squeeze", {"type", "edges", "speed", "min_gap", "start", "stop"}, false},
+        {"self_collision",
+         {"type", "broadphase", "response", "iterations", "k", "centroid_stride", "radius_mode", "threads",
+          "dbscan_eps", "dbscan_min_points", "restitution", "friction"},
+         true},
+    };
+    return schemas;
+}
+
+std::vector<std::string_view> effect_type_names()
+{
+    std::vector<std::string_view> names;
+    for (const auto& s : effect_schemas()) names.push_back(s.type);
+    return names;
+}
+
+// toml++ converts number literals with the C library, which raises the overflow flag on a
+// literal like 1e999 before rejecting it. With trapping enabled (FIXDEC_TRAP_FPE) that flag
+// would kill the process, so parsing runs in non-stop mode and the caller's floating-point
+// environment (flags and traps) is restored afterwards.
+class FloatingPointHold {
+public:
+    FloatingPointHold() { std::feholdexcept(&m_env); }
+    ~FloatingPointHold() { std::fesetenv(&m_env); }
+    FloatingPointHold(const FloatingPointHold&) = delete;
+    FloatingPointHold& operator=(const FloatingPointHold&) = delete;
+
+private:
+    std::fenv_t m_env;
+};
+
+toml::table parse_toml(const std::string& text, const ErrorContext& errors)
+{
+    FloatingPointHold hold;
+    try {
+        return toml::parse(std::string_view(text), std::string_view(errors.file()));
+    } catch (const toml::parse_error& e) {
+        const auto& b = e.source().begin;
+        errors.fail({b.line, b.column}, single_line(e.description()));
+    }
+}
+
+std::string element_name(std::string_view array, std::size_t k)
+{
+    return std::string(array) + "[" + std::to_string(k) + "]";
+}
+
+// A name becomes part of output paths, so it may not leave its folder or break a line.
+bool is_valid_name(const std::string& name)
+{
+    if (name.empty() || name.size() > 200 || name == "." || name == "..") return false;
+    return std::none_of(name.begin(), name.end(), [](char ch) {
+        const auto c = static_cast<unsigned char>(ch);
+        return c < 0x20 || c == 0x7F || c == '/' || c == '\\';
+    });
+}
+
+std::string default_name(const std::string& source_name)
+{
+    const std::string stem = std::filesystem::path(source_name).stem().string();
+    return is_valid_name(stem) ? stem : "scene";
+}
+
+void read_header(const TableReader& top, Scene& s)
+{
+    if (const auto name = top.string("name")) {
+        if (!is_valid_name(*name))
+            top.fail_at("name", "expected a non-empty name of at most 200 bytes without '/', '\\' or control "
+                                "characters (it names output files), got " + quote_string(*name));
+        s.name = *name;
+    }
+    if (const auto d = top.string("description")) s.description = *d;
+    if (const auto seed = top.integer("seed", int_at_least(0, std::numeric_limits<std::int64_t>::max())))
+        s.seed = static_cast<std::uint64_t>(*seed);
+    if (const auto b = top.boolean("export_meshes")) s.export_meshes = *b;
+
+    if (const toml::array* oracles = top.array("oracles")) {
+        std::vector<std::string> list;
+        const toml::node* none_node = nullptr;
+        for (std::size_t k = 0; k < oracles->size(); ++k) {
+            const toml::node& n = *oracles->get(k);
+            const std::string key = element_name("oracles", k);
+            std::string o = read_choice(n, key, kOracles, top.errors());
+            if (std::find(list.begin(), list.end(), o) != list.end())
+                top.errors().fail_key(position_of(n), key, "expected each oracle once, got " + quote_string(o) + " twice");
+            if (o == "none") none_node = &n;
+            list.push_back(std::move(o));
+        }
+        if (none_node && list.size() > 1)
+            top.errors().fail_key(position_of(*none_node), "oracles",
+                                  "expected \"none\" alone (it means no oracle), got it with other oracles");
+        if (none_node) list.clear();
+        s.oracles = std::move(list);
+    }
+}
+
+void read_limits(const TableReader& top, Scene& s)
+{
+    const toml::table* t = top.subtable("limits");
+    if (!t) return;
+    TableReader r(*t, "limits", top.errors());
+    r.reject_unknown_keys(kLimitKeys);
+    if (const auto v = r.integer("max_particles", int_between(1, kMaxParticlesCeiling))) s.limits.max_particles = *v;
+    if (const auto v = r.integer32("max_frames", int_between(1, kMaxFramesCeiling))) s.limits.max_frames = *v;
+    if (const auto v = r.integer32("max_substeps", int_between(1, kMaxSubstepsCeiling))) s.limits.max_substeps = *v;
+}
+
+void read_cloth(const TableReader& top, Scene& s)
+{
+    ClothSpec& c = s.cloth;
+    const toml::table* t = top.subtable("cloth");
+    std::unique_ptr<TableReader> r;
+    if (t) {
+        r = std::make_unique<TableReader>(*t, "cloth", top.errors());
+        r->reject_unknown_keys(kClothKeys);
+        // A grid side above half the particle ceiling cannot satisfy nx * ny <= max_particles.
+        const IntRange side = int_at_least(2, kMaxParticlesCeiling / 2);
+        if (const auto v = r->integer32("nx", side)) c.nx = *v;
+        if (const auto v = r->integer32("ny", side)) c.ny = *v;
+    }
+
+    const std::int64_t n = static_cast<std::int64_t>(c.nx) * c.ny;
+    if (n > s.limits.max_particles) {
+        const std::string got = std::to_string(c.nx) + " * " + std::to_string(c.ny) + " = " + std::to_string(n);
+        if (r && (r->has("nx") || r->has("ny")))
+            r->fail_at(r->has("nx") ? "nx" : "ny", "expected cloth.nx * cloth.ny <= limits.max_particles (" +
+                                                       std::to_string(s.limits.max_particles) + "), got " + got);
+        const TableReader limits(*top.subtable("limits"), "limits", top.errors());
+        limits.fail_at("max_particles", "expected an integer >= cloth.nx * cloth.ny (default grid " + got + "), got " +
+                                            std::to_string(s.limits.max_particles));
+    }
+    if (!r) {
+        c.thickness = 0.5 * std::min(c.width / (c.nx - 1), c.height / (c.ny - 1));
+        return;
+    }
+
+    if (const auto v = r->real("width", real_positive())) c.width = *v;
+    if (const auto v = r->real("height", real_positive())) c.height = *v;
+    if (const auto v = r->real("mass", real_positive())) c.mass = *v;
+    if (const auto v = r->vec3("origin")) c.origin = *v;
+    if (const auto v = r->direction("axis_u")) c.axis_u = *v;
+    if (const auto v = r->direction("axis_v")) c.axis_v = *v;
+    if (c.axis_u.cross(c.axis_v).norm() < kParallelTolerance) {
+        const char* key = r->has("axis_v") ? "axis_v" : "axis_u";
+        r->fail_at(key, "expected cloth.axis_u and cloth.axis_v not parallel, got u = [" +
+                            format_number(c.axis_u.x()) + ", " + format_number(c.axis_u.y()) + ", " +
+                            format_number(c.axis_u.z()) + "], v = [" + format_number(c.axis_v.x()) + ", " +
+                            format_number(c.axis_v.y()) + ", " + format_number(c.axis_v.z()) + "]");
+    }
+    if (const auto v = r->real("k_structural", real_non_negative())) c.k_structural = *v;
+    if (const auto v = r->real("k_shear", real_non_negative())) c.k_shear = *v;
+    if (const auto v = r->real("k_bend", real_non_negative())) c.k_bend = *v;
+    if (const auto v = r->real("thickness", real_non_negative())) c.thickness = *v;
+    RealRange strain = real_positive();
+    strain.hi = 10.0;
+    if (const auto v = r->real("strain_limit", strain)) c.strain_limit = *v;
+    if (const auto v = r->integer32("neighbour_rings", int_between(1, 8))) c.neighbour_rings = *v;
+    if (const auto v = r->real("jitter", real_non_negative())) c.jitter = *v;
+
+    // Resolved here so every consumer sees the contact distance r > 0. The spacings are >= 1e-12
+    // / 5e7, so r is a positive normal number.
+    if (c.thickness == 0.0) c.thickness = 0.5 * std::min(c.width / (c.nx - 1), c.height / (c.ny - 1));
+}
+
+void read_time(const TableReader& top, Scene& s)
+{
+    TimeSpec& tm = s.time;
+    if (const toml::table* t = top.subtable("time")) {
+        TableReader r(*t, "time", top.errors());
+        r.reject_unknown_keys(kTimeKeys);
+        RealRange dt = real_positive();
+        dt.hi = 1.0;
+        if (const auto v = r.real("dt", dt)) tm.dt = *v;
+        if (const auto v = r.integer32("substeps", int_between(1, s.limits.max_substeps, "(limits.max_substeps)")))
+            tm.substeps = *v;
+        if (const auto v = r.integer32("frames", int_between(1, s.limits.max_frames, "(limits.max_frames)")))
+            tm.frames = *v;
+    }
+    // A default that an explicit, smaller limit excludes is reported at the limit.
+    if (tm.substeps > s.limits.max_substeps || tm.frames > s.limits.max_frames) {
+        const TableReader limits(*top.subtable("limits"), "limits", top.errors());
+        if (tm.substeps > s.limits.max_substeps)
+            limits.fail_at("max_substeps", "expected an integer >= time.substeps (default " +
+                                               std::to_string(tm.substeps) + "), got " +
+                                               std::to_string(s.limits.max_substeps));
+        limits.fail_at("max_frames", "expected an integer >= time.frames (default " + std::to_string(tm.frames) +
+                                         "), got " + std::to_string(s.limits.max_frames));
+    }
+}
+
+std::vector<PathKey> read_path(const TableReader& pin)
+{
+    std::vector<PathKey> path;
+    const toml::array* a = pin.array("path");
+    if (!a) return path;
+    const std::string base = pin.qualified("path");
+    for (std::size_t k = 0; k < a->size(); ++k) {
+        const std::string name = element_name(base, k);
+        const toml::table& t = read_table(*a->get(k), name, pin.errors());
+        TableReader r(t, name, pin.errors());
+        r.reject_unknown_keys(kPathKeys);
+        if (!r.has("t")) r.fail_missing("t", "time of this path key, s");
+        if (!r.has("offset")) r.fail_missing("offset", "displacement [x, y, z] from the rest position, m");
+        RealRange tr = real_non_negative();
+        if (!path.empty()) {
+            tr.lo = path.back().t;
+            tr.lo_open = true;
+            tr.note = "(times must increase strictly along the path)";
+        }
+        PathKey key;
+        key.t = *r.real("t", tr);
+        key.offset = *r.vec3("offset");
+        path.push_back(key);
+    }
+    return path;
+}
+
+void read_pins(const TableReader& top, Scene& s)
+{
+    const toml::array* pins = top.array("pins");
+    if (!pins) return;
+    const ClothSpec& c = s.cloth;
+    std::map<std::pair<int, int>, std::size_t> pinned;  // node -> first pin holding it
+    for (std::size_t k = 0; k < pins->size(); ++k) {
+        const std::string name = element_name("pins", k);
+        const toml::table& t = read_table(*pins->get(k), name, top.errors());
+        TableReader r(t, name, top.errors());
+        r.reject_unknown_keys(kPinKeys);
+        const bool has_node = r.has("node"), has_corner = r.has("corner");
+        if (has_node && has_corner) r.fail_at("corner", "expected exactly one of node and corner, got both");
+        if (!has_node && !has_corner)
+            r.fail_missing("node", "a pin needs node = [i, j] or corner = \"top-left\", \"top-right\", "
+                                   "\"bottom-left\" or \"bottom-right\"");
+        PinSpec pin;
+        if (has_node) {
+            const toml::node& n = *r.find("node");
+            const std::string key = r.qualified("node");
+            const toml::array* a = n.as_array();
+            if (!a || a->size() != 2)
+                top.errors().fail_key(position_of(n), key,
+                                      "expected an array of 2 integers [i, j], got " +
+                                          (a ? "an array of " + std::to_string(a->size()) + " elements"
+                                             : type_name(n)));
+            pin.i = static_cast<int>(read_integer(*a->get(0), key + "[0]",
+                                                  int_between(0, c.nx - 1, "(i < cloth.nx = " + std::to_string(c.nx) + ")"),
+                                                  top.errors()));
+            pin.j = static_cast<int>(read_integer(*a->get(1), key + "[1]",
+                                                  int_between(0, c.ny - 1, "(j < cloth.ny = " + std::to_string(c.ny) + ")"),
+                                                  top.errors()));
+        } else {
+            const std::string corner = *r.choice("corner", kCorners);
+            pin.i = corner.ends_with("right") ? c.nx - 1 : 0;
+            pin.j = corner.starts_with("bottom") ? c.ny - 1 : 0;
+        }
+        const auto [it, inserted] = pinned.emplace(std::make_pair(pin.i, pin.j), k);
+        if (!inserted)
+            r.fail_at(has_node ? "node" : "corner", "expected a node not pinned yet, got (" + std::to_string(pin.i) +
+                                                        ", " + std::to_string(pin.j) + "), already pinned by " +
+                                                        element_name("pins", it->second));
+        pin.path = read_path(r);
+        s.pins.push_back(std::move(pin));
+    }
+}
+
+void read_interval(const TableReader& r, EffectSpec& e)
+{
+    if (const auto v = r.real("start", real_non_negative())) e.start = *v;
+    RealRange stop;
+    stop.lo = e.start;
+    stop.lo_open = true;
+    stop.max_magnitude = kStopMaxMagnitude;
+    stop.note = "(the effect's start)";
+    if (const auto v = r.real("stop", stop)) e.stop = *v;
+}
+
+void read_obstacle_friction(const TableReader& r, EffectSpec& e)
+{
+    if (const auto v = r.real("friction", real_unit_interval())) e.friction = *v;
+}
+
+void read_required_radius(const TableReader& r, EffectSpec& e)
+{
+    if (!r.has("radius")) r.fail_missing("radius", e.type + " needs radius > 0");
+    e.radius = *r.real("radius", real_positive());
+}
+
+void read_squeeze_edges(const TableReader& r, EffectSpec& e)
+{
+    if (!r.has("edges")) r.fail_missing("edges", "two opposite edges: [\"top\", \"bottom\"] or [\"left\", \"right\"]");
+    const toml::node& n = *r.find("edges");
+    const std::string key = r.qualified("edges");
+    const toml::array* a = n.as_array();
+    if (!a || a->size() != 2)
+        r.errors().fail_key(position_of(n), key,
+                            "expected an array of 2 edge names, got " +
+                                (a ? "an array of " + std::to_string(a->size()) + " elements" : type_name(n)));
+    const std::string first = read_choice(*a->get(0), key + "[0]", kEdges, r.errors());
+    const std::string second = read_choice(*a->get(1), key + "[1]", kEdges, r.errors());
+    const auto is_pair = [&](std::string_view x, std::string_view y) {
+        return (first == x && second == y) || (first == y && second == x);
+    };
+    if (!is_pair("top", "bottom") && !is_pair("left", "right"))
+        r.errors().fail_key(position_of(n), key,
+                            "expected two opposite edges (top and bottom, or left and right), got " +
+                                quote_string(first) + " and " + quote_string(second));
+    e.edges = {first, second};
+}
+
+void read_self_collision(const TableReader& r, EffectSpec& e)
+{
+    BroadphaseConfig& b = e.broadphase;
+    if (const auto v = r.choice("broadphase", kBroadphases)) b.backend = *v;
+    if (const auto v = r.choice("response", {"none", "pcm", "im"})) e.response = *v;
+    if (const auto v = r.integer32("k", int_between(1, 64))) b.k = *v;
+    if (const auto v = r.integer32("centroid_stride", int_at_least(0))) b.centroid_stride = *v;
+    if (const auto v = r.choice("radius_mode", {"fixed", "tight"})) b.radius_mode = *v;
+    if (const auto v = r.integer32("threads", int_between(1, 256))) b.threads = *v;
+    if (const auto v = r.real("dbscan_eps", real_non_negative())) b.dbscan_eps = *v;
+    if (const auto v = r.integer32("dbscan_min_points", int_between(1, 1000))) b.dbscan_min_points = *v;
+    if (const auto v = r.real("restitution", real_unit_interval())) e.restitution = *v;
+    if (const auto v = r.real("friction", real_unit_interval())) e.pcm_friction = *v;
+}
+
+EffectSpec read_effect(const TableReader& r)
+{
+    if (!r.has("type")) r.fail_missing("type", "one of " + join(effect_type_names()));
+    EffectSpec e;
+    e.type = *r.choice("type", effect_type_names());
+    const auto schema = std::find_if(effect_schemas().begin(), effect_schemas().end(),
+                                     [&](const EffectSchema& s) { return s.type == e.type; });
+    r.reject_unknown_keys(schema->keys, "for type " + e.type);
+
+    const auto iterations = [&](int dflt, std::int64_t hi) {
+        e.iterations = r.integer32("iterations", int_between(1, hi)).value_or(dflt);
+    };
+    const std::string& t = e.type;
+    if (t == "gravity") {
+        if (const auto v = r.vec3("g")) e.g = *v;
+    } else if (t == "damping") {
+        if (const auto v = r.real("coefficient", real_non_negative())) e.coefficient = *v;
+    } else if (t == "springs") {
+        iterations(4, 1000);
+    } else if (t == "bending") {
+        iterations(1, 1000);
+    } else if (t == "wind") {
+        if (const auto v = r.direction("direction")) e.direction = *v;
+        if (const auto v = r.real("strength", real_non_negative())) e.strength = *v;
+        if (const auto v = r.real("turbulence", real_non_negative())) e.turbulence = *v;
+        if (const auto v = r.real("frequency", real_positive())) e.frequency = *v;
+    } else if (t == "strain_limit") {
+        iterations(50, 10000);
+        if (const auto v = r.choice("method", {"provot", "pbd"})) e.method = *v;
+    } else if (t == "sphere") {
+        if (const auto v = r.vec3("center")) e.center = *v;
+        read_required_radius(r, e);
+        read_obstacle_friction(r, e);
+    } else if (t == "plane") {
+        if (const auto v = r.vec3("point")) e.point = *v;
+        if (const auto v = r.direction("normal")) e.normal = *v;
+        read_obstacle_friction(r, e);
+    } else if (t == "push") {
+        if (const auto v = r.vec3("center")) e.center = *v;
+        read_required_radius(r, e);
+        if (const auto v = r.vec3("velocity")) e.velocity = *v;
+        read_interval(r, e);
+        read_obstacle_friction(r, e);
+    } else if (t == "twist") {
+        if (const auto v = r.choice("edge", kEdges)) e.edge = *v;
+        if (const auto v = r.real("rate", real_any())) e.rate = *v;
+        read_interval(r, e);
+    } else if (t == "squeeze") {
+        read_squeeze_edges(r, e);
+        if (const auto v = r.real("speed", real_non_negative())) e.speed = *v;
+        if (const auto v = r.real("min_gap", real_non_negative())) e.min_gap = *v;
+        read_interval(r, e);
+    } else if (t == "self_collision") {
+        iterations(4, 1000);
+        read_self_collision(r, e);
+    }
+    return e;
+}
+
+void read_effects(const TableReader& top, Scene& s)
+{
+    const toml::array* effects = top.array("effects");
+    if (!effects) return;
+    std::map<std::string, std::size_t> first_of;  // singleton type -> its first index
+    for (std::size_t k = 0; k < effects->size(); ++k) {
+        const std::string name = element_name("effects", k);
+        const toml::table& t = read_table(*effects->get(k), name, top.errors());
+        TableReader r(t, name, top.errors());
+        EffectSpec e = read_effect(r);
+        const auto schema = std::find_if(effect_schemas().begin(), effect_schemas().end(),
+                                         [&](const EffectSchema& sc) { return sc.type == e.type; });
+        if (schema->singleton) {
+            const auto [it, inserted] = first_of.emplace(e.type, k);
+            if (!inserted)
+                r.fail_at("type", "expected at most one " + e.type + " effect, got a second one (the first is " +
+                                      element_name("effects", it->second) + ")");
+        }
+        s.effects.push_back(std::move(e));
+    }
+}
+
+// File problems have no line or column; 0:0 keeps the "FILE:LINE:COL:" shape callers match.
+[[noreturn]] void fail_file(const std::string& path, const std::string& what)
+{
+    throw InputError(path + ":0:0: " + what);
+}
+
+} // namespace
+
+Scene parse_scene(const std::string& text, const std::string& source_name)
+{
+    const ErrorContext errors(source_name.empty() ? std::string("<scene>") : source_name);
+    const toml::table root = parse_toml(text, errors);
+    const TableReader top(root, "", errors);
+    top.reject_unknown_keys(kTopKeys);
+
+    Scene s;
+    s.source_path = source_name;
+    s.name = default_name(source_name);
+    read_header(top, s);
+    read_limits(top, s);  // first: the ranges of cloth and time depend on it
+    read_cloth(top, s);
+    read_time(top, s);
+    read_pins(top, s);
+    read_effects(top, s);
+    return s;
+}
+
+Scene load_scene(const std::string& path)
+{
+    const auto fail = [&](const std::string& what) { fail_file(path, what); };
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) fail("cannot read file: it is a directory");
+
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+    if (!f) fail(std::string("cannot open file: ") + std::strerror(errno));
+    std::string text;
+    char buf[65536];
+    while (true) {
+        const std::size_t got = std::fread(buf, 1, sizeof buf, f.get());
+        text.append(buf, got);
+        if (text.size() > kMaxFileBytes)
+            fail("cannot read file: larger than " + std::to_string(kMaxFileBytes >> 20) +
+                 " MiB, which no scene file is");
+        if (got < sizeof buf) break;
+    }
+    if (std::ferror(f.get())) fail(std::string("cannot read file: ") + std::strerror(errno));
+    return parse_scene(text, path);
+}
+
+} // namespace fixdec

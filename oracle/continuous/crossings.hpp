@@ -1,0 +1,35 @@
+// Crossings between two frames of a triangle mesh moving linearly (x(t) = (1-t) x_t0 + t x_t1,
+// t in [0,1]): every vertex that meets a non-incident triangle and every mesh edge that meets a
+// non-adjacent edge (no shared vertex). A swept-AABB uniform-grid broad phase selects candidates;
+// each candidate is decided by the exact rational continuous test (doubles converted exactly),
+// so no crossing is ever missed.
+//
+// Semantics for cloth: contact is reported whenever the primitives touch at some t in [0,1],
+// including a vertex that merely rests on (touches) a triangle at t = 0 and stays there: static
+// touching is a crossing for this function. Callers that only care about new penetrations must
+// filter on `t` themselves.
+#pragma once
+
+#include "core/types.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fixdec::oracle {
+
+struct Crossing {
+    std::string kind;                 // "vertex_face" | "edge_edge"
+    std::array<std::int64_t, 4> ids;  // v,f0,f1,f2 vertex ids or ea0,ea1,eb0,eb1
+    double t = 0.0;                   // approximate time in [0,1] of first contact
+};
+
+// x_t0 and x_t1 must have the same number of columns and every triangle must index into them
+// (InputError otherwise). Results are sorted by (kind, ids); each mesh edge is considered once,
+// each unordered edge pair once (ids[0] < ids[1], ids[2] < ids[3], (ids[0],ids[1]) <
+// (ids[2],ids[3])).
+std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t1,
+                                     const std::vector<Triangle>& F);
+
+} // namespace fixdec::oracle

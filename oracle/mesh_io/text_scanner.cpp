@@ -1,0 +1,108 @@
+#include "oracle/mesh_io/text_scanner.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+namespace fixdec::oracle::mesh_io {
+
+void fail_at(const std::string& name, std::size_t line, std::size_t col, const std::string& what)
+{
+    throw InputError(name + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + what);
+}
+
+bool LineScanner::next(std::string_view& line)
+{
+    if (m_pos >= m_bytes.size()) return false;
+    const std::size_t nl = m_bytes.find('\n', m_pos);
+    const std::size_t end = nl == std::string_view::npos ? m_bytes.size() : nl;
+    line = m_bytes.substr(m_pos, end - m_pos);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    m_pos = nl == std::string_view::npos ? m_bytes.size() : nl + 1;
+    ++m_line;
+    return true;
+}
+
+namespace {
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+} // namespace
+
+TokenScanner::TokenScanner(std::string_view line, std::size_t line_number, char comment)
+    : m_line(line), m_line_number(line_number)
+{
+    if (comment != '\0') {
+        const std::size_t c = m_line.find(comment);
+        if (c != std::string_view::npos) m_line = m_line.substr(0, c);
+    }
+}
+
+bool TokenScanner::next(Token& token)
+{
+    while (m_pos < m_line.size() && is_space(m_line[m_pos])) ++m_pos;
+    if (m_pos >= m_line.size()) return false;
+    const std::size_t begin = m_pos;
+    while (m_pos < m_line.size() && !is_space(m_line[m_pos])) ++m_pos;
+    token = Token{m_line.substr(begin, m_pos - begin), m_line_number, begin + 1};
+    return true;
+}
+
+bool is_blank(std::string_view line, char comment)
+{
+    TokenScanner scanner(line, 0, comment);
+    Token t;
+    return !scanner.next(t);
+}
+
+namespace {
+// from_chars rejects a leading '+', which some writers emit.
+std::string_view strip_plus(std::string_view s)
+{
+    if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
+    return s;
+}
+} // namespace
+
+double parse_finite_double(const std::string& name, const Token& token)
+{
+    const std::string_view s = strip_plus(token.text);
+    double value = 0.0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (ptr != s.data() + s.size() || (ec != std::errc{} && ec != std::errc::result_out_of_range))
+        fail_at(name, token.line, token.col, "expected a number, found '" + std::string(token.text) + "'");
+    if (ec == std::errc::result_out_of_range) {
+        // Out of range is either an overflow (rejected) or an underflow to a tiny value, which
+        // strtod rounds to the nearest representable number (kept).
+        const std::string copy(s);
+        errno = 0;
+        value = std::strtod(copy.c_str(), nullptr);
+        if (!std::isfinite(value))
+            fail_at(name, token.line, token.col, "number '" + copy + "' overflows a double");
+    }
+    if (!std::isfinite(value))
+        fail_at(name, token.line, token.col,
+                "coordinate is not finite ('" + std::string(token.text) + "')");
+    return value;
+}
+
+std::int64_t parse_int64(const std::string& name, const Token& token)
+{
+    const std::string_view s = strip_plus(token.text);
+    std::int64_t value = 0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (ec == std::errc::result_out_of_range)
+        fail_at(name, token.line, token.col, "integer '" + std::string(token.text) + "' is out of range");
+    if (ec != std::errc{} || ptr != s.data() + s.size())
+        fail_at(name, token.line, token.col, "expected an integer, found '" + std::string(token.text) + "'");
+    return value;
+}
+
+std::uint64_t parse_count(const std::string& name, const Token& token)
+{
+    const std::int64_t v = parse_int64(name, token);
+    if (v < 0) fail_at(name, token.line, token.col, "count must not be negative, found " + std::to_string(v));
+    return static_cast<std::uint64_t>(v);
+}
+
+} // namespace fixdec::oracle::mesh_io

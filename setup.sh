@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# fixdec setup: installs what is missing (Debian packages, idempotent), builds Release, then
+#   bash setup.sh          runs the default case (cases/hanging-1.toml) and prints a summary
+#   bash setup.sh test     runs the whole test suite through ctest and prints its result
+#   bash setup.sh deps     only installs the packages
+set -euo pipefail
+cd "$(dirname "$0")"
+mode="${1:-run}"
+jobs="$(nproc 2>/dev/null || echo 2)"
+
+packages=(build-essential cmake ninja-build pkg-config
+  libeigen3-dev libgtest-dev libbenchmark-dev
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libfcl-dev libccd-dev libnanoflann-dev libtbb-dev libcli11-dev
+  libtomlplusplus-dev nlohmann-json3-dev
+  clang-14 libclang-rt-14-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+[ "$mode" = deps ] && exit 0
+
+cmake --preset release -G Ninja >/dev/null
+cmake --build --preset release -j "$jobs"
+
+case "$mode" in
+  run)
+    out="out/hanging-1"
+    ./build/release/app/fixdec run cases/hanging-1.toml --out "$out"
+    echo "outputs: $out/summary.json $out/frames.csv $out/discrepancies.jsonl"
+    ;;
+  test)
+    ctest --preset release -j "$jobs"
+    ;;
+  *)
+    echo "usage: bash setup.sh [run|test|deps]" >&2; exit 2 ;;
+esac
