@@ -37,9 +37,10 @@ Aabb inflated(const Aabb& box, double r);
 
 using IndexPair = std::pair<std::uint32_t, std::uint32_t>;
 
-// Every (i, j), i < j, whose boxes overlap; each pair once, sorted ascending.
+// Every (i, j), i < j, whose boxes overlap; each pair once, in an order that depends only on the
+// input (not sorted: the callers sort their much smaller results).
 std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& boxes);
-// Every (i, j), i indexing `a` and j indexing `b`, whose boxes overlap; each pair once, sorted.
+// Every (i, j), i indexing `a` and j indexing `b`, whose boxes overlap; each pair once.
 std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& a, const std::vector<Aabb>& b);
 
 } // namespace fixdec::oracle

@@ -1,17 +1,31 @@
-// PLACEHOLDER until the oracle backends land: every name is rejected.
+// The five oracles by name: exact ones (cgal, contacts, proximity) and inexact cross-checks
+// (fcl, ccd).
 #include "oracle/oracle.hpp"
+
+#include "oracle/ccd_gjk.hpp"
+#include "oracle/cgal_triangle_triangle.hpp"
+#include "oracle/contact_ground_truth.hpp"
+#include "oracle/fcl_distance.hpp"
+#include "oracle/proximity.hpp"
 
 namespace fixdec::oracle {
 
 const std::vector<std::string>& oracle_names()
 {
-    static const std::vector<std::string> names{};
+    static const std::vector<std::string> names{"cgal", "contacts", "proximity", "fcl", "ccd"};
     return names;
 }
 
 std::unique_ptr<Oracle> make_oracle(const std::string& name)
 {
-    throw InputError("unknown oracle '" + name + "'");
+    if (name == "cgal") return make_cgal_oracle();
+    if (name == "contacts") return make_contacts_oracle();
+    if (name == "proximity") return make_proximity_oracle();
+    if (name == "fcl") return make_fcl_oracle();
+    if (name == "ccd") return make_ccd_oracle();
+    std::string valid;
+    for (const std::string& n : oracle_names()) valid += (valid.empty() ? "" : ", ") + n;
+    throw InputError("unknown oracle '" + name + "' (valid: " + valid + ")");
 }
 
 } // namespace fixdec::oracle

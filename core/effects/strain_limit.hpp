@@ -7,10 +7,15 @@
 namespace fixdec {
 
 // Provot-style strain limiting (seed Fig. 3 text, reference [9]): every stretch spring longer
-// than SL_max = (1 + s) * rest is shortened to just inside SL_max, repeated until a whole pass
+// than SL_max = (1 + s) * rest is shortened to 0.999 SL_max (the slack lets
+// neighbouring corrections settle), repeated until a whole pass
 // finds no spring over the limit or `iterations` passes have run. The pass that finds none is
 // the guarantee FixDeC's cull relies on; when the limit cannot be met (both ends driven, or a
 // pin pulled away) the engine reports the strain it saw and FixDeC reports bound violations.
+// Before the local passes, long-range attachments (Kim, Chentanez and Mueller 2012) clamp each
+// free particle to within (1 + s) x its rest geodesic distance of each driven particle: a
+// necessary condition of the limit that removes the global sag in one pass, so the local passes
+// only clean up (without it a cloth hanging from one corner needs hundreds of passes).
 //   provot: Gauss-Seidel, springs in grid order, each correction applied at once.
 //   pbd:    Jacobi, corrections of one pass averaged per particle (order-independent).
 class StrainLimit final : public Effect {
@@ -22,15 +27,23 @@ public:
     int last_passes() const { return m_last_passes; }
 
 private:
-    bool gauss_seidel_pass(Cloth& c) const;
+    bool gauss_seidel_pass(Cloth& c, bool backward) const;
     bool jacobi_pass(Cloth& c);
     int m_iterations;
     bool m_jacobi;
+    void attachment_pass(Cloth& c) const;
+    struct Tether {
+        std::uint32_t anchor;  // a driven particle
+        std::uint32_t particle;
+        double limit;          // (1 + s) x rest geodesic distance
+    };
+    std::vector<Tether> m_tethers;
     std::vector<double> m_limit;   // SL_max per stretch spring
     std::vector<double> m_target;  // the length a violating spring is projected to
     Positions m_delta;
     Eigen::VectorXi m_count;
     int m_last_passes = 0;
+    bool m_tethers_built = false;
 };
 
 } // namespace fixdec

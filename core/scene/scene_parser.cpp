@@ -37,7 +37,9 @@ const std::vector<std::string_view> kTopKeys = {"name",   "description", "seed",
                                                 "cloth",  "time",        "limits", "pins",    "effects"};
 const std::vector<std::string_view> kClothKeys = {
     "nx",     "ny",     "width",        "height",  "mass",   "origin",    "axis_u",          "axis_v",
-    "k_structural", "k_shear", "k_bend", "thickness", "strain_limit", "neighbour_rings", "jitter"};
+    "k_structural", "k_shear", "k_bend", "thickness", "strain_limit", "neighbour_rings", "jitter",
+    "shape", "fold_layers", "fold_gap"};
+const std::vector<std::string_view> kShapes = {"flat", "accordion"};
 const std::vector<std::string_view> kTimeKeys = {"dt", "substeps", "frames"};
 const std::vector<std::string_view> kLimitKeys = {"max_particles", "max_frames", "max_substeps"};
 const std::vector<std::string_view> kPinKeys = {"node", "corner", "path"};
@@ -198,8 +200,14 @@ void read_cloth(const TableReader& top, Scene& s)
         limits.fail_at("max_particles", "expected an integer >= cloth.nx * cloth.ny (default grid " + got + "), got " +
                                             std::to_string(s.limits.max_particles));
     }
+    const auto resolve_distances = [&c] {
+        // Resolved here so every consumer sees the contact distance r > 0 and the actual fold
+        // gap. The spacings are >= 1e-12 / 5e7, so both are positive normal numbers.
+        if (c.thickness == 0.0) c.thickness = 0.5 * std::min(c.width / (c.nx - 1), c.height / (c.ny - 1));
+        if (c.shape == "accordion" && c.fold_gap == 0.0) c.fold_gap = 0.6 * c.thickness;
+    };
     if (!r) {
-        c.thickness = 0.5 * std::min(c.width / (c.nx - 1), c.height / (c.ny - 1));
+        resolve_distances();
         return;
     }
 
@@ -226,9 +234,17 @@ void read_cloth(const TableReader& top, Scene& s)
     if (const auto v = r->integer32("neighbour_rings", int_between(1, 8))) c.neighbour_rings = *v;
     if (const auto v = r->real("jitter", real_non_negative())) c.jitter = *v;
 
-    // Resolved here so every consumer sees the contact distance r > 0. The spacings are >= 1e-12
-    // / 5e7, so r is a positive normal number.
-    if (c.thickness == 0.0) c.thickness = 0.5 * std::min(c.width / (c.nx - 1), c.height / (c.ny - 1));
+    if (const auto v = r->choice("shape", kShapes)) c.shape = *v;
+    // Fold settings without a fold would be silently ignored: most likely a forgotten shape.
+    for (const char* key : {"fold_layers", "fold_gap"})
+        if (c.shape != "accordion" && r->has(key))
+            r->fail_at(key, "expected only with cloth.shape = \"accordion\", got cloth.shape = " + quote_string(c.shape));
+    if (const auto v = r->integer32("fold_layers", int_between(1, c.nx, "(cloth.nx)"))) c.fold_layers = *v;
+    if (c.shape == "accordion" && c.fold_layers > c.nx)
+        r->fail_at("shape", "expected cloth.fold_layers <= cloth.nx (" + std::to_string(c.nx) + "), got the default " +
+                                std::to_string(c.fold_layers) + " layers");
+    if (const auto v = r->real("fold_gap", real_non_negative())) c.fold_gap = *v;
+    resolve_distances();
 }
 
 void read_time(const TableReader& top, Scene& s)

@@ -1,0 +1,31 @@
+// Validation of a BroadphaseInput, shared by every backend, and the bounding box the spatial
+// backends need (computed in the same pass).
+#pragma once
+
+#include "core/broadphase/broadphase.hpp"
+
+#include <string_view>
+
+namespace fixdec {
+
+// The supported range: |coordinate| <= 2^400 and, for a positive thickness, 2^-400 <= r <= 2^400.
+// Inside it every squared distance the backends form (at most about 2^804) and r^2 (at least
+// 2^-800) are normal doubles, so relative error bounds hold everywhere; the exact narrow test
+// itself has no range limit (geometry/exact_distance.hpp).
+inline constexpr double kBroadphaseMaxCoordinate = 0x1p+400;
+inline constexpr double kBroadphaseMinThickness = 0x1p-400;
+inline constexpr double kBroadphaseMaxThickness = 0x1p+400;
+
+struct InputScan {
+    std::uint32_t count = 0;      // particles
+    Vec3 lo = Vec3::Zero();       // bounding box (zero when there are no particles)
+    Vec3 hi = Vec3::Zero();
+    bool any_contact_possible = false;  // r > 0 and at least two particles
+};
+
+// Throws InputError (naming `backend`) when the input is malformed: no positions, a grid whose
+// size differs from the number of positions, negative neighbour_rings, a non-finite or
+// out-of-range thickness or coordinate. A thickness <= 0 is valid: nothing is closer than it.
+InputScan scan_input(const BroadphaseInput& in, std::string_view backend);
+
+} // namespace fixdec

@@ -1,0 +1,75 @@
+// The exact triangle-triangle oracle: every pair of triangles of a mesh that intersect (closed
+// triangles: touching counts), decided with CGAL's exact predicates
+// (Exact_predicates_inexact_constructions_kernel: filtered, exact for the given doubles).
+//
+// Adjacency rule (pairs sharing vertex indices always touch, so sharing alone is no violation):
+//  - no shared vertex: the pair counts when the triangles intersect at all;
+//  - one shared vertex s: it counts when the triangles meet anywhere beyond s, which (for
+//    non-degenerate triangles) is exactly when the edge opposite s of one triangle meets the
+//    other triangle, tested in both directions;
+//  - a shared edge (or all three vertices: a duplicated face): it counts only when the two
+//    triangles are coplanar and lie on the same side of the shared edge, i.e. their interiors
+//    overlap beyond the edge (two coplanar triangles on opposite sides, a flat sheet, do not).
+// Zero-area triangles (collinear or coincident vertices, repeated indices included) have no
+// plane and no interior; they are counted and listed in `degenerate`, and left out of every pair
+// test instead of being fed to predicates whose precondition they violate.
+#pragma once
+
+#include "core/types.hpp"
+#include "oracle/oracle.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace fixdec::oracle {
+
+enum class Adjacency { disjoint, shared_vertex, shared_edge };
+const char* adjacency_name(Adjacency a);
+
+// Topological relation of two triangles by their vertex indices.
+Adjacency adjacency_of(const Triangle& a, const Triangle& b);
+
+struct AdjacencyCounts {
+    std::uint64_t disjoint = 0;
+    std::uint64_t shared_vertex = 0;
+    std::uint64_t shared_edge = 0;
+};
+
+struct TriTriResult {
+    // Intersecting pairs (a < b), sorted ascending, and each pair's adjacency class.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    std::vector<Adjacency> adjacency;
+    AdjacencyCounts by_adjacency;
+    std::uint64_t degenerate_triangles = 0;
+    std::vector<std::uint32_t> degenerate;  // ids of the zero-area triangles, ascending
+    std::uint64_t candidate_pairs = 0;      // pairs whose boxes overlap (broad-phase output)
+};
+
+// Throws InputError when a triangle indexes past V.
+TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F);
+
+// The exact verdict of one pair under the adjacency rule above. Both must be non-degenerate
+// (triangle_is_degenerate false).
+bool triangles_intersect(const Positions& V, const Triangle& a, const Triangle& b);
+// Exact: the three vertices are collinear (or coincide), or an index repeats.
+bool triangle_is_degenerate(const Positions& V, const Triangle& t);
+// The plain exact closed-triangle intersection test, ignoring shared indices (for the
+// cross-check oracles, which only compare vertex-disjoint pairs). Non-degenerate input only.
+bool triangles_touch_exact(const Vec3& a0, const Vec3& a1, const Vec3& a2, const Vec3& b0,
+                           const Vec3& b1, const Vec3& b2);
+
+// Pairs of triangles whose boxes overlap, (a < b): the broad phase shared by cgal, fcl and ccd.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> triangle_candidate_pairs(const Positions& V,
+                                                                              const std::vector<Triangle>& F);
+
+// Checks that every index of F is < V.cols() and every coordinate is finite (InputError).
+void validate_mesh(const Positions& V, const std::vector<Triangle>& F);
+
+// Oracle "cgal": penetrations += intersecting pairs; one "penetration" discrepancy per pair
+// (ids {ta, tb}, coordinates = the 6 vertices, detail = adjacency class) and one
+// "degenerate_triangle" record per zero-area triangle (ids {t}, its 3 vertices).
+std::unique_ptr<Oracle> make_cgal_oracle();
+
+} // namespace fixdec::oracle

@@ -1,0 +1,28 @@
+// The exact contact ground truth: every particle pair that is not a topological neighbour and
+// whose exact distance is strictly less than the thickness r. Neighbours follow the engine's
+// rule: on a grid cloth (grid.nx > 0) the Chebyshev grid distance is at most neighbour_rings; on
+// a mesh (grid.nx == 0) the two vertices share a triangle. Candidates come from the oracle's own
+// grid over boxes of half-width r/2 (rounded outward, so no pair closer than r is lost); every
+// candidate is decided by point_point_closer (exact_closer_than.hpp), never by the engine's
+// core/geometry code.
+#pragma once
+
+#include "oracle/oracle.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace fixdec::oracle {
+
+// Sorted ascending by (i, j). Throws InputError for a negative or non-finite thickness, a grid
+// whose size is not the particle count, or a mesh frame without triangles.
+std::vector<ParticlePair> ground_truth_contacts(const FrameInput& in);
+
+// Oracle "contacts": contacts += ground-truth pairs. With engine contacts given: every
+// ground-truth pair the engine lacks is a "missed_contact" (ids {i, j}, both positions, distance;
+// missed_contacts += 1); every engine pair that is not a ground-truth contact is an
+// "extra_contact" record (an engine error of the narrow test; detail says why: neighbours, not
+// closer than r, or an invalid pair) that adds to no counter.
+std::unique_ptr<Oracle> make_contacts_oracle();
+
+} // namespace fixdec::oracle

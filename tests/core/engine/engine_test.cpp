@@ -1,0 +1,144 @@
+// The engine: integrator order, pins, strain bound on every case, bounded energy, and that a
+// scene constructs exactly the effects it declares.
+#include "core/engine/engine.hpp"
+#include "core/scene/scene.hpp"
+#include "support/data_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace fixdec {
+namespace {
+
+Scene gravity_only(int substeps)
+{
+    Scene s;
+    s.name = "free-fall";
+    s.cloth.nx = 3;
+    s.cloth.ny = 3;
+    s.cloth.thickness = 0.25;
+    s.time.dt = 0.1;
+    s.time.substeps = substeps;
+    EffectSpec g;
+    g.type = "gravity";
+    g.g = Vec3(0.0, -9.81, 0.0);
+    s.effects.push_back(g);
+    return s;
+}
+
+// Largest deviation from x0 + g t^2 / 2 after `frames` frames.
+double free_fall_error(int substeps, int frames)
+{
+    Engine e(gravity_only(substeps));
+    const Positions x0 = e.cloth().x;
+    for (int f = 0; f < frames; ++f) e.step_frame();
+    const double t = e.time();
+    double err = 0.0;
+    for (Eigen::Index p = 0; p < x0.cols(); ++p) {
+        const Vec3 exact = x0.col(p) + 0.5 * t * t * Vec3(0.0, -9.81, 0.0);
+        err = std::max(err, (e.cloth().x.col(p) - exact).norm());
+    }
+    return err;
+}
+
+TEST(Engine, FreeFallMatchesAnalyticSolutionToFirstOrder)
+{
+    // Symplectic Euler's position error in free fall is g h t / 2: first order in h.
+    const double e1 = free_fall_error(4, 10);
+    const double e2 = free_fall_error(8, 10);
+    const double e4 = free_fall_error(16, 10);
+    const double h1 = 0.1 / 4, t = 1.0;
+    EXPECT_NEAR(e1, 9.81 * h1 * t / 2, 1e-9);
+    EXPECT_NEAR(e1 / e2, 2.0, 1e-6);
+    EXPECT_NEAR(e2 / e4, 2.0, 1e-6);
+}
+
+TEST(Engine, GravityOnlySceneConstructsOnlyGravity)
+{
+    Engine e(gravity_only(2));
+    ASSERT_EQ(e.timings().size(), 1u);
+    EXPECT_EQ(e.timings()[0].name, "gravity");
+    EXPECT_EQ(e.self_collision(), nullptr);
+    e.step_frame();
+    EXPECT_GT(e.timings()[0].total_ms, 0.0);
+}
+
+TEST(Engine, PinsStayExactlyPut)
+{
+    Scene s = load_scene((test::source_dir() / "cases" / "hanging-3.toml").string());
+    s.oracles.clear();
+    Engine e(s);
+    std::vector<Vec3> rest;
+    for (const auto& p : s.pins) rest.push_back(e.cloth().x.col(e.cloth().grid.index(p.i, p.j)));
+    for (int f = 0; f < 60; ++f) {
+        e.step_frame();
+        for (std::size_t k = 0; k < s.pins.size(); ++k) {
+            const Vec3 now = e.cloth().x.col(e.cloth().grid.index(s.pins[k].i, s.pins[k].j));
+            ASSERT_EQ(now, rest[k]) << "pin " << k << " moved at frame " << f + 1;
+        }
+    }
+}
+
+TEST(Engine, PinPathIsFollowed)
+{
+    Scene s = gravity_only(4);
+    PinSpec pin;
+    pin.i = 0;
+    pin.j = 0;
+    pin.path = {{0.0, Vec3::Zero()}, {1.0, Vec3(1.0, 0.0, 0.0)}};
+    s.pins.push_back(pin);
+    Engine e(s);
+    const Vec3 x0 = e.cloth().x.col(0);
+    for (int f = 0; f < 5; ++f) e.step_frame();  // t = 0.5
+    EXPECT_NEAR((e.cloth().x.col(0) - (x0 + Vec3(0.5, 0.0, 0.0))).norm(), 0.0, 1e-12);
+}
+
+class EveryCase : public ::testing::TestWithParam<std::string> {};
+
+// Strain limiting keeps every stretch spring at or below SL_max after every substep, on every
+// case, and no state becomes NaN/Inf.
+TEST_P(EveryCase, StrainBoundHoldsAfterEveryStep)
+{
+    Scene s = load_scene((test::source_dir() / "cases" / (GetParam() + ".toml")).string());
+    s.oracles.clear();
+    const int frames = std::min(s.time.frames, 150);
+    Engine e(s);
+    for (int f = 0; f < frames; ++f) {
+        e.step_frame();
+        ASSERT_LE(e.last_frame().max_strain, s.cloth.strain_limit * (1.0 + 1e-9))
+            << GetParam() << " frame " << f + 1;
+        ASSERT_TRUE(e.cloth().x.allFinite());
+        ASSERT_TRUE(e.cloth().v.allFinite());
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, EveryCase,
+                         ::testing::Values("hanging-1", "hanging-2", "hanging-3", "crumple-twist",
+                                           "crumple-squeeze", "drop-on-sphere", "accordion-fold"));
+
+class HangingCase : public ::testing::TestWithParam<std::string> {};
+
+// Over the seed's 500 frames the kinetic energy stays below the energy gravity could release
+// (m g H: the whole cloth falling its own height) plus a factor for the wind's work.
+TEST_P(HangingCase, KineticEnergyStaysBoundedOver500Frames)
+{
+    Scene s = load_scene((test::source_dir() / "cases" / (GetParam() + ".toml")).string());
+    s.oracles.clear();
+    ASSERT_EQ(s.time.frames, 500);
+    Engine e(s);
+    const double bound = 2.0 * s.cloth.mass * 9.81 * s.cloth.height;
+    double peak = 0.0;
+    for (int f = 0; f < s.time.frames; ++f) {
+        e.step_frame();
+        peak = std::max(peak, e.last_frame().kinetic_energy);
+        ASSERT_TRUE(std::isfinite(e.last_frame().kinetic_energy));
+        ASSERT_LE(e.last_frame().kinetic_energy, bound) << "frame " << f + 1;
+    }
+    EXPECT_GT(peak, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Hanging, HangingCase, ::testing::Values("hanging-1", "hanging-2", "hanging-3"));
+
+} // namespace
+} // namespace fixdec

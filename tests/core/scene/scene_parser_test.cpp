@@ -1,0 +1,938 @@
+// Scene parser (core/scene/scene_parser.cpp, format in core/scene/FORMAT.md): every key reaches
+// the struct, defaults and resolved values are right, and every kind of bad input gives one
+// InputError "FILE:LINE:COL: key '...': ..." whose position is found independently here, by
+// searching the document for the offending text.
+#include "core/io/atomic_file.hpp"
+#include "core/scene/scene.hpp"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cfenv>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <random>
+#include <regex>
+#include <set>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace fixdec {
+namespace {
+
+// A valid scene that sets every key to a value different from its default.
+const std::string kFullScene = R"(# every key, none at its default
+name = "full-scene"
+description = "every key"
+seed = 42
+oracles = ["proximity", "fcl", "ccd"]
+export_meshes = true
+
+[cloth]
+nx = 12
+ny = 9
+width = 2.5
+height = 1.5
+mass = 0.75
+origin = [1, 2.5, -3]
+axis_u = [3, 4, 0]
+axis_v = [0, 0, -2]
+k_structural = 1234.5
+k_shear = 678
+k_bend = 9.5
+thickness = 0.02
+strain_limit = 0.25
+neighbour_rings = 3
+jitter = 0.001
+shape = "accordion"
+fold_layers = 3
+fold_gap = 0.005
+
+[time]
+dt = 0.01
+substeps = 7
+frames = 250
+
+[limits]
+max_particles = 5000
+max_frames = 1000
+max_substeps = 20
+
+[[pins]]
+node = [3, 4]
+path = [ {t = 0.5, offset = [0, 0, 0]}, {t = 2, offset = [0.1, -0.2, 0.3]} ]
+
+[[pins]]
+corner = "bottom-right"
+
+[[effects]]
+type = "gravity"
+g = [0, 0, -1.62]
+
+[[effects]]
+type = "damping"
+coefficient = 0.3
+
+[[effects]]
+type = "springs"
+iterations = 12
+
+[[effects]]
+type = "bending"
+iterations = 3
+
+[[effects]]
+type = "wind"
+direction = [0, 2, 0]
+strength = 1.5
+turbulence = 0.2
+frequency = 2.5
+
+[[effects]]
+type = "strain_limit"
+iterations = 77
+method = "pbd"
+
+[[effects]]
+type = "sphere"
+center = [0.5, -0.5, 0.25]
+radius = 0.3
+friction = 0.4
+
+[[effects]]
+type = "plane"
+point = [0, -2, 0]
+normal = [0, 0, 5]
+friction = 0.6
+
+[[effects]]
+type = "push"
+center = [0.2, 0.1, 1]
+radius = 0.15
+velocity = [0, 0, -0.5]
+start = 0.25
+stop = 1.75
+friction = 0.05
+
+[[effects]]
+type = "twist"
+edge = "left"
+rate = -1.25
+start = 0.5
+stop = 3
+
+[[effects]]
+type = "squeeze"
+edges = ["right", "left"]
+speed = 0.2
+min_gap = 0.1
+start = 1
+stop = 4
+
+[[effects]]
+type = "self_collision"
+broadphase = "dbscan"
+response = "pcm"
+iterations = 9
+k = 3
+centroid_stride = 5
+radius_mode = "fixed"
+threads = 2
+dbscan_eps = 0.03
+dbscan_min_points = 6
+restitution = 0.35
+friction = 0.45
+)";
+
+void expect_vec(const Vec3& v, double x, double y, double z)
+{
+    EXPECT_DOUBLE_EQ(v.x(), x);
+    EXPECT_DOUBLE_EQ(v.y(), y);
+    EXPECT_DOUBLE_EQ(v.z(), z);
+}
+
+TEST(SceneParser, FullSceneRoundTripsEveryKey)
+{
+    const Scene s = parse_scene(kFullScene, "cases/full.toml");
+    EXPECT_EQ(s.name, "full-scene");
+    EXPECT_EQ(s.description, "every key");
+    EXPECT_EQ(s.source_path, "cases/full.toml");
+    EXPECT_EQ(s.seed, 42u);
+    EXPECT_EQ(s.oracles, (std::vector<std::string>{"proximity", "fcl", "ccd"}));
+    EXPECT_TRUE(s.export_meshes);
+
+    const ClothSpec& c = s.cloth;
+    EXPECT_EQ(c.nx, 12);
+    EXPECT_EQ(c.ny, 9);
+    EXPECT_DOUBLE_EQ(c.width, 2.5);
+    EXPECT_DOUBLE_EQ(c.height, 1.5);
+    EXPECT_DOUBLE_EQ(c.mass, 0.75);
+    expect_vec(c.origin, 1.0, 2.5, -3.0);
+    expect_vec(c.axis_u, 0.6, 0.8, 0.0);   // [3, 4, 0] / 5
+    expect_vec(c.axis_v, 0.0, 0.0, -1.0);  // [0, 0, -2] / 2
+    EXPECT_DOUBLE_EQ(c.k_structural, 1234.5);
+    EXPECT_DOUBLE_EQ(c.k_shear, 678.0);
+    EXPECT_DOUBLE_EQ(c.k_bend, 9.5);
+    EXPECT_DOUBLE_EQ(c.thickness, 0.02);
+    EXPECT_DOUBLE_EQ(c.strain_limit, 0.25);
+    EXPECT_EQ(c.neighbour_rings, 3);
+    EXPECT_DOUBLE_EQ(c.jitter, 0.001);
+    EXPECT_EQ(c.shape, "accordion");
+    EXPECT_EQ(c.fold_layers, 3);
+    EXPECT_DOUBLE_EQ(c.fold_gap, 0.005);
+
+    EXPECT_DOUBLE_EQ(s.time.dt, 0.01);
+    EXPECT_EQ(s.time.substeps, 7);
+    EXPECT_EQ(s.time.frames, 250);
+    EXPECT_EQ(s.limits.max_particles, 5000);
+    EXPECT_EQ(s.limits.max_frames, 1000);
+    EXPECT_EQ(s.limits.max_substeps, 20);
+
+    ASSERT_EQ(s.pins.size(), 2u);
+    EXPECT_EQ(s.pins[0].i, 3);
+    EXPECT_EQ(s.pins[0].j, 4);
+    ASSERT_EQ(s.pins[0].path.size(), 2u);
+    EXPECT_DOUBLE_EQ(s.pins[0].path[0].t, 0.5);
+    expect_vec(s.pins[0].path[0].offset, 0.0, 0.0, 0.0);
+    EXPECT_DOUBLE_EQ(s.pins[0].path[1].t, 2.0);
+    expect_vec(s.pins[0].path[1].offset, 0.1, -0.2, 0.3);
+    EXPECT_EQ(s.pins[1].i, 11);  // bottom-right = (nx - 1, ny - 1)
+    EXPECT_EQ(s.pins[1].j, 8);
+    EXPECT_TRUE(s.pins[1].path.empty());
+
+    ASSERT_EQ(s.effects.size(), 12u);
+    const std::vector<std::string> order = {"gravity", "damping", "springs", "bending", "wind", "strain_limit",
+                                            "sphere", "plane", "push", "twist", "squeeze", "self_collision"};
+    for (std::size_t k = 0; k < order.size(); ++k) EXPECT_EQ(s.effects[k].type, order[k]);
+    const auto& e = s.effects;
+    expect_vec(e[0].g, 0.0, 0.0, -1.62);
+    EXPECT_DOUBLE_EQ(e[1].coefficient, 0.3);
+    EXPECT_EQ(e[2].iterations, 12);
+    EXPECT_EQ(e[3].iterations, 3);
+    expect_vec(e[4].direction, 0.0, 1.0, 0.0);
+    EXPECT_DOUBLE_EQ(e[4].strength, 1.5);
+    EXPECT_DOUBLE_EQ(e[4].turbulence, 0.2);
+    EXPECT_DOUBLE_EQ(e[4].frequency, 2.5);
+    EXPECT_EQ(e[5].iterations, 77);
+    EXPECT_EQ(e[5].method, "pbd");
+    expect_vec(e[6].center, 0.5, -0.5, 0.25);
+    EXPECT_DOUBLE_EQ(e[6].radius, 0.3);
+    EXPECT_DOUBLE_EQ(e[6].friction, 0.4);
+    expect_vec(e[7].point, 0.0, -2.0, 0.0);
+    expect_vec(e[7].normal, 0.0, 0.0, 1.0);
+    EXPECT_DOUBLE_EQ(e[7].friction, 0.6);
+    expect_vec(e[8].center, 0.2, 0.1, 1.0);
+    EXPECT_DOUBLE_EQ(e[8].radius, 0.15);
+    expect_vec(e[8].velocity, 0.0, 0.0, -0.5);
+    EXPECT_DOUBLE_EQ(e[8].start, 0.25);
+    EXPECT_DOUBLE_EQ(e[8].stop, 1.75);
+    EXPECT_DOUBLE_EQ(e[8].friction, 0.05);
+    EXPECT_EQ(e[9].edge, "left");
+    EXPECT_DOUBLE_EQ(e[9].rate, -1.25);
+    EXPECT_DOUBLE_EQ(e[9].start, 0.5);
+    EXPECT_DOUBLE_EQ(e[9].stop, 3.0);
+    EXPECT_EQ(e[10].edges, (std::vector<std::string>{"right", "left"}));
+    EXPECT_DOUBLE_EQ(e[10].speed, 0.2);
+    EXPECT_DOUBLE_EQ(e[10].min_gap, 0.1);
+    EXPECT_DOUBLE_EQ(e[10].start, 1.0);
+    EXPECT_DOUBLE_EQ(e[10].stop, 4.0);
+    const EffectSpec& sc = e[11];
+    EXPECT_EQ(sc.broadphase.backend, "dbscan");
+    EXPECT_EQ(sc.response, "pcm");
+    EXPECT_EQ(sc.iterations, 9);
+    EXPECT_EQ(sc.broadphase.k, 3);
+    EXPECT_EQ(sc.broadphase.centroid_stride, 5);
+    EXPECT_EQ(sc.broadphase.radius_mode, "fixed");
+    EXPECT_EQ(sc.broadphase.threads, 2);
+    EXPECT_DOUBLE_EQ(sc.broadphase.dbscan_eps, 0.03);
+    EXPECT_EQ(sc.broadphase.dbscan_min_points, 6);
+    EXPECT_DOUBLE_EQ(sc.restitution, 0.35);
+    EXPECT_DOUBLE_EQ(sc.pcm_friction, 0.45);
+    EXPECT_EQ(s.find_effect("self_collision"), &sc);
+}
+
+// An empty document is a valid scene: every field at the default of scene.hpp, the name from
+// the file stem and the thickness resolved from the default grid.
+TEST(SceneParser, EmptyDocumentIsTheDefaultScene)
+{
+    for (const std::string doc : {"", "# only a comment\n", "\n\n"}) {
+        const Scene s = parse_scene(doc, "some/dir/hanging-7.toml");
+        const Scene d;
+        EXPECT_EQ(s.name, "hanging-7");
+        EXPECT_EQ(s.source_path, "some/dir/hanging-7.toml");
+        EXPECT_EQ(s.description, d.description);
+        EXPECT_EQ(s.seed, d.seed);
+        EXPECT_EQ(s.oracles, d.oracles);
+        EXPECT_EQ(s.export_meshes, d.export_meshes);
+        EXPECT_EQ(s.cloth.nx, d.cloth.nx);
+        EXPECT_EQ(s.cloth.ny, d.cloth.ny);
+        EXPECT_EQ(s.cloth.width, d.cloth.width);
+        EXPECT_EQ(s.cloth.height, d.cloth.height);
+        EXPECT_EQ(s.cloth.mass, d.cloth.mass);
+        EXPECT_EQ(s.cloth.origin, d.cloth.origin);
+        EXPECT_EQ(s.cloth.axis_u, d.cloth.axis_u);
+        EXPECT_EQ(s.cloth.axis_v, d.cloth.axis_v);
+        EXPECT_EQ(s.cloth.k_structural, d.cloth.k_structural);
+        EXPECT_EQ(s.cloth.k_shear, d.cloth.k_shear);
+        EXPECT_EQ(s.cloth.k_bend, d.cloth.k_bend);
+        EXPECT_DOUBLE_EQ(s.cloth.thickness, 0.5 / 31.0);  // 0.5 x (1 m / 31 intervals)
+        EXPECT_EQ(s.cloth.strain_limit, d.cloth.strain_limit);
+        EXPECT_EQ(s.cloth.neighbour_rings, d.cloth.neighbour_rings);
+        EXPECT_EQ(s.cloth.jitter, d.cloth.jitter);
+        EXPECT_EQ(s.cloth.shape, "flat");
+        EXPECT_EQ(s.cloth.fold_gap, d.cloth.fold_gap);
+        EXPECT_EQ(s.time.dt, d.time.dt);
+        EXPECT_EQ(s.time.substeps, d.time.substeps);
+        EXPECT_EQ(s.time.frames, d.time.frames);
+        EXPECT_EQ(s.limits.max_particles, d.limits.max_particles);
+        EXPECT_EQ(s.limits.max_frames, d.limits.max_frames);
+        EXPECT_EQ(s.limits.max_substeps, d.limits.max_substeps);
+        EXPECT_TRUE(s.pins.empty());
+        EXPECT_TRUE(s.effects.empty());
+    }
+}
+
+TEST(SceneParser, NameFallsBackToScene)
+{
+    EXPECT_EQ(parse_scene("", "").name, "scene");
+    EXPECT_EQ(parse_scene("", "dir/").name, "scene");
+    EXPECT_EQ(parse_scene("", "x.y.toml").name, "x.y");
+}
+
+TEST(SceneParser, ZeroThicknessIsHalfTheSmallerSpacing)
+{
+    // spacings: u = 2 / 4 = 0.5, v = 1 / 10 = 0.1 -> r = 0.05
+    const std::string grid = "[cloth]\nnx = 5\nny = 11\nwidth = 2\nheight = 1\n";
+    EXPECT_DOUBLE_EQ(parse_scene(grid, "a.toml").cloth.thickness, 0.05);
+    EXPECT_DOUBLE_EQ(parse_scene(grid + "thickness = 0\n", "a.toml").cloth.thickness, 0.05);
+    // the other axis smaller: u = 1 / 9, v = 3 / 2 -> r = 1 / 18
+    const std::string other = "[cloth]\nnx = 10\nny = 3\nwidth = 1\nheight = 3\n";
+    EXPECT_DOUBLE_EQ(parse_scene(other, "a.toml").cloth.thickness, 1.0 / 18.0);
+    EXPECT_DOUBLE_EQ(parse_scene(grid + "thickness = 0.3\n", "a.toml").cloth.thickness, 0.3);
+}
+
+TEST(SceneParser, AccordionFoldGapDefaultsToSixTenthsOfThickness)
+{
+    const Scene s = parse_scene("[cloth]\nthickness = 0.01\nshape = \"accordion\"\n", "a.toml");
+    EXPECT_DOUBLE_EQ(s.cloth.fold_gap, 0.006);
+    EXPECT_EQ(s.cloth.fold_layers, 8);
+}
+
+TEST(SceneParser, CornersResolveToGridNodes)
+{
+    const std::string grid = "[cloth]\nnx = 5\nny = 7\n";
+    const std::vector<std::pair<std::string, std::pair<int, int>>> corners = {
+        {"top-left", {0, 0}}, {"top-right", {4, 0}}, {"bottom-left", {0, 6}}, {"bottom-right", {4, 6}}};
+    for (const auto& [name, node] : corners) {
+        const Scene s = parse_scene(grid + "[[pins]]\ncorner = \"" + name + "\"\n", "a.toml");
+        ASSERT_EQ(s.pins.size(), 1u);
+        EXPECT_EQ(s.pins[0].i, node.first) << name;
+        EXPECT_EQ(s.pins[0].j, node.second) << name;
+    }
+}
+
+TEST(SceneParser, IterationDefaultsPerEffectType)
+{
+    const Scene s = parse_scene(R"([[effects]]
+type = "springs"
+[[effects]]
+type = "bending"
+[[effects]]
+type = "strain_limit"
+[[effects]]
+type = "self_collision"
+[[effects]]
+type = "sphere"
+radius = 1
+)", "a.toml");
+    ASSERT_EQ(s.effects.size(), 5u);
+    EXPECT_EQ(s.effects[0].iterations, 4);
+    EXPECT_EQ(s.effects[1].iterations, 1);
+    EXPECT_EQ(s.effects[2].iterations, 50);
+    EXPECT_EQ(s.effects[2].method, "provot");
+    EXPECT_EQ(s.effects[3].iterations, 4);
+    EXPECT_EQ(s.effects[3].response, "im");
+    EXPECT_EQ(s.effects[3].broadphase.backend, "fixdec");
+    EXPECT_EQ(s.effects[4].stop, 1e300);
+}
+
+TEST(SceneParser, NumbersAndOracleLists)
+{
+    const Scene s = parse_scene("[cloth]\nwidth = 2\nmass = 1_000\n", "a.toml");
+    EXPECT_EQ(s.cloth.width, 2.0);  // an integer where a float is expected
+    EXPECT_EQ(s.cloth.mass, 1000.0);
+    EXPECT_TRUE(parse_scene("oracles = [\"none\"]\n", "a.toml").oracles.empty());
+    EXPECT_TRUE(parse_scene("oracles = []\n", "a.toml").oracles.empty());
+    // a later stop may be as large as the default, which means "never"
+    EXPECT_EQ(parse_scene("[[effects]]\ntype = \"twist\"\nstop = 1e300\n", "a.toml").effects[0].stop, 1e300);
+}
+
+// Line and column of the `occurrence`-th `needle` in `doc`, counted independently of toml++.
+std::string position_in(const std::string& doc, const std::string& needle, int occurrence)
+{
+    std::size_t pos = std::string::npos, from = 0;
+    for (int k = 0; k < occurrence; ++k) {
+        pos = doc.find(needle, from);
+        if (pos == std::string::npos) return "needle not found: " + needle;
+        from = pos + 1;
+    }
+    const std::size_t newline = pos == 0 ? std::string::npos : doc.rfind('\n', pos - 1);
+    const std::size_t line_start = newline == std::string::npos ? 0 : newline + 1;
+    const std::size_t column = pos - line_start + 1;
+    const auto line = 1 + std::count(doc.begin(), doc.begin() + static_cast<std::ptrdiff_t>(pos), '\n');
+    return std::to_string(line) + ":" + std::to_string(column);
+}
+
+struct ErrorCase {
+    std::string doc;
+    std::string needle;    // the text the error must point at
+    std::string key;       // must appear quoted: 'key'
+    std::string fragment;  // must appear in the message
+    int occurrence = 1;
+};
+
+std::string error_of(const std::string& doc, const std::string& file)
+{
+    try {
+        parse_scene(doc, file);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+void expect_errors(const std::vector<ErrorCase>& cases)
+{
+    for (const ErrorCase& c : cases) {
+        SCOPED_TRACE("document:\n" + c.doc);
+        const std::string m = error_of(c.doc, "case.toml");
+        const std::string prefix = "case.toml:" + position_in(c.doc, c.needle, c.occurrence) + ": ";
+        EXPECT_EQ(m.rfind(prefix, 0), 0u) << "expected prefix " << prefix << "\n     got " << m;
+        EXPECT_NE(m.find("'" + c.key + "'"), std::string::npos) << m;
+        EXPECT_NE(m.find(c.fragment), std::string::npos) << "expected fragment " << c.fragment << "\n     got " << m;
+        EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+}
+
+TEST(SceneParserErrors, UnknownKeys)
+{
+    expect_errors({
+        {"name = \"a\"\ncolour = 1\n", "colour", "colour", "unknown key 'colour' (valid keys: name, description"},
+        {"[cloth]\nnx = 4\ncolour = \"red\"\n", "colour", "cloth.colour", "(valid keys: nx, ny, width"},
+        {"[[effects]]\ntype = \"sphere\"\nradius = 1\ncolor = 2\n", "color", "effects[0].color",
+         "(valid keys for type sphere: type, center, radius, friction)"},
+        {"[[effects]]\ntype = \"gravity\"\n[[effects]]\ntype = \"damping\"\ng = [0, 0, 0]\n", "g =", "effects[1].g",
+         "valid keys for type damping: type, coefficient"},
+        {"[time]\nfps = 60\n", "fps", "time.fps", "valid keys: dt, substeps, frames"},
+        {"[limits]\nmax_pairs = 60\n", "max_pairs", "limits.max_pairs", "valid keys: max_particles"},
+        {"[[pins]]\ncorner = \"top-left\"\nspeed = 1\n", "speed", "pins[0].speed", "valid keys: node, corner, path"},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 0, offset = [0, 0, 0], v = 1}]\n", "v = 1",
+         "pins[0].path[0].v", "valid keys: t, offset"},
+        {"[sim]\nx = 1\n", "sim", "sim", "unknown key"},
+        // the first unknown key in file order is the one reported
+        {"[cloth]\nzeta = 1\nalpha = 2\n", "zeta", "cloth.zeta", "unknown key"},
+    });
+}
+
+TEST(SceneParserErrors, WrongTypes)
+{
+    expect_errors({
+        {"[cloth]\nnx = \"a\"\n", "\"a\"", "cloth.nx", "expected an integer, got string"},
+        {"[cloth]\nnx = 3.0\n", "3.0", "cloth.nx", "expected an integer, got float"},
+        {"[time]\nframes = 1e3\n", "1e3", "time.frames", "expected an integer, got float"},
+        {"[cloth]\nwidth = \"1\"\n", "\"1\"", "cloth.width", "expected a number, got string"},
+        {"[time]\ndt = true\n", "true", "time.dt", "expected a number, got boolean"},
+        {"export_meshes = 1\n", "1", "export_meshes", "expected a boolean, got integer"},
+        {"name = 5\n", "5", "name", "expected a string, got integer"},
+        {"seed = 1979-05-27\n", "1979", "seed", "expected an integer, got date"},
+        {"cloth = 5\n", "5", "cloth", "expected a table, got integer"},
+        {"pins = 1\n", "1", "pins", "expected an array, got integer"},
+        {"effects = [1]\n", "1]", "effects[0]", "expected a table, got integer"},
+        {"oracles = \"cgal\"\n", "\"cgal\"", "oracles", "expected an array, got string"},
+        {"oracles = [1]\n", "1", "oracles[0]", "expected a string, got integer"},
+        {"[cloth]\norigin = \"x\"\n", "\"x\"", "cloth.origin", "expected an array of 3 numbers, got string"},
+        {"[cloth]\norigin = [1, \"a\", 3]\n", "\"a\"", "cloth.origin[1]", "expected a number, got string"},
+        {"[[effects]]\ntype = 3\n", "3", "effects[0].type", "expected a string, got integer"},
+        {"[[pins]]\nnode = [1.5, 0]\n", "1.5", "pins[0].node[0]", "expected an integer, got float"},
+    });
+}
+
+TEST(SceneParserErrors, OutOfRange)
+{
+    const std::string e = "[[effects]]\n";
+    expect_errors({
+        {"[cloth]\nnx = -3\n", "-3", "cloth.nx", "expected an integer >= 2, got -3"},
+        {"[cloth]\nny = 1\n", "1", "cloth.ny", "expected an integer >= 2, got 1"},
+        {"[cloth]\nnx = 3000000000\n", "3000000000", "cloth.nx", "expected an integer <= 50000000"},
+        {"[cloth]\nwidth = 0\n", "0", "cloth.width", "expected a number > 0, got 0"},
+        {"[cloth]\nheight = -1.5\n", "-1.5", "cloth.height", "expected a number > 0, got -1.5"},
+        {"[cloth]\nmass = -0.0\n", "-0.0", "cloth.mass", "expected a number > 0"},
+        {"[cloth]\nk_structural = -1\n", "-1", "cloth.k_structural", "expected a number >= 0, got -1"},
+        {"[cloth]\nk_shear = -2\n", "-2", "cloth.k_shear", "expected a number >= 0"},
+        {"[cloth]\nk_bend = -3\n", "-3", "cloth.k_bend", "expected a number >= 0"},
+        {"[cloth]\nthickness = -0.1\n", "-0.1", "cloth.thickness", "expected a number >= 0, got -0.1"},
+        {"[cloth]\nstrain_limit = 0\n", "0", "cloth.strain_limit", "expected a number in (0, 10], got 0"},
+        {"[cloth]\nstrain_limit = 10.5\n", "10.5", "cloth.strain_limit", "in (0, 10], got 10.5"},
+        {"[cloth]\nneighbour_rings = 0\n", "0", "cloth.neighbour_rings", "expected an integer in [1, 8], got 0"},
+        {"[cloth]\nneighbour_rings = 9\n", "9", "cloth.neighbour_rings", "in [1, 8], got 9"},
+        {"[cloth]\njitter = -1e-3\n", "-1e-3", "cloth.jitter", "expected a number >= 0"},
+        {"[cloth]\nnx = 4\nshape = \"accordion\"\nfold_layers = 5\n", "5", "cloth.fold_layers", "in [1, 4] (cloth.nx)"},
+        {"[cloth]\nshape = \"accordion\"\nfold_gap = -1\n", "-1", "cloth.fold_gap", ">= 0"},
+        {"[cloth]\nwidth = 1e308\n", "1e308", "cloth.width", "(implementation limit), got 1e+308"},
+        {"[cloth]\nmass = 1e-300\n", "1e-300", "cloth.mass", "(implementation limit)"},
+        {"[cloth]\norigin = [0, -2e20, 0]\n", "-2e20", "cloth.origin[1]", "(implementation limit)"},
+        {"[time]\ndt = 0\n", "0", "time.dt", "expected a number in (0, 1], got 0"},
+        {"[time]\ndt = 1.5\n", "1.5", "time.dt", "in (0, 1], got 1.5"},
+        {"[time]\nsubsteps = 0\n", "0", "time.substeps", "expected an integer in [1, 10000] (limits.max_substeps)"},
+        {"[time]\nframes = 0\n", "0", "time.frames", "expected an integer in [1, 1000000] (limits.max_frames)"},
+        {"[limits]\nmax_particles = 0\n", "0", "limits.max_particles", "in [1, 100000000], got 0"},
+        {"[limits]\nmax_particles = 100000001\n", "100000001", "limits.max_particles", "in [1, 100000000]"},
+        {"[limits]\nmax_frames = 0\n", "0", "limits.max_frames", "in [1, 1000000000]"},
+        {"[limits]\nmax_substeps = 1000001\n", "1000001", "limits.max_substeps", "in [1, 1000000]"},
+        {"seed = -1\n", "-1", "seed", "expected an integer >= 0, got -1"},
+        {e + "type = \"damping\"\ncoefficient = -0.5\n", "-0.5", "effects[0].coefficient", ">= 0, got -0.5"},
+        {e + "type = \"springs\"\niterations = 0\n", "0", "effects[0].iterations", "in [1, 1000], got 0"},
+        {e + "type = \"bending\"\niterations = 1001\n", "1001", "effects[0].iterations", "in [1, 1000]"},
+        {e + "type = \"strain_limit\"\niterations = 10001\n", "10001", "effects[0].iterations", "in [1, 10000]"},
+        {e + "type = \"wind\"\nstrength = -1\n", "-1", "effects[0].strength", ">= 0"},
+        {e + "type = \"wind\"\nturbulence = -1\n", "-1", "effects[0].turbulence", ">= 0"},
+        {e + "type = \"wind\"\nfrequency = 0\n", "0", "effects[0].frequency", "> 0"},
+        {e + "type = \"sphere\"\nradius = -1\n", "-1", "effects[0].radius", "expected a number > 0, got -1"},
+        {e + "type = \"sphere\"\nradius = 1\nfriction = 1.5\n", "1.5", "effects[0].friction", "in [0, 1], got 1.5"},
+        {e + "type = \"plane\"\nfriction = -0.1\n", "-0.1", "effects[0].friction", "in [0, 1]"},
+        {e + "type = \"push\"\nradius = 0\n", "0", "effects[0].radius", "> 0"},
+        {e + "type = \"push\"\nradius = 1\nstart = -1\n", "-1", "effects[0].start", ">= 0"},
+        {e + "type = \"push\"\nradius = 1\nstart = 2\nstop = 2\n", "2\n", "effects[0].stop",
+         "expected a number > 2 (the effect's start), got 2", 2},
+        {e + "type = \"twist\"\nstop = 0\n", "0", "effects[0].stop", "> 0"},
+        {e + "type = \"squeeze\"\nedges = [\"top\", \"bottom\"]\nspeed = -1\n", "-1", "effects[0].speed", ">= 0"},
+        {e + "type = \"squeeze\"\nedges = [\"top\", \"bottom\"]\nmin_gap = -1\n", "-1", "effects[0].min_gap", ">= 0"},
+        {e + "type = \"self_collision\"\nk = 0\n", "0", "effects[0].k", "in [1, 64], got 0"},
+        {e + "type = \"self_collision\"\nk = 65\n", "65", "effects[0].k", "in [1, 64], got 65"},
+        {e + "type = \"self_collision\"\nthreads = 257\n", "257", "effects[0].threads", "in [1, 256]"},
+        {e + "type = \"self_collision\"\niterations = 0\n", "0", "effects[0].iterations", "in [1, 1000]"},
+        {e + "type = \"self_collision\"\ncentroid_stride = -1\n", "-1", "effects[0].centroid_stride", ">= 0"},
+        {e + "type = \"self_collision\"\ndbscan_eps = -1\n", "-1", "effects[0].dbscan_eps", ">= 0"},
+        {e + "type = \"self_collision\"\ndbscan_min_points = 0\n", "0", "effects[0].dbscan_min_points", "in [1, 1000]"},
+        {e + "type = \"self_collision\"\nrestitution = 2\n", "2", "effects[0].restitution", "in [0, 1], got 2"},
+        {e + "type = \"self_collision\"\nfriction = 1.1\n", "1.1", "effects[0].friction", "in [0, 1], got 1.1"},
+    });
+}
+
+TEST(SceneParserErrors, NonFiniteLiterals)
+{
+    expect_errors({
+        {"[cloth]\nwidth = nan\n", "nan", "cloth.width", "expected a finite number, got nan"},
+        {"[cloth]\nwidth = +nan\n", "+nan", "cloth.width", "expected a finite number, got nan"},
+        {"[cloth]\nheight = inf\n", "inf", "cloth.height", "expected a finite number, got inf"},
+        {"[cloth]\nk_bend = -inf\n", "-inf", "cloth.k_bend", "expected a finite number, got -inf"},
+        {"[time]\ndt = -nan\n", "-nan", "time.dt", "expected a finite number"},
+        {"[cloth]\norigin = [0, nan, 0]\n", "nan", "cloth.origin[1]", "expected a finite number, got nan"},
+        {"[[effects]]\ntype = \"gravity\"\ng = [0, -inf, 0]\n", "-inf", "effects[0].g[1]", "expected a finite number"},
+        {"[[effects]]\ntype = \"twist\"\nrate = inf\n", "inf", "effects[0].rate", "expected a finite number, got inf"},
+        {"[[effects]]\ntype = \"push\"\nradius = 1\nstop = inf\n", "inf", "effects[0].stop", "expected a finite number"},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = nan, offset = [0, 0, 0]}]\n", "nan", "pins[0].path[0].t",
+         "expected a finite number"},
+    });
+}
+
+TEST(SceneParserErrors, ArrayLengthsAndVectors)
+{
+    expect_errors({
+        {"[cloth]\norigin = [1, 2]\n", "[1, 2]", "cloth.origin", "expected an array of 3 numbers, got an array of 2 elements"},
+        {"[cloth]\naxis_u = [1, 0, 0, 0]\n", "[1, 0, 0, 0]", "cloth.axis_u", "got an array of 4 elements"},
+        {"[cloth]\naxis_u = [0, 0, 0]\n", "[0, 0, 0]", "cloth.axis_u", "expected a non-zero vector"},
+        {"[cloth]\naxis_u = [1, 0, 0]\naxis_v = [-2, 0, 0]\n", "[-2, 0, 0]", "cloth.axis_v", "not parallel"},
+        {"[[effects]]\ntype = \"gravity\"\ng = [1]\n", "[1]", "effects[0].g", "got an array of 1 element"},
+        {"[[effects]]\ntype = \"plane\"\nnormal = [0, 0, 0]\n", "[0, 0, 0]", "effects[0].normal", "non-zero"},
+        {"[[effects]]\ntype = \"wind\"\ndirection = [0.0, 0, -0.0]\n", "[0.0", "effects[0].direction", "non-zero"},
+        {"[[pins]]\nnode = [1]\n", "[1]", "pins[0].node", "expected an array of 2 integers [i, j], got an array of 1"},
+        {"[[pins]]\nnode = 3\n", "3", "pins[0].node", "expected an array of 2 integers [i, j], got integer"},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 0, offset = []}]\n", "[]", "pins[0].path[0].offset",
+         "got an array of 0 elements"},
+        {"[[effects]]\ntype = \"squeeze\"\nedges = [\"top\"]\n", "[\"top\"]", "effects[0].edges",
+         "expected an array of 2 edge names"},
+    });
+}
+
+TEST(SceneParserErrors, NamesAndChoices)
+{
+    const std::string e = "[[effects]]\n";
+    expect_errors({
+        {e + "type = \"magnet\"\n", "\"magnet\"", "effects[0].type",
+         "expected one of gravity, damping, springs, bending, wind, strain_limit, sphere, plane, push, twist, "
+         "squeeze, self_collision, got \"magnet\""},
+        {e + "type = \"self_collision\"\nbroadphase = \"octree\"\n", "\"octree\"", "effects[0].broadphase",
+         "expected one of brute, fixdec-seed, fixdec, dbscan, spatial-hash, grid, fcl, kdtree, got \"octree\""},
+        {e + "type = \"self_collision\"\nresponse = \"xyz\"\n", "\"xyz\"", "effects[0].response", "one of none, pcm, im"},
+        {e + "type = \"self_collision\"\nradius_mode = \"loose\"\n", "\"loose\"", "effects[0].radius_mode",
+         "one of fixed, tight"},
+        {e + "type = \"strain_limit\"\nmethod = \"jacobi\"\n", "\"jacobi\"", "effects[0].method", "one of provot, pbd"},
+        {e + "type = \"twist\"\nedge = \"middle\"\n", "\"middle\"", "effects[0].edge", "one of top, bottom, left, right"},
+        {e + "type = \"squeeze\"\nedges = [\"top\", \"left\"]\n", "[\"top\"", "effects[0].edges",
+         "expected two opposite edges"},
+        {e + "type = \"squeeze\"\nedges = [\"top\", \"up\"]\n", "\"up\"", "effects[0].edges[1]", "one of top, bottom"},
+        {"[[pins]]\ncorner = \"centre\"\n", "\"centre\"", "pins[0].corner", "one of top-left, top-right"},
+        {"oracles = [\"cgal\", \"bullet\"]\n", "\"bullet\"", "oracles[1]",
+         "one of cgal, contacts, proximity, fcl, ccd, none, got \"bullet\""},
+        {"oracles = [\"cgal\", \"cgal\"]\n", "\"cgal\"", "oracles[1]", "expected each oracle once", 2},
+        {"oracles = [\"cgal\", \"none\"]\n", "\"none\"", "oracles", "expected \"none\" alone"},
+        {"[cloth]\nshape = \"sphere\"\n", "\"sphere\"", "cloth.shape", "one of flat, accordion"},
+        {"[cloth]\nfold_layers = 3\n", "3", "cloth.fold_layers", "only with cloth.shape = \"accordion\""},
+        {"[cloth]\nnx = 4\nshape = \"accordion\"\n", "\"accordion\"", "cloth.shape", "fold_layers <= cloth.nx (4)"},
+        {"name = \"a/b\"\n", "\"a/b\"", "name", "expected a non-empty name"},
+        {"name = \"\"\n", "\"\"", "name", "expected a non-empty name"},
+        {"name = \"..\"\n", "\"..\"", "name", "expected a non-empty name"},
+    });
+    // A control character in a user string is escaped: the message stays one line.
+    const std::string m = error_of("name = \"a\\nb\"\n", "case.toml");
+    EXPECT_NE(m.find("got \"a\\nb\""), std::string::npos) << m;
+}
+
+TEST(SceneParserErrors, EffectsStructure)
+{
+    expect_errors({
+        {"[[effects]]\ng = [0, 0, 0]\n", "[[effects]]", "effects[0].type", "missing required key"},
+        {"[[effects]]\ntype = \"gravity\"\n\n[[effects]]\ncoefficient = 1\n", "[[effects]]", "effects[1].type",
+         "missing required key (one of gravity", 2},
+        {"effects = [{type = \"gravity\"}, {coefficient = 1}]\n", "{coefficient", "effects[1].type",
+         "missing required key"},
+        {"[[effects]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\n", "[[effects]]", "effects[0].radius",
+         "missing required key (sphere needs radius > 0)"},
+        {"[[effects]]\ntype = \"squeeze\"\n", "[[effects]]", "effects[0].edges", "missing required key"},
+        {"[[effects]]\ntype = \"self_collision\"\n[[effects]]\ntype = \"self_collision\"\n", "\"self_collision\"",
+         "effects[1].type", "expected at most one self_collision effect, got a second one (the first is effects[0])", 2},
+        {"[[effects]]\ntype = \"gravity\"\n[[effects]]\ntype = \"gravity\"\n", "\"gravity\"", "effects[1].type",
+         "at most one gravity", 2},
+    });
+    // Repeatable effects may appear more than once.
+    const Scene s = parse_scene("[[effects]]\ntype = \"sphere\"\nradius = 1\n[[effects]]\ntype = \"sphere\"\n"
+                                "radius = 2\n[[effects]]\ntype = \"wind\"\n[[effects]]\ntype = \"wind\"\n",
+                                "a.toml");
+    EXPECT_EQ(s.effects.size(), 4u);
+}
+
+TEST(SceneParserErrors, Pins)
+{
+    const std::string grid = "[cloth]\nnx = 5\nny = 4\n";
+    expect_errors({
+        {"[[pins]]\nnode = [32, 0]\n", "32", "pins[0].node[0]", "expected an integer in [0, 31] (i < cloth.nx = 32), got 32"},
+        {grid + "[[pins]]\nnode = [0, 4]\n", "4]", "pins[0].node[1]", "in [0, 3] (j < cloth.ny = 4), got 4"},
+        {grid + "[[pins]]\nnode = [-1, 0]\n", "-1", "pins[0].node[0]", "in [0, 4]"},
+        {"[[pins]]\nnode = [3, 0]\ncorner = \"top-left\"\n", "\"top-left\"", "pins[0].corner",
+         "expected exactly one of node and corner, got both"},
+        {"[[pins]]\npath = []\n", "[[pins]]", "pins[0].node", "missing required key (a pin needs node = [i, j] or corner"},
+        {"[[pins]]\nnode = [0, 0]\n[[pins]]\ncorner = \"top-left\"\n", "\"top-left\"", "pins[1].corner",
+         "expected a node not pinned yet, got (0, 0), already pinned by pins[0]"},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 1, offset = [0, 0, 0]}, {t = 0.5, offset = [0, 0, 0]}]\n",
+         "0.5", "pins[0].path[1].t", "expected a number > 1 (times must increase strictly along the path), got 0.5"},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 1, offset = [0, 0, 0]}, {t = 1, offset = [0, 0, 0]}]\n",
+         "1,", "pins[0].path[1].t", "expected a number > 1", 2},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = -1, offset = [0, 0, 0]}]\n", "-1", "pins[0].path[0].t",
+         "expected a number >= 0, got -1"},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [{offset = [0, 0, 0]}]\n", "{offset", "pins[0].path[0].t",
+         "missing required key"},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 0}]\n", "{t", "pins[0].path[0].offset", "missing required key"},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [3]\n", "3", "pins[0].path[0]", "expected a table, got integer"},
+    });
+}
+
+TEST(SceneParserErrors, LimitsAgainstParticlesAndTime)
+{
+    // exactly at the limit is fine
+    EXPECT_EQ(parse_scene("[cloth]\nnx = 40\nny = 25\n[limits]\nmax_particles = 1000\n", "a.toml").cloth.nx, 40);
+    expect_errors({
+        {"[cloth]\nnx = 41\nny = 25\n[limits]\nmax_particles = 1000\n", "41", "cloth.nx",
+         "expected cloth.nx * cloth.ny <= limits.max_particles (1000), got 41 * 25 = 1025"},
+        {"[cloth]\nny = 1001\nnx = 1000\n", "1000\n", "cloth.nx", "<= limits.max_particles (1000000), got 1000 * 1001"},
+        {"[cloth]\nny = 100\n[limits]\nmax_particles = 3000\n", "100\n", "cloth.ny", "got 32 * 100 = 3200"},
+        {"[limits]\nmax_particles = 100\n", "100", "limits.max_particles",
+         "expected an integer >= cloth.nx * cloth.ny (default grid 32 * 32 = 1024), got 100"},
+        {"[limits]\nmax_substeps = 20\n[time]\nsubsteps = 30\n", "30", "time.substeps",
+         "expected an integer in [1, 20] (limits.max_substeps), got 30"},
+        {"[limits]\nmax_frames = 1000\n[time]\nframes = 2000\n", "2000", "time.frames", "in [1, 1000] (limits.max_frames)"},
+        {"[limits]\nmax_substeps = 2\n", "2", "limits.max_substeps", "expected an integer >= time.substeps (default 4), got 2"},
+        {"[limits]\nmax_frames = 50\n", "50", "limits.max_frames", "expected an integer >= time.frames (default 100), got 50"},
+    });
+}
+
+TEST(SceneParserErrors, TomlSyntaxErrorsCarryLineAndColumn)
+{
+    // toml++'s own description, prefixed with the file and the line where it stopped.
+    const std::vector<std::pair<std::string, int>> docs = {
+        {"[cloth]\nnx = 3\nny 4\n", 3},
+        {"[cloth\nnx = 3\n", 1},
+        {"name = \"a\"\nname = \"b\"\n", 2},                  // duplicate key
+        {"[cloth]\nnx = 3\n[cloth]\nny = 4\n", 3},            // duplicate table
+        {"seed = 1e999\n", 1},
+        {"seed = 99999999999999999999\n", 1},
+        {"description = \"unterminated\n", 1},
+        {"[cloth]\n\nnx = [1, 2 3]\n", 3},                    // missing comma
+    };
+    const std::regex shape(R"(^case\.toml:(\d+):(\d+): \S.*)");
+    for (const auto& [doc, line] : docs) {
+        const std::string m = error_of(doc, "case.toml");
+        std::smatch match;
+        ASSERT_TRUE(std::regex_match(m, match, shape)) << m;
+        EXPECT_EQ(std::stoi(match[1]), line) << m;
+        EXPECT_GE(std::stoi(match[2]), 1) << m;
+        EXPECT_NE(m.find("Error while parsing"), std::string::npos) << m;
+        EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+}
+
+// A literal that overflows a double must not kill a process that traps floating-point
+// exceptions (the debug test run sets FIXDEC_TRAP_FPE=1); the trap state is left as it was.
+TEST(SceneParserErrors, OverflowingLiteralsDoNotTrap)
+{
+    const int before = fegetexcept();
+    feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
+    const std::string m1 = error_of("seed = 1\n[cloth]\nwidth = 1e999\n", "case.toml");
+    const std::string m2 = error_of("[cloth]\nwidth = -1e400\n", "case.toml");
+    const std::string m3 = error_of("[cloth]\nwidth = nan\n", "case.toml");
+    const std::string m4 = error_of("[cloth]\nwidth = 1e308\n", "case.toml");
+    const int during = fegetexcept();
+    fedisableexcept(FE_ALL_EXCEPT);
+    feenableexcept(before);
+    EXPECT_EQ(during, FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW | before);
+    EXPECT_EQ(m1.rfind("case.toml:3:", 0), 0u) << m1;
+    EXPECT_EQ(m2.rfind("case.toml:2:", 0), 0u) << m2;
+    EXPECT_EQ(m3.rfind("case.toml:2:9:", 0), 0u) << m3;
+    EXPECT_EQ(m4.rfind("case.toml:2:9:", 0), 0u) << m4;
+}
+
+class SceneFiles : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        m_dir = std::filesystem::temp_directory_path() /
+                ("fixdec_scene_parser_test_" + std::to_string(::getpid()));
+        std::filesystem::create_directories(m_dir);
+    }
+    void TearDown() override
+    {
+        std::error_code ec;
+        std::filesystem::remove_all(m_dir, ec);
+    }
+    std::filesystem::path m_dir;
+};
+
+TEST_F(SceneFiles, LoadsFileAndNamesItAfterTheStem)
+{
+    const auto path = m_dir / "drape-3.toml";
+    write_file_atomic(path, "[cloth]\nnx = 6\n");
+    const Scene s = load_scene(path.string());
+    EXPECT_EQ(s.name, "drape-3");
+    EXPECT_EQ(s.source_path, path.string());
+    EXPECT_EQ(s.cloth.nx, 6);
+}
+
+TEST_F(SceneFiles, EmptyFileIsTheDefaultScene)
+{
+    const auto path = m_dir / "empty.toml";
+    write_file_atomic(path, "");
+    const Scene s = load_scene(path.string());
+    const Scene d;
+    EXPECT_EQ(s.name, "empty");
+    EXPECT_EQ(s.cloth.nx, d.cloth.nx);
+    EXPECT_TRUE(s.effects.empty());
+}
+
+TEST_F(SceneFiles, ErrorsNameTheFile)
+{
+    const auto path = m_dir / "bad.toml";
+    write_file_atomic(path, "# comment\n[cloth]\nnx = -3\n");
+    try {
+        load_scene(path.string());
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), path.string() + ":3:6: key 'cloth.nx': expected an integer >= 2, got -3");
+    }
+}
+
+TEST_F(SceneFiles, MissingFileAndDirectory)
+{
+    const std::string missing = (m_dir / "nope.toml").string();
+    try {
+        load_scene(missing);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), missing + ":0:0: cannot open file: No such file or directory");
+    }
+    try {
+        load_scene(m_dir.string());
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(m_dir.string() + ":0:0: cannot read file", 0), 0u) << e.what();
+    }
+}
+
+// --- mutated scenes: each variant parses to a valid scene or throws InputError ---
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+// What every returned Scene guarantees (FORMAT.md "Guarantees"), checked independently.
+void expect_valid_scene(const Scene& s, const std::string& variant)
+{
+    SCOPED_TRACE(variant);
+    const ClothSpec& c = s.cloth;
+    EXPECT_FALSE(s.name.empty());
+    EXPECT_GE(c.nx, 2);
+    EXPECT_GE(c.ny, 2);
+    EXPECT_LE(static_cast<std::int64_t>(c.nx) * c.ny, s.limits.max_particles);
+    for (const double x : {c.width, c.height, c.mass, c.thickness, c.strain_limit}) {
+        EXPECT_TRUE(std::isfinite(x));
+        EXPECT_GT(x, 0.0);
+    }
+    for (const double x : {c.k_structural, c.k_shear, c.k_bend, c.jitter, c.fold_gap}) {
+        EXPECT_TRUE(std::isfinite(x));
+        EXPECT_GE(x, 0.0);
+    }
+    EXPECT_TRUE(finite(c.origin));
+    EXPECT_NEAR(c.axis_u.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(c.axis_v.norm(), 1.0, 1e-12);
+    EXPECT_GT(c.axis_u.cross(c.axis_v).norm(), 0.0);
+    EXPECT_TRUE(std::isfinite(s.time.dt) && s.time.dt > 0.0 && s.time.dt <= 1.0);
+    EXPECT_TRUE(s.time.substeps >= 1 && s.time.substeps <= s.limits.max_substeps);
+    EXPECT_TRUE(s.time.frames >= 1 && s.time.frames <= s.limits.max_frames);
+    std::set<std::pair<int, int>> nodes;
+    for (const PinSpec& p : s.pins) {
+        EXPECT_TRUE(p.i >= 0 && p.i < c.nx && p.j >= 0 && p.j < c.ny);
+        EXPECT_TRUE(nodes.insert({p.i, p.j}).second);
+        for (std::size_t k = 0; k < p.path.size(); ++k) {
+            EXPECT_TRUE(std::isfinite(p.path[k].t) && p.path[k].t >= 0.0);
+            EXPECT_TRUE(finite(p.path[k].offset));
+            if (k > 0) {
+                EXPECT_GT(p.path[k].t, p.path[k - 1].t);
+            }
+        }
+    }
+    const std::set<std::string> types = {"gravity", "damping", "springs", "bending", "wind", "strain_limit",
+                                         "sphere", "plane", "push", "twist", "squeeze", "self_collision"};
+    for (const EffectSpec& e : s.effects) {
+        EXPECT_TRUE(types.count(e.type)) << e.type;
+        for (const Vec3& v : {e.g, e.direction, e.center, e.normal, e.point, e.velocity}) EXPECT_TRUE(finite(v));
+        for (const double x : {e.coefficient, e.strength, e.turbulence, e.frequency, e.radius, e.friction, e.start,
+                               e.stop, e.rate, e.speed, e.min_gap, e.restitution, e.pcm_friction,
+                               e.broadphase.dbscan_eps})
+            EXPECT_TRUE(std::isfinite(x));
+        EXPECT_LT(e.start, e.stop);
+        EXPECT_TRUE(e.friction >= 0.0 && e.friction <= 1.0);
+        if (e.type == "springs" || e.type == "bending" || e.type == "strain_limit" || e.type == "self_collision") {
+            EXPECT_GE(e.iterations, 1);
+        }
+        if (e.type == "sphere" || e.type == "push") {
+            EXPECT_GT(e.radius, 0.0);
+        }
+    }
+    const std::set<std::string> oracles = {"cgal", "contacts", "proximity", "fcl", "ccd"};
+    for (const std::string& o : s.oracles) EXPECT_TRUE(oracles.count(o)) << o;
+}
+
+// Start offsets of number literals in `doc` (a digit not inside a word, with a leading sign).
+std::vector<std::pair<std::size_t, std::size_t>> number_spans(const std::string& doc)
+{
+    std::vector<std::pair<std::size_t, std::size_t>> spans;
+    const auto word = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'; };
+    for (std::size_t k = 0; k < doc.size(); ++k) {
+        const bool signed_start = (doc[k] == '-' || doc[k] == '+') && k + 1 < doc.size() && std::isdigit(static_cast<unsigned char>(doc[k + 1]));
+        if (!signed_start && !std::isdigit(static_cast<unsigned char>(doc[k]))) continue;
+        if (k > 0 && word(doc[k - 1])) continue;
+        std::size_t end = k + 1;
+        while (end < doc.size() && std::strchr("0123456789.eE+-_", doc[end]) != nullptr) ++end;
+        spans.emplace_back(k, end - k);
+        k = end;
+    }
+    return spans;
+}
+
+std::string mutate(const std::string& base, int kind, std::mt19937_64& rng)
+{
+    std::string doc = base;
+    const auto pick = [&rng](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
+    switch (kind) {
+    case 0:  // truncation at a random byte offset
+        doc.resize(pick(doc.size() + 1));
+        break;
+    case 1:  // random byte garbage written over a few bytes
+        for (std::size_t n = 1 + pick(8); n > 0; --n) doc[pick(doc.size())] = static_cast<char>(pick(256));
+        break;
+    case 2: {  // a number replaced by an extreme or invalid literal
+        static const std::vector<std::string> tokens = {
+            "nan", "inf", "-inf", "+nan", "-1", "0", "-0.0", "1e308", "-1e308", "1e-320", "1e999",
+            "99999999999999999999", "9223372036854775807", "-9223372036854775808", "2147483648", "0x7fffffff",
+            "1.5", "1e12", "1e-12", "3"};
+        for (std::size_t n = 1 + pick(3); n > 0; --n) {
+            const auto spans_now = number_spans(doc);
+            const auto [at, len] = spans_now[pick(spans_now.size())];
+            doc.replace(at, len, tokens[pick(tokens.size())]);
+        }
+        break;
+    }
+    case 3: {  // an '=' or ']' deleted
+        std::vector<std::size_t> where;
+        for (std::size_t k = 0; k < doc.size(); ++k)
+            if (doc[k] == '=' || doc[k] == ']') where.push_back(k);
+        doc.erase(where[pick(where.size())], 1);
+        break;
+    }
+    case 4: {  // a line duplicated, here or elsewhere (duplicate keys and tables)
+        std::vector<std::size_t> starts = {0};
+        for (std::size_t k = 0; k + 1 < doc.size(); ++k)
+            if (doc[k] == '\n') starts.push_back(k + 1);
+        const std::size_t from = starts[pick(starts.size())];
+        const std::size_t to = doc.find('\n', from);
+        const std::string line = doc.substr(from, to == std::string::npos ? std::string::npos : to - from + 1);
+        doc.insert(starts[pick(starts.size())], line);
+        break;
+    }
+    default: {  // random bytes inserted
+        std::string junk;
+        for (std::size_t n = 1 + pick(16); n > 0; --n) junk += static_cast<char>(pick(256));
+        doc.insert(pick(doc.size() + 1), junk);
+        break;
+    }
+    }
+    return doc;
+}
+
+TEST(SceneParserFuzz, MutatedScenesParseOrThrowInputError)
+{
+    constexpr int kKinds = 6, kPerKind = 50;
+    std::mt19937_64 rng(20240611);
+    const std::regex located(R"(^fuzz\.toml:\d+:\d+: .+)");
+    int parsed = 0, rejected = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int n = 0; n < kKinds * kPerKind; ++n) {
+        const int kind = n % kKinds;
+        const std::string doc = mutate(kFullScene, kind, rng);
+        const std::string label = "variant " + std::to_string(n) + " (kind " + std::to_string(kind) + ")";
+        try {
+            expect_valid_scene(parse_scene(doc, "fuzz.toml"), label);
+            ++parsed;
+        } catch (const InputError& e) {
+            ++rejected;
+            EXPECT_TRUE(std::regex_match(std::string(e.what()), located)) << label << ": " << e.what();
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << label << ": not an InputError: " << e.what();
+        } catch (...) {
+            ADD_FAILURE() << label << ": unknown exception";
+        }
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Both outcomes occur, so neither branch is vacuous.
+    EXPECT_GT(parsed, 10);
+    EXPECT_GT(rejected, 100);
+    EXPECT_LT(seconds, 10.0) << "300 small documents should take well under a second";
+    RecordProperty("parsed", parsed);
+    RecordProperty("rejected", rejected);
+    RecordProperty("milliseconds", static_cast<int>(seconds * 1000));
+}
+
+} // namespace
+} // namespace fixdec

@@ -1,0 +1,94 @@
+#include "oracle/mesh_io/mesh.hpp"
+#include "mesh_io_test_util.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fixdec::oracle {
+namespace {
+
+using F = MeshFormat;
+
+TEST(ObjReader, ReadsVerticesAndTriangles)
+{
+    const Mesh m = parse_mesh("# a triangle\nv 0 0 0\nv 1 0 0\nv 0 1 0.5\nf 1 2 3\n", "t.obj", F::obj);
+    ASSERT_EQ(m.V.cols(), 3);
+    ASSERT_EQ(m.F.size(), 1u);
+    EXPECT_EQ(m.F[0], (Triangle{0, 1, 2}));
+    EXPECT_EQ(m.V(2, 2), 0.5);
+    EXPECT_EQ(m.faces_with_repeated_vertices, 0u);
+}
+
+TEST(ObjReader, CornerFormsWithTextureAndNormalReferences)
+{
+    const Mesh m = parse_mesh("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\n"
+                              "f 1/1 2/1 3/1\nf 2//1 4//1 3//1\nf 1/1/1 2/1/1 4/1/1\n",
+                              "t.obj", F::obj);
+    ASSERT_EQ(m.F.size(), 3u);
+    EXPECT_EQ(m.F[0], (Triangle{0, 1, 2}));
+    EXPECT_EQ(m.F[1], (Triangle{1, 3, 2}));
+    EXPECT_EQ(m.F[2], (Triangle{0, 1, 3}));
+}
+
+TEST(ObjReader, NegativeIndicesCountBackFromTheLastVertex)
+{
+    const Mesh m = parse_mesh("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 5 5 5\nf -4 -1 -2\n", "t.obj", F::obj);
+    ASSERT_EQ(m.F.size(), 2u);
+    EXPECT_EQ(m.F[0], (Triangle{0, 1, 2}));
+    EXPECT_EQ(m.F[1], (Triangle{0, 3, 2}));
+}
+
+TEST(ObjReader, PolygonsAreFanTriangulated)
+{
+    const Mesh m = parse_mesh("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv -1 0.5 0\nf 1 2 3 4 5\n", "t.obj", F::obj);
+    ASSERT_EQ(m.F.size(), 3u);
+    EXPECT_EQ(m.F[0], (Triangle{0, 1, 2}));
+    EXPECT_EQ(m.F[1], (Triangle{0, 2, 3}));
+    EXPECT_EQ(m.F[2], (Triangle{0, 3, 4}));
+}
+
+TEST(ObjReader, CrLfAndIgnoredStatements)
+{
+    const Mesh m = parse_mesh("mtllib a.mtl\r\no thing\r\ng g1\r\ns off\r\nusemtl m\r\nv 0 0 0 1\r\n"
+                              "v 1 0 0 0.5 0.5 0.5\r\nv 0 1 0\r\nl 1 2\r\nf 1 2 3\r\n",
+                              "t.obj", F::obj);
+    EXPECT_EQ(m.V.cols(), 3);
+    EXPECT_EQ(m.F.size(), 1u);
+}
+
+TEST(ObjReader, RepeatedVertexFacesAreKeptAndCounted)
+{
+    const Mesh m = parse_mesh("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 1 2\nf 1 2 3\n", "t.obj", F::obj);
+    EXPECT_EQ(m.F.size(), 2u);
+    EXPECT_EQ(m.faces_with_repeated_vertices, 1u);
+}
+
+TEST(ObjReader, ForwardReferencesResolveAtTheEnd)
+{
+    const Mesh m = parse_mesh("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n", "t.obj", F::obj);
+    EXPECT_EQ(m.F.size(), 1u);
+}
+
+TEST(ObjReader, Errors)
+{
+    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "t.obj", F::obj, "t.obj:4:7: vertex index 4 is out of range");
+    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "t.obj", F::obj, "t.obj:4:7: relative vertex index -4");
+    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "t.obj", F::obj, "t.obj:4:3: vertex index 0 is invalid");
+    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 nan 0\n", "t.obj", F::obj, "t.obj:2:5: coordinate is not finite");
+    EXPECT_PARSE_ERROR("v 0 0 inf\n", "t.obj", F::obj, "t.obj:1:7: coordinate is not finite");
+    EXPECT_PARSE_ERROR("v 0 0 1e999\n", "t.obj", F::obj, "t.obj:1:7: number '1e999' overflows");
+    EXPECT_PARSE_ERROR("v 0 0\n", "t.obj", F::obj, "t.obj:1:6: a vertex needs 3 coordinates");
+    EXPECT_PARSE_ERROR("v 0 0 x\n", "t.obj", F::obj, "t.obj:1:7: expected a number");
+    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nf 1 2\n", "t.obj", F::obj, "t.obj:3:1: a face needs at least 3 vertices");
+    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/x\n", "t.obj", F::obj, "t.obj:4:7: malformed face corner");
+    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 a\n", "t.obj", F::obj, "t.obj:4:7: expected an integer");
+    EXPECT_PARSE_ERROR("v 0 0 0\ncurv 0 1 1 2\n", "t.obj", F::obj, "t.obj:2:1: unsupported OBJ statement 'curv'");
+    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\n", "t.obj", F::obj, "t.obj:3:1: no faces found");
+    EXPECT_PARSE_ERROR("", "t.obj", F::obj, "t.obj:1:1: no faces found");
+    // A forward reference past the end is reported where it was written.
+    EXPECT_PARSE_ERROR("f 1 2 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\n", "t.obj", F::obj, "t.obj:1:7: vertex index 9 is out of range");
+    // A truncated last line (no newline, half a number) is still located.
+    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nv 1 1e", "t.obj", F::obj, "t.obj:5:5: expected a number");
+}
+
+} // namespace
+} // namespace fixdec::oracle
