@@ -20,6 +20,7 @@ int main(int argc, char** argv)
     app::register_run(root, action);
     app::register_certify(root, action);
     app::register_queries(root, action);
+    app::register_fuzz(root, action);
     try {
         root.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

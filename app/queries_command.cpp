@@ -1,10 +1,196 @@
-// PLACEHOLDER: replaced by the real 'queries' command.
+// `fixdec queries DIR [--kind vertex-face|edge-edge|all] [--json FILE]`: runs the exact
+// continuous collision checks on every Sample-Queries CSV under DIR (files named
+// */vertex-face/*.csv or */edge-edge/*.csv, at any depth) and compares them with the files' gt
+// column. Exit 0 when there is no false negative, 1 when there is one, 2 on bad input.
 #include "app/commands.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/types.hpp"
+#include "oracle/continuous/sample_queries.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <vector>
 
 namespace fixdec::app {
+namespace {
+
+namespace fs = std::filesystem;
+using oracle::QueryKind;
+
+struct QueriesArgs {
+    std::string dir;
+    std::string kind = "all";
+    std::string json;
+};
+
+struct QueryFile {
+    fs::path path;
+    QueryKind kind;
+};
+
+struct Tally {
+    std::size_t queries = 0;
+    std::size_t positives = 0;     // reported by the check
+    std::size_t gt_positives = 0;  // gt = 1
+    std::size_t false_positives = 0;
+    std::size_t false_negatives = 0;
+    double seconds = 0.0;
+    std::vector<std::size_t> fp_lines, fn_lines;  // first line of each wrong query
+
+    void add(const Tally& o)
+    {
+        queries += o.queries;
+        positives += o.positives;
+        gt_positives += o.gt_positives;
+        false_positives += o.false_positives;
+        false_negatives += o.false_negatives;
+        seconds += o.seconds;
+    }
+    double mean_us() const { return queries ? 1e6 * seconds / double(queries) : 0.0; }
+};
+
+const char* kind_name(QueryKind k) { return k == QueryKind::vertex_face ? "vertex-face" : "edge-edge"; }
+
+std::vector<QueryFile> find_query_files(const fs::path& dir, const std::string& kind)
+{
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": not a directory");
+    std::vector<QueryFile> files;
+    fs::recursive_directory_iterator it(dir, ec), end;
+    if (ec) throw InputError(dir.string() + ": cannot list: " + ec.message());
+    for (; it != end; it.increment(ec)) {
+        if (ec) throw InputError(dir.string() + ": cannot list: " + ec.message());
+        const fs::path& p = it->path();
+        if (p.extension() != ".csv" || !it->is_regular_file(ec)) continue;
+        const std::string parent = p.parent_path().filename().string();
+        if (parent == "vertex-face" && kind != "edge-edge") files.push_back({p, QueryKind::vertex_face});
+        if (parent == "edge-edge" && kind != "vertex-face") files.push_back({p, QueryKind::edge_edge});
+    }
+    if (ec) throw InputError(dir.string() + ": cannot list: " + ec.message());
+    std::sort(files.begin(), files.end(), [](const QueryFile& a, const QueryFile& b) { return a.path < b.path; });
+    if (files.empty())
+        throw InputError(dir.string() + ": no query files (expected */vertex-face/*.csv or */edge-edge/*.csv" +
+                         (kind == "all" ? std::string(")") : " of kind " + kind + ")"));
+    return files;
+}
+
+Tally run_file(const QueryFile& f, const std::vector<oracle::SampleQuery>& queries)
+{
+    Tally t;
+    const auto start = std::chrono::steady_clock::now();
+    for (const auto& q : queries) {
+        const bool hit = oracle::collides(f.kind, q);
+        ++t.queries;
+        t.positives += hit;
+        t.gt_positives += q.expected;
+        if (hit && !q.expected) {
+            ++t.false_positives;
+            t.fp_lines.push_back(q.line);
+        }
+        if (!hit && q.expected) {
+            ++t.false_negatives;
+            t.fn_lines.push_back(q.line);
+        }
+    }
+    t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return t;
+}
+
+std::string counts(const Tally& t)
+{
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "queries: %zu, positives: %zu (gt %zu), false positives: %zu, false negatives: %zu, "
+                  "mean time: %.1f us/query",
+                  t.queries, t.positives, t.gt_positives, t.false_positives, t.false_negatives, t.mean_us());
+    return buf;
+}
+
+nlohmann::json to_json(const Tally& t)
+{
+    return {{"queries", t.queries},
+            {"positives", t.positives},
+            {"gt_positives", t.gt_positives},
+            {"false_positives", t.false_positives},
+            {"false_negatives", t.false_negatives},
+            {"mean_time_us", t.mean_us()}};
+}
+
+int run(const QueriesArgs& a)
+{
+    const fs::path dir(a.dir);
+    // Every file is parsed before anything is printed: bad input exits 2 with no partial report.
+    const auto files = find_query_files(dir, a.kind);
+    std::vector<std::vector<oracle::SampleQuery>> contents;
+    for (const auto& f : files) contents.push_back(oracle::read_sample_queries(f.path));
+
+    std::printf("fixdec queries %s: %zu files (kind %s), exact continuous checks against gt\n", a.dir.c_str(),
+                files.size(), a.kind.c_str());
+    Tally total;
+    nlohmann::json jfiles = nlohmann::json::array();
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const QueryFile& f = files[i];
+        const Tally t = run_file(f, contents[i]);
+        total.add(t);
+        const std::string rel = f.path.lexically_relative(dir).string();
+        std::printf("  %s [%s]: %s\n", rel.c_str(), kind_name(f.kind), counts(t).c_str());
+        for (auto line : t.fn_lines) std::printf("    false negative: %s:%zu\n", f.path.string().c_str(), line);
+        for (auto line : t.fp_lines) std::printf("    false positive: %s:%zu\n", f.path.string().c_str(), line);
+        nlohmann::json j = to_json(t);
+        j["path"] = rel;
+        j["kind"] = kind_name(f.kind);
+        j["false_negative_lines"] = t.fn_lines;
+        j["false_positive_lines"] = t.fp_lines;
+        jfiles.push_back(std::move(j));
+    }
+    std::printf("total: %s\n", counts(total).c_str());
+
+    if (!a.json.empty()) {
+        nlohmann::json doc{{"dir", a.dir},
+                           {"kind", a.kind},
+                           {"version", FIXDEC_VERSION},
+                           {"invocation", invocation()},
+                           {"files", std::move(jfiles)},
+                           {"total", to_json(total)}};
+        try {
+            write_file_atomic(a.json, doc.dump(2) + "\n");
+        } catch (const std::runtime_error& e) {
+            throw InputError(std::string("--json: ") + e.what());
+        }
+    }
+    if (total.false_negatives > 0) {
+        std::fprintf(stderr, "fixdec queries: %zu false negatives (missed collisions)\n", total.false_negatives);
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace
+
 void register_queries(CLI::App& root, CommandAction& action)
 {
-    auto* cmd = root.add_subcommand("queries", "(not built yet)");
-    cmd->callback([&action] { action = [] { return 3; }; });
+    auto args = std::make_shared<QueriesArgs>();
+    auto* cmd = root.add_subcommand(
+        "queries",
+        "Run the exact continuous collision checks (vertex-face, edge-edge; linear motion over\n"
+        "t in [0,1], exact rational arithmetic) on Sample-Queries CSV files and compare with their\n"
+        "ground truth. DIR is searched recursively for */vertex-face/*.csv and */edge-edge/*.csv\n"
+        "(8 rows per query: x_num,x_den,y_num,y_den,z_num,z_den,gt). Prints, per file and in total,\n"
+        "queries, positives, false positives, false negatives and the mean time per query.\n"
+        "Exit 0: no false negative; 1: some false negative; 2: bad input (missing DIR, no query\n"
+        "files, malformed CSV).");
+    cmd->add_option("dir", args->dir, "Directory holding the Sample-Queries scenes")->required();
+    cmd->add_option("--kind", args->kind, "Which queries to run: vertex-face, edge-edge or all (default all)")
+        ->check(CLI::IsMember({"vertex-face", "edge-edge", "all"}));
+    cmd->add_option("--json", args->json, "Also write the per-file and total counts as JSON to FILE");
+    cmd->callback([args, &action] { action = [args] { return run(*args); }; });
 }
+
 } // namespace fixdec::app

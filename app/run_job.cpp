@@ -28,8 +28,15 @@ double ms_between(Clock::time_point a, Clock::time_point b)
 // a half-written file, and a failed run leaves only the temporary behind.
 class StagedFile {
 public:
+    // An empty path discards everything written (in-memory judging).
     explicit StagedFile(std::filesystem::path path) : m_path(std::move(path)), m_tmp(m_path.string() + ".partial")
     {
+        if (m_path.empty()) {
+            m_tmp.clear();
+            m_f = std::fopen("/dev/null", "wb");
+            if (!m_f) throw std::runtime_error("cannot open /dev/null");
+            return;
+        }
         m_f = std::fopen(m_tmp.c_str(), "wb");
         if (!m_f) throw std::runtime_error("cannot write " + m_tmp.string());
     }
@@ -37,7 +44,7 @@ public:
     {
         if (m_f) {
             std::fclose(m_f);
-            std::remove(m_tmp.c_str());
+            if (!m_tmp.empty()) std::remove(m_tmp.c_str());
         }
     }
     std::FILE* get() { return m_f; }
@@ -48,7 +55,7 @@ public:
             throw std::runtime_error("cannot write " + m_tmp.string());
         }
         m_f = nullptr;
-        std::filesystem::rename(m_tmp, m_path);
+        if (!m_path.empty()) std::filesystem::rename(m_tmp, m_path);
     }
 
 private:
@@ -91,13 +98,13 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
     for (const auto& name : scene.oracles) oracles.push_back(oracle::make_oracle(name));
 
     Engine engine(scene);
-    std::filesystem::create_directories(opt.out_dir);
-    const bool meshes = opt.export_meshes || scene.export_meshes;
+    const bool meshes = opt.write_outputs && (opt.export_meshes || scene.export_meshes);
+    if (opt.write_outputs) std::filesystem::create_directories(opt.out_dir);
     if (meshes) std::filesystem::create_directories(opt.out_dir / "meshes");
 
     const SelfCollision* sc = engine.self_collision();
-    StagedFile csv(opt.out_dir / "frames.csv");
-    StagedFile jsonl(opt.out_dir / "discrepancies.jsonl");
+    StagedFile csv(opt.write_outputs ? opt.out_dir / "frames.csv" : std::filesystem::path());
+    StagedFile jsonl(opt.write_outputs ? opt.out_dir / "discrepancies.jsonl" : std::filesystem::path());
     {
         std::string header = "frame,time,step_ms,integrate_ms";
         for (const auto& t : engine.timings()) header += "," + t.name + "_ms";
@@ -206,6 +213,15 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
             for (const auto& d : verdict.discrepancies)
                 std::fprintf(jsonl.get(), "%s\n", discrepancy_json(d, replay).dump().c_str());
         }
+        const bool violation = !finite || verdict.penetrations > 0 || verdict.missed_contacts > 0;
+        if (violation && tot.first_violation_frame == 0) {
+            tot.first_violation_frame = fs.frame;
+            tot.first_violation_kind = !finite ? "non_finite" : verdict.missed_contacts > 0 ? "missed_contact" : "penetration";
+            const oracle::Discrepancy* first = nullptr;
+            for (const auto& d : verdict.discrepancies)
+                if (!first || (d.kind == tot.first_violation_kind && first->kind != tot.first_violation_kind)) first = &d;
+            if (first) tot.first_discrepancy = discrepancy_json(*first, "").dump();
+        }
         if (meshes) {
             char name[32];
             std::snprintf(name, sizeof name, "frame_%05d.obj", fs.frame);
@@ -213,12 +229,13 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
         }
         tot.frames = fs.frame;
         bar.update(fs.frame);
-        if (!finite) break;
+        if (!finite || (violation && opt.stop_at_first_violation)) break;
     }
     bar.finish();
     tot.wall_ms = ms_between(wall0, Clock::now());
     csv.commit();
     jsonl.commit();
+    if (!opt.write_outputs) return tot;
 
     nlohmann::json s;
     s["version"] = FIXDEC_VERSION;

@@ -18,6 +18,8 @@ struct RunOptions {
     bool export_meshes = false;
     bool progress = false;                  // progress bar on stderr
     std::string invocation;                 // for reproduction records
+    bool write_outputs = true;              // false: judge in memory only (fuzz trials)
+    bool stop_at_first_violation = false;   // end the run at the first penetration or missed contact
 };
 
 struct RunTotals {
@@ -33,6 +35,9 @@ struct RunTotals {
     double max_strain = 0.0;
     double wall_ms = 0.0;
     bool non_finite = false;                // a NaN or Inf appeared in the state
+    int first_violation_frame = 0;          // 0: none (penetration, missed contact or NaN/Inf)
+    std::string first_violation_kind;
+    std::string first_discrepancy;          // JSON line of the first discrepancy of that frame
 };
 
 // Runs the scene and writes the outputs; throws InputError for bad options, std::runtime_error

@@ -56,6 +56,8 @@ public:
 std::vector<FclComparison> compare_fcl_with_cgal(const Positions& V, const std::vector<Triangle>& F)
 {
     const std::vector<CrossCheckPair> pairs = cross_check_pairs(V, F);
+    std::vector<FclComparison> out;
+    if (pairs.empty()) return out;
 
     // FCL's own mesh model holds the geometry the distance queries read.
     fcl::BVHModel<fcl::OBBRSSd> model;
@@ -68,7 +70,6 @@ std::vector<FclComparison> compare_fcl_with_cgal(const Positions& V, const std::
     model.addSubModel(points, tris);
     model.endModel();
 
-    std::vector<FclComparison> out;
     out.reserve(pairs.size());
     for (const CrossCheckPair& p : pairs) {
         const fcl::Triangle& ta = model.tri_indices[p.a];

@@ -70,7 +70,14 @@ Engine::Engine(const Scene& scene) : m_scene(scene), m_cloth(build_cloth(scene.c
         if (p & kPositions) m_positions.push_back(e);
         if (p & kVelocities) m_velocities.push_back(e);
         if (p & kEndFrame) m_end_frame.push_back(e);
-        m_timings.push_back({std::string(m_effects[e]->name()), 0.0, 0.0});
+        // An effect declared twice (strain limiting before and after IM, say) gets a numbered
+        // name so its time is reported separately.
+        std::string name(m_effects[e]->name());
+        int same = 0;
+        for (const auto& t : m_timings)
+            if (t.name == name || t.name.rfind(name + "_", 0) == 0) ++same;
+        if (same > 0) name += "_" + std::to_string(same + 1);
+        m_timings.push_back({name, 0.0, 0.0});
     }
     m_accel = Positions::Zero(3, m_cloth.size());
 }

@@ -53,18 +53,21 @@ const std::vector<std::string_view> kBroadphases = {"brute", "fixdec-seed", "fix
 struct EffectSchema {
     std::string_view type;
     std::vector<std::string_view> keys;  // including "type"
-    bool singleton;                      // a second one would be ambiguous (solver settings)
+    // At most one per scene: the engine reports the statistics of one self-collision and the
+    // oracles check one broad phase. Every other type may repeat (strain limiting before and
+    // after the response, several obstacles); the engine numbers the repeats in its timings.
+    bool singleton;
 };
 
 const std::vector<EffectSchema>& effect_schemas()
 {
     static const std::vector<EffectSchema> schemas = {
-        {"gravity", {"type", "g"}, true},
-        {"damping", {"type", "coefficient"}, true},
-        {"springs", {"type", "iterations"}, true},
-        {"bending", {"type", "iterations"}, true},
+        {"gravity", {"type", "g"}, false},
+        {"damping", {"type", "coefficient"}, false},
+        {"springs", {"type", "iterations"}, false},
+        {"bending", {"type", "iterations"}, false},
         {"wind", {"type", "direction", "strength", "turbulence", "frequency"}, false},
-        {"strain_limit", {"type", "iterations", "method"}, true},
+        {"strain_limit", {"type", "iterations", "method"}, false},
         {"sphere", {"type", "center", "radius", "friction"}, false},
         {"plane", {"type", "point", "normal", "friction"}, false},
         {"push", {"type", "center", "radius", "velocity", "start", "stop", "friction"}, false},
@@ -100,8 +103,60 @@ private:
     std::fenv_t m_env;
 };
 
+// toml++ builds (and destroys) the tables of a dotted key recursively, one stack frame per
+// level, and has no limit for it: `a.b.b.b... = 1` with ~1e5 parts overflows the stack. Scene
+// keys are at most 3 levels deep, so any run of more than kMaxKeyDots dots outside strings and
+// comments is rejected before toml++ sees it. A run is cut by every character that cannot occur
+// inside a dotted key (`=`, brackets, braces, commas, line ends), so floats (one dot) and
+// separate keys never add up.
+constexpr int kMaxKeyDots = 64;
+
+void reject_deep_keys(const std::string& text, const ErrorContext& errors)
+{
+    std::uint32_t line = 1, column = 0;
+    int dots = 0;
+    std::size_t k = 0;
+    const auto starts = [&](std::string_view s) { return text.compare(k, s.size(), s) == 0; };
+    const auto advance = [&] {
+        if (text[k] == '\n') {
+            ++line;
+            column = 0;
+        } else if ((static_cast<unsigned char>(text[k]) & 0xC0) != 0x80) {
+            ++column;  // columns count code points, as toml++ does
+        }
+        ++k;
+    };
+    while (k < text.size()) {
+        const char c = text[k];
+        if (c == '#') {
+            while (k < text.size() && text[k] != '\n') advance();
+        } else if (c == '"' || c == '\'') {
+            const bool multi = starts(c == '"' ? "\"\"\"" : "'''");
+            const std::string_view close = multi ? (c == '"' ? "\"\"\"" : "'''") : std::string_view(&text[k], 1);
+            for (std::size_t n = 0; n < close.size(); ++n) advance();
+            while (k < text.size() && !starts(close)) {
+                if (!multi && text[k] == '\n') break;  // unterminated: toml++ reports it
+                if (c == '"' && text[k] == '\\' && k + 1 < text.size()) advance();
+                advance();
+            }
+            if (k < text.size() && starts(close))
+                for (std::size_t n = 0; n < close.size(); ++n) advance();
+        } else {
+            if (c == '.') {
+                if (++dots > kMaxKeyDots)
+                    errors.fail({line, column + 1}, "key nested deeper than " + std::to_string(kMaxKeyDots) +
+                                                        " levels (implementation limit; scene keys have at most 3)");
+            } else if (std::strchr("=[]{},\n", c) != nullptr) {
+                dots = 0;
+            }
+            advance();
+        }
+    }
+}
+
 toml::table parse_toml(const std::string& text, const ErrorContext& errors)
 {
+    reject_deep_keys(text, errors);
     FloatingPointHold hold;
     try {
         return toml::parse(std::string_view(text), std::string_view(errors.file()));
@@ -224,9 +279,9 @@ void read_cloth(const TableReader& top, Scene& s)
                             format_number(c.axis_u.z()) + "], v = [" + format_number(c.axis_v.x()) + ", " +
                             format_number(c.axis_v.y()) + ", " + format_number(c.axis_v.z()) + "]");
     }
-    if (const auto v = r->real("k_structural", real_non_negative())) c.k_structural = *v;
-    if (const auto v = r->real("k_shear", real_non_negative())) c.k_shear = *v;
-    if (const auto v = r->real("k_bend", real_non_negative())) c.k_bend = *v;
+    if (const auto v = r->real("k_structural", real_divisor())) c.k_structural = *v;
+    if (const auto v = r->real("k_shear", real_divisor())) c.k_shear = *v;
+    if (const auto v = r->real("k_bend", real_divisor())) c.k_bend = *v;
     if (const auto v = r->real("thickness", real_non_negative())) c.thickness = *v;
     RealRange strain = real_positive();
     strain.hi = 10.0;

@@ -55,6 +55,15 @@ RealRange real_positive()
     RealRange r;
     r.lo = 0.0;
     r.lo_open = true;
+    r.min_magnitude = kMinMagnitude;
+    return r;
+}
+
+RealRange real_divisor()
+{
+    RealRange r;
+    r.lo = 0.0;
+    r.min_magnitude = kMinMagnitude;
     return r;
 }
 
@@ -228,11 +237,14 @@ double read_real(const toml::node& node, const std::string& key, const RealRange
         errors.fail_key(position_of(node), key,
                         "expected a number " + describe(range) + ", got " + format_number(x));
     const double m = std::fabs(x);
-    if (x != 0.0 && (m < kMinMagnitude || m > range.max_magnitude))
+    if (m > range.max_magnitude)
         errors.fail_key(position_of(node), key,
-                        "expected 0 or a number of magnitude in [" + format_number(kMinMagnitude) + ", " +
-                            format_number(range.max_magnitude) + "] (implementation limit), got " +
-                            format_number(x));
+                        "expected a number of magnitude <= " + format_number(range.max_magnitude) +
+                            " (implementation limit), got " + format_number(x));
+    if (x != 0.0 && m < range.min_magnitude)
+        errors.fail_key(position_of(node), key,
+                        std::string(range.lo_open ? "expected a number" : "expected 0 or a number") + " >= " +
+                            format_number(range.min_magnitude) + " (implementation limit), got " + format_number(x));
     return x;
 }
 

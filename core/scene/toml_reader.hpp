@@ -40,9 +40,12 @@ private:
     std::string m_file;
 };
 
-// Every finite number of a scene must be 0 or have a magnitude in [kMinMagnitude,
-// kMaxMagnitude]: products and quotients of a few dozen such numbers stay far inside the double
-// range, so no derived quantity (inverse masses, squared distances, compliances) can overflow.
+// Implementation limits on magnitudes (FORMAT.md "Rules"): every number is at most kMaxMagnitude
+// in absolute value, and a quantity that is divided by (sizes, masses, time step, stiffnesses)
+// is 0 or at least kMinMagnitude. Products and quotients of a few dozen such numbers stay far
+// inside the double range, so no derived quantity (inverse masses, squared distances,
+// compliances) can overflow. Other numbers may be arbitrarily small: a computed axis component
+// such as cos(pi / 2) = 6e-17 is harmless.
 inline constexpr double kMinMagnitude = 1e-12;
 inline constexpr double kMaxMagnitude = 1e12;
 
@@ -65,12 +68,14 @@ struct RealRange {
     std::optional<double> hi;
     bool hi_open = false;
     double max_magnitude = kMaxMagnitude;
+    double min_magnitude = 0.0;         // of a non-zero value
     std::string note;
 };
 
 RealRange real_any();
-RealRange real_positive();          // > 0
+RealRange real_positive();          // > 0, and >= kMinMagnitude
 RealRange real_non_negative();      // >= 0
+RealRange real_divisor();           // >= 0, and 0 or >= kMinMagnitude (a stiffness)
 RealRange real_unit_interval();     // [0, 1]
 
 // Text helpers for messages. `format_number` gives the shortest text that reads back exactly;

@@ -1,6 +1,7 @@
 #include "oracle/continuous/crossings.hpp"
 
 #include "oracle/continuous/edge_edge_ccd.hpp"
+#include "oracle/continuous/separation_filter.hpp"
 #include "oracle/continuous/vertex_face_ccd.hpp"
 
 #include <tbb/parallel_for.h>
@@ -211,22 +212,27 @@ std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t
         ee.erase(std::unique(ee.begin(), ee.end()), ee.end());
     }
 
-    // Exact narrow phase; results land by index, so the output does not depend on scheduling.
+    // Narrow phase: the certified separation filter, then the exact check. Results land by
+    // index, so the output does not depend on scheduling.
     auto col = [](const Positions& x, std::uint32_t i) -> Vec3 { return x.col(i); };
     std::vector<std::optional<double>> vf_hit(vf.size()), ee_hit(ee.size());
     tbb::parallel_for(std::size_t(0), vf.size(), [&](std::size_t k) {
         const auto [v, f] = vf[k];
         const Triangle& t = F[f];
-        vf_hit[k] = vertex_face_first_contact(col(x_t0, v), col(x_t0, t[0]), col(x_t0, t[1]),
-                                              col(x_t0, t[2]), col(x_t1, v), col(x_t1, t[0]),
-                                              col(x_t1, t[1]), col(x_t1, t[2]));
+        const std::array<Vec3, 8> q{col(x_t0, v),    col(x_t0, t[0]), col(x_t0, t[1]),
+                                    col(x_t0, t[2]), col(x_t1, v),    col(x_t1, t[0]),
+                                    col(x_t1, t[1]), col(x_t1, t[2])};
+        if (certainly_separated_vertex_face(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7])) return;
+        vf_hit[k] = vertex_face_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]);
     });
     tbb::parallel_for(std::size_t(0), ee.size(), [&](std::size_t k) {
         const auto& p = edges[ee[k].first];
-        const auto& q = edges[ee[k].second];
-        ee_hit[k] = edge_edge_first_contact(col(x_t0, p[0]), col(x_t0, p[1]), col(x_t0, q[0]),
-                                            col(x_t0, q[1]), col(x_t1, p[0]), col(x_t1, p[1]),
-                                            col(x_t1, q[0]), col(x_t1, q[1]));
+        const auto& r = edges[ee[k].second];
+        const std::array<Vec3, 8> q{col(x_t0, p[0]), col(x_t0, p[1]), col(x_t0, r[0]),
+                                    col(x_t0, r[1]), col(x_t1, p[0]), col(x_t1, p[1]),
+                                    col(x_t1, r[0]), col(x_t1, r[1])};
+        if (certainly_separated_edge_edge(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7])) return;
+        ee_hit[k] = edge_edge_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]);
     });
 
     std::vector<Crossing> out;

@@ -1,8 +1,9 @@
 // Crossings between two frames of a triangle mesh moving linearly (x(t) = (1-t) x_t0 + t x_t1,
 // t in [0,1]): every vertex that meets a non-incident triangle and every mesh edge that meets a
 // non-adjacent edge (no shared vertex). A swept-AABB uniform-grid broad phase selects candidates;
-// each candidate is decided by the exact rational continuous test (doubles converted exactly),
-// so no crossing is ever missed.
+// a certified floating-point separation filter (separation_filter.hpp) discards pairs that
+// provably never meet, and the rest are decided by the exact rational continuous tests (doubles
+// converted exactly). So the result is exact: no crossing is missed and none is invented.
 //
 // Semantics for cloth: contact is reported whenever the primitives touch at some t in [0,1],
 // including a vertex that merely rests on (touches) a triangle at t = 0 and stays there: static

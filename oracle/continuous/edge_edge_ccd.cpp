@@ -45,7 +45,7 @@ public:
         const Params& q = *params_;
         if (r.sign_of(q.m2) > 0)
             return r.sign_of(q.u) >= 0 && r.sign_of(q.m2 - q.u) >= 0 && r.sign_of(q.w) >= 0 &&
-                   true;
+                   r.sign_of(q.m2 - q.w) >= 0;
         // Parallel or zero-length: they meet iff an end point of one lies on the other.
         return PointSegment(a0_, b0_, b1_).contains_at(r) ||
                PointSegment(a1_, b0_, b1_).contains_at(r) ||

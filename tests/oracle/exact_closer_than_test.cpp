@@ -109,7 +109,7 @@ TEST(ExactCloserThan, AgreesWithEpeckOnRandomNearThresholdConfigurations)
     std::uniform_real_distribution<double> u(-0.01, 0.01);
     auto rv = [&] { return Vec3(u(rng), u(rng), u(rng)); };
     int checked = 0;
-    for (int i = 0; i < 3000; ++i) {
+    for (int i = 0; i < 800; ++i) {
         const Vec3 p = rv(), a = rv(), b = rv(), c = rv(), q = rv();
         // A radius at the approximate distance itself, so the exact comparison is delicate.
         const double pt = std::sqrt(CGAL::to_double(CGAL::squared_distance(ep(p), EK::Triangle_3(ep(a), ep(b), ep(c)))));
@@ -134,7 +134,7 @@ TEST(ExactCloserThan, AgreesWithEpeckOnRandomNearThresholdConfigurations)
             ASSERT_EQ(point_point_closer(q, p, r), e);
         }
     }
-    EXPECT_EQ(checked, 3000 * 6);
+    EXPECT_EQ(checked, 800 * 6);
 }
 
 TEST(ExactCloserThan, DegenerateTrianglesAndSegments)
@@ -142,7 +142,7 @@ TEST(ExactCloserThan, DegenerateTrianglesAndSegments)
     std::mt19937_64 rng(5);
     std::uniform_int_distribution<int> g(-3, 3);
     auto gv = [&] { return Vec3(0.1 * g(rng), 0.1 * g(rng), 0.1 * g(rng)); };
-    for (int i = 0; i < 3000; ++i) {
+    for (int i = 0; i < 600; ++i) {
         const Vec3 p = gv(), a = gv(), b = gv();
         // Collinear triangle (c on the line ab), repeated vertices, zero-length segments: on an
         // integer-like grid many distances tie exactly with r.

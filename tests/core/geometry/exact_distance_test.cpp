@@ -139,6 +139,62 @@ TEST(ExactDistance, MatchesIntegerReferenceOnRandomBinaryGrid)
     EXPECT_GT(decided[2], 1000);
 }
 
+TEST(ExactDistance, NearTiesInsideTheFilterMarginMatchIntegerReference)
+{
+    // Points on the 2^-73 grid within 2^-20 of the origin, r = the rounded distance and its
+    // neighbours: |s - r^2| / r^2 is about 2^-52, inside the filter's 2^-48 margin, and the
+    // squares need up to 106 bits, so neither the plain double arithmetic nor a filter without
+    // margin could decide these.
+    std::mt19937_64 rng(4242);
+    const int g = 73;
+    const std::int64_t max_units = std::int64_t{1} << 53;
+    int decided[3] = {0, 0, 0};
+    for (int trial = 0; trial < 50000; ++trial) {
+        const Vec3 a(on_grid(rng, max_units, g), on_grid(rng, max_units, g), on_grid(rng, max_units, g));
+        const Vec3 b(on_grid(rng, max_units, g), on_grid(rng, max_units, g), on_grid(rng, max_units, g));
+        const double d = distance(a, b);
+        if (d < 0x1p-21) continue;  // r must stay on the 2^-73 grid
+        for (double r : {std::nextafter(d, 0.0), d, std::nextafter(d, 1.0)}) {
+            const int expected = reference_compare(a, b, r, g);
+            ASSERT_EQ(both_orders(a, b, r), expected) << "trial " << trial;
+            ++decided[expected + 1];
+        }
+    }
+    EXPECT_GT(decided[0], 10000);
+    EXPECT_GT(decided[2], 10000);
+}
+
+TEST(ExactDistance, ExactPathsAgreeOnRoundedDifferences)
+{
+    // Full 53-bit mantissas at unrelated exponents: a - b rounds (two-sum low parts nonzero) and
+    // r = the rounded distance is a near-tie, so the sign depends on every low-order term.
+    std::mt19937_64 rng(31337);
+    std::uniform_int_distribution<int> exponent(-400, 400);
+    std::uniform_int_distribution<int> spread(0, 60);
+    std::uniform_int_distribution<std::int64_t> mantissa(-(std::int64_t{1} << 53) + 1, (std::int64_t{1} << 53) - 1);
+    int compared = 0, nonzero_low = 0;
+    for (int trial = 0; trial < 30000; ++trial) {
+        const int e = exponent(rng);
+        Vec3 a, b;
+        for (int i = 0; i < 3; ++i) {
+            a[i] = std::ldexp(static_cast<double>(mantissa(rng)), e - spread(rng) - 53);
+            b[i] = std::ldexp(static_cast<double>(mantissa(rng)), e - spread(rng) - 53);
+            if (a[i] - b[i] != 0.0 && (a[i] - b[i]) - a[i] != -b[i]) ++nonzero_low;
+        }
+        const double d = distance(a, b);
+        for (double r : {std::nextafter(d, 0.0), d, std::nextafter(d, 1e308)}) {
+            const int integer = detail::compare_distance_integer(a, b, r);
+            const int expansion = detail::compare_distance_expansion(a, b, r);
+            ASSERT_NE(expansion, 2) << "expansion path must apply at these magnitudes";
+            ASSERT_EQ(expansion, integer) << "trial " << trial;
+            ASSERT_EQ(both_orders(a, b, r), integer) << "trial " << trial;
+            ++compared;
+        }
+    }
+    EXPECT_GT(nonzero_low, 10000);
+    EXPECT_EQ(compared, 90000);
+}
+
 TEST(ExactDistance, ExactPathsAgreeOnWideExponentRanges)
 {
     std::mt19937_64 rng(7);

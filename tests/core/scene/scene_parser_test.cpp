@@ -368,6 +368,12 @@ TEST(SceneParser, NumbersAndOracleLists)
     EXPECT_EQ(s.cloth.mass, 1000.0);
     EXPECT_TRUE(parse_scene("oracles = [\"none\"]\n", "a.toml").oracles.empty());
     EXPECT_TRUE(parse_scene("oracles = []\n", "a.toml").oracles.empty());
+    // Tiny values are fine where nothing divides by them (a computed cos(pi / 2) axis component).
+    const Scene tiny = parse_scene("[cloth]\naxis_v = [6.123233995736766e-17, -1, 0]\njitter = 1e-20\n"
+                                   "k_bend = 0\n", "a.toml");
+    EXPECT_EQ(tiny.cloth.axis_v.x(), 6.123233995736766e-17);
+    EXPECT_EQ(tiny.cloth.jitter, 1e-20);
+    EXPECT_EQ(tiny.cloth.k_bend, 0.0);
     // a later stop may be as large as the default, which means "never"
     EXPECT_EQ(parse_scene("[[effects]]\ntype = \"twist\"\nstop = 1e300\n", "a.toml").effects[0].stop, 1e300);
 }
@@ -484,7 +490,9 @@ TEST(SceneParserErrors, OutOfRange)
         {"[cloth]\nnx = 4\nshape = \"accordion\"\nfold_layers = 5\n", "5", "cloth.fold_layers", "in [1, 4] (cloth.nx)"},
         {"[cloth]\nshape = \"accordion\"\nfold_gap = -1\n", "-1", "cloth.fold_gap", ">= 0"},
         {"[cloth]\nwidth = 1e308\n", "1e308", "cloth.width", "(implementation limit), got 1e+308"},
-        {"[cloth]\nmass = 1e-300\n", "1e-300", "cloth.mass", "(implementation limit)"},
+        {"[cloth]\nmass = 1e-300\n", "1e-300", "cloth.mass", "expected a number >= 1e-12 (implementation limit)"},
+        {"[time]\ndt = 1e-13\n", "1e-13", "time.dt", "expected a number >= 1e-12 (implementation limit)"},
+        {"[cloth]\nk_bend = 1e-300\n", "1e-300", "cloth.k_bend", "expected 0 or a number >= 1e-12 (implementation"},
         {"[cloth]\norigin = [0, -2e20, 0]\n", "-2e20", "cloth.origin[1]", "(implementation limit)"},
         {"[time]\ndt = 0\n", "0", "time.dt", "expected a number in (0, 1], got 0"},
         {"[time]\ndt = 1.5\n", "1.5", "time.dt", "in (0, 1], got 1.5"},
@@ -607,14 +615,15 @@ TEST(SceneParserErrors, EffectsStructure)
         {"[[effects]]\ntype = \"squeeze\"\n", "[[effects]]", "effects[0].edges", "missing required key"},
         {"[[effects]]\ntype = \"self_collision\"\n[[effects]]\ntype = \"self_collision\"\n", "\"self_collision\"",
          "effects[1].type", "expected at most one self_collision effect, got a second one (the first is effects[0])", 2},
-        {"[[effects]]\ntype = \"gravity\"\n[[effects]]\ntype = \"gravity\"\n", "\"gravity\"", "effects[1].type",
-         "at most one gravity", 2},
     });
-    // Repeatable effects may appear more than once.
-    const Scene s = parse_scene("[[effects]]\ntype = \"sphere\"\nradius = 1\n[[effects]]\ntype = \"sphere\"\n"
-                                "radius = 2\n[[effects]]\ntype = \"wind\"\n[[effects]]\ntype = \"wind\"\n",
+    // Every other type may repeat, in declared order (strain limiting before and after the cull).
+    const Scene s = parse_scene("[[effects]]\ntype = \"strain_limit\"\niterations = 7\n[[effects]]\n"
+                                "type = \"sphere\"\nradius = 1\n[[effects]]\ntype = \"strain_limit\"\n",
                                 "a.toml");
-    EXPECT_EQ(s.effects.size(), 4u);
+    ASSERT_EQ(s.effects.size(), 3u);
+    EXPECT_EQ(s.effects[0].iterations, 7);
+    EXPECT_EQ(s.effects[1].type, "sphere");
+    EXPECT_EQ(s.effects[2].iterations, 50);
 }
 
 TEST(SceneParserErrors, Pins)

@@ -1,0 +1,85 @@
+// `fixdec fuzz`: fuzzed crumpling campaigns (app/fuzz_campaign.hpp).
+#include "app/commands.hpp"
+#include "app/fuzz_campaign.hpp"
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <unistd.h>
+
+namespace fixdec::app {
+
+namespace {
+struct FuzzArgs {
+    std::uint64_t seed = 1;
+    std::uint64_t cases = 100;
+    std::string out;
+    int jobs = 1;
+    double time_budget = 0.0;
+    std::string shard = "0/1";
+    std::vector<std::string> merge;
+    std::string junit;
+    int shrink = 24;
+    std::string fail_on = "penetration,missed_contact,non_finite,internal_error";
+};
+
+int run(const FuzzArgs& a)
+{
+    FuzzSummary s;
+    if (!a.merge.empty()) {
+        std::vector<std::filesystem::path> dirs(a.merge.begin(), a.merge.end());
+        s = merge_fuzz_results(dirs, a.out);
+    } else {
+        FuzzOptions o;
+        o.seed = a.seed;
+        o.cases = a.cases;
+        o.jobs = a.jobs;
+        o.time_budget_s = a.time_budget;
+        o.out_dir = a.out;
+        o.junit = a.junit;
+        o.max_shrink_trials = a.shrink;
+        o.progress = ::isatty(STDERR_FILENO);
+        unsigned long long i = 0, n = 0;
+        char tail = 0;
+        if (std::sscanf(a.shard.c_str(), "%llu/%llu%c", &i, &n, &tail) != 2 || n == 0 || i >= n)
+            throw InputError("--shard: expected i/n with 0 <= i < n, got '" + a.shard + "'");
+        o.shard = i;
+        o.shards = n;
+        s = run_fuzz_campaign(o);
+    }
+    std::printf("fixdec fuzz: %llu cases in %.1f s (%.1f cases/min), %llu failures\n",
+                static_cast<unsigned long long>(s.cases_run), s.wall_s, s.wall_s > 0 ? 60.0 * s.cases_run / s.wall_s : 0.0,
+                static_cast<unsigned long long>(s.failures));
+    bool fail = false;
+    std::stringstream kinds(a.fail_on);
+    std::string k;
+    std::vector<std::string> fail_kinds;
+    while (std::getline(kinds, k, ',')) fail_kinds.push_back(k);
+    for (const auto& [kind, count] : s.failures_by_kind) {
+        std::printf("  %s: %llu\n", kind.c_str(), static_cast<unsigned long long>(count));
+        if (std::find(fail_kinds.begin(), fail_kinds.end(), kind) != fail_kinds.end()) fail = true;
+    }
+    std::printf("  summary: %s/fuzz.json\n", a.out.c_str());
+    return fail ? 1 : 0;
+}
+} // namespace
+
+void register_fuzz(CLI::App& root, CommandAction& action)
+{
+    auto a = std::make_shared<FuzzArgs>();
+    auto* cmd = root.add_subcommand("fuzz", "Fuzzed crumpling campaign: random scenes under the oracles; failing cases are\n"
+                                            "minimised into DIR/failures/case-N/ with a replay script. Exit 1 on failures.");
+    cmd->add_option("--seed", a->seed, "Campaign seed (same seed, same cases on any machine)");
+    cmd->add_option("--cases", a->cases, "Number of cases in the whole campaign")->check(CLI::Range(1ull, 100000000ull));
+    cmd->add_option("--out", a->out, "Output directory")->required();
+    cmd->add_option("--jobs", a->jobs, "Parallel workers")->check(CLI::Range(1, 256));
+    cmd->add_option("--time-budget", a->time_budget, "Stop starting new cases after SEC seconds")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--shard", a->shard, "Run the cases c with c % n == i (i/n), for job arrays");
+    cmd->add_option("--merge", a->merge, "Join the fuzz.json of these shard directories into --out")->expected(1, -1);
+    cmd->add_option("--junit", a->junit, "Write JUnit XML (a testcase per fuzz case)");
+    cmd->add_option("--max-shrink-trials", a->shrink, "Runs allowed for minimising one failure")->check(CLI::Range(0, 10000));
+    cmd->add_option("--fail-on", a->fail_on, "Failure kinds that make the exit code 1 (comma-separated)");
+    cmd->callback([a, &action] { action = [a] { return run(*a); }; });
+}
+
+} // namespace fixdec::app

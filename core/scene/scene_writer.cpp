@@ -1,0 +1,101 @@
+#include "core/scene/scene_writer.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace fixdec {
+
+namespace {
+std::string num(double v)
+{
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    std::string s(b);
+    // A TOML float needs a '.' or an exponent; "1" would still parse (integers are accepted
+    // where floats are expected) but keeping floats floats reads better.
+    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+    return s;
+}
+std::string vec(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
+std::string str(const std::string& s)
+{
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+void write_effect(std::ostringstream& o, const EffectSpec& e)
+{
+    o << "\n[[effects]]\ntype = " << str(e.type) << "\n";
+    const std::string& t = e.type;
+    if (t == "gravity") o << "g = " << vec(e.g) << "\n";
+    if (t == "damping") o << "coefficient = " << num(e.coefficient) << "\n";
+    if (t == "springs" || t == "bending" || t == "strain_limit" || t == "self_collision")
+        o << "iterations = " << e.iterations << "\n";
+    if (t == "strain_limit") o << "method = " << str(e.method) << "\n";
+    if (t == "wind")
+        o << "direction = " << vec(e.direction) << "\nstrength = " << num(e.strength)
+          << "\nturbulence = " << num(e.turbulence) << "\nfrequency = " << num(e.frequency) << "\n";
+    if (t == "sphere" || t == "push") o << "center = " << vec(e.center) << "\nradius = " << num(e.radius) << "\n";
+    if (t == "plane") o << "point = " << vec(e.point) << "\nnormal = " << vec(e.normal) << "\n";
+    if (t == "sphere" || t == "plane" || t == "push") o << "friction = " << num(e.friction) << "\n";
+    if (t == "push") o << "velocity = " << vec(e.velocity) << "\n";
+    if (t == "twist") o << "edge = " << str(e.edge) << "\nrate = " << num(e.rate) << "\n";
+    if (t == "squeeze") {
+        o << "edges = [";
+        for (std::size_t k = 0; k < e.edges.size(); ++k) o << (k ? ", " : "") << str(e.edges[k]);
+        o << "]\nspeed = " << num(e.speed) << "\nmin_gap = " << num(e.min_gap) << "\n";
+    }
+    if (t == "push" || t == "twist" || t == "squeeze")
+        o << "start = " << num(e.start) << "\nstop = " << num(e.stop) << "\n";
+    if (t == "self_collision") {
+        const auto& b = e.broadphase;
+        o << "broadphase = " << str(b.backend) << "\nresponse = " << str(e.response) << "\nk = " << b.k
+          << "\ncentroid_stride = " << b.centroid_stride << "\nradius_mode = " << str(b.radius_mode)
+          << "\nthreads = " << b.threads << "\ndbscan_eps = " << num(b.dbscan_eps)
+          << "\ndbscan_min_points = " << b.dbscan_min_points << "\nrestitution = " << num(e.restitution)
+          << "\nfriction = " << num(e.pcm_friction) << "\n";
+    }
+}
+} // namespace
+
+std::string scene_to_toml(const Scene& s)
+{
+    std::ostringstream o;
+    o << "name = " << str(s.name) << "\n";
+    if (!s.description.empty()) o << "description = " << str(s.description) << "\n";
+    o << "seed = " << s.seed << "\n";
+    o << "oracles = [";
+    if (s.oracles.empty()) o << "\"none\"";
+    for (std::size_t k = 0; k < s.oracles.size(); ++k) o << (k ? ", " : "") << str(s.oracles[k]);
+    o << "]\nexport_meshes = " << (s.export_meshes ? "true" : "false") << "\n";
+    const auto& c = s.cloth;
+    o << "\n[cloth]\nnx = " << c.nx << "\nny = " << c.ny << "\nwidth = " << num(c.width)
+      << "\nheight = " << num(c.height) << "\nmass = " << num(c.mass) << "\norigin = " << vec(c.origin)
+      << "\naxis_u = " << vec(c.axis_u) << "\naxis_v = " << vec(c.axis_v)
+      << "\nk_structural = " << num(c.k_structural) << "\nk_shear = " << num(c.k_shear)
+      << "\nk_bend = " << num(c.k_bend) << "\nthickness = " << num(c.thickness)
+      << "\nstrain_limit = " << num(c.strain_limit) << "\nneighbour_rings = " << c.neighbour_rings
+      << "\njitter = " << num(c.jitter) << "\nshape = " << str(c.shape) << "\n";
+    if (c.shape == "accordion") o << "fold_layers = " << c.fold_layers << "\nfold_gap = " << num(c.fold_gap) << "\n";
+    o << "\n[time]\ndt = " << num(s.time.dt) << "\nsubsteps = " << s.time.substeps << "\nframes = " << s.time.frames
+      << "\n";
+    o << "\n[limits]\nmax_particles = " << s.limits.max_particles << "\nmax_frames = " << s.limits.max_frames
+      << "\nmax_substeps = " << s.limits.max_substeps << "\n";
+    for (const auto& p : s.pins) {
+        o << "\n[[pins]]\nnode = [" << p.i << ", " << p.j << "]\n";
+        if (!p.path.empty()) {
+            o << "path = [";
+            for (std::size_t k = 0; k < p.path.size(); ++k)
+                o << (k ? ", " : "") << "{t = " << num(p.path[k].t) << ", offset = " << vec(p.path[k].offset) << "}";
+            o << "]\n";
+        }
+    }
+    for (const auto& e : s.effects) write_effect(o, e);
+    return o.str();
+}
+
+} // namespace fixdec

@@ -1,0 +1,82 @@
+#include "oracle/continuous/separation_filter.hpp"
+
+#include <array>
+#include <cmath>
+#include <span>
+
+namespace fixdec::oracle {
+namespace {
+
+// Sign of (b - a) . u when certain, else 0. Rounding: each of the 3 subtractions, 3 products and
+// 2 additions adds a relative error of at most 2^-53, so
+// |fl(s) - s| <= 8 * 2^-53 * (1 + small) * sum_k (|a_k| + |b_k|) |u_k| < 1e-15 * that sum; the
+// absolute 1e-290 covers underflow. Overflow yields inf/NaN, which never passes the comparison.
+int certain_sign(const Vec3& a, const Vec3& b, const Vec3& u)
+{
+    const double s = (b.x() - a.x()) * u.x() + (b.y() - a.y()) * u.y() + (b.z() - a.z()) * u.z();
+    const double scale = (std::abs(a.x()) + std::abs(b.x())) * std::abs(u.x()) +
+                         (std::abs(a.y()) + std::abs(b.y())) * std::abs(u.y()) +
+                         (std::abs(a.z()) + std::abs(b.z())) * std::abs(u.z());
+    const double err = 1e-15 * scale + 1e-290;
+    if (s > err) return 1;
+    if (s < -err) return -1;
+    return 0;
+}
+
+// Every point of B is strictly on one side of every point of A along u, at t = 0 and t = 1.
+bool separated_along(std::span<const Vec3> a0, std::span<const Vec3> a1, std::span<const Vec3> b0,
+                     std::span<const Vec3> b1, const Vec3& u)
+{
+    if (!u.allFinite() || u.isZero(0.0)) return false;
+    int side = 0;
+    for (int time = 0; time < 2; ++time) {
+        const auto& A = time == 0 ? a0 : a1;
+        const auto& B = time == 0 ? b0 : b1;
+        for (const auto& a : A)
+            for (const auto& b : B) {
+                const int s = certain_sign(a, b, u);
+                if (s == 0 || (side != 0 && s != side)) return false;
+                side = s;
+            }
+    }
+    return true;
+}
+
+} // namespace
+
+bool certainly_separated_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                     const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                     const Vec3& f1_t1, const Vec3& f2_t1)
+{
+    const std::array<Vec3, 1> p0{v_t0}, p1{v_t1};
+    const std::array<Vec3, 3> t0{f0_t0, f1_t0, f2_t0}, t1{f0_t1, f1_t1, f2_t1};
+    for (const auto* f : {&t0, &t1}) {
+        const Vec3& a = (*f)[0];
+        const Vec3& b = (*f)[1];
+        const Vec3& c = (*f)[2];
+        const Vec3 n = (b - a).cross(c - a);
+        for (const Vec3& u : {n, n.cross(b - a), n.cross(c - b), n.cross(a - c)})
+            if (separated_along(p0, p1, t0, t1, u)) return true;
+    }
+    return separated_along(p0, p1, t0, t1, v_t0 - (f0_t0 + f1_t0 + f2_t0) / 3.0);
+}
+
+bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                   const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                   const Vec3& eb0_t1, const Vec3& eb1_t1)
+{
+    const std::array<Vec3, 2> a0{ea0_t0, ea1_t0}, a1{ea0_t1, ea1_t1};
+    const std::array<Vec3, 2> b0{eb0_t0, eb1_t0}, b1{eb0_t1, eb1_t1};
+    for (int time = 0; time < 2; ++time) {
+        const auto& A = time == 0 ? a0 : a1;
+        const auto& B = time == 0 ? b0 : b1;
+        const Vec3 da = A[1] - A[0], db = B[1] - B[0];
+        const Vec3 m = da.cross(db);
+        for (const Vec3& u : {m, da.cross(m), db.cross(m), da, db,
+                              Vec3((B[0] + B[1] - A[0] - A[1]) / 2.0)})
+            if (separated_along(a0, a1, b0, b1, u)) return true;
+    }
+    return false;
+}
+
+} // namespace fixdec::oracle

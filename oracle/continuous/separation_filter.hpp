@@ -1,0 +1,26 @@
+// A cheap, CERTIFIED floating-point filter in front of the exact continuous checks: it answers
+// "certainly no contact" or "don't know", never wrongly "no contact", so putting it first keeps
+// find_crossings exact (no false negatives, no false positives).
+//
+// Test: a fixed axis u separates two linearly moving point sets over all of [0, 1] if every
+// difference (b_j(t) - a_i(t)) . u has the same strict sign at t = 0 and at t = 1 (each is linear
+// in t, so it keeps that sign in between). Each dot product is accepted only when it exceeds a
+// rigorous bound on its floating-point rounding error; overflow or NaN never certify. The axes
+// are guesses (face normals, in-plane edge normals, edge directions...) that need not be accurate.
+#pragma once
+
+#include "core/types.hpp"
+
+namespace fixdec::oracle {
+
+// True only if the vertex and the face provably never meet on [0, 1].
+bool certainly_separated_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                     const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                     const Vec3& f1_t1, const Vec3& f2_t1);
+
+// True only if the two edges provably never meet on [0, 1].
+bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                   const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                   const Vec3& eb0_t1, const Vec3& eb1_t1);
+
+} // namespace fixdec::oracle

@@ -1,0 +1,53 @@
+// scene_to_toml writes what load_scene reads back to the same scene.
+#include "core/scene/scene.hpp"
+#include "core/scene/scene_writer.hpp"
+#include "support/data_dir.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fixdec {
+namespace {
+
+TEST(SceneWriter, EveryCaseRoundTripsExactly)
+{
+    int cases = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(test::source_dir() / "cases")) {
+        if (entry.path().extension() != ".toml") continue;
+        ++cases;
+        const Scene a = load_scene(entry.path().string());
+        const std::string text = scene_to_toml(a);
+        const Scene b = parse_scene(text, "written.toml");
+        EXPECT_EQ(scene_to_toml(b), text) << entry.path();
+        EXPECT_EQ(b.cloth.thickness, a.cloth.thickness);
+        EXPECT_EQ(b.cloth.origin, a.cloth.origin);
+        ASSERT_EQ(b.effects.size(), a.effects.size());
+        for (std::size_t k = 0; k < a.effects.size(); ++k) EXPECT_EQ(b.effects[k].type, a.effects[k].type);
+        ASSERT_EQ(b.pins.size(), a.pins.size());
+        for (std::size_t k = 0; k < a.pins.size(); ++k) {
+            EXPECT_EQ(b.pins[k].i, a.pins[k].i);
+            EXPECT_EQ(b.pins[k].j, a.pins[k].j);
+        }
+    }
+    EXPECT_GE(cases, 7);
+}
+
+TEST(SceneWriter, AwkwardDoublesRoundTrip)
+{
+    Scene s;
+    s.name = "awkward";
+    s.cloth.width = 0.1 + 0.2;
+    s.cloth.origin = Vec3(1.0 / 3.0, -2e-7, 123456.789);
+    s.time.dt = 1.0 / 240.0;
+    EffectSpec g;
+    g.type = "gravity";
+    g.g = Vec3(0.0, -9.80665, 1e-9);
+    s.effects.push_back(g);
+    const Scene b = parse_scene(scene_to_toml(s), "awkward.toml");
+    EXPECT_EQ(b.cloth.width, s.cloth.width);
+    EXPECT_EQ(b.cloth.origin, s.cloth.origin);
+    EXPECT_EQ(b.time.dt, s.time.dt);
+    EXPECT_EQ(b.effects.at(0).g, g.g);
+}
+
+} // namespace
+} // namespace fixdec

@@ -1,0 +1,34 @@
+#include "oracle/sha256.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fixdec::oracle {
+namespace {
+
+// FIPS 180-4 / NIST example vectors.
+TEST(Sha256, StandardVectors)
+{
+    EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+    EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+              "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+    EXPECT_EQ(sha256_hex(std::string(1000000, 'a')), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST(Sha256, IncrementalEqualsOneShotAcrossBlockBoundaries)
+{
+    std::string s;
+    for (int i = 0; i < 300; ++i) s += static_cast<char>(i * 7);
+    for (std::size_t split : {0u, 1u, 55u, 56u, 63u, 64u, 65u, 200u}) {
+        Sha256 h;
+        h.update(std::string_view(s).substr(0, split));
+        h.update(std::string_view(s).substr(split));
+        const auto d = h.finish();
+        Sha256 one;
+        one.update(s);
+        EXPECT_EQ(d, one.finish()) << split;
+    }
+}
+
+} // namespace
+} // namespace fixdec::oracle
