@@ -1,9 +1,12 @@
 // `fixdec run SCENE --out DIR`: simulate a scene with the oracles judging every frame.
+#include "app/baseline.hpp"
 #include "app/commands.hpp"
+#include "app/junit.hpp"
 #include "app/run_job.hpp"
 #include "core/scene/scene.hpp"
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -25,6 +28,9 @@ struct RunArgs {
     long long max_penetrations = 0;
     long long max_missed = 0;
     bool quiet = false;
+    std::string junit;
+    std::string baseline;
+    double time_tolerance = 0.5;
 };
 
 std::vector<std::string> split_list(const std::string& s)
@@ -70,6 +76,16 @@ int run(const RunArgs& a, const CLI::App& cmd)
     opt.export_meshes = a.export_meshes;
     opt.progress = !a.quiet && ::isatty(STDERR_FILENO);
     opt.invocation = invocation();
+    nlohmann::json baseline;
+    if (!a.baseline.empty()) {
+        std::ifstream in(a.baseline);
+        if (!in) throw InputError(a.baseline + ":0:0: cannot read the baseline summary");
+        try {
+            baseline = nlohmann::json::parse(in);
+        } catch (const nlohmann::json::parse_error& e) {
+            throw InputError(a.baseline + ": not valid JSON: " + e.what());
+        }
+    }
     const RunTotals t = run_scene(scene, opt);
 
     if (!a.quiet) {
@@ -92,12 +108,36 @@ int run(const RunArgs& a, const CLI::App& cmd)
                         static_cast<unsigned long long>(t.oracle_disagreements));
         std::printf("  outputs in %s\n", a.out.c_str());
     }
+    std::vector<std::string> regressions;
+    if (!a.baseline.empty()) {
+        std::ifstream in(std::filesystem::path(a.out) / "summary.json");
+        BaselineTolerance tol;
+        tol.time = a.time_tolerance;
+        regressions = compare_with_baseline(nlohmann::json::parse(in), baseline, tol);
+        for (const auto& r : regressions) std::fprintf(stderr, "fixdec: regression against %s: %s\n", a.baseline.c_str(), r.c_str());
+    }
+    const bool gate_failed = a.gate && (static_cast<long long>(t.penetrations) > a.max_penetrations ||
+                                        static_cast<long long>(t.missed_contacts) > a.max_missed);
+    if (!a.junit.empty()) {
+        JunitCase jc;
+        jc.name = scene.name;
+        jc.classname = "fixdec.run";
+        jc.seconds = t.wall_ms / 1000.0;
+        jc.failed = t.non_finite || gate_failed || !regressions.empty();
+        if (t.non_finite) jc.failure_message = "NaN or Inf in the state";
+        else if (gate_failed)
+            jc.failure_message = std::to_string(t.penetrations) + " penetrations, " + std::to_string(t.missed_contacts) +
+                                 " missed contacts (first at frame " + std::to_string(t.first_violation_frame) + ")";
+        else if (!regressions.empty()) jc.failure_message = "regression: " + regressions.front();
+        jc.failure_text = t.first_discrepancy;
+        write_junit(a.junit, "fixdec-run", {jc});
+    }
     if (t.non_finite) {
         std::fprintf(stderr, "fixdec: internal error: the simulation produced NaN or Inf (see discrepancies.jsonl)\n");
         return 3;
     }
-    if (a.gate && (static_cast<long long>(t.penetrations) > a.max_penetrations ||
-                   static_cast<long long>(t.missed_contacts) > a.max_missed)) {
+    if (!regressions.empty()) return 1;
+    if (gate_failed) {
         std::fprintf(stderr, "fixdec: gate failed: %llu penetrations (max %lld), %llu missed contacts (max %lld)\n",
                      static_cast<unsigned long long>(t.penetrations), a.max_penetrations,
                      static_cast<unsigned long long>(t.missed_contacts), a.max_missed);
@@ -127,6 +167,11 @@ void register_run(CLI::App& root, CommandAction& action)
     cmd->add_option("--max-penetrations", args->max_penetrations, "Gate threshold (default 0)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--max-missed-contacts", args->max_missed, "Gate threshold (default 0)")->check(CLI::NonNegativeNumber);
     cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
+    cmd->add_option("--junit", args->junit, "Write JUnit XML: one testcase for this case, failing with its first discrepancy");
+    cmd->add_option("--baseline", args->baseline,
+                    "Compare with a stored summary.json; exit 1 on a regression (pair_reduction -0.005, counts 2%, time)");
+    cmd->add_option("--time-tolerance", args->time_tolerance, "Allowed relative slow-down against --baseline (default 0.5)")
+        ->check(CLI::NonNegativeNumber);
     cmd->callback([args, cmd, &action] { action = [args, cmd] { return run(*args, *cmd); }; });
 }
 

@@ -101,6 +101,11 @@ TEST(ExactCloserThan, SegmentSegmentAtThresholdBothOrders)
         EXPECT_EQ(segment_segment_closer(p0, p1, q0, q1, r), inside);
         EXPECT_EQ(segment_segment_closer(s0, s1, t0, t1, r), inside);
     }
+    // Exactly r apart (interior closest points, parallel, collinear): not strictly closer.
+    EXPECT_FALSE(segment_segment_closer(Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, -1, r), Vec3(0, 1, r), r));
+    EXPECT_FALSE(segment_segment_closer(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, r, 0), Vec3(2, r, 0), r));
+    EXPECT_FALSE(segment_segment_closer(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1.25, 0, 0), Vec3(3, 0, 0), 0.25));
+    EXPECT_FALSE(point_triangle_closer(Vec3(0.25, 0.25, r), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), r));
 }
 
 TEST(ExactCloserThan, AgreesWithEpeckOnRandomNearThresholdConfigurations)

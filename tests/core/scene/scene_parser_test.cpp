@@ -695,6 +695,32 @@ TEST(SceneParserErrors, TomlSyntaxErrorsCarryLineAndColumn)
     }
 }
 
+// toml++ recurses once per part of a dotted key; a key of 1e5 parts would overflow its stack, so
+// the parser rejects absurdly deep keys first, pointing at the first dot beyond the limit (64).
+TEST(SceneParserErrors, DeepDottedKeysAreRejectedNotCrashed)
+{
+    std::string parts;
+    for (int k = 0; k < 100000; ++k) parts += ".b";
+    const auto dot_column = [](const std::string& doc, int nth) {
+        int seen = 0;
+        for (std::size_t k = 0; k < doc.size(); ++k)
+            if (doc[k] == '.' && ++seen == nth) return std::to_string(k + 1);
+        return std::string("none");
+    };
+    for (const std::string& doc : {"a" + parts + " = 1\n", "[a" + parts + "]\n", "x = {a" + parts + " = 1}\n"}) {
+        const std::string m = error_of(doc, "case.toml");
+        EXPECT_EQ(m.rfind("case.toml:1:" + dot_column(doc, 65) + ": key nested deeper than 64 levels", 0), 0u)
+            << m.substr(0, 200);
+    }
+    // Dots inside strings and comments do not count; ordinary dotted keys are fine.
+    const std::string many(500, '.');
+    const Scene s = parse_scene("# " + many + "\ndescription = \"" + many + "\"\nname = '''x" + many +
+                                    "'''\ncloth.nx = 4\n",
+                                "a.toml");
+    EXPECT_EQ(s.description, many);
+    EXPECT_EQ(s.cloth.nx, 4);
+}
+
 // A literal that overflows a double must not kill a process that traps floating-point
 // exceptions (the debug test run sets FIXDEC_TRAP_FPE=1); the trap state is left as it was.
 TEST(SceneParserErrors, OverflowingLiteralsDoNotTrap)
