@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace fixdec::oracle {
 
@@ -47,42 +48,53 @@ Aabb inflated(const Aabb& box, double r)
 
 namespace {
 
-constexpr std::int64_t max_dim = std::int64_t{1} << 20;
+// Cell keys fit in 32 bits, so an entry is (key << 32 | tagged id) and sorting needs only the
+// key's bits.
+constexpr double max_cells = 4294967295.0;
+constexpr std::uint32_t set_bit = 0x80000000u;
 
 struct Grid {
     std::array<double, 3> origin{0, 0, 0};
-    double inv_cell = 1.0;
-    std::array<std::int64_t, 3> dims{1, 1, 1};
+    double inv_cell = 0.0;
+    std::array<std::uint32_t, 3> dims{1, 1, 1};
 
-    // Monotone non-decreasing in each coordinate: rounded subtraction and multiplication by a
-    // positive constant are monotone, and so are floor and clamping.
-    std::int64_t axis_cell(double x, int k) const
+    // Monotone non-decreasing in x: rounded subtraction, multiplication by a positive constant,
+    // floor and clamping all are. Hence cell(max(a, b)) = max(cell(a), cell(b)), which is what
+    // makes the home-cell rule below exact.
+    std::uint32_t axis_cell(double x, int k) const
     {
         double c = std::floor((x - origin[k]) * inv_cell);
         c = c >= 0.0 ? c : 0.0;  // also maps NaN to 0
         const double top = static_cast<double>(dims[k] - 1);
         c = c <= top ? c : top;
-        return static_cast<std::int64_t>(c);
+        return static_cast<std::uint32_t>(c);
     }
-    std::uint64_t key(std::int64_t i, std::int64_t j, std::int64_t l) const
+    std::uint32_t key(std::uint32_t i, std::uint32_t j, std::uint32_t l) const { return (i * dims[1] + j) * dims[2] + l; }
+};
+
+// The cells a box covers, per axis.
+struct CellRange {
+    std::uint32_t lo[3];
+    std::uint32_t hi[3];
+    std::uint64_t count() const
     {
-        return static_cast<std::uint64_t>((i * dims[1] + j) * dims[2] + l);
-    }
-    std::uint64_t key_of(const std::array<double, 3>& p) const
-    {
-        return key(axis_cell(p[0], 0), axis_cell(p[1], 1), axis_cell(p[2], 2));
-    }
-    std::uint64_t cells_spanned(const Aabb& b) const
-    {
-        std::uint64_t n = 1;
-        for (int k = 0; k < 3; ++k) n *= static_cast<std::uint64_t>(axis_cell(b.hi[k], k) - axis_cell(b.lo[k], k) + 1);
-        return n;
+        return std::uint64_t{hi[0] - lo[0] + 1} * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
     }
 };
 
+CellRange range_of(const Grid& g, const Aabb& b)
+{
+    CellRange r;
+    for (int k = 0; k < 3; ++k) {
+        r.lo[k] = g.axis_cell(b.lo[k], k);
+        r.hi[k] = g.axis_cell(b.hi[k], k);
+    }
+    return r;
+}
+
 // Cell size near the mean box size, grown until the boxes occupy a bounded number of cells in
-// total (a few huge boxes then cost no more than a coarser grid; in the limit one cell holds all
-// boxes, which is brute force).
+// total (a few huge boxes then cost no more than a coarser grid; in the limit one cell holds
+// every box, which is brute force) and the cell count fits a 32-bit key.
 Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets)
 {
     Grid g;
@@ -106,107 +118,134 @@ Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets)
     double extent = 0.0;
     for (int k = 0; k < 3; ++k) extent = std::max(extent, hi[k] - lo[k]);
     g.origin = lo;
+    if (!(extent > 0.0) || !std::isfinite(extent)) return g;  // inv_cell 0: one cell
     double cell = side_sum / static_cast<double>(n);
-    if (!(extent > 0.0) || !std::isfinite(extent)) {
-        g.inv_cell = 0.0;  // every box in cell (0, 0, 0)
-        return g;
-    }
     if (!(cell > 0.0)) cell = extent / std::cbrt(static_cast<double>(n));
-    cell = std::max(cell, extent / static_cast<double>(max_dim - 1));
     const std::uint64_t budget = 8 * n + 1024;
     for (;;) {
-        g.inv_cell = 1.0 / cell;
-        for (int k = 0; k < 3; ++k)
-            g.dims[k] = std::min<std::int64_t>(max_dim, static_cast<std::int64_t>((hi[k] - lo[k]) / cell) + 1);
-        std::uint64_t total = 0;
-        for (const auto* set : sets)
-            for (const Aabb& b : *set) total += g.cells_spanned(b);
-        if (total <= budget || cell >= extent) return g;
+        double total_cells = 1.0;
+        for (int k = 0; k < 3; ++k) total_cells *= std::floor((hi[k] - lo[k]) / cell) + 1.0;
+        if (total_cells <= max_cells) {
+            g.inv_cell = 1.0 / cell;
+            for (int k = 0; k < 3; ++k) g.dims[k] = static_cast<std::uint32_t>(std::floor((hi[k] - lo[k]) / cell) + 1.0);
+            std::uint64_t total = 0;
+            for (const auto* set : sets)
+                for (const Aabb& b : *set) total += range_of(g, b).count();
+            if (total <= budget || cell >= extent) return g;
+        }
         cell *= 2.0;
     }
 }
 
-struct Entry {
-    std::uint64_t key;
-    std::uint32_t set;
-    std::uint32_t id;
-    bool operator<(const Entry& o) const
-    {
-        return key != o.key ? key < o.key : set != o.set ? set < o.set : id < o.id;
-    }
-};
-
-void insert(const Grid& g, const std::vector<Aabb>& boxes, std::uint32_t set, std::vector<Entry>& out)
+void insert(const Grid& g, const std::vector<Aabb>& boxes, std::uint32_t tag, std::vector<std::uint64_t>& entries,
+            std::vector<CellRange>& ranges)
 {
     for (std::uint32_t id = 0; id < boxes.size(); ++id) {
-        const Aabb& b = boxes[id];
-        const std::int64_t i0 = g.axis_cell(b.lo[0], 0), i1 = g.axis_cell(b.hi[0], 0);
-        const std::int64_t j0 = g.axis_cell(b.lo[1], 1), j1 = g.axis_cell(b.hi[1], 1);
-        const std::int64_t l0 = g.axis_cell(b.lo[2], 2), l1 = g.axis_cell(b.hi[2], 2);
-        for (std::int64_t i = i0; i <= i1; ++i)
-            for (std::int64_t j = j0; j <= j1; ++j)
-                for (std::int64_t l = l0; l <= l1; ++l) out.push_back(Entry{g.key(i, j, l), set, id});
+        const CellRange r = range_of(g, boxes[id]);
+        ranges.push_back(r);
+        for (std::uint32_t i = r.lo[0]; i <= r.hi[0]; ++i)
+            for (std::uint32_t j = r.lo[1]; j <= r.hi[1]; ++j)
+                for (std::uint32_t l = r.lo[2]; l <= r.hi[2]; ++l)
+                    entries.push_back((std::uint64_t{g.key(i, j, l)} << 32) | (id | tag));
     }
 }
 
-// The cell that reports a pair: the one holding the lower corner of the boxes' intersection.
-bool is_home_cell(const Grid& g, const Aabb& a, const Aabb& b, std::uint64_t key)
+// Stable LSD radix sort on the key (high 32 bits), 11 bits per pass over the bits in use.
+void sort_by_key(std::vector<std::uint64_t>& v, std::uint32_t max_key)
 {
-    const std::array<double, 3> corner{std::max(a.lo[0], b.lo[0]), std::max(a.lo[1], b.lo[1]),
-                                       std::max(a.lo[2], b.lo[2])};
-    return g.key_of(corner) == key;
+    std::vector<std::uint64_t> tmp(v.size());
+    int bits = 0;
+    while (bits < 32 && (std::uint64_t{max_key} >> bits) != 0) ++bits;
+    for (int shift = 0; shift < bits; shift += 11) {
+        std::uint32_t count[2049] = {0};
+        for (std::uint64_t e : v) ++count[((e >> 32 >> shift) & 2047) + 1];
+        for (int d = 0; d < 2048; ++d) count[d + 1] += count[d];
+        for (std::uint64_t e : v) tmp[count[(e >> 32 >> shift) & 2047]++] = e;
+        v.swap(tmp);
+    }
+}
+
+// A pair is reported only from the cell holding the lower corner of the two boxes'
+// intersection: the component-wise maximum of their lower cells (monotone cells).
+bool is_home(const CellRange& a, const CellRange& b, const std::uint32_t cell[3])
+{
+    return std::max(a.lo[0], b.lo[0]) == cell[0] && std::max(a.lo[1], b.lo[1]) == cell[1] &&
+           std::max(a.lo[2], b.lo[2]) == cell[2];
+}
+
+template <class Emit>
+void for_each_run(const Grid& g, const std::vector<std::uint64_t>& entries, Emit&& emit)
+{
+    for (std::size_t begin = 0; begin < entries.size();) {
+        const std::uint32_t key = static_cast<std::uint32_t>(entries[begin] >> 32);
+        std::size_t end = begin + 1;
+        while (end < entries.size() && static_cast<std::uint32_t>(entries[end] >> 32) == key) ++end;
+        if (end - begin > 1) {
+            const std::uint32_t cell[3] = {key / (g.dims[1] * g.dims[2]), (key / g.dims[2]) % g.dims[1], key % g.dims[2]};
+            emit(begin, end, cell);
+        }
+        begin = end;
+    }
+}
+
+void check_size(std::size_t n)
+{
+    if (n >= set_bit) throw std::length_error("overlapping_pairs: more than 2^31 boxes");
 }
 
 } // namespace
 
 std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& boxes)
 {
+    check_size(boxes.size());
     const Grid g = make_grid({&boxes});
-    std::vector<Entry> entries;
-    entries.reserve(boxes.size() * 2);
-    insert(g, boxes, 0, entries);
-    std::sort(entries.begin(), entries.end());
+    std::vector<std::uint64_t> entries;
+    std::vector<CellRange> ranges;
+    entries.reserve(boxes.size() * 4);
+    ranges.reserve(boxes.size());
+    insert(g, boxes, 0, entries, ranges);
+    sort_by_key(entries, g.key(g.dims[0] - 1, g.dims[1] - 1, g.dims[2] - 1));
     std::vector<IndexPair> pairs;
-    for (std::size_t begin = 0; begin < entries.size();) {
-        std::size_t end = begin + 1;
-        while (end < entries.size() && entries[end].key == entries[begin].key) ++end;
+    for_each_run(g, entries, [&](std::size_t begin, std::size_t end, const std::uint32_t cell[3]) {
         for (std::size_t p = begin; p < end; ++p) {
-            const Aabb& bp = boxes[entries[p].id];
+            const auto ip = static_cast<std::uint32_t>(entries[p]);
+            const Aabb& bp = boxes[ip];
             for (std::size_t q = p + 1; q < end; ++q) {
-                const Aabb& bq = boxes[entries[q].id];
-                if (bp.overlaps(bq) && is_home_cell(g, bp, bq, entries[begin].key))
-                    pairs.emplace_back(entries[p].id, entries[q].id);
+                const auto iq = static_cast<std::uint32_t>(entries[q]);
+                if (bp.overlaps(boxes[iq]) && is_home(ranges[ip], ranges[iq], cell)) pairs.emplace_back(ip, iq);
             }
         }
-        begin = end;
-    }
+    });
     return pairs;
 }
 
 std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& a, const std::vector<Aabb>& b)
 {
+    check_size(a.size());
+    check_size(b.size());
     const Grid g = make_grid({&a, &b});
-    std::vector<Entry> entries;
-    entries.reserve((a.size() + b.size()) * 2);
-    insert(g, a, 0, entries);
-    insert(g, b, 1, entries);
-    std::sort(entries.begin(), entries.end());
+    std::vector<std::uint64_t> entries;
+    std::vector<CellRange> ra, rb;
+    entries.reserve((a.size() + b.size()) * 4);
+    ra.reserve(a.size());
+    rb.reserve(b.size());
+    insert(g, a, 0, entries, ra);
+    insert(g, b, set_bit, entries, rb);
+    sort_by_key(entries, g.key(g.dims[0] - 1, g.dims[1] - 1, g.dims[2] - 1));
     std::vector<IndexPair> pairs;
-    for (std::size_t begin = 0; begin < entries.size();) {
-        std::size_t end = begin + 1;
-        while (end < entries.size() && entries[end].key == entries[begin].key) ++end;
+    for_each_run(g, entries, [&](std::size_t begin, std::size_t end, const std::uint32_t cell[3]) {
+        // Stable sort: the first set's entries come first in each run.
         std::size_t split = begin;
-        while (split < end && entries[split].set == 0) ++split;
+        while (split < end && (static_cast<std::uint32_t>(entries[split]) & set_bit) == 0) ++split;
         for (std::size_t p = begin; p < split; ++p) {
-            const Aabb& bp = a[entries[p].id];
+            const auto ip = static_cast<std::uint32_t>(entries[p]);
+            const Aabb& bp = a[ip];
             for (std::size_t q = split; q < end; ++q) {
-                const Aabb& bq = b[entries[q].id];
-                if (bp.overlaps(bq) && is_home_cell(g, bp, bq, entries[begin].key))
-                    pairs.emplace_back(entries[p].id, entries[q].id);
+                const auto iq = static_cast<std::uint32_t>(entries[q]) & ~set_bit;
+                if (bp.overlaps(b[iq]) && is_home(ra[ip], rb[iq], cell)) pairs.emplace_back(ip, iq);
             }
         }
-        begin = end;
-    }
+    });
     return pairs;
 }
 

@@ -1,6 +1,7 @@
 #include "oracle/ccd_gjk.hpp"
 
 #include "oracle/cross_check_pairs.hpp"
+#include "oracle/fp_traps_suspended.hpp"
 
 #include <ccd/ccd.h>
 
@@ -88,6 +89,7 @@ bool ccd_gjk_intersect(const Vec3 ta[3], const Vec3 tb[3])
 {
     const CcdTriangle a = to_ccd(ta), b = to_ccd(tb);
     const ccd_t ccd = make_ccd();
+    const FpTrapsSuspended ccd_arithmetic;
     return ccdGJKIntersect(&a, &b, &ccd) == 1;
 }
 
@@ -95,6 +97,7 @@ bool ccd_mpr_intersect(const Vec3 ta[3], const Vec3 tb[3])
 {
     const CcdTriangle a = to_ccd(ta), b = to_ccd(tb);
     const ccd_t ccd = make_ccd();
+    const FpTrapsSuspended ccd_arithmetic;
     return ccdMPRIntersect(&a, &b, &ccd) == 1;
 }
 

@@ -79,6 +79,8 @@ double parse_thickness(std::string_view text)
 {
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec == std::errc::result_out_of_range)
+        throw InputError("--thickness: '" + std::string(text) + "' is out of the range of a double");
     if (text.empty() || ec != std::errc{} || ptr != text.data() + text.size())
         throw InputError("--thickness: expected a number, got '" + std::string(text) + "'");
     if (!std::isfinite(value) || value < 0.0)

@@ -2,6 +2,7 @@
 
 #include "oracle/cgal_triangle_triangle.hpp"
 #include "oracle/cross_check_pairs.hpp"
+#include "oracle/fp_traps_suspended.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -59,6 +60,7 @@ std::vector<FclComparison> compare_fcl_with_cgal(const Positions& V, const std::
     std::vector<FclComparison> out;
     if (pairs.empty()) return out;
 
+    const FpTrapsSuspended fcl_arithmetic;
     // FCL's own mesh model holds the geometry the distance queries read.
     fcl::BVHModel<fcl::OBBRSSd> model;
     std::vector<fcl::Vector3d> points(static_cast<std::size_t>(V.cols()));

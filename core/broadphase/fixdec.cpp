@@ -50,6 +50,7 @@
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <string>
 
 namespace fixdec::broadphase_backends {
 
@@ -58,6 +59,8 @@ namespace {
 constexpr float kFar = 1e18f;             // padding coordinate: fails every float test
 constexpr double kWideTile = 0x1p+40;     // R / r above this: the tile's pairs run in double
 constexpr double kRadiusInflation = 1.0 + 0x1p-40;
+constexpr int kMaxK = 16;                 // larger tiles never pay: every pair of two tiles is tested
+constexpr int kMaxTileWidth = 2 * kMaxK + 1;
 
 float to_float(double v)
 {
@@ -66,45 +69,74 @@ float to_float(double v)
     return static_cast<float>(std::clamp(v, -0x1p+100, 0x1p+100));
 }
 
+// An upper bound of a positive v in float: v is raised by 2^-20 before the conversion, which
+// rounds by at most 2^-24 relative.
 float round_up_float(double v)
 {
-    const float f = static_cast<float>(v);
-    return static_cast<double>(f) >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+    return static_cast<float>(v * (1.0 + 0x1p-20));
 }
+
+// Set bits of a 4-lane mask (no popcnt instruction in the x86-64 baseline).
+constexpr std::array<std::uint8_t, 16> kPopcount4 = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 
 struct Tile {
     Vec3 c = Vec3::Zero();       // centre particle's position
     double radius = 0.0;         // sphere radius (absolute), an upper bound of every member distance
     float rn = 0.0f;             // radius / r, rounded up
     std::array<float, 3> lo{}, hi{};  // bounding box of the members' local coordinates (units of r)
+    std::array<double, 3> wlo{}, whi{};  // world box inflated by r / 2 (and the float error)
     std::uint32_t slot = 0;      // first member slot
     std::uint32_t count = 0;
     int i0 = 0, i1 = 0, j0 = 0, j1 = 0;  // inclusive grid ranges
     std::uint32_t shape = 0;     // index into the self-pair lists
     bool wide = false;
     bool big = false;            // radius above k * SL_max: tested against every tile
+    bool self_test = false;      // the tile may touch itself: its non-neighbour pairs are tested
+};
+
+// Axis-aligned box of float local coordinates.
+struct Box {
+    std::array<float, 3> lo, hi;
+    static Box empty() { return Box{{kFar, kFar, kFar}, {-kFar, -kFar, -kFar}}; }
+    void merge(const Box& o)
+    {
+        lo = {std::min(lo[0], o.lo[0]), std::min(lo[1], o.lo[1]), std::min(lo[2], o.lo[2])};
+        hi = {std::max(hi[0], o.hi[0]), std::max(hi[1], o.hi[1]), std::max(hi[2], o.hi[2])};
+    }
+    void add(float x, float y, float z)
+    {
+        lo = {std::min(lo[0], x), std::min(lo[1], y), std::min(lo[2], z)};
+        hi = {std::max(hi[0], x), std::max(hi[1], y), std::max(hi[2], z)};
+    }
+    // Farther apart than `reach` on some axis (empty boxes are apart from everything).
+    bool apart(const Box& o, float reach) const
+    {
+        for (int k = 0; k < 3; ++k)
+            if (o.lo[k] > hi[k] + reach || o.hi[k] < lo[k] - reach) return true;
+        return false;
+    }
 };
 
 // Filtered members of one side of a tile pair, local coordinates relative to the first tile.
 struct Survivors {
     std::vector<float> x, y, z, gi, gj;
-    std::vector<std::uint32_t> id;
+    std::vector<std::uint32_t> slot;
     std::uint32_t n = 0;
 
     void reserve(std::size_t cap)
     {
         for (auto* v : {&x, &y, &z, &gi, &gj})
             if (v->size() < cap) v->resize(cap);
-        if (id.size() < cap) id.resize(cap);
+        if (slot.size() < cap) slot.resize(cap);
     }
-    void push(float px, float py, float pz, float pgi, float pgj, std::uint32_t pid)
+    void push(float px, float py, float pz, float pgi, float pgj, std::uint32_t pslot)
     {
         x[n] = px;
         y[n] = py;
         z[n] = pz;
         gi[n] = pgi;
         gj[n] = pgj;
-        id[n] = pid;
+        slot[n] = pslot;
         ++n;
     }
     // Pads to a multiple of 4 with lanes that fail every distance test.
@@ -113,7 +145,7 @@ struct Survivors {
         for (std::uint32_t k = n; k % 4 != 0; ++k) {
             x[k] = y[k] = z[k] = kFar;
             gi[k] = gj[k] = -kFar;
-            id[k] = 0;
+            slot[k] = 0;
         }
     }
 };
@@ -128,7 +160,8 @@ class FixdecBroadphase final : public Broadphase {
 public:
     explicit FixdecBroadphase(const BroadphaseConfig& config) : m_k(config.k), m_threads(config.threads)
     {
-        if (m_k < 1 || m_k > 100) throw InputError("fixdec: k must be in [1, 100]");
+        if (m_k < 1 || m_k > kMaxK) throw InputError("fixdec: k must be in [1, 16]");
+        static_assert(kMaxK == 16, "update the message above");
         if (config.radius_mode == "tight")
             m_tight = true;
         else if (config.radius_mode == "fixed")
@@ -189,12 +222,23 @@ private:
     }
 
     // Tile rectangles, member slots and the self-pair list of every tile shape.
+    // Tile rectangles, member slots, the members' grid coordinates and ids (all fixed for a
+    // grid, so rebuilt only when the grid or the rings change), and the self-pair lists.
     void layout_tiles(const GridTopology& g)
     {
+        if (g.nx == m_layout_nx && g.ny == m_layout_ny && m_in->neighbour_rings == m_layout_rings) return;
+        m_layout_nx = g.nx;
+        m_layout_ny = g.ny;
+        m_layout_rings = m_in->neighbour_rings;
         const int w = 2 * m_k + 1;
         const int tx = (g.nx + w - 1) / w, ty = (g.ny + w - 1) / w;
         m_slot_stride = static_cast<std::uint32_t>((w * w + 3) / 4 * 4);
-        m_tiles.resize(static_cast<std::size_t>(tx) * ty);
+        m_tiles.assign(static_cast<std::size_t>(tx) * ty, Tile{});
+        const std::size_t slots = m_tiles.size() * m_slot_stride;
+        for (auto* v : {&m_lx, &m_ly, &m_lz, &m_gi, &m_gj}) v->assign(slots, kFar);
+        m_id.assign(slots, 0u);
+        m_pos.assign(slots, Vec3::Zero());
+        m_tile_violations.assign(m_tiles.size(), 0u);
         for (int b = 0; b < ty; ++b)
             for (int a = 0; a < tx; ++a) {
                 Tile& t = m_tiles[static_cast<std::size_t>(b) * tx + a];
@@ -205,12 +249,17 @@ private:
                 t.count = static_cast<std::uint32_t>((t.i1 - t.i0 + 1) * (t.j1 - t.j0 + 1));
                 t.slot = static_cast<std::uint32_t>(static_cast<std::size_t>(b) * tx + a) * m_slot_stride;
                 t.shape = shape_index(t.i1 - t.i0 + 1, t.j1 - t.j0 + 1);
+                std::uint32_t slot = t.slot;
+                for (int j = t.j0; j <= t.j1; ++j)
+                    for (int i = t.i0; i <= t.i1; ++i, ++slot) {
+                        m_gi[slot] = static_cast<float>(i);
+                        m_gj[slot] = static_cast<float>(j);
+                        m_id[slot] = g.index(i, j);
+                    }
+                // Padding slots (up to a multiple of 4) keep far coordinates: they fail every
+                // float test, and their grid coordinates are far from every member's.
+                for (; slot < t.slot + (t.count + 3) / 4 * 4; ++slot) m_gi[slot] = m_gj[slot] = -kFar;
             }
-        const std::size_t slots = m_tiles.size() * m_slot_stride;
-        for (auto* v : {&m_lx, &m_ly, &m_lz, &m_gi, &m_gj})
-            if (v->size() < slots) v->resize(slots);
-        if (m_id.size() < slots) m_id.resize(slots);
-        m_tile_violations.resize(m_tiles.size());
     }
 
     // Member slot pairs (row-major slots) farther apart than the rings, for a width x height tile.
@@ -256,25 +305,41 @@ private:
         const double suspect = m_fixed_radius * m_fixed_radius * (1.0 - 0x1p-40);
         double max_sq = 0.0;
         std::uint32_t violations = 0;
-        std::array<float, 3> lo{kFar, kFar, kFar}, hi{-kFar, -kFar, -kFar};
+        // The tile box, and the boxes of the members that a non-neighbour pair inside the tile
+        // must join: one of them lies in the first width - 1 - rings columns and the other in the
+        // last ones (|di| > rings), or likewise for rows.
+        const int rings = m_in->neighbour_rings;
+        const int width = t.i1 - t.i0 + 1, height = t.j1 - t.j0 + 1;
+        // Trivially constructed: only the first width / height boxes are set and used.
+        std::array<Box, kMaxTileWidth> column_box, row_box;
+        for (int i = 0; i < width; ++i) column_box[i] = Box::empty();
+        for (int j = 0; j < height; ++j) row_box[j] = Box::empty();
         std::uint32_t slot = t.slot;
-        for (int j = t.j0; j <= t.j1; ++j)
-            for (int i = t.i0; i <= t.i1; ++i, ++slot) {
-                const std::uint32_t p = g.index(i, j);
-                const Vec3 d = x.col(p) - t.c;
+        for (int j = 0; j < height; ++j)
+            for (int i = 0; i < width; ++i, ++slot) {
+                const Vec3 xp = x.col(m_id[slot]);
+                const Vec3 d = xp - t.c;
                 const double sq = d.squaredNorm();
                 max_sq = std::max(max_sq, sq);
-                if (sq >= suspect && compare_distance(x.col(p), t.c, m_fixed_radius) > 0) ++violations;
+                if (sq >= suspect && compare_distance(xp, t.c, m_fixed_radius) > 0) ++violations;
                 const float lx = to_float(d.x() * m_inv_r), ly = to_float(d.y() * m_inv_r), lz = to_float(d.z() * m_inv_r);
                 m_lx[slot] = lx;
                 m_ly[slot] = ly;
                 m_lz[slot] = lz;
-                m_gi[slot] = static_cast<float>(i);
-                m_gj[slot] = static_cast<float>(j);
-                m_id[slot] = p;
-                lo = {std::min(lo[0], lx), std::min(lo[1], ly), std::min(lo[2], lz)};
-                hi = {std::max(hi[0], lx), std::max(hi[1], ly), std::max(hi[2], lz)};
+                m_pos[slot] = xp;
+                column_box[i].add(lx, ly, lz);
+                row_box[j].add(lx, ly, lz);
             }
+        Box box = Box::empty(), left = Box::empty(), right = Box::empty(), top = Box::empty(), bottom = Box::empty();
+        for (int i = 0; i < width; ++i) {
+            box.merge(column_box[i]);
+            if (i <= width - 2 - rings) left.merge(column_box[i]);
+            if (i >= rings + 1) right.merge(column_box[i]);
+        }
+        for (int j = 0; j < height; ++j) {
+            if (j <= height - 2 - rings) top.merge(row_box[j]);
+            if (j >= rings + 1) bottom.merge(row_box[j]);
+        }
         // sqrt(fl(|d|^2)) underestimates |d| by at most a few ulps; 2^-40 covers it.
         const double measured = std::sqrt(max_sq) * kRadiusInflation;
         const double fixed = m_fixed_radius * kRadiusInflation;
@@ -286,8 +351,18 @@ private:
         const double rn = t.radius * m_inv_r * (1.0 + 0x1p-20);
         t.wide = !(rn <= kWideTile);
         t.rn = t.wide ? 0.0f : round_up_float(rn);
-        t.lo = lo;
-        t.hi = hi;
+        t.lo = box.lo;
+        t.hi = box.hi;
+        // Two members closer than r lie in boxes that overlap once each is inflated by r / 2; the
+        // float coordinates err by < 2^-23 (rn + 1) units of r and the sums by an ulp of |c|.
+        const double margin = m_r * (0.5 + (t.rn + 1.0) * 0x1p-20);
+        for (int k = 0; k < 3; ++k) {
+            const double slack = margin + std::fabs(t.c[k]) * 0x1p-50;
+            t.wlo[k] = t.wide ? -std::numeric_limits<double>::max() : t.c[k] + box.lo[k] * m_r - slack;
+            t.whi[k] = t.wide ? std::numeric_limits<double>::max() : t.c[k] + box.hi[k] * m_r + slack;
+        }
+        const float reach = 1.0f + static_cast<float>((2.0 * t.rn + 1.0) * 0x1p-16);
+        t.self_test = t.wide || !left.apart(right, reach) || !top.apart(bottom, reach);
         m_tile_violations[index] = violations;
     }
 
@@ -311,6 +386,8 @@ private:
         auto overlap = [&](std::uint32_t a, std::uint32_t b) {
             const Tile& ta = m_tiles[a];
             const Tile& tb = m_tiles[b];
+            for (int k = 0; k < 3; ++k)
+                if (ta.wlo[k] > tb.whi[k] || tb.wlo[k] > ta.whi[k]) return;
             const double reach = (ta.radius + tb.radius + m_r) * (1.0 + 0x1p-30);
             if ((ta.c - tb.c).squaredNorm() >= reach * reach) return;
             m_pairs.push_back({std::min(a, b), std::max(a, b)});
@@ -334,7 +411,7 @@ private:
             for (std::size_t h = g + 1; h < m_big.size(); ++h) overlap(m_big[g], m_big[h]);
         }
         for (std::uint32_t t = 0; t < count; ++t)
-            if (!m_shapes[m_tiles[t].shape].pairs.empty()) m_pairs.push_back({t, t});
+            if (m_tiles[t].self_test && !m_shapes[m_tiles[t].shape].pairs.empty()) m_pairs.push_back({t, t});
     }
 
     void process_pairs()
@@ -388,10 +465,10 @@ private:
         return std::max(di, dj) <= m_in->neighbour_rings;
     }
 
-    void exact_test(ThreadState& s, std::uint32_t p, std::uint32_t q)
+    // Exact narrow test of two member slots.
+    void exact_test(ThreadState& s, std::uint32_t sp, std::uint32_t sq)
     {
-        const Positions& x = *m_in->x;
-        if (closer_than(x.col(p), x.col(q), m_r)) s.contacts.push_back(make_pair_canonical(p, q));
+        if (closer_than(m_pos[sp], m_pos[sq], m_r)) s.contacts.push_back(make_pair_canonical(m_id[sp], m_id[sq]));
     }
 
     // Tiles whose float coordinates would be too coarse: every member pair in double.
@@ -400,10 +477,10 @@ private:
         const GridTopology& g = m_in->grid;
         for (std::uint32_t u = 0; u < a.count; ++u)
             for (std::uint32_t v = same ? u + 1 : 0; v < b.count; ++v) {
-                const std::uint32_t p = m_id[a.slot + u], q = m_id[b.slot + v];
-                if (g.are_neighbours(p, q, m_in->neighbour_rings)) continue;
+                const std::uint32_t sp = a.slot + u, sq = b.slot + v;
+                if (g.are_neighbours(m_id[sp], m_id[sq], m_in->neighbour_rings)) continue;
                 ++s.candidates;
-                exact_test(s, p, q);
+                exact_test(s, sp, sq);
             }
     }
 
@@ -416,7 +493,7 @@ private:
         for (const auto& [u, v] : pairs) {
             const std::uint32_t su = t.slot + u, sv = t.slot + v;
             const float dx = m_lx[su] - m_lx[sv], dy = m_ly[su] - m_ly[sv], dz = m_lz[su] - m_lz[sv];
-            if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, m_id[su], m_id[sv]);
+            if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, su, sv);
         }
     }
 
@@ -428,11 +505,6 @@ private:
         const float delta = static_cast<float>(big_s * 0x1p-16);
         const float reach = 1.0f + delta;
 
-        // Boxes (inflated by r) must overlap on every axis.
-        const std::array<float, 3> o{ox, oy, oz};
-        for (int k = 0; k < 3; ++k)
-            if (b.lo[k] + o[k] > a.hi[k] + reach || b.hi[k] + o[k] < a.lo[k] - reach) return;
-
         // b's members against a's sphere and box; a's members against b's.
         const float ra = round_up_float((a.rn + 1.0 + delta) * (a.rn + 1.0 + delta));
         const float rb = round_up_float((b.rn + 1.0 + delta) * (b.rn + 1.0 + delta));
@@ -440,25 +512,15 @@ private:
         const std::array<float, 3> ahi{a.hi[0] + reach, a.hi[1] + reach, a.hi[2] + reach};
         const std::array<float, 3> blo{b.lo[0] + ox - reach, b.lo[1] + oy - reach, b.lo[2] + oz - reach};
         const std::array<float, 3> bhi{b.hi[0] + ox + reach, b.hi[1] + oy + reach, b.hi[2] + oz + reach};
-        Survivors& fb = s.fb;
-        fb.n = 0;
-        for (std::uint32_t k = b.slot; k < b.slot + b.count; ++k) {
-            const float vx = m_lx[k] + ox, vy = m_ly[k] + oy, vz = m_lz[k] + oz;
-            if (vx < alo[0] || vx > ahi[0] || vy < alo[1] || vy > ahi[1] || vz < alo[2] || vz > ahi[2]) continue;
-            if (vx * vx + vy * vy + vz * vz >= ra) continue;
-            fb.push(vx, vy, vz, m_gi[k], m_gj[k], m_id[k]);
-        }
-        if (fb.n == 0) return;
+        filter(s.fb, b, ox, oy, oz, alo, ahi, 0.0f, 0.0f, 0.0f, ra);
+        if (s.fb.n == 0) return;
+        filter(s.fa, a, 0.0f, 0.0f, 0.0f, blo, bhi, ox, oy, oz, rb);
+        if (s.fa.n == 0) return;
         Survivors& fa = s.fa;
-        fa.n = 0;
-        for (std::uint32_t k = a.slot; k < a.slot + a.count; ++k) {
-            const float wx = m_lx[k], wy = m_ly[k], wz = m_lz[k];
-            if (wx < blo[0] || wx > bhi[0] || wy < blo[1] || wy > bhi[1] || wz < blo[2] || wz > bhi[2]) continue;
-            const float ex = wx - ox, ey = wy - oy, ez = wz - oz;
-            if (ex * ex + ey * ey + ez * ez >= rb) continue;
-            fa.push(wx, wy, wz, m_gi[k], m_gj[k], m_id[k]);
-        }
-        if (fa.n == 0) return;
+        Survivors& fb = s.fb;
+        // The exact tests of the hits read positions and ids of these slots: fetch them while the
+        // float tests run.
+        prefetch_exact_data(fb);
 
         const float limit = round_up_float((1.0 + delta) * (1.0 + delta));
         const bool neighbours = may_hold_neighbours(a, b);
@@ -467,6 +529,62 @@ private:
         Survivors& inner = fa.n <= fb.n ? fb : fa;
         inner.pad();
         pair_tests(s, outer, inner, limit, neighbours);
+    }
+
+    void prefetch_exact_data(const Survivors& f) const
+    {
+#if defined(__SSE2__)
+        for (std::uint32_t k = 0; k < f.n; ++k) {
+            _mm_prefetch(reinterpret_cast<const char*>(&m_pos[f.slot[k]]), _MM_HINT_T0);
+            _mm_prefetch(reinterpret_cast<const char*>(&m_id[f.slot[k]]), _MM_HINT_T0);
+        }
+#else
+        (void)f;
+#endif
+    }
+
+    // Members of tile t, shifted by (sx, sy, sz) into the pair's frame, that lie inside the box
+    // [lo, hi] and closer than sqrt(radius_sq) to (cx, cy, cz): the survivors, in that frame.
+    void filter(Survivors& out, const Tile& t, float sx, float sy, float sz, const std::array<float, 3>& lo,
+                const std::array<float, 3>& hi, float cx, float cy, float cz, float radius_sq) const
+    {
+        out.n = 0;
+        const std::uint32_t end = t.slot + (t.count + 3) / 4 * 4;  // padding slots always fail
+#if defined(__SSE2__)
+        const __m128 vsx = _mm_set1_ps(sx), vsy = _mm_set1_ps(sy), vsz = _mm_set1_ps(sz);
+        const __m128 vcx = _mm_set1_ps(cx), vcy = _mm_set1_ps(cy), vcz = _mm_set1_ps(cz);
+        const __m128 lox = _mm_set1_ps(lo[0]), loy = _mm_set1_ps(lo[1]), loz = _mm_set1_ps(lo[2]);
+        const __m128 hix = _mm_set1_ps(hi[0]), hiy = _mm_set1_ps(hi[1]), hiz = _mm_set1_ps(hi[2]);
+        const __m128 vr = _mm_set1_ps(radius_sq);
+        for (std::uint32_t k = t.slot; k < end; k += 4) {
+            const __m128 x = _mm_add_ps(_mm_loadu_ps(&m_lx[k]), vsx);
+            const __m128 y = _mm_add_ps(_mm_loadu_ps(&m_ly[k]), vsy);
+            const __m128 z = _mm_add_ps(_mm_loadu_ps(&m_lz[k]), vsz);
+            __m128 in = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(x, lox), _mm_cmple_ps(x, hix)),
+                                   _mm_and_ps(_mm_cmpge_ps(y, loy), _mm_cmple_ps(y, hiy)));
+            in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(z, loz), _mm_cmple_ps(z, hiz)));
+            const __m128 ex = _mm_sub_ps(x, vcx), ey = _mm_sub_ps(y, vcy), ez = _mm_sub_ps(z, vcz);
+            const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ex, ex), _mm_mul_ps(ey, ey)), _mm_mul_ps(ez, ez));
+            unsigned mask = static_cast<unsigned>(_mm_movemask_ps(_mm_and_ps(in, _mm_cmplt_ps(d2, vr))));
+            if (mask == 0) continue;
+            alignas(16) float xs[4], ys[4], zs[4];
+            _mm_store_ps(xs, x);
+            _mm_store_ps(ys, y);
+            _mm_store_ps(zs, z);
+            while (mask != 0) {
+                const unsigned lane = static_cast<unsigned>(std::countr_zero(mask));
+                mask &= mask - 1;
+                out.push(xs[lane], ys[lane], zs[lane], m_gi[k + lane], m_gj[k + lane], k + lane);
+            }
+        }
+#else
+        for (std::uint32_t k = t.slot; k < end; ++k) {
+            const float x = m_lx[k] + sx, y = m_ly[k] + sy, z = m_lz[k] + sz;
+            if (!(x >= lo[0] && x <= hi[0] && y >= lo[1] && y <= hi[1] && z >= lo[2] && z <= hi[2])) continue;
+            const float ex = x - cx, ey = y - cy, ez = z - cz;
+            if (ex * ex + ey * ey + ez * ez < radius_sq) out.push(x, y, z, m_gi[k], m_gj[k], k);
+        }
+#endif
     }
 
     void pair_tests(ThreadState& s, const Survivors& outer, const Survivors& inner, float limit, bool neighbours)
@@ -491,14 +609,14 @@ private:
                     const __m128 adj = _mm_and_ps(_mm_sub_ps(pgj, _mm_loadu_ps(&inner.gj[v])), abs_mask);
                     const __m128 apart = _mm_or_ps(_mm_cmpgt_ps(adi, vrings), _mm_cmpgt_ps(adj, vrings));
                     const unsigned valid = inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u;
-                    s.candidates += static_cast<unsigned>(std::popcount(static_cast<unsigned>(_mm_movemask_ps(apart)) & valid));
+                    s.candidates += kPopcount4[static_cast<unsigned>(_mm_movemask_ps(apart)) & valid];
                     hit = _mm_and_ps(hit, apart);
                 }
                 unsigned mask = static_cast<unsigned>(_mm_movemask_ps(hit));
                 while (mask != 0) {
                     const unsigned lane = static_cast<unsigned>(std::countr_zero(mask));
                     mask &= mask - 1;
-                    exact_test(s, outer.id[u], inner.id[v + lane]);
+                    exact_test(s, outer.slot[u], inner.slot[v + lane]);
                 }
             }
         }
@@ -511,18 +629,19 @@ private:
                     ++s.candidates;
                 }
                 const float dx = outer.x[u] - inner.x[v], dy = outer.y[u] - inner.y[v], dz = outer.z[u] - inner.z[v];
-                if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, outer.id[u], inner.id[v]);
+                if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, outer.slot[u], inner.slot[v]);
             }
 #endif
     }
 
     struct Shape {
         int width, height, rings;
-        std::vector<std::array<std::uint16_t, 2>> pairs;
+        std::vector<std::array<std::uint16_t, 2>> pairs;  // member indices < (2 kMaxK + 1)^2
     };
 
     int m_k;
     int m_threads;
+    int m_layout_nx = -1, m_layout_ny = -1, m_layout_rings = -1;
     bool m_tight = true;
     std::unique_ptr<tbb::task_arena> m_arena;
 
@@ -535,6 +654,7 @@ private:
     std::uint32_t m_slot_stride = 0;
     std::vector<float> m_lx, m_ly, m_lz, m_gi, m_gj;
     std::vector<std::uint32_t> m_id;
+    std::vector<Vec3> m_pos;  // positions in slot order: the exact tests read them from cache
     std::vector<std::uint32_t> m_tile_violations;
     std::vector<char> m_border;
     std::vector<std::uint32_t> m_normal, m_big;

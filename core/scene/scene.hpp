@@ -1,5 +1,5 @@
-// A scene as read from a TOML file (core/scene/scene_parser.hpp). Every field has the default
-// documented in README.md "Scene format"; the parser validates every key and range.
+// A scene as read from a TOML file (core/scene/scene_parser.cpp). Every field has the default
+// documented in core/scene/FORMAT.md; the parser validates every key and range.
 #pragma once
 
 #include "core/broadphase/broadphase.hpp"

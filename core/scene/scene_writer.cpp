@@ -19,12 +19,21 @@ std::string num(double v)
 std::string vec(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
 std::string str(const std::string& s)
 {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
+    std::string out(1, '"');
+    for (unsigned char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += static_cast<char>(c);
+        } else if (c < 0x20 || c == 0x7f) {
+            char b[8];
+            std::snprintf(b, sizeof b, "\\u%04x", c);  // control characters: TOML unicode escape
+            out += b;
+        } else {
+            out += static_cast<char>(c);
+        }
     }
-    return out + "\"";
+    out += '"';
+    return out;
 }
 
 void write_effect(std::ostringstream& o, const EffectSpec& e)

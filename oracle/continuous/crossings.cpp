@@ -1,6 +1,7 @@
 #include "oracle/continuous/crossings.hpp"
 
 #include "oracle/continuous/edge_edge_ccd.hpp"
+#include "oracle/continuous/rational_point.hpp"
 #include "oracle/continuous/separation_filter.hpp"
 #include "oracle/continuous/vertex_face_ccd.hpp"
 
@@ -108,13 +109,22 @@ void for_each_run(std::vector<Entry>& entries, Emit&& emit)
     }
 }
 
+constexpr double kMaxCoordinate = 1e150;
+
 void check_input(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F)
 {
     if (x_t0.cols() != x_t1.cols())
         throw InputError("find_crossings: the two frames have " + std::to_string(x_t0.cols()) +
                          " and " + std::to_string(x_t1.cols()) + " vertices");
-    if (!x_t0.allFinite() || !x_t1.allFinite())
-        throw InputError("find_crossings: non-finite vertex position");
+    for (const Positions* x : {&x_t0, &x_t1})
+        for (Eigen::Index v = 0; v < x->cols(); ++v) {
+            const Vec3 p = x->col(v);
+            if (!all_finite(p)) throw InputError("find_crossings: non-finite position of vertex " + std::to_string(v));
+            // The grid arithmetic (differences, extents) must not overflow.
+            if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinate))
+                throw InputError("find_crossings: vertex " + std::to_string(v) +
+                                 " lies beyond 1e150 from the origin");
+        }
     for (std::size_t f = 0; f < F.size(); ++f)
         for (auto v : F[f])
             if (v >= std::uint64_t(x_t0.cols()))

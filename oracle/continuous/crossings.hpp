@@ -26,8 +26,9 @@ struct Crossing {
     double t = 0.0;                   // approximate time in [0,1] of first contact
 };
 
-// x_t0 and x_t1 must have the same number of columns and every triangle must index into them
-// (InputError otherwise). Results are sorted by (kind, ids); each mesh edge is considered once,
+// x_t0 and x_t1 must have the same number of columns, finite coordinates of magnitude at most
+// 1e150, and every triangle must index into them (InputError otherwise). A triangle that
+// repeats a vertex is tested as the degenerate triangle it is; its (i, i) "edge" is skipped. Results are sorted by (kind, ids); each mesh edge is considered once,
 // each unordered edge pair once (ids[0] < ids[1], ids[2] < ids[3], (ids[0],ids[1]) <
 // (ids[2],ids[3])).
 std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t1,

@@ -5,9 +5,14 @@
 
 namespace fixdec::oracle {
 
+bool all_finite(const Vec3& x)
+{
+    return std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z());
+}
+
 RationalPoint to_rational(const Vec3& x)
 {
-    if (!x.allFinite()) {
+    if (!all_finite(x)) {
         std::ostringstream msg;
         msg.precision(17);
         msg << "non-finite coordinate (" << x.x() << ", " << x.y() << ", " << x.z()

@@ -1,5 +1,7 @@
 #include "oracle/continuous/separation_filter.hpp"
 
+#include "oracle/continuous/rational_point.hpp"
+
 #include <array>
 #include <cmath>
 #include <span>
@@ -10,7 +12,7 @@ namespace {
 // Sign of (b - a) . u when certain, else 0. Rounding: each of the 3 subtractions, 3 products and
 // 2 additions adds a relative error of at most 2^-53, so
 // |fl(s) - s| <= 8 * 2^-53 * (1 + small) * sum_k (|a_k| + |b_k|) |u_k| < 1e-15 * that sum; the
-// absolute 1e-290 covers underflow. Overflow yields inf/NaN, which never passes the comparison.
+// absolute 1e-290 covers underflow. Overflow cannot happen (see in_range).
 int certain_sign(const Vec3& a, const Vec3& b, const Vec3& u)
 {
     const double s = (b.x() - a.x()) * u.x() + (b.y() - a.y()) * u.y() + (b.z() - a.z()) * u.z();
@@ -23,11 +25,21 @@ int certain_sign(const Vec3& a, const Vec3& b, const Vec3& u)
     return 0;
 }
 
+// The filter only runs on coordinates of magnitude <= 1e75: its axes are cubic in the
+// coordinates and the dot products quartic, so nothing can overflow (no FE_OVERFLOW either).
+bool in_range(std::span<const Vec3> points)
+{
+    for (const auto& p : points)
+        for (int k = 0; k < 3; ++k)
+            if (!(std::abs(p[k]) <= 1e75)) return false;  // NaN fails too
+    return true;
+}
+
 // Every point of B is strictly on one side of every point of A along u, at t = 0 and t = 1.
 bool separated_along(std::span<const Vec3> a0, std::span<const Vec3> a1, std::span<const Vec3> b0,
                      std::span<const Vec3> b1, const Vec3& u)
 {
-    if (!u.allFinite() || u.isZero(0.0)) return false;
+    if (u.isZero(0.0)) return false;
     int side = 0;
     for (int time = 0; time < 2; ++time) {
         const auto& A = time == 0 ? a0 : a1;
@@ -50,6 +62,7 @@ bool certainly_separated_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const 
 {
     const std::array<Vec3, 1> p0{v_t0}, p1{v_t1};
     const std::array<Vec3, 3> t0{f0_t0, f1_t0, f2_t0}, t1{f0_t1, f1_t1, f2_t1};
+    if (!in_range(p0) || !in_range(p1) || !in_range(t0) || !in_range(t1)) return false;
     for (const auto* f : {&t0, &t1}) {
         const Vec3& a = (*f)[0];
         const Vec3& b = (*f)[1];
@@ -67,6 +80,7 @@ bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const
 {
     const std::array<Vec3, 2> a0{ea0_t0, ea1_t0}, a1{ea0_t1, ea1_t1};
     const std::array<Vec3, 2> b0{eb0_t0, eb1_t0}, b1{eb0_t1, eb1_t1};
+    if (!in_range(a0) || !in_range(a1) || !in_range(b0) || !in_range(b1)) return false;
     for (int time = 0; time < 2; ++time) {
         const auto& A = time == 0 ? a0 : a1;
         const auto& B = time == 0 ? b0 : b1;

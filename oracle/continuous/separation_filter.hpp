@@ -5,7 +5,8 @@
 // Test: a fixed axis u separates two linearly moving point sets over all of [0, 1] if every
 // difference (b_j(t) - a_i(t)) . u has the same strict sign at t = 0 and at t = 1 (each is linear
 // in t, so it keeps that sign in between). Each dot product is accepted only when it exceeds a
-// rigorous bound on its floating-point rounding error; overflow or NaN never certify. The axes
+// rigorous bound on its floating-point rounding error. Coordinates beyond 1e75 in magnitude
+// (or non-finite) are never certified, so the arithmetic cannot overflow. The axes
 // are guesses (face normals, in-plane edge normals, edge directions...) that need not be accurate.
 #pragma once
 

@@ -1,5 +1,7 @@
 #include "oracle/mesh_io/text_scanner.hpp"
 
+#include "oracle/fp_traps_suspended.hpp"
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -73,10 +75,13 @@ double parse_finite_double(const std::string& name, const Token& token)
         fail_at(name, token.line, token.col, "expected a number, found '" + std::string(token.text) + "'");
     if (ec == std::errc::result_out_of_range) {
         // Out of range is either an overflow (rejected) or an underflow to a tiny value, which
-        // strtod rounds to the nearest representable number (kept).
+        // strtod rounds to the nearest representable number (kept). strtod signals the overflow
+        // or underflow through the floating-point flags, which must not trap here.
         const std::string copy(s);
-        errno = 0;
-        value = std::strtod(copy.c_str(), nullptr);
+        {
+            const FpTrapsSuspended no_traps;
+            value = std::strtod(copy.c_str(), nullptr);
+        }
         if (!std::isfinite(value))
             fail_at(name, token.line, token.col, "number '" + copy + "' overflows a double");
     }

@@ -17,10 +17,19 @@ using test::run_process;
 
 std::string bin() { return test::fixdec_binary().string(); }
 
+// ",GT\n" (built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string).
+std::string gt_column(int gt)
+{
+    std::string g(",");
+    g += std::to_string(gt);
+    g += '\n';
+    return g;
+}
+
 // Triangle (0,0,0), (1,0,0), (0,1,0), static; the vertex moves from (x,y,1) to (x,y,-1).
 std::string vertex_face_query(const std::string& xy, int gt)
 {
-    const std::string g = "," + std::to_string(gt) + "\n";
+    const std::string g = gt_column(gt);
     const std::string face = "0,1,0,1,0,1" + g + "1,1,0,1,0,1" + g + "0,1,1,1,0,1" + g;
     return xy + ",1,1" + g + face + xy + ",-1,1" + g + face;
 }
@@ -30,7 +39,7 @@ const std::string kBeside = "2,1,2,1";  // (2, 2): misses it
 // Edge a on the x axis from -1 to 1, static; edge b crosses it at t = 1/2.
 std::string crossing_edges(int gt)
 {
-    const std::string g = "," + std::to_string(gt) + "\n";
+    const std::string g = gt_column(gt);
     const std::string a = "-1,1,0,1,0,1" + g + "1,1,0,1,0,1" + g;
     return a + "0,1,-1,1,1,1" + g + "0,1,1,1,1,1" + g + a + "0,1,-1,1,-1,1" + g + "0,1,1,1,-1,1" + g;
 }
@@ -105,7 +114,7 @@ TEST(QueriesCommand, BadInputExits2)
     auto r = run_process(bin() + " queries " + tmp.path.string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("no query files"), std::string::npos) << r.output;
-    // Malformed: a zero denominator on line 3, column 3.
+    // Malformed: a zero denominator (y_den) on line 3, column 7.
     std::filesystem::create_directories(tmp.path / "s" / "vertex-face");
     std::string text = vertex_face_query(kCentre, 1);
     const auto line3 = text.find('\n', text.find('\n') + 1) + 1;
@@ -114,7 +123,7 @@ TEST(QueriesCommand, BadInputExits2)
     test::write_text(bad, text);
     r = run_process(bin() + " queries " + tmp.path.string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find(bad.string() + ":3:3: zero denominator"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(bad.string() + ":3:7: zero denominator"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("total:"), std::string::npos) << "no partial report on bad input";
     EXPECT_EQ(run_process(bin() + " queries " + tmp.path.string() + " --kind other").exit_code, 2);
 }

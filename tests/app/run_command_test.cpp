@@ -31,8 +31,8 @@ TEST(RunCommand, DefaultCaseWritesSummaryAndFrames)
     EXPECT_EQ(summary["missed_contacts"], 0);
     std::vector<std::string> names;
     for (const auto& e : summary["effects"]) names.push_back(e["name"]);
-    const std::vector<std::string> expected{"pins",    "gravity", "damping",        "wind",
-                                            "springs", "bending", "self_collision", "strain_limit"};
+    const std::vector<std::string> expected{"pins",    "gravity",      "damping",        "wind",          "springs",
+                                            "bending", "strain_limit", "self_collision", "strain_limit_2"};
     EXPECT_EQ(names, expected);
 
     const std::string csv = test::read_text(dir.path / "frames.csv");

@@ -54,6 +54,8 @@ TEST(CertifyData, IntersectingMeshAndCrossChecks)
     EXPECT_EQ(c["verdict"], "violations");
     const auto& f = c["frames"][0];
     EXPECT_EQ(f["intersecting_pairs"], 96);  // DERIVED regression baseline (README)
+    // The file's SHA-256 as computed independently by coreutils' sha256sum.
+    EXPECT_EQ(f["sha256"], "8962324347da65e9f0b529786cbf096d3ab4a48212ac66b6fb50c60cd26ed976");
     EXPECT_EQ(f["pairs"].size(), 96u);
     const auto& b = f["by_adjacency"];
     EXPECT_EQ(b["disjoint"].get<int>() + b["shared_vertex"].get<int>() + b["shared_edge"].get<int>(), 96);

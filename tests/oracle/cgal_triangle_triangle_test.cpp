@@ -91,6 +91,8 @@ TEST(CgalTriangleTriangle, DisjointPairsTouchingCounts)
     Positions V = cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 0}, {0.2, 0.2, 1}, {1, 1, 1}});
     // Vertex 3 lies on the first triangle: touching is intersecting.
     EXPECT_TRUE(intersect_all_orders(V, {0, 1, 2}, {3, 4, 5}));
+    EXPECT_TRUE(triangles_touch_exact(V.col(0), V.col(1), V.col(2), V.col(3), V.col(4), V.col(5)));
+    EXPECT_TRUE(triangles_touch_exact(V.col(3), V.col(4), V.col(5), V.col(0), V.col(1), V.col(2)));
     V.col(3) = Vec3(0.2, 0.2, 1e-300);
     EXPECT_FALSE(intersect_all_orders(V, {0, 1, 2}, {3, 4, 5}));
     V.col(3) = Vec3(0.2, 0.2, -1e-300);
@@ -179,6 +181,7 @@ TEST(CgalTriangleTriangle, AdjacencyRuleMatchesExactIntersectionConstruction)
         }
         const bool got = intersect_all_orders(V, a, b);
         EXPECT_EQ(got, beyond) << "iteration " << it;
+        EXPECT_EQ(adjacency_of(a, b), adjacency_of(b, a));
         positives += got;
         ++checked;
     }

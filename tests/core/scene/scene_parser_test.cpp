@@ -714,10 +714,12 @@ TEST(SceneParserErrors, DeepDottedKeysAreRejectedNotCrashed)
     }
     // Dots inside strings and comments do not count; ordinary dotted keys are fine.
     const std::string many(500, '.');
-    const Scene s = parse_scene("# " + many + "\ndescription = \"" + many + "\"\nname = '''x" + many +
+    const std::string name = "x" + many.substr(0, 150);
+    const Scene s = parse_scene("# " + many + "\ndescription = \"" + many + "\"\nname = '''" + name +
                                     "'''\ncloth.nx = 4\n",
                                 "a.toml");
     EXPECT_EQ(s.description, many);
+    EXPECT_EQ(s.name, name);
     EXPECT_EQ(s.cloth.nx, 4);
 }
 

@@ -188,6 +188,10 @@ TEST(FindCrossings, BadInputIsRejected)
     Positions bad = x;
     bad(1, 1) = std::numeric_limits<double>::quiet_NaN();
     EXPECT_THROW(find_crossings(x, bad, F), InputError);
+    bad(1, 1) = std::numeric_limits<double>::infinity();
+    EXPECT_THROW(find_crossings(bad, x, F), InputError);
+    bad(1, 1) = 1e200;  // finite, but beyond the grid's overflow-safe range
+    EXPECT_THROW(find_crossings(x, bad, F), InputError);
     EXPECT_TRUE(find_crossings(x, x, {}).empty());
     EXPECT_TRUE(find_crossings(Positions(3, 0), Positions(3, 0), {}).empty());
 }

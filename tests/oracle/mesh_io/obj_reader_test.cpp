@@ -55,6 +55,14 @@ TEST(ObjReader, CrLfAndIgnoredStatements)
     EXPECT_EQ(m.F.size(), 1u);
 }
 
+TEST(ObjReader, TinyCoordinatesUnderflowToTheNearestDouble)
+{
+    const Mesh m = parse_mesh("v 0 0 1e-310\nv 1 0 -1e-400\nv +0.5 1 0\nf 1 2 3\n", "t.obj", F::obj);
+    EXPECT_EQ(m.V(2, 0), 1e-310);
+    EXPECT_EQ(m.V(2, 1), 0.0);
+    EXPECT_EQ(m.V(0, 2), 0.5);
+}
+
 TEST(ObjReader, RepeatedVertexFacesAreKeptAndCounted)
 {
     const Mesh m = parse_mesh("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 1 2\nf 1 2 3\n", "t.obj", F::obj);

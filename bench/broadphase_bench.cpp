@@ -1,0 +1,88 @@
+// Particle broad phases on the two measured configurations (design/measurements.md):
+//   BM_broadphase/<backend>/<config>/<n>     single thread, n x n particles
+//   BM_broadphase_mt/fixdec/<config>/<n>     fixdec with threads = 2
+//   BM_broadphase/fixdec-k<k>/<config>/<n>   fixdec with another tile size, for tuning
+// config in {crumpled, accordion}, n in {32, 64, 128, 256}; the quadratic backends (brute force
+// and DBSCAN, whose groups percolate on the crumpled ball) stop at 128. Counters: candidates (pair
+// tests), contacts, particles, and bound_violations for the FixDeC variants.
+#include "core/broadphase/broadphase.hpp"
+#include "core/cloth/synthetic_configurations.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+
+namespace {
+
+using namespace fixdec;
+
+// Configurations are generated once per (config, n) and shared by every benchmark.
+const SyntheticConfiguration& configuration(const std::string& name, int n)
+{
+    static std::map<std::pair<std::string, int>, std::unique_ptr<SyntheticConfiguration>> cache;
+    auto& slot = cache[{name, n}];
+    if (!slot)
+        slot = std::make_unique<SyntheticConfiguration>(name == "crumpled" ? crumpled_ball(n, 1) : accordion_fold(n));
+    return *slot;
+}
+
+void run(benchmark::State& state, BroadphaseConfig config, const std::string& config_name, int n)
+{
+    const SyntheticConfiguration& c = configuration(config_name, n);
+    BroadphaseInput in;
+    in.x = &c.x;
+    in.grid = c.grid;
+    in.thickness = c.thickness;
+    in.neighbour_rings = c.neighbour_rings;
+    in.max_spring_length = c.max_spring_length;
+    auto backend = make_broadphase(config);
+    std::vector<ParticlePair> contacts;
+    BroadphaseStats stats;
+    backend->find_contacts(in, contacts, stats);  // warm-up: buffers reach their working size
+    for (auto _ : state) {
+        backend->find_contacts(in, contacts, stats);
+        benchmark::DoNotOptimize(contacts.data());
+        benchmark::ClobberMemory();
+    }
+    state.counters["candidates"] = static_cast<double>(stats.candidates);
+    state.counters["contacts"] = static_cast<double>(contacts.size());
+    state.counters["particles"] = static_cast<double>(c.x.cols());
+    if (config.backend == "fixdec" || config.backend == "fixdec-seed")
+        state.counters["bound_violations"] = static_cast<double>(stats.bound_violations);
+}
+
+void register_one(const std::string& family, const std::string& label, const BroadphaseConfig& config,
+                  const std::string& config_name, int n)
+{
+    const std::string name = family + "/" + label + "/" + config_name + "/" + std::to_string(n);
+    benchmark::RegisterBenchmark(name.c_str(), [config, config_name, n](benchmark::State& s) { run(s, config, config_name, n); })
+        ->Unit(benchmark::kMillisecond);
+}
+
+const bool registered = [] {
+    for (const std::string& config_name : {std::string("crumpled"), std::string("accordion")})
+        for (int n : {32, 64, 128, 256}) {
+            for (const std::string& backend : broadphase_names()) {
+                if ((backend == "brute" || backend == "dbscan") && n > 128) continue;
+                BroadphaseConfig config;
+                config.backend = backend;
+                register_one("BM_broadphase", backend, config, config_name, n);
+            }
+            for (int k : {1, 3}) {
+                BroadphaseConfig config;
+                config.backend = "fixdec";
+                config.k = k;
+                register_one("BM_broadphase", "fixdec-k" + std::to_string(k), config, config_name, n);
+            }
+            BroadphaseConfig mt;
+            mt.backend = "fixdec";
+            mt.threads = 2;
+            register_one("BM_broadphase_mt", "fixdec", mt, config_name, n);
+        }
+    return true;
+}();
+
+} // namespace
