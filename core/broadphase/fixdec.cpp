@@ -59,6 +59,8 @@ namespace {
 constexpr float kFar = 1e18f;             // padding coordinate: fails every float test
 constexpr double kWideTile = 0x1p+40;     // R / r above this: the tile's pairs run in double
 constexpr double kRadiusInflation = 1.0 + 0x1p-40;
+constexpr int kFields = 5;                // float arrays per tile block: x, y, z, gi, gj
+constexpr int kGi = 3, kGj = 4;
 constexpr int kMaxK = 16;                 // larger tiles never pay: every pair of two tiles is tested
 constexpr int kMaxTileWidth = 2 * kMaxK + 1;
 
@@ -235,7 +237,7 @@ private:
         m_slot_stride = static_cast<std::uint32_t>((w * w + 3) / 4 * 4);
         m_tiles.assign(static_cast<std::size_t>(tx) * ty, Tile{});
         const std::size_t slots = m_tiles.size() * m_slot_stride;
-        for (auto* v : {&m_lx, &m_ly, &m_lz, &m_gi, &m_gj}) v->assign(slots, kFar);
+        m_float.assign(slots * kFields, kFar);
         m_id.assign(slots, 0u);
         m_pos.assign(slots, Vec3::Zero());
         m_tile_violations.assign(m_tiles.size(), 0u);
@@ -249,20 +251,24 @@ private:
                 t.count = static_cast<std::uint32_t>((t.i1 - t.i0 + 1) * (t.j1 - t.j0 + 1));
                 t.slot = static_cast<std::uint32_t>(static_cast<std::size_t>(b) * tx + a) * m_slot_stride;
                 t.shape = shape_index(t.i1 - t.i0 + 1, t.j1 - t.j0 + 1);
-                std::uint32_t slot = t.slot;
+                float* f = fields(t);
+                std::uint32_t u = 0;
                 for (int j = t.j0; j <= t.j1; ++j)
-                    for (int i = t.i0; i <= t.i1; ++i, ++slot) {
-                        m_gi[slot] = static_cast<float>(i);
-                        m_gj[slot] = static_cast<float>(j);
-                        m_id[slot] = g.index(i, j);
+                    for (int i = t.i0; i <= t.i1; ++i, ++u) {
+                        f[kGi * m_slot_stride + u] = static_cast<float>(i);
+                        f[kGj * m_slot_stride + u] = static_cast<float>(j);
+                        m_id[t.slot + u] = g.index(i, j);
                     }
                 // Padding slots (up to a multiple of 4) keep far coordinates: they fail every
                 // float test, and their grid coordinates are far from every member's.
-                for (; slot < t.slot + (t.count + 3) / 4 * 4; ++slot) m_gi[slot] = m_gj[slot] = -kFar;
+                for (; u < (t.count + 3) / 4 * 4; ++u) f[kGi * m_slot_stride + u] = f[kGj * m_slot_stride + u] = -kFar;
             }
     }
 
     // Member slot pairs (row-major slots) farther apart than the rings, for a width x height tile.
+    float* fields(const Tile& t) { return m_float.data() + static_cast<std::size_t>(t.slot) * kFields; }
+    const float* fields(const Tile& t) const { return m_float.data() + static_cast<std::size_t>(t.slot) * kFields; }
+
     std::uint32_t shape_index(int width, int height)
     {
         for (std::uint32_t s = 0; s < m_shapes.size(); ++s)
@@ -310,6 +316,7 @@ private:
         // last ones (|di| > rings), or likewise for rows.
         const int rings = m_in->neighbour_rings;
         const int width = t.i1 - t.i0 + 1, height = t.j1 - t.j0 + 1;
+        float* f = fields(t);
         // Trivially constructed: only the first width / height boxes are set and used.
         std::array<Box, kMaxTileWidth> column_box, row_box;
         for (int i = 0; i < width; ++i) column_box[i] = Box::empty();
@@ -323,9 +330,9 @@ private:
                 max_sq = std::max(max_sq, sq);
                 if (sq >= suspect && compare_distance(xp, t.c, m_fixed_radius) > 0) ++violations;
                 const float lx = to_float(d.x() * m_inv_r), ly = to_float(d.y() * m_inv_r), lz = to_float(d.z() * m_inv_r);
-                m_lx[slot] = lx;
-                m_ly[slot] = ly;
-                m_lz[slot] = lz;
+                f[slot - t.slot] = lx;
+                f[m_slot_stride + slot - t.slot] = ly;
+                f[2 * m_slot_stride + slot - t.slot] = lz;
                 m_pos[slot] = xp;
                 column_box[i].add(lx, ly, lz);
                 row_box[j].add(lx, ly, lz);
@@ -429,7 +436,10 @@ private:
                                   ThreadState& s = m_tls.local();
                                   s.fa.reserve(stride);
                                   s.fb.reserve(stride);
-                                  for (std::size_t k = range.begin(); k < range.end(); ++k) process_pair(s, m_pairs[k]);
+                                  for (std::size_t k = range.begin(); k < range.end(); ++k) {
+                                      if (k + 2 < range.end()) prefetch_tile(m_tiles[m_pairs[k + 2].j]);
+                                      process_pair(s, m_pairs[k]);
+                                  }
                               });
             for (ThreadState& s : m_tls) m_view.push_back(&s);
         } else {
@@ -438,7 +448,10 @@ private:
             s.candidates = 0;
             s.fa.reserve(stride);
             s.fb.reserve(stride);
-            for (const ParticlePair& p : m_pairs) process_pair(s, p);
+            for (std::size_t k = 0; k < m_pairs.size(); ++k) {
+                if (k + 2 < m_pairs.size()) prefetch_tile(m_tiles[m_pairs[k + 2].j]);
+                process_pair(s, m_pairs[k]);
+            }
             m_view.push_back(&s);
         }
     }
@@ -490,10 +503,12 @@ private:
         const float limit = round_up_float((1.0 + delta) * (1.0 + delta));
         const auto& pairs = m_shapes[t.shape].pairs;
         s.candidates += pairs.size();
+        const float* lx = fields(t);
+        const float* ly = lx + m_slot_stride;
+        const float* lz = ly + m_slot_stride;
         for (const auto& [u, v] : pairs) {
-            const std::uint32_t su = t.slot + u, sv = t.slot + v;
-            const float dx = m_lx[su] - m_lx[sv], dy = m_ly[su] - m_ly[sv], dz = m_lz[su] - m_lz[sv];
-            if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, su, sv);
+            const float dx = lx[u] - lx[v], dy = ly[u] - ly[v], dz = lz[u] - lz[v];
+            if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, t.slot + u, t.slot + v);
         }
     }
 
@@ -531,6 +546,17 @@ private:
         pair_tests(s, outer, inner, limit, neighbours);
     }
 
+    // The float block of a tile about to be processed.
+    void prefetch_tile(const Tile& t) const
+    {
+#if defined(__SSE2__)
+        const char* p = reinterpret_cast<const char*>(fields(t));
+        for (std::size_t off = 0; off < m_slot_stride * kFields * sizeof(float); off += 64) _mm_prefetch(p + off, _MM_HINT_T0);
+#else
+        (void)t;
+#endif
+    }
+
     void prefetch_exact_data(const Survivors& f) const
     {
 #if defined(__SSE2__)
@@ -549,17 +575,22 @@ private:
                 const std::array<float, 3>& hi, float cx, float cy, float cz, float radius_sq) const
     {
         out.n = 0;
-        const std::uint32_t end = t.slot + (t.count + 3) / 4 * 4;  // padding slots always fail
+        const std::uint32_t end = (t.count + 3) / 4 * 4;  // padding slots always fail
+        const float* lx = fields(t);
+        const float* ly = lx + m_slot_stride;
+        const float* lz = ly + m_slot_stride;
+        const float* gi = lx + kGi * m_slot_stride;
+        const float* gj = lx + kGj * m_slot_stride;
 #if defined(__SSE2__)
         const __m128 vsx = _mm_set1_ps(sx), vsy = _mm_set1_ps(sy), vsz = _mm_set1_ps(sz);
         const __m128 vcx = _mm_set1_ps(cx), vcy = _mm_set1_ps(cy), vcz = _mm_set1_ps(cz);
         const __m128 lox = _mm_set1_ps(lo[0]), loy = _mm_set1_ps(lo[1]), loz = _mm_set1_ps(lo[2]);
         const __m128 hix = _mm_set1_ps(hi[0]), hiy = _mm_set1_ps(hi[1]), hiz = _mm_set1_ps(hi[2]);
         const __m128 vr = _mm_set1_ps(radius_sq);
-        for (std::uint32_t k = t.slot; k < end; k += 4) {
-            const __m128 x = _mm_add_ps(_mm_loadu_ps(&m_lx[k]), vsx);
-            const __m128 y = _mm_add_ps(_mm_loadu_ps(&m_ly[k]), vsy);
-            const __m128 z = _mm_add_ps(_mm_loadu_ps(&m_lz[k]), vsz);
+        for (std::uint32_t u = 0; u < end; u += 4) {
+            const __m128 x = _mm_add_ps(_mm_loadu_ps(lx + u), vsx);
+            const __m128 y = _mm_add_ps(_mm_loadu_ps(ly + u), vsy);
+            const __m128 z = _mm_add_ps(_mm_loadu_ps(lz + u), vsz);
             __m128 in = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(x, lox), _mm_cmple_ps(x, hix)),
                                    _mm_and_ps(_mm_cmpge_ps(y, loy), _mm_cmple_ps(y, hiy)));
             in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(z, loz), _mm_cmple_ps(z, hiz)));
@@ -574,15 +605,15 @@ private:
             while (mask != 0) {
                 const unsigned lane = static_cast<unsigned>(std::countr_zero(mask));
                 mask &= mask - 1;
-                out.push(xs[lane], ys[lane], zs[lane], m_gi[k + lane], m_gj[k + lane], k + lane);
+                out.push(xs[lane], ys[lane], zs[lane], gi[u + lane], gj[u + lane], t.slot + u + lane);
             }
         }
 #else
-        for (std::uint32_t k = t.slot; k < end; ++k) {
-            const float x = m_lx[k] + sx, y = m_ly[k] + sy, z = m_lz[k] + sz;
+        for (std::uint32_t u = 0; u < end; ++u) {
+            const float x = lx[u] + sx, y = ly[u] + sy, z = lz[u] + sz;
             if (!(x >= lo[0] && x <= hi[0] && y >= lo[1] && y <= hi[1] && z >= lo[2] && z <= hi[2])) continue;
             const float ex = x - cx, ey = y - cy, ez = z - cz;
-            if (ex * ex + ey * ey + ez * ez < radius_sq) out.push(x, y, z, m_gi[k], m_gj[k], k);
+            if (ex * ex + ey * ey + ez * ez < radius_sq) out.push(x, y, z, gi[u], gj[u], t.slot + u);
         }
 #endif
     }
@@ -652,7 +683,10 @@ private:
     std::vector<Tile> m_tiles;
     std::vector<Shape> m_shapes;
     std::uint32_t m_slot_stride = 0;
-    std::vector<float> m_lx, m_ly, m_lz, m_gi, m_gj;
+    // Per tile, one block of kFields float arrays of m_slot_stride entries each: the local
+    // coordinates (units of r) and the grid coordinates of its members, contiguous so that a
+    // tile pair touches few cache lines.
+    std::vector<float> m_float;
     std::vector<std::uint32_t> m_id;
     std::vector<Vec3> m_pos;  // positions in slot order: the exact tests read them from cache
     std::vector<std::uint32_t> m_tile_violations;

@@ -55,9 +55,10 @@ public:
             ++m_bucket_begin[m_bucket_of[p] + 1];
         }
         for (std::uint64_t b = 0; b < m_table_size; ++b) m_bucket_begin[b + 1] += m_bucket_begin[b];
+        // Each bucket's entries hold their cell, so scanning a bucket reads one contiguous run.
         m_entries.resize(n);
         m_fill.assign(m_bucket_begin.begin(), m_bucket_begin.end() - 1);
-        for (std::uint32_t p = 0; p < n; ++p) m_entries[m_fill[m_bucket_of[p]]++] = p;
+        for (std::uint32_t p = 0; p < n; ++p) m_entries[m_fill[m_bucket_of[p]]++] = {m_cell[p], p};
 
         const int rings = in.neighbour_rings;
         const double r = in.thickness;
@@ -69,8 +70,8 @@ public:
                 const Cell target{cp.x + kOffsets[o][0], cp.y + kOffsets[o][1], cp.z + kOffsets[o][2]};
                 const std::uint64_t b = hash(target);
                 for (std::uint32_t e = m_bucket_begin[b]; e < m_bucket_begin[b + 1]; ++e) {
-                    const std::uint32_t q = m_entries[e];
-                    if (!(m_cell[q] == target)) continue;
+                    if (!(m_entries[e].cell == target)) continue;
+                    const std::uint32_t q = m_entries[e].particle;
                     if (o == 0 && q <= p) continue;  // own cell: each pair once
                     if (std::abs(in.grid.col(q) - pc) <= rings && std::abs(in.grid.row(q) - pr) <= rings) continue;
                     ++stats.candidates;
@@ -102,7 +103,11 @@ private:
     std::vector<std::uint64_t> m_bucket_of;
     std::vector<std::uint32_t> m_bucket_begin;
     std::vector<std::uint32_t> m_fill;
-    std::vector<std::uint32_t> m_entries;
+    struct Entry {
+        Cell cell;
+        std::uint32_t particle;
+    };
+    std::vector<Entry> m_entries;
     ContactSorter m_sorter;
 };
 

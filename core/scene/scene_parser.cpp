@@ -272,7 +272,7 @@ void read_cloth(const TableReader& top, Scene& s)
     if (const auto v = r->vec3("origin")) c.origin = *v;
     if (const auto v = r->direction("axis_u")) c.axis_u = *v;
     if (const auto v = r->direction("axis_v")) c.axis_v = *v;
-    if (c.axis_u.cross(c.axis_v).norm() < kParallelTolerance) {
+    if (c.axis_u.normalized().cross(c.axis_v.normalized()).norm() < kParallelTolerance) {
         const char* key = r->has("axis_v") ? "axis_v" : "axis_u";
         r->fail_at(key, "expected cloth.axis_u and cloth.axis_v not parallel, got u = [" +
                             format_number(c.axis_u.x()) + ", " + format_number(c.axis_u.y()) + ", " +

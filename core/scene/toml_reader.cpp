@@ -291,8 +291,9 @@ Vec3 read_direction(const toml::node& node, const std::string& key, const ErrorC
     const Vec3 v = read_vec3(node, key, real_any(), errors);
     const double m = v.cwiseAbs().maxCoeff();
     if (m == 0.0) errors.fail_key(position_of(node), key, "expected a non-zero vector, got [0, 0, 0]");
-    const Vec3 w = v / m;
-    return w / w.norm();
+    // Kept as written: the engine normalises where it uses a direction, so a scene written back
+    // (scene_writer) and read again is bit-identical (normalising twice is not idempotent).
+    return v;
 }
 
 const toml::table& read_table(const toml::node& node, const std::string& key, const ErrorContext& errors)

@@ -223,10 +223,12 @@ TEST_P(BroadphaseComparison, CandidatesCountPairTests)
     const BroadphaseInput in = input_of(c);
     const auto got = run_backend(GetParam(), in);
     EXPECT_GE(got.stats.candidates, got.contacts.size());
-    if (GetParam() == "brute") EXPECT_EQ(got.stats.candidates, count_non_neighbour_pairs(c.grid, c.neighbour_rings));
-    else if (GetParam() != "dbscan" && GetParam() != "fixdec-seed")
+    if (GetParam() == "brute") {
+        EXPECT_EQ(got.stats.candidates, count_non_neighbour_pairs(c.grid, c.neighbour_rings));
+    } else if (GetParam() != "dbscan" && GetParam() != "fixdec-seed") {
         // A spatial cull tests far fewer pairs than brute force on a spread-out sheet.
         EXPECT_LT(got.stats.candidates, count_non_neighbour_pairs(c.grid, c.neighbour_rings) / 4);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBackends, BroadphaseComparison, ::testing::ValuesIn(broadphase_names()),

@@ -51,7 +51,9 @@ inline void expect_well_formed(const RunResult& r, const BroadphaseInput& in, co
         ASSERT_LT(p.i, p.j) << what;
         ASSERT_LT(p.j, in.grid.size()) << what;
         ASSERT_FALSE(in.grid.are_neighbours(p.i, p.j, in.neighbour_rings)) << what << ": neighbour pair reported";
-        if (k > 0) ASSERT_LT(r.contacts[k - 1], p) << what << ": not sorted or duplicated";
+        if (k > 0) {
+            ASSERT_LT(r.contacts[k - 1], p) << what << ": not sorted or duplicated";
+        }
     }
     EXPECT_GE(r.stats.candidates, r.contacts.size()) << what;
     EXPECT_LE(r.stats.candidates, count_non_neighbour_pairs(in.grid, in.neighbour_rings) * 4) << what;

@@ -173,8 +173,9 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_DOUBLE_EQ(c.height, 1.5);
     EXPECT_DOUBLE_EQ(c.mass, 0.75);
     expect_vec(c.origin, 1.0, 2.5, -3.0);
-    expect_vec(c.axis_u, 0.6, 0.8, 0.0);   // [3, 4, 0] / 5
-    expect_vec(c.axis_v, 0.0, 0.0, -1.0);  // [0, 0, -2] / 2
+    // Directions are kept as written; the engine normalises them where it uses them.
+    expect_vec(c.axis_u, 3.0, 4.0, 0.0);
+    expect_vec(c.axis_v, 0.0, 0.0, -2.0);
     EXPECT_DOUBLE_EQ(c.k_structural, 1234.5);
     EXPECT_DOUBLE_EQ(c.k_shear, 678.0);
     EXPECT_DOUBLE_EQ(c.k_bend, 9.5);
@@ -214,7 +215,7 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_DOUBLE_EQ(e[1].coefficient, 0.3);
     EXPECT_EQ(e[2].iterations, 12);
     EXPECT_EQ(e[3].iterations, 3);
-    expect_vec(e[4].direction, 0.0, 1.0, 0.0);
+    expect_vec(e[4].direction, 0.0, 2.0, 0.0);
     EXPECT_DOUBLE_EQ(e[4].strength, 1.5);
     EXPECT_DOUBLE_EQ(e[4].turbulence, 0.2);
     EXPECT_DOUBLE_EQ(e[4].frequency, 2.5);
@@ -224,7 +225,7 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_DOUBLE_EQ(e[6].radius, 0.3);
     EXPECT_DOUBLE_EQ(e[6].friction, 0.4);
     expect_vec(e[7].point, 0.0, -2.0, 0.0);
-    expect_vec(e[7].normal, 0.0, 0.0, 1.0);
+    expect_vec(e[7].normal, 0.0, 0.0, 5.0);
     EXPECT_DOUBLE_EQ(e[7].friction, 0.6);
     expect_vec(e[8].center, 0.2, 0.1, 1.0);
     EXPECT_DOUBLE_EQ(e[8].radius, 0.15);
@@ -831,9 +832,9 @@ void expect_valid_scene(const Scene& s, const std::string& variant)
         EXPECT_GE(x, 0.0);
     }
     EXPECT_TRUE(finite(c.origin));
-    EXPECT_NEAR(c.axis_u.norm(), 1.0, 1e-12);
-    EXPECT_NEAR(c.axis_v.norm(), 1.0, 1e-12);
-    EXPECT_GT(c.axis_u.cross(c.axis_v).norm(), 0.0);
+    EXPECT_TRUE(finite(c.axis_u) && c.axis_u.norm() > 0.0);
+    EXPECT_TRUE(finite(c.axis_v) && c.axis_v.norm() > 0.0);
+    EXPECT_GT(c.axis_u.normalized().cross(c.axis_v.normalized()).norm(), 0.0);
     EXPECT_TRUE(std::isfinite(s.time.dt) && s.time.dt > 0.0 && s.time.dt <= 1.0);
     EXPECT_TRUE(s.time.substeps >= 1 && s.time.substeps <= s.limits.max_substeps);
     EXPECT_TRUE(s.time.frames >= 1 && s.time.frames <= s.limits.max_frames);

@@ -5,6 +5,8 @@
 
 #include "oracle/continuous/edge_edge_ccd.hpp"
 #include "oracle/continuous/vertex_face_ccd.hpp"
+#include "oracle/mesh_io/mesh.hpp"
+#include "support/data_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -176,6 +178,39 @@ TEST(FindCrossings, BroadPhaseMatchesBruteForce)
         got.insert({c.kind, c.ids});
     }
     EXPECT_EQ(got, expected);
+}
+
+// EXTERNAL (ipc-toolkit python/tests/test_ccd.py): the step two-cubes-close -> two-cubes-
+// intersecting is not collision-free, with 0 <= toi <= 1.
+TEST(FindCrossingsData, TwoCubesStepIsNotCollisionFree)
+{
+    FIXDEC_REQUIRE_DATA();
+    const auto dir = test::data_dir() / "ipc_toolkit_tests_data";
+    const auto a = read_mesh(dir / "two-cubes-close.ply");
+    const auto b = read_mesh(dir / "two-cubes-intersecting.ply");
+    ASSERT_EQ(a.F, b.F);
+    const auto c = find_crossings(a.V, b.V, a.F);
+    ASSERT_FALSE(c.empty());
+    double toi = 1.0;
+    for (const auto& x : c) toi = std::min(toi, x.t);
+    EXPECT_GE(toi, 0.0);
+    EXPECT_LE(toi, 1.0);
+    std::printf("  two cubes: %zu crossings, first contact t = %.6f\n", c.size(), toi);
+}
+
+// DERIVED (shared/data/README.txt): thick-cloth t0 has no intersecting triangle pair and t1 has
+// 46, so the linear step between them must pass through a vertex-face or edge-edge contact.
+TEST(FindCrossingsData, ThickClothStepCrosses)
+{
+    FIXDEC_REQUIRE_DATA();
+    const auto dir = test::data_dir() / "ipc_toolkit_tests_data" / "thick-cloth";
+    const auto a = read_mesh(dir / "t0.ply");
+    const auto b = read_mesh(dir / "t1.ply");
+    ASSERT_EQ(a.F, b.F);
+    EXPECT_TRUE(find_crossings(a.V, a.V, a.F).empty()) << "no contact within t0 itself";
+    const auto c = find_crossings(a.V, b.V, a.F);
+    EXPECT_FALSE(c.empty());
+    std::printf("  thick cloth: %zu crossings\n", c.size());
 }
 
 TEST(FindCrossings, BadInputIsRejected)
