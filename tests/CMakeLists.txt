@@ -21,3 +21,21 @@ endfunction()
 fixdec_test_folder(fixdec_core_tests core fixdec::core TBB::tbb)
 fixdec_test_folder(fixdec_oracle_tests oracle fixdec::oracle fixdec::core)
 fixdec_test_folder(fixdec_app_tests app fixdec_app)
+
+# The allocation test interposes malloc, which the sanitizers do too: only in plain builds.
+if(NOT FIXDEC_SANITIZE)
+  fixdec_test_folder(fixdec_alloc_tests alloc fixdec::core)
+endif()
+
+# libFuzzer targets (clang, ASan + UBSan) for the scene parser and the mesh readers, each run for
+# a bounded time on a seed corpus (the cases and the shared meshes). clang-14 comes from setup.sh.
+find_program(FIXDEC_CLANGXX NAMES clang++-14 clang++)
+set(FIXDEC_LIBFUZZER_SECONDS 45 CACHE STRING "Seconds each libFuzzer target runs in the test suite")
+if(FIXDEC_CLANGXX AND NOT FIXDEC_SANITIZE)
+  foreach(target scene mesh)
+    add_test(NAME libfuzzer_${target}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_libfuzzer.sh ${PROJECT_SOURCE_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer ${target} ${FIXDEC_LIBFUZZER_SECONDS})
+    set_tests_properties(libfuzzer_${target} PROPERTIES TIMEOUT 900 ENVIRONMENT "FIXDEC_DATA_DIR=${FIXDEC_SHARED_DATA}")
+  endforeach()
+endif()

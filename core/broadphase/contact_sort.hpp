@@ -1,6 +1,8 @@
-// Sorting of a backend's contact pairs into the canonical ascending (i, j) order in O(N + M):
-// two stable counting passes (by j, then by i) instead of a comparison sort, which would cost
-// more than the broad phase itself at 10^5 contacts.
+// Sorting of a backend's contact pairs into the canonical ascending (i, j) order in O(N + M) for
+// cloth-like inputs: a counting pass by i, then an insertion sort by j of each (short) run, instead
+// of a comparison sort of everything, which would cost more than the broad phase itself at 10^5
+// contacts. Long runs (many contacts of one particle) fall back to std::sort, so the worst case
+// stays O(M log M).
 #pragma once
 
 #include "core/types.hpp"

@@ -56,7 +56,8 @@ namespace fixdec::broadphase_backends {
 
 namespace {
 
-constexpr float kFar = 1e18f;             // padding coordinate: fails every float test
+constexpr float kFar = 1e18f;
+constexpr std::uint32_t kNoParticle = std::numeric_limits<std::uint32_t>::max();             // padding coordinate: fails every float test
 constexpr double kWideTile = 0x1p+40;     // R / r above this: the tile's pairs run in double
 constexpr double kRadiusInflation = 1.0 + 0x1p-40;
 constexpr int kFields = 5;                // float arrays per tile block: x, y, z, gi, gj
@@ -68,7 +69,7 @@ float to_float(double v)
 {
     // Clamped first: only tiles with |v| <= 2^40 use their float coordinates, and the clamp
     // keeps the conversion of the others defined.
-    return static_cast<float>(std::clamp(v, -0x1p+100, 0x1p+100));
+    return static_cast<float>(std::min(std::max(v, -0x1p+100), 0x1p+100));
 }
 
 // An upper bound of a positive v in float: v is raised by 2^-20 before the conversion, which
@@ -90,10 +91,10 @@ struct Tile {
     std::uint32_t slot = 0;      // first member slot
     std::uint32_t count = 0;
     int i0 = 0, i1 = 0, j0 = 0, j1 = 0;  // inclusive grid ranges
-    std::uint32_t shape = 0;     // index into the self-pair lists
     bool wide = false;
     bool big = false;            // radius above k * SL_max: tested against every tile
     bool self_test = false;      // the tile may touch itself: its non-neighbour pairs are tested
+    std::uint32_t shape = 0;     // index of its self-pair list
 };
 
 // Axis-aligned box of float local coordinates.
@@ -152,8 +153,21 @@ struct Survivors {
     }
 };
 
+// Boxes of blocks of four inner survivors, inflated by r, structure of arrays.
+struct BlockBoxes {
+    std::array<std::vector<float>, 3> lo, hi;
+    void reserve(std::size_t blocks)
+    {
+        for (int k = 0; k < 3; ++k) {
+            if (lo[k].size() < blocks) lo[k].resize(blocks);
+            if (hi[k].size() < blocks) hi[k].resize(blocks);
+        }
+    }
+};
+
 struct ThreadState {
     Survivors fa, fb;
+    BlockBoxes blocks;
     std::vector<ParticlePair> contacts;
     std::uint64_t candidates = 0;
 };
@@ -181,12 +195,17 @@ public:
     {
         contacts.clear();
         stats = BroadphaseStats{};
-        const InputScan scan = scan_input(in, name());
+        // The positions are validated inside the tile pass, which reads each of them anyway.
+        check_input_header(in, name());
         if (!std::isfinite(in.max_spring_length) || in.max_spring_length < 0.0)
             throw InputError("fixdec: max_spring_length must be finite and >= 0");
         if (in.grid.nx > (1 << 24) || in.grid.ny > (1 << 24))
             throw InputError("fixdec: grids wider than 2^24 particles are not supported");
-        if (!scan.any_contact_possible) return;
+        const auto count = static_cast<std::uint32_t>(in.x->cols());
+        if (!(in.thickness > 0.0 && count >= 2)) {
+            scan_input(in, name());
+            return;
+        }
         m_in = &in;
         m_r = in.thickness;
         m_inv_r = 1.0 / m_r;
@@ -194,6 +213,9 @@ public:
 
         layout_tiles(in.grid);
         run([&] { measure_tiles(); });
+        std::uint32_t first_bad = kNoParticle;
+        for (std::uint32_t b : m_tile_bad) first_bad = std::min(first_bad, b);
+        if (first_bad != kNoParticle) reject_position(first_bad, name());
         stats.clusters = m_tiles.size();
         for (std::uint32_t v : m_tile_violations) stats.bound_violations += v;
 
@@ -210,7 +232,7 @@ public:
             contacts.insert(contacts.end(), s->contacts.begin(), s->contacts.end());
             stats.candidates += s->candidates;
         }
-        m_sorter.sort(contacts, scan.count);
+        m_sorter.sort(contacts, count);
     }
 
 private:
@@ -223,9 +245,8 @@ private:
             f();
     }
 
-    // Tile rectangles, member slots and the self-pair list of every tile shape.
-    // Tile rectangles, member slots, the members' grid coordinates and ids (all fixed for a
-    // grid, so rebuilt only when the grid or the rings change), and the self-pair lists.
+    // Tile rectangles, member slots, the members' grid coordinates and ids: all fixed for a
+    // grid, so rebuilt only when the grid or the rings change.
     void layout_tiles(const GridTopology& g)
     {
         if (g.nx == m_layout_nx && g.ny == m_layout_ny && m_in->neighbour_rings == m_layout_rings) return;
@@ -239,8 +260,8 @@ private:
         const std::size_t slots = m_tiles.size() * m_slot_stride;
         m_float.assign(slots * kFields, kFar);
         m_id.assign(slots, 0u);
-        m_pos.assign(slots, Vec3::Zero());
         m_tile_violations.assign(m_tiles.size(), 0u);
+        m_tile_bad.assign(m_tiles.size(), kNoParticle);
         for (int b = 0; b < ty; ++b)
             for (int a = 0; a < tx; ++a) {
                 Tile& t = m_tiles[static_cast<std::size_t>(b) * tx + a];
@@ -265,26 +286,25 @@ private:
             }
     }
 
-    // Member slot pairs (row-major slots) farther apart than the rings, for a width x height tile.
-    float* fields(const Tile& t) { return m_float.data() + static_cast<std::size_t>(t.slot) * kFields; }
-    const float* fields(const Tile& t) const { return m_float.data() + static_cast<std::size_t>(t.slot) * kFields; }
-
+    // Member pairs (row-major member indices) farther apart than the rings, for a width x height
+    // tile; one list per tile shape.
     std::uint32_t shape_index(int width, int height)
     {
+        const int rings = m_in->neighbour_rings;
         for (std::uint32_t s = 0; s < m_shapes.size(); ++s)
-            if (m_shapes[s].width == width && m_shapes[s].height == height && m_shapes[s].rings == m_in->neighbour_rings)
-                return s;
-        Shape shape{width, height, m_in->neighbour_rings, {}};
+            if (m_shapes[s].width == width && m_shapes[s].height == height && m_shapes[s].rings == rings) return s;
+        Shape shape{width, height, rings, {}};
         const int n = width * height;
         for (int a = 0; a < n; ++a)
-            for (int b = a + 1; b < n; ++b) {
-                const int di = std::abs(a % width - b % width), dj = std::abs(a / width - b / width);
-                if (std::max(di, dj) > shape.rings)
+            for (int b = a + 1; b < n; ++b)
+                if (std::max(std::abs(a % width - b % width), std::abs(a / width - b / width)) > rings)
                     shape.pairs.push_back({static_cast<std::uint16_t>(a), static_cast<std::uint16_t>(b)});
-            }
         m_shapes.push_back(std::move(shape));
         return static_cast<std::uint32_t>(m_shapes.size() - 1);
     }
+
+    float* fields(const Tile& t) { return m_float.data() + static_cast<std::size_t>(t.slot) * kFields; }
+    const float* fields(const Tile& t) const { return m_float.data() + static_cast<std::size_t>(t.slot) * kFields; }
 
     // Centre, tight radius, bound check, local float coordinates and box of every tile.
     void measure_tiles()
@@ -322,9 +342,11 @@ private:
         for (int i = 0; i < width; ++i) column_box[i] = Box::empty();
         for (int j = 0; j < height; ++j) row_box[j] = Box::empty();
         std::uint32_t slot = t.slot;
+        std::uint32_t bad = kNoParticle;
         for (int j = 0; j < height; ++j)
             for (int i = 0; i < width; ++i, ++slot) {
                 const Vec3 xp = x.col(m_id[slot]);
+                if (!position_in_range(xp)) bad = std::min(bad, m_id[slot]);
                 const Vec3 d = xp - t.c;
                 const double sq = d.squaredNorm();
                 max_sq = std::max(max_sq, sq);
@@ -333,7 +355,6 @@ private:
                 f[slot - t.slot] = lx;
                 f[m_slot_stride + slot - t.slot] = ly;
                 f[2 * m_slot_stride + slot - t.slot] = lz;
-                m_pos[slot] = xp;
                 column_box[i].add(lx, ly, lz);
                 row_box[j].add(lx, ly, lz);
             }
@@ -371,6 +392,7 @@ private:
         const float reach = 1.0f + static_cast<float>((2.0 * t.rn + 1.0) * 0x1p-16);
         t.self_test = t.wide || !left.apart(right, reach) || !top.apart(bottom, reach);
         m_tile_violations[index] = violations;
+        m_tile_bad[index] = bad;
     }
 
     // Overlapping tile pairs (a < b) and the self pairs; marks border tiles.
@@ -481,7 +503,8 @@ private:
     // Exact narrow test of two member slots.
     void exact_test(ThreadState& s, std::uint32_t sp, std::uint32_t sq)
     {
-        if (closer_than(m_pos[sp], m_pos[sq], m_r)) s.contacts.push_back(make_pair_canonical(m_id[sp], m_id[sq]));
+        const std::uint32_t p = m_id[sp], q = m_id[sq];
+        if (closer_than(m_in->x->col(p), m_in->x->col(q), m_r)) s.contacts.push_back(make_pair_canonical(p, q));
     }
 
     // Tiles whose float coordinates would be too coarse: every member pair in double.
@@ -497,6 +520,8 @@ private:
             }
     }
 
+    // A tile against itself: its precomputed member pairs farther apart than the rings. (Scalar:
+    // the pair list is short and fixed, a SIMD sweep over all members measured slower.)
     void self_pair(ThreadState& s, const Tile& t)
     {
         const float delta = static_cast<float>((2.0 * t.rn + 1.0) * 0x1p-16);
@@ -543,7 +568,7 @@ private:
         Survivors& outer = fa.n <= fb.n ? fa : fb;
         Survivors& inner = fa.n <= fb.n ? fb : fa;
         inner.pad();
-        pair_tests(s, outer, inner, limit, neighbours);
+        pair_tests(s, outer, inner, limit, reach, neighbours);
     }
 
     // The float block of a tile about to be processed.
@@ -560,10 +585,9 @@ private:
     void prefetch_exact_data(const Survivors& f) const
     {
 #if defined(__SSE2__)
-        for (std::uint32_t k = 0; k < f.n; ++k) {
-            _mm_prefetch(reinterpret_cast<const char*>(&m_pos[f.slot[k]]), _MM_HINT_T0);
-            _mm_prefetch(reinterpret_cast<const char*>(&m_id[f.slot[k]]), _MM_HINT_T0);
-        }
+        const double* x = m_in->x->data();
+        for (std::uint32_t k = 0; k < f.n; ++k)
+            _mm_prefetch(reinterpret_cast<const char*>(x + 3 * static_cast<std::size_t>(m_id[f.slot[k]])), _MM_HINT_T0);
 #else
         (void)f;
 #endif
@@ -618,47 +642,77 @@ private:
 #endif
     }
 
-    void pair_tests(ThreadState& s, const Survivors& outer, const Survivors& inner, float limit, bool neighbours)
+    // Every (outer, inner) survivor pair whose float distance is below sqrt(limit) goes to the
+    // exact test. The inner list is cut into blocks of four (one SIMD register); a block is
+    // distance-tested only when the outer point lies in the block's box inflated by r, which is
+    // tested for four blocks at once. candidates counts the distance-tested non-neighbour lanes.
+    // With upper_only (outer and inner the same list) only the lanes v > u are tested.
+    void pair_tests(ThreadState& s, const Survivors& outer, const Survivors& inner, float limit, float reach,
+                    bool neighbours, bool upper_only = false)
     {
         const auto rings = static_cast<float>(m_in->neighbour_rings);
-        if (!neighbours) s.candidates += static_cast<std::uint64_t>(outer.n) * inner.n;
 #if defined(__SSE2__)
+        const std::uint32_t blocks = (inner.n + 3) / 4;
+        const std::uint32_t padded_blocks = (blocks + 3) / 4 * 4;
+        BlockBoxes& bb = s.blocks;
+        bb.reserve(padded_blocks);
+        for (std::uint32_t b = 0; b < padded_blocks; ++b) {
+            Box box = Box::empty();
+            for (std::uint32_t v = 4 * b; v < std::min(4 * b + 4, inner.n); ++v) box.add(inner.x[v], inner.y[v], inner.z[v]);
+            for (int k = 0; k < 3; ++k) {
+                bb.lo[k][b] = box.lo[k] - reach;
+                bb.hi[k][b] = box.hi[k] + reach;
+            }
+        }
         const __m128 vlimit = _mm_set1_ps(limit);
         const __m128 vrings = _mm_set1_ps(rings);
         const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
         for (std::uint32_t u = 0; u < outer.n; ++u) {
             const __m128 px = _mm_set1_ps(outer.x[u]), py = _mm_set1_ps(outer.y[u]), pz = _mm_set1_ps(outer.z[u]);
             const __m128 pgi = _mm_set1_ps(outer.gi[u]), pgj = _mm_set1_ps(outer.gj[u]);
-            for (std::uint32_t v = 0; v < inner.n; v += 4) {
-                const __m128 dx = _mm_sub_ps(px, _mm_loadu_ps(&inner.x[v]));
-                const __m128 dy = _mm_sub_ps(py, _mm_loadu_ps(&inner.y[v]));
-                const __m128 dz = _mm_sub_ps(pz, _mm_loadu_ps(&inner.z[v]));
-                const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
-                __m128 hit = _mm_cmplt_ps(d2, vlimit);
-                if (neighbours) {
-                    const __m128 adi = _mm_and_ps(_mm_sub_ps(pgi, _mm_loadu_ps(&inner.gi[v])), abs_mask);
-                    const __m128 adj = _mm_and_ps(_mm_sub_ps(pgj, _mm_loadu_ps(&inner.gj[v])), abs_mask);
-                    const __m128 apart = _mm_or_ps(_mm_cmpgt_ps(adi, vrings), _mm_cmpgt_ps(adj, vrings));
-                    const unsigned valid = inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u;
-                    s.candidates += kPopcount4[static_cast<unsigned>(_mm_movemask_ps(apart)) & valid];
-                    hit = _mm_and_ps(hit, apart);
-                }
-                unsigned mask = static_cast<unsigned>(_mm_movemask_ps(hit));
-                while (mask != 0) {
-                    const unsigned lane = static_cast<unsigned>(std::countr_zero(mask));
-                    mask &= mask - 1;
-                    exact_test(s, outer.slot[u], inner.slot[v + lane]);
+            for (std::uint32_t b4 = 0; b4 < padded_blocks; b4 += 4) {
+                __m128 in = _mm_and_ps(_mm_cmpge_ps(px, _mm_loadu_ps(&bb.lo[0][b4])), _mm_cmple_ps(px, _mm_loadu_ps(&bb.hi[0][b4])));
+                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(py, _mm_loadu_ps(&bb.lo[1][b4])), _mm_cmple_ps(py, _mm_loadu_ps(&bb.hi[1][b4]))));
+                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pz, _mm_loadu_ps(&bb.lo[2][b4])), _mm_cmple_ps(pz, _mm_loadu_ps(&bb.hi[2][b4]))));
+                unsigned near = static_cast<unsigned>(_mm_movemask_ps(in));
+                while (near != 0) {
+                    const std::uint32_t v = 4 * (b4 + static_cast<std::uint32_t>(std::countr_zero(near)));
+                    near &= near - 1;
+                    unsigned valid = inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u;
+                    if (upper_only) {
+                        if (v + 3 <= u) continue;
+                        valid &= v > u ? 0xFu : (0xFu << (u + 1 - v)) & 0xFu;
+                    }
+                    const __m128 dx = _mm_sub_ps(px, _mm_loadu_ps(&inner.x[v]));
+                    const __m128 dy = _mm_sub_ps(py, _mm_loadu_ps(&inner.y[v]));
+                    const __m128 dz = _mm_sub_ps(pz, _mm_loadu_ps(&inner.z[v]));
+                    const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+                    __m128 hit = _mm_cmplt_ps(d2, vlimit);
+                    if (neighbours) {
+                        const __m128 adi = _mm_and_ps(_mm_sub_ps(pgi, _mm_loadu_ps(&inner.gi[v])), abs_mask);
+                        const __m128 adj = _mm_and_ps(_mm_sub_ps(pgj, _mm_loadu_ps(&inner.gj[v])), abs_mask);
+                        const __m128 apart = _mm_or_ps(_mm_cmpgt_ps(adi, vrings), _mm_cmpgt_ps(adj, vrings));
+                        s.candidates += kPopcount4[static_cast<unsigned>(_mm_movemask_ps(apart)) & valid];
+                        hit = _mm_and_ps(hit, apart);
+                    } else {
+                        s.candidates += kPopcount4[valid];
+                    }
+                    unsigned mask = static_cast<unsigned>(_mm_movemask_ps(hit)) & valid;
+                    while (mask != 0) {
+                        const unsigned lane = static_cast<unsigned>(std::countr_zero(mask));
+                        mask &= mask - 1;
+                        exact_test(s, outer.slot[u], inner.slot[v + lane]);
+                    }
                 }
             }
         }
 #else
+        (void)reach;
         for (std::uint32_t u = 0; u < outer.n; ++u)
-            for (std::uint32_t v = 0; v < inner.n; ++v) {
-                if (neighbours) {
-                    if (std::fabs(outer.gi[u] - inner.gi[v]) <= rings && std::fabs(outer.gj[u] - inner.gj[v]) <= rings)
-                        continue;
-                    ++s.candidates;
-                }
+            for (std::uint32_t v = upper_only ? u + 1 : 0; v < inner.n; ++v) {
+                if (neighbours && std::fabs(outer.gi[u] - inner.gi[v]) <= rings && std::fabs(outer.gj[u] - inner.gj[v]) <= rings)
+                    continue;
+                ++s.candidates;
                 const float dx = outer.x[u] - inner.x[v], dy = outer.y[u] - inner.y[v], dz = outer.z[u] - inner.z[v];
                 if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, outer.slot[u], inner.slot[v]);
             }
@@ -688,8 +742,8 @@ private:
     // tile pair touches few cache lines.
     std::vector<float> m_float;
     std::vector<std::uint32_t> m_id;
-    std::vector<Vec3> m_pos;  // positions in slot order: the exact tests read them from cache
     std::vector<std::uint32_t> m_tile_violations;
+    std::vector<std::uint32_t> m_tile_bad;  // per tile, its first particle with an invalid position
     std::vector<char> m_border;
     std::vector<std::uint32_t> m_normal, m_big;
     SortedCellGrid m_centres;

@@ -14,7 +14,7 @@ namespace {
 
 } // namespace
 
-InputScan scan_input(const BroadphaseInput& in, std::string_view backend)
+void check_input_header(const BroadphaseInput& in, std::string_view backend)
 {
     if (in.x == nullptr) fail(backend, "no positions given");
     if (in.grid.nx < 0 || in.grid.ny < 0) fail(backend, "negative grid size");
@@ -27,7 +27,17 @@ InputScan scan_input(const BroadphaseInput& in, std::string_view backend)
     if (in.thickness > 0.0 &&
         (in.thickness < kBroadphaseMinThickness || in.thickness > kBroadphaseMaxThickness))
         fail(backend, "thickness outside the supported range [2^-400, 2^400]");
+}
 
+void reject_position(std::uint32_t particle, std::string_view backend)
+{
+    fail(backend, "particle " + std::to_string(particle) + " has a non-finite or out-of-range position");
+}
+
+InputScan scan_input(const BroadphaseInput& in, std::string_view backend)
+{
+    check_input_header(in, backend);
+    const Positions& x = *in.x;
     InputScan scan;
     scan.count = static_cast<std::uint32_t>(x.cols());
     if (scan.count > 0) {
@@ -36,10 +46,7 @@ InputScan scan_input(const BroadphaseInput& in, std::string_view backend)
     }
     for (std::uint32_t p = 0; p < scan.count; ++p) {
         const Vec3 v = x.col(p);
-        // One comparison per coordinate rejects NaN, infinities and out-of-range values alike.
-        if (!(std::fabs(v.x()) <= kBroadphaseMaxCoordinate && std::fabs(v.y()) <= kBroadphaseMaxCoordinate &&
-              std::fabs(v.z()) <= kBroadphaseMaxCoordinate))
-            fail(backend, "particle " + std::to_string(p) + " has a non-finite or out-of-range position");
+        if (!position_in_range(v)) reject_position(p, backend);
         scan.lo = scan.lo.cwiseMin(v);
         scan.hi = scan.hi.cwiseMax(v);
     }

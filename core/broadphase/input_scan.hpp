@@ -4,6 +4,8 @@
 
 #include "core/broadphase/broadphase.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <string_view>
 
 namespace fixdec {
@@ -27,5 +29,17 @@ struct InputScan {
 // size differs from the number of positions, negative neighbour_rings, a non-finite or
 // out-of-range thickness or coordinate. A thickness <= 0 is valid: nothing is closer than it.
 InputScan scan_input(const BroadphaseInput& in, std::string_view backend);
+
+// The same checks without the pass over the positions (no bounding box): for a backend that
+// visits every particle anyway and checks each with position_in_range, then reports the first
+// bad one with reject_position.
+void check_input_header(const BroadphaseInput& in, std::string_view backend);
+inline bool position_in_range(const Vec3& v)
+{
+    // One comparison per coordinate rejects NaN, infinities and out-of-range values alike.
+    return std::fabs(v.x()) <= kBroadphaseMaxCoordinate && std::fabs(v.y()) <= kBroadphaseMaxCoordinate &&
+           std::fabs(v.z()) <= kBroadphaseMaxCoordinate;
+}
+[[noreturn]] void reject_position(std::uint32_t particle, std::string_view backend);
 
 } // namespace fixdec

@@ -24,6 +24,10 @@ SelfCollision::SelfCollision(const EffectSpec& spec, const Cloth& cloth)
     m_input.neighbour_rings = cloth.neighbour_rings;
     m_input.max_spring_length = cloth.max_spring_length();
     m_stats.pairs_brute_force = count_non_neighbour_pairs(cloth.grid, cloth.neighbour_rings);
+    // Room for 8 contacts per particle (a crushed ball has about 2): the contact lists do not
+    // have to grow while a crumple tightens, so frames after the first allocate nothing.
+    m_contacts.reserve(8 * static_cast<std::size_t>(cloth.size()));
+    m_frame_contacts.reserve(8 * static_cast<std::size_t>(cloth.size()));
 }
 
 unsigned SelfCollision::phases() const

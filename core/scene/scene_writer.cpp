@@ -16,7 +16,17 @@ std::string num(double v)
     if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
     return s;
 }
-std::string vec(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
+std::string vec(const Vec3& v)
+{
+    std::string out(1, '[');
+    out += num(v.x());
+    out += ", ";
+    out += num(v.y());
+    out += ", ";
+    out += num(v.z());
+    out += ']';
+    return out;
+}
 std::string str(const std::string& s)
 {
     std::string out(1, '"');

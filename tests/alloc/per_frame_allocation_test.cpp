@@ -1,0 +1,111 @@
+// The engine's per-frame path allocates nothing after warm-up: this binary interposes malloc
+// and friends (glibc lets the executable define them) and counts calls while frames run.
+// Built only without sanitizers, which interpose malloc themselves.
+#include "core/broadphase/broadphase.hpp"
+#include "core/engine/engine.hpp"
+#include "core/scene/scene.hpp"
+#include "support/data_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+}
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+inline void count()
+{
+    if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+} // namespace
+
+extern "C" {
+void* malloc(std::size_t n)
+{
+    count();
+    return __libc_malloc(n);
+}
+void* calloc(std::size_t a, std::size_t b)
+{
+    count();
+    return __libc_calloc(a, b);
+}
+void* realloc(void* p, std::size_t n)
+{
+    count();
+    return __libc_realloc(p, n);
+}
+int posix_memalign(void** out, std::size_t align, std::size_t n)
+{
+    count();
+    *out = __libc_memalign(align, n);
+    return *out ? 0 : 12;
+}
+void* aligned_alloc(std::size_t align, std::size_t n)
+{
+    count();
+    return __libc_memalign(align, n);
+}
+}
+
+namespace fixdec {
+namespace {
+
+struct Case {
+    const char* scene;
+    const char* backend;
+};
+
+class PerFrameAllocation : public ::testing::TestWithParam<Case> {};
+
+TEST_P(PerFrameAllocation, NoAllocationAfterWarmUp)
+{
+    Scene s = load_scene((test::source_dir() / "cases" / (std::string(GetParam().scene) + ".toml")).string());
+    s.oracles.clear();
+    for (auto& e : s.effects)
+        if (e.type == "self_collision") e.broadphase.backend = GetParam().backend;
+    Engine e(s);
+    // Warm-up: buffers grow to the working size of this trajectory.
+    for (int f = 0; f < 40; ++f) e.step_frame();
+    g_allocations = 0;
+    g_counting = true;
+    for (int f = 0; f < 10; ++f) e.step_frame();
+    g_counting = false;
+    EXPECT_EQ(g_allocations.load(), 0) << GetParam().scene << " / " << GetParam().backend;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Engine, PerFrameAllocation,
+    ::testing::Values(Case{"hanging-1", "fixdec"}, Case{"crumple-squeeze", "fixdec"}, Case{"accordion-fold", "fixdec"},
+                      Case{"drop-on-sphere", "fixdec"}, Case{"accordion-fold", "grid"},
+                      Case{"accordion-fold", "spatial-hash"}, Case{"accordion-fold", "brute"},
+                      Case{"accordion-fold", "fixdec-seed"}),
+    [](const auto& info) {
+        std::string n = std::string(info.param.scene) + "_" + info.param.backend;
+        for (auto& ch : n)
+            if (ch == '-') ch = '_';
+        return n;
+    });
+
+TEST(PerFrameAllocation, CounterSeesAllocations)
+{
+    g_allocations = 0;
+    g_counting = true;
+    void* volatile p = std::malloc(64);
+    std::free(p);
+    auto* v = new std::vector<int>(100);
+    delete v;
+    g_counting = false;
+    EXPECT_GE(g_allocations.load(), 2);
+}
+
+} // namespace
+} // namespace fixdec
