@@ -3,6 +3,7 @@
 #   bash setup.sh          runs the default case (cases/hanging-1.toml) and prints a summary
 #   bash setup.sh test     runs the whole test suite through ctest and prints its result
 #   bash setup.sh deps     only installs the packages
+#   bash setup.sh asan     builds the asan-ubsan preset and runs the sanitizer subset (see README)
 set -euo pipefail
 cd "$(dirname "$0")"
 mode="${1:-run}"
@@ -26,6 +27,16 @@ if [ "${#missing[@]}" -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 [ "$mode" = deps ] && exit 0
+
+if [ "$mode" = asan ]; then
+  # The sanitizer subset: every core test (engine, broad phases, parser, responses) and the
+  # command-line tests that feed mutated and hard inputs through the binary.
+  cmake --preset asan-ubsan -G Ninja >/dev/null
+  cmake --build --preset asan-ubsan -j "$jobs" --target fixdec fixdec_core_tests fixdec_app_tests
+  ctest --preset asan-ubsan -j "$jobs" -L fixdec_core_tests
+  ctest --preset asan-ubsan -j "$jobs" -L fixdec_app_tests -R "RunCommand|MutatedInput|HardCase|Errors"
+  exit $?
+fi
 
 cmake --preset release -G Ninja >/dev/null
 cmake --build --preset release -j "$jobs"

@@ -15,6 +15,7 @@ void register_run(CLI::App& root, CommandAction& action);
 void register_certify(CLI::App& root, CommandAction& action);
 void register_queries(CLI::App& root, CommandAction& action);
 void register_fuzz(CLI::App& root, CommandAction& action);
+void register_report(CLI::App& root, CommandAction& action);
 
 // The command line as typed, for reproduction records ("fixdec run ... --frames 12").
 const std::string& invocation();

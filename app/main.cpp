@@ -21,6 +21,7 @@ int main(int argc, char** argv)
     app::register_certify(root, action);
     app::register_queries(root, action);
     app::register_fuzz(root, action);
+    app::register_report(root, action);
     try {
         root.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -14,7 +14,7 @@ function(fixdec_test_folder name folder)
       FIXDEC_BINARY="$<TARGET_FILE:fixdec>")
     add_dependencies(${name} fixdec)
     gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "FIXDEC_DATA_DIR_DEFAULT=${FIXDEC_SHARED_DATA}")
+      PROPERTIES LABELS ${name})
   endif()
 endfunction()
 

@@ -35,14 +35,19 @@ inline std::string markdown_cell(const std::string& s)
 inline std::string render_markdown_table(const MarkdownTable& t)
 {
     std::string o = "<!-- table:" + t.id + " rows=" + std::to_string(t.rows.size()) + " -->\n|";
-    for (const auto& h : t.headers) o += " " + markdown_cell(h) + " |";
+    auto cell = [&o](const std::string& text) {
+        o += ' ';
+        o += markdown_cell(text);
+        o += " |";
+    };
+    for (const auto& h : t.headers) cell(h);
     o += "\n|";
     for (std::size_t c = 0; c < t.headers.size(); ++c)
         o += c < t.aligns.size() && t.aligns[c] == Align::Right ? "---:|" : "---|";
     o += "\n";
     for (const auto& r : t.rows) {
         o += "|";
-        for (std::size_t c = 0; c < t.headers.size(); ++c) o += " " + (c < r.size() ? markdown_cell(r[c]) : std::string()) + " |";
+        for (std::size_t c = 0; c < t.headers.size(); ++c) cell(c < r.size() ? r[c] : std::string());
         o += "\n";
     }
     return o;

@@ -13,15 +13,22 @@
 // SL_max at all.
 //
 // Tile pairs. Tile centres go into a sorted-key uniform grid of cell 2 R_max + r, so overlapping
-// spheres (|ca - cb| < Ra + Rb + r) are found among neighbouring cells, not by an all-pairs test.
-// Tiles with a radius above k * SL_max (violations) are tested against every tile instead, so one
-// stretched tile cannot coarsen the grid for all others.
+// spheres (|ca - cb| < Ra + Rb + r) are found among neighbouring cells, not by an all-pairs test;
+// a pair must also have overlapping member boxes (each inflated by r / 2), which rejects most
+// sphere overlaps of flat stacked layers. Tiles with a radius above k * SL_max (violations) are
+// tested against every tile instead, so one stretched tile cannot coarsen the grid for all others.
 //
 // Pair tests. For an overlapping pair, each side's members are first filtered against the other
-// tile's sphere and bounding box, both inflated by r; only survivors are pair-tested, four at a
-// time in float SSE2 on tile-local coordinates (units of r) with a conservative margin, and the
-// float hits are decided by the exact closer_than. Inside one tile the non-neighbour pairs are
-// always tested (a tile can fold onto itself). candidates counts the float pair tests.
+// tile's sphere and bounding box, both inflated by r. The survivors are pair-tested in float SSE2
+// on tile-local coordinates (units of r) with a conservative margin: one side in blocks of four
+// lanes, each block only where the other side's point lies in the block's box inflated by r;
+// the float hits are decided by the exact closer_than. candidates counts the float pair tests
+// (distance-tested non-neighbour lanes); the box tests of blocks and tiles are not pair tests.
+//
+// Pairs inside one tile (a tile can fold onto itself): a non-neighbour pair inside a tile joins
+// its first and last columns (|di| > rings) or its first and last rows, so the tile's own pairs
+// are skipped only when the boxes of those column groups and of those row groups are both
+// farther apart than r; otherwise all its non-neighbour pairs are tested.
 //
 // Float soundness. Local coordinates are (x - c) / r rounded to float, relative error <= 2^-23.9
 // of the tile radius. Let S = Ra/r + Rb/r + 1 (<= 2^40, else the tile pair runs in double). Every
@@ -56,8 +63,8 @@ namespace fixdec::broadphase_backends {
 
 namespace {
 
-constexpr float kFar = 1e18f;
-constexpr std::uint32_t kNoParticle = std::numeric_limits<std::uint32_t>::max();             // padding coordinate: fails every float test
+constexpr float kFar = 1e18f;             // padding coordinate: fails every float test
+constexpr std::uint32_t kNoParticle = std::numeric_limits<std::uint32_t>::max();
 constexpr double kWideTile = 0x1p+40;     // R / r above this: the tile's pairs run in double
 constexpr double kRadiusInflation = 1.0 + 0x1p-40;
 constexpr int kFields = 5;                // float arrays per tile block: x, y, z, gi, gj
@@ -385,7 +392,7 @@ private:
         // float coordinates err by < 2^-23 (rn + 1) units of r and the sums by an ulp of |c|.
         const double margin = m_r * (0.5 + (t.rn + 1.0) * 0x1p-20);
         for (int k = 0; k < 3; ++k) {
-            const double slack = margin + std::fabs(t.c[k]) * 0x1p-50;
+            const double slack = margin + (std::fabs(t.c[k]) + m_r * std::max(std::fabs(box.lo[k]), std::fabs(box.hi[k]))) * 0x1p-50;
             t.wlo[k] = t.wide ? -std::numeric_limits<double>::max() : t.c[k] + box.lo[k] * m_r - slack;
             t.whi[k] = t.wide ? std::numeric_limits<double>::max() : t.c[k] + box.hi[k] * m_r + slack;
         }

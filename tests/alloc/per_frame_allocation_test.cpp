@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <execinfo.h>
+#include <unistd.h>
 #include <cstdlib>
 
 extern "C" {
@@ -21,9 +23,21 @@ void* __libc_memalign(std::size_t, std::size_t);
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
+thread_local bool t_in_trace = false;
+// With FIXDEC_ALLOC_TRACE=1 every counted allocation prints its call stack (to find the culprit).
 inline void count()
 {
-    if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+    if (!g_counting.load(std::memory_order_relaxed)) return;
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+    static const bool trace = std::getenv("FIXDEC_ALLOC_TRACE") != nullptr;
+    if (trace && !t_in_trace) {
+        t_in_trace = true;
+        void* frames[16];
+        const int n = backtrace(frames, 16);
+        backtrace_symbols_fd(frames, n, 2);
+        write(2, "----\n", 5);
+        t_in_trace = false;
+    }
 }
 } // namespace
 

@@ -77,6 +77,9 @@ std::vector<std::string> scene_mutations()
     }
     // Structural damage: unknown keys, truncations inside a string, huge grids, pins out of range.
     out.push_back(base + "colour = 3\n");
+    // Inputs on which toml++ 3.3.0 trips its own internal assert before reporting the error
+    // (found by the libFuzzer target): the Release binary must still report them cleanly.
+    for (const char* s : {"[\n", "[[\n", "a.\n", "[cloth\n", "x = [1,\n"}) out.push_back(s);
     out.push_back("[cloth]\nnx = 100000\nny = 100000\n");  // 1e10 particles: over max_particles
     out.push_back("[cloth]\nnx = 1000000000\nny = 1\n");
     out.push_back(std::string(kBase).replace(std::string(kBase).find("node = [0, 0]"), 13, "node = [99, 0]"));
@@ -103,8 +106,8 @@ TEST(MutatedInput, EveryMutatedSceneIsRejectedCleanly)
     ASSERT_GE(mutations.size(), 200u);
     test::TempDir dir;
     for (std::size_t k = 0; k < mutations.size(); ++k) {
-        const auto scene = dir.path / ("m" + std::to_string(k) + ".toml");
-        const auto out = dir.path / ("out" + std::to_string(k));
+        const auto scene = dir.path / (std::string("m").append(std::to_string(k)).append(".toml"));
+        const auto out = dir.path / std::string("out").append(std::to_string(k));
         test::write_text(scene, mutations[k]);
         const auto r = test::run_process("timeout 20 " + bin() + " run " + scene.string() + " --out " + out.string());
         ASSERT_EQ(r.exit_code, 2) << "mutation " << k << ":\n" << mutations[k] << "\n--- output:\n" << r.output;

@@ -160,6 +160,17 @@ TEST_P(BroadphaseComparison, BinaryGridTranslationGivesTheSameContacts)
     }
 }
 
+TEST_P(BroadphaseComparison, OtherNeighbourRings)
+{
+    // rings = 0 excludes only the particle itself, so grid neighbours can be contacts too.
+    for (int rings : {0, 1, 4, 7}) {
+        SyntheticConfiguration c = crumpled_ball(24, 17);
+        c.neighbour_rings = rings;
+        const auto got = compare_with_brute(input_of(c), "rings=" + std::to_string(rings));
+        EXPECT_FALSE(got.contacts.empty());
+    }
+}
+
 TEST_P(BroadphaseComparison, NonPositiveThicknessGivesNoContacts)
 {
     SyntheticConfiguration c = flat_sheet(8);

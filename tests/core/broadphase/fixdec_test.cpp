@@ -49,6 +49,26 @@ TEST(Fixdec, EveryTileSizeAndRadiusModeMatchesBruteForce)
     }
 }
 
+TEST(Fixdec, TileFoldedOntoItselfFindsItsOwnContacts)
+{
+    // Every row folded between columns 2 and 3: column 4 lies 0.3 h above column 1 and column 5
+    // above column 0, so with 5 x 5 tiles the pairs (1, 4) are inside one tile.
+    SyntheticConfiguration c = flat_sheet(15);
+    for (int j = 0; j < 15; ++j)
+        for (int i = 0; i < 15; ++i)
+            c.x.col(c.grid.index(i, j)) = Vec3((i <= 2 ? i : 5 - i) * c.h, j * c.h, i <= 2 ? 0.0 : 0.3 * c.h);
+    c.max_spring_length = std::max(c.max_spring_length, max_structural_shear_spring(c.x, c.grid));
+    const BroadphaseInput in = input_of(c);
+    const auto want = run_backend("brute", in);
+    ASSERT_TRUE(std::binary_search(want.contacts.begin(), want.contacts.end(),
+                                   make_pair_canonical(c.grid.index(1, 7), c.grid.index(4, 7))));
+    for (int k : {1, 2, 3})
+        for (const char* mode : {"tight", "fixed"}) {
+            const auto got = run_backend(fixdec_config(k, mode), in);
+            EXPECT_TRUE(got.contacts == want.contacts) << "k=" << k << " " << mode << ": " << first_difference(got.contacts, want.contacts);
+        }
+}
+
 TEST(Fixdec, TightRadiusTestsNoMorePairsThanFixed)
 {
     const SyntheticConfiguration c = crumpled_ball(48, 3);

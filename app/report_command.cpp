@@ -1,0 +1,141 @@
+// `fixdec report --out DIR`: what accuracy costs in time. Runs the sweep of
+// app/report/sweep_definition.hpp under the oracles, then writes DIR/README.md (tables, the
+// seed's Tables I and II beside ours, computed verdicts on the seed's claims), the SVG figures
+// and DIR/sweep.json. The report's modules live in app/report/ as headers: app/CMakeLists.txt
+// compiles only app/*.cpp, and this file is their one translation unit.
+#include "app/commands.hpp"
+#include "app/report/config_runner.hpp"
+#include "app/report/machine_info.hpp"
+#include "app/report/number_format.hpp"
+#include "app/report/report_context.hpp"
+#include "app/report/report_markdown.hpp"
+#include "app/report/report_plots.hpp"
+#include "app/report/sweep_definition.hpp"
+#include "app/report/sweep_json.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/scene/scene.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+
+namespace fixdec::app {
+
+namespace {
+namespace fs = std::filesystem;
+
+struct ReportArgs {
+    std::string out;
+    std::string cases = "cases";
+    bool quick = false;
+    int repeats = 0;
+    int frames = 0;
+    bool keep_runs = false;
+};
+
+std::string utc_now()
+{
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return b;
+}
+
+std::map<std::string, Scene> load_cases(const fs::path& dir, const report::SweepPlan& plan)
+{
+    if (!fs::is_directory(dir))
+        throw InputError("--cases: '" + dir.string() + "' is not a directory (pass --cases <source>/cases)");
+    std::set<std::string> names;
+    for (const auto* list : {&plan.seed_cases, &plan.size_cases, &plan.knob_cases}) names.insert(list->begin(), list->end());
+    std::map<std::string, Scene> out;
+    for (const auto& n : names) {
+        const fs::path p = dir / (n + ".toml");
+        if (!fs::is_regular_file(p)) throw InputError("--cases: '" + p.string() + "' not found (the report needs " + n + ")");
+        out.emplace(n, load_scene(p.string()));
+    }
+    return out;
+}
+
+int run(const ReportArgs& a, const CLI::App& cmd)
+{
+    using namespace report;
+    SweepPlan plan = a.quick ? quick_plan() : full_plan();
+    if (cmd.count("--repeats")) plan.repeats = a.repeats;
+    if (cmd.count("--frames")) set_all_frames(plan, a.frames);
+
+    const auto cases = load_cases(a.cases, plan);
+    std::vector<CaseDefaults> defaults;
+    for (const auto& [name, s] : cases) {
+        const EffectSpec* sc = s.find_effect("self_collision");
+        defaults.push_back({name, s.cloth.nx, s.time.substeps, sc ? sc->broadphase.k : 2, s.time.frames});
+    }
+    const auto configs = build_sweep(plan, defaults);
+    // Every configuration's scene is built and validated before the first run, so bad input stops
+    // the report at once rather than after minutes of measuring.
+    std::vector<Scene> scenes;
+    for (const auto& c : configs) scenes.push_back(configured_scene(cases.at(c.case_name), c));
+
+    const fs::path out(a.out);
+    fs::create_directories(out);
+    ReportContext ctx;
+    ctx.machine = read_machine_info();
+    ctx.command = invocation();
+    ctx.started_utc = utc_now();
+    ctx.load_before = read_load_average();
+    ctx.plan = plan;
+    ctx.configurations = static_cast<int>(configs.size());
+    ctx.runs = ctx.configurations * plan.repeats;
+    std::printf("fixdec report: %zu configurations x %d repeats%s\n", configs.size(), plan.repeats, plan.quick ? " (quick)" : "");
+    std::fflush(stdout);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<Measurement> measurements;
+    for (std::size_t i = 0; i < configs.size(); ++i) {
+        const fs::path scratch = out / "runs" / std::to_string(i + 1);
+        measurements.push_back(run_configuration(configs[i], scenes[i], plan.repeats, scratch, a.keep_runs));
+        const auto& m = measurements.back();
+        std::printf("[%zu/%zu] %s: frame %s ms, self-collision %s ms, %s penetrations + %s missed per frame\n", i + 1,
+                    configs.size(), configs[i].id().c_str(), fixed(m.frame().median).c_str(), fixed(m.collision().median).c_str(),
+                    sig3(m.penetrations_per_frame()).c_str(), sig3(m.missed_per_frame()).c_str());
+        std::fflush(stdout);
+    }
+    ctx.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ctx.load_after = read_load_average();
+    if (!a.keep_runs) {
+        std::error_code ec;
+        fs::remove(out / "runs", ec);  // only when empty
+    }
+
+    const auto plots = report_plots(measurements);
+    for (const auto& p : plots) write_file_atomic(out / p.file, p.svg);
+    write_file_atomic(out / "sweep.json", sweep_json(ctx, measurements).dump(1) + "\n");
+    write_file_atomic(out / "README.md", render_report_markdown(ctx, measurements, plots));
+    std::printf("fixdec report: %zu configurations, %d runs in %.1f s (%.1f min); report in %s/README.md\n", configs.size(),
+                ctx.runs, ctx.wall_s, ctx.wall_s / 60.0, a.out.c_str());
+    return 0;
+}
+} // namespace
+
+void register_report(CLI::App& root, CommandAction& action)
+{
+    auto a = std::make_shared<ReportArgs>();
+    auto* cmd = root.add_subcommand("report", "What accuracy costs in time: a sweep over cases, broad phases, response rungs,\n"
+                                              "substeps and FixDeC's k under the oracles; writes DIR/README.md (tables, the\n"
+                                              "seed's claims tested), SVG figures and DIR/sweep.json.");
+    cmd->add_option("--out", a->out, "Output directory (created if missing)")->required();
+    cmd->add_option("--cases", a->cases, "Folder with the case files (default: ./cases)");
+    cmd->add_flag("--quick", a->quick, "A small sweep (under a minute): few frames, 16x16..24x24 grids, three backends");
+    cmd->add_option("--repeats", a->repeats, "Runs per configuration (default 3, --quick 2)")->check(CLI::Range(1, 100));
+    cmd->add_option("--frames", a->frames, "Frames of every run (default: 500 for the seed's scenes, 100-120 otherwise)")
+        ->check(CLI::Range(1, 100000));
+    cmd->add_flag("--keep-runs", a->keep_runs, "Keep every run's outputs under DIR/runs/");
+    cmd->callback([a, cmd, &action] { action = [a, cmd] { return run(*a, *cmd); }; });
+}
+
+} // namespace fixdec::app
