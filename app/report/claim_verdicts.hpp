@@ -141,6 +141,8 @@ inline std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement
         std::vector<std::string> all_fixdec;
         for (const auto& b : backends_in(select(all, {})))
             if (is_fixdec_backend(b)) all_fixdec.push_back(b);
+        // Agrees when no FixDeC backend misses anything; disagrees when the primary one does;
+        // partly when only another FixDeC variant (the seed-faithful one, say) misses contacts.
         bool primary_clean = true, others_clean = true;
         for (const auto& b : all_fixdec) {
             std::uint64_t missed = 0, bounds = 0, runs = 0, runs_missing = 0;
@@ -156,9 +158,9 @@ inline std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement
             if (missed > 0) (b == primary ? primary_clean : others_clean) = false;
         }
         v.verdict = all_fixdec.empty() ? Verdict::NotMeasured
-                    : primary_clean && others_clean ? Verdict::Agrees
-                    : primary_clean || others_clean ? Verdict::Partly
-                                                    : Verdict::Disagrees;
+                    : !primary_clean           ? Verdict::Disagrees
+                    : !others_clean            ? Verdict::Partly
+                                               : Verdict::Agrees;
         out.push_back(v);
     }
 

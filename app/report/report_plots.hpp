@@ -53,7 +53,8 @@ inline PlotFile frontier_plot(const std::vector<Measurement>& all)
         }
         if (!s.points.empty()) p.series.push_back(std::move(s));
     }
-    p.overlays.push_back({"Pareto front (nothing is both faster and more accurate)", pareto_front(pts)});
+    p.overlays.push_back({"Pareto front", pareto_front(pts)});
+    p.notes.push_back("Pareto front: the configurations no other one beats on both time and errors.");
     p.notes.push_back("Every group of the sweep is shown: cloth sizes differ, so time also reflects size.");
     return {"frontier.svg", p.title,
             "Each point is one configuration (case, grid, backend, response, substeps, k); errors are what the oracles "

@@ -1,7 +1,7 @@
 // A scene on a different n x n grid, so one case can be measured at several cloth sizes.
 // Pins keep their relative place on the grid (a corner stays a corner, the top middle stays the
-// top middle); an explicit thickness or fold gap keeps its ratio to the grid spacing, and 0 (half
-// the spacing) stays 0. The physical size, mass and stiffnesses are the scene's.
+// top middle); the thickness and the fold gap (the parser has resolved their defaults) keep their
+// ratio to the grid spacing. The physical size, mass and stiffnesses are the scene's.
 #pragma once
 
 #include "core/scene/scene.hpp"

@@ -55,7 +55,8 @@ struct SweepPlan {
     int seed_frames = 500;   // the seed averages over 500 frames
     std::vector<int> sizes = {16, 24, 32, 48, 64};
     int size_frames = 100;
-    int knob_frames = 120;
+    int knob_grid = 0;       // 0: the case's own grid
+    int knob_frames = 100;
     std::vector<std::string> backends = broadphase_names();
     std::vector<std::string> responses = response_rung_names();
     std::string brute_backend = "brute";
@@ -83,6 +84,7 @@ inline SweepPlan quick_plan()
     p.seed_frames = 20;
     p.sizes = {16, 24};
     p.size_frames = 20;
+    p.knob_grid = 24;
     p.knob_frames = 20;
     p.knob_cases = {"hanging-1"};
     std::vector<std::string> subset;
@@ -141,14 +143,15 @@ inline std::vector<SweepConfig> build_sweep(const SweepPlan& p, const std::vecto
     }
     for (const auto& name : p.knob_cases) {
         const auto& d = find(name);
+        const int grid = p.knob_grid > 0 ? p.knob_grid : d.grid;
         const std::string main_fixdec = has_backend("fixdec") ? "fixdec" : "";
         if (!main_fixdec.empty())
             for (int s : p.substeps)
                 for (const auto& response : p.responses)
-                    add({"knobs", name, d.grid, main_fixdec, response, s, d.k, p.knob_frames});
+                    add({"knobs", name, grid, main_fixdec, response, s, d.k, p.knob_frames});
         for (int k : p.ks)
             for (const auto& backend : p.backends)
-                if (is_fixdec_backend(backend)) add({"knobs", name, d.grid, backend, p.size_response, d.substeps, k, p.knob_frames});
+                if (is_fixdec_backend(backend)) add({"knobs", name, grid, backend, p.size_response, d.substeps, k, p.knob_frames});
     }
     return out;
 }

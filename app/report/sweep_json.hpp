@@ -80,6 +80,8 @@ inline nlohmann::json sweep_json(const ReportContext& ctx, const std::vector<Mea
     j["started_utc"] = ctx.started_utc;
     j["quick"] = ctx.plan.quick;
     j["repeats"] = ctx.plan.repeats;
+    j["frames"] = {{"seed", ctx.plan.seed_frames}, {"size", ctx.plan.size_frames}, {"knobs", ctx.plan.knob_frames}};
+    j["configuration_count"] = ctx.configurations;
     j["wall_s"] = ctx.wall_s;
     j["runs"] = ctx.runs;
     nlohmann::json c = nlohmann::json::array();

@@ -43,7 +43,7 @@ public:
                         }
                         const std::uint32_t b = in.grid.index(ib, jb);
                         ++stats.candidates;
-                        if (closer_than(pa, x.col(b), r)) contacts.push_back({a, b});
+                        if (closer_than_in_range(pa, x.col(b), r)) contacts.push_back({a, b});
                     }
                 }
             }

@@ -64,7 +64,7 @@ public:
         auto query = [&](std::uint32_t a, std::uint32_t b) {
             if (in.grid.are_neighbours(a, b, rings)) return;
             ++stats.candidates;
-            if (!closer_than(x.col(a), x.col(b), eps)) return;
+            if (!closer_than_in_range(x.col(a), x.col(b), eps)) return;
             ++m_degree[a];
             ++m_degree[b];
             m_edges.push_back(make_pair_canonical(a, b));
@@ -114,7 +114,7 @@ public:
                     const std::uint32_t q = m_members[t];
                     if (in.grid.are_neighbours(p, q, rings)) continue;
                     ++stats.candidates;
-                    if (closer_than(x.col(p), x.col(q), r)) contacts.push_back(make_pair_canonical(p, q));
+                    if (closer_than_in_range(x.col(p), x.col(q), r)) contacts.push_back(make_pair_canonical(p, q));
                 }
             }
             if (has_core) ++stats.border_clusters;

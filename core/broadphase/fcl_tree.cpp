@@ -83,7 +83,7 @@ private:
         const std::uint32_t b = *static_cast<const std::uint32_t*>(o2->getUserData());
         if (d.in->grid.are_neighbours(a, b, d.in->neighbour_rings)) return false;
         ++d.candidates;
-        if (closer_than(d.in->x->col(a), d.in->x->col(b), d.in->thickness))
+        if (closer_than_in_range(d.in->x->col(a), d.in->x->col(b), d.in->thickness))
             d.contacts->push_back(make_pair_canonical(a, b));
         return false;
     }

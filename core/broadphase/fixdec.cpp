@@ -204,8 +204,9 @@ public:
         stats = BroadphaseStats{};
         // The positions are validated inside the tile pass, which reads each of them anyway.
         check_input_header(in, name());
-        if (!std::isfinite(in.max_spring_length) || in.max_spring_length < 0.0)
-            throw InputError("fixdec: max_spring_length must be finite and >= 0");
+        if (!std::isfinite(in.max_spring_length) || in.max_spring_length < 0.0 ||
+            in.max_spring_length > kBroadphaseMaxThickness)
+            throw InputError("fixdec: max_spring_length must be in [0, 2^400]");
         if (in.grid.nx > (1 << 24) || in.grid.ny > (1 << 24))
             throw InputError("fixdec: grids wider than 2^24 particles are not supported");
         const auto count = static_cast<std::uint32_t>(in.x->cols());
@@ -333,6 +334,13 @@ private:
         const GridTopology& g = m_in->grid;
         const std::uint32_t centre = g.index(t.i0 + (t.i1 - t.i0) / 2, t.j0 + (t.j1 - t.j0) / 2);
         t.c = x.col(centre);
+        m_tile_violations[index] = 0;
+        m_tile_bad[index] = kNoParticle;
+        // An invalid position is reported (find_contacts throws) before any arithmetic on it, so
+        // no NaN is ever compared and no floating-point exception is raised.
+        for (std::uint32_t u = 0; u < t.count; ++u)
+            if (!position_in_range(x.col(m_id[t.slot + u]))) m_tile_bad[index] = std::min(m_tile_bad[index], m_id[t.slot + u]);
+        if (m_tile_bad[index] != kNoParticle) return;
         // Members with a computed squared distance above this may violate the bound; the exact
         // comparison decides (the filter of exact_distance.hpp is 2^-48 wide).
         const double suspect = m_fixed_radius * m_fixed_radius * (1.0 - 0x1p-40);
@@ -349,11 +357,9 @@ private:
         for (int i = 0; i < width; ++i) column_box[i] = Box::empty();
         for (int j = 0; j < height; ++j) row_box[j] = Box::empty();
         std::uint32_t slot = t.slot;
-        std::uint32_t bad = kNoParticle;
         for (int j = 0; j < height; ++j)
             for (int i = 0; i < width; ++i, ++slot) {
                 const Vec3 xp = x.col(m_id[slot]);
-                if (!position_in_range(xp)) bad = std::min(bad, m_id[slot]);
                 const Vec3 d = xp - t.c;
                 const double sq = d.squaredNorm();
                 max_sq = std::max(max_sq, sq);
@@ -399,7 +405,6 @@ private:
         const float reach = 1.0f + static_cast<float>((2.0 * t.rn + 1.0) * 0x1p-16);
         t.self_test = t.wide || !left.apart(right, reach) || !top.apart(bottom, reach);
         m_tile_violations[index] = violations;
-        m_tile_bad[index] = bad;
     }
 
     // Overlapping tile pairs (a < b) and the self pairs; marks border tiles.
@@ -511,7 +516,7 @@ private:
     void exact_test(ThreadState& s, std::uint32_t sp, std::uint32_t sq)
     {
         const std::uint32_t p = m_id[sp], q = m_id[sq];
-        if (closer_than(m_in->x->col(p), m_in->x->col(q), m_r)) s.contacts.push_back(make_pair_canonical(p, q));
+        if (closer_than_in_range(m_in->x->col(p), m_in->x->col(q), m_r)) s.contacts.push_back(make_pair_canonical(p, q));
     }
 
     // Tiles whose float coordinates would be too coarse: every member pair in double.

@@ -43,8 +43,9 @@ public:
         contacts.clear();
         stats = BroadphaseStats{};
         const InputScan scan = scan_input(in, name());
-        if (!std::isfinite(in.max_spring_length) || in.max_spring_length < 0.0)
-            throw InputError("fixdec-seed: max_spring_length must be finite and >= 0");
+        if (!std::isfinite(in.max_spring_length) || in.max_spring_length < 0.0 ||
+            in.max_spring_length > kBroadphaseMaxThickness)
+            throw InputError("fixdec-seed: max_spring_length must be in [0, 2^400]");
         if (!scan.any_contact_possible) return;
         const Positions& x = *in.x;
         const GridTopology& g = in.grid;
@@ -98,7 +99,7 @@ public:
         auto test = [&](std::uint32_t p, std::uint32_t q) {
             if (p == q || g.are_neighbours(p, q, rings)) return;
             ++stats.candidates;
-            if (closer_than(x.col(p), x.col(q), r)) contacts.push_back(make_pair_canonical(p, q));
+            if (closer_than_in_range(x.col(p), x.col(q), r)) contacts.push_back(make_pair_canonical(p, q));
         };
         for (const Cluster& c : m_clusters)
             for_each_member(c, g, [&](std::uint32_t p) {

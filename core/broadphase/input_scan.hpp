@@ -12,7 +12,8 @@ namespace fixdec {
 
 // The supported range: |coordinate| <= 2^400 and, for a positive thickness, 2^-400 <= r <= 2^400.
 // Inside it every squared distance the backends form (at most about 2^804) and r^2 (at least
-// 2^-800) are normal doubles, so relative error bounds hold everywhere; the exact narrow test
+// 2^-800) are normal doubles, so relative error bounds hold everywhere and nothing overflows, and
+// the narrow test can skip its own range checks (closer_than_in_range); the exact narrow test
 // itself has no range limit (geometry/exact_distance.hpp).
 inline constexpr double kBroadphaseMaxCoordinate = 0x1p+400;
 inline constexpr double kBroadphaseMinThickness = 0x1p-400;
@@ -36,9 +37,11 @@ InputScan scan_input(const BroadphaseInput& in, std::string_view backend);
 void check_input_header(const BroadphaseInput& in, std::string_view backend);
 inline bool position_in_range(const Vec3& v)
 {
-    // One comparison per coordinate rejects NaN, infinities and out-of-range values alike.
-    return std::fabs(v.x()) <= kBroadphaseMaxCoordinate && std::fabs(v.y()) <= kBroadphaseMaxCoordinate &&
-           std::fabs(v.z()) <= kBroadphaseMaxCoordinate;
+    // One quiet comparison per coordinate rejects NaN, infinities and out-of-range values alike,
+    // without raising a floating-point exception on NaN.
+    return std::islessequal(std::fabs(v.x()), kBroadphaseMaxCoordinate) &&
+           std::islessequal(std::fabs(v.y()), kBroadphaseMaxCoordinate) &&
+           std::islessequal(std::fabs(v.z()), kBroadphaseMaxCoordinate);
 }
 [[noreturn]] void reject_position(std::uint32_t particle, std::string_view backend);
 

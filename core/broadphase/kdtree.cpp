@@ -66,7 +66,7 @@ public:
                 if (q <= p) continue;  // each pair once, from its smaller index
                 if (std::abs(in.grid.col(q) - pc) <= rings && std::abs(in.grid.row(q) - pr) <= rings) continue;
                 ++stats.candidates;
-                if (closer_than(x.col(p), x.col(q), r)) contacts.push_back({p, q});
+                if (closer_than_in_range(x.col(p), x.col(q), r)) contacts.push_back({p, q});
             }
         }
         m_sorter.sort(contacts, scan.count);

@@ -75,7 +75,7 @@ public:
                     if (o == 0 && q <= p) continue;  // own cell: each pair once
                     if (std::abs(in.grid.col(q) - pc) <= rings && std::abs(in.grid.row(q) - pr) <= rings) continue;
                     ++stats.candidates;
-                    if (closer_than(xp, x.col(q), r)) contacts.push_back(make_pair_canonical(p, q));
+                    if (closer_than_in_range(xp, x.col(q), r)) contacts.push_back(make_pair_canonical(p, q));
                 }
             }
         }

@@ -86,7 +86,7 @@ SyntheticConfiguration accordion_fold(int n, int layers, double gap_ratio)
 {
     require_grid_size(n, "accordion_fold");
     if (layers < 1) throw InputError("accordion_fold: layers must be >= 1");
-    if (!(gap_ratio > 0.0) || !std::isfinite(gap_ratio))
+    if (!std::isfinite(gap_ratio) || gap_ratio <= 0.0)
         throw InputError("accordion_fold: gap_ratio must be positive and finite");
     SyntheticConfiguration c = make_base("accordion", n);
     const double gap = gap_ratio * c.thickness;

@@ -18,6 +18,8 @@
 
 #include "core/types.hpp"
 
+#include <cmath>
+
 namespace fixdec {
 
 namespace detail {
@@ -39,35 +41,53 @@ int compare_distance_integer(const Vec3& a, const Vec3& b, double r);
 // fl(r^2) = r^2 (1 + d), |d| <= u. The thresholds fl(fl(r^2) (1 -+ 2^-48)) add two more roundings,
 // so the filter is decisive only where the computed values differ by more than 32u - 8u > 0.
 // Underflow adds at most 5 * 2^-1075 absolutely, negligible against 2^-48 r^2 once
-// r^2 >= 2^-900; r^2 <= 2^1000 keeps the thresholds finite.
+// r^2 >= 2^-900; r <= 2^500 and coordinates <= 2^500 keep every square and threshold finite.
 inline constexpr double kFilterLower = 1.0 - 0x1p-48;
 inline constexpr double kFilterUpper = 1.0 + 0x1p-48;
-inline constexpr double kFilterMinRR = 0x1p-900;
-inline constexpr double kFilterMaxRR = 0x1p+1000;
 
 } // namespace detail
 
-// Exact sign of |a - b| - r (see the conventions above).
-inline int compare_distance(const Vec3& a, const Vec3& b, double r)
+// The same exact sign for inputs known to lie in the filter's range: every |coordinate| <= 2^500
+// and 2^-450 <= r <= 2^500 (no NaN). There no intermediate overflows, so it needs no range
+// checks; the broad phases validate their input once and call this in their loops.
+inline int compare_distance_in_range(const Vec3& a, const Vec3& b, double r)
 {
     const double dx = a.x() - b.x();
     const double dy = a.y() - b.y();
     const double dz = a.z() - b.z();
     const double s = dx * dx + dy * dy + dz * dz;
     const double rr = r * r;
-    if (rr >= detail::kFilterMinRR && rr <= detail::kFilterMaxRR && r > 0.0) {
-        // s = +inf (overflow of a finite difference, or an infinite coordinate) lands here too:
-        // the exact squared distance then exceeds 2^1023 > r^2, and an infinite point is far.
-        if (s > rr * detail::kFilterUpper) return 1;
-        if (s < rr * detail::kFilterLower) return -1;
-    }
+    if (s > rr * detail::kFilterUpper) return 1;
+    if (s < rr * detail::kFilterLower) return -1;
     return detail::compare_distance_exact(a, b, r);
+}
+
+// Exact sign of |a - b| - r (see the conventions above), for any input. The range checks are
+// quiet comparisons, so NaN and huge inputs raise no floating-point exception either (the debug
+// test run traps invalid operations and overflow).
+inline int compare_distance(const Vec3& a, const Vec3& b, double r)
+{
+    constexpr double kMaxCoordinate = 0x1p+500;
+    const bool in_range = std::islessequal(std::fabs(a.x()), kMaxCoordinate) &&
+                          std::islessequal(std::fabs(a.y()), kMaxCoordinate) &&
+                          std::islessequal(std::fabs(a.z()), kMaxCoordinate) &&
+                          std::islessequal(std::fabs(b.x()), kMaxCoordinate) &&
+                          std::islessequal(std::fabs(b.y()), kMaxCoordinate) &&
+                          std::islessequal(std::fabs(b.z()), kMaxCoordinate) &&
+                          std::isgreaterequal(r, 0x1p-450) && std::islessequal(r, kMaxCoordinate);
+    return in_range ? compare_distance_in_range(a, b, r) : detail::compare_distance_exact(a, b, r);
 }
 
 // |a - b| < r, exactly.
 inline bool closer_than(const Vec3& a, const Vec3& b, double r)
 {
     return compare_distance(a, b, r) < 0;
+}
+
+// closer_than for inputs in the range of compare_distance_in_range.
+inline bool closer_than_in_range(const Vec3& a, const Vec3& b, double r)
+{
+    return compare_distance_in_range(a, b, r) < 0;
 }
 
 // |a - b| rounded to double (within a few ulps; no intermediate overflow or underflow: a distance

@@ -1,0 +1,89 @@
+// A configuration's scene is the case with exactly the configured dials, and running it gives
+// the same oracle counts as running that scene directly.
+#include "app/report/config_runner.hpp"
+
+#include "support/data_dir.hpp"
+#include "support/run_process.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fixdec::app::report {
+namespace {
+
+Scene hanging1() { return load_scene((test::source_dir() / "cases" / "hanging-1.toml").string()); }
+
+TEST(ConfigRunner, ConfiguredSceneSetsEveryDial)
+{
+    const SweepConfig c{"size", "hanging-1", 12, "grid", "pcm", 3, 4, 9};
+    const Scene s = configured_scene(hanging1(), c);
+    EXPECT_EQ(s.cloth.nx, 12);
+    EXPECT_EQ(s.cloth.ny, 12);
+    EXPECT_EQ(s.time.substeps, 3);
+    EXPECT_EQ(s.time.frames, 9);
+    const EffectSpec* sc = s.find_effect("self_collision");
+    ASSERT_NE(sc, nullptr);
+    EXPECT_EQ(sc->broadphase.backend, "grid");
+    EXPECT_EQ(sc->broadphase.k, 4);
+    EXPECT_EQ(sc->response, "pcm");
+    EXPECT_EQ(s.oracles, hanging1().oracles);
+}
+
+TEST(ConfigRunner, CasesWithoutSelfCollisionOrBadDialsAreInputErrors)
+{
+    Scene s = hanging1();
+    const SweepConfig c{"size", "hanging-1", 12, "grid", "pcm", 3, 4, 9};
+    SweepConfig bad_backend = c;
+    bad_backend.backend = "no-such-backend";
+    EXPECT_THROW(configured_scene(s, bad_backend), InputError);
+    std::erase_if(s.effects, [](const EffectSpec& e) { return e.type == "self_collision"; });
+    EXPECT_THROW(configured_scene(s, c), InputError);
+}
+
+TEST(ConfigRunner, RepeatsMatchADirectRunAndTheScratchFolderGoes)
+{
+    const SweepConfig c{"size", "hanging-1", 10, "fixdec", "im", 2, 2, 6};
+    const Scene scene = configured_scene(hanging1(), c);
+    test::TempDir dir;
+    const auto m = run_configuration(c, scene, 2, dir.path / "run", false);
+    EXPECT_FALSE(std::filesystem::exists(dir.path / "run"));
+    ASSERT_EQ(m.repeats.size(), 2u);
+    EXPECT_TRUE(m.repeatable);
+    EXPECT_EQ(m.particles, 100);
+    EXPECT_EQ(m.frames_run, 6);
+
+    RunOptions direct;
+    direct.write_outputs = false;
+    const RunTotals t = run_scene(scene, direct);
+    EXPECT_EQ(m.counts.penetrations, t.penetrations);
+    EXPECT_EQ(m.counts.missed_contacts, t.missed_contacts);
+    EXPECT_EQ(m.counts.pairs_candidate, t.pairs_candidate);
+    EXPECT_EQ(m.counts.pairs_brute_force, t.pairs_brute_force);
+    EXPECT_GT(m.counts.pairs_brute_force, 0u);
+    EXPECT_DOUBLE_EQ(m.pair_reduction, 1.0 - double(t.pairs_candidate) / double(t.pairs_brute_force));
+
+    for (const auto& r : m.repeats) {
+        EXPECT_GT(r.frame_ms, 0.0);
+        EXPECT_LE(r.collision_ms, r.frame_ms);
+        // The stages partition the engine step.
+        EXPECT_NEAR(r.effects_ms + r.broadphase_ms + r.response_ms, r.frame_ms, 1e-9);
+        ASSERT_EQ(r.oracle_ms.size(), scene.oracles.size());
+        for (const auto& [name, ms] : r.oracle_ms) EXPECT_GT(ms, 0.0) << name;
+    }
+}
+
+TEST(ConfigRunner, KeptRunsHoldTheirSceneAndOutputs)
+{
+    const SweepConfig c{"size", "hanging-1", 8, "brute", "none", 1, 2, 2};
+    const Scene scene = configured_scene(hanging1(), c);
+    test::TempDir dir;
+    run_configuration(c, scene, 1, dir.path / "run", true);
+    for (const char* f : {"scene.toml", "summary.json", "frames.csv"})
+        EXPECT_TRUE(std::filesystem::exists(dir.path / "run" / "repeat-1" / f)) << f;
+    // The kept scene reproduces the configuration.
+    const Scene back = load_scene((dir.path / "run" / "repeat-1" / "scene.toml").string());
+    EXPECT_EQ(back.cloth.nx, 8);
+    EXPECT_EQ(back.find_effect("self_collision")->broadphase.backend, "brute");
+}
+
+} // namespace
+} // namespace fixdec::app::report
