@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <set>
@@ -35,6 +36,7 @@ struct ReportArgs {
     int repeats = 0;
     int frames = 0;
     bool keep_runs = false;
+    std::string from;
 };
 
 std::string utc_now()
@@ -62,7 +64,8 @@ std::map<std::string, Scene> load_cases(const fs::path& dir, const report::Sweep
     return out;
 }
 
-int run(const ReportArgs& a, const CLI::App& cmd)
+// Runs the sweep; prints one line per configuration as it finishes.
+report::StoredSweep run_sweep(const ReportArgs& a, const CLI::App& cmd, const fs::path& out)
 {
     using namespace report;
     SweepPlan plan = a.quick ? quick_plan() : full_plan();
@@ -81,9 +84,9 @@ int run(const ReportArgs& a, const CLI::App& cmd)
     std::vector<Scene> scenes;
     for (const auto& c : configs) scenes.push_back(configured_scene(cases.at(c.case_name), c));
 
-    const fs::path out(a.out);
     fs::create_directories(out);
-    ReportContext ctx;
+    StoredSweep sweep;
+    ReportContext& ctx = sweep.context;
     ctx.machine = read_machine_info();
     ctx.command = invocation();
     ctx.started_utc = utc_now();
@@ -95,11 +98,10 @@ int run(const ReportArgs& a, const CLI::App& cmd)
     std::fflush(stdout);
 
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<Measurement> measurements;
     for (std::size_t i = 0; i < configs.size(); ++i) {
         const fs::path scratch = out / "runs" / std::to_string(i + 1);
-        measurements.push_back(run_configuration(configs[i], scenes[i], plan.repeats, scratch, a.keep_runs));
-        const auto& m = measurements.back();
+        sweep.measurements.push_back(run_configuration(configs[i], scenes[i], plan.repeats, scratch, a.keep_runs));
+        const auto& m = sweep.measurements.back();
         std::printf("[%zu/%zu] %s: frame %s ms, self-collision %s ms, %s penetrations + %s missed per frame\n", i + 1,
                     configs.size(), configs[i].id().c_str(), fixed(m.frame().median).c_str(), fixed(m.collision().median).c_str(),
                     sig3(m.penetrations_per_frame()).c_str(), sig3(m.missed_per_frame()).c_str());
@@ -111,13 +113,37 @@ int run(const ReportArgs& a, const CLI::App& cmd)
         std::error_code ec;
         fs::remove(out / "runs", ec);  // only when empty
     }
+    return sweep;
+}
 
-    const auto plots = report_plots(measurements);
+report::StoredSweep read_stored_sweep(const std::string& path)
+{
+    std::ifstream in(path);
+    if (!in) throw InputError("--from: cannot read '" + path + "'");
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(path + ": not valid JSON: " + e.what());
+    }
+    auto s = report::read_sweep_json(j, path);
+    s.context.rendered_by = invocation();
+    return s;
+}
+
+int run(const ReportArgs& a, const CLI::App& cmd)
+{
+    using namespace report;
+    const fs::path out(a.out);
+    const StoredSweep sweep = a.from.empty() ? run_sweep(a, cmd, out) : read_stored_sweep(a.from);
+    fs::create_directories(out);
+    const auto plots = report_plots(sweep.measurements);
     for (const auto& p : plots) write_file_atomic(out / p.file, p.svg);
-    write_file_atomic(out / "sweep.json", sweep_json(ctx, measurements).dump(1) + "\n");
-    write_file_atomic(out / "README.md", render_report_markdown(ctx, measurements, plots));
-    std::printf("fixdec report: %zu configurations, %d runs in %.1f s (%.1f min); report in %s/README.md\n", configs.size(),
-                ctx.runs, ctx.wall_s, ctx.wall_s / 60.0, a.out.c_str());
+    write_file_atomic(out / "sweep.json", sweep_json(sweep.context, sweep.measurements).dump(1) + "\n");
+    write_file_atomic(out / "README.md", render_report_markdown(sweep.context, sweep.measurements, plots));
+    std::printf("fixdec report: %d configurations, %d runs in %.1f s (%.1f min); report in %s/README.md\n",
+                sweep.context.configurations, sweep.context.runs, sweep.context.wall_s, sweep.context.wall_s / 60.0,
+                a.out.c_str());
     return 0;
 }
 } // namespace
@@ -129,12 +155,18 @@ void register_report(CLI::App& root, CommandAction& action)
                                               "substeps and FixDeC's k under the oracles; writes DIR/README.md (tables, the\n"
                                               "seed's claims tested), SVG figures and DIR/sweep.json.");
     cmd->add_option("--out", a->out, "Output directory (created if missing)")->required();
-    cmd->add_option("--cases", a->cases, "Folder with the case files (default: ./cases)");
-    cmd->add_flag("--quick", a->quick, "A small sweep (under a minute): few frames, 16x16..24x24 grids, three backends");
-    cmd->add_option("--repeats", a->repeats, "Runs per configuration (default 3, --quick 2)")->check(CLI::Range(1, 100));
-    cmd->add_option("--frames", a->frames, "Frames of every run (default: 500 for the seed's scenes, 100-120 otherwise)")
+    auto* cases = cmd->add_option("--cases", a->cases, "Folder with the case files (default: ./cases)");
+    auto* quick = cmd->add_flag("--quick", a->quick, "A small sweep (under a minute): few frames, 16x16..24x24 grids, three backends");
+    auto* repeats = cmd->add_option("--repeats", a->repeats, "Runs per configuration (default 3, --quick 2)")->check(CLI::Range(1, 100));
+    auto* frames = cmd->add_option("--frames", a->frames, "Frames of every run (default: 500 for the seed's scenes, 100 otherwise)")
         ->check(CLI::Range(1, 100000));
-    cmd->add_flag("--keep-runs", a->keep_runs, "Keep every run's outputs under DIR/runs/");
+    auto* keep = cmd->add_flag("--keep-runs", a->keep_runs, "Keep every run's outputs under DIR/runs/");
+    cmd->add_option("--from", a->from, "Render the report from a stored sweep.json instead of running the sweep")
+        ->excludes(quick)
+        ->excludes(repeats)
+        ->excludes(frames)
+        ->excludes(cases)
+        ->excludes(keep);
     cmd->callback([a, cmd, &action] { action = [a, cmd] { return run(*a, *cmd); }; });
 }
 

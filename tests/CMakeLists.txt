@@ -30,7 +30,7 @@ endif()
 # libFuzzer targets (clang, ASan + UBSan) for the scene parser and the mesh readers, each run for
 # a bounded time on a seed corpus (the cases and the shared meshes). clang-14 comes from setup.sh.
 find_program(FIXDEC_CLANGXX NAMES clang++-14 clang++)
-set(FIXDEC_LIBFUZZER_SECONDS 45 CACHE STRING "Seconds each libFuzzer target runs in the test suite")
+set(FIXDEC_LIBFUZZER_SECONDS 120 CACHE STRING "Time bound of each libFuzzer target in the test suite")
 if(FIXDEC_CLANGXX AND NOT FIXDEC_SANITIZE)
   foreach(target scene mesh)
     add_test(NAME libfuzzer_${target}

@@ -171,14 +171,15 @@ inline std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement
                            sig3(0.5 * (seed.pcm_brute_ms + seed.im_brute_ms) / seed.fixdec_ms) + "x",
                        "Table II, Section V.C", "", Verdict::NotMeasured};
         for (const auto& b : fixdec_backends) {
-            std::vector<double> ratios;
+            std::vector<double> ratios, frame_ratios;
             int faster = 0, total = 0;
             for (const auto& c : seed_cases())
                 for (const auto& rung : response_rungs()) {
                     const Measurement* f = find_one(all, {"seed", c, b, rung.name});
                     const Measurement* br = find_one(all, {"seed", c, "brute", rung.name});
-                    if (!f || !br || f->collision().median <= 0) continue;
+                    if (!f || !br || f->collision().median <= 0 || f->frame().median <= 0) continue;
                     ratios.push_back(br->collision().median / f->collision().median);
+                    frame_ratios.push_back(br->frame().median / f->frame().median);
                     ++total;
                     if (compare_spreads(f->collision(), br->collision()) == Order::Faster) ++faster;
                 }
@@ -187,7 +188,7 @@ inline std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement
             v.measured += (v.measured.empty() ? "" : "; ") + std::string("brute / ") + b +
                           " self-collision time: " + sig3(r.min) + "x to " + sig3(r.max) + "x (median " + sig3(r.median) +
                           "x) over " + std::to_string(total) + " scene-rung pairs, faster beyond the repeat spread in " +
-                          std::to_string(faster);
+                          std::to_string(faster) + "; whole engine frame: median " + sig3(spread_of(frame_ratios).median) + "x";
             if (b == primary) v.verdict = tally(faster, total);
         }
         if (v.measured.empty()) v.measured = "no seed-group configuration has both a FixDeC backend and brute force";

@@ -10,7 +10,8 @@ namespace fixdec::app::report {
 
 struct ReportContext {
     MachineInfo machine;
-    std::string command;           // as typed
+    std::string command;           // the sweep's command line, as typed
+    std::string rendered_by;       // `fixdec report --from ...` that re-rendered it (empty: the sweep itself)
     std::string started_utc;       // ISO 8601
     std::string load_before, load_after;
     SweepPlan plan;

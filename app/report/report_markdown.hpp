@@ -36,6 +36,7 @@ inline MarkdownTable machine_table(const ReportContext& ctx)
     t.add_row({"compiler (__VERSION__)", m.compiler});
     t.add_row({"assertions", m.assertions ? "on (not an NDEBUG build: times are pessimistic)" : "off (NDEBUG)"});
     t.add_row({"command", "`" + ctx.command + "`"});
+    if (!ctx.rendered_by.empty()) t.add_row({"rendered from sweep.json by", "`" + ctx.rendered_by + "`"});
     t.add_row({"started (UTC)", ctx.started_utc});
     t.add_row({"sweep", std::to_string(ctx.configurations) + " configurations x " + std::to_string(ctx.plan.repeats) +
                             " repeats = " + std::to_string(ctx.runs) + " runs" + (ctx.plan.quick ? " (--quick)" : "")});

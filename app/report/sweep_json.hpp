@@ -1,12 +1,16 @@
 // sweep.json: every measurement of a report, each repeat's times included, with the context it
-// was measured in, so any table or plot can be recomputed without running the sweep again.
+// was measured in, so any table or plot can be recomputed without running the sweep again
+// (`fixdec report --from sweep.json` reads it back with read_sweep_json).
 #pragma once
 
 #include "app/report/measurement.hpp"
 #include "app/report/report_context.hpp"
 
+#include "core/types.hpp"
+
 #include <nlohmann/json.hpp>
 
+#include <string>
 #include <vector>
 
 namespace fixdec::app::report {
@@ -88,6 +92,80 @@ inline nlohmann::json sweep_json(const ReportContext& ctx, const std::vector<Mea
     for (const auto& m : all) c.push_back(measurement_json(m));
     j["configurations"] = c;
     return j;
+}
+
+struct StoredSweep {
+    ReportContext context;
+    std::vector<Measurement> measurements;
+};
+
+// Reads a sweep.json written by sweep_json(). Throws InputError naming the file and the missing
+// or mistyped key: the file may have been edited by hand.
+inline StoredSweep read_sweep_json(const nlohmann::json& j, const std::string& name)
+{
+    StoredSweep s;
+    try {
+        auto& c = s.context;
+        c.machine.fixdec_version = j.at("fixdec_version").get<std::string>();
+        c.machine.compiler = j.at("compiler").get<std::string>();
+        c.machine.assertions = j.at("assertions").get<bool>();
+        const auto& m = j.at("machine");
+        c.machine.uname = m.at("uname").get<std::string>();
+        c.machine.nproc = m.at("nproc").get<long>();
+        c.machine.cpu_model = m.at("cpu_model").get<std::string>();
+        c.load_before = m.at("load_average_before").get<std::string>();
+        c.load_after = m.at("load_average_after").get<std::string>();
+        c.command = j.at("command").get<std::string>();
+        c.started_utc = j.at("started_utc").get<std::string>();
+        c.plan.quick = j.at("quick").get<bool>();
+        c.plan.repeats = j.at("repeats").get<int>();
+        c.plan.seed_frames = j.at("frames").at("seed").get<int>();
+        c.plan.size_frames = j.at("frames").at("size").get<int>();
+        c.plan.knob_frames = j.at("frames").at("knobs").get<int>();
+        c.wall_s = j.at("wall_s").get<double>();
+        c.runs = j.at("runs").get<int>();
+        for (const auto& cj : j.at("configurations")) {
+            Measurement me;
+            me.config = {cj.at("group").get<std::string>(), cj.at("case").get<std::string>(), cj.at("grid").get<int>(),
+                         cj.at("backend").get<std::string>(), cj.at("response").get<std::string>(), cj.at("substeps").get<int>(),
+                         cj.at("k").get<int>(), cj.at("frames").get<int>()};
+            me.particles = cj.at("particles").get<int>();
+            me.frames_run = cj.at("frames_run").get<int>();
+            me.thickness = cj.at("thickness").get<double>();
+            me.max_strain = cj.at("max_strain").get<double>();
+            me.strain_limit = cj.at("strain_limit").get<double>();
+            me.pair_reduction = cj.at("pair_reduction").get<double>();
+            me.repeatable = cj.at("repeatable").get<bool>();
+            const auto& k = cj.at("counts");
+            me.counts.penetrations = k.at("penetrations").get<std::uint64_t>();
+            me.counts.missed_contacts = k.at("missed_contacts").get<std::uint64_t>();
+            me.counts.bound_violations = k.at("bound_violations").get<std::uint64_t>();
+            me.counts.pairs_candidate = k.at("pairs_candidate").get<std::uint64_t>();
+            me.counts.pairs_brute_force = k.at("pairs_brute_force").get<std::uint64_t>();
+            me.counts.pairs_contact = k.at("pairs_contact").get<std::uint64_t>();
+            me.counts.proximity_pairs = k.at("proximity_pairs").get<std::uint64_t>();
+            me.counts.oracle_disagreements = k.at("oracle_disagreements").get<std::uint64_t>();
+            me.counts.non_finite = k.at("non_finite").get<bool>();
+            const auto oracles = cj.at("ms_per_frame").at("oracles");
+            for (const auto& rj : cj.at("repeats")) {
+                RepeatTiming r;
+                r.frame_ms = rj.at("frame_ms").get<double>();
+                r.collision_ms = rj.at("self_collision_ms").get<double>();
+                r.broadphase_ms = rj.at("broad_phase_ms").get<double>();
+                r.response_ms = rj.at("response_ms").get<double>();
+                r.effects_ms = rj.at("effects_ms").get<double>();
+                r.wall_ms = rj.at("wall_ms").get<double>();
+                for (const auto& [oracle, spread] : oracles.items())
+                    r.oracle_ms.emplace_back(oracle, rj.at("oracle_" + oracle + "_ms").get<double>());
+                me.repeats.push_back(std::move(r));
+            }
+            s.measurements.push_back(std::move(me));
+        }
+        c.configurations = static_cast<int>(s.measurements.size());
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(name + ": not a sweep.json of fixdec report: " + e.what());
+    }
+    return s;
 }
 
 } // namespace fixdec::app::report

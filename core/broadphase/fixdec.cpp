@@ -9,8 +9,9 @@
 // Radius. "fixed": R = k * SL_max (seed Fig. 6). "tight": R = the largest member-centre distance,
 // measured in the same pass as the bound check. A member beyond k * SL_max is a bound violation
 // (counted in both modes); in fixed mode the sphere of a violating tile grows to its measured
-// radius, so both modes stay exact even when strain limiting fails; tight mode does not depend on
-// SL_max at all.
+// radius, so both modes stay exact even when strain limiting fails. Tight mode's result does not
+// depend on SL_max at all (only the statistics, and which tiles are treated as big, below).
+// Positions are validated in the same pass (InputError for NaN, infinite or out-of-range ones).
 //
 // Tile pairs. Tile centres go into a sorted-key uniform grid of cell 2 R_max + r, so overlapping
 // spheres (|ca - cb| < Ra + Rb + r) are found among neighbouring cells, not by an all-pairs test;
@@ -71,13 +72,6 @@ constexpr int kFields = 5;                // float arrays per tile block: x, y, 
 constexpr int kGi = 3, kGj = 4;
 constexpr int kMaxK = 16;                 // larger tiles never pay: every pair of two tiles is tested
 constexpr int kMaxTileWidth = 2 * kMaxK + 1;
-
-float to_float(double v)
-{
-    // Clamped first: only tiles with |v| <= 2^40 use their float coordinates, and the clamp
-    // keeps the conversion of the others defined.
-    return static_cast<float>(std::min(std::max(v, -0x1p+100), 0x1p+100));
-}
 
 // An upper bound of a positive v in float: v is raised by 2^-20 before the conversion, which
 // rounds by at most 2^-24 relative.
@@ -332,42 +326,74 @@ private:
         Tile& t = m_tiles[index];
         const Positions& x = *m_in->x;
         const GridTopology& g = m_in->grid;
-        const std::uint32_t centre = g.index(t.i0 + (t.i1 - t.i0) / 2, t.j0 + (t.j1 - t.j0) / 2);
-        t.c = x.col(centre);
+        const double inv_r = m_inv_r;
+        const double fixed_radius = m_fixed_radius;
+        const std::uint32_t* ids = m_id.data() + t.slot;
+        t.c = x.col(g.index(t.i0 + (t.i1 - t.i0) / 2, t.j0 + (t.j1 - t.j0) / 2));
         m_tile_violations[index] = 0;
         m_tile_bad[index] = kNoParticle;
-        // An invalid position is reported (find_contacts throws) before any arithmetic on it, so
-        // no NaN is ever compared and no floating-point exception is raised.
+
+        // Pass 1: validity, squared distances to the centre and the bound check. An invalid
+        // position is reported (find_contacts throws) before any arithmetic on it, so no NaN is
+        // ever compared and no floating-point exception is raised.
         for (std::uint32_t u = 0; u < t.count; ++u)
-            if (!position_in_range(x.col(m_id[t.slot + u]))) m_tile_bad[index] = std::min(m_tile_bad[index], m_id[t.slot + u]);
+            if (!position_in_range(x.col(ids[u]))) m_tile_bad[index] = std::min(m_tile_bad[index], ids[u]);
         if (m_tile_bad[index] != kNoParticle) return;
         // Members with a computed squared distance above this may violate the bound; the exact
         // comparison decides (the filter of exact_distance.hpp is 2^-48 wide).
-        const double suspect = m_fixed_radius * m_fixed_radius * (1.0 - 0x1p-40);
+        const double suspect = fixed_radius * fixed_radius * (1.0 - 0x1p-40);
         double max_sq = 0.0;
         std::uint32_t violations = 0;
-        // The tile box, and the boxes of the members that a non-neighbour pair inside the tile
-        // must join: one of them lies in the first width - 1 - rings columns and the other in the
-        // last ones (|di| > rings), or likewise for rows.
+        for (std::uint32_t u = 0; u < t.count; ++u) {
+            const Vec3 xp = x.col(ids[u]);
+            const double sq = (xp - t.c).squaredNorm();
+            max_sq = std::max(max_sq, sq);
+            if (sq >= suspect && compare_distance(xp, t.c, fixed_radius) > 0) ++violations;
+        }
+        // sqrt(fl(|d|^2)) underestimates |d| by at most a few ulps; 2^-40 covers it.
+        const double measured = std::sqrt(max_sq) * kRadiusInflation;
+        const double fixed = fixed_radius * kRadiusInflation;
+        if (m_tight)
+            t.radius = measured;
+        else
+            t.radius = violations > 0 ? std::max(fixed, measured) : fixed;
+        t.big = violations > 0;
+        m_tile_violations[index] = violations;
+        const double rn = t.radius * inv_r * (1.0 + 0x1p-20);
+        t.wide = !(rn <= kWideTile);
+        if (t.wide) {
+            // Runs in double (double_pair): no float data, a box that overlaps everything.
+            t.rn = 0.0f;
+            t.self_test = true;
+            for (int k = 0; k < 3; ++k) {
+                t.wlo[k] = -std::numeric_limits<double>::max();
+                t.whi[k] = std::numeric_limits<double>::max();
+            }
+            return;
+        }
+        t.rn = round_up_float(rn);
+
+        // Pass 2 (from cache): float local coordinates, |value| <= rn <= 2^40, and the boxes: the
+        // tile box, and those of the members that a non-neighbour pair inside the tile must join:
+        // one of them lies in the first width - 1 - rings columns and the other in the last ones
+        // (|di| > rings), or likewise for rows.
         const int rings = m_in->neighbour_rings;
         const int width = t.i1 - t.i0 + 1, height = t.j1 - t.j0 + 1;
-        float* f = fields(t);
+        float* fx = fields(t);
+        float* fy = fx + m_slot_stride;
+        float* fz = fy + m_slot_stride;
         // Trivially constructed: only the first width / height boxes are set and used.
         std::array<Box, kMaxTileWidth> column_box, row_box;
         for (int i = 0; i < width; ++i) column_box[i] = Box::empty();
         for (int j = 0; j < height; ++j) row_box[j] = Box::empty();
-        std::uint32_t slot = t.slot;
+        std::uint32_t u = 0;
         for (int j = 0; j < height; ++j)
-            for (int i = 0; i < width; ++i, ++slot) {
-                const Vec3 xp = x.col(m_id[slot]);
-                const Vec3 d = xp - t.c;
-                const double sq = d.squaredNorm();
-                max_sq = std::max(max_sq, sq);
-                if (sq >= suspect && compare_distance(xp, t.c, m_fixed_radius) > 0) ++violations;
-                const float lx = to_float(d.x() * m_inv_r), ly = to_float(d.y() * m_inv_r), lz = to_float(d.z() * m_inv_r);
-                f[slot - t.slot] = lx;
-                f[m_slot_stride + slot - t.slot] = ly;
-                f[2 * m_slot_stride + slot - t.slot] = lz;
+            for (int i = 0; i < width; ++i, ++u) {
+                const Vec3 d = (x.col(ids[u]) - t.c) * inv_r;
+                const float lx = static_cast<float>(d.x()), ly = static_cast<float>(d.y()), lz = static_cast<float>(d.z());
+                fx[u] = lx;
+                fy[u] = ly;
+                fz[u] = lz;
                 column_box[i].add(lx, ly, lz);
                 row_box[j].add(lx, ly, lz);
             }
@@ -381,30 +407,19 @@ private:
             if (j <= height - 2 - rings) top.merge(row_box[j]);
             if (j >= rings + 1) bottom.merge(row_box[j]);
         }
-        // sqrt(fl(|d|^2)) underestimates |d| by at most a few ulps; 2^-40 covers it.
-        const double measured = std::sqrt(max_sq) * kRadiusInflation;
-        const double fixed = m_fixed_radius * kRadiusInflation;
-        if (m_tight)
-            t.radius = measured;
-        else
-            t.radius = violations > 0 ? std::max(fixed, measured) : fixed;
-        t.big = violations > 0;
-        const double rn = t.radius * m_inv_r * (1.0 + 0x1p-20);
-        t.wide = !(rn <= kWideTile);
-        t.rn = t.wide ? 0.0f : round_up_float(rn);
         t.lo = box.lo;
         t.hi = box.hi;
         // Two members closer than r lie in boxes that overlap once each is inflated by r / 2; the
-        // float coordinates err by < 2^-23 (rn + 1) units of r and the sums by an ulp of |c|.
+        // float coordinates err by < 2^-23 (rn + 1) units of r and the sums by an ulp of the
+        // largest term.
         const double margin = m_r * (0.5 + (t.rn + 1.0) * 0x1p-20);
         for (int k = 0; k < 3; ++k) {
             const double slack = margin + (std::fabs(t.c[k]) + m_r * std::max(std::fabs(box.lo[k]), std::fabs(box.hi[k]))) * 0x1p-50;
-            t.wlo[k] = t.wide ? -std::numeric_limits<double>::max() : t.c[k] + box.lo[k] * m_r - slack;
-            t.whi[k] = t.wide ? std::numeric_limits<double>::max() : t.c[k] + box.hi[k] * m_r + slack;
+            t.wlo[k] = t.c[k] + box.lo[k] * m_r - slack;
+            t.whi[k] = t.c[k] + box.hi[k] * m_r + slack;
         }
         const float reach = 1.0f + static_cast<float>((2.0 * t.rn + 1.0) * 0x1p-16);
-        t.self_test = t.wide || !left.apart(right, reach) || !top.apart(bottom, reach);
-        m_tile_violations[index] = violations;
+        t.self_test = !left.apart(right, reach) || !top.apart(bottom, reach);
     }
 
     // Overlapping tile pairs (a < b) and the self pairs; marks border tiles.

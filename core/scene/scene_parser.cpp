@@ -154,8 +154,49 @@ void reject_deep_keys(const std::string& text, const ErrorContext& errors)
     }
 }
 
+// toml++ 3.3.0 reaches an unreachable point (undefined behaviour, found by the libFuzzer target)
+// on some invalid input such as U+023A followed by NUL bytes. TOML 1.0 allows no control
+// character but tab (and CR LF line ends) anywhere, and the text must be UTF-8, so both are
+// checked here first, with the position, and toml++ only ever sees well-formed UTF-8 without
+// control characters.
+void reject_bad_characters(const std::string& text, const ErrorContext& errors)
+{
+    std::uint32_t line = 1, column = 1;
+    for (std::size_t k = 0; k < text.size();) {
+        const auto c = static_cast<unsigned char>(text[k]);
+        std::size_t len = 1;
+        std::uint32_t cp = c;
+        if (c >= 0x80) {
+            len = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c <= 0xDF ? 2 : 0;
+            bool ok = len != 0 && k + len <= text.size();
+            cp = len == 2 ? c & 0x1Fu : len == 3 ? c & 0x0Fu : c & 0x07u;
+            for (std::size_t n = 1; ok && n < len; ++n) {
+                const auto cc = static_cast<unsigned char>(text[k + n]);
+                ok = (cc & 0xC0) == 0x80;
+                cp = (cp << 6) | (cc & 0x3Fu);
+            }
+            // Overlong forms, surrogates and code points beyond U+10FFFF are not UTF-8.
+            ok = ok && !(len == 3 && cp < 0x800) && !(len == 4 && (cp < 0x10000 || cp > 0x10FFFF)) &&
+                 !(cp >= 0xD800 && cp <= 0xDFFF);
+            if (!ok) errors.fail({line, column}, "invalid UTF-8 byte sequence (a scene file must be UTF-8 text)");
+        } else if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+            char code[8];
+            std::snprintf(code, sizeof code, "U+%04X", c);
+            errors.fail({line, column}, std::string("control character ") + code + " is not allowed in TOML");
+        }
+        if (c == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+        k += len;
+    }
+}
+
 toml::table parse_toml(const std::string& text, const ErrorContext& errors)
 {
+    reject_bad_characters(text, errors);
     reject_deep_keys(text, errors);
     FloatingPointHold hold;
     try {

@@ -12,6 +12,7 @@
 #include <execinfo.h>
 #include <unistd.h>
 #include <cstdlib>
+#include <ostream>
 
 extern "C" {
 void* __libc_malloc(std::size_t);
@@ -76,6 +77,7 @@ namespace {
 struct Case {
     const char* scene;
     const char* backend;
+    friend void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << "/" << c.backend; }
 };
 
 class PerFrameAllocation : public ::testing::TestWithParam<Case> {};

@@ -80,6 +80,9 @@ std::vector<std::string> scene_mutations()
     // Inputs on which toml++ 3.3.0 trips its own internal assert before reporting the error
     // (found by the libFuzzer target): the Release binary must still report them cleanly.
     for (const char* s : {"[\n", "[[\n", "a.\n", "[cloth\n", "x = [1,\n"}) out.push_back(s);
+    // Where toml++ 3.3.0 reached an unreachable point (libFuzzer): a non-ASCII letter then NULs.
+    out.push_back(std::string("\xc8\xba\0\0", 4));
+    out.push_back(std::string("a = \"\xed\xa0\x80\"\n"));  // an encoded surrogate: not UTF-8
     out.push_back("[cloth]\nnx = 100000\nny = 100000\n");  // 1e10 particles: over max_particles
     out.push_back("[cloth]\nnx = 1000000000\nny = 1\n");
     out.push_back(std::string(kBase).replace(std::string(kBase).find("node = [0, 0]"), 13, "node = [99, 0]"));

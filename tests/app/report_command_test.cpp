@@ -205,6 +205,21 @@ TEST(ReportCommand, QuickSweepWritesEveryTablePlotAndMeasurement)
         SCOPED_TRACE("plots");
         check_plots(out);
     }
+    {
+        SCOPED_TRACE("re-rendered from sweep.json");
+        const auto again = dir.path / "again";
+        const auto rr = test::run_process(bin() + " report --from " + (out / "sweep.json").string() + " --out " + again.string());
+        ASSERT_EQ(rr.exit_code, 0) << rr.output;
+        const auto j1 = nlohmann::json::parse(test::read_text(out / "sweep.json"));
+        const auto j2 = nlohmann::json::parse(test::read_text(again / "sweep.json"));
+        EXPECT_EQ(j1, j2);  // every measurement survives the round trip
+        const std::string md1 = test::read_text(out / "README.md"), md2 = test::read_text(again / "README.md");
+        for (const char* id : {"claims", "checks", "table-1", "table-2", "exponents", "knobs", "sweep"})
+            EXPECT_EQ(table_rows(md1, id), table_rows(md2, id)) << id;
+        EXPECT_EQ(test::read_text(out / "frontier.svg"), test::read_text(again / "frontier.svg"));
+        EXPECT_NE(md2.find("rendered from sweep.json by"), std::string::npos);
+        check_plots(again);
+    }
 }
 
 TEST(ReportCommandInput, MissingCasesFolderIsBadInput)
@@ -217,6 +232,13 @@ TEST(ReportCommandInput, MissingCasesFolderIsBadInput)
     EXPECT_FALSE(std::filesystem::exists(dir.path / "r" / "README.md"));
     const auto u = test::run_process(bin() + " report --quick");
     EXPECT_EQ(u.exit_code, 2) << u.output;  // --out is required
+    test::write_text(dir.path / "bad.json", "{\"configurations\": []}");
+    const auto b = test::run_process(bin() + " report --from " + (dir.path / "bad.json").string() + " --out " +
+                                     (dir.path / "b").string());
+    EXPECT_EQ(b.exit_code, 2) << b.output;
+    EXPECT_NE(b.output.find("bad.json"), std::string::npos) << b.output;
+    const auto both = test::run_process(bin() + " report --quick --from x.json --out " + (dir.path / "c").string());
+    EXPECT_EQ(both.exit_code, 2) << both.output;
 }
 
 } // namespace

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Builds a libFuzzer target with clang (ASan + UBSan) and runs it for a bounded time on a seed
-# corpus. Usage: run_libfuzzer.sh SOURCE_DIR WORK_DIR TARGET SECONDS
+# Builds a libFuzzer target with clang (ASan + UBSan) and runs it on a seed corpus: a fixed
+# libFuzzer seed and a fixed number of runs (so CI is repeatable), bounded by SECONDS.
+# Usage: run_libfuzzer.sh SOURCE_DIR WORK_DIR TARGET SECONDS [RUNS]
 #   TARGET: scene (core/scene parser) | mesh (oracle/mesh_io readers)
 # Exit 0 when the run finished without a crash, leak, or sanitizer report.
 set -euo pipefail
-src="$1"; work="$2"; target="$3"; seconds="$4"
+src="$1"; work="$2"; target="$3"; seconds="$4"; runs="${5:-100000}"
 clang="$(command -v clang++-14 || command -v clang++ || true)"
 [ -n "$clang" ] || { echo "run_libfuzzer: clang++ not found (bash setup.sh deps installs clang-14)"; exit 1; }
+rm -rf "$work/corpus-$target"
 mkdir -p "$work/corpus-$target" "$work/crashes-$target"
 flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -fno-fast-math -I"$src" -I/usr/include/eigen3 -DFIXDEC_VERSION=\"fuzz\")
@@ -39,5 +41,5 @@ if [ ! -x "$bin" ] || [ -n "$(find "${sources[@]}" -newer "$bin" 2>/dev/null)" ]
   "$clang" "${flags[@]}" "${sources[@]}" "${libs[@]}" -o "$bin"
 fi
 cd "$work"
-ASAN_OPTIONS=detect_leaks=1 "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+ASAN_OPTIONS=detect_leaks=1 "$bin" -seed=1 -runs="$runs" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
   -artifact_prefix="$work/crashes-$target/" -print_final_stats=1 "$work/corpus-$target" 2>&1 | tail -25
