@@ -17,13 +17,16 @@
 
 namespace fixdec::app::report {
 
-enum class Verdict { Agrees, Partly, Disagrees, NotMeasured };
+// Unconfirmed: the seed claims a difference and the measurements show none beyond the spread of
+// the repeats, either way.
+enum class Verdict { Agrees, Partly, Unconfirmed, Disagrees, NotMeasured };
 
 inline std::string verdict_name(Verdict v)
 {
     switch (v) {
     case Verdict::Agrees: return "agrees";
     case Verdict::Partly: return "partly";
+    case Verdict::Unconfirmed: return "not confirmed";
     case Verdict::Disagrees: return "disagrees";
     default: return "not measured";
     }
@@ -55,14 +58,19 @@ inline std::string order_words(Order o)
                                 : "within the repeat spread";
 }
 
-// From how many cases went the expected way: all -> agrees, none -> disagrees, else partly.
-inline Verdict tally(int expected, int total)
+// From how many of `total` cases went the claimed way (`expected`) and how many the opposite way
+// (`contrary`); the rest showed no difference. All the claimed way: agrees; some: partly; none
+// but some the opposite way: disagrees; no difference anywhere: not confirmed.
+inline Verdict tally(int expected, int contrary, int total)
 {
     if (total == 0) return Verdict::NotMeasured;
     if (expected == total) return Verdict::Agrees;
-    if (expected == 0) return Verdict::Disagrees;
-    return Verdict::Partly;
+    if (expected > 0) return Verdict::Partly;
+    if (contrary > 0) return Verdict::Disagrees;
+    return Verdict::Unconfirmed;
 }
+
+inline Order opposite(Order o) { return o == Order::Slower ? Order::Faster : o == Order::Faster ? Order::Slower : Order::Overlap; }
 
 namespace detail {
 // Compares rung `a` with rung `b` on `backend` for every seed case; `expect` is the order the
@@ -70,7 +78,7 @@ namespace detail {
 inline ClaimVerdict compare_rungs(const std::vector<Measurement>& all, const std::string& backend, const std::string& a,
                                   const std::string& b, Order expect, ClaimVerdict v)
 {
-    int expected = 0, total = 0;
+    int expected = 0, contrary = 0, total = 0;
     for (const auto& c : seed_cases()) {
         const Measurement* ma = find_one(all, {"seed", c, backend, a});
         const Measurement* mb = find_one(all, {"seed", c, backend, b});
@@ -78,12 +86,13 @@ inline ClaimVerdict compare_rungs(const std::vector<Measurement>& all, const std
         const Order o = compare_spreads(ma->collision(), mb->collision());
         ++total;
         if (o == expect) ++expected;
+        if (o == opposite(expect)) ++contrary;
         const double ratio = mb->collision().median > 0 ? ma->collision().median / mb->collision().median : 0.0;
         v.measured += (v.measured.empty() ? "" : "; ") + c + ": " + a + " " + fixed(ma->collision().median) + " ms vs " + b +
                       " " + fixed(mb->collision().median) + " ms (" + sig3(ratio) + "x, " + order_words(o) + ")";
     }
     if (total == 0) v.measured = "the seed group has no " + backend + " runs of both rungs";
-    v.verdict = tally(expected, total);
+    v.verdict = tally(expected, contrary, total);
     return v;
 }
 } // namespace detail
@@ -172,7 +181,7 @@ inline std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement
                        "Table II, Section V.C", "", Verdict::NotMeasured};
         for (const auto& b : fixdec_backends) {
             std::vector<double> ratios, frame_ratios;
-            int faster = 0, total = 0;
+            int faster = 0, slower = 0, total = 0;
             for (const auto& c : seed_cases())
                 for (const auto& rung : response_rungs()) {
                     const Measurement* f = find_one(all, {"seed", c, b, rung.name});
@@ -181,7 +190,9 @@ inline std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement
                     ratios.push_back(br->collision().median / f->collision().median);
                     frame_ratios.push_back(br->frame().median / f->frame().median);
                     ++total;
-                    if (compare_spreads(f->collision(), br->collision()) == Order::Faster) ++faster;
+                    const Order o = compare_spreads(f->collision(), br->collision());
+                    if (o == Order::Faster) ++faster;
+                    if (o == Order::Slower) ++slower;
                 }
             if (total == 0) continue;
             const Spread r = spread_of(ratios);
@@ -189,7 +200,7 @@ inline std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement
                           " self-collision time: " + sig3(r.min) + "x to " + sig3(r.max) + "x (median " + sig3(r.median) +
                           "x) over " + std::to_string(total) + " scene-rung pairs, faster beyond the repeat spread in " +
                           std::to_string(faster) + "; whole engine frame: median " + sig3(spread_of(frame_ratios).median) + "x";
-            if (b == primary) v.verdict = tally(faster, total);
+            if (b == primary) v.verdict = tally(faster, slower, total);
         }
         if (v.measured.empty()) v.measured = "no seed-group configuration has both a FixDeC backend and brute force";
         out.push_back(v);
@@ -233,7 +244,7 @@ inline std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement
             const Spread s = spread_of(red);
             v.measured = "pair_reduction (1 - candidate tests / brute-force pairs) of " + primary + " on the seed's scenes: " +
                          percent(s.min, 2) + " to " + percent(s.max, 2);
-            v.verdict = tally(reduced, total);
+            v.verdict = tally(reduced, total - reduced, total);
         }
         out.push_back(v);
     }

@@ -87,7 +87,7 @@ inline MarkdownTable knobs_table(const std::vector<Measurement>& all)
     for (const auto* m : select(all, {"knobs", "", "", ""}))
         t.add_row({m->config.case_name, m->config.backend, m->config.response, std::to_string(m->config.substeps),
                    std::to_string(m->config.k), min_median_max(m->frame()), fixed(m->collision().median),
-                   sig3(m->penetrations_per_frame()), sig3(m->missed_per_frame()), sig3(m->max_strain)});
+                   sig3(m->penetrations_per_frame()), sig3(m->missed_per_frame()), fixed(m->max_strain, 4)});
     return t;
 }
 
@@ -105,7 +105,7 @@ inline MarkdownTable sweep_table(const std::vector<Measurement>& all)
         for (const auto& o : m.oracle_names()) oracle += m.oracle(o).median;
         t.add_row({"`" + m.config.id() + "`", std::to_string(m.particles), std::to_string(m.frames_run), min_median_max(m.frame()),
                    fixed(m.collision().median), fixed(m.broadphase().median), fixed(oracle), sig3(m.penetrations_per_frame()),
-                   sig3(m.missed_per_frame()), fixed(m.pair_reduction, 6), count(m.counts.bound_violations), sig3(m.max_strain),
+                   sig3(m.missed_per_frame()), fixed(m.pair_reduction, 6), count(m.counts.bound_violations), fixed(m.max_strain, 4),
                    m.repeatable ? "yes" : "**no**"});
     }
     return t;
@@ -166,10 +166,12 @@ inline std::string render_report_markdown(const ReportContext& ctx, const std::v
     o += "### Where our figures disagree with the paper\n\n";
     int disagreements = 0;
     for (const auto& v : claims)
-        if (v.verdict == Verdict::Disagrees || v.verdict == Verdict::Partly) {
+        if (v.verdict == Verdict::Disagrees || v.verdict == Verdict::Partly || v.verdict == Verdict::Unconfirmed) {
             ++disagreements;
-            o += "- **" + v.claim + "** (" + v.source + "): " + (v.verdict == Verdict::Partly ? "only partly. " : "no. ") +
-                 v.measured + ".\n";
+            const std::string lead = v.verdict == Verdict::Partly      ? "only partly. "
+                                     : v.verdict == Verdict::Unconfirmed ? "not confirmed: no difference beyond the repeat spread. "
+                                                                         : "no. ";
+            o += "- **" + v.claim + "** (" + v.source + "): " + lead + v.measured + ".\n";
         }
     if (disagreements == 0) o += "- Nowhere: no claim tested here is contradicted by these measurements.\n";
     for (const auto& r : absolute_time_remarks(all)) o += "- " + r + "\n";

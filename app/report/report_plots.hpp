@@ -90,6 +90,7 @@ inline PlotFile pair_reduction_plot(const std::vector<Measurement>& all, const s
         p.series.push_back(std::move(s));
     }
     p.notes.push_back("pair_reduction = 1 - candidate pair tests / non-neighbour pairs (what brute force tests); lower is fewer tests.");
+    p.notes.push_back("Backends with identical counts draw on top of each other (the last one listed shows).");
     return {"pair_reduction_" + case_name + ".svg", p.title,
             "The fraction of brute force's pair tests each backend still performs, summed over all frames.",
             render_scatter_svg(p)};

@@ -53,7 +53,9 @@ struct SweepPlan {
     std::vector<std::string> knob_cases = {"hanging-1", "crumple-squeeze"};
     int seed_grid = 0;       // 0: the case's own grid
     int seed_frames = 500;   // the seed averages over 500 frames
-    std::vector<int> sizes = {16, 24, 32, 48, 64};
+    // Up to 48 x 48: the engine's frame (strain limiting above all) grows faster than n, and a
+    // 64 x 64 grid alone would take the full sweep past half an hour on two cores.
+    std::vector<int> sizes = {16, 24, 32, 48};
     int size_frames = 100;
     int knob_grid = 0;       // 0: the case's own grid
     int knob_frames = 100;

@@ -263,6 +263,12 @@ private:
         m_float.assign(slots * kFields, kFar);
         m_id.assign(slots, 0u);
         m_tile_violations.assign(m_tiles.size(), 0u);
+        // Room for every tile to overlap all 26 tiles around it and itself, so the pair list
+        // does not grow (allocate) while a crumple tightens after warm-up.
+        m_pairs.reserve(m_tiles.size() * 27);
+        m_serial.contacts.reserve(8 * static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny));
+        m_normal.reserve(m_tiles.size());
+        m_big.reserve(m_tiles.size());
         m_tile_bad.assign(m_tiles.size(), kNoParticle);
         for (int b = 0; b < ty; ++b)
             for (int a = 0; a < tx; ++a) {

@@ -94,7 +94,7 @@ void check_verdicts_and_machine(const std::filesystem::path& out)
     const std::string md = test::read_text(out / "README.md");
     const auto claims = table_rows(md, "claims");
     EXPECT_GE(claims.size(), 5u);
-    const std::set<std::string> verdicts = {"**agrees**", "**partly**", "**disagrees**", "**not measured**"};
+    const std::set<std::string> verdicts = {"**agrees**", "**partly**", "**not confirmed**", "**disagrees**", "**not measured**"};
     for (const auto& r : claims) {
         ASSERT_EQ(r.size(), 4u);
         EXPECT_TRUE(verdicts.count(r[3])) << r[3];

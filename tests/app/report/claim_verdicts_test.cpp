@@ -21,10 +21,11 @@ TEST(ClaimVerdicts, SpreadsDecideTheOrder)
     EXPECT_EQ(compare_spreads(a, b), Order::Slower);
     EXPECT_EQ(compare_spreads(b, a), Order::Faster);
     EXPECT_EQ(compare_spreads(a, c), Order::Overlap);
-    EXPECT_EQ(tally(3, 3), Verdict::Agrees);
-    EXPECT_EQ(tally(0, 3), Verdict::Disagrees);
-    EXPECT_EQ(tally(1, 3), Verdict::Partly);
-    EXPECT_EQ(tally(0, 0), Verdict::NotMeasured);
+    EXPECT_EQ(tally(3, 0, 3), Verdict::Agrees);
+    EXPECT_EQ(tally(0, 1, 3), Verdict::Disagrees);
+    EXPECT_EQ(tally(1, 2, 3), Verdict::Partly);
+    EXPECT_EQ(tally(0, 0, 3), Verdict::Unconfirmed);
+    EXPECT_EQ(tally(0, 0, 0), Verdict::NotMeasured);
 }
 
 TEST(ClaimVerdicts, SeedLikeDataAgreesWithTheSeed)
@@ -55,6 +56,15 @@ TEST(ClaimVerdicts, ContraryDataDisagrees)
     EXPECT_EQ(by_id(vs, "fixdec-faster").verdict, Verdict::Disagrees);
     EXPECT_EQ(by_id(vs, "fixdec-im-faster-than-pcm").verdict, Verdict::Agrees);
     EXPECT_EQ(by_id(vs, "fixdec-no-penetration").verdict, Verdict::Disagrees);
+}
+
+TEST(ClaimVerdicts, NoDifferenceBeyondTheSpreadIsNotConfirmation)
+{
+    // IM exactly as fast as PCM: the seed's "IM costs more" is neither confirmed nor refuted.
+    const auto vs = judge_seed_claims(test::seed_group(10.0, 1.0, 1.0, 0));
+    EXPECT_EQ(by_id(vs, "im-costs-more").verdict, Verdict::Unconfirmed);
+    EXPECT_EQ(by_id(vs, "fixdec-im-faster-than-pcm").verdict, Verdict::Unconfirmed);
+    EXPECT_EQ(verdict_name(Verdict::Unconfirmed), "not confirmed");
 }
 
 TEST(ClaimVerdicts, NoMeasurementsMeansNotMeasured)

@@ -50,7 +50,7 @@ TEST(SweepDefinition, BruteForceIsLeftOutOnLargeGrids)
     const auto configs = build_sweep(full_plan(), cases());
     bool large_grid_seen = false;
     for (const auto& c : configs)
-        if (c.group == "size" && c.grid == 64) {
+        if (c.group == "size" && c.grid == 48) {
             large_grid_seen = true;
             EXPECT_NE(c.backend, "brute");
         }

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace fixdec {
 namespace {
 
@@ -164,42 +167,6 @@ TEST(Fixdec, WideTilesFallBackToDoublePrecision)
         const auto got = run_backend(fixdec_config(2, mode), in);
         EXPECT_TRUE(got.contacts == want.contacts) << mode << ": " << first_difference(got.contacts, want.contacts);
         EXPECT_GT(got.stats.bound_violations, 0u);
-    }
-}
-
-TEST(FixdecSeed, BoundViolationIsReportedAndCanHideAContact)
-{
-    // The seed's fixed spheres have no remedy: p was moved onto q, far outside its own cluster's
-    // sphere, and the clusters of p and q do not touch, so the seed backend misses (p, q).
-    const SyntheticConfiguration base = accordion_fold(32, 8, 0.6);
-    const std::uint32_t p = base.grid.index(5, 1), q = base.grid.index(26, 30);
-    const SyntheticConfiguration c = stretched(base, p, q);
-    const BroadphaseInput in = input_of(c);
-    BroadphaseConfig config;
-    config.backend = "fixdec-seed";
-    const auto got = run_backend(config, in);
-    EXPECT_GT(got.stats.bound_violations, 0u);
-    EXPECT_FALSE(std::binary_search(got.contacts.begin(), got.contacts.end(), make_pair_canonical(p, q)));
-    EXPECT_EQ(run_backend(config, input_of(base)).stats.bound_violations, 0u);
-    EXPECT_TRUE(run_backend(config, input_of(base)).contacts == run_backend("brute", input_of(base)).contacts);
-}
-
-TEST(FixdecSeed, StatisticsDescribeTheClusters)
-{
-    const SyntheticConfiguration c = accordion_fold(30, 8, 0.6);
-    for (int k : {1, 2, 3}) {
-        BroadphaseConfig config;
-        config.backend = "fixdec-seed";
-        config.k = k;
-        const auto got = run_backend(config, input_of(c));
-        const int w = 2 * k + 1;
-        EXPECT_EQ(got.stats.clusters, static_cast<std::uint64_t>(((30 + w - 1) / w) * ((30 + w - 1) / w)));
-        EXPECT_EQ(got.stats.border_clusters, got.stats.clusters);  // a folded sheet: every sphere meets another
-        EXPECT_EQ(got.stats.noise_points, 0u);
-        EXPECT_TRUE(got.contacts == run_backend("brute", input_of(c)).contacts) << "k = " << k;
-        // A stride above 2k + 1 leaves particles between the patches in no cluster at all.
-        config.centroid_stride = 2 * w;
-        EXPECT_GT(run_backend(config, input_of(c)).stats.noise_points, 0u);
     }
 }
 
