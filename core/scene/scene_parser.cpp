@@ -148,6 +148,12 @@ void reject_deep_keys(const std::string& text, const ErrorContext& errors)
                                                         " levels (implementation limit; scene keys have at most 3)");
             } else if (std::strchr("=[]{},\n", c) != nullptr) {
                 dots = 0;
+            } else if (static_cast<unsigned char>(c) >= 0x80) {
+                // TOML 1.0 allows non-ASCII text only inside strings and comments. toml++ 3.3.0
+                // classifies such characters with a table that reaches an unreachable point for
+                // many code points (U+00A1..U+0499 among them; found by libFuzzer), so they are
+                // rejected here, with their position, before toml++ sees them.
+                errors.fail({line, column + 1}, "non-ASCII character outside a string or comment");
             }
             advance();
         }

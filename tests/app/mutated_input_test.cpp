@@ -83,6 +83,8 @@ std::vector<std::string> scene_mutations()
     // Where toml++ 3.3.0 reached an unreachable point (libFuzzer): a non-ASCII letter then NULs.
     out.push_back(std::string("\xc8\xba\0\0", 4));
     out.push_back(std::string("a = \"\xed\xa0\x80\"\n"));  // an encoded surrogate: not UTF-8
+    out.push_back(std::string("seed = 1\xc3\xa9\n"));        // U+00E9 outside a string (toml++ UB)
+    out.push_back(std::string("seed = 1 \xef\xb0\x90\n"));  // U+FC10 outside a string
     out.push_back("[cloth]\nnx = 100000\nny = 100000\n");  // 1e10 particles: over max_particles
     out.push_back("[cloth]\nnx = 1000000000\nny = 1\n");
     out.push_back(std::string(kBase).replace(std::string(kBase).find("node = [0, 0]"), 13, "node = [99, 0]"));
