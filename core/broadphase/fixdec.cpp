@@ -478,7 +478,6 @@ private:
 
     void process_pairs()
     {
-        const std::size_t stride = m_slot_stride;
         m_view.clear();
         if (m_arena) {
             // One state per worker; states and their buffers persist across calls.
@@ -489,8 +488,7 @@ private:
             tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_pairs.size(), 256),
                               [&](const tbb::blocked_range<std::size_t>& range) {
                                   ThreadState& s = m_tls.local();
-                                  s.fa.reserve(stride);
-                                  s.fb.reserve(stride);
+                                  reserve_buffers(s);
                                   for (std::size_t k = range.begin(); k < range.end(); ++k) {
                                       if (k + 2 < range.end()) prefetch_tile(m_tiles[m_pairs[k + 2].j]);
                                       process_pair(s, m_pairs[k]);
@@ -501,14 +499,23 @@ private:
             ThreadState& s = m_serial;
             s.contacts.clear();
             s.candidates = 0;
-            s.fa.reserve(stride);
-            s.fb.reserve(stride);
+            reserve_buffers(s);
             for (std::size_t k = 0; k < m_pairs.size(); ++k) {
                 if (k + 2 < m_pairs.size()) prefetch_tile(m_tiles[m_pairs[k + 2].j]);
                 process_pair(s, m_pairs[k]);
             }
             m_view.push_back(&s);
         }
+    }
+
+    // Survivor lists and block boxes at their largest size (a whole tile survives): the pair
+    // kernel never grows them, so a tightening crumple allocates nothing after the first call.
+    void reserve_buffers(ThreadState& s) const
+    {
+        s.fa.reserve(m_slot_stride);
+        s.fb.reserve(m_slot_stride);
+        const std::size_t blocks = (m_slot_stride + 3) / 4;
+        s.blocks.reserve((blocks + 3) / 4 * 4);
     }
 
     void process_pair(ThreadState& s, const ParticlePair& pair)

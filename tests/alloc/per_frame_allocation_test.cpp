@@ -100,10 +100,9 @@ TEST_P(PerFrameAllocation, NoAllocationAfterWarmUp)
 
 INSTANTIATE_TEST_SUITE_P(
     Engine, PerFrameAllocation,
-    // Not listed: crumple-squeeze with fixdec, whose float pair kernel still grows a buffer while
-    // the squeeze tightens (6 allocations in 10 frames after 40 warm-up frames, measured): an open
-    // defect recorded in the issue notes, not a passing case.
-    ::testing::Values(Case{"hanging-1", "fixdec"}, Case{"accordion-fold", "fixdec"},
+    // crumple-squeeze with fixdec: the squeeze tightens after warm-up, so the pair kernel's
+    // buffers must already be at their largest size (they once grew there).
+    ::testing::Values(Case{"hanging-1", "fixdec"}, Case{"accordion-fold", "fixdec"}, Case{"crumple-squeeze", "fixdec"},
                       Case{"drop-on-sphere", "fixdec"}, Case{"accordion-fold", "grid"},
                       Case{"accordion-fold", "spatial-hash"}, Case{"accordion-fold", "brute"},
                       Case{"accordion-fold", "fixdec-seed"}),
