@@ -4,7 +4,9 @@
 //   BM_broadphase/fixdec-k<k>/<config>/<n>   fixdec with another tile size, for tuning
 // config in {crumpled, accordion}, n in {32, 64, 128, 256}; the quadratic backends (brute force
 // and DBSCAN, whose groups percolate on the crumpled ball) stop at 128. Counters: candidates (pair
-// tests), contacts, particles, and bound_violations for the FixDeC variants.
+// tests), contacts, particles, and bound_violations for the FixDeC variants. The positions do not
+// move between calls, so fixdec's near-list reuse (BroadphaseConfig::skin) is off: each call is
+// a whole tile pass. What reuse saves in a simulation shows in BM_frame (frame_bench.cpp).
 #include "core/broadphase/broadphase.hpp"
 #include "core/cloth/synthetic_configurations.hpp"
 
@@ -69,17 +71,20 @@ const bool registered = [] {
                 if ((backend == "brute" || backend == "dbscan") && n > 128) continue;
                 BroadphaseConfig config;
                 config.backend = backend;
+                config.skin = 0.0;  // every call a full pass (the positions never move here)
                 register_one("BM_broadphase", backend, config, config_name, n);
             }
             for (int k : {1, 3}) {
                 BroadphaseConfig config;
                 config.backend = "fixdec";
                 config.k = k;
+                config.skin = 0.0;
                 register_one("BM_broadphase", "fixdec-k" + std::to_string(k), config, config_name, n);
             }
             BroadphaseConfig mt;
             mt.backend = "fixdec";
             mt.threads = 2;
+            mt.skin = 0.0;
             register_one("BM_broadphase_mt", "fixdec", mt, config_name, n);
         }
     return true;

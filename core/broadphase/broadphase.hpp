@@ -22,6 +22,11 @@ struct BroadphaseConfig {
     int centroid_stride = 0;         // fixdec-seed: grid stride between centroids (0: 2k+1)
     std::string radius_mode = "tight";  // fixdec: "fixed" (R = k SL_max) or "tight" (measured bound)
     int threads = 1;                 // backends that can use more than one core
+    // fixdec: near-list reuse across calls (a Verlet skin). A tile pass at the inflated distance
+    // r (1 + 2 skin) keeps every pair it finds; while no particle has moved more than r skin
+    // since, the contacts are exactly the kept pairs still closer than r, so later calls test
+    // only those. 0 turns it off (every call is a tile pass).
+    double skin = 0.25;
     double dbscan_eps = 0.0;         // dbscan: neighbourhood radius (0: the thickness)
     int dbscan_min_points = 4;
 };

@@ -175,8 +175,10 @@ struct ThreadState {
 
 class FixdecBroadphase final : public Broadphase {
 public:
-    explicit FixdecBroadphase(const BroadphaseConfig& config) : m_k(config.k), m_threads(config.threads)
+    explicit FixdecBroadphase(const BroadphaseConfig& config)
+        : m_k(config.k), m_threads(config.threads), m_skin(config.skin)
     {
+        if (!(m_skin >= 0.0 && m_skin <= 1.0)) throw InputError("fixdec: skin must be in [0, 1]");
         if (m_k < 1 || m_k > kMaxK) throw InputError("fixdec: k must be in [1, 16]");
         static_assert(kMaxK == 16, "update the message above");
         if (config.radius_mode == "tight")
@@ -196,7 +198,8 @@ public:
     {
         contacts.clear();
         stats = BroadphaseStats{};
-        // The positions are validated inside the tile pass, which reads each of them anyway.
+        // The positions are validated inside the tile pass (or the displacement scan), which
+        // reads each of them anyway.
         check_input_header(in, name());
         if (!std::isfinite(in.max_spring_length) || in.max_spring_length < 0.0 ||
             in.max_spring_length > kBroadphaseMaxThickness)
@@ -205,13 +208,42 @@ public:
             throw InputError("fixdec: grids wider than 2^24 particles are not supported");
         const auto count = static_cast<std::uint32_t>(in.x->cols());
         if (!(in.thickness > 0.0 && count >= 2)) {
+            m_near_valid = false;
             scan_input(in, name());
             return;
         }
         m_in = &in;
-        m_r = in.thickness;
-        m_inv_r = 1.0 / m_r;
         m_fixed_radius = m_k * in.max_spring_length;
+        if (!(m_skin > 0.0) || in.thickness > 0x1p+398) {
+            tile_pass(in.thickness, contacts, stats);
+            return;
+        }
+        if (near_list_holds(in)) {
+            ++m_reuses;
+            reuse_near_list(in, contacts, stats);
+            return;
+        }
+        // A list that served no call is not worth its wider pass: plain passes for a while (1, 2,
+        // 4 ... 16 calls), then the skin is tried again.
+        if (m_near_valid) m_backoff = m_reuses == 0 ? std::min(std::max(1, 2 * m_backoff), 16) : 0;
+        if (m_near_valid && m_reuses == 0) m_plain_left = m_backoff;
+        m_near_valid = false;
+        if (m_plain_left > 0) {
+            --m_plain_left;
+            tile_pass(in.thickness, contacts, stats);
+            return;
+        }
+        build_near_list(in, contacts, stats);
+    }
+
+private:
+    // A tile pass at contact distance r: every non-neighbour pair closer than r, sorted.
+    void tile_pass(double r, std::vector<ParticlePair>& out, BroadphaseStats& stats)
+    {
+        const BroadphaseInput& in = *m_in;
+        const auto count = static_cast<std::uint32_t>(in.x->cols());
+        m_r = r;
+        m_inv_r = 1.0 / m_r;
 
         layout_tiles(in.grid);
         run([&] { measure_tiles(); });
@@ -229,15 +261,100 @@ public:
         run([&] { process_pairs(); });
         std::size_t total = 0;
         for (const ThreadState* s : m_view) total += s->contacts.size();
-        contacts.reserve(total);
+        out.clear();
+        out.reserve(total);
         for (const ThreadState* s : m_view) {
-            contacts.insert(contacts.end(), s->contacts.begin(), s->contacts.end());
+            out.insert(out.end(), s->contacts.begin(), s->contacts.end());
             stats.candidates += s->candidates;
         }
-        m_sorter.sort(contacts, count);
+        m_sorter.sort(out, count);
     }
 
-private:
+    // The tile pass at r' = r (1 + 2 skin) keeps its pairs (m_near) and the positions (m_ref);
+    // the contacts are the kept pairs closer than r.
+    void build_near_list(const BroadphaseInput& in, std::vector<ParticlePair>& contacts, BroadphaseStats& stats)
+    {
+        const double r = in.thickness;
+        const double r_near = r * (1.0 + 2.0 * m_skin);
+        tile_pass(r_near, m_near, stats);
+        m_ref = *in.x;
+        m_near_r = r;
+        m_near_nx = in.grid.nx;
+        m_near_ny = in.grid.ny;
+        m_near_rings = in.neighbour_rings;
+        m_near_spring = in.max_spring_length;
+        // No kept-out pair can come closer than r while every particle moves at most
+        // (r' - r) / 2 (triangle inequality); the factor covers the rounding of r' - r.
+        m_allowance = 0.5 * (r_near - r) * (1.0 - 0x1p-40);
+        m_near_valid = true;
+        m_reuses = 0;
+        m_last_clusters = stats.clusters;
+        m_last_border = stats.border_clusters;
+        m_last_noise = stats.noise_points;
+        filter_near_list(in, contacts, stats);
+    }
+
+    // Same grid, thickness and bound as the kept list, and no particle farther than the
+    // allowance from its position then. Also validates every position.
+    bool near_list_holds(const BroadphaseInput& in)
+    {
+        if (!m_near_valid || in.grid.nx != m_near_nx || in.grid.ny != m_near_ny ||
+            in.neighbour_rings != m_near_rings || in.thickness != m_near_r || in.max_spring_length != m_near_spring ||
+            in.x->cols() != m_ref.cols())
+            return false;
+        const Positions& x = *in.x;
+        double max_sq = 0.0;
+        const auto count = static_cast<std::uint32_t>(x.cols());
+        for (std::uint32_t p = 0; p < count; ++p) {
+            if (!position_in_range(x.col(p))) reject_position(p, name());
+            max_sq = std::max(max_sq, (x.col(p) - m_ref.col(p)).squaredNorm());
+        }
+        // sqrt(fl(|d|^2)) underestimates |d| by a few ulps at most (2^-40 covers it); the
+        // absolute term covers squares that underflowed.
+        const double moved = std::sqrt(max_sq) * kRadiusInflation + 0x1p-1000;
+        return moved <= m_allowance;
+    }
+
+    void reuse_near_list(const BroadphaseInput& in, std::vector<ParticlePair>& contacts, BroadphaseStats& stats)
+    {
+        stats.clusters = m_last_clusters;
+        stats.border_clusters = m_last_border;
+        stats.noise_points = m_last_noise;
+        stats.bound_violations = count_bound_violations();
+        filter_near_list(in, contacts, stats);
+    }
+
+    // The kept pairs (sorted) still closer than r: the contacts, in sorted order.
+    void filter_near_list(const BroadphaseInput& in, std::vector<ParticlePair>& contacts, BroadphaseStats& stats)
+    {
+        const Positions& x = *in.x;
+        const double r = in.thickness;
+        contacts.clear();
+        stats.candidates += m_near.size();
+        for (const ParticlePair& pq : m_near)
+            if (closer_than_in_range(x.col(pq.i), x.col(pq.j), r)) contacts.push_back(pq);
+    }
+
+    // The bound check of the tile pass (members farther than k * SL_max from their tile's
+    // centre particle), for the calls that reuse the near list and make no tile pass.
+    std::uint64_t count_bound_violations() const
+    {
+        const Positions& x = *m_in->x;
+        const GridTopology& g = m_in->grid;
+        const double fixed_radius = m_fixed_radius;
+        const double suspect = fixed_radius * fixed_radius * (1.0 - 0x1p-40);
+        std::uint64_t violations = 0;
+        for (const Tile& t : m_tiles) {
+            const Vec3 c = x.col(g.index(t.i0 + (t.i1 - t.i0) / 2, t.j0 + (t.j1 - t.j0) / 2));
+            const std::uint32_t* ids = m_id.data() + t.slot;
+            for (std::uint32_t u = 0; u < t.count; ++u) {
+                const Vec3 xp = x.col(ids[u]);
+                if ((xp - c).squaredNorm() >= suspect && compare_distance(xp, c, fixed_radius) > 0) ++violations;
+            }
+        }
+        return violations;
+    }
+
     template <class F>
     void run(F&& f)
     {
@@ -266,7 +383,10 @@ private:
         // Room for every tile to overlap all 26 tiles around it and itself, so the pair list
         // does not grow (allocate) while a crumple tightens after warm-up.
         m_pairs.reserve(m_tiles.size() * 27);
-        m_serial.contacts.reserve(8 * static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny));
+        // Contacts at 8 per particle, or the near list's pairs at r (1 + 2 skin), up to 3x that.
+        const std::size_t reserve_pairs = (m_skin > 0.0 ? 24 : 8) * static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
+        m_serial.contacts.reserve(reserve_pairs);
+        if (m_skin > 0.0) m_near.reserve(reserve_pairs);
         m_normal.reserve(m_tiles.size());
         m_big.reserve(m_tiles.size());
         m_tile_bad.assign(m_tiles.size(), kNoParticle);
@@ -766,6 +886,16 @@ private:
 
     int m_k;
     int m_threads;
+    double m_skin = 0.0;
+
+    // Near-list reuse (see BroadphaseConfig::skin).
+    Positions m_ref;                     // positions at the last near-list pass
+    std::vector<ParticlePair> m_near;    // non-neighbour pairs closer than r (1 + 2 skin) then, sorted
+    bool m_near_valid = false;
+    double m_near_r = 0.0, m_near_spring = 0.0, m_allowance = 0.0;
+    int m_near_nx = -1, m_near_ny = -1, m_near_rings = -1;
+    int m_reuses = 0, m_backoff = 0, m_plain_left = 0;
+    std::uint64_t m_last_clusters = 0, m_last_border = 0, m_last_noise = 0;
     int m_layout_nx = -1, m_layout_ny = -1, m_layout_rings = -1;
     bool m_tight = true;
     std::unique_ptr<tbb::task_arena> m_arena;

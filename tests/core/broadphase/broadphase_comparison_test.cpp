@@ -20,12 +20,16 @@ using test::run_backend;
 class BroadphaseComparison : public ::testing::TestWithParam<std::string> {
 protected:
     // Runs the backend under test twice on the same broad phase object (the second call reuses
-    // every buffer) and brute force once; all three must agree pair for pair.
+    // every buffer) and brute force once; all three must agree pair for pair. The first object
+    // has fixdec's near-list reuse off (skin 0), so both its calls are full passes with the same
+    // statistics; a second object with the default configuration (reuse on: its second call
+    // answers from the near list) must give the same pairs on both calls too.
     test::RunResult compare_with_brute(const BroadphaseInput& in, const std::string& what)
     {
         const test::RunResult want = run_backend("brute", in);
         BroadphaseConfig config;
         config.backend = GetParam();
+        config.skin = 0.0;
         auto backend = make_broadphase(config);
         test::RunResult got;
         backend->find_contacts(in, got.contacts, got.stats);
@@ -35,6 +39,17 @@ protected:
         backend->find_contacts(in, again.contacts, again.stats);
         EXPECT_TRUE(again.contacts == got.contacts) << what << ": second call differs";
         EXPECT_EQ(again.stats.candidates, got.stats.candidates) << what;
+
+        BroadphaseConfig defaults;
+        defaults.backend = GetParam();
+        auto reusing = make_broadphase(defaults);
+        for (int call = 0; call < 2; ++call) {
+            test::RunResult r;
+            reusing->find_contacts(in, r.contacts, r.stats);
+            expect_well_formed(r, in, what);
+            EXPECT_TRUE(r.contacts == want.contacts)
+                << what << " (default configuration, call " << call << "): " << first_difference(r.contacts, want.contacts);
+        }
         return got;
     }
 };

@@ -15,13 +15,15 @@ using test::first_difference;
 using test::input_of;
 using test::run_backend;
 
-BroadphaseConfig fixdec_config(int k, const char* mode, int threads = 1)
+// Near-list reuse off unless asked for: most tests here look at the tile pass itself.
+BroadphaseConfig fixdec_config(int k, const char* mode, int threads = 1, double skin = 0.0)
 {
     BroadphaseConfig c;
     c.backend = "fixdec";
     c.k = k;
     c.radius_mode = mode;
     c.threads = threads;
+    c.skin = skin;
     return c;
 }
 
@@ -167,6 +169,73 @@ TEST(Fixdec, WideTilesFallBackToDoublePrecision)
         const auto got = run_backend(fixdec_config(2, mode), in);
         EXPECT_TRUE(got.contacts == want.contacts) << mode << ": " << first_difference(got.contacts, want.contacts);
         EXPECT_GT(got.stats.bound_violations, 0u);
+    }
+}
+
+// Near-list reuse: a sequence of configurations moving by steps below, near and far beyond the
+// skin (r * skin per particle). Every call must give exactly brute force's pairs; calls after a
+// small step must be answered from the near list (fewer pair tests than a tile pass); after a
+// large one the list must be rebuilt.
+TEST(Fixdec, NearListReuseIsExactUnderMotion)
+{
+    const double skin = 0.125;
+    for (int threads : {1, 2}) {
+        SyntheticConfiguration c = crumpled_ball(48, 5);
+        const double r = c.thickness;
+        auto reusing = make_broadphase(fixdec_config(2, "tight", threads, skin));
+        auto plain = make_broadphase(fixdec_config(2, "tight", threads, 0.0));
+        std::uint64_t state = 12345;
+        auto uniform = [&] {
+            state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+            return static_cast<double>(state >> 11) * 0x1p-53 * 2.0 - 1.0;
+        };
+        // Per-step largest displacement as a fraction of the allowance r * skin.
+        const double steps[] = {0.2, 0.2, 0.2, 0.2, 0.9, 3.0, 0.1, 0.5, 0.5, 0.5, 10.0, 0.3, 0.0, 1.0};
+        int reused = 0, rebuilt = 0;
+        for (std::size_t s = 0; s < std::size(steps); ++s) {
+            const double step = steps[s] * r * skin / std::sqrt(3.0);
+            for (Eigen::Index p = 0; p < c.x.cols(); ++p)
+                c.x.col(p) += Vec3(uniform(), uniform(), uniform()) * step;
+            const BroadphaseInput in = input_of(c);
+            const auto want = run_backend("brute", in);
+            test::RunResult got, full;
+            reusing->find_contacts(in, got.contacts, got.stats);
+            plain->find_contacts(in, full.contacts, full.stats);
+            expect_well_formed(got, in, "step " + std::to_string(s));
+            ASSERT_TRUE(got.contacts == want.contacts)
+                << "threads " << threads << " step " << s << ": " << first_difference(got.contacts, want.contacts);
+            EXPECT_EQ(got.stats.bound_violations, full.stats.bound_violations) << "step " << s;
+            // A reuse call tests the kept pairs only; a rebuild runs a wider tile pass.
+            if (got.stats.candidates < full.stats.candidates) ++reused;
+            else ++rebuilt;
+        }
+        EXPECT_GE(reused, 5) << "threads " << threads;
+        EXPECT_GE(rebuilt, 3) << "threads " << threads;
+    }
+}
+
+// A particle moved onto a far one (a bound violation) between two calls: the reuse call must
+// see the new contact (the displacement check rebuilds) and report the violation.
+TEST(Fixdec, NearListRebuildsWhenAParticleJumps)
+{
+    SyntheticConfiguration c = accordion_fold(32, 4, 0.6);
+    auto reusing = make_broadphase(fixdec_config(2, "fixed", 1, 0.25));
+    test::RunResult first;
+    reusing->find_contacts(input_of(c), first.contacts, first.stats);
+    const SyntheticConfiguration moved = stretched(c, 5, 700);
+    test::RunResult got;
+    reusing->find_contacts(input_of(moved), got.contacts, got.stats);
+    const auto want = run_backend("brute", input_of(moved));
+    EXPECT_TRUE(got.contacts == want.contacts) << first_difference(got.contacts, want.contacts);
+    EXPECT_GT(got.stats.bound_violations, 0u);
+    EXPECT_NE(std::find(got.contacts.begin(), got.contacts.end(), ParticlePair{5, 700}), got.contacts.end());
+}
+
+TEST(Fixdec, SkinOutsideItsRangeIsRejected)
+{
+    for (double skin : {-0.1, 1.5, std::nan("")}) {
+        BroadphaseConfig c = fixdec_config(2, "tight", 1, skin);
+        EXPECT_THROW(make_broadphase(c), InputError) << skin;
     }
 }
 
