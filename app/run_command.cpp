@@ -116,8 +116,19 @@ int run(const RunArgs& a, const CLI::App& cmd)
         regressions = compare_with_baseline(nlohmann::json::parse(in), baseline, tol);
         for (const auto& r : regressions) std::fprintf(stderr, "fixdec: regression against %s: %s\n", a.baseline.c_str(), r.c_str());
     }
-    const bool gate_failed = a.gate && (static_cast<long long>(t.penetrations) > a.max_penetrations ||
-                                        static_cast<long long>(t.missed_contacts) > a.max_missed);
+    // The scene's [gate] applies when declared; the command line overrides it: --gate turns the
+    // gate on, --max-penetrations / --max-missed-contacts replace the scene's maxima (0 when
+    // neither gives one).
+    const bool pen_from_cli = cmd.count("--max-penetrations") > 0;
+    const bool missed_from_cli = cmd.count("--max-missed-contacts") > 0;
+    const bool gate_on = a.gate || (scene.gate && scene.gate->enabled);
+    const long long max_pen = pen_from_cli ? a.max_penetrations : scene.gate ? scene.gate->max_penetrations : 0;
+    const long long max_missed = missed_from_cli ? a.max_missed : scene.gate ? scene.gate->max_missed_contacts : 0;
+    const auto source = [&](bool from_cli) {
+        return from_cli ? "command line" : scene.gate ? "scene [gate]" : "default";
+    };
+    const bool gate_failed = gate_on && (static_cast<long long>(t.penetrations) > max_pen ||
+                                         static_cast<long long>(t.missed_contacts) > max_missed);
     if (!a.junit.empty()) {
         JunitCase jc;
         jc.name = scene.name;
@@ -138,9 +149,10 @@ int run(const RunArgs& a, const CLI::App& cmd)
     }
     if (!regressions.empty()) return 1;
     if (gate_failed) {
-        std::fprintf(stderr, "fixdec: gate failed: %llu penetrations (max %lld), %llu missed contacts (max %lld)\n",
-                     static_cast<unsigned long long>(t.penetrations), a.max_penetrations,
-                     static_cast<unsigned long long>(t.missed_contacts), a.max_missed);
+        std::fprintf(stderr,
+                     "fixdec: gate failed: %llu penetrations (max %lld, %s), %llu missed contacts (max %lld, %s)\n",
+                     static_cast<unsigned long long>(t.penetrations), max_pen, source(pen_from_cli),
+                     static_cast<unsigned long long>(t.missed_contacts), max_missed, source(missed_from_cli));
         return 1;
     }
     return 0;
@@ -163,9 +175,15 @@ void register_run(CLI::App& root, CommandAction& action)
     cmd->add_option("--threads", args->threads, "Threads for the broad phase")->check(CLI::Range(1, 256));
     cmd->add_option("--oracle", args->oracles,
                     "Comma-separated oracles: cgal,contacts,proximity,fcl,ccd or none (default: the scene's)");
-    cmd->add_flag("--gate", args->gate, "Exit 1 when penetrations or missed contacts exceed the maxima");
-    cmd->add_option("--max-penetrations", args->max_penetrations, "Gate threshold (default 0)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--max-missed-contacts", args->max_missed, "Gate threshold (default 0)")->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--gate", args->gate,
+                  "Exit 1 when penetrations or missed contacts exceed the maxima. A scene that declares [gate] "
+                  "is gated without this flag (unless its enabled = false); --gate turns the gate on either way");
+    cmd->add_option("--max-penetrations", args->max_penetrations,
+                    "Gate threshold; overrides the scene's [gate] max_penetrations (default: the scene's, else 0)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--max-missed-contacts", args->max_missed,
+                    "Gate threshold; overrides the scene's [gate] max_missed_contacts (default: the scene's, else 0)")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
     cmd->add_option("--junit", args->junit, "Write JUnit XML: one testcase for this case, failing with its first discrepancy");
     cmd->add_option("--baseline", args->baseline,

@@ -38,7 +38,6 @@ nlohmann::json frame_entry(const std::filesystem::path& path, const std::string&
         {"triangles", mesh.F.size()},
         {"degenerate_triangles", tri.degenerate_triangles},
         {"degenerate_triangle_ids", tri.degenerate},
-        {"faces_with_repeated_vertices", mesh.faces_with_repeated_vertices},
         {"intersecting_pairs", tri.pairs.size()},
         {"by_adjacency",
          {{"disjoint", tri.by_adjacency.disjoint},

@@ -94,6 +94,15 @@ struct LimitSpec {
     int max_substeps = 10'000;
 };
 
+// The `[gate]` table: CI thresholds for `fixdec run` (app/run_command.cpp), which exits 1 when
+// the oracles count more penetrations or missed contacts than allowed. Command-line flags
+// override it (--gate turns it on, --max-penetrations / --max-missed-contacts replace a maximum).
+struct GateSpec {
+    bool enabled = true;                    // default true once the table is declared
+    std::int64_t max_penetrations = 0;      // >= 0
+    std::int64_t max_missed_contacts = 0;   // >= 0
+};
+
 struct Scene {
     std::string name;
     std::string description;
@@ -106,6 +115,7 @@ struct Scene {
     std::vector<EffectSpec> effects;    // in declared order
     std::vector<std::string> oracles = {"cgal", "contacts"};
     bool export_meshes = false;
+    std::optional<GateSpec> gate;       // set when the file declares [gate]
 
     const EffectSpec* find_effect(const std::string& type) const
     {

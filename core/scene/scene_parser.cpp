@@ -34,7 +34,8 @@ constexpr double kParallelTolerance = 1e-6;
 constexpr double kStopMaxMagnitude = 1e300;
 
 const std::vector<std::string_view> kTopKeys = {"name",   "description", "seed",   "oracles", "export_meshes",
-                                                "cloth",  "time",        "limits", "pins",    "effects"};
+                                                "cloth",  "time",        "limits", "pins",    "effects",
+                                                "gate"};
 const std::vector<std::string_view> kClothKeys = {
     "nx",     "ny",     "width",        "height",  "mass",   "origin",    "axis_u",          "axis_v",
     "k_structural", "k_shear", "k_bend", "thickness", "strain_limit", "neighbour_rings", "jitter",
@@ -42,6 +43,7 @@ const std::vector<std::string_view> kClothKeys = {
 const std::vector<std::string_view> kShapes = {"flat", "accordion"};
 const std::vector<std::string_view> kTimeKeys = {"dt", "substeps", "frames"};
 const std::vector<std::string_view> kLimitKeys = {"max_particles", "max_frames", "max_substeps"};
+const std::vector<std::string_view> kGateKeys = {"enabled", "max_penetrations", "max_missed_contacts"};
 const std::vector<std::string_view> kPinKeys = {"node", "corner", "path"};
 const std::vector<std::string_view> kPathKeys = {"t", "offset"};
 const std::vector<std::string_view> kCorners = {"top-left", "top-right", "bottom-left", "bottom-right"};
@@ -375,6 +377,21 @@ void read_time(const TableReader& top, Scene& s)
     }
 }
 
+// [gate]: declared at all means a gate (enabled unless `enabled = false`), maxima default 0.
+void read_gate(const TableReader& top, Scene& s)
+{
+    const toml::table* t = top.subtable("gate");
+    if (!t) return;
+    TableReader r(*t, "gate", top.errors());
+    r.reject_unknown_keys(kGateKeys);
+    GateSpec g;
+    if (const auto v = r.boolean("enabled")) g.enabled = *v;
+    const IntRange count = int_at_least(0, std::numeric_limits<std::int64_t>::max());
+    if (const auto v = r.integer("max_penetrations", count)) g.max_penetrations = *v;
+    if (const auto v = r.integer("max_missed_contacts", count)) g.max_missed_contacts = *v;
+    s.gate = g;
+}
+
 std::vector<PathKey> read_path(const TableReader& pin)
 {
     std::vector<PathKey> path;
@@ -611,6 +628,7 @@ Scene parse_scene(const std::string& text, const std::string& source_name)
     read_limits(top, s);  // first: the ranges of cloth and time depend on it
     read_cloth(top, s);
     read_time(top, s);
+    read_gate(top, s);
     read_pins(top, s);
     read_effects(top, s);
     return s;

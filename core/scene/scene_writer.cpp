@@ -104,6 +104,10 @@ std::string scene_to_toml(const Scene& s)
       << "\n";
     o << "\n[limits]\nmax_particles = " << s.limits.max_particles << "\nmax_frames = " << s.limits.max_frames
       << "\nmax_substeps = " << s.limits.max_substeps << "\n";
+    if (s.gate)
+        o << "\n[gate]\nenabled = " << (s.gate->enabled ? "true" : "false")
+          << "\nmax_penetrations = " << s.gate->max_penetrations
+          << "\nmax_missed_contacts = " << s.gate->max_missed_contacts << "\n";
     for (const auto& p : s.pins) {
         o << "\n[[pins]]\nnode = [" << p.i << ", " << p.j << "]\n";
         if (!p.path.empty()) {

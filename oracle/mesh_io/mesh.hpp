@@ -14,10 +14,10 @@ namespace fixdec::oracle {
 
 struct Mesh {
     Positions V;                  // 3 x #V vertex positions, all finite
-    std::vector<Triangle> F;      // #F triangles, every index < #V
-    // Triangles with a repeated vertex index (a, a, b): accepted, kept in F, and counted here;
-    // the triangle oracle reports them (and every other zero-area triangle) as degenerate.
-    std::uint64_t faces_with_repeated_vertices = 0;
+    // #F triangles, every index < #V, the three indices of each distinct (a file face that names
+    // a vertex twice is rejected). Zero-area triangles with distinct indices (collinear or
+    // coincident points) are kept; the triangle oracle reports them as degenerate.
+    std::vector<Triangle> F;
 };
 
 enum class MeshFormat { obj, ply, off };
@@ -30,8 +30,8 @@ std::string read_file_bytes(const std::filesystem::path& path);
 
 // Parses `bytes` as `format`; `name` is the file name used in error messages. Throws InputError
 // "NAME:LINE:COL: what" (binary PLY: "NAME:byte OFFSET: what") for any malformed content, an
-// index out of range, a NaN or infinite coordinate, a truncated file, a declared count the file
-// is too small to hold, or a file without any face.
+// index out of range, a face that names a vertex twice, a NaN or infinite coordinate, a truncated
+// file, a declared count the file is too small to hold, or a file without any face.
 Mesh parse_mesh(std::string_view bytes, const std::string& name, MeshFormat format);
 
 // read_file_bytes + parse_mesh with the format from the extension.

@@ -49,6 +49,7 @@ Mesh parse_obj(std::string_view bytes, const std::string& name)
     LineScanner lines(bytes);
     std::string_view line;
     std::vector<std::uint32_t> polygon;
+    std::vector<Token> corners;
     // A positive index may name a vertex defined further down (allowed by common readers); the
     // largest one is checked once every vertex is known, and reported where it appeared.
     std::int64_t max_forward = 0;
@@ -75,6 +76,7 @@ Mesh parse_obj(std::string_view bytes, const std::string& name)
             builder.add_vertex(xyz[0], xyz[1], xyz[2]);
         } else if (key.text == "f") {
             polygon.clear();
+            corners.clear();
             Token t;
             while (tokens.next(t)) {
                 const std::string_view vtext = corner_vertex(name, t);
@@ -99,11 +101,17 @@ Mesh parse_obj(std::string_view bytes, const std::string& name)
                     fail_at(name, t.line, t.col, "vertex index 0 is invalid (OBJ indices start at 1)");
                 }
                 polygon.push_back(static_cast<std::uint32_t>(zero_based));
+                corners.push_back(t);
             }
             if (polygon.size() < 3)
                 fail_at(name, key.line, key.col,
                         "a face needs at least 3 vertices, found " + std::to_string(polygon.size()));
-            builder.add_polygon(polygon);
+            const std::uint64_t face = builder.polygon_count();
+            if (const auto r = builder.add_polygon(polygon)) {
+                const Token& at = corners[r->second];
+                fail_at(name, at.line, at.col,
+                        repeated_corner_message(face, static_cast<std::int64_t>(polygon[r->second]) + 1, *r));
+            }
         } else if (!ignored_statement(key.text)) {
             fail_at(name, key.line, key.col, "unsupported OBJ statement '" + std::string(key.text) + "'");
         }

@@ -91,6 +91,7 @@ Mesh parse_off(std::string_view bytes, const std::string& name)
     }
 
     std::vector<std::uint32_t> polygon;
+    std::vector<Token> corners;
     for (std::uint64_t f = 0; f < nf; ++f) {
         if (!next_content_line(lines, line))
             fail_at(name, lines.line_number() + 1, 1,
@@ -100,6 +101,7 @@ Mesh parse_off(std::string_view bytes, const std::string& name)
         const std::uint64_t k = parse_count(name, t);
         if (k < 3) fail_at(name, t.line, t.col, "a face needs at least 3 vertices, found " + std::to_string(k));
         polygon.clear();
+        corners.clear();
         for (std::uint64_t c = 0; c < k; ++c) {
             if (!tokens.next(t))
                 fail_at(name, lines.line_number(), tokens.end_col(),
@@ -110,9 +112,12 @@ Mesh parse_off(std::string_view bytes, const std::string& name)
                         "vertex index " + std::to_string(index) + " is out of range (the file has " +
                             std::to_string(nv) + " vertices)");
             polygon.push_back(static_cast<std::uint32_t>(index));
+            corners.push_back(t);
         }
         while (tokens.next(t)) parse_finite_double(name, t);
-        builder.add_polygon(polygon);
+        if (const auto r = builder.add_polygon(polygon))
+            fail_at(name, corners[r->second].line, corners[r->second].col,
+                    repeated_corner_message(f, polygon[r->second], *r));
     }
     if (next_content_line(lines, line)) {
         TokenScanner tokens(line, lines.line_number());

@@ -278,6 +278,7 @@ Mesh parse_binary(std::string_view bytes, const std::string& name, const Header&
     builder.reserve(static_cast<std::size_t>(L.vertex->count), static_cast<std::size_t>(L.face->count));
     const std::uint64_t nv = L.vertex->count;
     std::vector<std::uint32_t> polygon;
+    std::vector<std::size_t> corner_at;  // byte offset of each index
     for (const Element& e : h.elements) {
         if (e.props.empty()) continue;
         for (std::uint64_t item = 0; item < e.count; ++item) {
@@ -305,6 +306,7 @@ Mesh parse_binary(std::string_view bytes, const std::string& name, const Header&
                 if (&e == L.face && p == L.indices) {
                     if (count < 3) in.fail(at, "face " + std::to_string(item) + " has " + std::to_string(count) + " vertices (at least 3 needed)");
                     polygon.clear();
+                    corner_at.clear();
                     for (std::int64_t c = 0; c < count; ++c) {
                         const std::size_t iat = in.pos();
                         const std::int64_t index = in.read_int(prop.type, "a vertex index");
@@ -312,8 +314,10 @@ Mesh parse_binary(std::string_view bytes, const std::string& name, const Header&
                             in.fail(iat, "vertex index " + std::to_string(index) + " is out of range (the file has " +
                                              std::to_string(nv) + " vertices)");
                         polygon.push_back(static_cast<std::uint32_t>(index));
+                        corner_at.push_back(iat);
                     }
-                    builder.add_polygon(polygon);
+                    if (const auto r = builder.add_polygon(polygon))
+                        in.fail(corner_at[r->second], repeated_corner_message(item, polygon[r->second], *r));
                 } else {
                     in.skip(static_cast<std::size_t>(count) * item_size, "list values");
                 }
@@ -344,6 +348,7 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
     LineScanner lines(data, h.lines + 1);
     std::string_view line;
     std::vector<std::uint32_t> polygon;
+    std::vector<Token> corners;
     for (const Element& e : h.elements) {
         if (e.props.empty()) continue;
         for (std::uint64_t item = 0; item < e.count; ++item) {
@@ -371,6 +376,7 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
                 if (&e == L.face && p == L.indices) {
                     if (count < 3) fail_at(name, t.line, t.col, "a face needs at least 3 vertices, found " + std::to_string(count));
                     polygon.clear();
+                    corners.clear();
                     for (std::uint64_t c = 0; c < count; ++c) {
                         const std::int64_t index = parse_int64(name, next("a vertex index"));
                         if (index < 0 || static_cast<std::uint64_t>(index) >= nv)
@@ -378,8 +384,11 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
                                     "vertex index " + std::to_string(index) + " is out of range (the file has " +
                                         std::to_string(nv) + " vertices)");
                         polygon.push_back(static_cast<std::uint32_t>(index));
+                        corners.push_back(t);
                     }
-                    builder.add_polygon(polygon);
+                    if (const auto r = builder.add_polygon(polygon))
+                        fail_at(name, corners[r->second].line, corners[r->second].col,
+                                repeated_corner_message(item, polygon[r->second], *r));
                 } else {
                     for (std::uint64_t c = 0; c < count; ++c) next("a list value");
                 }

@@ -112,6 +112,32 @@ TEST(CertifyCommand, BadInputExitsTwoAndWritesNothing)
     EXPECT_FALSE(std::filesystem::exists(dir.path / "out"));
 }
 
+// Without external data: a collinear triangle with distinct indices is reported as degenerate
+// (exit 0); the same file with a face naming a vertex twice is bad input (exit 2, located).
+TEST(CertifyCommand, RepeatedVertexFaceExitsTwoZeroAreaFaceIsDegenerate)
+{
+    test::TempDir dir;
+    const std::string vertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 3 3 3\nv 4 4 4\nv 5 5 5\n";
+    const auto good = dir.path / "collinear.obj";
+    test::write_text(good, vertices + "f 1 2 3\nf 4 5 6\n");
+    auto r = run_process(bin() + " certify " + good.string() + " --thickness 0.01 --out " + (dir.path / "a").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto c = nlohmann::json::parse(test::read_text(dir.path / "a" / "certificate.json"));
+    EXPECT_EQ(c["frames"][0]["degenerate_triangles"], 1);
+    EXPECT_EQ(c["frames"][0]["degenerate_triangle_ids"], (std::vector<int>{1}));
+
+    for (const std::string& face : {"f 4 5 5\n", "f 6 -1 4\n", "f 4 5 6 4\n"}) {
+        const auto bad = dir.path / "repeated.obj";
+        test::write_text(bad, vertices + "f 1 2 3\n" + face);
+        const auto out = dir.path / "b";
+        r = run_process(bin() + " certify " + bad.string() + " --thickness 0.01 --out " + out.string());
+        EXPECT_EQ(r.exit_code, 2) << face << r.output;
+        EXPECT_NE(r.output.find(bad.string() + ":8:"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("face 1 names vertex"), std::string::npos) << r.output;
+        EXPECT_FALSE(std::filesystem::exists(out / "certificate.json")) << face;
+    }
+}
+
 TEST(CertifyCommand, HelpDescribesEveryOption)
 {
     const auto r = run_process(bin() + " certify --help");

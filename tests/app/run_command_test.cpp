@@ -97,7 +97,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScene{"wrong_type", "[cloth]\nnx = \"four\"\n", "2:6", "cloth.nx"},
                       BadScene{"out_of_range", "[cloth]\nwidth = -1.0\n", "2:9", "cloth.width"},
                       BadScene{"bad_effect_key", "[[effects]]\ntype = \"gravity\"\nradius = 1.0\n", "3:1",
-                               "radius"}),
+                               "radius"},
+                      BadScene{"negative_gate", "[gate]\nmax_penetrations = -1\n", "2:20", "gate.max_penetrations"},
+                      BadScene{"float_gate", "[gate]\nmax_missed_contacts = 2.5\n", "2:23", "gate.max_missed_contacts"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(RunCommand, UnreadableFileExitsTwo)
@@ -120,6 +122,93 @@ TEST(RunCommand, UsageErrorsExitTwo)
     EXPECT_EQ(help.exit_code, 0);
     for (const char* opt : {"--out", "--frames", "--export-meshes", "--broadphase", "--response", "--oracle", "--gate"})
         EXPECT_NE(help.output.find(opt), std::string::npos) << opt;
+}
+
+// The scene's [gate] and its command-line overrides, on a case that penetrates (the crushed ball:
+// particle responses cannot keep triangles apart). The counts come from an ungated run first, so
+// the thresholds sit exactly at and just below what the run produces.
+class RunCommandGate : public ::testing::Test {
+protected:
+    static constexpr const char* kFrames = " --frames 20";
+
+    void SetUp() override
+    {
+        m_scene = test::read_text(std::filesystem::path(cases()) / "hard" / "crushed-ball.toml");
+        ASSERT_EQ(m_scene.find("[gate]"), std::string::npos);
+        const auto r = run("", "");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        const auto summary = nlohmann::json::parse(test::read_text(m_dir.path / ("o" + std::to_string(m_runs)) / "summary.json"));
+        m_penetrations = summary["penetrations"].get<long long>();
+        m_missed = summary["missed_contacts"].get<long long>();
+        ASSERT_GT(m_penetrations, 0) << "the crushed ball is expected to penetrate in " << kFrames;
+    }
+
+    // The case with `gate` appended (a top-level table may follow the arrays of tables).
+    test::ProcessResult run(const std::string& gate, const std::string& flags)
+    {
+        ++m_runs;
+        const auto scene = m_dir.path / ("s" + std::to_string(m_runs) + ".toml");
+        test::write_text(scene, m_scene + "\n" + gate);
+        return run_process(bin() + " run " + scene.string() + kFrames + " --quiet " + flags + " --out " +
+                           (m_dir.path / ("o" + std::to_string(m_runs))).string());
+    }
+    std::string maxima(long long pen, long long missed) const
+    {
+        return "max_penetrations = " + std::to_string(pen) + "\nmax_missed_contacts = " + std::to_string(missed) + "\n";
+    }
+    std::string flags(long long pen, long long missed) const
+    {
+        return "--max-penetrations " + std::to_string(pen) + " --max-missed-contacts " + std::to_string(missed);
+    }
+
+    test::TempDir m_dir;
+    std::string m_scene;
+    int m_runs = 0;
+    long long m_penetrations = 0, m_missed = 0;
+};
+
+TEST_F(RunCommandGate, SceneGateFailsWithoutGateFlag)
+{
+    const auto r = run("[gate]\n", "");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("gate failed: " + std::to_string(m_penetrations) + " penetrations (max 0, scene [gate])"),
+              std::string::npos) << r.output;
+    // At the run's counts the gate passes; one penetration fewer allowed and it fails.
+    EXPECT_EQ(run("[gate]\n" + maxima(m_penetrations, m_missed), "").exit_code, 0);
+    EXPECT_EQ(run("[gate]\n" + maxima(m_penetrations - 1, m_missed), "").exit_code, 1);
+    EXPECT_EQ(run("[gate]\nenabled = true\n" + maxima(m_penetrations - 1, m_missed), "").exit_code, 1);
+}
+
+TEST_F(RunCommandGate, CommandLineOverridesTheScene)
+{
+    // Maxima given on the command line replace the scene's, up and down.
+    EXPECT_EQ(run("[gate]\n", flags(m_penetrations, m_missed)).exit_code, 0);
+    EXPECT_EQ(run("[gate]\n" + maxima(m_penetrations, m_missed), "--max-penetrations 0").exit_code, 1);
+    EXPECT_EQ(run("[gate]\n" + maxima(m_penetrations, m_missed), "--gate --max-penetrations 0").exit_code, 1);
+    // One maximum from the command line, the other from the scene.
+    EXPECT_EQ(run("[gate]\n" + maxima(0, m_missed), "--max-penetrations " + std::to_string(m_penetrations)).exit_code, 0);
+    const auto mixed = run("[gate]\n" + maxima(m_penetrations, m_missed), "--max-penetrations " +
+                                                                            std::to_string(m_penetrations - 1));
+    EXPECT_EQ(mixed.exit_code, 1) << mixed.output;
+    EXPECT_NE(mixed.output.find("(max " + std::to_string(m_penetrations - 1) + ", command line)"), std::string::npos)
+        << mixed.output;
+    // enabled = false: no gate unless --gate turns it on, which then uses the scene's maxima.
+    EXPECT_EQ(run("[gate]\nenabled = false\n", "").exit_code, 0);
+    EXPECT_EQ(run("[gate]\nenabled = false\n", "--gate").exit_code, 1);
+    EXPECT_EQ(run("[gate]\nenabled = false\n" + maxima(m_penetrations, m_missed), "--gate").exit_code, 0);
+    EXPECT_EQ(run("[gate]\nenabled = false\n" + maxima(m_penetrations - 1, m_missed), "--gate").exit_code, 1);
+    // Without [gate]: only --gate gates, with maxima 0 unless given.
+    EXPECT_EQ(run("", "--max-penetrations 0").exit_code, 0);
+    EXPECT_EQ(run("", "--gate").exit_code, 1);
+    EXPECT_EQ(run("", "--gate " + flags(m_penetrations, m_missed)).exit_code, 0);
+}
+
+TEST(RunCommand, HelpStatesGatePrecedence)
+{
+    const auto help = run_process(bin() + " run --help");
+    ASSERT_EQ(help.exit_code, 0);
+    for (const char* s : {"[gate]", "overrides the scene's [gate] max_penetrations", "max_missed_contacts"})
+        EXPECT_NE(help.output.find(s), std::string::npos) << s << "\n" << help.output;
 }
 
 TEST(RunCommand, ExportsMeshesOnlyWhenAsked)

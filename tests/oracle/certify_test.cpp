@@ -3,6 +3,7 @@
 #include "oracle/mesh_io/mesh.hpp"
 #include "oracle/sha256.hpp"
 #include "support/data_dir.hpp"
+#include "support/run_process.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,38 @@ TEST(Certify, ParseThickness)
     EXPECT_EQ(parse_thickness("0"), 0.0);
     EXPECT_EQ(parse_thickness("1e-3"), 1e-3);
     for (const char* bad : {"", "abc", "-1", "nan", "inf", "-inf", "0.1x", " 0.1"}) EXPECT_THROW(parse_thickness(bad), InputError) << bad;
+}
+
+// Zero-area triangles with distinct indices (collinear, coincident points) are reported as
+// degenerate, not violations; a face naming a vertex twice is bad input before any result.
+TEST(Certify, ZeroAreaTrianglesAreDegenerateAndRepeatedIndicesAreRejected)
+{
+    test::TempDir dir;
+    const std::string vertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\n"   // a proper triangle
+                                 "v 5 5 5\nv 6 5 5\nv 7 5 5\n"   // collinear, far away
+                                 "v 9 9 9\nv 9 9 9\nv 9 9 9\n";  // one point three times
+    const auto good = dir.path / "zero_area.obj";
+    test::write_text(good, vertices + "f 1 2 3\nf 4 5 6\nf 7 8 9\n");
+    CertifyOptions o;
+    o.meshes = {good};
+    o.thickness = 0.01;
+    const CertifyResult r = certify(o);
+    EXPECT_FALSE(r.violations);
+    const auto& f = r.certificate["frames"][0];
+    EXPECT_EQ(f["triangles"], 3);
+    EXPECT_EQ(f["degenerate_triangles"], 2);
+    EXPECT_EQ(f["degenerate_triangle_ids"], (std::vector<int>{1, 2}));
+    EXPECT_EQ(f["intersecting_pairs"], 0);
+
+    const auto bad = dir.path / "repeated.obj";
+    test::write_text(bad, vertices + "f 1 2 3\nf 4 5 4\n");
+    o.meshes = {bad};
+    try {
+        certify(o);
+        ADD_FAILURE() << "a face with a repeated vertex was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(bad.string() + ":11:7: face 1 names vertex 4 twice", 0), 0u) << e.what();
+    }
 }
 
 TEST(CertifyData, CleanMesh)

@@ -63,6 +63,11 @@ max_particles = 5000
 max_frames = 1000
 max_substeps = 20
 
+[gate]
+enabled = false
+max_penetrations = 3
+max_missed_contacts = 7
+
 [[pins]]
 node = [3, 4]
 path = [ {t = 0.5, offset = [0, 0, 0]}, {t = 2, offset = [0.1, -0.2, 0.3]} ]
@@ -193,6 +198,10 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_EQ(s.limits.max_particles, 5000);
     EXPECT_EQ(s.limits.max_frames, 1000);
     EXPECT_EQ(s.limits.max_substeps, 20);
+    ASSERT_TRUE(s.gate.has_value());
+    EXPECT_FALSE(s.gate->enabled);
+    EXPECT_EQ(s.gate->max_penetrations, 3);
+    EXPECT_EQ(s.gate->max_missed_contacts, 7);
 
     ASSERT_EQ(s.pins.size(), 2u);
     EXPECT_EQ(s.pins[0].i, 3);
@@ -295,7 +304,33 @@ TEST(SceneParser, EmptyDocumentIsTheDefaultScene)
         EXPECT_EQ(s.limits.max_substeps, d.limits.max_substeps);
         EXPECT_TRUE(s.pins.empty());
         EXPECT_TRUE(s.effects.empty());
+        EXPECT_FALSE(s.gate.has_value());
     }
+}
+
+// Declaring [gate] at all turns the gate on; absent keys keep the GateSpec defaults.
+TEST(SceneParser, GateTableDefaultsOnceDeclared)
+{
+    const GateSpec d;
+    for (const std::string doc : {"[gate]\n", "gate = {}\n", "[gate]\nenabled = true\n"}) {
+        const Scene s = parse_scene(doc, "a.toml");
+        ASSERT_TRUE(s.gate.has_value()) << doc;
+        EXPECT_TRUE(s.gate->enabled) << doc;
+        EXPECT_EQ(s.gate->max_penetrations, d.max_penetrations) << doc;
+        EXPECT_EQ(s.gate->max_missed_contacts, d.max_missed_contacts) << doc;
+    }
+    const Scene s = parse_scene("[gate]\nmax_missed_contacts = 5\n[cloth]\nnx = 4\n", "a.toml");
+    ASSERT_TRUE(s.gate.has_value());
+    EXPECT_TRUE(s.gate->enabled);
+    EXPECT_EQ(s.gate->max_penetrations, 0);
+    EXPECT_EQ(s.gate->max_missed_contacts, 5);
+    const Scene big = parse_scene("[gate]\nmax_penetrations = 9223372036854775807\n", "a.toml");
+    EXPECT_EQ(big.gate->max_penetrations, std::numeric_limits<std::int64_t>::max());
+    // After the arrays of tables too: [gate] is a top-level table wherever it is written.
+    const Scene late = parse_scene("[[effects]]\ntype = \"gravity\"\n[gate]\nenabled = false\n", "a.toml");
+    ASSERT_TRUE(late.gate.has_value());
+    EXPECT_FALSE(late.gate->enabled);
+    EXPECT_EQ(late.effects.size(), 1u);
 }
 
 TEST(SceneParser, NameFallsBackToScene)
@@ -649,6 +684,35 @@ TEST(SceneParserErrors, Pins)
          "missing required key"},
         {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 0}]\n", "{t", "pins[0].path[0].offset", "missing required key"},
         {"[[pins]]\ncorner = \"top-left\"\npath = [3]\n", "3", "pins[0].path[0]", "expected a table, got integer"},
+    });
+}
+
+TEST(SceneParserErrors, Gate)
+{
+    const std::string g = "[gate]\n";
+    expect_errors({
+        {g + "max_penetration = 1\n", "max_penetration ", "gate.max_penetration",
+         "unknown key 'gate.max_penetration' (valid keys: enabled, max_penetrations, max_missed_contacts)"},
+        {g + "enabled = 1\n", "1", "gate.enabled", "expected a boolean, got integer"},
+        {g + "enabled = \"yes\"\n", "\"yes\"", "gate.enabled", "expected a boolean, got string"},
+        {g + "max_penetrations = -1\n", "-1", "gate.max_penetrations", "expected an integer >= 0, got -1"},
+        {g + "max_missed_contacts = -2\n", "-2", "gate.max_missed_contacts", "expected an integer >= 0, got -2"},
+        {g + "max_penetrations = 1.5\n", "1.5", "gate.max_penetrations", "expected an integer, got float"},
+        {g + "max_penetrations = 2.0\n", "2.0", "gate.max_penetrations", "expected an integer, got float"},
+        {g + "max_missed_contacts = 1e3\n", "1e3", "gate.max_missed_contacts", "expected an integer, got float"},
+        {g + "max_penetrations = nan\n", "nan", "gate.max_penetrations", "expected an integer, got float"},
+        {g + "max_missed_contacts = inf\n", "inf", "gate.max_missed_contacts", "expected an integer, got float"},
+        {g + "max_penetrations = -inf\n", "-inf", "gate.max_penetrations", "expected an integer, got float"},
+        {g + "max_penetrations = \"3\"\n", "\"3\"", "gate.max_penetrations", "expected an integer, got string"},
+        {g + "max_missed_contacts = true\n", "true", "gate.max_missed_contacts", "expected an integer, got boolean"},
+        {g + "max_penetrations = [1]\n", "[1]", "gate.max_penetrations", "expected an integer, got array"},
+        {"gate = 5\n", "5", "gate", "expected a table, got integer"},
+        {"gate = true\n", "true", "gate", "expected a table, got boolean"},
+        {"[[gate]]\nenabled = true\n", "[[gate]]", "gate", "expected a table, got array"},
+        // the table's unknown keys before its values, and [gate] after [time] but before the pins
+        {g + "enabled = 3\ncolour = 1\n", "colour", "gate.colour", "unknown key"},
+        {"[time]\nframes = 0\n" + g + "enabled = 3\n", "0", "time.frames", "in [1, 1000000]"},
+        {"[[pins]]\nnode = [99, 0]\n" + g + "enabled = 3\n", "3", "gate.enabled", "expected a boolean"},
     });
 }
 

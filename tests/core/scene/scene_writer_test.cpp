@@ -22,6 +22,7 @@ TEST(SceneWriter, EveryCaseRoundTripsExactly)
         EXPECT_EQ(b.cloth.origin, a.cloth.origin);
         ASSERT_EQ(b.effects.size(), a.effects.size());
         for (std::size_t k = 0; k < a.effects.size(); ++k) EXPECT_EQ(b.effects[k].type, a.effects[k].type);
+        EXPECT_EQ(b.gate.has_value(), a.gate.has_value()) << entry.path();
         ASSERT_EQ(b.pins.size(), a.pins.size());
         for (std::size_t k = 0; k < a.pins.size(); ++k) {
             EXPECT_EQ(b.pins[k].i, a.pins[k].i);
@@ -47,6 +48,41 @@ TEST(SceneWriter, AwkwardDoublesRoundTrip)
     EXPECT_EQ(b.cloth.origin, s.cloth.origin);
     EXPECT_EQ(b.time.dt, s.time.dt);
     EXPECT_EQ(b.effects.at(0).g, g.g);
+}
+
+// [gate] is written back exactly when declared, with every key, and reads back to the same
+// GateSpec; a scene without it stays without it.
+TEST(SceneWriter, GateTableRoundTrips)
+{
+    const std::vector<std::string> docs = {
+        "",
+        "[gate]\n",
+        "[gate]\nenabled = false\n",
+        "[gate]\nmax_penetrations = 12\nmax_missed_contacts = 9223372036854775807\n",
+        "[[effects]]\ntype = \"gravity\"\n[gate]\nenabled = false\nmax_missed_contacts = 4\n",
+    };
+    for (const std::string& doc : docs) {
+        SCOPED_TRACE(doc);
+        const Scene a = parse_scene(doc, "gate.toml");
+        const std::string text = scene_to_toml(a);
+        EXPECT_EQ(text.find("[gate]") != std::string::npos, a.gate.has_value()) << text;
+        const Scene b = parse_scene(text, "written.toml");
+        EXPECT_EQ(scene_to_toml(b), text);
+        ASSERT_EQ(b.gate.has_value(), a.gate.has_value());
+        if (!a.gate) continue;
+        EXPECT_EQ(b.gate->enabled, a.gate->enabled);
+        EXPECT_EQ(b.gate->max_penetrations, a.gate->max_penetrations);
+        EXPECT_EQ(b.gate->max_missed_contacts, a.gate->max_missed_contacts);
+    }
+    // Set in code (as the fuzz campaign would), not parsed: the values survive too.
+    Scene s;
+    s.name = "gate";
+    s.gate = GateSpec{false, 5, 6};
+    const Scene b = parse_scene(scene_to_toml(s), "written.toml");
+    ASSERT_TRUE(b.gate.has_value());
+    EXPECT_FALSE(b.gate->enabled);
+    EXPECT_EQ(b.gate->max_penetrations, 5);
+    EXPECT_EQ(b.gate->max_missed_contacts, 6);
 }
 
 } // namespace

@@ -15,7 +15,6 @@ TEST(ObjReader, ReadsVerticesAndTriangles)
     ASSERT_EQ(m.F.size(), 1u);
     EXPECT_EQ(m.F[0], (Triangle{0, 1, 2}));
     EXPECT_EQ(m.V(2, 2), 0.5);
-    EXPECT_EQ(m.faces_with_repeated_vertices, 0u);
 }
 
 TEST(ObjReader, CornerFormsWithTextureAndNormalReferences)
@@ -63,11 +62,32 @@ TEST(ObjReader, TinyCoordinatesUnderflowToTheNearestDouble)
     EXPECT_EQ(m.V(0, 2), 0.5);
 }
 
-TEST(ObjReader, RepeatedVertexFacesAreKeptAndCounted)
+// A face naming a vertex twice is bad input, reported at the repeating corner; zero-area faces
+// with distinct indices (collinear or coincident points) are kept for certify to report.
+TEST(ObjReader, FacesWithRepeatedVerticesAreRejected)
 {
-    const Mesh m = parse_mesh("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 1 2\nf 1 2 3\n", "t.obj", F::obj);
-    EXPECT_EQ(m.F.size(), 2u);
-    EXPECT_EQ(m.faces_with_repeated_vertices, 1u);
+    const std::string v3 = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    EXPECT_PARSE_ERROR(v3 + "f 1 1 2\nf 1 2 3\n", "t.obj", F::obj,
+                       "t.obj:4:5: face 0 names vertex 1 twice (corners 0 and 1, counting from 0)");
+    EXPECT_PARSE_ERROR(v3 + "f 1 2 3\nf 2 3 2\n", "t.obj", F::obj, "t.obj:5:7: face 1 names vertex 2 twice (corners 0 and 2");
+    // A relative index naming the same vertex as an absolute one.
+    EXPECT_PARSE_ERROR(v3 + "f 3 -1 2\n", "t.obj", F::obj, "t.obj:4:5: face 0 names vertex 3 twice (corners 0 and 1");
+    EXPECT_PARSE_ERROR(v3 + "f 1/1 2/1 1/1\n", "t.obj", F::obj, "t.obj:4:11: face 0 names vertex 1 twice");
+    // Polygons: the first corner that repeats an earlier one is reported, even when its fan
+    // triangles would all have distinct indices (1 2 3 2 fans into (1 2 3), (1 3 2)).
+    const std::string v5 = v3 + "v 1 1 0\nv -1 0 0\n";
+    EXPECT_PARSE_ERROR(v5 + "f 1 2 3 2\n", "t.obj", F::obj, "t.obj:6:9: face 0 names vertex 2 twice (corners 1 and 3");
+    EXPECT_PARSE_ERROR(v5 + "f 4 5 1 2 5 4\n", "t.obj", F::obj, "t.obj:6:11: face 0 names vertex 5 twice (corners 1 and 4");
+    EXPECT_PARSE_ERROR(v5 + "f 1 2 3 4 5 1\n", "t.obj", F::obj, "t.obj:6:13: face 0 names vertex 1 twice (corners 0 and 5");
+}
+
+TEST(ObjReader, ZeroAreaFacesWithDistinctVerticesAreKept)
+{
+    const Mesh collinear = parse_mesh("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", "t.obj", F::obj);
+    EXPECT_EQ(collinear.F.size(), 1u);
+    const Mesh coincident = parse_mesh("v 0 0 0\nv 0 0 0\nv 0 0 0\nv 1 1 1\nf 1 2 3 4\n", "t.obj", F::obj);
+    EXPECT_EQ(coincident.F.size(), 2u);
+    EXPECT_EQ(coincident.F[1], (Triangle{0, 2, 3}));
 }
 
 TEST(ObjReader, ForwardReferencesResolveAtTheEnd)

@@ -28,10 +28,16 @@ TEST(OffReader, CountsOnTheHeaderLineAndColourVertices)
     EXPECT_EQ(m.V(1, 2), 1.0);
 }
 
-TEST(OffReader, RepeatedVertexFaceIsCounted)
+TEST(OffReader, RepeatedVertexFaceIsRejectedAndZeroAreaFaceKept)
 {
-    const Mesh m = parse_mesh("OFF\n3 1 0\n0 0 0\n2 0 0\n1 0 0\n3 0 1 1\n", "t.off", F::off);
-    EXPECT_EQ(m.faces_with_repeated_vertices, 1u);
+    EXPECT_PARSE_ERROR("OFF\n3 1 0\n0 0 0\n2 0 0\n1 0 0\n3 0 1 1\n", "t.off", F::off,
+                       "t.off:6:7: face 0 names vertex 1 twice (corners 1 and 2, counting from 0)");
+    EXPECT_PARSE_ERROR("OFF\n4 2 0\n0 0 0\n2 0 0\n1 0 0\n0 1 0\n3 0 1 2\n4 3 0 2 0 255 0 0\n", "t.off", F::off,
+                       "t.off:8:9: face 1 names vertex 0 twice (corners 1 and 3");
+    // The same points with distinct indices: collinear, zero area, accepted.
+    const Mesh m = parse_mesh("OFF\n3 1 0\n0 0 0\n2 0 0\n1 0 0\n3 0 1 2\n", "t.off", F::off);
+    ASSERT_EQ(m.F.size(), 1u);
+    EXPECT_EQ(m.F[0], (Triangle{0, 1, 2}));
 }
 
 TEST(OffReader, Errors)

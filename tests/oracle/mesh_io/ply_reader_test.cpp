@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -86,7 +87,8 @@ TEST(PlyReader, Ascii)
     EXPECT_EQ(m.V(2, 2), 0.25);
 }
 
-TEST(PlyReader, OtherIntegerTypesAndRepeatedVertices)
+// int16 coordinates, uint16 list counts, uint8 indices; the second face as given.
+std::string small_int_ply(std::array<int, 3> second_face)
 {
     std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty int16 x\nproperty int16 y\n"
                     "property int16 z\nelement face 2\nproperty list uint16 uint8 vertex_indices\nend_header\n";
@@ -94,11 +96,46 @@ TEST(PlyReader, OtherIntegerTypesAndRepeatedVertices)
     put<std::uint16_t>(s, 3, false);
     for (int i : {0, 1, 2}) put<std::uint8_t>(s, static_cast<std::uint8_t>(i), false);
     put<std::uint16_t>(s, 3, false);
-    for (int i : {0, 0, 1}) put<std::uint8_t>(s, static_cast<std::uint8_t>(i), false);
-    const Mesh m = parse_mesh(s, "t.ply", F::ply);
+    for (int i : second_face) put<std::uint8_t>(s, static_cast<std::uint8_t>(i), false);
+    return s;
+}
+
+TEST(PlyReader, OtherIntegerTypes)
+{
+    const Mesh m = parse_mesh(small_int_ply({2, 1, 0}), "t.ply", F::ply);
     EXPECT_EQ(m.V(0, 1), 2.0);
-    EXPECT_EQ(m.F.size(), 2u);
-    EXPECT_EQ(m.faces_with_repeated_vertices, 1u);
+    ASSERT_EQ(m.F.size(), 2u);
+    EXPECT_EQ(m.F[1], (Triangle{2, 1, 0}));
+}
+
+// A face naming a vertex twice is bad input: binary files name the face and the byte offset of
+// the repeating index, ascii files its line and column.
+TEST(PlyReader, FacesWithRepeatedVerticesAreRejected)
+{
+    const std::string s = small_int_ply({0, 0, 1});
+    const std::size_t data = s.find("end_header\n") + 11;
+    // 3 vertices of 3 int16, face 0 (2 + 3 bytes), face 1's count (2 bytes), its corner 0 (1 byte).
+    const std::size_t corner1 = data + 9 * 2 + 5 + 2 + 1;
+    EXPECT_PARSE_ERROR(s, "t.ply", F::ply,
+                       "t.ply:byte " + std::to_string(corner1) + ": face 1 names vertex 0 twice (corners 0 and 1, counting from 0)");
+
+    std::string square = square_binary(true, false);
+    const std::size_t header = square.find("end_header\n") + 11;
+    const std::size_t slot = header + 4 * (3 * 4 + 1) + (1 + 3 * 4 + 4) + 1 + 2 * 4;  // face 1, corner 2
+    const char two_be[4] = {0, 0, 0, 2};
+    std::memcpy(square.data() + slot, two_be, 4);  // face 1 = (0, 2, 2)
+    EXPECT_PARSE_ERROR(square, "t.ply", F::ply, "t.ply:byte " + std::to_string(slot) + ": face 1 names vertex 2 twice (corners 1 and 2");
+
+    const std::string h = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n";
+    EXPECT_PARSE_ERROR(h + "3 0 2 2\n", "t.ply", F::ply, "t.ply:14:7: face 0 names vertex 2 twice (corners 1 and 2");
+    EXPECT_PARSE_ERROR(h + "4 3 1 2 3\n", "t.ply", F::ply, "t.ply:14:9: face 0 names vertex 3 twice (corners 0 and 3");
+    // Distinct indices on collinear points: zero area, accepted.
+    const Mesh m = parse_mesh("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                              "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                              "0 0 0\n1 1 1\n2 2 2\n3 0 1 2\n",
+                              "t.ply", F::ply);
+    EXPECT_EQ(m.F.size(), 1u);
 }
 
 TEST(PlyReader, HeaderErrors)
