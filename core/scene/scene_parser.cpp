@@ -76,7 +76,7 @@ const std::vector<EffectSchema>& effect_schemas()
         {"twist", {"type", "edge", "rate", "start", "stop"}, false},
         {"squeeze", {"type", "edges", "speed", "min_gap", "start", "stop"}, false},
         {"self_collision",
-         {"type", "broadphase", "response", "iterations", "k", "centroid_stride", "radius_mode", "threads",
+         {"type", "broadphase", "response", "iterations", "k", "centroid_stride", "radius_mode", "threads", "skin",
           "dbscan_eps", "dbscan_min_points", "restitution", "friction"},
          true},
     };
@@ -519,6 +519,7 @@ void read_self_collision(const TableReader& r, EffectSpec& e)
     if (const auto v = r.integer32("centroid_stride", int_at_least(0))) b.centroid_stride = *v;
     if (const auto v = r.choice("radius_mode", {"fixed", "tight"})) b.radius_mode = *v;
     if (const auto v = r.integer32("threads", int_between(1, 256))) b.threads = *v;
+    if (const auto v = r.real("skin", real_unit_interval())) b.skin = *v;
     if (const auto v = r.real("dbscan_eps", real_non_negative())) b.dbscan_eps = *v;
     if (const auto v = r.integer32("dbscan_min_points", int_between(1, 1000))) b.dbscan_min_points = *v;
     if (const auto v = r.real("restitution", real_unit_interval())) e.restitution = *v;

@@ -74,7 +74,7 @@ void write_effect(std::ostringstream& o, const EffectSpec& e)
         const auto& b = e.broadphase;
         o << "broadphase = " << str(b.backend) << "\nresponse = " << str(e.response) << "\nk = " << b.k
           << "\ncentroid_stride = " << b.centroid_stride << "\nradius_mode = " << str(b.radius_mode)
-          << "\nthreads = " << b.threads << "\ndbscan_eps = " << num(b.dbscan_eps)
+          << "\nthreads = " << b.threads << "\nskin = " << num(b.skin) << "\ndbscan_eps = " << num(b.dbscan_eps)
           << "\ndbscan_min_points = " << b.dbscan_min_points << "\nrestitution = " << num(e.restitution)
           << "\nfriction = " << num(e.pcm_friction) << "\n";
     }

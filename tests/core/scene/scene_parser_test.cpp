@@ -148,6 +148,7 @@ k = 3
 centroid_stride = 5
 radius_mode = "fixed"
 threads = 2
+skin = 0.5
 dbscan_eps = 0.03
 dbscan_min_points = 6
 restitution = 0.35
@@ -259,6 +260,7 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_EQ(sc.broadphase.centroid_stride, 5);
     EXPECT_EQ(sc.broadphase.radius_mode, "fixed");
     EXPECT_EQ(sc.broadphase.threads, 2);
+    EXPECT_DOUBLE_EQ(sc.broadphase.skin, 0.5);
     EXPECT_DOUBLE_EQ(sc.broadphase.dbscan_eps, 0.03);
     EXPECT_EQ(sc.broadphase.dbscan_min_points, 6);
     EXPECT_DOUBLE_EQ(sc.restitution, 0.35);
@@ -564,6 +566,8 @@ TEST(SceneParserErrors, OutOfRange)
         {e + "type = \"self_collision\"\ndbscan_eps = -1\n", "-1", "effects[0].dbscan_eps", ">= 0"},
         {e + "type = \"self_collision\"\ndbscan_min_points = 0\n", "0", "effects[0].dbscan_min_points", "in [1, 1000]"},
         {e + "type = \"self_collision\"\nrestitution = 2\n", "2", "effects[0].restitution", "in [0, 1], got 2"},
+        {e + "type = \"self_collision\"\nskin = -0.5\n", "-0.5", "effects[0].skin", "in [0, 1], got -0.5"},
+        {e + "type = \"self_collision\"\nskin = nan\n", "nan", "effects[0].skin", "nan"},
         {e + "type = \"self_collision\"\nfriction = 1.1\n", "1.1", "effects[0].friction", "in [0, 1], got 1.1"},
     });
 }
