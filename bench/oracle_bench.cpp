@@ -4,6 +4,10 @@
 // CGAL's box_self_intersection_d (default settings) in front of the same exact pair test, the
 // pipeline the cgal oracle's own grid replaces (design/measurements.md: 94% of its time in the
 // box step).
+// BM_oracle/engine_step/crumpled/<n>: in the same run, the engine's frame from the same
+// configuration (bench/crumpled_engine.hpp: fixdec + IM), whose self_collision_ms counter is the
+// engine's self-collision time per frame the oracles are compared with.
+#include "bench/crumpled_engine.hpp"
 #include "core/cloth/synthetic_configurations.hpp"
 #include "oracle/cgal_triangle_triangle.hpp"
 #include "oracle/oracle.hpp"
@@ -94,6 +98,9 @@ void bm_box_self_intersection_d(benchmark::State& state, int n)
 
 const bool registered = [] {
     for (int n : {32, 64, 128}) {
+        benchmark::RegisterBenchmark(("BM_oracle/engine_step/crumpled/" + std::to_string(n)).c_str(),
+                                     [n](benchmark::State& s) { fixdec::bench::time_crumpled_frames(s, n, "fixdec", "im"); })
+            ->Unit(benchmark::kMillisecond);
         for (const std::string& name : oracle::oracle_names())
             benchmark::RegisterBenchmark(("BM_oracle/" + name + "/crumpled/" + std::to_string(n)).c_str(),
                                          [name, n](benchmark::State& s) { bm_oracle(s, name, n); })

@@ -76,8 +76,10 @@ struct Grid {
 struct CellRange {
     std::uint32_t lo[3];
     std::uint32_t hi[3];
+    // 0 for a box with a lower bound above its upper bound (it overlaps nothing in the grid).
     std::uint64_t count() const
     {
+        if (hi[0] < lo[0] || hi[1] < lo[1] || hi[2] < lo[2]) return 0;
         return std::uint64_t{hi[0] - lo[0] + 1} * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
     }
 };
@@ -137,23 +139,10 @@ Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets)
     }
 }
 
-void insert(const Grid& g, const std::vector<Aabb>& boxes, std::uint32_t tag, std::vector<std::uint64_t>& entries,
-            std::vector<CellRange>& ranges)
-{
-    for (std::uint32_t id = 0; id < boxes.size(); ++id) {
-        const CellRange r = range_of(g, boxes[id]);
-        ranges.push_back(r);
-        for (std::uint32_t i = r.lo[0]; i <= r.hi[0]; ++i)
-            for (std::uint32_t j = r.lo[1]; j <= r.hi[1]; ++j)
-                for (std::uint32_t l = r.lo[2]; l <= r.hi[2]; ++l)
-                    entries.push_back((std::uint64_t{g.key(i, j, l)} << 32) | (id | tag));
-    }
-}
-
 // Stable LSD radix sort on the key (high 32 bits), 11 bits per pass over the bits in use.
-void sort_by_key(std::vector<std::uint64_t>& v, std::uint32_t max_key)
+void sort_by_key(std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& tmp, std::uint32_t max_key)
 {
-    std::vector<std::uint64_t> tmp(v.size());
+    tmp.resize(v.size());
     int bits = 0;
     while (bits < 32 && (std::uint64_t{max_key} >> bits) != 0) ++bits;
     for (int shift = 0; shift < bits; shift += 11) {
@@ -165,88 +154,208 @@ void sort_by_key(std::vector<std::uint64_t>& v, std::uint32_t max_key)
     }
 }
 
-// A pair is reported only from the cell holding the lower corner of the two boxes'
-// intersection: the component-wise maximum of their lower cells (monotone cells).
-bool is_home(const CellRange& a, const CellRange& b, const std::uint32_t cell[3])
-{
-    return std::max(a.lo[0], b.lo[0]) == cell[0] && std::max(a.lo[1], b.lo[1]) == cell[1] &&
-           std::max(a.lo[2], b.lo[2]) == cell[2];
-}
-
-template <class Emit>
-void for_each_run(const Grid& g, const std::vector<std::uint64_t>& entries, Emit&& emit)
-{
-    for (std::size_t begin = 0; begin < entries.size();) {
-        const std::uint32_t key = static_cast<std::uint32_t>(entries[begin] >> 32);
-        std::size_t end = begin + 1;
-        while (end < entries.size() && static_cast<std::uint32_t>(entries[end] >> 32) == key) ++end;
-        if (end - begin > 1) {
-            const std::uint32_t cell[3] = {key / (g.dims[1] * g.dims[2]), (key / g.dims[2]) % g.dims[1], key % g.dims[2]};
-            emit(begin, end, cell);
-        }
-        begin = end;
-    }
-}
-
 void check_size(std::size_t n)
 {
     if (n >= set_bit) throw std::length_error("overlapping_pairs: more than 2^31 boxes");
 }
 
+// A box with a NaN bound overlaps nothing (every comparison with NaN is false).
+bool has_nan(const Aabb& b)
+{
+    for (int k = 0; k < 3; ++k)
+        if (std::isnan(b.lo[k]) || std::isnan(b.hi[k])) return true;
+    return false;
+}
+
 } // namespace
+
+// Every box goes into each cell it covers. A pair is reported only from the cell holding the
+// lower corner of the two boxes' intersection: the component-wise maximum of their lowest cells
+// (monotone cells). Both boxes cover that cell, so their lowest cell on axis k is at most the
+// cell's; the maximum equals it iff one of the two does, which is the `home` bit of an item.
+template <bool Bipartite>
+void OverlapFinder::run(const std::vector<const std::vector<Aabb>*>& sets, std::vector<IndexPair>& out)
+{
+    // `out` is used as scratch up to its current size (written at `w`, never value-initialized
+    // again) and cut to the pairs found at the end.
+    std::size_t w = 0;
+    const Grid g = make_grid(sets);
+    std::size_t n = 0;
+    for (const auto* set : sets) n += set->size();
+    m_lo_cells.resize(3 * n);
+    m_hi_cells.resize(3 * n);
+    std::uint64_t total = 0;
+    {
+        std::size_t box = 0;
+        for (const auto* set : sets)
+            for (const Aabb& b : *set) {
+                const CellRange r = range_of(g, b);
+                for (int k = 0; k < 3; ++k) {
+                    m_lo_cells[3 * box + k] = r.lo[k];
+                    m_hi_cells[3 * box + k] = r.hi[k];
+                }
+                total += has_nan(b) ? 0 : r.count();
+                ++box;
+            }
+    }
+    if (total >= (std::uint64_t{1} << 32)) throw std::length_error("overlapping_pairs: more than 2^32 box-cell entries");
+    const std::size_t first_size = sets.front()->size();
+    const auto tagged = [&](std::size_t box) {
+        return box < first_size ? static_cast<std::uint32_t>(box) : static_cast<std::uint32_t>(box - first_size) | set_bit;
+    };
+    const auto box_of = [&](std::uint32_t id) -> const Aabb& {
+        return (id & set_bit) ? (*sets[1])[id & ~set_bit] : (*sets[0])[id];
+    };
+    const auto global = [&](std::uint32_t id) { return (id & set_bit) ? first_size + (id & ~set_bit) : std::size_t{id}; };
+    // Calls f(key) for every cell the box covers (none for a box with a NaN bound).
+    const auto for_each_cell = [&](std::size_t box, const Aabb& b, auto&& f) {
+        if (has_nan(b)) return;
+        const std::uint32_t* lo = &m_lo_cells[3 * box];
+        const std::uint32_t* hi = &m_hi_cells[3 * box];
+        for (std::uint32_t i = lo[0]; i <= hi[0]; ++i)
+            for (std::uint32_t j = lo[1]; j <= hi[1]; ++j)
+                for (std::uint32_t l = lo[2]; l <= hi[2]; ++l) f(g.key(i, j, l));
+    };
+
+    const auto cell_pairs = [&](std::uint32_t key, const std::uint32_t* ids, std::size_t count) {
+        const std::uint32_t cell[3] = {key / (g.dims[1] * g.dims[2]), (key / g.dims[2]) % g.dims[1], key % g.dims[2]};
+        m_items.resize(count);
+        for (std::size_t p = 0; p < count; ++p) {
+            Item& it = m_items[p];
+            const Aabb& b = box_of(ids[p]);
+            const std::uint32_t* lo = &m_lo_cells[3 * global(ids[p])];
+            for (int k = 0; k < 3; ++k) {
+                it.lo[k] = b.lo[k];
+                it.hi[k] = b.hi[k];
+            }
+            it.id = ids[p];
+            it.home = (lo[0] == cell[0] ? 1u : 0u) | (lo[1] == cell[1] ? 2u : 0u) | (lo[2] == cell[2] ? 4u : 0u);
+        }
+        // No NaN here (has_nan boxes are in no cell), so < on lo[0] is a strict weak order.
+        const auto by_lo_x = [](const Item& a, const Item& b) { return a.lo[0] < b.lo[0]; };
+        if (count <= 24) {
+            for (std::size_t p = 1; p < count; ++p) {
+                const Item x = m_items[p];
+                std::size_t q = p;
+                for (; q > 0 && by_lo_x(x, m_items[q - 1]); --q) m_items[q] = m_items[q - 1];
+                m_items[q] = x;
+            }
+        } else {
+            std::sort(m_items.begin(), m_items.end(), by_lo_x);
+        }
+        // Sorted by lo x: q after p overlaps p along x iff q.lo x <= p.hi x. The rest of the test
+        // is evaluated without branches (it is true for a near-random half of the pairs) and
+        // the pair written unconditionally, kept by advancing w.
+        for (std::size_t p = 0; p < count; ++p) {
+            // At most every later box of the cell pairs with this one.
+            if (out.size() < w + count) out.resize(std::max(2 * out.size(), w + count + 4096));
+            IndexPair* const dst = out.data();
+            const Item& a = m_items[p];
+            for (std::size_t q = p + 1; q < count && m_items[q].lo[0] <= a.hi[0]; ++q) {
+                const Item& b = m_items[q];
+                bool keep = ((a.home | b.home) == 7u) & (a.lo[1] <= b.hi[1]) & (b.lo[1] <= a.hi[1]) &
+                            (a.lo[2] <= b.hi[2]) & (b.lo[2] <= a.hi[2]);
+                std::uint32_t i = a.id, j = b.id;
+                if constexpr (Bipartite) {
+                    keep &= ((i ^ j) & set_bit) != 0;
+                    const std::uint32_t first = (i & set_bit) ? j : i;
+                    j = ((i & set_bit) ? i : j) & ~set_bit;
+                    i = first;
+                } else {
+                    const std::uint32_t lo = std::min(i, j);
+                    j = std::max(i, j);
+                    i = lo;
+                }
+                dst[w] = IndexPair(i, j);
+                w += keep ? 1 : 0;
+            }
+        }
+    };
+
+    const std::uint64_t cells = std::uint64_t{g.dims[0]} * g.dims[1] * g.dims[2];
+    m_ids.resize(static_cast<std::size_t>(total));
+    if (cells <= 2 * total + 4096) {
+        // Counting sort by cell: m_cell_begin[key] ends up as the end of the key's run.
+        m_cell_begin.assign(static_cast<std::size_t>(cells) + 1, 0);
+        std::size_t box = 0;
+        for (const auto* set : sets)
+            for (const Aabb& b : *set) {
+                for_each_cell(box, b, [&](std::uint32_t key) { ++m_cell_begin[key + 1]; });
+                ++box;
+            }
+        for (std::size_t c = 0; c < cells; ++c) m_cell_begin[c + 1] += m_cell_begin[c];
+        box = 0;
+        for (const auto* set : sets)
+            for (const Aabb& b : *set) {
+                const std::uint32_t id = tagged(box);
+                for_each_cell(box, b, [&](std::uint32_t key) { m_ids[m_cell_begin[key]++] = id; });
+                ++box;
+            }
+        std::uint32_t begin = 0;
+        for (std::size_t c = 0; c < cells; ++c) {
+            const std::uint32_t end = m_cell_begin[c];
+            if (end - begin > 1) cell_pairs(static_cast<std::uint32_t>(c), m_ids.data() + begin, end - begin);
+            begin = end;
+        }
+    } else {
+        // Sparse grid: radix sort of (key, id) entries.
+        m_entries.clear();
+        m_entries.reserve(static_cast<std::size_t>(total));
+        std::size_t box = 0;
+        for (const auto* set : sets)
+            for (const Aabb& b : *set) {
+                const std::uint64_t id = tagged(box);
+                for_each_cell(box, b, [&](std::uint32_t key) { m_entries.push_back((std::uint64_t{key} << 32) | id); });
+                ++box;
+            }
+        sort_by_key(m_entries, m_tmp, g.key(g.dims[0] - 1, g.dims[1] - 1, g.dims[2] - 1));
+        for (std::size_t p = 0; p < m_entries.size(); ++p) m_ids[p] = static_cast<std::uint32_t>(m_entries[p]);
+        for (std::size_t begin = 0; begin < m_entries.size();) {
+            const auto key = static_cast<std::uint32_t>(m_entries[begin] >> 32);
+            std::size_t end = begin + 1;
+            while (end < m_entries.size() && static_cast<std::uint32_t>(m_entries[end] >> 32) == key) ++end;
+            if (end - begin > 1) cell_pairs(key, m_ids.data() + begin, end - begin);
+            begin = end;
+        }
+    }
+    out.resize(w);
+}
+
+void OverlapFinder::self_pairs(const std::vector<Aabb>& boxes, std::vector<IndexPair>& out)
+{
+    check_size(boxes.size());
+    if (boxes.size() < 2) {
+        out.clear();
+        return;
+    }
+    run<false>({&boxes}, out);
+}
+
+void OverlapFinder::pairs(const std::vector<Aabb>& a, const std::vector<Aabb>& b, std::vector<IndexPair>& out)
+{
+    check_size(a.size());
+    check_size(b.size());
+    if (a.empty() || b.empty()) {
+        out.clear();
+        return;
+    }
+    run<true>({&a, &b}, out);
+}
 
 std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& boxes)
 {
-    check_size(boxes.size());
-    const Grid g = make_grid({&boxes});
-    std::vector<std::uint64_t> entries;
-    std::vector<CellRange> ranges;
-    entries.reserve(boxes.size() * 4);
-    ranges.reserve(boxes.size());
-    insert(g, boxes, 0, entries, ranges);
-    sort_by_key(entries, g.key(g.dims[0] - 1, g.dims[1] - 1, g.dims[2] - 1));
-    std::vector<IndexPair> pairs;
-    for_each_run(g, entries, [&](std::size_t begin, std::size_t end, const std::uint32_t cell[3]) {
-        for (std::size_t p = begin; p < end; ++p) {
-            const auto ip = static_cast<std::uint32_t>(entries[p]);
-            const Aabb& bp = boxes[ip];
-            for (std::size_t q = p + 1; q < end; ++q) {
-                const auto iq = static_cast<std::uint32_t>(entries[q]);
-                if (bp.overlaps(boxes[iq]) && is_home(ranges[ip], ranges[iq], cell)) pairs.emplace_back(ip, iq);
-            }
-        }
-    });
-    return pairs;
+    OverlapFinder finder;
+    std::vector<IndexPair> out;
+    finder.self_pairs(boxes, out);
+    return out;
 }
 
 std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& a, const std::vector<Aabb>& b)
 {
-    check_size(a.size());
-    check_size(b.size());
-    const Grid g = make_grid({&a, &b});
-    std::vector<std::uint64_t> entries;
-    std::vector<CellRange> ra, rb;
-    entries.reserve((a.size() + b.size()) * 4);
-    ra.reserve(a.size());
-    rb.reserve(b.size());
-    insert(g, a, 0, entries, ra);
-    insert(g, b, set_bit, entries, rb);
-    sort_by_key(entries, g.key(g.dims[0] - 1, g.dims[1] - 1, g.dims[2] - 1));
-    std::vector<IndexPair> pairs;
-    for_each_run(g, entries, [&](std::size_t begin, std::size_t end, const std::uint32_t cell[3]) {
-        // Stable sort: the first set's entries come first in each run.
-        std::size_t split = begin;
-        while (split < end && (static_cast<std::uint32_t>(entries[split]) & set_bit) == 0) ++split;
-        for (std::size_t p = begin; p < split; ++p) {
-            const auto ip = static_cast<std::uint32_t>(entries[p]);
-            const Aabb& bp = a[ip];
-            for (std::size_t q = split; q < end; ++q) {
-                const auto iq = static_cast<std::uint32_t>(entries[q]) & ~set_bit;
-                if (bp.overlaps(b[iq]) && is_home(ra[ip], rb[iq], cell)) pairs.emplace_back(ip, iq);
-            }
-        }
-    });
-    return pairs;
+    OverlapFinder finder;
+    std::vector<IndexPair> out;
+    finder.pairs(a, b, out);
+    return out;
 }
 
 } // namespace fixdec::oracle

@@ -43,4 +43,32 @@ std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& boxes);
 // Every (i, j), i indexing `a` and j indexing `b`, whose boxes overlap; each pair once.
 std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& a, const std::vector<Aabb>& b);
 
+// The same pairs as overlapping_pairs, written to `out` (cleared first) with buffers kept from
+// one call to the next, for callers that run every frame. Within a cell the boxes are sorted by
+// their lower x bound and swept, so only pairs overlapping in x are compared further.
+class OverlapFinder {
+public:
+    void self_pairs(const std::vector<Aabb>& boxes, std::vector<IndexPair>& out);
+    void pairs(const std::vector<Aabb>& a, const std::vector<Aabb>& b, std::vector<IndexPair>& out);
+
+    struct Item {
+        double lo[3];
+        double hi[3];
+        std::uint32_t id;    // box index, with the second set's tag bit
+        std::uint32_t home;  // bit k: the box's lowest cell on axis k is this cell's
+    };
+
+private:
+    template <bool Bipartite>
+    void run(const std::vector<const std::vector<Aabb>*>& sets, std::vector<IndexPair>& out);
+
+    std::vector<std::uint32_t> m_lo_cells;     // 3 per box: its lowest cell on each axis
+    std::vector<std::uint32_t> m_hi_cells;     // 3 per box: its highest cell on each axis
+    std::vector<std::uint32_t> m_cell_begin;   // counting sort: offsets per cell
+    std::vector<std::uint64_t> m_entries;      // radix sort: (cell key << 32 | tagged id)
+    std::vector<std::uint64_t> m_tmp;
+    std::vector<std::uint32_t> m_ids;          // tagged ids, grouped by cell
+    std::vector<Item> m_items;                 // one cell's boxes
+};
+
 } // namespace fixdec::oracle

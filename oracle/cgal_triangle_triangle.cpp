@@ -1,9 +1,10 @@
 #include "oracle/cgal_triangle_triangle.hpp"
 
 #include "oracle/aabb_grid.hpp"
+#include "oracle/adjacency_rule.hpp"
+#include "oracle/plane_filter.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Intersections_3/Segment_3_Triangle_3.h>
 #include <CGAL/Intersections_3/Triangle_3_Triangle_3.h>
 
 #include <algorithm>
@@ -21,28 +22,48 @@ using Point = K::Point_3;
 Point point(const Vec3& v) { return Point(v[0], v[1], v[2]); }
 Point point(const Positions& V, std::uint32_t i) { return Point(V(0, i), V(1, i), V(2, i)); }
 
-// Non-degenerate triangles sharing exactly one vertex, given as (s, a1, a2) and (s, b1, b2):
-// true when they meet anywhere but s.
-bool meet_beyond_vertex(const Point& s, const Point& a1, const Point& a2, const Point& b1, const Point& b2)
+// The filter in front of the rule: true only when the pair certainly does not count, decided
+// by the semi-static orientation filter (plane_filter.hpp) with the same early outs the rule
+// takes exactly (a triangle strictly on one side of the other's plane; for a shared edge, the
+// four vertices not coplanar). Anything it cannot certify goes to the rule, so every verdict is
+// the rule's. The orientation of a cyclic rotation of a triangle is the orientation of the
+// triangle, so the plane prepared from (t0, t1, t2) serves every rotation the rule uses.
+bool certainly_apart(const Positions& V, const Triangle& a, const Triangle& b, const FilteredPlane& pa,
+                     const FilteredPlane& pb)
 {
-    // If both other vertices of one triangle lie strictly on one side of the other's plane, the
-    // triangles meet in s only: two orientation tests decide most pairs of a cloth.
-    const CGAL::Orientation ob1 = CGAL::orientation(s, a1, a2, b1);
-    const CGAL::Orientation ob2 = CGAL::orientation(s, a1, a2, b2);
-    if (ob1 == ob2 && ob1 != CGAL::COPLANAR) return false;
-    const CGAL::Orientation oa1 = CGAL::orientation(s, b1, b2, a1);
-    const CGAL::Orientation oa2 = CGAL::orientation(s, b1, b2, a2);
-    if (oa1 == oa2 && oa1 != CGAL::COPLANAR) return false;
-    return CGAL::do_intersect(K::Segment_3(a1, a2), K::Triangle_3(s, b1, b2)) ||
-           CGAL::do_intersect(K::Segment_3(b1, b2), K::Triangle_3(s, a1, a2));
+    auto side = [&](const FilteredPlane& plane, std::uint32_t i) { return filtered_orientation(plane, V(0, i), V(1, i), V(2, i)); };
+    int in_b[3];
+    int shared = 0;
+    for (int i = 0; i < 3; ++i) {
+        in_b[i] = a[i] == b[0] ? 0 : a[i] == b[1] ? 1 : a[i] == b[2] ? 2 : -1;
+        if (in_b[i] >= 0) ++shared;
+    }
+    if (shared == 0) {
+        const int s0 = side(pa, b[0]);
+        if (s0 != 0 && side(pa, b[1]) == s0 && side(pa, b[2]) == s0) return true;
+        const int t0 = side(pb, a[0]);
+        return t0 != 0 && side(pb, a[1]) == t0 && side(pb, a[2]) == t0;
+    }
+    if (shared == 1) {
+        const int ia = in_b[0] >= 0 ? 0 : in_b[1] >= 0 ? 1 : 2;
+        const int ib = in_b[ia];
+        const int s1 = side(pa, b[(ib + 1) % 3]);
+        if (s1 != 0 && side(pa, b[(ib + 2) % 3]) == s1) return true;
+        const int t1 = side(pb, a[(ia + 1) % 3]);
+        return t1 != 0 && side(pb, a[(ia + 2) % 3]) == t1;
+    }
+    if (shared == 2) {
+        const int ia = in_b[0] < 0 ? 0 : in_b[1] < 0 ? 1 : 2;
+        const int ib = 3 - in_b[(ia + 1) % 3] - in_b[(ia + 2) % 3];
+        return side(pa, b[ib]) != 0 || side(pb, a[ia]) != 0;
+    }
+    return false;
 }
 
-// Non-degenerate triangles (u, v, a) and (u, v, b) sharing the edge uv: true when their interiors
-// overlap, i.e. coplanar with a and b on the same side of the line uv.
-bool overlap_beyond_edge(const Point& u, const Point& v, const Point& a, const Point& b)
+FilteredPlane plane_of(const Positions& V, const Triangle& t)
 {
-    if (CGAL::orientation(u, v, a, b) != CGAL::COPLANAR) return false;
-    return CGAL::coplanar_orientation(u, v, a, b) == CGAL::POSITIVE;
+    return filtered_plane(V(0, t[0]), V(1, t[0]), V(2, t[0]), V(0, t[1]), V(1, t[1]), V(2, t[1]), V(0, t[2]),
+                          V(1, t[2]), V(2, t[2]));
 }
 
 class CgalOracle final : public Oracle {
@@ -53,19 +74,20 @@ public:
         if (!in.x || !in.triangles) throw InputError("oracle cgal: the frame has no positions or no triangles");
         const Positions& V = *in.x;
         const std::vector<Triangle>& F = *in.triangles;
-        const TriTriResult r = find_intersecting_triangles(V, F);
+        const TriTriResult r = find_intersecting_triangles(V, F, m_work);
         verdict.penetrations += r.pairs.size();
+        verdict.discrepancies.reserve(verdict.discrepancies.size() + r.pairs.size() + r.degenerate.size());
         for (std::size_t k = 0; k < r.pairs.size(); ++k) {
             const auto [a, b] = r.pairs[k];
-            Discrepancy d;
+            Discrepancy& d = verdict.discrepancies.emplace_back();
             d.frame = in.frame;
             d.kind = "penetration";
             d.oracle = "cgal";
             d.ids = {a, b};
+            d.coordinates.reserve(6);
             for (std::uint32_t t : {a, b})
                 for (int c = 0; c < 3; ++c) d.coordinates.push_back(V.col(F[t][c]));
             d.detail = adjacency_name(r.adjacency[k]);
-            verdict.discrepancies.push_back(std::move(d));
         }
         for (std::uint32_t t : r.degenerate) {
             Discrepancy d;
@@ -78,6 +100,9 @@ public:
             verdict.discrepancies.push_back(std::move(d));
         }
     }
+
+private:
+    TriTriWorkspace m_work;
 };
 
 } // namespace
@@ -126,28 +151,7 @@ bool triangles_touch_exact(const Vec3& a0, const Vec3& a1, const Vec3& a2, const
 
 bool triangles_intersect(const Positions& V, const Triangle& a, const Triangle& b)
 {
-    // Position in b of each vertex of a (-1: not shared).
-    int in_b[3];
-    int shared = 0;
-    for (int i = 0; i < 3; ++i) {
-        in_b[i] = a[i] == b[0] ? 0 : a[i] == b[1] ? 1 : a[i] == b[2] ? 2 : -1;
-        if (in_b[i] >= 0) ++shared;
-    }
-    if (shared == 0)
-        return CGAL::do_intersect(K::Triangle_3(point(V, a[0]), point(V, a[1]), point(V, a[2])),
-                                  K::Triangle_3(point(V, b[0]), point(V, b[1]), point(V, b[2])));
-    if (shared == 3) return true;  // the same (non-degenerate) face twice: full overlap
-    if (shared == 1) {
-        const int ia = in_b[0] >= 0 ? 0 : in_b[1] >= 0 ? 1 : 2;
-        const int ib = in_b[ia];
-        return meet_beyond_vertex(point(V, a[ia]), point(V, a[(ia + 1) % 3]), point(V, a[(ia + 2) % 3]),
-                                  point(V, b[(ib + 1) % 3]), point(V, b[(ib + 2) % 3]));
-    }
-    // Shared edge: the unshared vertex of each.
-    const int ia = in_b[0] < 0 ? 0 : in_b[1] < 0 ? 1 : 2;
-    const int ib = 3 - in_b[(ia + 1) % 3] - in_b[(ia + 2) % 3];
-    return overlap_beyond_edge(point(V, a[(ia + 1) % 3]), point(V, a[(ia + 2) % 3]), point(V, a[ia]),
-                               point(V, b[ib]));
+    return rule::triangles_intersect<K>(a, b, [&](std::uint32_t i) { return point(V, i); });
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> triangle_candidate_pairs(const Positions& V,
@@ -160,21 +164,47 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> triangle_candidate_pairs(co
 
 TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F)
 {
+    TriTriWorkspace work;
+    return find_intersecting_triangles(V, F, work);
+}
+
+TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F, TriTriWorkspace& work)
+{
     validate_mesh(V, F);
     TriTriResult r;
-    std::vector<char> degenerate(F.size(), 0);
-    for (std::uint32_t t = 0; t < F.size(); ++t)
-        if (triangle_is_degenerate(V, F[t])) {
-            degenerate[t] = 1;
+    // Per triangle: its prepared plane, or (zero-area triangles) left out of the boxes.
+    work.planes.resize(F.size());
+    work.boxes.clear();
+    work.box_triangle.clear();
+    work.boxes.reserve(F.size());
+    work.box_triangle.reserve(F.size());
+    for (std::uint32_t t = 0; t < F.size(); ++t) {
+        const Triangle& tri = F[t];
+        if (triangle_is_degenerate(V, tri)) {
             r.degenerate.push_back(t);
+            continue;
         }
+        work.planes[t] = plane_of(V, tri);
+        work.boxes.push_back(aabb_of(V.col(tri[0]), V.col(tri[1]), V.col(tri[2])));
+        work.box_triangle.push_back(t);
+    }
     r.degenerate_triangles = r.degenerate.size();
 
-    const auto candidates = triangle_candidate_pairs(V, F);
-    r.candidate_pairs = candidates.size();
-    for (const auto& [i, j] : candidates) {
-        if (degenerate[i] || degenerate[j]) continue;
+    // candidate_pairs counts every pair of overlapping boxes, degenerate triangles included.
+    std::uint64_t degenerate_candidates = 0;
+    if (!r.degenerate.empty()) {
+        work.degenerate_boxes.clear();
+        for (std::uint32_t t : r.degenerate)
+            work.degenerate_boxes.push_back(aabb_of(V.col(F[t][0]), V.col(F[t][1]), V.col(F[t][2])));
+        degenerate_candidates = overlapping_pairs(work.degenerate_boxes).size() +
+                                overlapping_pairs(work.degenerate_boxes, work.boxes).size();
+    }
+    work.finder.self_pairs(work.boxes, work.candidates);
+    r.candidate_pairs = work.candidates.size() + degenerate_candidates;
+    for (const auto& [bi, bj] : work.candidates) {
+        const std::uint32_t i = work.box_triangle[bi], j = work.box_triangle[bj];
         const std::uint32_t a = std::min(i, j), b = std::max(i, j);
+        if (certainly_apart(V, F[a], F[b], work.planes[a], work.planes[b])) continue;
         if (triangles_intersect(V, F[a], F[b])) r.pairs.emplace_back(a, b);
     }
     std::sort(r.pairs.begin(), r.pairs.end());

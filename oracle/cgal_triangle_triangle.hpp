@@ -16,7 +16,9 @@
 #pragma once
 
 #include "core/types.hpp"
+#include "oracle/aabb_grid.hpp"
 #include "oracle/oracle.hpp"
+#include "oracle/plane_filter.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -47,8 +49,22 @@ struct TriTriResult {
     std::uint64_t candidate_pairs = 0;      // pairs whose boxes overlap (broad-phase output)
 };
 
-// Throws InputError when a triangle indexes past V.
+// Buffers find_intersecting_triangles reuses from one call to the next (the cgal oracle keeps
+// one); holds no result.
+struct TriTriWorkspace {
+    std::vector<FilteredPlane> planes;        // per triangle (unused for degenerate ones)
+    std::vector<Aabb> boxes;                  // of the non-degenerate triangles
+    std::vector<std::uint32_t> box_triangle;  // the triangle of each box
+    std::vector<Aabb> degenerate_boxes;
+    std::vector<IndexPair> candidates;
+    OverlapFinder finder;
+};
+
+// Throws InputError when a triangle indexes past V. Every pair passes the semi-static plane
+// filter of plane_filter.hpp first, which only ever certifies "does not count"; every other pair
+// is decided by the rule above with CGAL's exact predicates.
 TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F);
+TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F, TriTriWorkspace& work);
 
 // The exact verdict of one pair under the adjacency rule above. Both must be non-degenerate
 // (triangle_is_degenerate false).

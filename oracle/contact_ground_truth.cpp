@@ -75,15 +75,24 @@ private:
     std::unique_ptr<MeshNeighbours> m_mesh;
 };
 
-std::vector<ParticlePair> contacts_with(const FrameInput& in, const NeighbourRule& rule)
+// Buffers reused from one frame to the next by the oracle.
+struct ContactWorkspace {
+    std::vector<Aabb> boxes;
+    std::vector<IndexPair> candidates;
+    OverlapFinder finder;
+};
+
+std::vector<ParticlePair> contacts_with(const FrameInput& in, const NeighbourRule& rule, ContactWorkspace& work)
 {
     const Positions& x = *in.x;
     const double r = in.thickness;
     std::vector<ParticlePair> out;
     if (r == 0.0) return out;
-    std::vector<Aabb> boxes(static_cast<std::size_t>(x.cols()));
+    std::vector<Aabb>& boxes = work.boxes;
+    boxes.resize(static_cast<std::size_t>(x.cols()));
     for (Eigen::Index i = 0; i < x.cols(); ++i) boxes[static_cast<std::size_t>(i)] = inflated(aabb_of(x.col(i)), 0.5 * r);
-    for (const auto& [i, j] : overlapping_pairs(boxes)) {
+    work.finder.self_pairs(boxes, work.candidates);
+    for (const auto& [i, j] : work.candidates) {
         if (rule.neighbours(i, j)) continue;
         if (point_point_closer(x.col(i), x.col(j), r)) out.push_back(make_pair_canonical(i, j));
     }
@@ -113,7 +122,7 @@ public:
     {
         check_input(in);
         const NeighbourRule rule(in);
-        const std::vector<ParticlePair> truth = contacts_with(in, rule);
+        const std::vector<ParticlePair> truth = contacts_with(in, rule, m_work);
         verdict.contacts += truth.size();
         if (!in.engine_contacts) return;
 
@@ -158,6 +167,9 @@ public:
             verdict.discrepancies.push_back(std::move(d));
         }
     }
+
+private:
+    ContactWorkspace m_work;
 };
 
 } // namespace
@@ -166,7 +178,8 @@ std::vector<ParticlePair> ground_truth_contacts(const FrameInput& in)
 {
     check_input(in);
     const NeighbourRule rule(in);
-    return contacts_with(in, rule);
+    ContactWorkspace work;
+    return contacts_with(in, rule, work);
 }
 
 std::unique_ptr<Oracle> make_contacts_oracle() { return std::make_unique<ContactsOracle>(); }

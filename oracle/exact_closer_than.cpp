@@ -129,10 +129,33 @@ NT squared(double r)
     return NT(r) * NT(r);
 }
 
+// A plain double filter for |p - q|^2 < r^2, before any interval arithmetic. Rounding model
+// (IEEE double, round to nearest, no fast-math or contraction; u = 2^-53): a difference of two
+// doubles has relative error <= u (a subnormal difference is exact); a square or product adds
+// <= u relative plus <= 2^-1075 absolute (underflow); each addition of non-negative terms <= u
+// relative. So the computed s = dx^2 + dy^2 + dz^2 and R = r * r satisfy
+// |s - |p - q|^2| <= 5.01 u s + 2^-1072 and |R - r^2| <= 1.01 u R + 2^-1075. The margins below,
+// 1e-15 > 9 u relative (which also covers the rounding of the bound expressions themselves) and
+// 1e-300 absolute, dominate both. Returns 1 (certainly closer), 0 (certainly not) or -1
+// (undecided: near the boundary, or values too large for the bound to hold).
+int point_point_filter(const Vec3& p, const Vec3& q, double r)
+{
+    const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
+    const double s = dx * dx + dy * dy + dz * dz;
+    const double rr = r * r;
+    if (!(s < 1e300 && rr < 1e300)) return -1;  // also NaN
+    constexpr double c = 1e-15, a = 1e-300;
+    if (s * (1.0 + c) + a < rr * (1.0 - c) - a) return 1;
+    if (s * (1.0 - c) - a > rr * (1.0 + c) + a) return 0;
+    return -1;
+}
+
 } // namespace
 
 bool point_point_closer(const Vec3& p, const Vec3& q, double r)
 {
+    const int filtered = point_point_filter(p, q, r);
+    if (filtered >= 0) return filtered == 1;
     return decide([&](auto tag) {
         using NT = decltype(tag);
         const P3<NT> d = lift<NT>(p) - lift<NT>(q);

@@ -126,7 +126,7 @@ TEST(CertifyCommand, RepeatedVertexFaceExitsTwoZeroAreaFaceIsDegenerate)
     EXPECT_EQ(c["frames"][0]["degenerate_triangles"], 1);
     EXPECT_EQ(c["frames"][0]["degenerate_triangle_ids"], (std::vector<int>{1}));
 
-    for (const std::string& face : {"f 4 5 5\n", "f 6 -1 4\n", "f 4 5 6 4\n"}) {
+    for (const std::string face : {"f 4 5 5\n", "f 6 -1 4\n", "f 4 5 6 4\n"}) {
         const auto bad = dir.path / "repeated.obj";
         test::write_text(bad, vertices + "f 1 2 3\n" + face);
         const auto out = dir.path / "b";

@@ -109,7 +109,9 @@ TEST(HardCases, PinPulledAwayReportsBoundViolationsAndExplainsEveryMiss)
     ASSERT_GE(bv, 0);
     ASSERT_GE(missed, 0);
     for (const auto& row : csv.rows)
-        if (row[missed] > 0) EXPECT_GT(row[bv], 0) << "missed contacts without a bound violation at frame " << row[0];
+        if (row[missed] > 0) {
+            EXPECT_GT(row[bv], 0) << "missed contacts without a bound violation at frame " << row[0];
+        }
 }
 
 using Verdicts = std::set<std::pair<std::string, std::vector<std::int64_t>>>;

@@ -50,7 +50,9 @@ TEST_P(CaseByBackend, NoMissedContactWhileStrainLimitingHolds)
             std::vector<double> row;
             for (std::istringstream r(line); std::getline(r, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
             truth += static_cast<std::uint64_t>(row[ct]);
-            if (row[bv] == 0) EXPECT_EQ(row[missed], 0) << name << " / " << GetParam() << " frame " << row[0];
+            if (row[bv] == 0) {
+                EXPECT_EQ(row[missed], 0) << name << " / " << GetParam() << " frame " << row[0];
+            }
         }
         EXPECT_FALSE(t.non_finite);
     }

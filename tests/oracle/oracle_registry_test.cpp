@@ -50,7 +50,9 @@ TEST(OracleRegistry, EveryOracleHandlesADegenerateFrame)
             EXPECT_TRUE(std::isfinite(d.distance)) << n;
             for (const Vec3& c : d.coordinates) EXPECT_TRUE(c.allFinite()) << n;
         }
-        if (n == "cgal") EXPECT_EQ(v.penetrations, 0u);
+        if (n == "cgal") {
+            EXPECT_EQ(v.penetrations, 0u);
+        }
     }
 }
 
