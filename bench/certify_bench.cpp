@@ -9,7 +9,7 @@
 // BM_certify_proximity/crumpled/<n>: the proximity step certify also runs on every frame
 // (find_proximity_pairs at the given thickness, here the configuration's), timed on its own; it is
 // not part of the comparison above.
-#include "core/cloth/synthetic_configurations.hpp"
+#include "bench/crumpled_frame.hpp"
 #include "oracle/cgal_triangle_triangle.hpp"
 #include "oracle/proximity.hpp"
 #include "oracle/reference_self_intersections.hpp"
@@ -24,26 +24,8 @@ namespace {
 
 using namespace fixdec;
 
-struct Frame {
-    SyntheticConfiguration config;
-    std::vector<Triangle> triangles;
-};
-
-const Frame& crumpled(int n)
-{
-    static std::map<int, Frame> cache;
-    auto it = cache.find(n);
-    if (it != cache.end()) return it->second;
-    Frame f{crumpled_ball(n, 1), {}};
-    const GridTopology& g = f.config.grid;
-    for (int j = 0; j + 1 < g.ny; ++j)
-        for (int i = 0; i + 1 < g.nx; ++i) {
-            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1), d = g.index(i, j + 1);
-            f.triangles.push_back({a, b, c});
-            f.triangles.push_back({a, c, d});
-        }
-    return cache.emplace(n, std::move(f)).first->second;
-}
+using Frame = bench::CrumpledFrame;
+const Frame& crumpled(int n) { return bench::crumpled_frame(n); }
 
 void bm_certify(benchmark::State& state, int n)
 {

@@ -6,7 +6,7 @@
 // benchmarks so both time the same frame.
 #pragma once
 
-#include "core/cloth/synthetic_configurations.hpp"
+#include "bench/crumpled_frame.hpp"
 #include "core/engine/engine.hpp"
 
 #include <benchmark/benchmark.h>
@@ -17,13 +17,7 @@
 
 namespace fixdec::bench {
 
-inline const SyntheticConfiguration& crumpled_configuration(int n)
-{
-    static std::map<int, std::unique_ptr<SyntheticConfiguration>> cache;
-    auto& slot = cache[n];
-    if (!slot) slot = std::make_unique<SyntheticConfiguration>(crumpled_ball(n, 1));
-    return *slot;
-}
+inline const SyntheticConfiguration& crumpled_configuration(int n) { return crumpled_frame(n).config; }
 
 inline Scene crumpled_scene(int n, const std::string& broadphase, const std::string& response)
 {

@@ -8,7 +8,7 @@
 // configuration (bench/crumpled_engine.hpp: fixdec + IM), whose self_collision_ms counter is the
 // engine's self-collision time per frame the oracles are compared with.
 #include "bench/crumpled_engine.hpp"
-#include "core/cloth/synthetic_configurations.hpp"
+#include "bench/crumpled_frame.hpp"
 #include "oracle/cgal_triangle_triangle.hpp"
 #include "oracle/oracle.hpp"
 
@@ -25,26 +25,8 @@ namespace {
 
 using namespace fixdec;
 
-struct ClothFrame {
-    SyntheticConfiguration config;
-    std::vector<Triangle> triangles;
-};
-
-const ClothFrame& crumpled(int n)
-{
-    static std::map<int, ClothFrame> cache;
-    auto it = cache.find(n);
-    if (it != cache.end()) return it->second;
-    ClothFrame f{crumpled_ball(n, 1), {}};
-    const GridTopology& g = f.config.grid;
-    for (int j = 0; j + 1 < g.ny; ++j)
-        for (int i = 0; i + 1 < g.nx; ++i) {
-            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1), d = g.index(i, j + 1);
-            f.triangles.push_back({a, b, c});
-            f.triangles.push_back({a, c, d});
-        }
-    return cache.emplace(n, std::move(f)).first->second;
-}
+using ClothFrame = bench::CrumpledFrame;
+const ClothFrame& crumpled(int n) { return bench::crumpled_frame(n); }
 
 void bm_oracle(benchmark::State& state, const std::string& name, int n)
 {

@@ -1,0 +1,34 @@
+// The crumpled, compressed sheet of core/cloth/synthetic_configurations.hpp, crumpled_ball(n, 1),
+// with two triangles per grid quad: the frame every oracle, certify and engine benchmark
+// measures. Generated once per n and shared.
+#pragma once
+
+#include "core/cloth/synthetic_configurations.hpp"
+
+#include <map>
+#include <vector>
+
+namespace fixdec::bench {
+
+struct CrumpledFrame {
+    SyntheticConfiguration config;
+    std::vector<Triangle> triangles;
+};
+
+inline const CrumpledFrame& crumpled_frame(int n)
+{
+    static std::map<int, CrumpledFrame> cache;
+    auto it = cache.find(n);
+    if (it != cache.end()) return it->second;
+    CrumpledFrame f{crumpled_ball(n, 1), {}};
+    const GridTopology& g = f.config.grid;
+    for (int j = 0; j + 1 < g.ny; ++j)
+        for (int i = 0; i + 1 < g.nx; ++i) {
+            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1), d = g.index(i, j + 1);
+            f.triangles.push_back({a, b, c});
+            f.triangles.push_back({a, c, d});
+        }
+    return cache.emplace(n, std::move(f)).first->second;
+}
+
+} // namespace fixdec::bench
