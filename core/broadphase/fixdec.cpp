@@ -223,10 +223,13 @@ public:
             reuse_near_list(in, contacts, stats);
             return;
         }
-        // A list that served no call is not worth its wider pass: plain passes for a while (1, 2,
-        // 4 ... 16 calls), then the skin is tried again.
-        if (m_near_valid) m_backoff = m_reuses == 0 ? std::min(std::max(1, 2 * m_backoff), 16) : 0;
-        if (m_near_valid && m_reuses == 0) m_plain_left = m_backoff;
+        // A list that served fewer than two calls did not pay for its wider pass: plain passes for
+        // a while (1, 2, 4 ... 16 calls), then the skin is tried again.
+        if (m_near_valid) {
+            const bool paid = m_reuses >= 2;
+            m_backoff = paid ? 0 : std::min(std::max(1, 2 * m_backoff), 16);
+            m_plain_left = m_backoff;
+        }
         m_near_valid = false;
         if (m_plain_left > 0) {
             --m_plain_left;
