@@ -9,17 +9,14 @@ namespace fixdec::broadphase_backends {
 
 namespace {
 
-class BruteBroadphase final : public Broadphase {
+class BruteBroadphase final : public ScanningBroadphase {
 public:
     std::string_view name() const override { return "brute"; }
 
-    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
-                       BroadphaseStats& stats) override
+protected:
+    void find(const BroadphaseInput& in, const InputScan& /*scan*/, std::vector<ParticlePair>& contacts,
+              BroadphaseStats& stats) override
     {
-        contacts.clear();
-        stats = BroadphaseStats{};
-        const InputScan scan = scan_input(in, name());
-        if (!scan.any_contact_possible) return;
         const Positions& x = *in.x;
         const int nx = in.grid.nx;
         const int ny = in.grid.ny;

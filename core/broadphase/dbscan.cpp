@@ -31,7 +31,7 @@ namespace fixdec::broadphase_backends {
 
 namespace {
 
-class DbscanBroadphase final : public Broadphase {
+class DbscanBroadphase final : public ScanningBroadphase {
 public:
     explicit DbscanBroadphase(const BroadphaseConfig& config)
         : m_eps(config.dbscan_eps), m_min_points(config.dbscan_min_points)
@@ -42,13 +42,10 @@ public:
 
     std::string_view name() const override { return "dbscan"; }
 
-    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
-                       BroadphaseStats& stats) override
+protected:
+    void find(const BroadphaseInput& in, const InputScan& scan, std::vector<ParticlePair>& contacts,
+              BroadphaseStats& stats) override
     {
-        contacts.clear();
-        stats = BroadphaseStats{};
-        const InputScan scan = scan_input(in, name());
-        if (!scan.any_contact_possible) return;
         const Positions& x = *in.x;
         const std::uint32_t n = scan.count;
         const double r = in.thickness;

@@ -19,17 +19,14 @@ namespace fixdec::broadphase_backends {
 
 namespace {
 
-class FclTreeBroadphase final : public Broadphase {
+class FclTreeBroadphase final : public ScanningBroadphase {
 public:
     std::string_view name() const override { return "fcl"; }
 
-    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
-                       BroadphaseStats& stats) override
+protected:
+    void find(const BroadphaseInput& in, const InputScan& scan, std::vector<ParticlePair>& contacts,
+              BroadphaseStats& stats) override
     {
-        contacts.clear();
-        stats = BroadphaseStats{};
-        const InputScan scan = scan_input(in, name());
-        if (!scan.any_contact_possible) return;
         const Positions& x = *in.x;
         const double max_coordinate = scan.lo.cwiseAbs().cwiseMax(scan.hi.cwiseAbs()).maxCoeff();
         const double needed = 0.5 * in.thickness + in.thickness * 0x1p-30 + max_coordinate * 0x1p-50;

@@ -34,17 +34,14 @@ struct PositionsAdaptor {
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PositionsAdaptor, double, std::size_t>,
                                                    PositionsAdaptor, 3, std::size_t>;
 
-class KdTreeBroadphase final : public Broadphase {
+class KdTreeBroadphase final : public ScanningBroadphase {
 public:
     std::string_view name() const override { return "kdtree"; }
 
-    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
-                       BroadphaseStats& stats) override
+protected:
+    void find(const BroadphaseInput& in, const InputScan& scan, std::vector<ParticlePair>& contacts,
+              BroadphaseStats& stats) override
     {
-        contacts.clear();
-        stats = BroadphaseStats{};
-        const InputScan scan = scan_input(in, name());
-        if (!scan.any_contact_possible) return;
         const Positions& x = *in.x;
         m_adaptor.x = &x;
         if (!m_index)

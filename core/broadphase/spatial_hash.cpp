@@ -22,17 +22,14 @@ struct Cell {
     friend bool operator==(const Cell&, const Cell&) = default;
 };
 
-class SpatialHashBroadphase final : public Broadphase {
+class SpatialHashBroadphase final : public ScanningBroadphase {
 public:
     std::string_view name() const override { return "spatial-hash"; }
 
-    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
-                       BroadphaseStats& stats) override
+protected:
+    void find(const BroadphaseInput& in, const InputScan& scan, std::vector<ParticlePair>& contacts,
+              BroadphaseStats& stats) override
     {
-        contacts.clear();
-        stats = BroadphaseStats{};
-        const InputScan scan = scan_input(in, name());
-        if (!scan.any_contact_possible) return;
         const Positions& x = *in.x;
         const std::uint32_t n = scan.count;
         // Same cell edge and clamping as the uniform grid (see sorted_cell_grid.hpp).

@@ -14,17 +14,14 @@ namespace fixdec::broadphase_backends {
 
 namespace {
 
-class UniformGridBroadphase final : public Broadphase {
+class UniformGridBroadphase final : public ScanningBroadphase {
 public:
     std::string_view name() const override { return "grid"; }
 
-    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
-                       BroadphaseStats& stats) override
+protected:
+    void find(const BroadphaseInput& in, const InputScan& scan, std::vector<ParticlePair>& contacts,
+              BroadphaseStats& stats) override
     {
-        contacts.clear();
-        stats = BroadphaseStats{};
-        const InputScan scan = scan_input(in, name());
-        if (!scan.any_contact_possible) return;
         const Positions& x = *in.x;
         const double r = in.thickness;
         m_grid.build(scan.count, scan.lo, r * (1.0 + 0x1p-20), [&](std::uint32_t k) { return Vec3(x.col(k)); });
