@@ -343,19 +343,30 @@ private:
     std::uint64_t count_bound_violations() const
     {
         const Positions& x = *m_in->x;
-        const GridTopology& g = m_in->grid;
-        const double fixed_radius = m_fixed_radius;
-        const double suspect = fixed_radius * fixed_radius * (1.0 - 0x1p-40);
         std::uint64_t violations = 0;
         for (const Tile& t : m_tiles) {
-            const Vec3 c = x.col(g.index(t.i0 + (t.i1 - t.i0) / 2, t.j0 + (t.j1 - t.j0) / 2));
+            const Vec3 c = x.col(centre_particle(t));
             const std::uint32_t* ids = m_id.data() + t.slot;
             for (std::uint32_t u = 0; u < t.count; ++u) {
                 const Vec3 xp = x.col(ids[u]);
-                if ((xp - c).squaredNorm() >= suspect && compare_distance(xp, c, fixed_radius) > 0) ++violations;
+                if (violates_bound(xp, c, (xp - c).squaredNorm())) ++violations;
             }
         }
         return violations;
+    }
+
+    // The bound: a member farther than k * SL_max from its tile's centre particle. `sq` is the
+    // computed |xp - c|^2; above `suspect` the exact comparison decides (the filter of
+    // exact_distance.hpp is 2^-48 wide).
+    bool violates_bound(const Vec3& xp, const Vec3& c, double sq) const
+    {
+        const double suspect = m_fixed_radius * m_fixed_radius * (1.0 - 0x1p-40);
+        return sq >= suspect && compare_distance(xp, c, m_fixed_radius) > 0;
+    }
+
+    std::uint32_t centre_particle(const Tile& t) const
+    {
+        return m_in->grid.index(t.i0 + (t.i1 - t.i0) / 2, t.j0 + (t.j1 - t.j0) / 2);
     }
 
     template <class F>
@@ -454,11 +465,10 @@ private:
     {
         Tile& t = m_tiles[index];
         const Positions& x = *m_in->x;
-        const GridTopology& g = m_in->grid;
         const double inv_r = m_inv_r;
         const double fixed_radius = m_fixed_radius;
         const std::uint32_t* ids = m_id.data() + t.slot;
-        t.c = x.col(g.index(t.i0 + (t.i1 - t.i0) / 2, t.j0 + (t.j1 - t.j0) / 2));
+        t.c = x.col(centre_particle(t));
         m_tile_violations[index] = 0;
         m_tile_bad[index] = kNoParticle;
 
@@ -468,16 +478,13 @@ private:
         for (std::uint32_t u = 0; u < t.count; ++u)
             if (!position_in_range(x.col(ids[u]))) m_tile_bad[index] = std::min(m_tile_bad[index], ids[u]);
         if (m_tile_bad[index] != kNoParticle) return;
-        // Members with a computed squared distance above this may violate the bound; the exact
-        // comparison decides (the filter of exact_distance.hpp is 2^-48 wide).
-        const double suspect = fixed_radius * fixed_radius * (1.0 - 0x1p-40);
         double max_sq = 0.0;
         std::uint32_t violations = 0;
         for (std::uint32_t u = 0; u < t.count; ++u) {
             const Vec3 xp = x.col(ids[u]);
             const double sq = (xp - t.c).squaredNorm();
             max_sq = std::max(max_sq, sq);
-            if (sq >= suspect && compare_distance(xp, t.c, fixed_radius) > 0) ++violations;
+            if (violates_bound(xp, t.c, sq)) ++violations;
         }
         // sqrt(fl(|d|^2)) underestimates |d| by at most a few ulps; 2^-40 covers it.
         const double measured = std::sqrt(max_sq) * kRadiusInflation;
