@@ -19,17 +19,29 @@
 // sphere overlaps of flat stacked layers. Tiles with a radius above k * SL_max (violations) are
 // tested against every tile instead, so one stretched tile cannot coarsen the grid for all others.
 //
+// Duos. A tile's member slots follow the Z order of their grid coordinates, so slots 2q and
+// 2q + 1 (a duo) are neighbouring particles, and a group of four slots a 2 x 2 patch where the
+// tile allows. Duos are the finest bounding volumes: a pair is distance-tested only when the
+// point lies in its partner's duo bound, which keeps the float pair tests near the true
+// contacts (with blocks of four members instead, the accordion case averaged one hit per
+// admitted block: four lanes tested per contact).
+//
 // Pair tests. For an overlapping pair, each side's members are first filtered against the other
-// tile's sphere and bounding box, both inflated by r. The survivors are pair-tested in float SSE2
-// on tile-local coordinates (units of r) with a conservative margin: one side in blocks of four
-// lanes, each block only where the other side's point lies in the block's box inflated by r;
-// the float hits are decided by the exact closer_than. candidates counts the float pair tests
-// (distance-tested non-neighbour lanes); the box tests of blocks and tiles are not pair tests.
+// tile's sphere and bounding box, both inflated by r; the survivors are kept with their duo
+// partners (marked dead). They are pair-tested in float SSE2 on tile-local coordinates (units of
+// r) with a conservative margin: each point of the shorter list against the other list's duos,
+// four at a time, first the duo's box of live members inflated by r, then the sphere around that
+// box inflated by r; only the live lanes of admitted duos are distance-tested (in the aligned
+// group of four that holds them), and the float hits are decided by the exact closer_than.
+// candidates counts the float pair tests (distance-tested non-neighbour lanes); the box and
+// sphere tests of duos and tiles are not pair tests.
 //
 // Pairs inside one tile (a tile can fold onto itself): a non-neighbour pair inside a tile joins
 // its first and last columns (|di| > rings) or its first and last rows, so the tile's own pairs
 // are skipped only when the boxes of those column groups and of those row groups are both
-// farther apart than r; otherwise all its non-neighbour pairs are tested.
+// farther apart than r; otherwise each member is tested against the tile's own duo boxes
+// (computed for such tiles only), lanes restricted to the later slots farther apart than the
+// rings (a per-shape mask table).
 //
 // Float soundness. Local coordinates are (x - c) / r rounded to float, relative error <= 2^-23.9
 // of the tile radius. Let S = Ra/r + Rb/r + 1 (<= 2^40, else the tile pair runs in double). Every
@@ -70,6 +82,7 @@ constexpr double kWideTile = 0x1p+40;     // R / r above this: the tile's pairs 
 constexpr double kRadiusInflation = 1.0 + 0x1p-40;
 constexpr int kFields = 5;                // float arrays per tile block: x, y, z, gi, gj
 constexpr int kGi = 3, kGj = 4;
+constexpr int kDuoFields = 6;             // float arrays per tile of duo boxes (see layout_tiles)
 constexpr int kMaxK = 16;                 // larger tiles never pay: every pair of two tiles is tested
 constexpr int kMaxTileWidth = 2 * kMaxK + 1;
 
@@ -82,6 +95,8 @@ float round_up_float(double v)
 
 // Set bits of a 4-lane mask (no popcnt instruction in the x86-64 baseline).
 constexpr std::array<std::uint8_t, 16> kPopcount4 = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+// Lanes of a group of four admitted by the box bits of its two duos (lanes 0-1 and 2-3).
+constexpr std::array<std::uint8_t, 4> kDuoLanes = {0x0, 0x3, 0xC, 0xF};
 
 struct Tile {
     Vec3 c = Vec3::Zero();       // centre particle's position
@@ -121,10 +136,13 @@ struct Box {
     }
 };
 
-// Filtered members of one side of a tile pair, local coordinates relative to the first tile.
+// Filtered members of one side of a tile pair, local coordinates relative to the first tile,
+// kept in duos: both members of a tile duo (slots 2q, 2q + 1) when either survives, the other
+// one marked dead in `live`.
 struct Survivors {
     std::vector<float> x, y, z, gi, gj;
     std::vector<std::uint32_t> slot;
+    std::vector<std::uint8_t> live;   // per group of four entries: the surviving ones (bit mask)
     std::uint32_t n = 0;
 
     void reserve(std::size_t cap)
@@ -132,9 +150,12 @@ struct Survivors {
         for (auto* v : {&x, &y, &z, &gi, &gj})
             if (v->size() < cap) v->resize(cap);
         if (slot.size() < cap) slot.resize(cap);
+        if (live.size() < cap / 4) live.resize(cap / 4);
     }
-    void push(float px, float py, float pz, float pgi, float pgj, std::uint32_t pslot)
+    void push(float px, float py, float pz, float pgi, float pgj, std::uint32_t pslot, bool alive = true)
     {
+        if (n % 4 == 0) live[n / 4] = 0;
+        live[n / 4] |= static_cast<std::uint8_t>(alive ? 1u << (n % 4) : 0u);
         x[n] = px;
         y[n] = py;
         z[n] = pz;
@@ -147,6 +168,7 @@ struct Survivors {
     void pad()
     {
         for (std::uint32_t k = n; k % 4 != 0; ++k) {
+            live[k / 4] &= static_cast<std::uint8_t>(~(1u << (k % 4)));
             x[k] = y[k] = z[k] = kFar;
             gi[k] = gj[k] = -kFar;
             slot[k] = 0;
@@ -154,21 +176,25 @@ struct Survivors {
     }
 };
 
-// Boxes of blocks of four inner survivors, inflated by r, structure of arrays.
-struct BlockBoxes {
-    std::array<std::vector<float>, 3> lo, hi;
-    void reserve(std::size_t blocks)
+// Boxes of the duos (consecutive pairs) of a survivor list, inflated by the reach, structure of
+// arrays.
+struct DuoBoxes {
+    std::array<std::vector<float>, 3> lo, hi, c;  // box, and the centre of the bounding sphere
+    std::vector<float> reach_sq;                   // (sphere radius + reach)^2, rounded up
+    void reserve(std::size_t duos)
     {
         for (int k = 0; k < 3; ++k) {
-            if (lo[k].size() < blocks) lo[k].resize(blocks);
-            if (hi[k].size() < blocks) hi[k].resize(blocks);
+            if (lo[k].size() < duos) lo[k].resize(duos);
+            if (hi[k].size() < duos) hi[k].resize(duos);
+            if (c[k].size() < duos) c[k].resize(duos);
         }
+        if (reach_sq.size() < duos) reach_sq.resize(duos);
     }
 };
 
 struct ThreadState {
     Survivors fa, fb;
-    BlockBoxes blocks;
+    DuoBoxes duos;
     std::vector<ParticlePair> contacts;
     std::uint64_t candidates = 0;
 };
@@ -392,6 +418,15 @@ private:
         m_tiles.assign(static_cast<std::size_t>(tx) * ty, Tile{});
         const std::size_t slots = m_tiles.size() * m_slot_stride;
         m_float.assign(slots * kFields, kFar);
+        // Duo boxes: kDuoFields arrays (lo x, y, z, hi x, y, z) of m_duo_stride per tile; padding
+        // duos are empty boxes, which admit nothing.
+        m_duo_stride = (m_slot_stride / 2 + 3) / 4 * 4;
+        m_duo.assign(m_tiles.size() * m_duo_stride * kDuoFields, kFar);
+        for (std::size_t t = 0; t < m_tiles.size(); ++t)
+        {
+            const auto base = m_duo.begin() + static_cast<std::ptrdiff_t>(kDuoFields * t * m_duo_stride);
+            std::fill_n(base + 3 * m_duo_stride, 3 * m_duo_stride, -kFar);
+        }
         m_id.assign(slots, 0u);
         m_tile_violations.assign(m_tiles.size(), 0u);
         // Room for every tile to overlap all 26 tiles around it and itself, so the pair list
@@ -415,37 +450,58 @@ private:
                 t.slot = static_cast<std::uint32_t>(static_cast<std::size_t>(b) * tx + a) * m_slot_stride;
                 t.shape = shape_index(t.i1 - t.i0 + 1, t.j1 - t.j0 + 1);
                 float* f = fields(t);
+                const auto& order = m_shapes[t.shape].order;
                 std::uint32_t u = 0;
-                for (int j = t.j0; j <= t.j1; ++j)
-                    for (int i = t.i0; i <= t.i1; ++i, ++u) {
-                        f[kGi * m_slot_stride + u] = static_cast<float>(i);
-                        f[kGj * m_slot_stride + u] = static_cast<float>(j);
-                        m_id[t.slot + u] = g.index(i, j);
-                    }
+                for (; u < t.count; ++u) {
+                    const int i = t.i0 + order[u][0], j = t.j0 + order[u][1];
+                    f[kGi * m_slot_stride + u] = static_cast<float>(i);
+                    f[kGj * m_slot_stride + u] = static_cast<float>(j);
+                    m_id[t.slot + u] = g.index(i, j);
+                }
                 // Padding slots (up to a multiple of 4) keep far coordinates: they fail every
                 // float test, and their grid coordinates are far from every member's.
                 for (; u < (t.count + 3) / 4 * 4; ++u) f[kGi * m_slot_stride + u] = f[kGj * m_slot_stride + u] = -kFar;
             }
     }
 
-    // Member pairs (row-major member indices) farther apart than the rings, for a width x height
-    // tile; one list per tile shape.
+    // The slot order of a width x height tile's members (Z order of their local grid
+    // coordinates, so that duos and groups of four consecutive members are compact patches of
+    // cloth) and its member pairs (slot indices) farther apart than the rings; one
+    // per tile shape.
     std::uint32_t shape_index(int width, int height)
     {
         const int rings = m_in->neighbour_rings;
         for (std::uint32_t s = 0; s < m_shapes.size(); ++s)
             if (m_shapes[s].width == width && m_shapes[s].height == height && m_shapes[s].rings == rings) return s;
-        Shape shape{width, height, rings, {}};
+        Shape shape{width, height, rings, {}, {}, {}};
+        const auto morton = [](unsigned i, unsigned j) {
+            unsigned key = 0;
+            for (unsigned bit = 0; bit < 8; ++bit) key |= ((i >> bit) & 1u) << (2 * bit) | ((j >> bit) & 1u) << (2 * bit + 1);
+            return key;
+        };
+        for (int j = 0; j < height; ++j)
+            for (int i = 0; i < width; ++i) shape.order.push_back({static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(j)});
+        std::sort(shape.order.begin(), shape.order.end(),
+                  [&](const auto& p, const auto& q) { return morton(p[0], p[1]) < morton(q[0], q[1]); });
         const int n = width * height;
         for (int a = 0; a < n; ++a)
             for (int b = a + 1; b < n; ++b)
-                if (std::max(std::abs(a % width - b % width), std::abs(a / width - b / width)) > rings)
+                if (std::max(std::abs(shape.order[a][0] - shape.order[b][0]), std::abs(shape.order[a][1] - shape.order[b][1])) > rings)
                     shape.pairs.push_back({static_cast<std::uint16_t>(a), static_cast<std::uint16_t>(b)});
+        const int groups = (n + 3) / 4;
+        shape.lanes.assign(static_cast<std::size_t>(n) * groups, 0);
+        for (const auto& [a, b] : shape.pairs)
+            shape.lanes[static_cast<std::size_t>(a) * groups + b / 4] |= static_cast<std::uint8_t>(1u << (b % 4));
         m_shapes.push_back(std::move(shape));
         return static_cast<std::uint32_t>(m_shapes.size() - 1);
     }
 
     float* fields(const Tile& t) { return m_float.data() + static_cast<std::size_t>(t.slot) * kFields; }
+    float* duo_boxes(const Tile& t) { return m_duo.data() + static_cast<std::size_t>(t.slot / m_slot_stride) * m_duo_stride * kDuoFields; }
+    const float* duo_boxes(const Tile& t) const
+    {
+        return m_duo.data() + static_cast<std::size_t>(t.slot / m_slot_stride) * m_duo_stride * kDuoFields;
+    }
     const float* fields(const Tile& t) const { return m_float.data() + static_cast<std::size_t>(t.slot) * kFields; }
 
     // Centre, tight radius, bound check, local float coordinates and box of every tile.
@@ -522,17 +578,17 @@ private:
         std::array<Box, kMaxTileWidth> column_box, row_box;
         for (int i = 0; i < width; ++i) column_box[i] = Box::empty();
         for (int j = 0; j < height; ++j) row_box[j] = Box::empty();
-        std::uint32_t u = 0;
-        for (int j = 0; j < height; ++j)
-            for (int i = 0; i < width; ++i, ++u) {
-                const Vec3 d = (x.col(ids[u]) - t.c) * inv_r;
-                const float lx = static_cast<float>(d.x()), ly = static_cast<float>(d.y()), lz = static_cast<float>(d.z());
-                fx[u] = lx;
-                fy[u] = ly;
-                fz[u] = lz;
-                column_box[i].add(lx, ly, lz);
-                row_box[j].add(lx, ly, lz);
-            }
+        const auto& order = m_shapes[t.shape].order;
+        for (std::uint32_t u = 0; u < t.count; ++u) {
+            const int i = order[u][0], j = order[u][1];
+            const Vec3 d = (x.col(ids[u]) - t.c) * inv_r;
+            const float lx = static_cast<float>(d.x()), ly = static_cast<float>(d.y()), lz = static_cast<float>(d.z());
+            fx[u] = lx;
+            fy[u] = ly;
+            fz[u] = lz;
+            column_box[i].add(lx, ly, lz);
+            row_box[j].add(lx, ly, lz);
+        }
         Box box = Box::empty(), left = Box::empty(), right = Box::empty(), top = Box::empty(), bottom = Box::empty();
         for (int i = 0; i < width; ++i) {
             box.merge(column_box[i]);
@@ -556,6 +612,19 @@ private:
         }
         const float reach = 1.0f + static_cast<float>((2.0 * t.rn + 1.0) * 0x1p-16);
         t.self_test = !left.apart(right, reach) || !top.apart(bottom, reach);
+        if (!t.self_test) return;
+        // Boxes of the duos (members 2q and 2q + 1, neighbours in the Z order of the slots), for
+        // the tile's pairs with itself (tile_tests).
+        float* duo = duo_boxes(t);
+        for (std::uint32_t q = 0; 2 * q < t.count; ++q) {
+            const std::uint32_t v = 2 * q, w = std::min(v + 1, t.count - 1);
+            duo[q] = std::min(fx[v], fx[w]);
+            duo[m_duo_stride + q] = std::min(fy[v], fy[w]);
+            duo[2 * m_duo_stride + q] = std::min(fz[v], fz[w]);
+            duo[3 * m_duo_stride + q] = std::max(fx[v], fx[w]);
+            duo[4 * m_duo_stride + q] = std::max(fy[v], fy[w]);
+            duo[5 * m_duo_stride + q] = std::max(fz[v], fz[w]);
+        }
     }
 
     // Overlapping tile pairs (a < b) and the self pairs; marks border tiles.
@@ -642,10 +711,11 @@ private:
     // kernel never grows them, so a tightening crumple allocates nothing after the first call.
     void reserve_buffers(ThreadState& s) const
     {
-        s.fa.reserve(m_slot_stride);
-        s.fb.reserve(m_slot_stride);
-        const std::size_t blocks = (m_slot_stride + 3) / 4;
-        s.blocks.reserve((blocks + 3) / 4 * 4);
+        // The duo setup of survivor_tests reads whole groups of eight entries: 2 m_duo_stride
+        // (>= the slot stride) of them.
+        s.fa.reserve(2 * m_duo_stride);
+        s.fb.reserve(2 * m_duo_stride);
+        s.duos.reserve(m_duo_stride);
     }
 
     void process_pair(ThreadState& s, const ParticlePair& pair)
@@ -690,21 +760,20 @@ private:
             }
     }
 
-    // A tile against itself: its precomputed member pairs farther apart than the rings. (Scalar:
-    // the pair list is short and fixed, a SIMD sweep over all members measured slower.)
+    // A tile against itself: every member (outer) against the tile's own duo boxes, only the
+    // lanes of its shape's pair masks (slots after its own, farther apart than the rings), so each
+    // non-neighbour pair is tested once and no neighbour lane at all.
     void self_pair(ThreadState& s, const Tile& t)
     {
         const float delta = static_cast<float>((2.0 * t.rn + 1.0) * 0x1p-16);
         const float limit = round_up_float((1.0 + delta) * (1.0 + delta));
-        const auto& pairs = m_shapes[t.shape].pairs;
-        s.candidates += pairs.size();
         const float* lx = fields(t);
-        const float* ly = lx + m_slot_stride;
-        const float* lz = ly + m_slot_stride;
-        for (const auto& [u, v] : pairs) {
-            const float dx = lx[u] - lx[v], dy = ly[u] - ly[v], dz = lz[u] - lz[v];
-            if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, t.slot + u, t.slot + v);
-        }
+        Survivors& all = s.fa;
+        all.n = 0;
+        for (std::uint32_t u = 0; u < t.count; ++u)
+            all.push(lx[u], lx[m_slot_stride + u], lx[2 * m_slot_stride + u], lx[kGi * m_slot_stride + u],
+                     lx[kGj * m_slot_stride + u], t.slot + u);
+        tile_tests(s, all, t, limit, 1.0f + delta, m_shapes[t.shape].lanes.data());
     }
 
     void float_pair(ThreadState& s, const Tile& a, const Tile& b)
@@ -738,7 +807,7 @@ private:
         Survivors& outer = fa.n <= fb.n ? fa : fb;
         Survivors& inner = fa.n <= fb.n ? fb : fa;
         inner.pad();
-        pair_tests(s, outer, inner, limit, reach, neighbours);
+        survivor_tests(s, outer, inner, limit, reach, neighbours);
     }
 
     // The float block of a tile about to be processed.
@@ -764,7 +833,8 @@ private:
     }
 
     // Members of tile t, shifted by (sx, sy, sz) into the pair's frame, that lie inside the box
-    // [lo, hi] and closer than sqrt(radius_sq) to (cx, cy, cz): the survivors, in that frame.
+    // [lo, hi] and closer than sqrt(radius_sq) to (cx, cy, cz): the survivors, in that frame, with
+    // their duo partners (marked dead when they do not survive).
     void filter(Survivors& out, const Tile& t, float sx, float sy, float sz, const std::array<float, 3>& lo,
                 const std::array<float, 3>& hi, float cx, float cy, float cz, float radius_sq) const
     {
@@ -790,96 +860,163 @@ private:
             in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(z, loz), _mm_cmple_ps(z, hiz)));
             const __m128 ex = _mm_sub_ps(x, vcx), ey = _mm_sub_ps(y, vcy), ez = _mm_sub_ps(z, vcz);
             const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ex, ex), _mm_mul_ps(ey, ey)), _mm_mul_ps(ez, ez));
-            unsigned mask = static_cast<unsigned>(_mm_movemask_ps(_mm_and_ps(in, _mm_cmplt_ps(d2, vr))));
+            const auto mask = static_cast<unsigned>(_mm_movemask_ps(_mm_and_ps(in, _mm_cmplt_ps(d2, vr))));
             if (mask == 0) continue;
             alignas(16) float xs[4], ys[4], zs[4];
             _mm_store_ps(xs, x);
             _mm_store_ps(ys, y);
             _mm_store_ps(zs, z);
-            while (mask != 0) {
-                const unsigned lane = static_cast<unsigned>(std::countr_zero(mask));
-                mask &= mask - 1;
-                out.push(xs[lane], ys[lane], zs[lane], gi[u + lane], gj[u + lane], t.slot + u + lane);
+            for (unsigned lane = 0; lane < 4; lane += 2) {
+                if (((mask >> lane) & 0x3u) == 0) continue;
+                for (unsigned l = lane; l < lane + 2; ++l)
+                    out.push(xs[l], ys[l], zs[l], gi[u + l], gj[u + l], t.slot + u + l, (mask >> l) & 1u);
             }
         }
 #else
-        for (std::uint32_t u = 0; u < end; ++u) {
-            const float x = lx[u] + sx, y = ly[u] + sy, z = lz[u] + sz;
-            if (!(x >= lo[0] && x <= hi[0] && y >= lo[1] && y <= hi[1] && z >= lo[2] && z <= hi[2])) continue;
-            const float ex = x - cx, ey = y - cy, ez = z - cz;
-            if (ex * ex + ey * ey + ez * ez < radius_sq) out.push(x, y, z, gi[u], gj[u], t.slot + u);
+        for (std::uint32_t u = 0; u < end; u += 2) {
+            bool in[2];
+            for (std::uint32_t l = 0; l < 2; ++l) {
+                const float x = lx[u + l] + sx, y = ly[u + l] + sy, z = lz[u + l] + sz;
+                const float ex = x - cx, ey = y - cy, ez = z - cz;
+                in[l] = x >= lo[0] && x <= hi[0] && y >= lo[1] && y <= hi[1] && z >= lo[2] && z <= hi[2] &&
+                        ex * ex + ey * ey + ez * ez < radius_sq;
+            }
+            if (!in[0] && !in[1]) continue;
+            for (std::uint32_t l = 0; l < 2; ++l)
+                out.push(lx[u + l] + sx, ly[u + l] + sy, lz[u + l] + sz, gi[u + l], gj[u + l], t.slot + u + l, in[l]);
         }
 #endif
     }
 
+#if defined(__SSE2__)
+    // All-ones lanes where the flag is set.
+    static __m128 lane_mask(unsigned l0, unsigned l1, unsigned l2, unsigned l3)
+    {
+        return _mm_castsi128_ps(_mm_set_epi32(-static_cast<int>(l3), -static_cast<int>(l2), -static_cast<int>(l1), -static_cast<int>(l0)));
+    }
+
+    // One distance test of an outer point against a group of four inner lanes (coordinates from
+    // x, y, z, grid coordinates from gi, gj), the lanes of `valid` only: counts the tested
+    // non-neighbour lanes and sends the float hits to the exact test (slot_of(lane): the inner
+    // member's slot).
+    template <class SlotOf>
+    static void lane_tests(ThreadState& s, __m128 px, __m128 py, __m128 pz, __m128 pgi, __m128 pgj, const float* x,
+                           const float* y, const float* z, const float* gi, const float* gj, unsigned valid,
+                           bool neighbours, __m128 vlimit, __m128 vrings, std::uint32_t outer_slot, SlotOf slot_of,
+                           FixdecBroadphase& self)
+    {
+        const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+        const __m128 dx = _mm_sub_ps(px, _mm_loadu_ps(x));
+        const __m128 dy = _mm_sub_ps(py, _mm_loadu_ps(y));
+        const __m128 dz = _mm_sub_ps(pz, _mm_loadu_ps(z));
+        const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+        __m128 hit = _mm_cmplt_ps(d2, vlimit);
+        if (neighbours) {
+            const __m128 adi = _mm_and_ps(_mm_sub_ps(pgi, _mm_loadu_ps(gi)), abs_mask);
+            const __m128 adj = _mm_and_ps(_mm_sub_ps(pgj, _mm_loadu_ps(gj)), abs_mask);
+            const __m128 apart = _mm_or_ps(_mm_cmpgt_ps(adi, vrings), _mm_cmpgt_ps(adj, vrings));
+            s.candidates += kPopcount4[static_cast<unsigned>(_mm_movemask_ps(apart)) & valid];
+            hit = _mm_and_ps(hit, apart);
+        } else {
+            s.candidates += kPopcount4[valid];
+        }
+        unsigned mask = static_cast<unsigned>(_mm_movemask_ps(hit)) & valid;
+        while (mask != 0) {
+            const unsigned lane = static_cast<unsigned>(std::countr_zero(mask));
+            mask &= mask - 1;
+            self.exact_test(s, outer_slot, slot_of(lane));
+        }
+    }
+#endif
+
     // Every (outer, inner) survivor pair whose float distance is below sqrt(limit) goes to the
-    // exact test. The inner list is cut into blocks of four (one SIMD register); a block is
-    // distance-tested only when the outer point lies in the block's box inflated by r, which is
-    // tested for four blocks at once. candidates counts the distance-tested non-neighbour lanes.
-    // With upper_only (outer and inner the same list) only the lanes v > u are tested.
-    void pair_tests(ThreadState& s, const Survivors& outer, const Survivors& inner, float limit, float reach,
-                    bool neighbours, bool upper_only = false)
+    // exact test. The inner list (padded to a multiple of four) is cut into its duos (tile duos:
+    // neighbours in the Z order of the slots), each bounded by the box of its live members and
+    // the sphere around that box, both inflated by the reach; the outer point is tested against
+    // four duos at once, and a duo's live lanes are distance-tested only when the point lies in
+    // both. The distance test runs on the aligned group of four lanes holding the admitted duos.
+    // candidates counts the distance-tested non-neighbour lanes (the admitted live ones); box and
+    // sphere tests are not pair tests.
+    void survivor_tests(ThreadState& s, const Survivors& outer, const Survivors& inner, float limit, float reach,
+                        bool neighbours)
     {
         const auto rings = static_cast<float>(m_in->neighbour_rings);
 #if defined(__SSE2__)
-        const std::uint32_t blocks = (inner.n + 3) / 4;
-        const std::uint32_t padded_blocks = (blocks + 3) / 4 * 4;
-        BlockBoxes& bb = s.blocks;
-        bb.reserve(padded_blocks);
-        for (std::uint32_t b = 0; b < padded_blocks; ++b) {
-            Box box = Box::empty();
-            for (std::uint32_t v = 4 * b; v < std::min(4 * b + 4, inner.n); ++v) box.add(inner.x[v], inner.y[v], inner.z[v]);
+        const std::uint32_t duos = (inner.n + 1) / 2;
+        const std::uint32_t padded_duos = (duos + 3) / 4 * 4;
+        DuoBoxes& bb = s.duos;
+        // Four duos at a time: the even and odd entries of eight, a dead entry replaced by its
+        // partner (so a duo with one live member is that point), both dead (or padding) far away.
+        // The sphere radius is the half diagonal, in float; the factor 1 + 2^-20 covers its
+        // rounding, and the reach (1 + delta) the float error of the centre and of the test.
+        const __m128 vreach = _mm_set1_ps(reach);
+        const __m128 half = _mm_set1_ps(0.5f);
+        const __m128 up = _mm_set1_ps(1.0f + 0x1p-20f);
+        const __m128 far = _mm_set1_ps(kFar);
+        for (std::uint32_t b = 0; b < padded_duos; b += 4) {
+            const std::uint32_t e = 2 * b;  // entries e .. e + 7, live bytes e / 4 and e / 4 + 1
+            const unsigned live = e < inner.n ? (inner.live[e / 4] | (e + 4 < inner.n ? inner.live[e / 4 + 1] << 4 : 0u)) : 0u;
+            const __m128 even_live = lane_mask(live & 1u, (live >> 2) & 1u, (live >> 4) & 1u, (live >> 6) & 1u);
+            const __m128 odd_live = lane_mask((live >> 1) & 1u, (live >> 3) & 1u, (live >> 5) & 1u, (live >> 7) & 1u);
+            const __m128 any_live = _mm_or_ps(even_live, odd_live);
+            const std::array<const float*, 3> src = {inner.x.data() + e, inner.y.data() + e, inner.z.data() + e};
+            __m128 lo[3], hi[3];
+            __m128 half_sq = _mm_setzero_ps();
             for (int k = 0; k < 3; ++k) {
-                bb.lo[k][b] = box.lo[k] - reach;
-                bb.hi[k][b] = box.hi[k] + reach;
+                const __m128 first = _mm_loadu_ps(src[k]), second = _mm_loadu_ps(src[k] + 4);
+                __m128 ev = _mm_shuffle_ps(first, second, _MM_SHUFFLE(2, 0, 2, 0));
+                __m128 od = _mm_shuffle_ps(first, second, _MM_SHUFFLE(3, 1, 3, 1));
+                ev = _mm_or_ps(_mm_and_ps(even_live, ev), _mm_andnot_ps(even_live, od));
+                od = _mm_or_ps(_mm_and_ps(odd_live, od), _mm_andnot_ps(odd_live, ev));
+                ev = _mm_or_ps(_mm_and_ps(any_live, ev), _mm_andnot_ps(any_live, far));
+                od = _mm_or_ps(_mm_and_ps(any_live, od), _mm_andnot_ps(any_live, far));
+                lo[k] = _mm_min_ps(ev, od);
+                hi[k] = _mm_max_ps(ev, od);
+                _mm_storeu_ps(&bb.lo[k][b], _mm_sub_ps(lo[k], vreach));
+                _mm_storeu_ps(&bb.hi[k][b], _mm_add_ps(hi[k], vreach));
+                _mm_storeu_ps(&bb.c[k][b], _mm_mul_ps(half, _mm_add_ps(lo[k], hi[k])));
+                const __m128 ext = _mm_mul_ps(half, _mm_sub_ps(hi[k], lo[k]));
+                half_sq = _mm_add_ps(half_sq, _mm_mul_ps(ext, ext));
             }
+            const __m128 reach_sphere = _mm_add_ps(_mm_mul_ps(_mm_sqrt_ps(half_sq), up), vreach);
+            const __m128 reach_sq = _mm_mul_ps(_mm_mul_ps(reach_sphere, reach_sphere), up);
+            _mm_storeu_ps(&bb.reach_sq[b], _mm_and_ps(any_live, reach_sq));
         }
         const __m128 vlimit = _mm_set1_ps(limit);
         const __m128 vrings = _mm_set1_ps(rings);
-        const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
         for (std::uint32_t u = 0; u < outer.n; ++u) {
+            if (!((outer.live[u / 4] >> (u % 4)) & 1u)) continue;
             const __m128 px = _mm_set1_ps(outer.x[u]), py = _mm_set1_ps(outer.y[u]), pz = _mm_set1_ps(outer.z[u]);
             const __m128 pgi = _mm_set1_ps(outer.gi[u]), pgj = _mm_set1_ps(outer.gj[u]);
-            for (std::uint32_t b4 = 0; b4 < padded_blocks; b4 += 4) {
+            for (std::uint32_t b4 = 0; b4 < padded_duos; b4 += 4) {
                 __m128 in = _mm_and_ps(_mm_cmpge_ps(px, _mm_loadu_ps(&bb.lo[0][b4])), _mm_cmple_ps(px, _mm_loadu_ps(&bb.hi[0][b4])));
                 in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(py, _mm_loadu_ps(&bb.lo[1][b4])), _mm_cmple_ps(py, _mm_loadu_ps(&bb.hi[1][b4]))));
                 in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pz, _mm_loadu_ps(&bb.lo[2][b4])), _mm_cmple_ps(pz, _mm_loadu_ps(&bb.hi[2][b4]))));
-                unsigned near = static_cast<unsigned>(_mm_movemask_ps(in));
-                while (near != 0) {
-                    const std::uint32_t v = 4 * (b4 + static_cast<std::uint32_t>(std::countr_zero(near)));
-                    near &= near - 1;
-                    unsigned valid = inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u;
-                    if (upper_only) {
-                        if (v + 3 <= u) continue;
-                        valid &= v > u ? 0xFu : (0xFu << (u + 1 - v)) & 0xFu;
-                    }
-                    const __m128 dx = _mm_sub_ps(px, _mm_loadu_ps(&inner.x[v]));
-                    const __m128 dy = _mm_sub_ps(py, _mm_loadu_ps(&inner.y[v]));
-                    const __m128 dz = _mm_sub_ps(pz, _mm_loadu_ps(&inner.z[v]));
-                    const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
-                    __m128 hit = _mm_cmplt_ps(d2, vlimit);
-                    if (neighbours) {
-                        const __m128 adi = _mm_and_ps(_mm_sub_ps(pgi, _mm_loadu_ps(&inner.gi[v])), abs_mask);
-                        const __m128 adj = _mm_and_ps(_mm_sub_ps(pgj, _mm_loadu_ps(&inner.gj[v])), abs_mask);
-                        const __m128 apart = _mm_or_ps(_mm_cmpgt_ps(adi, vrings), _mm_cmpgt_ps(adj, vrings));
-                        s.candidates += kPopcount4[static_cast<unsigned>(_mm_movemask_ps(apart)) & valid];
-                        hit = _mm_and_ps(hit, apart);
-                    } else {
-                        s.candidates += kPopcount4[valid];
-                    }
-                    unsigned mask = static_cast<unsigned>(_mm_movemask_ps(hit)) & valid;
-                    while (mask != 0) {
-                        const unsigned lane = static_cast<unsigned>(std::countr_zero(mask));
-                        mask &= mask - 1;
-                        exact_test(s, outer.slot[u], inner.slot[v + lane]);
-                    }
+                if (_mm_movemask_ps(in) == 0) continue;
+                const __m128 ex = _mm_sub_ps(px, _mm_loadu_ps(&bb.c[0][b4]));
+                const __m128 ey = _mm_sub_ps(py, _mm_loadu_ps(&bb.c[1][b4]));
+                const __m128 ez = _mm_sub_ps(pz, _mm_loadu_ps(&bb.c[2][b4]));
+                const __m128 e2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ex, ex), _mm_mul_ps(ey, ey)), _mm_mul_ps(ez, ez));
+                in = _mm_and_ps(in, _mm_cmplt_ps(e2, _mm_loadu_ps(&bb.reach_sq[b4])));
+                const auto near = static_cast<unsigned>(_mm_movemask_ps(in));
+                if (near == 0) continue;
+                // Duos b4 .. b4 + 3 are the groups of four lanes from 2 b4 and 2 b4 + 4.
+                for (unsigned half = 0; half < 2; ++half) {
+                    const unsigned admitted = kDuoLanes[(near >> (2 * half)) & 0x3u];
+                    if (admitted == 0) continue;
+                    const std::uint32_t v = 2 * b4 + 4 * half;
+                    const unsigned valid = admitted & inner.live[v / 4] & (inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u);
+                    lane_tests(s, px, py, pz, pgi, pgj, &inner.x[v], &inner.y[v], &inner.z[v], &inner.gi[v], &inner.gj[v],
+                               valid, neighbours, vlimit, vrings, outer.slot[u],
+                               [&](unsigned lane) { return inner.slot[v + lane]; }, *this);
                 }
             }
         }
 #else
         (void)reach;
         for (std::uint32_t u = 0; u < outer.n; ++u)
-            for (std::uint32_t v = upper_only ? u + 1 : 0; v < inner.n; ++v) {
+            for (std::uint32_t v = 0; v < inner.n; ++v) {
+                if (!((outer.live[u / 4] >> (u % 4)) & 1u) || !((inner.live[v / 4] >> (v % 4)) & 1u)) continue;
                 if (neighbours && std::fabs(outer.gi[u] - inner.gi[v]) <= rings && std::fabs(outer.gj[u] - inner.gj[v]) <= rings)
                     continue;
                 ++s.candidates;
@@ -889,9 +1026,76 @@ private:
 #endif
     }
 
+    // A tile's members (outer, in the tile's frame) against the same tile: each outer member u
+    // against the tile's own duo boxes (members 2q and 2q + 1, neighbours in the Z order; see
+    // measure_tile), four at once, inflated by the reach; a duo's lanes are distance-tested only
+    // when the point lies in its box, and only the lanes of u's row of `lanes` (Shape::lanes: the
+    // later slots farther apart than the rings). candidates counts the distance-tested lanes, all
+    // of them non-neighbours.
+    void tile_tests(ThreadState& s, const Survivors& outer, const Tile& tile, float limit, float reach,
+                    const std::uint8_t* lanes)
+    {
+        const float* ix = fields(tile);
+        const float* iy = ix + m_slot_stride;
+        const float* iz = iy + m_slot_stride;
+        const std::uint32_t groups = (tile.count + 3) / 4;
+#if defined(__SSE2__)
+        const float* igi = ix + kGi * m_slot_stride;
+        const float* igj = ix + kGj * m_slot_stride;
+        const float* duo = duo_boxes(tile);
+        const std::uint32_t stride = m_duo_stride;
+        const __m128 vlimit = _mm_set1_ps(limit);
+        const __m128 vrings = _mm_set1_ps(0.0f);  // unused: no neighbour lanes are tested
+        const __m128 zero = _mm_setzero_ps();
+        for (std::uint32_t u = 0; u < outer.n; ++u) {
+            const std::uint8_t* row = lanes + static_cast<std::size_t>(outer.slot[u] - tile.slot) * groups;
+            const float qx = outer.x[u], qy = outer.y[u], qz = outer.z[u];
+            const __m128 px = _mm_set1_ps(qx), py = _mm_set1_ps(qy), pz = _mm_set1_ps(qz);
+            // p in [lo - reach, hi + reach] as p + reach >= lo and p - reach <= hi.
+            const __m128 pxu = _mm_set1_ps(qx + reach), pyu = _mm_set1_ps(qy + reach), pzu = _mm_set1_ps(qz + reach);
+            const __m128 pxd = _mm_set1_ps(qx - reach), pyd = _mm_set1_ps(qy - reach), pzd = _mm_set1_ps(qz - reach);
+            for (std::uint32_t g = 0; g < groups; g += 2) {
+                const unsigned live0 = row[g];
+                const unsigned live1 = g + 1 < groups ? row[g + 1] : 0u;
+                if ((live0 | live1) == 0) continue;
+                const std::uint32_t q = 2 * g;  // the four duos of groups g and g + 1
+                __m128 in = _mm_and_ps(_mm_cmpge_ps(pxu, _mm_loadu_ps(duo + q)), _mm_cmple_ps(pxd, _mm_loadu_ps(duo + 3 * stride + q)));
+                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pyu, _mm_loadu_ps(duo + stride + q)),
+                                               _mm_cmple_ps(pyd, _mm_loadu_ps(duo + 4 * stride + q))));
+                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pzu, _mm_loadu_ps(duo + 2 * stride + q)),
+                                               _mm_cmple_ps(pzd, _mm_loadu_ps(duo + 5 * stride + q))));
+                const auto near = static_cast<unsigned>(_mm_movemask_ps(in));
+                if (near == 0) continue;
+                for (unsigned half = 0; half < 2; ++half) {
+                    const unsigned valid = kDuoLanes[(near >> (2 * half)) & 0x3u] & (half == 0 ? live0 : live1);
+                    if (valid == 0) continue;
+                    const std::uint32_t v = 4 * (g + half);
+                    lane_tests(s, px, py, pz, zero, zero, ix + v, iy + v, iz + v, igi + v, igj + v, valid, false, vlimit,
+                               vrings, outer.slot[u], [&](unsigned lane) { return tile.slot + v + lane; }, *this);
+                }
+            }
+        }
+#else
+        (void)reach;
+        for (std::uint32_t u = 0; u < outer.n; ++u) {
+            const std::uint8_t* row = lanes + static_cast<std::size_t>(outer.slot[u] - tile.slot) * groups;
+            for (std::uint32_t v = 0; v < 4 * groups; ++v) {
+                if (!(row[v / 4] >> (v % 4) & 1u)) continue;
+                ++s.candidates;
+                const float dx = outer.x[u] - ix[v], dy = outer.y[u] - iy[v], dz = outer.z[u] - iz[v];
+                if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, outer.slot[u], tile.slot + v);
+            }
+        }
+#endif
+    }
+
     struct Shape {
         int width, height, rings;
-        std::vector<std::array<std::uint16_t, 2>> pairs;  // member indices < (2 kMaxK + 1)^2
+        std::vector<std::array<std::uint16_t, 2>> pairs;  // member slots < (2 kMaxK + 1)^2
+        std::vector<std::array<std::uint8_t, 2>> order;   // local (i, j) of each member slot
+        // Row u (groups of four slots, (n + 3) / 4 per row): the slots v > u farther apart from u
+        // than the rings, as 4-bit lane masks; what a tile tests against itself.
+        std::vector<std::uint8_t> lanes;
     };
 
     int m_k;
@@ -921,6 +1125,8 @@ private:
     // coordinates (units of r) and the grid coordinates of its members, contiguous so that a
     // tile pair touches few cache lines.
     std::vector<float> m_float;
+    std::uint32_t m_duo_stride = 0;
+    std::vector<float> m_duo;  // per tile, the boxes of its duos (see layout_tiles)
     std::vector<std::uint32_t> m_id;
     std::vector<std::uint32_t> m_tile_violations;
     std::vector<std::uint32_t> m_tile_bad;  // per tile, its first particle with an invalid position
