@@ -41,7 +41,11 @@ struct BroadphaseInput {
 };
 
 struct BroadphaseStats {
-    std::uint64_t candidates = 0;       // pair distance tests performed (non-neighbour pairs only)
+    // Pair distance tests performed, non-neighbour pairs only: the pairs whose distance the
+    // backend computed in any form (fixdec: the float lanes it tested; kdtree: nanoflann's leaf
+    // evaluations, both directions; the others: the pairs given to the exact test). Box, sphere
+    // and cell tests of groups are not pair tests; fcl's per-pair AABB test is its cull.
+    std::uint64_t candidates = 0;
     std::uint64_t clusters = 0;
     std::uint64_t border_clusters = 0;
     std::uint64_t noise_points = 0;

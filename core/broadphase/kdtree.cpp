@@ -1,6 +1,13 @@
 // nanoflann KD-tree (1.4 API), rebuilt every call, one radius search per particle. nanoflann's
 // own distance arithmetic rounds, so the search radius is inflated by a relative 2^-30 (far above
 // its rounding error) and every reported neighbour goes through the exact narrow test.
+//
+// candidates counts the pair distance tests nanoflann makes in its leaves (a counting L2
+// metric): every evaluation of a non-neighbour pair, in both directions (each pair can be met
+// from either particle's search; the tree cannot skip one). The radius search is what culls
+// here, so its distance tests are the pair tests; the exact test of a reported pair repeats one.
+// The counting is not free: on the crumpled 128 x 128 benchmark the search took about 30% longer
+// with it than with nanoflann's own L2 adaptor (14 -> 18-19 ms), and kdtree's times include it.
 #include "core/broadphase/backends.hpp"
 #include "core/broadphase/contact_sort.hpp"
 #include "core/broadphase/input_scan.hpp"
@@ -8,22 +15,50 @@
 
 #include <nanoflann.hpp>
 
+#include <array>
+#include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <utility>
+#include <vector>
 
 namespace fixdec::broadphase_backends {
 
 namespace {
 
-// nanoflann dataset adaptor over the 3 x N position matrix.
+// A particle as the tree reads it: position and grid cell in one half cache line, so that the
+// counting below costs no extra memory traffic.
+struct alignas(32) PackedPoint {
+    double x[3];
+    std::int32_t col, row;
+};
+
+// nanoflann dataset adaptor over the packed particles, with the pair-test count of the current
+// query.
 struct PositionsAdaptor {
-    const Positions* x = nullptr;
-    std::size_t kdtree_get_point_count() const { return x ? static_cast<std::size_t>(x->cols()) : 0; }
-    double kdtree_get_pt(std::size_t idx, std::size_t dim) const
+    const std::vector<PackedPoint>* points = nullptr;
+    int rings = 0;
+    std::uint32_t query = 0;
+    std::int32_t query_col = 0, query_row = 0;
+    // Eight counters, chosen by the index, so that consecutive leaf evaluations do not all chain
+    // through one read-modify-write.
+    mutable std::array<std::uint64_t, 8> pair_tests{};
+
+    // Branch-free: the outcome is unpredictable.
+    void count(std::size_t idx) const
     {
-        return (*x)(static_cast<Eigen::Index>(dim), static_cast<Eigen::Index>(idx));
+        const PackedPoint& c = (*points)[idx];
+        const bool neighbour = std::abs(c.col - query_col) <= rings && std::abs(c.row - query_row) <= rings;
+        pair_tests[idx & 7] += static_cast<std::uint64_t>(!neighbour);  // a particle is its own neighbour
     }
+    std::uint64_t total() const
+    {
+        std::uint64_t sum = 0;
+        for (std::uint64_t c : pair_tests) sum += c;
+        return sum;
+    }
+    std::size_t kdtree_get_point_count() const { return points ? points->size() : 0; }
+    double kdtree_get_pt(std::size_t idx, std::size_t dim) const { return (*points)[idx].x[dim]; }
     template <class BBox>
     bool kdtree_get_bbox(BBox&) const
     {
@@ -31,8 +66,30 @@ struct PositionsAdaptor {
     }
 };
 
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PositionsAdaptor, double, std::size_t>,
-                                                   PositionsAdaptor, 3, std::size_t>;
+// nanoflann's L2_Simple_Adaptor, counting the leaf evaluations (evalMetric) it is asked for.
+struct CountingL2 {
+    using ElementType = double;
+    using DistanceType = double;
+    const PositionsAdaptor& data;
+    explicit CountingL2(const PositionsAdaptor& d) : data(d) {}
+    double evalMetric(const double* a, std::size_t idx, std::size_t size) const
+    {
+        data.count(idx);
+        double result = 0.0;
+        for (std::size_t k = 0; k < size; ++k) {
+            const double diff = a[k] - data.kdtree_get_pt(idx, k);
+            result += diff * diff;
+        }
+        return result;
+    }
+    template <class U, class V>
+    double accum_dist(U a, V b, std::size_t) const
+    {
+        return (a - b) * (a - b);
+    }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<CountingL2, PositionsAdaptor, 3, std::size_t>;
 
 class KdTreeBroadphase final : public ScanningBroadphase {
 public:
@@ -43,7 +100,12 @@ protected:
               BroadphaseStats& stats) override
     {
         const Positions& x = *in.x;
-        m_adaptor.x = &x;
+        m_points.resize(scan.count);
+        for (std::uint32_t p = 0; p < scan.count; ++p)
+            m_points[p] = PackedPoint{{x(0, p), x(1, p), x(2, p)}, in.grid.col(p), in.grid.row(p)};
+        m_adaptor.points = &m_points;
+        m_adaptor.rings = in.neighbour_rings;
+        m_adaptor.pair_tests.fill(0);
         if (!m_index)
             m_index = std::make_unique<KdTree>(3, m_adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
         else
@@ -55,6 +117,9 @@ protected:
         const int rings = in.neighbour_rings;
         for (std::uint32_t p = 0; p < scan.count; ++p) {
             const double query[3] = {x(0, p), x(1, p), x(2, p)};
+            m_adaptor.query = p;
+            m_adaptor.query_col = m_points[p].col;
+            m_adaptor.query_row = m_points[p].row;
             m_found.clear();
             m_index->radiusSearch(query, search_radius_sq, m_found, params);
             const int pc = in.grid.col(p), pr = in.grid.row(p);
@@ -62,15 +127,16 @@ protected:
                 const auto q = static_cast<std::uint32_t>(q_index);
                 if (q <= p) continue;  // each pair once, from its smaller index
                 if (std::abs(in.grid.col(q) - pc) <= rings && std::abs(in.grid.row(q) - pr) <= rings) continue;
-                ++stats.candidates;
                 if (closer_than_in_range(x.col(p), x.col(q), r)) contacts.push_back({p, q});
             }
         }
+        stats.candidates = m_adaptor.total();
         m_sorter.sort(contacts, scan.count);
     }
 
 private:
     PositionsAdaptor m_adaptor;
+    std::vector<PackedPoint> m_points;
     std::unique_ptr<KdTree> m_index;
     std::vector<std::pair<std::size_t, double>> m_found;
     ContactSorter m_sorter;
