@@ -54,6 +54,25 @@ TEST(Fixdec, EveryTileSizeAndRadiusModeMatchesBruteForce)
     }
 }
 
+// The cull's tightness, the bound: the float pair tests of a tile pass stay within 3x the
+// true contacts on the benchmark's configurations (at 64 x 64 here, several seeds of the crumple),
+// and k = 1 and 3 stay within it too. A design that tests whole blocks of members per hit (7-8x
+// measured) fails this.
+TEST(Fixdec, PairTestsStayWithinThreeTimesTheContacts)
+{
+    std::vector<SyntheticConfiguration> configs = {accordion_fold(64), accordion_fold(48, 5, 0.6)};
+    for (std::uint64_t seed : {1u, 2u, 3u}) configs.push_back(crumpled_ball(64, seed));
+    for (const SyntheticConfiguration& c : configs) {
+        const BroadphaseInput in = input_of(c);
+        for (int k : {1, 2, 3}) {
+            const auto got = run_backend(fixdec_config(k, "tight"), in);
+            const std::string what = c.name + " k=" + std::to_string(k);
+            ASSERT_GT(got.contacts.size(), 1000u) << what << ": the configuration should be dense in contacts";
+            EXPECT_LE(got.stats.candidates, 3 * got.contacts.size()) << what;
+        }
+    }
+}
+
 TEST(Fixdec, TileFoldedOntoItselfFindsItsOwnContacts)
 {
     // Every row folded between columns 2 and 3: column 4 lies 0.3 h above column 1 and column 5
