@@ -164,6 +164,23 @@ struct Survivors {
         slot[n] = pslot;
         ++n;
     }
+    // Both members of a duo (n is even between duo pushes); `alive`: bit 0 the first, bit 1 the
+    // second.
+    void push_duo(const float* px, const float* py, const float* pz, const float* pgi, const float* pgj,
+                  std::uint32_t pslot, unsigned alive)
+    {
+        const auto bits = static_cast<std::uint8_t>(alive << (n % 4));
+        live[n / 4] = n % 4 == 0 ? bits : static_cast<std::uint8_t>(live[n / 4] | bits);
+        for (std::uint32_t l = 0; l < 2; ++l) {
+            x[n + l] = px[l];
+            y[n + l] = py[l];
+            z[n + l] = pz[l];
+            gi[n + l] = pgi[l];
+            gj[n + l] = pgj[l];
+            slot[n + l] = pslot + l;
+        }
+        n += 2;
+    }
     // Pads to a multiple of 4 with lanes that fail every distance test.
     void pad()
     {
@@ -423,10 +440,7 @@ private:
         m_duo_stride = (m_slot_stride / 2 + 3) / 4 * 4;
         m_duo.assign(m_tiles.size() * m_duo_stride * kDuoFields, kFar);
         for (std::size_t t = 0; t < m_tiles.size(); ++t)
-        {
-            const auto base = m_duo.begin() + static_cast<std::ptrdiff_t>(kDuoFields * t * m_duo_stride);
-            std::fill_n(base + 3 * m_duo_stride, 3 * m_duo_stride, -kFar);
-        }
+            std::fill_n(m_duo.begin() + static_cast<std::ptrdiff_t>((kDuoFields * t + 3) * m_duo_stride), 3 * m_duo_stride, -kFar);
         m_id.assign(slots, 0u);
         m_tile_violations.assign(m_tiles.size(), 0u);
         // Room for every tile to overlap all 26 tiles around it and itself, so the pair list
@@ -466,8 +480,8 @@ private:
 
     // The slot order of a width x height tile's members (Z order of their local grid
     // coordinates, so that duos and groups of four consecutive members are compact patches of
-    // cloth) and its member pairs (slot indices) farther apart than the rings; one
-    // per tile shape.
+    // cloth), its member pairs (slot indices) farther apart than the rings and their lane masks;
+    // one per tile shape.
     std::uint32_t shape_index(int width, int height)
     {
         const int rings = m_in->neighbour_rings;
@@ -707,7 +721,7 @@ private:
         }
     }
 
-    // Survivor lists and block boxes at their largest size (a whole tile survives): the pair
+    // Survivor lists and duo boxes at their largest size (a whole tile survives): the pair
     // kernel never grows them, so a tightening crumple allocates nothing after the first call.
     void reserve_buffers(ThreadState& s) const
     {
@@ -767,13 +781,7 @@ private:
     {
         const float delta = static_cast<float>((2.0 * t.rn + 1.0) * 0x1p-16);
         const float limit = round_up_float((1.0 + delta) * (1.0 + delta));
-        const float* lx = fields(t);
-        Survivors& all = s.fa;
-        all.n = 0;
-        for (std::uint32_t u = 0; u < t.count; ++u)
-            all.push(lx[u], lx[m_slot_stride + u], lx[2 * m_slot_stride + u], lx[kGi * m_slot_stride + u],
-                     lx[kGj * m_slot_stride + u], t.slot + u);
-        tile_tests(s, all, t, limit, 1.0f + delta, m_shapes[t.shape].lanes.data());
+        tile_tests(s, t, limit, 1.0f + delta, m_shapes[t.shape].lanes.data());
     }
 
     void float_pair(ThreadState& s, const Tile& a, const Tile& b)
@@ -867,9 +875,8 @@ private:
             _mm_store_ps(ys, y);
             _mm_store_ps(zs, z);
             for (unsigned lane = 0; lane < 4; lane += 2) {
-                if (((mask >> lane) & 0x3u) == 0) continue;
-                for (unsigned l = lane; l < lane + 2; ++l)
-                    out.push(xs[l], ys[l], zs[l], gi[u + l], gj[u + l], t.slot + u + l, (mask >> l) & 1u);
+                const unsigned alive = (mask >> lane) & 0x3u;
+                if (alive != 0) out.push_duo(xs + lane, ys + lane, zs + lane, gi + u + lane, gj + u + lane, t.slot + u + lane, alive);
             }
         }
 #else
@@ -900,10 +907,9 @@ private:
     // non-neighbour lanes and sends the float hits to the exact test (slot_of(lane): the inner
     // member's slot).
     template <class SlotOf>
-    static void lane_tests(ThreadState& s, __m128 px, __m128 py, __m128 pz, __m128 pgi, __m128 pgj, const float* x,
-                           const float* y, const float* z, const float* gi, const float* gj, unsigned valid,
-                           bool neighbours, __m128 vlimit, __m128 vrings, std::uint32_t outer_slot, SlotOf slot_of,
-                           FixdecBroadphase& self)
+    void lane_tests(ThreadState& s, __m128 px, __m128 py, __m128 pz, __m128 pgi, __m128 pgj, const float* x, const float* y,
+                    const float* z, const float* gi, const float* gj, unsigned valid, bool neighbours, __m128 vlimit,
+                    __m128 vrings, std::uint32_t outer_slot, SlotOf slot_of)
     {
         const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
         const __m128 dx = _mm_sub_ps(px, _mm_loadu_ps(x));
@@ -924,7 +930,7 @@ private:
         while (mask != 0) {
             const unsigned lane = static_cast<unsigned>(std::countr_zero(mask));
             mask &= mask - 1;
-            self.exact_test(s, outer_slot, slot_of(lane));
+            exact_test(s, outer_slot, slot_of(lane));
         }
     }
 #endif
@@ -1008,7 +1014,7 @@ private:
                     const unsigned valid = admitted & inner.live[v / 4] & (inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u);
                     lane_tests(s, px, py, pz, pgi, pgj, &inner.x[v], &inner.y[v], &inner.z[v], &inner.gi[v], &inner.gj[v],
                                valid, neighbours, vlimit, vrings, outer.slot[u],
-                               [&](unsigned lane) { return inner.slot[v + lane]; }, *this);
+                               [&](unsigned lane) { return inner.slot[v + lane]; });
                 }
             }
         }
@@ -1026,14 +1032,12 @@ private:
 #endif
     }
 
-    // A tile's members (outer, in the tile's frame) against the same tile: each outer member u
-    // against the tile's own duo boxes (members 2q and 2q + 1, neighbours in the Z order; see
+    // A tile's members against the same tile: each member u against the tile's own duo boxes (members 2q and 2q + 1, neighbours in the Z order; see
     // measure_tile), four at once, inflated by the reach; a duo's lanes are distance-tested only
     // when the point lies in its box, and only the lanes of u's row of `lanes` (Shape::lanes: the
     // later slots farther apart than the rings). candidates counts the distance-tested lanes, all
     // of them non-neighbours.
-    void tile_tests(ThreadState& s, const Survivors& outer, const Tile& tile, float limit, float reach,
-                    const std::uint8_t* lanes)
+    void tile_tests(ThreadState& s, const Tile& tile, float limit, float reach, const std::uint8_t* lanes)
     {
         const float* ix = fields(tile);
         const float* iy = ix + m_slot_stride;
@@ -1047,9 +1051,9 @@ private:
         const __m128 vlimit = _mm_set1_ps(limit);
         const __m128 vrings = _mm_set1_ps(0.0f);  // unused: no neighbour lanes are tested
         const __m128 zero = _mm_setzero_ps();
-        for (std::uint32_t u = 0; u < outer.n; ++u) {
-            const std::uint8_t* row = lanes + static_cast<std::size_t>(outer.slot[u] - tile.slot) * groups;
-            const float qx = outer.x[u], qy = outer.y[u], qz = outer.z[u];
+        for (std::uint32_t u = 0; u < tile.count; ++u) {
+            const std::uint8_t* row = lanes + static_cast<std::size_t>(u) * groups;
+            const float qx = ix[u], qy = iy[u], qz = iz[u];
             const __m128 px = _mm_set1_ps(qx), py = _mm_set1_ps(qy), pz = _mm_set1_ps(qz);
             // p in [lo - reach, hi + reach] as p + reach >= lo and p - reach <= hi.
             const __m128 pxu = _mm_set1_ps(qx + reach), pyu = _mm_set1_ps(qy + reach), pzu = _mm_set1_ps(qz + reach);
@@ -1071,19 +1075,19 @@ private:
                     if (valid == 0) continue;
                     const std::uint32_t v = 4 * (g + half);
                     lane_tests(s, px, py, pz, zero, zero, ix + v, iy + v, iz + v, igi + v, igj + v, valid, false, vlimit,
-                               vrings, outer.slot[u], [&](unsigned lane) { return tile.slot + v + lane; }, *this);
+                               vrings, tile.slot + u, [&](unsigned lane) { return tile.slot + v + lane; });
                 }
             }
         }
 #else
         (void)reach;
-        for (std::uint32_t u = 0; u < outer.n; ++u) {
-            const std::uint8_t* row = lanes + static_cast<std::size_t>(outer.slot[u] - tile.slot) * groups;
+        for (std::uint32_t u = 0; u < tile.count; ++u) {
+            const std::uint8_t* row = lanes + static_cast<std::size_t>(u) * groups;
             for (std::uint32_t v = 0; v < 4 * groups; ++v) {
                 if (!(row[v / 4] >> (v % 4) & 1u)) continue;
                 ++s.candidates;
-                const float dx = outer.x[u] - ix[v], dy = outer.y[u] - iy[v], dz = outer.z[u] - iz[v];
-                if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, outer.slot[u], tile.slot + v);
+                const float dx = ix[u] - ix[v], dy = iy[u] - iy[v], dz = iz[u] - iz[v];
+                if (dx * dx + dy * dy + dz * dz < limit) exact_test(s, tile.slot + u, tile.slot + v);
             }
         }
 #endif
