@@ -20,8 +20,9 @@
 // tested against every tile instead, so one stretched tile cannot coarsen the grid for all others.
 //
 // Duos. A tile's member slots follow the Z order of their grid coordinates, so slots 2q and
-// 2q + 1 (a duo) are neighbouring particles, and a group of four slots a 2 x 2 patch where the
-// tile allows. Duos are the finest bounding volumes: a pair is distance-tested only when the
+// 2q + 1 (a duo) are neighbouring particles and a group of four slots is a 2 x 2 patch wherever
+// the tile's shape allows (elsewhere a duo is merely close on the grid: only the tightness of its
+// bound depends on this, never the result). Duos are the finest bounding volumes: a pair is distance-tested only when the
 // point lies in its partner's duo bound, which keeps the float pair tests near the true
 // contacts (with blocks of four members instead, the accordion case averaged one hit per
 // admitted block: four lanes tested per contact).

@@ -38,8 +38,7 @@ struct alignas(32) PackedPoint {
 struct PositionsAdaptor {
     const std::vector<PackedPoint>* points = nullptr;
     int rings = 0;
-    std::uint32_t query = 0;
-    std::int32_t query_col = 0, query_row = 0;
+    std::int32_t query_col = 0, query_row = 0;  // the current query particle's grid cell
     // Eight counters, chosen by the index, so that consecutive leaf evaluations do not all chain
     // through one read-modify-write.
     mutable std::array<std::uint64_t, 8> pair_tests{};
@@ -117,7 +116,6 @@ protected:
         const int rings = in.neighbour_rings;
         for (std::uint32_t p = 0; p < scan.count; ++p) {
             const double query[3] = {x(0, p), x(1, p), x(2, p)};
-            m_adaptor.query = p;
             m_adaptor.query_col = m_points[p].col;
             m_adaptor.query_row = m_points[p].row;
             m_found.clear();
