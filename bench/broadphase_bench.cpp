@@ -6,7 +6,8 @@
 // and DBSCAN, whose groups percolate on the crumpled ball) stop at 128. Counters: candidates (pair
 // tests), contacts, particles, and bound_violations for the FixDeC variants. The positions do not
 // move between calls, so fixdec's near-list reuse (BroadphaseConfig::skin) is off: each call is
-// a whole tile pass. What reuse saves in a simulation shows in BM_frame (frame_bench.cpp).
+// a whole tile pass. BM_frame (frame_bench.cpp) times the broad phase inside a simulated frame
+// (its crumpling frame moves faster than the skin allows, so there too every call is a tile pass).
 #include "core/broadphase/broadphase.hpp"
 #include "core/cloth/synthetic_configurations.hpp"
 

@@ -58,14 +58,15 @@ inline void reset_to_crumpled(Engine& e, int n)
 
 // Times one frame from the crumpled state per iteration (the reset is not timed). Counters:
 // frame_ms and <stage>_ms for every effect (the engine's own stage timers, mean per frame;
-// self_collision_ms is the self-collision time), contacts.
+// self_collision_ms is the self-collision time, split into detection_ms, all the broad-phase
+// calls of the frame, and response_ms), contacts.
 inline void time_crumpled_frames(benchmark::State& state, int n, const std::string& broadphase,
                                  const std::string& response)
 {
     Engine e(crumpled_scene(n, broadphase, response));
     reset_to_crumpled(e, n);
     e.step_frame();  // warm-up: buffers reach their working size
-    double frame_ms = 0.0;
+    double frame_ms = 0.0, detection_ms = 0.0, response_ms = 0.0;
     std::map<std::string, double> stage_ms;
     for (auto _ : state) {
         state.PauseTiming();
@@ -74,9 +75,17 @@ inline void time_crumpled_frames(benchmark::State& state, int n, const std::stri
         e.step_frame();
         frame_ms += e.last_frame().step_ms;
         for (const auto& t : e.timings()) stage_ms[t.name] += t.frame_ms;
+        if (const SelfCollision* sc = e.self_collision()) {
+            detection_ms += sc->stats().broadphase_ms + sc->stats().detect_ms;
+            response_ms += sc->stats().response_ms;
+        }
     }
     const double iterations = static_cast<double>(state.iterations());
     state.counters["frame_ms"] = frame_ms / iterations;
+    if (e.self_collision()) {
+        state.counters["detection_ms"] = detection_ms / iterations;
+        state.counters["response_ms"] = response_ms / iterations;
+    }
     for (const auto& [name, ms] : stage_ms) state.counters[name + "_ms"] = ms / iterations;
     state.counters["particles"] = static_cast<double>(n) * n;
     if (const SelfCollision* sc = e.self_collision())
