@@ -24,8 +24,8 @@
 // the tile's shape allows (elsewhere a duo is merely close on the grid: only the tightness of its
 // bound depends on this, never the result). Duos are the finest bounding volumes: a pair is distance-tested only when the
 // point lies in its partner's duo bound, which keeps the float pair tests near the true
-// contacts (with blocks of four members instead, the accordion case averaged one hit per
-// admitted block: four lanes tested per contact).
+// contacts (with blocks of four members instead, 80% of the blocks tested on the accordion at
+// 128 x 128 held one hit and the rest none: about five lanes tested per contact).
 //
 // Pair tests. For an overlapping pair, each side's members are first filtered against the other
 // tile's sphere and bounding box, both inflated by r; the survivors are kept with their duo
@@ -152,18 +152,6 @@ struct Survivors {
             if (v->size() < cap) v->resize(cap);
         if (slot.size() < cap) slot.resize(cap);
         if (live.size() < cap / 4) live.resize(cap / 4);
-    }
-    void push(float px, float py, float pz, float pgi, float pgj, std::uint32_t pslot, bool alive = true)
-    {
-        if (n % 4 == 0) live[n / 4] = 0;
-        live[n / 4] |= static_cast<std::uint8_t>(alive ? 1u << (n % 4) : 0u);
-        x[n] = px;
-        y[n] = py;
-        z[n] = pz;
-        gi[n] = pgi;
-        gj[n] = pgj;
-        slot[n] = pslot;
-        ++n;
     }
     // Both members of a duo (n is even between duo pushes); `alive`: bit 0 the first, bit 1 the
     // second.
@@ -481,14 +469,14 @@ private:
 
     // The slot order of a width x height tile's members (Z order of their local grid
     // coordinates, so that duos and groups of four consecutive members are compact patches of
-    // cloth), its member pairs (slot indices) farther apart than the rings and their lane masks;
-    // one per tile shape.
+    // cloth) and the lane masks of its member pairs farther apart than the rings; one per tile
+    // shape.
     std::uint32_t shape_index(int width, int height)
     {
         const int rings = m_in->neighbour_rings;
         for (std::uint32_t s = 0; s < m_shapes.size(); ++s)
             if (m_shapes[s].width == width && m_shapes[s].height == height && m_shapes[s].rings == rings) return s;
-        Shape shape{width, height, rings, {}, {}, {}};
+        Shape shape{width, height, rings, false, {}, {}};
         const auto morton = [](unsigned i, unsigned j) {
             unsigned key = 0;
             for (unsigned bit = 0; bit < 8; ++bit) key |= ((i >> bit) & 1u) << (2 * bit) | ((j >> bit) & 1u) << (2 * bit + 1);
@@ -499,14 +487,14 @@ private:
         std::sort(shape.order.begin(), shape.order.end(),
                   [&](const auto& p, const auto& q) { return morton(p[0], p[1]) < morton(q[0], q[1]); });
         const int n = width * height;
-        for (int a = 0; a < n; ++a)
-            for (int b = a + 1; b < n; ++b)
-                if (std::max(std::abs(shape.order[a][0] - shape.order[b][0]), std::abs(shape.order[a][1] - shape.order[b][1])) > rings)
-                    shape.pairs.push_back({static_cast<std::uint16_t>(a), static_cast<std::uint16_t>(b)});
         const int groups = (n + 3) / 4;
         shape.lanes.assign(static_cast<std::size_t>(n) * groups, 0);
-        for (const auto& [a, b] : shape.pairs)
-            shape.lanes[static_cast<std::size_t>(a) * groups + b / 4] |= static_cast<std::uint8_t>(1u << (b % 4));
+        for (int a = 0; a < n; ++a)
+            for (int b = a + 1; b < n; ++b)
+                if (std::max(std::abs(shape.order[a][0] - shape.order[b][0]), std::abs(shape.order[a][1] - shape.order[b][1])) > rings) {
+                    shape.lanes[static_cast<std::size_t>(a) * groups + b / 4] |= static_cast<std::uint8_t>(1u << (b % 4));
+                    shape.has_pairs = true;
+                }
         m_shapes.push_back(std::move(shape));
         return static_cast<std::uint32_t>(m_shapes.size() - 1);
     }
@@ -687,7 +675,7 @@ private:
             for (std::size_t h = g + 1; h < m_big.size(); ++h) overlap(m_big[g], m_big[h]);
         }
         for (std::uint32_t t = 0; t < count; ++t)
-            if (m_tiles[t].self_test && !m_shapes[m_tiles[t].shape].pairs.empty()) m_pairs.push_back({t, t});
+            if (m_tiles[t].self_test && m_shapes[m_tiles[t].shape].has_pairs) m_pairs.push_back({t, t});
     }
 
     void process_pairs()
@@ -890,8 +878,9 @@ private:
                         ex * ex + ey * ey + ez * ez < radius_sq;
             }
             if (!in[0] && !in[1]) continue;
-            for (std::uint32_t l = 0; l < 2; ++l)
-                out.push(lx[u + l] + sx, ly[u + l] + sy, lz[u + l] + sz, gi[u + l], gj[u + l], t.slot + u + l, in[l]);
+            const float xs[2] = {lx[u] + sx, lx[u + 1] + sx}, ys[2] = {ly[u] + sy, ly[u + 1] + sy};
+            const float zs[2] = {lz[u] + sz, lz[u + 1] + sz};
+            out.push_duo(xs, ys, zs, gi + u, gj + u, t.slot + u, (in[0] ? 1u : 0u) | (in[1] ? 2u : 0u));
         }
 #endif
     }
@@ -1096,7 +1085,7 @@ private:
 
     struct Shape {
         int width, height, rings;
-        std::vector<std::array<std::uint16_t, 2>> pairs;  // member slots < (2 kMaxK + 1)^2
+        bool has_pairs;                                   // any member pair farther apart than the rings
         std::vector<std::array<std::uint8_t, 2>> order;   // local (i, j) of each member slot
         // Row u (groups of four slots, (n + 3) / 4 per row): the slots v > u farther apart from u
         // than the rings, as 4-bit lane masks; what a tile tests against itself.

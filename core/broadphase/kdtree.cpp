@@ -6,8 +6,9 @@
 // metric): every evaluation of a non-neighbour pair, in both directions (each pair can be met
 // from either particle's search; the tree cannot skip one). The radius search is what culls
 // here, so its distance tests are the pair tests; the exact test of a reported pair repeats one.
-// The counting is not free: on the crumpled 128 x 128 benchmark the search took about 30% longer
-// with it than with nanoflann's own L2 adaptor (14 -> 18-19 ms), and kdtree's times include it.
+// The counting is not free: on the crumpled 128 x 128 benchmark a call took 20-30% longer with it
+// than with nanoflann's own L2 adaptor (14-15 ms -> 18-20 ms, same runs), and kdtree's times
+// include it.
 #include "core/broadphase/backends.hpp"
 #include "core/broadphase/contact_sort.hpp"
 #include "core/broadphase/input_scan.hpp"

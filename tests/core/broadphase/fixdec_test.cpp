@@ -56,8 +56,8 @@ TEST(Fixdec, EveryTileSizeAndRadiusModeMatchesBruteForce)
 
 // The cull's tightness, the bound: the float pair tests of a tile pass stay within 3x the
 // true contacts on the benchmark's configurations (at 64 x 64 here, several seeds of the crumple),
-// and k = 1 and 3 stay within it too. A design that tests whole blocks of members per hit (7-8x
-// measured) fails this.
+// and k = 1 and 3 stay within it too. The previous kernel (blocks of four members, a folded
+// tile's whole pair list) measured 3.9x-27.5x here and failed all fifteen.
 TEST(Fixdec, PairTestsStayWithinThreeTimesTheContacts)
 {
     std::vector<SyntheticConfiguration> configs = {accordion_fold(64), accordion_fold(48, 5, 0.6)};
