@@ -11,6 +11,12 @@ void SortedCellGrid::sort_keys()
     for (std::uint64_t k : m_key) max_key = std::max(max_key, k);
     m_key_tmp.resize(count);
     m_id_tmp.resize(count);
+    // Every buffer is reserved at its largest size for this point count (the counting sort's
+    // buckets at the bound of the dense-key test below), so a configuration that spreads out
+    // or gathers later does not allocate inside a frame.
+    m_bucket.reserve(2 * count + 4098);
+    m_cell_key.reserve(count);
+    m_cell_begin.reserve(count + 1);
 
     if (max_key < 2 * static_cast<std::uint64_t>(count) + 4096) {
         // Dense keys: one counting sort.

@@ -2,6 +2,7 @@
 // and friends (glibc lets the executable define them) and counts calls while frames run.
 // Built only without sanitizers, which interpose malloc themselves.
 #include "core/broadphase/broadphase.hpp"
+#include "core/broadphase/sorted_cell_grid.hpp"
 #include "core/engine/engine.hpp"
 #include "core/scene/scene.hpp"
 #include "support/data_dir.hpp"
@@ -112,6 +113,34 @@ INSTANTIATE_TEST_SUITE_P(
             if (ch == '-') ch = '_';
         return n;
     });
+
+// The sorted-cell grid under every cell-based backend: once built for a point count, a later
+// build with the same count allocates nothing, whether the points gather into one cell or spread
+// over the widest range the counting sort takes (it once grew its buckets there, inside a frame
+// of the accordion case).
+TEST(PerFrameAllocation, SortedCellGridReusesItsBuffersAtAnySpread)
+{
+    constexpr std::uint32_t kCount = 1000;
+    std::vector<Vec3> points(kCount);
+    SortedCellGrid grid;
+    auto build = [&](double spread) {
+        // A line of points `spread` cells long: the keys run up to about the spread.
+        for (std::uint32_t k = 0; k < kCount; ++k) points[k] = Vec3(0.5, 0.5, spread * k / kCount);
+        grid.build(kCount, Vec3::Zero(), 1.0, [&](std::uint32_t k) { return points[k]; });
+    };
+    build(1.0);
+    const std::uint32_t gathered = grid.cell_count();
+    g_allocations = 0;
+    g_counting = true;
+    build(2.0 * kCount + 4000.0);  // the dense (counting-sort) branch at its widest
+    const std::uint32_t spread = grid.cell_count();
+    build(1.0e6);                  // the radix branch
+    build(0.0);                    // one cell
+    g_counting = false;
+    EXPECT_EQ(g_allocations.load(), 0);
+    EXPECT_LT(gathered, spread);  // the builds did spread the points over more cells
+    EXPECT_EQ(spread, kCount);
+}
 
 TEST(PerFrameAllocation, CounterSeesAllocations)
 {
