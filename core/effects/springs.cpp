@@ -1,41 +1,139 @@
 #include "core/effects/springs.hpp"
 
+#include <emmintrin.h>
+
 #include <algorithm>
-#include <limits>
+#include <cmath>
 
 namespace fixdec {
 
+namespace {
+constexpr int kMaxClasses = 64;
+} // namespace
+
 XpbdSprings::XpbdSprings(std::string_view name, const std::vector<Spring>& springs,
                          const std::vector<double>& stiffness, int iterations)
-    : m_name(name), m_springs(springs), m_compliance(springs.size()), m_lambda(springs.size()),
-      m_iterations(iterations)
+    : m_name(name), m_iterations(iterations)
 {
-    for (std::size_t s = 0; s < springs.size(); ++s)
-        m_compliance[s] = stiffness[s] > 0.0 ? 1.0 / stiffness[s] : std::numeric_limits<double>::max();
+    std::uint32_t particles = 0;
+    for (const auto& s : springs) particles = std::max({particles, s.a + 1, s.b + 1});
+    // used[p]: classes that already hold a spring at particle p.
+    std::vector<std::uint64_t> used(particles, 0);
+    std::vector<std::vector<std::uint32_t>> cls(kMaxClasses);
+    for (std::uint32_t s = 0; s < springs.size(); ++s) {
+        // A spring with zero stiffness exerts nothing (infinite compliance): not swept.
+        if (!(stiffness[s] > 0.0)) continue;
+        const std::uint64_t taken = used[springs[s].a] | used[springs[s].b];
+        int c = 0;
+        while (c < kMaxClasses - 1 && (taken >> c) & 1u) ++c;
+        cls[static_cast<std::size_t>(c)].push_back(s);
+        used[springs[s].a] |= std::uint64_t{1} << c;
+        used[springs[s].b] |= std::uint64_t{1} << c;
+    }
+    for (const auto& c : cls) {
+        if (c.empty()) continue;
+        m_class_begin.push_back(static_cast<std::uint32_t>(m_sweep.size()));
+        for (std::uint32_t s : c) {
+            m_order.push_back(s);
+            m_sweep.push_back({springs[s].a, springs[s].b, springs[s].rest, 1.0 / stiffness[s]});
+        }
+    }
+    m_class_begin.push_back(static_cast<std::uint32_t>(m_sweep.size()));
+    m_lambda.resize(m_sweep.size());
 }
+
+namespace {
+
+// One projection, scalar. wa, wb: inverse masses; alpha: compliance / h^2.
+inline void project(double* xa, double* xb, double wa, double wb, double rest, double alpha, double& lambda)
+{
+    const double wsum = wa + wb;
+    const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    // Coincident endpoints give no direction, and a spring between two driven particles cannot
+    // move: both are skipped for this pass (deliberately: any direction would be arbitrary, and
+    // no NaN may leave here).
+    if (!(len > 1e-300) || !(wsum + alpha > 0.0) || wsum == 0.0) return;
+    const double dl = (-(len - rest) - alpha * lambda) / (wsum + alpha);
+    lambda += dl;
+    const double f = dl / len;
+    const double cx = f * dx, cy = f * dy, cz = f * dz;
+    xa[0] -= wa * cx;
+    xa[1] -= wa * cy;
+    xa[2] -= wa * cz;
+    xb[0] += wb * cx;
+    xb[1] += wb * cy;
+    xb[2] += wb * cz;
+}
+
+inline __m128d gather(const double* p0, const double* p1) { return _mm_loadh_pd(_mm_load_sd(p0), p1); }
+
+inline void scatter_sub(double* p0, double* p1, __m128d v)
+{
+    _mm_store_sd(p0, _mm_sub_sd(_mm_load_sd(p0), v));
+    _mm_store_sd(p1, _mm_sub_sd(_mm_load_sd(p1), _mm_unpackhi_pd(v, v)));
+}
+
+} // namespace
 
 void XpbdSprings::positions(StepContext& ctx)
 {
-    Positions& x = ctx.cloth.x;
-    const auto& w = ctx.cloth.inv_mass;
+    double* x = ctx.cloth.x.data();
+    const double* w = ctx.cloth.inv_mass.data();
     const double inv_h2 = 1.0 / (ctx.h * ctx.h);
     std::fill(m_lambda.begin(), m_lambda.end(), 0.0);
+    const __m128d tiny = _mm_set1_pd(1e-300), zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
+    const __m128d vinv_h2 = _mm_set1_pd(inv_h2);
     for (int it = 0; it < m_iterations; ++it)
-        for (std::size_t s = 0; s < m_springs.size(); ++s) {
-            const Spring& sp = m_springs[s];
-            const double wsum = w[sp.a] + w[sp.b];
-            if (wsum == 0.0 || m_compliance[s] == std::numeric_limits<double>::max()) continue;
-            const Vec3 d = x.col(sp.b) - x.col(sp.a);
-            const double len = d.norm();
-            // Coincident endpoints give no direction; the spring is skipped for this pass
-            // (deliberately: any direction would be arbitrary, and no NaN may leave here).
-            if (!(len > 1e-300)) continue;
-            const double alpha = m_compliance[s] * inv_h2;
-            const double dl = (-(len - sp.rest) - alpha * m_lambda[s]) / (wsum + alpha);
-            m_lambda[s] += dl;
-            const Vec3 corr = (dl / len) * d;
-            x.col(sp.a) -= w[sp.a] * corr;
-            x.col(sp.b) += w[sp.b] * corr;
+        for (std::size_t c = 0; c + 1 < m_class_begin.size(); ++c) {
+            std::size_t s = m_class_begin[c];
+            const std::size_t end = m_class_begin[c + 1];
+            // The 64th class may hold springs that share particles: projected one at a time.
+            const bool independent = c < 63;
+            for (; independent && s + 1 < end; s += 2) {
+                const Projection& p = m_sweep[s];
+                const Projection& q = m_sweep[s + 1];
+                double* xa0 = x + 3 * static_cast<std::size_t>(p.a);
+                double* xb0 = x + 3 * static_cast<std::size_t>(p.b);
+                double* xa1 = x + 3 * static_cast<std::size_t>(q.a);
+                double* xb1 = x + 3 * static_cast<std::size_t>(q.b);
+                const __m128d wa = _mm_set_pd(w[q.a], w[p.a]), wb = _mm_set_pd(w[q.b], w[p.b]);
+                const __m128d wsum = _mm_add_pd(wa, wb);
+                const __m128d dx = _mm_sub_pd(gather(xb0, xb1), gather(xa0, xa1));
+                const __m128d dy = _mm_sub_pd(gather(xb0 + 1, xb1 + 1), gather(xa0 + 1, xa1 + 1));
+                const __m128d dz = _mm_sub_pd(gather(xb0 + 2, xb1 + 2), gather(xa0 + 2, xa1 + 2));
+                const __m128d len = _mm_sqrt_pd(
+                    _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz)));
+                const __m128d alpha = _mm_mul_pd(_mm_set_pd(q.compliance, p.compliance), vinv_h2);
+                const __m128d den = _mm_add_pd(wsum, alpha);
+                // Lanes the scalar projection would skip (see project) get zero corrections;
+                // their divisors are replaced by one so no lane divides by zero.
+                const __m128d ok = _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(len, tiny), _mm_cmpgt_pd(den, zero)),
+                                              _mm_cmpneq_pd(wsum, zero));
+                const __m128d safe_len = _mm_or_pd(_mm_and_pd(ok, len), _mm_andnot_pd(ok, one));
+                const __m128d safe_den = _mm_or_pd(_mm_and_pd(ok, den), _mm_andnot_pd(ok, one));
+                __m128d lambda = _mm_loadu_pd(&m_lambda[s]);
+                const __m128d rest = _mm_set_pd(q.rest, p.rest);
+                const __m128d dl = _mm_and_pd(
+                    ok, _mm_div_pd(_mm_sub_pd(_mm_sub_pd(zero, _mm_sub_pd(len, rest)), _mm_mul_pd(alpha, lambda)),
+                                   safe_den));
+                lambda = _mm_add_pd(lambda, dl);
+                _mm_storeu_pd(&m_lambda[s], lambda);
+                const __m128d f = _mm_div_pd(dl, safe_len);
+                const __m128d cx = _mm_mul_pd(f, dx), cy = _mm_mul_pd(f, dy), cz = _mm_mul_pd(f, dz);
+                const __m128d nwb = _mm_sub_pd(zero, wb);
+                scatter_sub(xa0, xa1, _mm_mul_pd(wa, cx));
+                scatter_sub(xa0 + 1, xa1 + 1, _mm_mul_pd(wa, cy));
+                scatter_sub(xa0 + 2, xa1 + 2, _mm_mul_pd(wa, cz));
+                scatter_sub(xb0, xb1, _mm_mul_pd(nwb, cx));
+                scatter_sub(xb0 + 1, xb1 + 1, _mm_mul_pd(nwb, cy));
+                scatter_sub(xb0 + 2, xb1 + 2, _mm_mul_pd(nwb, cz));
+            }
+            for (; s < end; ++s) {
+                const Projection& p = m_sweep[s];
+                project(x + 3 * static_cast<std::size_t>(p.a), x + 3 * static_cast<std::size_t>(p.b), w[p.a], w[p.b],
+                        p.rest, p.compliance * inv_h2, m_lambda[s]);
+            }
         }
 }
 

@@ -20,8 +20,10 @@ StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
 {
     m_limit.reserve(cloth.stretch.size());
     m_target.reserve(cloth.stretch.size());
+    m_clear_sq.reserve(cloth.stretch.size());
     for (const auto& s : cloth.stretch) {
         m_limit.push_back((1.0 + cloth.strain_limit) * s.rest);
+        m_clear_sq.push_back(m_limit.back() * m_limit.back() * (1.0 - 1e-12));
         m_target.push_back((1.0 + cloth.strain_limit) * s.rest * kInside);
     }
     // Driven particles are known once every effect is constructed; the engine constructs the
@@ -36,13 +38,22 @@ bool StrainLimit::gauss_seidel_pass(Cloth& c, bool backward) const
 {
     bool violated = false;
     const std::size_t count = c.stretch.size();
+    double* x = c.x.data();
+    const double* w = c.inv_mass.data();
     for (std::size_t k = 0; k < count; ++k) {
         const std::size_t s = backward ? count - 1 - k : k;
         const Spring& sp = c.stretch[s];
+        double* xa = x + 3 * static_cast<std::size_t>(sp.a);
+        double* xb = x + 3 * static_cast<std::size_t>(sp.b);
+        const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
+        const double sq = dx * dx + dy * dy + dz * dz;
+        if (sq <= m_clear_sq[s]) continue;
+        // The same length spring_length gives (the norm of b - a), so this pass and max_strain
+        // agree on every spring.
         const double len = spring_length(c.x, sp);
         if (!(len > m_limit[s])) continue;
         violated = true;
-        const double wa = c.inv_mass[sp.a], wb = c.inv_mass[sp.b];
+        const double wa = w[sp.a], wb = w[sp.b];
         if (wa + wb == 0.0) continue;
         const Vec3 d = c.x.col(sp.b) - c.x.col(sp.a);
         const Vec3 corr = (kOmega * (len - m_target[s]) / (len * (wa + wb))) * d;

@@ -39,6 +39,10 @@ private:
     };
     std::vector<Tether> m_tethers;
     std::vector<double> m_limit;   // SL_max per stretch spring
+    // A squared length at or below this is certainly not over m_limit (limit^2 rounded down by
+    // 1e-12 relative, far more than the rounding of the square and of the root), so most springs
+    // are checked without a square root and every decision is the one the root would give.
+    std::vector<double> m_clear_sq;
     std::vector<double> m_target;  // the length a violating spring is projected to
     Positions m_delta;
     Eigen::VectorXi m_count;

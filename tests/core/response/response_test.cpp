@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace fixdec {
 namespace {
 
@@ -29,6 +31,24 @@ TEST(Im, SeparatesPairToThickness)
     // Equal masses: the midpoint does not move (seed: x1 += C, x2 -= C).
     EXPECT_NEAR(((s.x.col(0) + s.x.col(1)) / 2 - Vec3(0.15, 0.2, 0.0)).norm(), 0.0, 1e-15);
     EXPECT_FALSE(im_pair(s.x, s.rest, s.w, 0, 1, 0.999));
+}
+
+// The squared-distance shortcut decides exactly what the distance would: a pair exactly r apart,
+// or a hair beyond (inside the shortcut's 1e-12 margin), stays; one ulp closer than r moves.
+TEST(Im, PairAtTheThicknessStaysAndOneUlpCloserMoves)
+{
+    const double r = 0.3;
+    for (double d : {r, r * (1.0 + 1e-13), r * (1.0 + 1e-9)}) {
+        Two s;
+        s.x.col(1) = Vec3(d, 0.0, 0.0);
+        const Positions before = s.x;
+        EXPECT_FALSE(im_pair(s.x, s.rest, s.w, 0, 1, r)) << d;
+        EXPECT_EQ(s.x, before);
+    }
+    Two s;
+    s.x.col(1) = Vec3(std::nextafter(r, 0.0), 0.0, 0.0);
+    EXPECT_TRUE(im_pair(s.x, s.rest, s.w, 0, 1, r));
+    EXPECT_NEAR(s.x(0, 1) - s.x(0, 0), r, 1e-16);
 }
 
 TEST(Im, SymmetricInPairOrder)
