@@ -250,6 +250,7 @@ public:
             tile_pass(in.thickness, contacts, stats);
             return;
         }
+        const double step = motion_since_last_call(in);
         if (near_list_holds(in)) {
             ++m_reuses;
             reuse_near_list(in, contacts, stats);
@@ -265,6 +266,13 @@ public:
         m_near_valid = false;
         if (m_plain_left > 0) {
             --m_plain_left;
+            tile_pass(in.thickness, contacts, stats);
+            return;
+        }
+        // A new list lasts while particles move less than r skin in all: at the last call's
+        // pace it would not outlive two more calls, so its wider pass would not pay (in a
+        // crumpling frame particles move ~3 r a substep and every list was dropped at once).
+        if (2.0 * step > m_skin * in.thickness) {
             tile_pass(in.thickness, contacts, stats);
             return;
         }
@@ -348,6 +356,18 @@ private:
         // absolute term covers squares that underflowed.
         const double moved = std::sqrt(max_sq) * kRadiusInflation + 0x1p-1000;
         return moved <= m_allowance;
+    }
+
+    // The largest particle displacement since the previous call (0 on the first call, or after
+    // the particle count changed: the list is then tried), and the positions kept for the next.
+    double motion_since_last_call(const BroadphaseInput& in)
+    {
+        const Positions& x = *in.x;
+        double max_sq = 0.0;
+        if (m_last.cols() == x.cols())
+            for (Eigen::Index p = 0; p < x.cols(); ++p) max_sq = std::max(max_sq, (x.col(p) - m_last.col(p)).squaredNorm());
+        m_last = x;
+        return std::sqrt(max_sq);
     }
 
     void reuse_near_list(const BroadphaseInput& in, std::vector<ParticlePair>& contacts, BroadphaseStats& stats)
@@ -1098,6 +1118,7 @@ private:
 
     // Near-list reuse (see BroadphaseConfig::skin).
     Positions m_ref;                     // positions at the last near-list pass
+    Positions m_last;                    // positions at the last call (with the skin on)
     std::vector<ParticlePair> m_near;    // non-neighbour pairs closer than r (1 + 2 skin) then, sorted
     bool m_near_valid = false;
     double m_near_r = 0.0, m_near_spring = 0.0, m_allowance = 0.0;
