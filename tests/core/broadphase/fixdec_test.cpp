@@ -233,6 +233,32 @@ TEST(Fixdec, NearListReuseIsExactUnderMotion)
     }
 }
 
+// Motion far beyond the skin every call (as in a crumpling frame): after the first call (no
+// motion known yet: a list is built) no wider pass is run, every call tests what a plain tile pass
+// tests, and the contacts are brute force's.
+TEST(Fixdec, FastMotionBuildsNoNearList)
+{
+    const double skin = 0.25;
+    SyntheticConfiguration c = crumpled_ball(32, 2);
+    const double r = c.thickness;
+    auto reusing = make_broadphase(fixdec_config(2, "tight", 1, skin));
+    auto plain = make_broadphase(fixdec_config(2, "tight", 1, 0.0));
+    for (int call = 0; call < 8; ++call) {
+        // Every particle moves 3 r * skin along x (one way, then back).
+        if (call > 0)
+            for (Eigen::Index p = 0; p < c.x.cols(); ++p) c.x(0, p) += (call % 2 ? 3.0 : -3.0) * r * skin;
+        const BroadphaseInput in = input_of(c);
+        test::RunResult got, full;
+        reusing->find_contacts(in, got.contacts, got.stats);
+        plain->find_contacts(in, full.contacts, full.stats);
+        ASSERT_TRUE(got.contacts == run_backend("brute", in).contacts) << "call " << call;
+        if (call == 0)
+            EXPECT_GT(got.stats.candidates, full.stats.candidates);  // the wider pass of a new list
+        else
+            EXPECT_EQ(got.stats.candidates, full.stats.candidates) << "call " << call;
+    }
+}
+
 // A particle moved onto a far one (a bound violation) between two calls: the reuse call must
 // see the new contact (the displacement check rebuilds) and report the violation.
 TEST(Fixdec, NearListRebuildsWhenAParticleJumps)
