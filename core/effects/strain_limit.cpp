@@ -23,7 +23,9 @@ StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
     m_clear_sq.reserve(cloth.stretch.size());
     for (const auto& s : cloth.stretch) {
         m_limit.push_back((1.0 + cloth.strain_limit) * s.rest);
-        m_clear_sq.push_back(m_limit.back() * m_limit.back() * (1.0 - 1e-12));
+        // Only where the square is far from underflow (and overflow): elsewhere no shortcut.
+        const double sq = m_limit.back() * m_limit.back();
+        m_clear_sq.push_back(sq > 0x1p-960 && sq < 0x1p+960 ? sq * (1.0 - 1e-12) : -1.0);
         m_target.push_back((1.0 + cloth.strain_limit) * s.rest * kInside);
     }
     // Driven particles are known once every effect is constructed; the engine constructs the

@@ -13,7 +13,8 @@ bool im_pair(Positions& x, const Positions& x_rest, const Eigen::VectorXd& w, st
     // decided before any root or division: a squared distance above r^2 (1 + 1e-12) is
     // certainly not below r, and otherwise the distance is the one separation_direction takes.
     const Vec3 d = x.col(j) - x.col(i);
-    if (d.squaredNorm() >= r * r * (1.0 + 1e-12)) return false;
+    const double rr = r * r;
+    if (rr > 0x1p-960 && d.squaredNorm() >= rr * (1.0 + 1e-12)) return false;  // (r^2 not near underflow)
     if (!(d.norm() < r)) return false;
     double dist = 0.0;
     const Vec3 n = separation_direction(x.col(i), x.col(j), x_rest.col(i), x_rest.col(j), r, dist);

@@ -35,9 +35,9 @@ std::string_view corner_vertex(const std::string& name, const Token& t)
     for (char c : rest) {
         if (c == '/') ++slashes;
         else if (!(c == '-' || (c >= '0' && c <= '9')))
-            fail_at(name, t.line, t.col, "malformed face corner '" + std::string(t.text) + "'");
+            fail_at(name, t.line, t.col, "malformed face corner '" + printable_token(t.text) + "'");
     }
-    if (slashes > 2) fail_at(name, t.line, t.col, "malformed face corner '" + std::string(t.text) + "'");
+    if (slashes > 2) fail_at(name, t.line, t.col, "malformed face corner '" + printable_token(t.text) + "'");
     return t.text.substr(0, slash);
 }
 
@@ -113,7 +113,7 @@ Mesh parse_obj(std::string_view bytes, const std::string& name)
                         repeated_corner_message(face, static_cast<std::int64_t>(polygon[r->second]) + 1, *r));
             }
         } else if (!ignored_statement(key.text)) {
-            fail_at(name, key.line, key.col, "unsupported OBJ statement '" + std::string(key.text) + "'");
+            fail_at(name, key.line, key.col, "unsupported OBJ statement '" + printable_token(key.text) + "'");
         }
     }
     if (max_forward > static_cast<std::int64_t>(builder.vertex_count()))

@@ -47,7 +47,7 @@ Mesh parse_off(std::string_view bytes, const std::string& name)
     if (keyword.text != "OFF" && keyword.text != "COFF" && keyword.text != "NOFF" &&
         keyword.text != "CNOFF" && keyword.text != "NCOFF")
         fail_at(name, keyword.line, keyword.col,
-                "expected the header 'OFF' (or COFF, NOFF, CNOFF), found '" + std::string(keyword.text) + "'");
+                "expected the header 'OFF' (or COFF, NOFF, CNOFF), found '" + printable_token(keyword.text) + "'");
 
     // Counts may follow the keyword on the same line.
     std::vector<Token> counts;

@@ -93,7 +93,7 @@ Header parse_header(std::string_view bytes, const std::string& name)
             if (t.text == "ascii") h.encoding = Encoding::ascii;
             else if (t.text == "binary_little_endian") h.encoding = Encoding::binary_le;
             else if (t.text == "binary_big_endian") h.encoding = Encoding::binary_be;
-            else fail_at(name, t.line, t.col, "unknown PLY format '" + std::string(t.text) + "'");
+            else fail_at(name, t.line, t.col, "unknown PLY format '" + printable_token(t.text) + "'");
             if (!tokens.next(t) || t.text != "1.0")
                 fail_at(name, key.line, tokens.end_col(), "expected format version 1.0");
             have_format = true;
@@ -114,18 +114,18 @@ Header parse_header(std::string_view bytes, const std::string& name)
                 if (!tokens.next(t)) fail_at(name, key.line, tokens.end_col(), "missing the list count type");
                 const auto count_type = scalar_from_name(t.text);
                 if (!count_type || !is_integer(*count_type))
-                    fail_at(name, t.line, t.col, "list count type must be an integer type, found '" + std::string(t.text) + "'");
+                    fail_at(name, t.line, t.col, "list count type must be an integer type, found '" + printable_token(t.text) + "'");
                 p.count_type = *count_type;
                 if (!tokens.next(t)) fail_at(name, key.line, tokens.end_col(), "missing the list item type");
             }
             const auto type = scalar_from_name(t.text);
-            if (!type) fail_at(name, t.line, t.col, "unknown property type '" + std::string(t.text) + "'");
+            if (!type) fail_at(name, t.line, t.col, "unknown property type '" + printable_token(t.text) + "'");
             p.type = *type;
             if (!tokens.next(t)) fail_at(name, key.line, tokens.end_col(), "missing the property name");
             p.name = std::string(t.text);
             h.elements.back().props.push_back(std::move(p));
         } else {
-            fail_at(name, key.line, key.col, "unknown header line '" + std::string(key.text) + "'");
+            fail_at(name, key.line, key.col, "unknown header line '" + printable_token(key.text) + "'");
         }
     }
     if (!ended) fail_at(name, lines.line_number() + 1, 1, "truncated header (no end_header)");
@@ -268,7 +268,7 @@ Mesh parse_binary(std::string_view bytes, const std::string& name, const Header&
             if (min_size == 0) continue;
             if (e.count > left / min_size)
                 fail_at(name, e.at.line, e.at.col,
-                        "declares " + std::to_string(e.count) + " " + e.name + " elements (at least " +
+                        "declares " + std::to_string(e.count) + " " + printable_token(e.name) + " elements (at least " +
                             std::to_string(min_size) + " bytes each) but only " + std::to_string(left) +
                             " bytes of data follow");
             left -= static_cast<std::size_t>(e.count) * min_size;
@@ -339,7 +339,7 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
         const std::size_t min_size = 2 * e.props.size();
         if (e.count > data.size() / min_size + 1)
             fail_at(name, e.at.line, e.at.col,
-                    "declares " + std::to_string(e.count) + " " + e.name + " elements but only " +
+                    "declares " + std::to_string(e.count) + " " + printable_token(e.name) + " elements but only " +
                         std::to_string(data.size()) + " bytes of data follow");
     }
     MeshBuilder builder;
@@ -355,7 +355,7 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
             do {
                 if (!lines.next(line))
                     fail_at(name, lines.line_number() + 1, 1,
-                            "truncated file: expected " + e.name + " " + std::to_string(item) + " of " + std::to_string(e.count));
+                            "truncated file: expected " + printable_token(e.name) + " " + std::to_string(item) + " of " + std::to_string(e.count));
             } while (is_blank(line, '\0'));
             TokenScanner tokens(line, lines.line_number(), '\0');
             Token t;
@@ -393,7 +393,7 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
                     for (std::uint64_t c = 0; c < count; ++c) next("a list value");
                 }
             }
-            if (tokens.next(t)) fail_at(name, t.line, t.col, "more values than the header declares for " + e.name);
+            if (tokens.next(t)) fail_at(name, t.line, t.col, "more values than the header declares for " + printable_token(e.name));
             if (&e == L.vertex) builder.add_vertex(xyz[0], xyz[1], xyz[2]);
         }
     }

@@ -15,6 +15,25 @@ void fail_at(const std::string& name, std::size_t line, std::size_t col, const s
     throw InputError(name + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + what);
 }
 
+std::string printable_token(std::string_view text)
+{
+    constexpr std::size_t kShown = 40;
+    std::string out;
+    for (std::size_t k = 0; k < text.size() && k < kShown; ++k) {
+        const auto c = static_cast<unsigned char>(text[k]);
+        if (c >= 0x20 && c < 0x7F && c != '\\') {
+            out += static_cast<char>(c);
+        } else {
+            static const char hex[] = "0123456789abcdef";
+            out += "\\x";
+            out += hex[c >> 4];
+            out += hex[c & 0xF];
+        }
+    }
+    if (text.size() > kShown) out += "... (" + std::to_string(text.size()) + " bytes)";
+    return out;
+}
+
 bool LineScanner::next(std::string_view& line)
 {
     if (m_pos >= m_bytes.size()) return false;
@@ -72,7 +91,7 @@ double parse_finite_double(const std::string& name, const Token& token)
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
     if (ptr != s.data() + s.size() || (ec != std::errc{} && ec != std::errc::result_out_of_range))
-        fail_at(name, token.line, token.col, "expected a number, found '" + std::string(token.text) + "'");
+        fail_at(name, token.line, token.col, "expected a number, found '" + printable_token(token.text) + "'");
     if (ec == std::errc::result_out_of_range) {
         // Out of range is either an overflow (rejected) or an underflow to a tiny value, which
         // strtod rounds to the nearest representable number (kept). strtod signals the overflow
@@ -83,11 +102,11 @@ double parse_finite_double(const std::string& name, const Token& token)
             value = std::strtod(copy.c_str(), nullptr);
         }
         if (!std::isfinite(value))
-            fail_at(name, token.line, token.col, "number '" + copy + "' overflows a double");
+            fail_at(name, token.line, token.col, "number '" + printable_token(copy) + "' overflows a double");
     }
     if (!std::isfinite(value))
         fail_at(name, token.line, token.col,
-                "coordinate is not finite ('" + std::string(token.text) + "')");
+                "coordinate is not finite ('" + printable_token(token.text) + "')");
     return value;
 }
 
@@ -97,9 +116,9 @@ std::int64_t parse_int64(const std::string& name, const Token& token)
     std::int64_t value = 0;
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
     if (ec == std::errc::result_out_of_range)
-        fail_at(name, token.line, token.col, "integer '" + std::string(token.text) + "' is out of range");
+        fail_at(name, token.line, token.col, "integer '" + printable_token(token.text) + "' is out of range");
     if (ec != std::errc{} || ptr != s.data() + s.size())
-        fail_at(name, token.line, token.col, "expected an integer, found '" + std::string(token.text) + "'");
+        fail_at(name, token.line, token.col, "expected an integer, found '" + printable_token(token.text) + "'");
     return value;
 }
 

@@ -17,6 +17,11 @@ struct Token {
     std::size_t col = 0;
 };
 
+// A token as an error message shows it: printable ASCII kept, every other byte written \xNN
+// (a binary file read as text is not copied into the message raw), and cut after 40 bytes with
+// the token's length given, so a megabyte without a blank gives a one-line message.
+std::string printable_token(std::string_view text);
+
 [[noreturn]] void fail_at(const std::string& name, std::size_t line, std::size_t col,
                           const std::string& what);
 

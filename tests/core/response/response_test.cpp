@@ -51,6 +51,17 @@ TEST(Im, PairAtTheThicknessStaysAndOneUlpCloserMoves)
     EXPECT_NEAR(s.x(0, 1) - s.x(0, 0), r, 1e-16);
 }
 
+// The smallest thickness the broad phases accept (2^-400): the squared shortcut stays exact.
+TEST(Im, TinyThicknessStillSeparates)
+{
+    const double r = 0x1p-400;
+    Two s;
+    s.x.col(1) = Vec3(0.5 * r, 0.0, 0.0);
+    EXPECT_TRUE(im_pair(s.x, s.rest, s.w, 0, 1, r));
+    EXPECT_NEAR((s.x(0, 1) - s.x(0, 0)) / r, 1.0, 1e-12);
+    EXPECT_FALSE(im_pair(s.x, s.rest, s.w, 0, 1, 0.5 * r));
+}
+
 TEST(Im, SymmetricInPairOrder)
 {
     Two a, b;

@@ -118,5 +118,22 @@ TEST(ObjReader, Errors)
     EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nv 1 1e", "t.obj", F::obj, "t.obj:5:5: expected a number");
 }
 
+// A binary blob read as OBJ: the message names the place and shows the token escaped and cut, not
+// the raw bytes (a megabyte without a blank used to be copied whole into the message).
+TEST(ObjReader, BinaryGarbageGivesAShortPrintableMessage)
+{
+    std::string blob = "v 0 0 ";
+    for (int k = 0; k < 1 << 20; ++k) blob += static_cast<char>(0x80 + (k * 37) % 0x7F);
+    blob += "\n";
+    const std::string msg = test::parse_error(blob, "t.obj", F::obj);
+    EXPECT_TRUE(test::starts_with(msg, "t.obj:1:7: expected a number, found '\\x80\\xa5")) << msg.substr(0, 200);
+    EXPECT_NE(msg.find("... (1048576 bytes)"), std::string::npos) << msg.substr(0, 200);
+    EXPECT_LT(msg.size(), 250u);
+    for (const char c : msg) EXPECT_TRUE(c >= 0x20 && c < 0x7F) << "byte " << static_cast<int>(static_cast<unsigned char>(c));
+    // Control characters and the backslash itself are escaped too; short tokens are shown whole.
+    EXPECT_PARSE_ERROR(std::string("v 0 0 a\x01\\b\n"), "t.obj", F::obj, "t.obj:1:7: expected a number, found 'a\\x01\\x5cb'");
+    EXPECT_PARSE_ERROR(std::string("v 0 0 0\n\x7f\xff 1\n"), "t.obj", F::obj, "t.obj:2:1: unsupported OBJ statement '\\x7f\\xff'");
+}
+
 } // namespace
 } // namespace fixdec::oracle
