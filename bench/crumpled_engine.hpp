@@ -19,7 +19,8 @@ namespace fixdec::bench {
 
 inline const SyntheticConfiguration& crumpled_configuration(int n) { return crumpled_frame(n).config; }
 
-inline Scene crumpled_scene(int n, const std::string& broadphase, const std::string& response)
+// k: FixDeC's tile half-width (0: the default, 2).
+inline Scene crumpled_scene(int n, const std::string& broadphase, const std::string& response, int k = 0)
 {
     const SyntheticConfiguration& c = crumpled_configuration(n);
     Scene s;
@@ -42,6 +43,7 @@ inline Scene crumpled_scene(int n, const std::string& broadphase, const std::str
     effect("strain_limit", 1000);
     EffectSpec& sc = effect("self_collision", 4);
     sc.broadphase.backend = broadphase;
+    if (k > 0) sc.broadphase.k = k;
     sc.response = response;
     effect("strain_limit", 1000);
     return s;
@@ -61,9 +63,9 @@ inline void reset_to_crumpled(Engine& e, int n)
 // self_collision_ms is the self-collision time, split into detection_ms, all the broad-phase
 // calls of the frame, and response_ms), contacts.
 inline void time_crumpled_frames(benchmark::State& state, int n, const std::string& broadphase,
-                                 const std::string& response)
+                                 const std::string& response, int k = 0)
 {
-    Engine e(crumpled_scene(n, broadphase, response));
+    Engine e(crumpled_scene(n, broadphase, response, k));
     reset_to_crumpled(e, n);
     e.step_frame();  // warm-up: buffers reach their working size
     double frame_ms = 0.0, detection_ms = 0.0, response_ms = 0.0;

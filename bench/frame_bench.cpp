@@ -1,7 +1,8 @@
 // A whole simulated frame with IM self-collision, from the crumpled configuration
 // (bench/crumpled_engine.hpp), per broad phase: BM_frame/<backend>/im/crumpled/<n>, single thread.
 // The goal compares brute force with fixdec at 128 x 128 (brute / fixdec >= 100x); grid is
-// the fastest peer. Counters: frame_ms and self_collision_ms (engine timers), contacts.
+// the fastest peer; BM_frame/fixdec-k<k> is fixdec with larger tiles. Counters: frame_ms and
+// self_collision_ms (engine timers), contacts.
 #include "bench/crumpled_engine.hpp"
 
 #include <string>
@@ -9,13 +10,22 @@
 namespace {
 
 const bool registered = [] {
-    for (int n : {64, 128})
+    for (int n : {64, 128}) {
         for (const std::string backend : {"fixdec", "grid", "brute"})
             benchmark::RegisterBenchmark(("BM_frame/" + backend + "/im/crumpled/" + std::to_string(n)).c_str(),
                                          [n, backend](benchmark::State& s) {
                                              fixdec::bench::time_crumpled_frames(s, n, backend, "im");
                                          })
                 ->Unit(benchmark::kMillisecond);
+        // FixDeC with larger tiles: in this frame the cloth is near its rest lengths (looser
+        // than the compressed configuration BM_broadphase measures), where larger tiles pay.
+        for (int k : {3, 4})
+            benchmark::RegisterBenchmark(("BM_frame/fixdec-k" + std::to_string(k) + "/im/crumpled/" + std::to_string(n)).c_str(),
+                                         [n, k](benchmark::State& s) {
+                                             fixdec::bench::time_crumpled_frames(s, n, "fixdec", "im", k);
+                                         })
+                ->Unit(benchmark::kMillisecond);
+    }
     return true;
 }();
 
