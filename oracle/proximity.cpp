@@ -75,30 +75,42 @@ ProximityResult find_proximity_pairs(const Positions& V, const std::vector<Trian
     std::vector<Aabb> vboxes(used.size()), tboxes(F.size());
     for (std::size_t k = 0; k < used.size(); ++k) vboxes[k] = inflated(aabb_of(V.col(used[k])), r);
     for (std::size_t t = 0; t < F.size(); ++t) tboxes[t] = aabb_of(V.col(F[t][0]), V.col(F[t][1]), V.col(F[t][2]));
+    // A pair with two points closer than r (a corner of each primitive) is closer than r: that
+    // is decided in double, before the interval and exact stages. The computed |p - q|^2 is
+    // within 8 units in the last place of the exact one (three rounded differences, squares and
+    // sums) and r^2 within one, so below r^2 (1 - 2^-40) the exact square is below r^2; where
+    // r^2 is near underflow or overflow the shortcut is off.
+    const double rr = r * r;
+    const double surely = rr > 0x1p-900 && rr < 0x1p+900 ? rr * (1.0 - 0x1p-40) : 0.0;
+    const auto points_closer = [&](std::uint32_t p, std::uint32_t q) { return (V.col(p) - V.col(q)).squaredNorm() < surely; };
     std::vector<Hit> vt;
     for (const auto& [k, t] : overlapping_pairs(vboxes, tboxes)) {
         const std::uint32_t v = used[k];
         const Triangle& tri = F[t];
         if (v == tri[0] || v == tri[1] || v == tri[2]) continue;
-        if (point_triangle_closer(V.col(v), V.col(tri[0]), V.col(tri[1]), V.col(tri[2]), r)) vt.push_back({v, t});
+        if (points_closer(v, tri[0]) || points_closer(v, tri[1]) || points_closer(v, tri[2]) ||
+            point_triangle_closer(V.col(v), V.col(tri[0]), V.col(tri[1]), V.col(tri[2]), r))
+            vt.push_back({v, t});
     }
     std::sort(vt.begin(), vt.end());
     result.vertex_triangle = vt.size();
 
-    // Edge-edge pairs: one copy of the edges inflated, each unordered pair taken once (i < j).
+    // Edge-edge pairs: every edge box inflated by r / 2 (rounded up, then outward), so two boxes
+    // within r of each other along every axis overlap; one self search gives each unordered pair
+    // once (i < j), with a quarter of the comparisons of one inflated copy against the plain one.
     const std::vector<Edge> edges = unique_edges(F);
-    std::vector<Aabb> eboxes(edges.size()), einflated(edges.size());
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-        eboxes[e] = aabb_of(V.col(edges[e][0]), V.col(edges[e][1]));
-        einflated[e] = inflated(eboxes[e], r);
-    }
+    double half = 0.5 * r;
+    if (half + half < r) half = std::nextafter(half, r);  // only where r / 2 is subnormal
+    std::vector<Aabb> ehalf(edges.size());
+    for (std::size_t e = 0; e < edges.size(); ++e) ehalf[e] = inflated(aabb_of(V.col(edges[e][0]), V.col(edges[e][1])), half);
     std::vector<Hit> ee;
-    for (const auto& [i, j] : overlapping_pairs(einflated, eboxes)) {
-        if (i >= j) continue;
+    for (const auto& [i, j] : overlapping_pairs(ehalf)) {
         const Edge& ea = edges[i];
         const Edge& eb = edges[j];
         if (ea[0] == eb[0] || ea[0] == eb[1] || ea[1] == eb[0] || ea[1] == eb[1]) continue;
-        if (segment_segment_closer(V.col(ea[0]), V.col(ea[1]), V.col(eb[0]), V.col(eb[1]), r)) ee.push_back({i, j});
+        if (points_closer(ea[0], eb[0]) || points_closer(ea[0], eb[1]) || points_closer(ea[1], eb[0]) ||
+            points_closer(ea[1], eb[1]) || segment_segment_closer(V.col(ea[0]), V.col(ea[1]), V.col(eb[0]), V.col(eb[1]), r))
+            ee.push_back({i, j});
     }
     std::sort(ee.begin(), ee.end());
     result.edge_edge = ee.size();

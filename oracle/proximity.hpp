@@ -1,8 +1,10 @@
 // The exact proximity oracle (the accuracy ladder's rung 5): vertex-triangle pairs (the vertex
 // not a corner of the triangle) and edge-edge pairs (no shared vertex) whose exact distance is
 // strictly less than the thickness r. Candidates come from the oracle's box grid with one side's
-// boxes inflated by r (rounded outward); each is decided by point_triangle_closer or
-// segment_segment_closer (exact_closer_than.hpp). Only vertices used by a triangle take part.
+// boxes inflated by r (edge boxes each by r / 2, one self search; all rounded outward); a pair
+// with a corner of each primitive closer than r is decided in double with a proven margin, the
+// rest by point_triangle_closer or segment_segment_closer (exact_closer_than.hpp). Only vertices
+// used by a triangle take part.
 // Zero-area triangles take part as their three edges; zero-length edges as points.
 #pragma once
 

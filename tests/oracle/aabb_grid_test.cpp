@@ -67,6 +67,16 @@ TEST(AabbGrid, BipartiteSameSetAsBruteForce)
     const auto b = lattice_boxes(rng, 150, 6);
     EXPECT_EQ(sorted(overlapping_pairs(a, b)), brute_force(a, b));
     EXPECT_TRUE(overlapping_pairs(a, {}).empty());
+    // The two sets are swept against each other: ties of lower x bounds (lattice boxes share
+    // them often), points (span 0) and boxes of one set only in some cells; each pair once.
+    for (int span_a : {0, 1, 3, 25})
+        for (int span_b : {0, 2, 25}) {
+            const auto p = lattice_boxes(rng, 250, span_a);
+            const auto q = lattice_boxes(rng, 120, span_b);
+            const auto got = sorted(overlapping_pairs(p, q));
+            EXPECT_EQ(got, brute_force(p, q)) << "spans " << span_a << " " << span_b;
+            EXPECT_EQ(std::adjacent_find(got.begin(), got.end()), got.end());
+        }
 }
 
 TEST(AabbGrid, MixedHugeAndTinyBoxes)

@@ -60,6 +60,32 @@ TEST(Proximity, VertexTriangleThresholdBothWays)
     EXPECT_NEAR(hit.first[0].distance, r, 1e-12);  // a double approximation, for the log
 }
 
+// A vertex straight above a triangle's corner: the point-pair shortcut (decided in double below
+// r^2 (1 - 2^-40)) and the exact stages agree at the threshold: exactly r is not closer, one ulp
+// less is (the exact stage decides), 2^-40 less is (the shortcut decides).
+TEST(Proximity, VertexOverACornerThresholdBothWays)
+{
+    const double r = 0.01;
+    auto over_corner = [&](double d) {
+        Positions V(3, 6);
+        V.col(0) = Vec3(0, 0, 0);
+        V.col(1) = Vec3(1, 0, 0);
+        V.col(2) = Vec3(0, 1, 0);
+        V.col(3) = Vec3(0, 0, d);
+        V.col(4) = Vec3(-3, -3, 5);
+        V.col(5) = Vec3(-3, 3, 5);
+        const ProximityResult res = find_proximity_pairs(V, {{0, 1, 2}, {3, 4, 5}}, r);
+        int hits = 0;
+        for (const ProximityRecord& rec : res.first)
+            if (!rec.edge_edge && rec.vertices[0] == 3 && rec.triangle == 0) ++hits;
+        return hits;
+    };
+    EXPECT_EQ(over_corner(r), 0);
+    EXPECT_EQ(over_corner(std::nextafter(r, 0.0)), 1);
+    EXPECT_EQ(over_corner(r * below), 1);
+    EXPECT_EQ(over_corner(r * above), 0);
+}
+
 TEST(Proximity, EdgeEdgeThresholdBothWays)
 {
     const double r = 0.01;
