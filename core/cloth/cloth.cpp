@@ -81,8 +81,24 @@ Cloth build_cloth(const ClothSpec& spec, std::uint64_t seed)
 
 double max_strain(const Cloth& cloth)
 {
+    // The result is the largest spring_length / rest - 1 (at least 0), each evaluated as written.
+    // A spring whose squared length is below (1 + m)^2 (1 - 1e-9) rest^2, m the largest so far,
+    // cannot beat m (the rounding of both sides is ~1e-16 relative), so it is passed over
+    // without a root or a division: the engine calls this every substep.
     double m = 0.0;
-    for (const auto& s : cloth.stretch) m = std::max(m, spring_length(cloth.x, s) / s.rest - 1.0);
+    double bound = 1.0 - 1e-9;  // (1 + m)^2 (1 - 1e-9)
+    const double* x = cloth.x.data();
+    for (const auto& s : cloth.stretch) {
+        const double* a = x + 3 * static_cast<std::size_t>(s.a);
+        const double* b = x + 3 * static_cast<std::size_t>(s.b);
+        const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+        if (dx * dx + dy * dy + dz * dz < bound * (s.rest * s.rest)) continue;
+        const double strain = spring_length(cloth.x, s) / s.rest - 1.0;
+        if (strain > m) {
+            m = strain;
+            bound = (1.0 + m) * (1.0 + m) * (1.0 - 1e-9);
+        }
+    }
     return m;
 }
 
