@@ -1,6 +1,7 @@
 #include "core/effects/strain_limit.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace fixdec {
@@ -34,33 +35,81 @@ StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
         m_delta = Positions::Zero(3, cloth.size());
         m_count = Eigen::VectorXi::Zero(cloth.size());
     }
+    // The springs at each particle (compressed rows), for the dirty marks of the passes.
+    m_incident_begin.assign(static_cast<std::size_t>(cloth.size()) + 1, 0);
+    for (const auto& s : cloth.stretch) {
+        ++m_incident_begin[s.a + 1];
+        ++m_incident_begin[s.b + 1];
+    }
+    for (std::size_t p = 0; p + 1 < m_incident_begin.size(); ++p) m_incident_begin[p + 1] += m_incident_begin[p];
+    m_incident.resize(m_incident_begin.back());
+    std::vector<std::uint32_t> fill(m_incident_begin.begin(), m_incident_begin.end() - 1);
+    for (std::uint32_t k = 0; k < cloth.stretch.size(); ++k) {
+        m_incident[fill[cloth.stretch[k].a]++] = k;
+        m_incident[fill[cloth.stretch[k].b]++] = k;
+    }
+    m_dirty.assign((cloth.stretch.size() + 63) / 64, 0);
 }
 
-bool StrainLimit::gauss_seidel_pass(Cloth& c, bool backward) const
+void StrainLimit::mark_dirty(std::uint32_t particle)
+{
+    for (std::uint32_t e = m_incident_begin[particle]; e < m_incident_begin[particle + 1]; ++e)
+        m_dirty[m_incident[e] / 64] |= std::uint64_t{1} << (m_incident[e] % 64);
+}
+
+// One pass in spring order (backward: reversed). Only springs marked dirty are looked at: a
+// spring found within the limit is unmarked, and a correction marks every spring at its two
+// particles. An unmarked spring has not moved since it was last found within the limit, so it
+// would be found within it again: the passes, their corrections and their number are exactly
+// those of checking every spring every pass (the set of marks is re-read after each spring, so
+// a spring marked ahead of the sweep is still reached in this pass).
+bool StrainLimit::gauss_seidel_pass(Cloth& c, bool backward)
 {
     bool violated = false;
-    const std::size_t count = c.stretch.size();
     double* x = c.x.data();
     const double* w = c.inv_mass.data();
-    for (std::size_t k = 0; k < count; ++k) {
-        const std::size_t s = backward ? count - 1 - k : k;
+    const auto visit = [&](std::uint32_t s) {
         const Spring& sp = c.stretch[s];
         double* xa = x + 3 * static_cast<std::size_t>(sp.a);
         double* xb = x + 3 * static_cast<std::size_t>(sp.b);
         const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
         const double sq = dx * dx + dy * dy + dz * dz;
-        if (sq <= m_clear_sq[s]) continue;
         // The same length spring_length gives (the norm of b - a), so this pass and max_strain
-        // agree on every spring.
-        const double len = spring_length(c.x, sp);
-        if (!(len > m_limit[s])) continue;
-        violated = true;
+        // agree on every spring; most springs are decided on the square alone.
+        const double len = sq <= m_clear_sq[s] ? 0.0 : spring_length(c.x, sp);
+        if (!(len > m_limit[s])) {
+            m_dirty[s / 64] &= ~(std::uint64_t{1} << (s % 64));
+            return;
+        }
+        violated = true;  // stays marked: it is looked at again next pass
         const double wa = w[sp.a], wb = w[sp.b];
-        if (wa + wb == 0.0) continue;
+        if (wa + wb == 0.0) return;
         const Vec3 d = c.x.col(sp.b) - c.x.col(sp.a);
         const Vec3 corr = (kOmega * (len - m_target[s]) / (len * (wa + wb))) * d;
         c.x.col(sp.a) += wa * corr;
         c.x.col(sp.b) -= wb * corr;
+        mark_dirty(sp.a);
+        mark_dirty(sp.b);
+    };
+    const std::size_t words = m_dirty.size();
+    if (!backward) {
+        for (std::size_t wd = 0; wd < words; ++wd) {
+            std::uint64_t ahead = ~std::uint64_t{0};  // bits not yet passed in this word
+            while (const std::uint64_t m = m_dirty[wd] & ahead) {
+                const int bit = std::countr_zero(m);
+                ahead = bit == 63 ? 0 : ~std::uint64_t{0} << (bit + 1);
+                visit(static_cast<std::uint32_t>(64 * wd + bit));
+            }
+        }
+    } else {
+        for (std::size_t wd = words; wd-- > 0;) {
+            std::uint64_t ahead = ~std::uint64_t{0};
+            while (const std::uint64_t m = m_dirty[wd] & ahead) {
+                const int bit = 63 - std::countl_zero(m);
+                ahead = bit == 0 ? 0 : ~std::uint64_t{0} >> (64 - bit);
+                visit(static_cast<std::uint32_t>(64 * wd + bit));
+            }
+        }
     }
     return violated;
 }
@@ -127,6 +176,11 @@ void StrainLimit::positions(StepContext& ctx)
             }
     }
     attachment_pass(c);
+    // Every spring is looked at in the first pass (the other effects have moved the cloth).
+    if (!m_jacobi && !c.stretch.empty()) {
+        std::fill(m_dirty.begin(), m_dirty.end(), ~std::uint64_t{0});
+        if (c.stretch.size() % 64 != 0) m_dirty.back() = (std::uint64_t{1} << (c.stretch.size() % 64)) - 1;
+    }
     int pass = 0;
     // A pass that finds nothing over the limit ends the loop: that pass is the proof that every
     // stretch spring is at or below SL_max.

@@ -2,6 +2,7 @@
 #include "core/effects/effect.hpp"
 #include "core/scene/scene.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace fixdec {
@@ -16,7 +17,9 @@ namespace fixdec {
 // free particle to within (1 + s) x its rest geodesic distance of each driven particle: a
 // necessary condition of the limit that removes the global sag in one pass, so the local passes
 // only clean up (without it a cloth hanging from one corner needs hundreds of passes).
-//   provot: Gauss-Seidel, springs in grid order, each correction applied at once.
+//   provot: Gauss-Seidel, springs in grid order, each correction applied at once (a pass looks
+//           only at springs whose particles moved since they were last found within the limit:
+//           the same corrections and passes as looking at all, tested against that reference).
 //   pbd:    Jacobi, corrections of one pass averaged per particle (order-independent).
 class StrainLimit final : public Effect {
 public:
@@ -27,7 +30,8 @@ public:
     int last_passes() const { return m_last_passes; }
 
 private:
-    bool gauss_seidel_pass(Cloth& c, bool backward) const;
+    bool gauss_seidel_pass(Cloth& c, bool backward);
+    void mark_dirty(std::uint32_t particle);
     bool jacobi_pass(Cloth& c);
     int m_iterations;
     bool m_jacobi;
@@ -43,6 +47,10 @@ private:
     // 1e-12 relative, far more than the rounding of the square and of the root), so most springs
     // are checked without a square root and every decision is the one the root would give.
     std::vector<double> m_clear_sq;
+    // Springs per particle (m_incident[m_incident_begin[p] .. m_incident_begin[p + 1]]) and one
+    // bit per spring: may be over the limit (see gauss_seidel_pass).
+    std::vector<std::uint32_t> m_incident_begin, m_incident;
+    std::vector<std::uint64_t> m_dirty;
     std::vector<double> m_target;  // the length a violating spring is projected to
     Positions m_delta;
     Eigen::VectorXi m_count;

@@ -1,11 +1,14 @@
 // Provot strain limiting (core/effects/strain_limit.hpp): a spring exactly at SL_max is not a
-// violation and one ulp longer is, whatever shortcut the pass takes before its square root.
+// violation and one ulp longer is, whatever shortcut the pass takes before its square root; the
+// passes that look only at marked springs give exactly what checking every spring gives.
 #include "core/cloth/cloth.hpp"
 #include "core/effects/strain_limit.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace fixdec {
 namespace {
@@ -44,6 +47,69 @@ TEST(StrainLimit, ASpringAtTheLimitPassesAndOneUlpLongerIsProjected)
             EXPECT_LE(max_strain(c), c.strain_limit);
         }
     }
+}
+
+// The reference: Gauss-Seidel passes over every spring, alternating directions, SOR 1.9, projected
+// to 0.999 SL_max, until a pass finds none (the algorithm as documented in the header).
+int reference_passes(Cloth& c, int iterations)
+{
+    int pass = 0;
+    while (pass < iterations) {
+        ++pass;
+        bool violated = false;
+        const std::size_t n = c.stretch.size();
+        for (std::size_t k = 0; k < n; ++k) {
+            const Spring& sp = c.stretch[pass % 2 == 0 ? n - 1 - k : k];
+            const double limit = (1.0 + c.strain_limit) * sp.rest;
+            const double len = spring_length(c.x, sp);
+            if (!(len > limit)) continue;
+            violated = true;
+            const double wa = c.inv_mass[sp.a], wb = c.inv_mass[sp.b];
+            if (wa + wb == 0.0) continue;
+            const Vec3 d = c.x.col(sp.b) - c.x.col(sp.a);
+            const Vec3 corr = (1.9 * (len - limit * (1.0 - 1e-3)) / (len * (wa + wb))) * d;
+            c.x.col(sp.a) += wa * corr;
+            c.x.col(sp.b) -= wb * corr;
+        }
+        if (!violated) break;
+    }
+    return pass;
+}
+
+TEST(StrainLimit, MarkedSpringPassesEqualCheckingEverySpring)
+{
+    ClothSpec spec;
+    spec.nx = 37;  // 37 x 23: 3,094 stretch springs, not a multiple of 64
+    spec.ny = 23;
+    Cloth c = build_cloth(spec, 2);
+    std::mt19937 rng(9);
+    EffectSpec e;
+    e.type = "strain_limit";
+    int most_passes = 0;
+    for (int iterations : {1, 3, 1000}) {
+        e.iterations = iterations;
+        StrainLimit sl(e, c);
+        for (int trial = 0; trial < 6; ++trial) {
+            // Rest shape stretched 0-30% with noise; some trials drive two particles, one trial
+            // drives both ends of a spring (it stays violated: every pass runs).
+            std::uniform_real_distribution<double> u(-0.01, 0.01);
+            const double stretch = 1.0 + 0.06 * trial;
+            for (int p = 0; p < static_cast<int>(c.size()); ++p)
+                c.x.col(p) = stretch * c.x_rest.col(p) + Vec3(u(rng), u(rng), u(rng));
+            c.inv_mass.setOnes();
+            if (trial % 2 == 1) c.inv_mass[0] = c.inv_mass[36] = 0.0;
+            if (trial == 5) c.inv_mass[1] = 0.0;  // spring 0-1: both driven
+            Cloth ref = c;
+            Positions accel = Positions::Zero(3, c.size());
+            StepContext ctx{c, accel, 0.0, 1.0 / 240.0, 0, 0};
+            sl.positions(ctx);
+            const int want = reference_passes(ref, iterations);
+            most_passes = std::max(most_passes, want);
+            EXPECT_EQ(sl.last_passes(), want) << "iterations " << iterations << " trial " << trial;
+            ASSERT_TRUE(c.x == ref.x) << "iterations " << iterations << " trial " << trial;
+        }
+    }
+    EXPECT_GE(most_passes, 10);  // the comparison covered long runs of passes
 }
 
 } // namespace
