@@ -1,6 +1,8 @@
 #include "core/effects/springs.hpp"
 
+#if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -66,6 +68,7 @@ inline void project(double* xa, double* xb, double wa, double wb, double rest, d
     xb[2] += wb * cz;
 }
 
+#if defined(__SSE2__)
 inline __m128d gather(const double* p0, const double* p1) { return _mm_loadh_pd(_mm_load_sd(p0), p1); }
 
 inline void scatter_sub(double* p0, double* p1, __m128d v)
@@ -73,6 +76,7 @@ inline void scatter_sub(double* p0, double* p1, __m128d v)
     _mm_store_sd(p0, _mm_sub_sd(_mm_load_sd(p0), v));
     _mm_store_sd(p1, _mm_sub_sd(_mm_load_sd(p1), _mm_unpackhi_pd(v, v)));
 }
+#endif
 
 } // namespace
 
@@ -82,12 +86,15 @@ void XpbdSprings::positions(StepContext& ctx)
     const double* w = ctx.cloth.inv_mass.data();
     const double inv_h2 = 1.0 / (ctx.h * ctx.h);
     std::fill(m_lambda.begin(), m_lambda.end(), 0.0);
+#if defined(__SSE2__)
     const __m128d tiny = _mm_set1_pd(1e-300), zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
     const __m128d vinv_h2 = _mm_set1_pd(inv_h2);
+#endif
     for (int it = 0; it < m_iterations; ++it)
         for (std::size_t c = 0; c + 1 < m_class_begin.size(); ++c) {
             std::size_t s = m_class_begin[c];
             const std::size_t end = m_class_begin[c + 1];
+#if defined(__SSE2__)
             // The 64th class may hold springs that share particles: projected one at a time.
             const bool independent = c < 63;
             for (; independent && s + 1 < end; s += 2) {
@@ -129,6 +136,7 @@ void XpbdSprings::positions(StepContext& ctx)
                 scatter_sub(xb0 + 1, xb1 + 1, _mm_mul_pd(nwb, cy));
                 scatter_sub(xb0 + 2, xb1 + 2, _mm_mul_pd(nwb, cz));
             }
+#endif
             for (; s < end; ++s) {
                 const Projection& p = m_sweep[s];
                 project(x + 3 * static_cast<std::size_t>(p.a), x + 3 * static_cast<std::size_t>(p.b), w[p.a], w[p.b],
