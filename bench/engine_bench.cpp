@@ -100,7 +100,8 @@ void effect_strain_limit(benchmark::State& state, int n)
     StrainLimit limit(spec, c);
     Positions accel = Positions::Zero(3, c.size());
     StepContext ctx{c, accel, 0.0, 1.0 / 240.0, 0, 0};
-    // The crumpled state stretched by 3% about its centroid: every spring starts over its limit.
+    // The crumpled state stretched by 3% about its centroid, which leaves springs over the limit
+    // for the passes to correct (the `passes` counter: 4 at 64 and at 128 in our runs).
     const Positions stretched = ((bench::crumpled_configuration(n).x.colwise() -
                                   bench::crumpled_configuration(n).x.rowwise().mean()) *
                                  1.03)

@@ -250,8 +250,8 @@ public:
             tile_pass(in.thickness, contacts, stats);
             return;
         }
-        const double step = motion_since_last_call(in);
-        if (near_list_holds(in)) {
+        double step = 0.0;
+        if (near_list_holds(in, step)) {
             ++m_reuses;
             reuse_near_list(in, contacts, stats);
             return;
@@ -337,37 +337,34 @@ private:
         filter_near_list(in, contacts, stats);
     }
 
-    // Same grid, thickness and bound as the kept list, and no particle farther than the
-    // allowance from its position then. Also validates every position.
-    bool near_list_holds(const BroadphaseInput& in)
+    // One scan of the positions. `step`: the largest displacement since the previous call (0 on
+    // the first call, or after the particle count changed: a list is then tried). Returns whether
+    // the kept list holds: same grid, thickness and bound, and no particle farther than the
+    // allowance from its position at the list's pass (every position is validated for that).
+    // Keeps the positions for the next call's step.
+    bool near_list_holds(const BroadphaseInput& in, double& step)
     {
-        if (!m_near_valid || in.grid.nx != m_near_nx || in.grid.ny != m_near_ny ||
-            in.neighbour_rings != m_near_rings || in.thickness != m_near_r || in.max_spring_length != m_near_spring ||
-            in.x->cols() != m_ref.cols())
-            return false;
         const Positions& x = *in.x;
-        double max_sq = 0.0;
+        const bool comparable = m_near_valid && in.grid.nx == m_near_nx && in.grid.ny == m_near_ny &&
+                                in.neighbour_rings == m_near_rings && in.thickness == m_near_r &&
+                                in.max_spring_length == m_near_spring && x.cols() == m_ref.cols();
+        const bool has_last = m_last.cols() == x.cols();
+        double ref_sq = 0.0, last_sq = 0.0;
         const auto count = static_cast<std::uint32_t>(x.cols());
         for (std::uint32_t p = 0; p < count; ++p) {
-            if (!position_in_range(x.col(p))) reject_position(p, name());
-            max_sq = std::max(max_sq, (x.col(p) - m_ref.col(p)).squaredNorm());
+            if (comparable) {
+                if (!position_in_range(x.col(p))) reject_position(p, name());
+                ref_sq = std::max(ref_sq, (x.col(p) - m_ref.col(p)).squaredNorm());
+            }
+            if (has_last) last_sq = std::max(last_sq, (x.col(p) - m_last.col(p)).squaredNorm());
         }
+        m_last = x;
+        step = std::sqrt(last_sq);
+        if (!comparable) return false;
         // sqrt(fl(|d|^2)) underestimates |d| by a few ulps at most (2^-40 covers it); the
         // absolute term covers squares that underflowed.
-        const double moved = std::sqrt(max_sq) * kRadiusInflation + 0x1p-1000;
+        const double moved = std::sqrt(ref_sq) * kRadiusInflation + 0x1p-1000;
         return moved <= m_allowance;
-    }
-
-    // The largest particle displacement since the previous call (0 on the first call, or after
-    // the particle count changed: the list is then tried), and the positions kept for the next.
-    double motion_since_last_call(const BroadphaseInput& in)
-    {
-        const Positions& x = *in.x;
-        double max_sq = 0.0;
-        if (m_last.cols() == x.cols())
-            for (Eigen::Index p = 0; p < x.cols(); ++p) max_sq = std::max(max_sq, (x.col(p) - m_last.col(p)).squaredNorm());
-        m_last = x;
-        return std::sqrt(max_sq);
     }
 
     void reuse_near_list(const BroadphaseInput& in, std::vector<ParticlePair>& contacts, BroadphaseStats& stats)

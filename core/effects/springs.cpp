@@ -55,7 +55,7 @@ inline void project(double* xa, double* xb, double wa, double wb, double rest, d
     // Coincident endpoints give no direction, and a spring between two driven particles cannot
     // move: both are skipped for this pass (deliberately: any direction would be arbitrary, and
     // no NaN may leave here).
-    if (!(len > 1e-300) || !(wsum + alpha > 0.0) || wsum == 0.0) return;
+    if (!(len > 1e-300) || wsum == 0.0) return;
     const double dl = (-(len - rest) - alpha * lambda) / (wsum + alpha);
     lambda += dl;
     const double f = dl / len;
@@ -114,9 +114,9 @@ void XpbdSprings::positions(StepContext& ctx)
                 const __m128d alpha = _mm_mul_pd(_mm_set_pd(q.compliance, p.compliance), vinv_h2);
                 const __m128d den = _mm_add_pd(wsum, alpha);
                 // Lanes the scalar projection would skip (see project) get zero corrections;
-                // their divisors are replaced by one so no lane divides by zero.
-                const __m128d ok = _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(len, tiny), _mm_cmpgt_pd(den, zero)),
-                                              _mm_cmpneq_pd(wsum, zero));
+                // their divisors are replaced by one so no lane divides by zero (den > 0 where
+                // wsum > 0: the compliance is not negative).
+                const __m128d ok = _mm_and_pd(_mm_cmpgt_pd(len, tiny), _mm_cmpneq_pd(wsum, zero));
                 const __m128d safe_len = _mm_or_pd(_mm_and_pd(ok, len), _mm_andnot_pd(ok, one));
                 const __m128d safe_den = _mm_or_pd(_mm_and_pd(ok, den), _mm_andnot_pd(ok, one));
                 __m128d lambda = _mm_loadu_pd(&m_lambda[s]);

@@ -84,8 +84,7 @@ bool StrainLimit::gauss_seidel_pass(Cloth& c, bool backward)
         violated = true;  // stays marked: it is looked at again next pass
         const double wa = w[sp.a], wb = w[sp.b];
         if (wa + wb == 0.0) return;
-        const Vec3 d = c.x.col(sp.b) - c.x.col(sp.a);
-        const Vec3 corr = (kOmega * (len - m_target[s]) / (len * (wa + wb))) * d;
+        const Vec3 corr = (kOmega * (len - m_target[s]) / (len * (wa + wb))) * Vec3(dx, dy, dz);
         c.x.col(sp.a) += wa * corr;
         c.x.col(sp.b) -= wb * corr;
         mark_dirty(sp.a);

@@ -11,13 +11,13 @@ bool im_pair(Positions& x, const Positions& x_rest, const Eigen::VectorXd& w, st
     if (wsum == 0.0) return false;
     // A pair at or beyond r does not move; most pairs after the first pass are, so that is
     // decided before any root or division: a squared distance above r^2 (1 + 1e-12) is
-    // certainly not below r, and otherwise the distance is the one separation_direction takes.
+    // certainly not below r.
     const Vec3 d = x.col(j) - x.col(i);
     const double rr = r * r;
     if (rr > 0x1p-960 && d.squaredNorm() >= rr * (1.0 + 1e-12)) return false;  // (r^2 not near underflow)
-    if (!(d.norm() < r)) return false;
-    double dist = 0.0;
-    const Vec3 n = separation_direction(x.col(i), x.col(j), x_rest.col(i), x_rest.col(j), r, dist);
+    const double dist = d.norm();
+    if (!(dist < r)) return false;
+    const Vec3 n = separation_direction_of(d, dist, x_rest.col(i), x_rest.col(j), r);
     // (r - D) n is the separation still missing; with equal masses each side takes half of it,
     // which is the seed's C = 0.5 (1 - r / D)(x2 - x1) written without dividing by D.
     const Vec3 gap = (r - dist) * n;
