@@ -3,6 +3,10 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define FIXDEC_SPRINGS_AVX 1
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +15,19 @@ namespace fixdec {
 
 namespace {
 constexpr int kMaxClasses = 64;
+
+bool cpu_has_avx()
+{
+#if defined(FIXDEC_SPRINGS_AVX)
+    static const bool has = __builtin_cpu_supports("avx");
+    return has;
+#else
+    return false;
+#endif
+}
 } // namespace
+
+void XpbdSprings::use_avx(bool on) { m_avx = on && cpu_has_avx(); }
 
 XpbdSprings::XpbdSprings(std::string_view name, const std::vector<Spring>& springs,
                          const std::vector<double>& stiffness, int iterations)
@@ -42,6 +58,7 @@ XpbdSprings::XpbdSprings(std::string_view name, const std::vector<Spring>& sprin
     }
     m_class_begin.push_back(static_cast<std::uint32_t>(m_sweep.size()));
     m_lambda.resize(m_sweep.size());
+    m_avx = cpu_has_avx();
 }
 
 namespace {
@@ -78,6 +95,67 @@ inline void scatter_sub(double* p0, double* p1, __m128d v)
 }
 #endif
 
+#if defined(FIXDEC_SPRINGS_AVX)
+// Four springs of one class at a time in AVX lanes, each lane computing exactly what the SSE2
+// lanes and the scalar projection compute (the same operations in the same order; AVX without
+// FMA, so nothing can be fused). Returns where it stopped (fewer than four springs left).
+// Compiled for AVX whatever the build's baseline and called only when the processor has it.
+__attribute__((target("avx"))) inline __m256d gather4(double* const* p, int k)
+{
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(gather(p[0] + k, p[1] + k)), gather(p[2] + k, p[3] + k), 1);
+}
+
+template <class Projection>
+__attribute__((target("avx"))) std::size_t project_fours_avx(double* x, const double* w, const Projection* sweep,
+                                                             double* lambda_of, std::size_t s, std::size_t end,
+                                                             double inv_h2)
+{
+    const __m256d tiny = _mm256_set1_pd(1e-300), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+    const __m256d vinv_h2 = _mm256_set1_pd(inv_h2);
+    for (; s + 3 < end; s += 4) {
+        const Projection* p = sweep + s;
+        double* xa[4];
+        double* xb[4];
+        for (int l = 0; l < 4; ++l) {
+            xa[l] = x + 3 * static_cast<std::size_t>(p[l].a);
+            xb[l] = x + 3 * static_cast<std::size_t>(p[l].b);
+        }
+        const __m256d wa = _mm256_set_pd(w[p[3].a], w[p[2].a], w[p[1].a], w[p[0].a]);
+        const __m256d wb = _mm256_set_pd(w[p[3].b], w[p[2].b], w[p[1].b], w[p[0].b]);
+        const __m256d wsum = _mm256_add_pd(wa, wb);
+        const __m256d dx = _mm256_sub_pd(gather4(xb, 0), gather4(xa, 0));
+        const __m256d dy = _mm256_sub_pd(gather4(xb, 1), gather4(xa, 1));
+        const __m256d dz = _mm256_sub_pd(gather4(xb, 2), gather4(xa, 2));
+        const __m256d len = _mm256_sqrt_pd(
+            _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz)));
+        const __m256d rest = _mm256_set_pd(p[3].rest, p[2].rest, p[1].rest, p[0].rest);
+        const __m256d alpha =
+            _mm256_mul_pd(_mm256_set_pd(p[3].compliance, p[2].compliance, p[1].compliance, p[0].compliance), vinv_h2);
+        const __m256d den = _mm256_add_pd(wsum, alpha);
+        const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(len, tiny, _CMP_GT_OQ), _mm256_cmp_pd(wsum, zero, _CMP_NEQ_UQ));
+        const __m256d safe_len = _mm256_blendv_pd(one, len, ok);
+        const __m256d safe_den = _mm256_blendv_pd(one, den, ok);
+        __m256d lambda = _mm256_loadu_pd(lambda_of + s);
+        const __m256d dl = _mm256_and_pd(
+            ok, _mm256_div_pd(_mm256_sub_pd(_mm256_sub_pd(zero, _mm256_sub_pd(len, rest)), _mm256_mul_pd(alpha, lambda)),
+                              safe_den));
+        lambda = _mm256_add_pd(lambda, dl);
+        _mm256_storeu_pd(lambda_of + s, lambda);
+        const __m256d f = _mm256_div_pd(dl, safe_len);
+        const __m256d nwb = _mm256_sub_pd(zero, wb);
+        const __m256d c[3] = {_mm256_mul_pd(f, dx), _mm256_mul_pd(f, dy), _mm256_mul_pd(f, dz)};
+        for (int k = 0; k < 3; ++k) {
+            const __m256d ua = _mm256_mul_pd(wa, c[k]), ub = _mm256_mul_pd(nwb, c[k]);
+            scatter_sub(xa[0] + k, xa[1] + k, _mm256_castpd256_pd128(ua));
+            scatter_sub(xa[2] + k, xa[3] + k, _mm256_extractf128_pd(ua, 1));
+            scatter_sub(xb[0] + k, xb[1] + k, _mm256_castpd256_pd128(ub));
+            scatter_sub(xb[2] + k, xb[3] + k, _mm256_extractf128_pd(ub, 1));
+        }
+    }
+    return s;
+}
+#endif
+
 } // namespace
 
 void XpbdSprings::positions(StepContext& ctx)
@@ -97,6 +175,10 @@ void XpbdSprings::positions(StepContext& ctx)
 #if defined(__SSE2__)
             // The 64th class may hold springs that share particles: projected one at a time.
             const bool independent = c < 63;
+#if defined(FIXDEC_SPRINGS_AVX)
+            if (independent && m_avx)
+                s = project_fours_avx(x, w, m_sweep.data(), m_lambda.data(), s, end, inv_h2);
+#endif
             for (; independent && s + 1 < end; s += 2) {
                 const Projection& p = m_sweep[s];
                 const Projection& q = m_sweep[s + 1];

@@ -22,7 +22,8 @@ namespace fixdec {
 // springs); it converges like the cloth order (tests/core/effects/springs_test.cpp compares the
 // two) and is as deterministic. Inside a class two springs at a time are projected in SSE2
 // lanes, each lane computing exactly what the scalar projection computes (no fused operations),
-// so the result does not depend on which lane a spring lands in.
+// so the result does not depend on which lane a spring lands in; where the processor has AVX,
+// four springs at a time, the same way.
 class XpbdSprings final : public Effect {
 public:
     XpbdSprings(std::string_view name, const std::vector<Spring>& springs,
@@ -37,6 +38,11 @@ public:
     // class share no particle, except in the 64th class, which takes every spring left over if
     // 63 classes are not enough (no cloth grid needs more than 8).
     const std::vector<std::uint32_t>& class_begin() const { return m_class_begin; }
+    // Four springs per step in AVX lanes (the default where the processor has AVX) instead of
+    // two in SSE2 lanes: the same arithmetic per lane, so the same result to the bit. Turning it
+    // on where the processor lacks AVX leaves it off. For the tests.
+    void use_avx(bool on);
+    bool uses_avx() const { return m_avx; }
 
 private:
     struct Projection {
@@ -49,6 +55,7 @@ private:
     std::vector<double> m_lambda;
     std::vector<std::uint32_t> m_class_begin;
     int m_iterations;
+    bool m_avx = false;  // four springs per step (AVX) where the processor has it
 };
 
 } // namespace fixdec

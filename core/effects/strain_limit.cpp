@@ -14,6 +14,15 @@ constexpr double kInside = 1.0 - 1e-3;
 // kOmega times its excess, which carries a load hanging from one pin through the grid several
 // times faster than plain projection; it only ever shortens a spring that was too long.
 constexpr double kOmega = 1.9;
+
+// A squared length at or below this is certainly not over `limit`: limit^2 rounded down by 1e-12
+// relative, far more than the rounding of the square and of the root. Only where the square is
+// far from underflow (and overflow): elsewhere -1, no shortcut.
+double clear_square(double limit)
+{
+    const double sq = limit * limit;
+    return sq > 0x1p-960 && sq < 0x1p+960 ? sq * (1.0 - 1e-12) : -1.0;
+}
 } // namespace
 
 StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
@@ -24,9 +33,7 @@ StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
     m_clear_sq.reserve(cloth.stretch.size());
     for (const auto& s : cloth.stretch) {
         m_limit.push_back((1.0 + cloth.strain_limit) * s.rest);
-        // Only where the square is far from underflow (and overflow): elsewhere no shortcut.
-        const double sq = m_limit.back() * m_limit.back();
-        m_clear_sq.push_back(sq > 0x1p-960 && sq < 0x1p+960 ? sq * (1.0 - 1e-12) : -1.0);
+        m_clear_sq.push_back(clear_square(m_limit.back()));
         m_target.push_back((1.0 + cloth.strain_limit) * s.rest * kInside);
     }
     // Driven particles are known once every effect is constructed; the engine constructs the
@@ -141,6 +148,8 @@ void StrainLimit::attachment_pass(Cloth& c) const
 {
     for (const auto& t : m_tethers) {
         const Vec3 d = c.x.col(t.particle) - c.x.col(t.anchor);
+        // Decided on the square where it is certain (no root); otherwise as before.
+        if (d.squaredNorm() <= t.clear_sq) continue;
         const double len = d.norm();
         if (len > t.limit) c.x.col(t.particle) = c.x.col(t.anchor) + (t.limit / len) * d;
     }
@@ -171,7 +180,8 @@ void StrainLimit::positions(StepContext& ctx)
                 const int dj = std::abs(c.grid.row(p) - c.grid.row(a));
                 const int m = std::min(di, dj);
                 const double geodesic = m * diag + (di - m) * c.spacing_u + (dj - m) * c.spacing_v;
-                m_tethers.push_back({a, p, (1.0 + c.strain_limit) * geodesic});
+                const double limit = (1.0 + c.strain_limit) * geodesic;
+                m_tethers.push_back({a, p, limit, clear_square(limit)});
             }
     }
     attachment_pass(c);

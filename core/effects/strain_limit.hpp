@@ -40,6 +40,7 @@ private:
         std::uint32_t anchor;  // a driven particle
         std::uint32_t particle;
         double limit;          // (1 + s) x rest geodesic distance
+        double clear_sq;       // as m_clear_sq: a squared distance at or below it is within limit
     };
     std::vector<Tether> m_tethers;
     std::vector<double> m_limit;   // SL_max per stretch spring

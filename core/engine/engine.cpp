@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <string>
 
 namespace fixdec {
 
@@ -90,6 +92,24 @@ void Engine::run_phase(const std::vector<std::size_t>& list, StepContext& ctx, F
         call(*m_effects[e], ctx);
         m_timings[e].frame_ms += ms_between(t0, Clock::now());
     }
+}
+
+void Engine::restore(const EngineState& s)
+{
+    const auto n = static_cast<Eigen::Index>(m_cloth.size());
+    if (s.x.cols() != n || s.v.cols() != n)
+        throw InputError("engine state: " + std::to_string(s.x.cols()) + " positions and " +
+                         std::to_string(s.v.cols()) + " velocities for a cloth of " + std::to_string(n) +
+                         " particles");
+    if (!s.x.allFinite() || !s.v.allFinite() || !std::isfinite(s.time) || s.frame < 0)
+        throw InputError("engine state: non-finite position, velocity or time, or a negative frame");
+    m_cloth.x = s.x;
+    m_cloth.x_start = s.x;
+    m_cloth.v = s.v;
+    m_time = s.time;
+    m_frame = FrameStats{};
+    m_frame.frame = s.frame;
+    m_frame.time = s.time;
 }
 
 void Engine::step_frame()

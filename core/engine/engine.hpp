@@ -33,6 +33,15 @@ struct FrameStats {
     double kinetic_energy = 0.0;
 };
 
+// What carries from one frame to the next: every effect is a function of these and of the scene
+// (drivers read the clock, wind its seeded waves, springs reset their multipliers every substep),
+// so restoring a state and stepping gives the trajectory the run that saved it would have given.
+struct EngineState {
+    Positions x, v;
+    double time = 0.0;
+    int frame = 0;
+};
+
 class Engine {
 public:
     explicit Engine(const Scene& scene);
@@ -50,6 +59,10 @@ public:
     const Scene& scene() const { return m_scene; }
     double time() const { return m_time; }
     int frames_done() const { return m_frame.frame; }
+    EngineState state() const { return {m_cloth.x, m_cloth.v, m_time, m_frame.frame}; }
+    // Continues from a saved state (of an engine built from the same scene, any backend).
+    // Throws InputError when its particle count differs or it holds a non-finite value.
+    void restore(const EngineState& s);
 
 private:
     template <class F>

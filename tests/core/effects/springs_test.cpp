@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <cmath>
 #include <random>
 #include <set>
@@ -79,28 +81,39 @@ void reference_sweep(Cloth& c, const std::vector<Spring>& list, const std::vecto
         }
 }
 
+// Both lane widths (SSE2 pairs; AVX fours where the processor has AVX) against the reference.
 TEST(XpbdSprings, LanesComputeExactlyTheScalarSweep)
 {
-    Cloth c = cloth_of(23, 19, 0.01);
+    Cloth c0 = cloth_of(23, 19, 0.01);
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-0.02, 0.02);
-    for (int p = 0; p < static_cast<int>(c.size()); ++p) c.x.col(p) += Vec3(u(rng), u(rng), u(rng));
-    std::vector<double> k(c.stretch.size());
+    for (int p = 0; p < static_cast<int>(c0.size()); ++p) c0.x.col(p) += Vec3(u(rng), u(rng), u(rng));
+    std::vector<double> k(c0.stretch.size());
     for (std::size_t s = 0; s < k.size(); ++s) k[s] = 50.0 + static_cast<double>(s % 7) * 300.0;
-    c.inv_mass[0] = 0.0;
-    c.inv_mass[5] = 0.0;
-    c.inv_mass[6] = 0.0;  // springs 5-6 join two driven particles: they never move
-    c.x.col(40) = c.x.col(41);  // a coincident pair of neighbours: the spring between is skipped
-    Cloth ref = c;
-    const Positions start = c.x;
-    XpbdSprings springs("s", c.stretch, k, 5);
+    c0.inv_mass[0] = 0.0;
+    c0.inv_mass[5] = 0.0;
+    c0.inv_mass[6] = 0.0;  // springs 5-6 join two driven particles: they never move
+    c0.x.col(40) = c0.x.col(41);  // a coincident pair of neighbours: the spring between is skipped
     const double h = 1.0 / 240.0;
-    sweep(springs, c, h);
-    reference_sweep(ref, ref.stretch, k, springs.sweep_order(), 5, h);
-    ASSERT_TRUE(c.x.allFinite());
-    for (int p = 0; p < static_cast<int>(c.size()); ++p)
-        for (int a = 0; a < 3; ++a) ASSERT_EQ(c.x(a, p), ref.x(a, p)) << "particle " << p << " axis " << a;
-    for (int p : {0, 5, 6}) EXPECT_EQ(c.x.col(p), start.col(p)) << "driven particle " << p;
+    int widths = 0;
+    for (bool avx : {false, true}) {
+        Cloth c = c0, ref = c0;
+        XpbdSprings springs("s", c.stretch, k, 5);
+        springs.use_avx(avx);
+        if (springs.uses_avx() != avx) {
+            std::cout << "[   INFO   ] this processor has no AVX: the four-lane sweep is not tested here\n";
+            continue;
+        }
+        ++widths;
+        sweep(springs, c, h);
+        reference_sweep(ref, ref.stretch, k, springs.sweep_order(), 5, h);
+        ASSERT_TRUE(c.x.allFinite());
+        for (int p = 0; p < static_cast<int>(c.size()); ++p)
+            for (int a = 0; a < 3; ++a)
+                ASSERT_EQ(c.x(a, p), ref.x(a, p)) << "avx " << avx << " particle " << p << " axis " << a;
+        for (int p : {0, 5, 6}) EXPECT_EQ(c.x.col(p), c0.x.col(p)) << "driven particle " << p;
+    }
+    EXPECT_GE(widths, 1);
 }
 
 // A cloth hanging from two corners under gravity, springs only (4 iterations per substep, no

@@ -49,6 +49,51 @@ TEST(StrainLimit, ASpringAtTheLimitPassesAndOneUlpLongerIsProjected)
     }
 }
 
+// The tethers from driven particles (geodesic distance times 1 + s) decide on the square where it
+// is certain and on the root otherwise: a particle exactly at its tether's length stays put, one
+// ulp beyond is pulled back by the tether (not by the springs after it).
+TEST(StrainLimit, ATetherAtItsLengthHoldsAndOneUlpLongerPulls)
+{
+    ClothSpec spec;
+    spec.nx = 3;  // row 0: particles 0, 1, 2; row 1: 3, 4, 5; spacing 1
+    spec.ny = 2;
+    spec.width = 2.0;
+    spec.height = 1.0;
+    Cloth c = build_cloth(spec, 1);
+    ASSERT_EQ(c.stretch[0].rest, 1.0);
+    const double tether = (1.0 + c.strain_limit) * 2.0;  // from particle 0 to particle 2
+    EffectSpec e;
+    e.type = "strain_limit";
+    e.iterations = 100;
+    for (const double length : {tether, std::nextafter(tether, 2.0 * tether)}) {
+        // Rows stretched along x so particle 2 is `length` from the driven particle 0 and the
+        // structural springs of row 1 are exactly at their limit; every other spring and
+        // tether is well inside.
+        for (int row = 0; row < 2; ++row) {
+            c.x.col(3 * row) = Vec3(0.0, -row, 0.0);
+            c.x.col(3 * row + 1) = Vec3(tether / 2.0, -row, 0.0);
+            c.x.col(3 * row + 2) = Vec3(row == 0 ? length : tether, -row, 0.0);
+        }
+        c.inv_mass.setOnes();
+        c.inv_mass[0] = 0.0;
+        const Positions before = c.x;
+        StrainLimit sl(e, c);
+        Positions accel = Positions::Zero(3, c.size());
+        StepContext ctx{c, accel, 0.0, 1.0 / 240.0, 0, 0};
+        sl.positions(ctx);
+        if (length == tether) {
+            EXPECT_EQ(sl.last_passes(), 1);
+            EXPECT_TRUE(c.x == before);
+        } else {
+            // The tether alone puts particle 2 back at exactly `tether` (the scaled difference
+            // rounds to it), so no spring is over its limit afterwards and the first pass finds
+            // none: had the tether been skipped, the spring 1-2 would be one ulp over.
+            EXPECT_EQ(c.x(0, 2), tether);
+            EXPECT_EQ(sl.last_passes(), 1);
+        }
+    }
+}
+
 // The reference: Gauss-Seidel passes over every spring, alternating directions, SOR 1.9, projected
 // to 0.999 SL_max, until a pass finds none (the algorithm as documented in the header).
 int reference_passes(Cloth& c, int iterations)

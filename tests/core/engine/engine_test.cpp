@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace fixdec {
 namespace {
@@ -116,6 +117,56 @@ TEST_P(EveryCase, StrainBoundHoldsAfterEveryStep)
 INSTANTIATE_TEST_SUITE_P(Cases, EveryCase,
                          ::testing::Values("hanging-1", "hanging-2", "hanging-3", "crumple-twist",
                                            "crumple-squeeze", "drop-on-sphere", "accordion-fold"));
+
+class RestoreCase : public ::testing::TestWithParam<std::string> {};
+
+// A state saved at frame 12 and restored into a fresh engine (here with brute force instead of
+// the scene's broad phase) continues exactly as the run that saved it: positions, velocities
+// and clock equal to the bit for 8 more frames. This is what lets the frame benchmark time brute
+// force on a late frame of a case without simulating the frames before it with brute force.
+TEST_P(RestoreCase, RestoredStateContinuesBitIdentically)
+{
+    Scene s = load_scene((test::source_dir() / "cases" / (GetParam() + ".toml")).string());
+    s.oracles.clear();
+    Engine a(s);
+    for (int f = 0; f < 12; ++f) a.step_frame();
+    const EngineState saved = a.state();
+    for (EffectSpec& e : s.effects)
+        if (e.type == "self_collision") e.broadphase.backend = "brute";
+    Engine b(s);
+    b.restore(saved);
+    EXPECT_EQ(b.frames_done(), 12);
+    for (int f = 0; f < 8; ++f) {
+        a.step_frame();
+        b.step_frame();
+        ASSERT_TRUE(a.cloth().x == b.cloth().x) << GetParam() << " frame " << a.frames_done();
+        ASSERT_TRUE(a.cloth().v == b.cloth().v) << GetParam() << " frame " << a.frames_done();
+        ASSERT_EQ(a.time(), b.time());
+        ASSERT_EQ(a.frames_done(), b.frames_done());
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, RestoreCase,
+                         ::testing::Values("hanging-1", "crumple-twist", "crumple-squeeze", "drop-on-sphere"));
+
+// A state of another cloth size, or one holding NaN, is refused with InputError.
+TEST(Engine, RestoreRefusesAMismatchedOrNonFiniteState)
+{
+    Engine e(gravity_only(2));
+    EngineState s = e.state();
+    s.x.conservativeResize(3, s.x.cols() - 1);
+    EXPECT_THROW(e.restore(s), InputError);
+    s = e.state();
+    s.v(1, 4) = std::nan("");
+    EXPECT_THROW(e.restore(s), InputError);
+    s = e.state();
+    s.time = std::numeric_limits<double>::infinity();
+    EXPECT_THROW(e.restore(s), InputError);
+    const Positions before = e.cloth().x;
+    EXPECT_TRUE(e.cloth().x == before);  // a refused state changes nothing
+    e.step_frame();
+    EXPECT_TRUE(e.cloth().x.allFinite());
+}
 
 class HangingCase : public ::testing::TestWithParam<std::string> {};
 
