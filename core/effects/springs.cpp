@@ -88,10 +88,10 @@ inline void project(double* xa, double* xb, double wa, double wb, double rest, d
 #if defined(__SSE2__)
 inline __m128d gather(const double* p0, const double* p1) { return _mm_loadh_pd(_mm_load_sd(p0), p1); }
 
-inline void scatter_sub(double* p0, double* p1, __m128d v)
+inline void scatter(double* p0, double* p1, __m128d v)
 {
-    _mm_store_sd(p0, _mm_sub_sd(_mm_load_sd(p0), v));
-    _mm_store_sd(p1, _mm_sub_sd(_mm_load_sd(p1), _mm_unpackhi_pd(v, v)));
+    _mm_store_sd(p0, v);
+    _mm_storeh_pd(p1, v);
 }
 #endif
 
@@ -103,6 +103,12 @@ inline void scatter_sub(double* p0, double* p1, __m128d v)
 __attribute__((target("avx"))) inline __m256d gather4(double* const* p, int k)
 {
     return _mm256_insertf128_pd(_mm256_castpd128_pd256(gather(p[0] + k, p[1] + k)), gather(p[2] + k, p[3] + k), 1);
+}
+
+__attribute__((target("avx"))) inline void scatter4(double* const* p, int k, __m256d v)
+{
+    scatter(p[0] + k, p[1] + k, _mm256_castpd256_pd128(v));
+    scatter(p[2] + k, p[3] + k, _mm256_extractf128_pd(v, 1));
 }
 
 template <class Projection>
@@ -123,9 +129,11 @@ __attribute__((target("avx"))) std::size_t project_fours_avx(double* x, const do
         const __m256d wa = _mm256_set_pd(w[p[3].a], w[p[2].a], w[p[1].a], w[p[0].a]);
         const __m256d wb = _mm256_set_pd(w[p[3].b], w[p[2].b], w[p[1].b], w[p[0].b]);
         const __m256d wsum = _mm256_add_pd(wa, wb);
-        const __m256d dx = _mm256_sub_pd(gather4(xb, 0), gather4(xa, 0));
-        const __m256d dy = _mm256_sub_pd(gather4(xb, 1), gather4(xa, 1));
-        const __m256d dz = _mm256_sub_pd(gather4(xb, 2), gather4(xa, 2));
+        const __m256d ga[3] = {gather4(xa, 0), gather4(xa, 1), gather4(xa, 2)};
+        const __m256d gb[3] = {gather4(xb, 0), gather4(xb, 1), gather4(xb, 2)};
+        const __m256d dx = _mm256_sub_pd(gb[0], ga[0]);
+        const __m256d dy = _mm256_sub_pd(gb[1], ga[1]);
+        const __m256d dz = _mm256_sub_pd(gb[2], ga[2]);
         const __m256d len = _mm256_sqrt_pd(
             _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz)));
         const __m256d rest = _mm256_set_pd(p[3].rest, p[2].rest, p[1].rest, p[0].rest);
@@ -144,12 +152,11 @@ __attribute__((target("avx"))) std::size_t project_fours_avx(double* x, const do
         const __m256d f = _mm256_div_pd(dl, safe_len);
         const __m256d nwb = _mm256_sub_pd(zero, wb);
         const __m256d c[3] = {_mm256_mul_pd(f, dx), _mm256_mul_pd(f, dy), _mm256_mul_pd(f, dz)};
+        // The eight endpoints are distinct (one class), so the gathered coordinates are the
+        // current ones: x - w c is computed in the lanes and only stored.
         for (int k = 0; k < 3; ++k) {
-            const __m256d ua = _mm256_mul_pd(wa, c[k]), ub = _mm256_mul_pd(nwb, c[k]);
-            scatter_sub(xa[0] + k, xa[1] + k, _mm256_castpd256_pd128(ua));
-            scatter_sub(xa[2] + k, xa[3] + k, _mm256_extractf128_pd(ua, 1));
-            scatter_sub(xb[0] + k, xb[1] + k, _mm256_castpd256_pd128(ub));
-            scatter_sub(xb[2] + k, xb[3] + k, _mm256_extractf128_pd(ub, 1));
+            scatter4(xa, k, _mm256_sub_pd(ga[k], _mm256_mul_pd(wa, c[k])));
+            scatter4(xb, k, _mm256_sub_pd(gb[k], _mm256_mul_pd(nwb, c[k])));
         }
     }
     return s;
@@ -188,9 +195,11 @@ void XpbdSprings::positions(StepContext& ctx)
                 double* xb1 = x + 3 * static_cast<std::size_t>(q.b);
                 const __m128d wa = _mm_set_pd(w[q.a], w[p.a]), wb = _mm_set_pd(w[q.b], w[p.b]);
                 const __m128d wsum = _mm_add_pd(wa, wb);
-                const __m128d dx = _mm_sub_pd(gather(xb0, xb1), gather(xa0, xa1));
-                const __m128d dy = _mm_sub_pd(gather(xb0 + 1, xb1 + 1), gather(xa0 + 1, xa1 + 1));
-                const __m128d dz = _mm_sub_pd(gather(xb0 + 2, xb1 + 2), gather(xa0 + 2, xa1 + 2));
+                const __m128d ga[3] = {gather(xa0, xa1), gather(xa0 + 1, xa1 + 1), gather(xa0 + 2, xa1 + 2)};
+                const __m128d gb[3] = {gather(xb0, xb1), gather(xb0 + 1, xb1 + 1), gather(xb0 + 2, xb1 + 2)};
+                const __m128d dx = _mm_sub_pd(gb[0], ga[0]);
+                const __m128d dy = _mm_sub_pd(gb[1], ga[1]);
+                const __m128d dz = _mm_sub_pd(gb[2], ga[2]);
                 const __m128d len = _mm_sqrt_pd(
                     _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz)));
                 const __m128d alpha = _mm_mul_pd(_mm_set_pd(q.compliance, p.compliance), vinv_h2);
@@ -209,14 +218,14 @@ void XpbdSprings::positions(StepContext& ctx)
                 lambda = _mm_add_pd(lambda, dl);
                 _mm_storeu_pd(&m_lambda[s], lambda);
                 const __m128d f = _mm_div_pd(dl, safe_len);
-                const __m128d cx = _mm_mul_pd(f, dx), cy = _mm_mul_pd(f, dy), cz = _mm_mul_pd(f, dz);
+                const __m128d c[3] = {_mm_mul_pd(f, dx), _mm_mul_pd(f, dy), _mm_mul_pd(f, dz)};
                 const __m128d nwb = _mm_sub_pd(zero, wb);
-                scatter_sub(xa0, xa1, _mm_mul_pd(wa, cx));
-                scatter_sub(xa0 + 1, xa1 + 1, _mm_mul_pd(wa, cy));
-                scatter_sub(xa0 + 2, xa1 + 2, _mm_mul_pd(wa, cz));
-                scatter_sub(xb0, xb1, _mm_mul_pd(nwb, cx));
-                scatter_sub(xb0 + 1, xb1 + 1, _mm_mul_pd(nwb, cy));
-                scatter_sub(xb0 + 2, xb1 + 2, _mm_mul_pd(nwb, cz));
+                // The four endpoints are distinct (one class): the gathered coordinates are the
+                // current ones, so x - w c is computed in the lanes and only stored.
+                for (int k = 0; k < 3; ++k) {
+                    scatter(xa0 + k, xa1 + k, _mm_sub_pd(ga[k], _mm_mul_pd(wa, c[k])));
+                    scatter(xb0 + k, xb1 + k, _mm_sub_pd(gb[k], _mm_mul_pd(nwb, c[k])));
+                }
             }
 #endif
             for (; s < end; ++s) {

@@ -146,12 +146,18 @@ bool StrainLimit::jacobi_pass(Cloth& c)
 
 void StrainLimit::attachment_pass(Cloth& c) const
 {
-    for (const auto& t : m_tethers) {
-        const Vec3 d = c.x.col(t.particle) - c.x.col(t.anchor);
-        // Decided on the square where it is certain (no root); otherwise as before.
-        if (d.squaredNorm() <= t.clear_sq) continue;
-        const double len = d.norm();
-        if (len > t.limit) c.x.col(t.particle) = c.x.col(t.anchor) + (t.limit / len) * d;
+    const std::size_t anchors = m_anchors.size();
+    for (std::size_t t = 0; t < m_tethered.size(); ++t) {
+        auto xp = c.x.col(m_tethered[t]);
+        for (std::size_t k = 0; k < anchors; ++k) {
+            const auto xa = c.x.col(m_anchors[k]);
+            const Vec3 d = xp - xa;
+            // Decided on the square where it is certain (no root); otherwise on the root.
+            if (d.squaredNorm() <= m_tether_clear[t * anchors + k]) continue;
+            const double len = d.norm();
+            const double limit = m_tether_limit[t * anchors + k];
+            if (len > limit) xp = xa + (limit / len) * d;
+        }
     }
 }
 
@@ -173,15 +179,20 @@ void StrainLimit::positions(StepContext& ctx)
             anchors = pick;
         }
         const double diag = std::hypot(c.spacing_u, c.spacing_v);
-        for (auto a : anchors)
+        m_anchors = anchors;
+        if (!anchors.empty())
             for (std::uint32_t p = 0; p < c.size(); ++p) {
                 if (c.inv_mass[p] == 0.0) continue;
-                const int di = std::abs(c.grid.col(p) - c.grid.col(a));
-                const int dj = std::abs(c.grid.row(p) - c.grid.row(a));
-                const int m = std::min(di, dj);
-                const double geodesic = m * diag + (di - m) * c.spacing_u + (dj - m) * c.spacing_v;
-                const double limit = (1.0 + c.strain_limit) * geodesic;
-                m_tethers.push_back({a, p, limit, clear_square(limit)});
+                m_tethered.push_back(p);
+                for (auto a : anchors) {
+                    const int di = std::abs(c.grid.col(p) - c.grid.col(a));
+                    const int dj = std::abs(c.grid.row(p) - c.grid.row(a));
+                    const int m = std::min(di, dj);
+                    const double geodesic = m * diag + (di - m) * c.spacing_u + (dj - m) * c.spacing_v;
+                    const double limit = (1.0 + c.strain_limit) * geodesic;
+                    m_tether_limit.push_back(limit);
+                    m_tether_clear.push_back(clear_square(limit));
+                }
             }
     }
     attachment_pass(c);

@@ -36,13 +36,13 @@ private:
     int m_iterations;
     bool m_jacobi;
     void attachment_pass(Cloth& c) const;
-    struct Tether {
-        std::uint32_t anchor;  // a driven particle
-        std::uint32_t particle;
-        double limit;          // (1 + s) x rest geodesic distance
-        double clear_sq;       // as m_clear_sq: a squared distance at or below it is within limit
-    };
-    std::vector<Tether> m_tethers;
+    // Tethers, particle by particle: free particle m_tethered[t] is held within
+    // m_tether_limit[t * A + k] ((1 + s) x rest geodesic distance) of driven particle
+    // m_anchors[k], k < A = m_anchors.size(); m_tether_clear as m_clear_sq. A tether moves only
+    // its free particle, so the pass can take them particle by particle (each particle's tethers
+    // in anchor order): the same corrections as anchor by anchor.
+    std::vector<std::uint32_t> m_anchors, m_tethered;
+    std::vector<double> m_tether_limit, m_tether_clear;
     std::vector<double> m_limit;   // SL_max per stretch spring
     // A squared length at or below this is certainly not over m_limit (limit^2 rounded down by
     // 1e-12 relative, far more than the rounding of the square and of the root), so most springs

@@ -121,6 +121,75 @@ int reference_passes(Cloth& c, int iterations)
     return pass;
 }
 
+// The reference tethers: anchor by anchor (up to 8 driven particles spread along the driven set,
+// in index order), every free particle clamped to (1 + s) x its rest geodesic distance, the
+// length taken by the root.
+void reference_tethers(Cloth& c)
+{
+    std::vector<std::uint32_t> anchors;
+    for (std::uint32_t p = 0; p < c.size(); ++p)
+        if (c.inv_mass[p] == 0.0) anchors.push_back(p);
+    if (anchors.size() > 8) {
+        std::vector<std::uint32_t> pick;
+        for (std::size_t k = 0; k < 8; ++k) pick.push_back(anchors[k * (anchors.size() - 1) / 7]);
+        anchors = pick;
+    }
+    const double diag = std::hypot(c.spacing_u, c.spacing_v);
+    for (auto a : anchors)
+        for (std::uint32_t p = 0; p < c.size(); ++p) {
+            if (c.inv_mass[p] == 0.0) continue;
+            const int di = std::abs(c.grid.col(p) - c.grid.col(a));
+            const int dj = std::abs(c.grid.row(p) - c.grid.row(a));
+            const int m = std::min(di, dj);
+            const double limit =
+                (1.0 + c.strain_limit) * (m * diag + (di - m) * c.spacing_u + (dj - m) * c.spacing_v);
+            const Vec3 d = c.x.col(p) - c.x.col(a);
+            const double len = d.norm();
+            if (len > limit) c.x.col(p) = c.x.col(a) + (limit / len) * d;
+        }
+}
+
+// With driven particles (one, a few, and more than the 8 anchors taken), the tethers and the
+// passes after them give exactly the reference: anchor-by-anchor tethers, then passes over every
+// spring.
+TEST(StrainLimit, TethersAndPassesEqualTheReference)
+{
+    ClothSpec spec;
+    spec.nx = 29;
+    spec.ny = 17;
+    Cloth c0 = build_cloth(spec, 4);
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> u(-0.02, 0.02);
+    EffectSpec e;
+    e.type = "strain_limit";
+    e.iterations = 1000;
+    int pulled = 0;
+    for (int driven : {1, 3, 29}) {
+        for (int trial = 0; trial < 3; ++trial) {
+            Cloth c = c0;
+            c.inv_mass.setOnes();
+            for (int k = 0; k < driven; ++k) c.inv_mass[static_cast<std::size_t>(k * 7 % c.size())] = 0.0;
+            // Stretched up to 40% and sheared, so many tethers are over their length.
+            const double stretch = 1.0 + 0.2 * trial;
+            for (int p = 0; p < static_cast<int>(c.size()); ++p)
+                c.x.col(p) = Vec3(stretch * c.x_rest(0, p), c.x_rest(1, p) * (1.0 + 0.1 * trial), c.x_rest(2, p)) +
+                             Vec3(u(rng), u(rng), u(rng));
+            Cloth ref = c;
+            StrainLimit sl(e, c);
+            Positions accel = Positions::Zero(3, c.size());
+            StepContext ctx{c, accel, 0.0, 1.0 / 240.0, 0, 0};
+            sl.positions(ctx);
+            const Positions before = ref.x;
+            reference_tethers(ref);
+            if (!(ref.x == before)) ++pulled;
+            const int want = reference_passes(ref, e.iterations);
+            EXPECT_EQ(sl.last_passes(), want) << "driven " << driven << " trial " << trial;
+            ASSERT_TRUE(c.x == ref.x) << "driven " << driven << " trial " << trial;
+        }
+    }
+    EXPECT_GE(pulled, 6);  // the tethers moved particles in most configurations
+}
+
 TEST(StrainLimit, MarkedSpringPassesEqualCheckingEverySpring)
 {
     ClothSpec spec;
