@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace fixdec {
 
@@ -62,6 +67,25 @@ void StrainLimit::mark_dirty(std::uint32_t particle)
 {
     for (std::uint32_t e = m_incident_begin[particle]; e < m_incident_begin[particle + 1]; ++e)
         m_dirty[m_incident[e] / 64] |= std::uint64_t{1} << (m_incident[e] % 64);
+}
+
+void StrainLimit::mark_unclear_springs(const Cloth& c)
+{
+    const double* x = c.x.data();
+    const std::size_t n = c.stretch.size();
+    for (std::size_t wd = 0; wd < m_dirty.size(); ++wd) {
+        std::uint64_t bits = 0;
+        const std::size_t end = std::min(n, 64 * wd + 64);
+        for (std::size_t s = 64 * wd; s < end; ++s) {
+            const Spring& sp = c.stretch[s];
+            const double* xa = x + 3 * static_cast<std::size_t>(sp.a);
+            const double* xb = x + 3 * static_cast<std::size_t>(sp.b);
+            const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
+            // NaN is unclear too: the pass then decides it as before.
+            bits |= static_cast<std::uint64_t>(!(dx * dx + dy * dy + dz * dz <= m_clear_sq[s])) << (s % 64);
+        }
+        m_dirty[wd] = bits;
+    }
 }
 
 // One pass in spring order (backward: reversed). Only springs marked dirty are looked at: a
@@ -147,15 +171,41 @@ bool StrainLimit::jacobi_pass(Cloth& c)
 void StrainLimit::attachment_pass(Cloth& c) const
 {
     const std::size_t anchors = m_anchors.size();
+    const std::size_t stride = m_tether_stride;
+    double ax[kTetherLanes], ay[kTetherLanes], az[kTetherLanes];
+    for (std::size_t k = 0; k < stride; ++k) {
+        // Padding lanes sit at the first anchor with a clear square of +inf: always clear.
+        const auto xa = c.x.col(m_anchors[k < anchors ? k : 0]);
+        ax[k] = xa[0], ay[k] = xa[1], az[k] = xa[2];
+    }
     for (std::size_t t = 0; t < m_tethered.size(); ++t) {
         auto xp = c.x.col(m_tethered[t]);
+        const double* clear = &m_tether_clear[t * stride];
+        // A particle clear of every tether on the squares (each decided as below, in any order of
+        // summation: the 1e-12 margin of the clear square covers it) is not moved by any.
+        bool all_clear = true;
+#if defined(__SSE2__)
+        const __m128d px = _mm_set1_pd(xp[0]), py = _mm_set1_pd(xp[1]), pz = _mm_set1_pd(xp[2]);
+        __m128d over = _mm_setzero_pd();
+        for (std::size_t k = 0; k < stride; k += 2) {
+            const __m128d dx = _mm_sub_pd(px, _mm_loadu_pd(ax + k));
+            const __m128d dy = _mm_sub_pd(py, _mm_loadu_pd(ay + k));
+            const __m128d dz = _mm_sub_pd(pz, _mm_loadu_pd(az + k));
+            const __m128d sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz));
+            over = _mm_or_pd(over, _mm_cmpnle_pd(sq, _mm_loadu_pd(clear + k)));
+        }
+        all_clear = _mm_movemask_pd(over) == 0;
+#else
+        for (std::size_t k = 0; k < anchors && all_clear; ++k)
+            all_clear = (xp - c.x.col(m_anchors[k])).squaredNorm() <= clear[k];
+#endif
+        if (all_clear) continue;
         for (std::size_t k = 0; k < anchors; ++k) {
             const auto xa = c.x.col(m_anchors[k]);
             const Vec3 d = xp - xa;
-            // Decided on the square where it is certain (no root); otherwise on the root.
-            if (d.squaredNorm() <= m_tether_clear[t * anchors + k]) continue;
+            if (d.squaredNorm() <= clear[k]) continue;
             const double len = d.norm();
-            const double limit = m_tether_limit[t * anchors + k];
+            const double limit = m_tether_limit[t * stride + k];
             if (len > limit) xp = xa + (limit / len) * d;
         }
     }
@@ -171,7 +221,7 @@ void StrainLimit::positions(StepContext& ctx)
             if (c.inv_mass[p] == 0.0) anchors.push_back(p);
         // Any subset of anchors gives valid (necessary) constraints; a few spread along the
         // driven set are enough to carry the load and keep the pass O(N).
-        constexpr std::size_t kMaxAnchors = 8;
+        constexpr std::size_t kMaxAnchors = kTetherLanes;
         if (anchors.size() > kMaxAnchors) {
             std::vector<std::uint32_t> pick;
             for (std::size_t k = 0; k < kMaxAnchors; ++k)
@@ -180,6 +230,7 @@ void StrainLimit::positions(StepContext& ctx)
         }
         const double diag = std::hypot(c.spacing_u, c.spacing_v);
         m_anchors = anchors;
+        m_tether_stride = (anchors.size() + 1) / 2 * 2;
         if (!anchors.empty())
             for (std::uint32_t p = 0; p < c.size(); ++p) {
                 if (c.inv_mass[p] == 0.0) continue;
@@ -193,14 +244,17 @@ void StrainLimit::positions(StepContext& ctx)
                     m_tether_limit.push_back(limit);
                     m_tether_clear.push_back(clear_square(limit));
                 }
+                for (std::size_t k = anchors.size(); k < m_tether_stride; ++k) {
+                    m_tether_limit.push_back(0.0);  // padding lane: never looked at
+                    m_tether_clear.push_back(std::numeric_limits<double>::infinity());
+                }
             }
     }
     attachment_pass(c);
-    // Every spring is looked at in the first pass (the other effects have moved the cloth).
-    if (!m_jacobi && !c.stretch.empty()) {
-        std::fill(m_dirty.begin(), m_dirty.end(), ~std::uint64_t{0});
-        if (c.stretch.size() % 64 != 0) m_dirty.back() = (std::uint64_t{1} << (c.stretch.size() % 64)) - 1;
-    }
+    // The first pass looks at every spring not certainly within its limit on the square (the
+    // other effects have moved the cloth): a spring clear on its square now is, until a
+    // correction at one of its particles marks it, exactly what the pass would find clear.
+    if (!m_jacobi) mark_unclear_springs(c);
     int pass = 0;
     // A pass that finds nothing over the limit ends the loop: that pass is the proof that every
     // stretch spring is at or below SL_max.

@@ -32,6 +32,7 @@ public:
 private:
     bool gauss_seidel_pass(Cloth& c, bool backward);
     void mark_dirty(std::uint32_t particle);
+    void mark_unclear_springs(const Cloth& c);
     bool jacobi_pass(Cloth& c);
     int m_iterations;
     bool m_jacobi;
@@ -41,8 +42,12 @@ private:
     // m_anchors[k], k < A = m_anchors.size(); m_tether_clear as m_clear_sq. A tether moves only
     // its free particle, so the pass can take them particle by particle (each particle's tethers
     // in anchor order): the same corrections as anchor by anchor.
+    // Rows are m_tether_stride long (A rounded up to even; padding lanes have a clear square of
+    // +inf), so a particle's tethers are checked two at a time.
+    static constexpr std::size_t kTetherLanes = 8;  // at most 8 anchors (even)
     std::vector<std::uint32_t> m_anchors, m_tethered;
     std::vector<double> m_tether_limit, m_tether_clear;
+    std::size_t m_tether_stride = 0;
     std::vector<double> m_limit;   // SL_max per stretch spring
     // A squared length at or below this is certainly not over m_limit (limit^2 rounded down by
     // 1e-12 relative, far more than the rounding of the square and of the root), so most springs
