@@ -9,8 +9,8 @@
 // to the bit, tests/core/engine/engine_test.cpp RestoreCase), then every backend's engine is
 // restored to it before each timed frame, so brute force is timed on the same frame without
 // simulating the frames before it. Each backend's contacts of the timed frame are compared with
-// fixdec's: a difference fails the benchmark. Counters as BM_frame (frame_ms, detection_ms,
-// response_ms, <stage>_ms, contacts).
+// fixdec's: a difference fails the benchmark. Counters: bench/frame_timing.hpp.
+#include "bench/frame_timing.hpp"
 #include "core/engine/engine.hpp"
 #include "core/scene/scene.hpp"
 
@@ -85,26 +85,7 @@ void time_case_frame(benchmark::State& state, const std::string& name, int n, in
         state.SkipWithError((backend + ": contacts differ from fixdec's on the same frame").c_str());
         return;
     }
-    double frame_ms = 0.0, detection_ms = 0.0, response_ms = 0.0;
-    std::map<std::string, double> stage_ms;
-    for (auto _ : state) {
-        state.PauseTiming();
-        e.restore(c.state);
-        state.ResumeTiming();
-        e.step_frame();
-        frame_ms += e.last_frame().step_ms;
-        for (const auto& t : e.timings()) stage_ms[t.name] += t.frame_ms;
-        const fixdec::SelfCollision* sc = e.self_collision();
-        detection_ms += sc->stats().broadphase_ms + sc->stats().detect_ms;
-        response_ms += sc->stats().response_ms;
-    }
-    const double iterations = static_cast<double>(state.iterations());
-    state.counters["frame_ms"] = frame_ms / iterations;
-    state.counters["detection_ms"] = detection_ms / iterations;
-    state.counters["response_ms"] = response_ms / iterations;
-    for (const auto& [stage, ms] : stage_ms) state.counters[stage + "_ms"] = ms / iterations;
-    state.counters["particles"] = static_cast<double>(n) * n;
-    state.counters["contacts"] = static_cast<double>(e.self_collision()->frame_contacts().size());
+    fixdec::bench::time_frames(state, e, [&c](Engine& engine) { engine.restore(c.state); });
 }
 
 const bool registered = [] {

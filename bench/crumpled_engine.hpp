@@ -7,11 +7,11 @@
 #pragma once
 
 #include "bench/crumpled_frame.hpp"
+#include "bench/frame_timing.hpp"
 #include "core/engine/engine.hpp"
 
 #include <benchmark/benchmark.h>
 
-#include <map>
 #include <memory>
 #include <string>
 
@@ -58,40 +58,14 @@ inline void reset_to_crumpled(Engine& e, int n)
     cloth.v.setZero();
 }
 
-// Times one frame from the crumpled state per iteration (the reset is not timed). Counters:
-// frame_ms and <stage>_ms for every effect (the engine's own stage timers, mean per frame;
-// self_collision_ms is the self-collision time, split into detection_ms, all the broad-phase
-// calls of the frame, and response_ms), contacts.
+// Times one frame from the crumpled state per iteration (bench/frame_timing.hpp for the counters).
 inline void time_crumpled_frames(benchmark::State& state, int n, const std::string& broadphase,
                                  const std::string& response, int k = 0)
 {
     Engine e(crumpled_scene(n, broadphase, response, k));
     reset_to_crumpled(e, n);
     e.step_frame();  // warm-up: buffers reach their working size
-    double frame_ms = 0.0, detection_ms = 0.0, response_ms = 0.0;
-    std::map<std::string, double> stage_ms;
-    for (auto _ : state) {
-        state.PauseTiming();
-        reset_to_crumpled(e, n);
-        state.ResumeTiming();
-        e.step_frame();
-        frame_ms += e.last_frame().step_ms;
-        for (const auto& t : e.timings()) stage_ms[t.name] += t.frame_ms;
-        if (const SelfCollision* sc = e.self_collision()) {
-            detection_ms += sc->stats().broadphase_ms + sc->stats().detect_ms;
-            response_ms += sc->stats().response_ms;
-        }
-    }
-    const double iterations = static_cast<double>(state.iterations());
-    state.counters["frame_ms"] = frame_ms / iterations;
-    if (e.self_collision()) {
-        state.counters["detection_ms"] = detection_ms / iterations;
-        state.counters["response_ms"] = response_ms / iterations;
-    }
-    for (const auto& [name, ms] : stage_ms) state.counters[name + "_ms"] = ms / iterations;
-    state.counters["particles"] = static_cast<double>(n) * n;
-    if (const SelfCollision* sc = e.self_collision())
-        state.counters["contacts"] = static_cast<double>(sc->frame_contacts().size());
+    time_frames(state, e, [n](Engine& engine) { reset_to_crumpled(engine, n); });
 }
 
 } // namespace fixdec::bench

@@ -13,6 +13,14 @@
 namespace fixdec {
 namespace {
 
+// One call of the effect, as the engine makes it in a substep (h = 1/240 s).
+void limit_strain(StrainLimit& sl, Cloth& c)
+{
+    Positions accel = Positions::Zero(3, c.size());
+    StepContext ctx{c, accel, 0.0, 1.0 / 240.0, 0, 0};
+    sl.positions(ctx);
+}
+
 TEST(StrainLimit, ASpringAtTheLimitPassesAndOneUlpLongerIsProjected)
 {
     ClothSpec spec;
@@ -35,9 +43,7 @@ TEST(StrainLimit, ASpringAtTheLimitPassesAndOneUlpLongerIsProjected)
         ASSERT_EQ(spring_length(c.x, top), length);
         const Positions before = c.x;
         StrainLimit sl(e, c);
-        Positions accel = Positions::Zero(3, c.size());
-        StepContext ctx{c, accel, 0.0, 1.0 / 240.0, 0, 0};
-        sl.positions(ctx);
+        limit_strain(sl, c);
         if (length == limit) {
             EXPECT_EQ(sl.last_passes(), 1);  // the first pass found nothing over the limit
             EXPECT_EQ(c.x, before);
@@ -78,9 +84,7 @@ TEST(StrainLimit, ATetherAtItsLengthHoldsAndOneUlpLongerPulls)
         c.inv_mass[0] = 0.0;
         const Positions before = c.x;
         StrainLimit sl(e, c);
-        Positions accel = Positions::Zero(3, c.size());
-        StepContext ctx{c, accel, 0.0, 1.0 / 240.0, 0, 0};
-        sl.positions(ctx);
+        limit_strain(sl, c);
         if (length == tether) {
             EXPECT_EQ(sl.last_passes(), 1);
             EXPECT_TRUE(c.x == before);
@@ -176,9 +180,7 @@ TEST(StrainLimit, TethersAndPassesEqualTheReference)
                              Vec3(u(rng), u(rng), u(rng));
             Cloth ref = c;
             StrainLimit sl(e, c);
-            Positions accel = Positions::Zero(3, c.size());
-            StepContext ctx{c, accel, 0.0, 1.0 / 240.0, 0, 0};
-            sl.positions(ctx);
+            limit_strain(sl, c);
             const Positions before = ref.x;
             reference_tethers(ref);
             if (!(ref.x == before)) ++pulled;
@@ -214,9 +216,7 @@ TEST(StrainLimit, MarkedSpringPassesEqualCheckingEverySpring)
             if (trial % 2 == 1) c.inv_mass[0] = c.inv_mass[36] = 0.0;
             if (trial == 5) c.inv_mass[1] = 0.0;  // spring 0-1: both driven
             Cloth ref = c;
-            Positions accel = Positions::Zero(3, c.size());
-            StepContext ctx{c, accel, 0.0, 1.0 / 240.0, 0, 0};
-            sl.positions(ctx);
+            limit_strain(sl, c);
             const int want = reference_passes(ref, iterations);
             most_passes = std::max(most_passes, want);
             EXPECT_EQ(sl.last_passes(), want) << "iterations " << iterations << " trial " << trial;
