@@ -181,10 +181,10 @@ void StrainLimit::attachment_pass(Cloth& c) const
     for (std::size_t t = 0; t < m_tethered.size(); ++t) {
         auto xp = c.x.col(m_tethered[t]);
         const double* clear = &m_tether_clear[t * stride];
-        // A particle clear of every tether on the squares (each decided as below, in any order of
-        // summation: the 1e-12 margin of the clear square covers it) is not moved by any.
-        bool all_clear = true;
 #if defined(__SSE2__)
+        // A particle clear of every tether on the squares (each decided as below, in any order of
+        // summation: the 1e-12 margin of the clear square covers it) is not moved by any: two
+        // tethers at a time. (Without SSE2 the loop below decides each one the same way.)
         const __m128d px = _mm_set1_pd(xp[0]), py = _mm_set1_pd(xp[1]), pz = _mm_set1_pd(xp[2]);
         __m128d over = _mm_setzero_pd();
         for (std::size_t k = 0; k < stride; k += 2) {
@@ -194,12 +194,8 @@ void StrainLimit::attachment_pass(Cloth& c) const
             const __m128d sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz));
             over = _mm_or_pd(over, _mm_cmpnle_pd(sq, _mm_loadu_pd(clear + k)));
         }
-        all_clear = _mm_movemask_pd(over) == 0;
-#else
-        for (std::size_t k = 0; k < anchors && all_clear; ++k)
-            all_clear = (xp - c.x.col(m_anchors[k])).squaredNorm() <= clear[k];
+        if (_mm_movemask_pd(over) == 0) continue;
 #endif
-        if (all_clear) continue;
         for (std::size_t k = 0; k < anchors; ++k) {
             const auto xa = c.x.col(m_anchors[k]);
             const Vec3 d = xp - xa;

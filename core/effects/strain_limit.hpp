@@ -49,9 +49,8 @@ private:
     std::vector<double> m_tether_limit, m_tether_clear;
     std::size_t m_tether_stride = 0;
     std::vector<double> m_limit;   // SL_max per stretch spring
-    // A squared length at or below this is certainly not over m_limit (limit^2 rounded down by
-    // 1e-12 relative, far more than the rounding of the square and of the root), so most springs
-    // are checked without a square root and every decision is the one the root would give.
+    // clear_square(m_limit) (strain_limit.cpp): a squared length at or below it is certainly not
+    // over the limit, so most springs are decided without a root, as the root would decide them.
     std::vector<double> m_clear_sq;
     // Springs per particle (m_incident[m_incident_begin[p] .. m_incident_begin[p + 1]]) and one
     // bit per spring: may be over the limit (see gauss_seidel_pass).

@@ -153,19 +153,27 @@ INSTANTIATE_TEST_SUITE_P(Cases, RestoreCase,
 TEST(Engine, RestoreRefusesAMismatchedOrNonFiniteState)
 {
     Engine e(gravity_only(2));
+    e.step_frame();
+    const EngineState start = e.state();
     EngineState s = e.state();
     s.x.conservativeResize(3, s.x.cols() - 1);
     EXPECT_THROW(e.restore(s), InputError);
+    // The refused states also move every particle and the clock, so a restore that wrote
+    // anything before refusing would show below.
     s = e.state();
+    s.x.array() += 1.0;
+    s.time += 1.0;
     s.v(1, 4) = std::nan("");
     EXPECT_THROW(e.restore(s), InputError);
-    s = e.state();
+    s.v = start.v;
     s.time = std::numeric_limits<double>::infinity();
     EXPECT_THROW(e.restore(s), InputError);
-    const Positions before = e.cloth().x;
-    EXPECT_TRUE(e.cloth().x == before);  // a refused state changes nothing
-    e.step_frame();
-    EXPECT_TRUE(e.cloth().x.allFinite());
+    // A refused state changes nothing: positions, velocities, clock and frame are still those
+    // after the first frame.
+    EXPECT_TRUE(e.cloth().x == start.x);
+    EXPECT_TRUE(e.cloth().v == start.v);
+    EXPECT_EQ(e.time(), start.time);
+    EXPECT_EQ(e.frames_done(), 1);
 }
 
 class HangingCase : public ::testing::TestWithParam<std::string> {};
