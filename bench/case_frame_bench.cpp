@@ -8,8 +8,11 @@
 // The state at that frame is simulated once with fixdec (every backend gives the same trajectory
 // to the bit, tests/core/engine/engine_test.cpp RestoreCase), then every backend's engine is
 // restored to it before each timed frame, so brute force is timed on the same frame without
-// simulating the frames before it. Each backend's contacts of the timed frame are compared with
-// fixdec's: a difference fails the benchmark. Counters: bench/frame_timing.hpp.
+// simulating the frames before it. The state restored is the one a frame earlier, and that
+// frame is simulated (untimed) before the timed one, so the timed frame starts as it does in a
+// run: fixdec's near list and every buffer come from the frame before, not from a cold start.
+// Each backend's contacts of the timed frame are compared with fixdec's: a difference fails the
+// benchmark. Counters: bench/frame_timing.hpp.
 #include "bench/frame_timing.hpp"
 #include "core/engine/engine.hpp"
 #include "core/scene/scene.hpp"
@@ -49,8 +52,8 @@ Scene scaled_case(const std::string& name, int n, const std::string& backend)
 }
 
 struct CaseFrame {
-    EngineState state;                            // at the start of the timed frame
-    std::vector<fixdec::ParticlePair> contacts;   // fixdec's contacts at its end
+    EngineState lead_in;                          // one frame before the timed frame
+    std::vector<fixdec::ParticlePair> contacts;   // fixdec's contacts at the timed frame's end
 };
 
 const CaseFrame& case_frame(const std::string& name, int n, int frame)
@@ -60,8 +63,9 @@ const CaseFrame& case_frame(const std::string& name, int n, int frame)
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
     Engine e(scaled_case(name, n, "fixdec"));
-    for (int f = 1; f < frame; ++f) e.step_frame();
+    for (int f = 2; f < frame; ++f) e.step_frame();
     CaseFrame c{e.state(), {}};
+    e.step_frame();
     e.step_frame();
     c.contacts = e.self_collision()->frame_contacts();
     return cache.emplace(key, std::move(c)).first->second;
@@ -79,13 +83,17 @@ void time_case_frame(benchmark::State& state, const std::string& name, int n, in
         return;
     }
     Engine e(scaled_case(name, n, backend));
-    e.restore(c.state);
+    const auto lead_in = [&c](Engine& engine) {
+        engine.restore(c.lead_in);
+        engine.step_frame();
+    };
+    lead_in(e);
     e.step_frame();  // warm-up: buffers reach their working size
     if (e.self_collision()->frame_contacts() != c.contacts) {
         state.SkipWithError((backend + ": contacts differ from fixdec's on the same frame").c_str());
         return;
     }
-    fixdec::bench::time_frames(state, e, [&c](Engine& engine) { engine.restore(c.state); });
+    fixdec::bench::time_frames(state, e, lead_in);
 }
 
 const bool registered = [] {
