@@ -79,6 +79,7 @@ const bool registered = [] {
                 BroadphaseConfig config;
                 config.backend = "fixdec";
                 config.k = k;
+                config.dense_k = 0;  // this k in every call
                 config.skin = 0.0;
                 register_one("BM_broadphase", "fixdec-k" + std::to_string(k), config, config_name, n);
             }

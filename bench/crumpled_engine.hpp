@@ -43,7 +43,10 @@ inline Scene crumpled_scene(int n, const std::string& broadphase, const std::str
     effect("strain_limit", 1000);
     EffectSpec& sc = effect("self_collision", 4);
     sc.broadphase.backend = broadphase;
-    if (k > 0) sc.broadphase.k = k;
+    if (k > 0) {
+        sc.broadphase.k = k;
+        sc.broadphase.dense_k = 0;  // this k in every call
+    }
     sc.response = response;
     effect("strain_limit", 1000);
     return s;

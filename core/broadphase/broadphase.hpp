@@ -19,6 +19,9 @@ namespace fixdec {
 struct BroadphaseConfig {
     std::string backend = "fixdec";  // brute | fixdec-seed | fixdec | dbscan | spatial-hash | grid | fcl | kdtree
     int k = 2;                       // FixDeC: R = k * SL_max (seed Fig. 6); tile = (2k+1) x (2k+1)
+    // fixdec: the k used while the cloth is dense (the previous call found more than 1.2
+    // contacts per particle, until a call finds fewer than 0.95; fixdec.cpp). 0: always k.
+    int dense_k = 4;
     int centroid_stride = 0;         // fixdec-seed: grid stride between centroids (0: 2k+1)
     std::string radius_mode = "tight";  // fixdec: "fixed" (R = k SL_max) or "tight" (measured bound)
     int threads = 1;                 // backends that can use more than one core

@@ -205,9 +205,10 @@ struct ThreadState {
     std::uint64_t candidates = 0;
 };
 
-class FixdecBroadphase final : public Broadphase {
+// One tile size: everything described at the top of this file except the choice of k.
+class FixdecTiles final : public Broadphase {
 public:
-    explicit FixdecBroadphase(const BroadphaseConfig& config)
+    explicit FixdecTiles(const BroadphaseConfig& config)
         : m_k(config.k), m_threads(config.threads), m_skin(config.skin)
     {
         if (!(m_skin >= 0.0 && m_skin <= 1.0)) throw InputError("fixdec: skin must be in [0, 1]");
@@ -1151,6 +1152,58 @@ private:
     tbb::enumerable_thread_specific<ThreadState> m_tls;
     std::vector<const ThreadState*> m_view;  // the states that worked in this call
     ContactSorter m_sorter;
+};
+
+// The tile size, chosen per call: (2k+1)-tiles while the cloth is dilute, (2 dense_k + 1)-tiles
+// while it is dense. Dense means the previous call found more than kDenseEnter contacts per
+// particle, and it stays dense until a call finds fewer than kDenseLeave (the gap keeps a
+// density near one threshold from switching every call: a switch costs the other size's
+// near list). The contacts are exact whatever the tile size, so the choice depends only on the
+// trajectory: the same in every run, and the backend still changes only the cost. Each size
+// keeps its own buffers and near list; both are warmed on the first call, so a later switch
+// allocates nothing either. Measured (BM_broadphase and BM_frame, 128 x 128): on the
+// compressed crumpled ball (2.1 contacts per particle) k = 4 took 0.94x the time of k = 2, and
+// in the crumpled-ball release frame (1.3-1.7) 0.84x; on the accordion fold (0.85) k = 3 and
+// 4 took 1.25x and 1.4x, and in the crumple-squeeze frame (0.08) k = 3 took 1.4x.
+class FixdecBroadphase final : public Broadphase {
+public:
+    static constexpr double kDenseEnter = 1.2;
+    static constexpr double kDenseLeave = 0.95;
+
+    explicit FixdecBroadphase(const BroadphaseConfig& config) : m_dilute(config)
+    {
+        if (config.dense_k < 0 || config.dense_k > kMaxK) throw InputError("fixdec: dense_k must be in [0, 16]");
+        if (config.dense_k != 0 && config.dense_k != config.k) {
+            BroadphaseConfig dense = config;
+            dense.k = config.dense_k;
+            m_dense = std::make_unique<FixdecTiles>(dense);
+        }
+    }
+
+    std::string_view name() const override { return "fixdec"; }
+
+    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
+                       BroadphaseStats& stats) override
+    {
+        if (!m_dense) {
+            m_dilute.find_contacts(in, contacts, stats);
+            return;
+        }
+        if (!m_warm) {
+            m_dense->find_contacts(in, contacts, stats);  // its result is the same; only its buffers count
+            m_warm = true;
+        }
+        (m_is_dense ? static_cast<Broadphase&>(*m_dense) : m_dilute).find_contacts(in, contacts, stats);
+        const double per_particle =
+            static_cast<double>(contacts.size()) / static_cast<double>(std::max<Eigen::Index>(1, in.x->cols()));
+        m_is_dense = m_is_dense ? !(per_particle < kDenseLeave) : per_particle > kDenseEnter;
+    }
+
+private:
+    FixdecTiles m_dilute;
+    std::unique_ptr<FixdecTiles> m_dense;  // none when dense_k is 0 or k
+    bool m_warm = false;
+    bool m_is_dense = false;
 };
 
 } // namespace

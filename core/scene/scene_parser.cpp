@@ -76,7 +76,7 @@ const std::vector<EffectSchema>& effect_schemas()
         {"twist", {"type", "edge", "rate", "start", "stop"}, false},
         {"squeeze", {"type", "edges", "speed", "min_gap", "start", "stop"}, false},
         {"self_collision",
-         {"type", "broadphase", "response", "iterations", "k", "centroid_stride", "radius_mode", "threads", "skin",
+         {"type", "broadphase", "response", "iterations", "k", "dense_k", "centroid_stride", "radius_mode", "threads", "skin",
           "dbscan_eps", "dbscan_min_points", "restitution", "friction"},
          true},
     };
@@ -516,6 +516,7 @@ void read_self_collision(const TableReader& r, EffectSpec& e)
     if (const auto v = r.choice("broadphase", kBroadphases)) b.backend = *v;
     if (const auto v = r.choice("response", {"none", "pcm", "im"})) e.response = *v;
     if (const auto v = r.integer32("k", int_between(1, 64))) b.k = *v;
+    if (const auto v = r.integer32("dense_k", int_between(0, 16))) b.dense_k = *v;
     if (const auto v = r.integer32("centroid_stride", int_at_least(0))) b.centroid_stride = *v;
     if (const auto v = r.choice("radius_mode", {"fixed", "tight"})) b.radius_mode = *v;
     if (const auto v = r.integer32("threads", int_between(1, 256))) b.threads = *v;

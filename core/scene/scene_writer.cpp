@@ -72,7 +72,7 @@ void write_effect(std::ostringstream& o, const EffectSpec& e)
         o << "start = " << num(e.start) << "\nstop = " << num(e.stop) << "\n";
     if (t == "self_collision") {
         const auto& b = e.broadphase;
-        o << "broadphase = " << str(b.backend) << "\nresponse = " << str(e.response) << "\nk = " << b.k
+        o << "broadphase = " << str(b.backend) << "\nresponse = " << str(e.response) << "\nk = " << b.k << "\ndense_k = " << b.dense_k
           << "\ncentroid_stride = " << b.centroid_stride << "\nradius_mode = " << str(b.radius_mode)
           << "\nthreads = " << b.threads << "\nskin = " << num(b.skin) << "\ndbscan_eps = " << num(b.dbscan_eps)
           << "\ndbscan_min_points = " << b.dbscan_min_points << "\nrestitution = " << num(e.restitution)

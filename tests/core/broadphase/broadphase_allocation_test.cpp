@@ -93,5 +93,27 @@ TEST(BroadphaseAllocation, FixdecEveryModeAndTileSizeAfterWarmUp)
         }
 }
 
+// The default configuration on a dense configuration: the second call switches to the dense tile
+// size (warmed by the first call), and neither it nor the third allocates.
+TEST(BroadphaseAllocation, FixdecTileSizeSwitchAfterWarmUp)
+{
+    const SyntheticConfiguration c = crumpled_ball(48, 3);
+    const BroadphaseInput in = test::input_of(c);
+    for (double skin : {0.0, 0.25}) {
+        BroadphaseConfig config;
+        config.backend = "fixdec";
+        config.skin = skin;
+        auto backend = make_broadphase(config);
+        std::vector<ParticlePair> contacts;
+        BroadphaseStats first, second;
+        backend->find_contacts(in, contacts, first);
+        ASSERT_GT(contacts.size(), 1.2 * c.x.cols());
+        EXPECT_EQ(allocations_of_one_call(*backend, in, contacts), 0) << "skin " << skin << ", the switching call";
+        backend->find_contacts(in, contacts, second);
+        EXPECT_LT(second.clusters, first.clusters) << "skin " << skin << ": no switch to larger tiles";
+        EXPECT_EQ(allocations_of_one_call(*backend, in, contacts), 0) << "skin " << skin;
+    }
+}
+
 } // namespace
 } // namespace fixdec

@@ -19,8 +19,8 @@ using test::run_backend;
 
 class BroadphaseComparison : public ::testing::TestWithParam<std::string> {
 protected:
-    // Runs the backend under test twice on the same broad phase object (the second call reuses
-    // every buffer) and brute force once; all three must agree pair for pair. The first object
+    // Runs the backend under test three times on the same broad phase object (the later calls
+    // reuse every buffer) and brute force once; all must agree pair for pair. The first object
     // has fixdec's near-list reuse off (skin 0), so both its calls are full passes with the same
     // statistics; a second object with the default configuration (reuse on: its second call
     // answers from the near list) must give the same pairs on both calls too.
@@ -35,15 +35,20 @@ protected:
         backend->find_contacts(in, got.contacts, got.stats);
         expect_well_formed(got, in, what);
         EXPECT_TRUE(got.contacts == want.contacts) << what << ": " << first_difference(got.contacts, want.contacts);
-        test::RunResult again;
+        // fixdec may change its tile size after the first call (a dense configuration): the
+        // second and third calls use the same size.
+        test::RunResult again, third;
         backend->find_contacts(in, again.contacts, again.stats);
         EXPECT_TRUE(again.contacts == got.contacts) << what << ": second call differs";
-        EXPECT_EQ(again.stats.candidates, got.stats.candidates) << what;
+        backend->find_contacts(in, third.contacts, third.stats);
+        EXPECT_TRUE(third.contacts == got.contacts) << what << ": third call differs";
+        EXPECT_EQ(third.stats.candidates, again.stats.candidates) << what;
+        EXPECT_EQ(third.stats.clusters, again.stats.clusters) << what;
 
         BroadphaseConfig defaults;
         defaults.backend = GetParam();
         auto reusing = make_broadphase(defaults);
-        for (int call = 0; call < 2; ++call) {
+        for (int call = 0; call < 3; ++call) {
             test::RunResult r;
             reusing->find_contacts(in, r.contacts, r.stats);
             expect_well_formed(r, in, what);

@@ -147,18 +147,115 @@ TEST(Fixdec, ThreadsGiveTheSameResultAndStatistics)
 {
     for (const SyntheticConfiguration& c : {crumpled_ball(64, 2), accordion_fold(64)}) {
         const BroadphaseInput in = input_of(c);
-        const auto one = run_backend(fixdec_config(2, "tight", 1), in);
         for (int threads : {2, 3}) {
+            // Call by call against one thread: the tile size may change after the first call
+            // (the crumpled ball is dense), the same way for both.
+            auto single = make_broadphase(fixdec_config(2, "tight", 1));
             auto backend = make_broadphase(fixdec_config(2, "tight", threads));
             for (int call = 0; call < 3; ++call) {
-                test::RunResult got;
+                test::RunResult one, got;
+                single->find_contacts(in, one.contacts, one.stats);
                 backend->find_contacts(in, got.contacts, got.stats);
+                EXPECT_EQ(got.stats.clusters, one.stats.clusters);
                 EXPECT_TRUE(got.contacts == one.contacts) << c.name << " threads=" << threads << " call " << call;
                 EXPECT_EQ(got.stats.candidates, one.stats.candidates);
                 EXPECT_EQ(got.stats.border_clusters, one.stats.border_clusters);
                 EXPECT_EQ(got.stats.noise_points, one.stats.noise_points);
             }
         }
+    }
+}
+
+std::uint64_t tiles_of(const SyntheticConfiguration& c, int k)
+{
+    const int w = 2 * k + 1;
+    return static_cast<std::uint64_t>(((c.grid.nx + w - 1) / w) * ((c.grid.ny + w - 1) / w));
+}
+
+// The tile size follows the contact density of the previous call: (2k+1)-tiles after a dilute
+// call, (2 dense_k + 1)-tiles after a dense one (more than 1.2 contacts per particle), back after
+// one below 0.95. Every call is exact, at either size and across the switches.
+TEST(Fixdec, DenseClothSwitchesToLargerTilesAndBack)
+{
+    const SyntheticConfiguration dense = crumpled_ball(64, 2), dilute = accordion_fold(64);
+    const BroadphaseInput in_dense = input_of(dense), in_dilute = input_of(dilute);
+    const auto want_dense = run_backend("brute", in_dense), want_dilute = run_backend("brute", in_dilute);
+    ASSERT_GT(want_dense.contacts.size(), 1.2 * dense.x.cols());
+    ASSERT_LT(want_dilute.contacts.size(), 0.95 * dilute.x.cols());
+    ASSERT_EQ(tiles_of(dense, 2), tiles_of(dilute, 2));
+    for (double skin : {0.0, 0.25}) {
+        auto backend = make_broadphase(fixdec_config(2, "tight", 1, skin));
+        struct Call {
+            bool dense;
+            int k;  // the tile size this call must use
+        };
+        const Call calls[] = {{false, 2}, {true, 2}, {true, 4}, {true, 4}, {false, 4}, {false, 2}, {false, 2}, {true, 2}, {true, 4}};
+        int n = 0;
+        for (const Call& call : calls) {
+            test::RunResult got;
+            backend->find_contacts(call.dense ? in_dense : in_dilute, got.contacts, got.stats);
+            const auto& want = call.dense ? want_dense : want_dilute;
+            const std::string what = "skin " + std::to_string(skin) + " call " + std::to_string(n++);
+            EXPECT_TRUE(got.contacts == want.contacts) << what << ": " << first_difference(got.contacts, want.contacts);
+            EXPECT_EQ(got.stats.clusters, tiles_of(call.dense ? dense : dilute, call.k)) << what;
+        }
+    }
+    // Between the thresholds (0.95 to 1.2 per particle) the size stays as it is: the
+    // crumpled ball with its last 22 rows moved far away as a flat sheet (those rows' springs break,
+    // which tight mode's result does not depend on).
+    SyntheticConfiguration between = dense;
+    const SyntheticConfiguration flat = flat_sheet(64);
+    for (int j = 42; j < 64; ++j)
+        for (int i = 0; i < 64; ++i) {
+            const std::uint32_t p = between.grid.index(i, j);
+            between.x.col(p) = flat.x.col(p) + Vec3(0.0, 0.0, 10.0);
+        }
+    const BroadphaseInput in_between = input_of(between);
+    const auto want_between = run_backend("brute", in_between);
+    ASSERT_GT(want_between.contacts.size(), 0.95 * between.x.cols());
+    ASSERT_LT(want_between.contacts.size(), 1.2 * between.x.cols());
+    {
+        auto backend = make_broadphase(fixdec_config(2, "tight"));
+        // (input, tile size of this call): dilute, between (stays at 2), dense, between (now at
+        // 4, stays at 4), dilute (still 4), dilute (back to 2).
+        const std::pair<const BroadphaseInput*, int> calls[] = {{&in_dilute, 2}, {&in_between, 2}, {&in_between, 2},
+                                                                {&in_dense, 2},  {&in_between, 4}, {&in_between, 4},
+                                                                {&in_dilute, 4}, {&in_dilute, 2}};
+        int n = 0;
+        for (const auto& [in, k] : calls) {
+            test::RunResult got;
+            backend->find_contacts(*in, got.contacts, got.stats);
+            const auto& want = in == &in_dense ? want_dense : in == &in_dilute ? want_dilute : want_between;
+            EXPECT_TRUE(got.contacts == want.contacts) << "call " << n << ": " << first_difference(got.contacts, want.contacts);
+            EXPECT_EQ(got.stats.clusters, tiles_of(dense, k)) << "call " << n;
+            ++n;
+        }
+    }
+    // dense_k = 0, or equal to k: one tile size whatever the density.
+    for (int dense_k : {0, 2}) {
+        BroadphaseConfig config = fixdec_config(2, "tight");
+        config.dense_k = dense_k;
+        auto backend = make_broadphase(config);
+        for (int call = 0; call < 3; ++call) {
+            test::RunResult got;
+            backend->find_contacts(in_dense, got.contacts, got.stats);
+            EXPECT_TRUE(got.contacts == want_dense.contacts) << "dense_k " << dense_k;
+            EXPECT_EQ(got.stats.clusters, tiles_of(dense, 2)) << "dense_k " << dense_k << " call " << call;
+        }
+    }
+}
+
+TEST(Fixdec, DenseTileSizeOutsideItsRangeIsRejected)
+{
+    for (int dense_k : {-1, 17}) {
+        BroadphaseConfig config = fixdec_config(2, "tight");
+        config.dense_k = dense_k;
+        EXPECT_THROW(make_broadphase(config), InputError) << dense_k;
+    }
+    for (int dense_k : {1, 16}) {
+        BroadphaseConfig config = fixdec_config(2, "tight");
+        config.dense_k = dense_k;
+        EXPECT_NO_THROW(make_broadphase(config)) << dense_k;
     }
 }
 

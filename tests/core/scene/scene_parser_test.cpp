@@ -145,6 +145,7 @@ broadphase = "dbscan"
 response = "pcm"
 iterations = 9
 k = 3
+dense_k = 0
 centroid_stride = 5
 radius_mode = "fixed"
 threads = 2
@@ -257,6 +258,7 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_EQ(sc.response, "pcm");
     EXPECT_EQ(sc.iterations, 9);
     EXPECT_EQ(sc.broadphase.k, 3);
+    EXPECT_EQ(sc.broadphase.dense_k, 0);
     EXPECT_EQ(sc.broadphase.centroid_stride, 5);
     EXPECT_EQ(sc.broadphase.radius_mode, "fixed");
     EXPECT_EQ(sc.broadphase.threads, 2);
@@ -560,6 +562,8 @@ TEST(SceneParserErrors, OutOfRange)
         {e + "type = \"squeeze\"\nedges = [\"top\", \"bottom\"]\nmin_gap = -1\n", "-1", "effects[0].min_gap", ">= 0"},
         {e + "type = \"self_collision\"\nk = 0\n", "0", "effects[0].k", "in [1, 64], got 0"},
         {e + "type = \"self_collision\"\nk = 65\n", "65", "effects[0].k", "in [1, 64], got 65"},
+        {e + "type = \"self_collision\"\ndense_k = 17\n", "17", "effects[0].dense_k", "in [0, 16], got 17"},
+        {e + "type = \"self_collision\"\ndense_k = -1\n", "-1", "effects[0].dense_k", "in [0, 16], got -1"},
         {e + "type = \"self_collision\"\nthreads = 257\n", "257", "effects[0].threads", "in [1, 256]"},
         {e + "type = \"self_collision\"\niterations = 0\n", "0", "effects[0].iterations", "in [1, 1000]"},
         {e + "type = \"self_collision\"\ncentroid_stride = -1\n", "-1", "effects[0].centroid_stride", ">= 0"},
