@@ -109,6 +109,8 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
         std::string header = "frame,time,step_ms,integrate_ms";
         for (const auto& t : engine.timings()) header += "," + t.name + "_ms";
         header += ",max_strain,kinetic_energy";
+        for (const auto& t : engine.timings())
+            if (t.passes >= 0) header += "," + t.name + "_passes";
         if (sc)
             header += ",pairs_brute_force,pairs_candidate,pairs_contact,clusters,border_clusters,noise_points,"
                       "bound_violations,broadphase_ms,response_ms,detect_ms";
@@ -156,6 +158,8 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
         std::fprintf(csv.get(), "%d,%.9g,%.6f,%.6f", fs.frame, fs.time, fs.step_ms, fs.integrate_ms);
         for (const auto& t : engine.timings()) std::fprintf(csv.get(), ",%.6f", t.frame_ms);
         std::fprintf(csv.get(), ",%.9g,%.9g", fs.max_strain, fs.kinetic_energy);
+        for (const auto& t : engine.timings())
+            if (t.passes >= 0) std::fprintf(csv.get(), ",%d", t.passes);
         if (sc) {
             const auto& s = sc->stats();
             std::fprintf(csv.get(), ",%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.6f,%.6f,%.6f",

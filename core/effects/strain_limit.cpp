@@ -261,6 +261,7 @@ void StrainLimit::positions(StepContext& ctx)
         if (!(m_jacobi ? jacobi_pass(ctx.cloth) : gauss_seidel_pass(ctx.cloth, pass % 2 == 0))) break;
     }
     m_last_passes = pass;
+    m_max_passes = std::max(m_max_passes, pass);
 }
 
 } // namespace fixdec

@@ -3,6 +3,7 @@
 #include "core/scene/scene.hpp"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace fixdec {
@@ -28,6 +29,8 @@ public:
     unsigned phases() const override { return kPositions; }
     void positions(StepContext& ctx) override;
     int last_passes() const { return m_last_passes; }
+    bool reports_passes() const override { return true; }
+    int take_max_passes() override { return std::exchange(m_max_passes, 0); }
 
 private:
     bool gauss_seidel_pass(Cloth& c, bool backward);
@@ -60,6 +63,7 @@ private:
     Positions m_delta;
     Eigen::VectorXi m_count;
     int m_last_passes = 0;
+    int m_max_passes = 0;  // since the last take_max_passes()
     bool m_tethers_built = false;
 };
 

@@ -22,6 +22,7 @@ struct EffectTiming {
     std::string name;
     double frame_ms = 0.0;  // time spent in the last frame
     double total_ms = 0.0;  // over the whole run
+    int passes = -1;        // iterative effects: the most passes one call took in the last frame; else -1
 };
 
 struct FrameStats {

@@ -65,6 +65,35 @@ TEST(Engine, GravityOnlySceneConstructsOnlyGravity)
     EXPECT_GT(e.timings()[0].total_ms, 0.0);
 }
 
+// frames.csv's <effect>_passes: the most passes one strain-limit call took in the frame, reset
+// every frame; -1 for effects that do not iterate.
+TEST(Engine, StrainLimitReportsTheMostPassesOfTheFrame)
+{
+    Scene s = gravity_only(4);
+    EffectSpec sl;
+    sl.type = "strain_limit";
+    sl.iterations = 200;
+    s.effects.push_back(sl);
+    Engine e(s);
+    ASSERT_EQ(e.timings().size(), 2u);
+    EXPECT_EQ(e.timings()[0].passes, -1);
+    EXPECT_EQ(e.timings()[1].passes, 0);  // before any frame
+    e.step_frame();
+    EXPECT_EQ(e.timings()[0].passes, -1);
+    EXPECT_EQ(e.timings()[1].passes, 1) << "free fall stretches nothing: the first pass is the proof";
+    // One particle pulled far out: the next frame's first call needs many passes.
+    e.cloth_mutable().x.col(0) += Vec3(10.0, 0.0, 0.0);
+    e.step_frame();
+    EXPECT_GT(e.timings()[1].passes, 2);
+    EXPECT_LE(e.timings()[1].passes, 200);
+    EXPECT_LE(max_strain(e.cloth()), e.cloth().strain_limit);
+    // The cloth keeps the velocity of that correction for a while; once it has settled, the
+    // count is back to one pass (so it is the frame's, not the run's).
+    int calm = 0;
+    for (int f = 0; f < 200 && e.timings()[1].passes != 1; ++f, ++calm) e.step_frame();
+    EXPECT_EQ(e.timings()[1].passes, 1) << "after " << calm << " more frames";
+}
+
 TEST(Engine, PinsStayExactlyPut)
 {
     Scene s = load_scene((test::source_dir() / "cases" / "hanging-3.toml").string());
