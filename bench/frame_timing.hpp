@@ -1,7 +1,8 @@
 // Times whole engine frames from one starting state: `reset(e)` brings the engine to that state
-// before each timed frame (a restore, perhaps followed by simulated lead-in frames; not timed). Counters: frame_ms and <stage>_ms for
-// every effect (the engine's own stage timers, mean per frame), detection_ms (all the broad-phase
-// calls of the frame) and response_ms when the scene has self-collision, particles and contacts.
+// before each timed frame (a restore, perhaps followed by simulated lead-in frames; not timed).
+// Counters: frame_ms and <stage>_ms for every effect (the engine's own stage timers, mean per
+// frame), detection_ms (all the broad-phase calls of the frame) and response_ms when the scene
+// has self-collision, particles and contacts.
 // Shared by BM_frame over the crumpled configuration and over late frames of cases.
 #pragma once
 
