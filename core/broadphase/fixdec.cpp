@@ -1193,7 +1193,7 @@ public:
             m_dense->find_contacts(in, contacts, stats);  // its result is the same; only its buffers count
             m_warm = true;
         }
-        (m_is_dense ? static_cast<Broadphase&>(*m_dense) : m_dilute).find_contacts(in, contacts, stats);
+        (m_is_dense ? *m_dense : m_dilute).find_contacts(in, contacts, stats);
         const double per_particle =
             static_cast<double>(contacts.size()) / static_cast<double>(std::max<Eigen::Index>(1, in.x->cols()));
         m_is_dense = m_is_dense ? !(per_particle < kDenseLeave) : per_particle > kDenseEnter;

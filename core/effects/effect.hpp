@@ -46,10 +46,10 @@ public:
     virtual void positions(StepContext&) {}
     virtual void velocities(StepContext&) {}
     virtual void end_frame(StepContext&) {}
-    // Effects that iterate until a criterion holds (strain limiting): whether they report
-    // passes, and the most passes one call took since the last take_max_passes(), which resets it.
-    virtual bool reports_passes() const { return false; }
-    virtual int take_max_passes() { return 0; }
+    // Effects that iterate until a criterion holds (strain limiting): the most passes one call
+    // took since the last take_max_passes(), which resets it (0 before any call). -1: the effect
+    // does not iterate.
+    virtual int take_max_passes() { return -1; }
 };
 
 } // namespace fixdec

@@ -29,7 +29,6 @@ public:
     unsigned phases() const override { return kPositions; }
     void positions(StepContext& ctx) override;
     int last_passes() const { return m_last_passes; }
-    bool reports_passes() const override { return true; }
     int take_max_passes() override { return std::exchange(m_max_passes, 0); }
 
 private:

@@ -79,7 +79,7 @@ Engine::Engine(const Scene& scene) : m_scene(scene), m_cloth(build_cloth(scene.c
         for (const auto& t : m_timings)
             if (t.name == name || t.name.rfind(name + "_", 0) == 0) ++same;
         if (same > 0) name += "_" + std::to_string(same + 1);
-        m_timings.push_back({name, 0.0, 0.0, m_effects[e]->reports_passes() ? 0 : -1});
+        m_timings.push_back({name, 0.0, 0.0, m_effects[e]->take_max_passes()});
     }
     m_accel = Positions::Zero(3, m_cloth.size());
 }
@@ -155,7 +155,7 @@ void Engine::step_frame()
 
     for (auto& t : m_timings) t.total_ms += t.frame_ms;
     for (std::size_t e = 0; e < m_effects.size(); ++e)
-        if (m_effects[e]->reports_passes()) m_timings[e].passes = m_effects[e]->take_max_passes();
+        if (m_timings[e].passes >= 0) m_timings[e].passes = m_effects[e]->take_max_passes();
     m_frame.frame += 1;
     m_frame.time = m_time;
     m_frame.integrate_ms = integrate_ms;
