@@ -1,6 +1,6 @@
 # tests/ mirrors the source tree. One executable per source folder keeps link times short.
 include(GoogleTest)
-set(FIXDEC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "External test data (../shared/data)")
+set(FIXDEC_SHARED_DATA "${PROJECT_SOURCE_DIR}/tests/data" CACHE PATH "Public test data (shipped in tests/data)")
 
 function(fixdec_test_folder name folder)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)

@@ -45,19 +45,21 @@ void SelfCollision::reset_frame_stats()
     m_stats.pairs_brute_force = brute;
 }
 
-void SelfCollision::detect(const Cloth& cloth, std::vector<ParticlePair>& out, BroadphaseStats& stats)
+void SelfCollision::detect(const StepContext& ctx, bool end_of_frame, std::vector<ParticlePair>& out,
+                           BroadphaseStats& stats)
 {
-    m_input.x = &cloth.x;
+    m_input.x = &ctx.cloth.x;
     stats = BroadphaseStats{};
     m_broadphase->find_contacts(m_input, out, stats);
     m_stats.bound_violations = std::max(m_stats.bound_violations, stats.bound_violations);
+    if (m_observer) m_observer->on_detection({ctx.frame + 1, ctx.substep, end_of_frame, &ctx.cloth.x, &out});
 }
 
 void SelfCollision::positions(StepContext& ctx)
 {
     auto t0 = std::chrono::steady_clock::now();
     BroadphaseStats s;
-    detect(ctx.cloth, m_contacts, s);
+    detect(ctx, false, m_contacts, s);
     m_stats.broadphase_ms += ms_since(t0);
     t0 = std::chrono::steady_clock::now();
     apply_im(ctx.cloth.x, ctx.cloth.x_rest, ctx.cloth.inv_mass, m_contacts, ctx.cloth.thickness, m_iterations);
@@ -69,7 +71,7 @@ void SelfCollision::velocities(StepContext& ctx)
 {
     auto t0 = std::chrono::steady_clock::now();
     BroadphaseStats s;
-    detect(ctx.cloth, m_contacts, s);
+    detect(ctx, false, m_contacts, s);
     m_stats.broadphase_ms += ms_since(t0);
     t0 = std::chrono::steady_clock::now();
     apply_pcm(ctx.cloth.x, ctx.cloth.x_rest, ctx.cloth.v, ctx.cloth.inv_mass, m_contacts, m_pcm);
@@ -80,7 +82,7 @@ void SelfCollision::velocities(StepContext& ctx)
 void SelfCollision::end_frame(StepContext& ctx)
 {
     const auto t0 = std::chrono::steady_clock::now();
-    detect(ctx.cloth, m_frame_contacts, m_stats.broadphase);
+    detect(ctx, true, m_frame_contacts, m_stats.broadphase);
     m_stats.contacts = m_frame_contacts.size();
     m_stats.detect_ms += ms_since(t0);
 }

@@ -1,6 +1,7 @@
 #pragma once
 #include "core/broadphase/broadphase.hpp"
 #include "core/effects/effect.hpp"
+#include "core/engine/step_observer.hpp"
 #include "core/response/pcm.hpp"
 #include "core/scene/scene.hpp"
 
@@ -42,9 +43,10 @@ public:
     const std::vector<ParticlePair>& frame_contacts() const { return m_frame_contacts; }
     const Broadphase& broadphase() const { return *m_broadphase; }
     const std::string& response() const { return m_response; }
+    void set_observer(StepObserver* observer) { m_observer = observer; }
 
 private:
-    void detect(const Cloth& cloth, std::vector<ParticlePair>& out, BroadphaseStats& stats);
+    void detect(const StepContext& ctx, bool end_of_frame, std::vector<ParticlePair>& out, BroadphaseStats& stats);
     std::unique_ptr<Broadphase> m_broadphase;
     std::string m_response;
     int m_iterations;
@@ -53,6 +55,7 @@ private:
     std::vector<ParticlePair> m_contacts;
     std::vector<ParticlePair> m_frame_contacts;
     SelfCollisionStats m_stats;
+    StepObserver* m_observer = nullptr;
 };
 
 } // namespace fixdec

@@ -112,6 +112,12 @@ void Engine::restore(const EngineState& s)
     m_frame.time = s.time;
 }
 
+void Engine::set_observer(StepObserver* observer)
+{
+    m_observer = observer;
+    if (m_self_collision) m_self_collision->set_observer(observer);
+}
+
 void Engine::step_frame()
 {
     const auto frame_start = Clock::now();
@@ -149,6 +155,7 @@ void Engine::step_frame()
 
         strain = std::max(strain, max_strain(c));
         m_time += h;
+        if (m_observer) m_observer->on_substep({m_frame.frame + 1, s, &c.x_start, &c.x});
     }
     StepContext ctx{c, m_accel, m_time, h, m_frame.frame, substeps};
     run_phase(m_end_frame, ctx, [](Effect& e, StepContext& k) { e.end_frame(k); });

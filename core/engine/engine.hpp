@@ -10,6 +10,7 @@
 #include "core/cloth/cloth.hpp"
 #include "core/effects/effect.hpp"
 #include "core/effects/self_collision.hpp"
+#include "core/engine/step_observer.hpp"
 #include "core/scene/scene.hpp"
 
 #include <memory>
@@ -64,6 +65,8 @@ public:
     // Continues from a saved state (of an engine built from the same scene, any backend).
     // Throws InputError when its particle count differs or it holds a non-finite value.
     void restore(const EngineState& s);
+    // Watches every detection and substep from now on (nullptr: none). Not owned.
+    void set_observer(StepObserver* observer);
 
 private:
     template <class F>
@@ -75,6 +78,7 @@ private:
     std::vector<EffectTiming> m_timings;
     std::vector<std::size_t> m_forces, m_kinematics, m_positions, m_velocities, m_end_frame;
     SelfCollision* m_self_collision = nullptr;
+    StepObserver* m_observer = nullptr;
     Positions m_accel;
     FrameStats m_frame;
     double m_time = 0.0;

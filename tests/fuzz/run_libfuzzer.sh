@@ -26,14 +26,14 @@ case "$target" in
     libs=()
     # The first byte of an input picks the format (0 obj, 1 off, 2 ply).
     n=0
-    for f in "${FIXDEC_DATA_DIR:-$src/../shared/data}"/*/*.obj "${FIXDEC_DATA_DIR:-$src/../shared/data}"/*/*.off \
-             "${FIXDEC_DATA_DIR:-$src/../shared/data}"/*/*.ply; do
+    for f in "${FIXDEC_DATA_DIR:-$src/tests/data}"/*/*.obj "${FIXDEC_DATA_DIR:-$src/tests/data}"/*/*.off \
+             "${FIXDEC_DATA_DIR:-$src/tests/data}"/*/*.ply; do
       [ -f "$f" ] || continue
       [ "$(stat -c %s "$f")" -lt 200000 ] || continue
       case "$f" in *.obj) b='\x00';; *.off) b='\x01';; *.ply) b='\x02';; esac
       { printf "$b"; cat "$f"; } > "$work/corpus-$target/seed$n"; n=$((n+1))
     done
-    [ "$n" -gt 0 ] || { echo "run_libfuzzer: no seed meshes found in the shared data"; exit 1; } ;;
+    [ "$n" -gt 0 ] || { echo "run_libfuzzer: no seed meshes found in ${FIXDEC_DATA_DIR:-$src/tests/data}"; exit 1; } ;;
   *) echo "run_libfuzzer: unknown target $target"; exit 2 ;;
 esac
 bin="$work/fuzz-$target"

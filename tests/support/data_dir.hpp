@@ -1,6 +1,7 @@
-// Where the external test data (../shared/data) lives. FIXDEC_DATA_DIR overrides it. Tests that
-// need it call FIXDEC_REQUIRE_DATA(), which skips with the reason when it is absent; .ci/run fails
-// when any test skipped, so CI can never pass without having checked the external answers.
+// Where the public test data lives: tests/data/ in the project (byte-for-byte copies of upstream
+// files, their licences and a README of sources and answers beside them), so a fresh clone runs
+// every test with nothing beside it. FIXDEC_DATA_DIR overrides it. Tests that need it call
+// FIXDEC_REQUIRE_DATA(), which FAILS (never skips) when the data is not there.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -26,6 +27,6 @@ inline std::filesystem::path fixdec_binary() { return FIXDEC_BINARY; }
 #define FIXDEC_REQUIRE_DATA()                                                                    \
     do {                                                                                         \
         if (!std::filesystem::exists(::fixdec::test::data_dir() / "README.txt"))                 \
-            GTEST_SKIP() << "external test data not found at " << ::fixdec::test::data_dir()     \
-                         << " (set FIXDEC_DATA_DIR to the shared/data folder)";                   \
+            GTEST_FAIL() << "test data not found at " << ::fixdec::test::data_dir()              \
+                         << " (it ships in tests/data; FIXDEC_DATA_DIR overrides the folder)";  \
     } while (0)
