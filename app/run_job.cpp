@@ -74,7 +74,7 @@ nlohmann::json discrepancy_json(const oracle::Discrepancy& d, const std::string&
 {
     nlohmann::json j;
     j["frame"] = d.frame;
-    j["kind"] = d.kind;
+    j["kind"] = std::string(oracle::to_string(d.kind));
     j["oracle"] = d.oracle;
     j["ids"] = d.ids;
     nlohmann::json coords = nlohmann::json::array();
@@ -178,7 +178,7 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
             if (s.bound_violations > 0) {
                 oracle::Discrepancy d;
                 d.frame = fs.frame;
-                d.kind = "bound_violation";
+                d.kind = oracle::DiscrepancyKind::bound_violation;
                 d.oracle = "engine";
                 d.distance = static_cast<double>(s.bound_violations);
                 d.detail = std::to_string(s.bound_violations) +
@@ -204,7 +204,7 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
         if (!finite) {
             oracle::Discrepancy d;
             d.frame = fs.frame;
-            d.kind = "non_finite";
+            d.kind = oracle::DiscrepancyKind::non_finite;
             d.oracle = "engine";
             d.detail = "a particle position or velocity is NaN or Inf";
             verdict.discrepancies.push_back(std::move(d));
@@ -223,7 +223,7 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
             tot.first_violation_kind = !finite ? "non_finite" : verdict.missed_contacts > 0 ? "missed_contact" : "penetration";
             const oracle::Discrepancy* first = nullptr;
             for (const auto& d : verdict.discrepancies)
-                if (!first || (d.kind == tot.first_violation_kind && first->kind != tot.first_violation_kind)) first = &d;
+                if (!first || (oracle::to_string(d.kind) == tot.first_violation_kind && oracle::to_string(first->kind) != tot.first_violation_kind)) first = &d;
             if (first) tot.first_discrepancy = discrepancy_json(*first, "").dump();
         }
         if (meshes) {

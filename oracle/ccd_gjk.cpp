@@ -59,6 +59,7 @@ ccd_t make_ccd()
 class CcdOracle final : public Oracle {
 public:
     std::string_view name() const override { return "ccd"; }
+    std::vector<Metric> measures() const override { return {Metric::oracle_disagreements}; }
     void check(const FrameInput& in, FrameVerdict& verdict) override
     {
         if (!in.x || !in.triangles) throw InputError("oracle ccd: the frame has no positions or no triangles");
@@ -71,7 +72,7 @@ public:
                 ++verdict.oracle_disagreements;
                 Discrepancy d;
                 d.frame = in.frame;
-                d.kind = "oracle_disagreement";
+                d.kind = DiscrepancyKind::oracle_disagreement;
                 d.oracle = "ccd";
                 d.ids = {c.a, c.b};
                 for (std::uint32_t t : {c.a, c.b})

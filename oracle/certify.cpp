@@ -63,7 +63,7 @@ nlohmann::json frame_entry(const std::filesystem::path& path, const std::string&
         }
         nlohmann::json records = nlohmann::json::array();
         for (const Discrepancy& d : v.discrepancies) {
-            if (d.kind != "oracle_disagreement") continue;
+            if (d.kind != DiscrepancyKind::oracle_disagreement) continue;
             if (records.size() >= k_max_records) break;
             records.push_back({{"ids", d.ids}, {"detail", d.detail}, {"distance", d.distance}});
         }

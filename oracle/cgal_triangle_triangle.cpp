@@ -69,6 +69,7 @@ FilteredPlane plane_of(const Positions& V, const Triangle& t)
 class CgalOracle final : public Oracle {
 public:
     std::string_view name() const override { return "cgal"; }
+    std::vector<Metric> measures() const override { return {Metric::penetrations}; }
     void check(const FrameInput& in, FrameVerdict& verdict) override
     {
         if (!in.x || !in.triangles) throw InputError("oracle cgal: the frame has no positions or no triangles");
@@ -81,7 +82,7 @@ public:
             const auto [a, b] = r.pairs[k];
             Discrepancy& d = verdict.discrepancies.emplace_back();
             d.frame = in.frame;
-            d.kind = "penetration";
+            d.kind = DiscrepancyKind::penetration;
             d.oracle = "cgal";
             d.ids = {a, b};
             d.coordinates.reserve(6);
@@ -92,7 +93,7 @@ public:
         for (std::uint32_t t : r.degenerate) {
             Discrepancy d;
             d.frame = in.frame;
-            d.kind = "degenerate_triangle";
+            d.kind = DiscrepancyKind::degenerate_triangle;
             d.oracle = "cgal";
             d.ids = {t};
             for (int c = 0; c < 3; ++c) d.coordinates.push_back(V.col(F[t][c]));

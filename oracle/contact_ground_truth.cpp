@@ -118,6 +118,7 @@ std::string format_distance(double d)
 class ContactsOracle final : public Oracle {
 public:
     std::string_view name() const override { return "contacts"; }
+    std::vector<Metric> measures() const override { return {Metric::contacts, Metric::missed_contacts, Metric::extra_contacts, Metric::duplicate_contacts}; }
     void check(const FrameInput& in, FrameVerdict& verdict) override
     {
         check_input(in);
@@ -140,7 +141,7 @@ public:
         for (const ParticlePair& p : missed) {
             Discrepancy d;
             d.frame = in.frame;
-            d.kind = "missed_contact";
+            d.kind = DiscrepancyKind::missed_contact;
             d.oracle = "contacts";
             d.ids = {p.i, p.j};
             d.coordinates = {x.col(p.i), x.col(p.j)};
@@ -151,7 +152,7 @@ public:
         for (const ParticlePair& p : extra) {
             Discrepancy d;
             d.frame = in.frame;
-            d.kind = "extra_contact";
+            d.kind = DiscrepancyKind::extra_contact;
             d.oracle = "contacts";
             d.ids = {p.i, p.j};
             if (p.i >= n || p.j >= n || p.i == p.j) {

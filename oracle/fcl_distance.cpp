@@ -27,6 +27,7 @@ std::string format(double d)
 class FclOracle final : public Oracle {
 public:
     std::string_view name() const override { return "fcl"; }
+    std::vector<Metric> measures() const override { return {Metric::oracle_disagreements}; }
     void check(const FrameInput& in, FrameVerdict& verdict) override
     {
         if (!in.x || !in.triangles) throw InputError("oracle fcl: the frame has no positions or no triangles");
@@ -38,7 +39,7 @@ public:
             ++verdict.oracle_disagreements;
             Discrepancy d;
             d.frame = in.frame;
-            d.kind = "oracle_disagreement";
+            d.kind = DiscrepancyKind::oracle_disagreement;
             d.oracle = "fcl";
             d.ids = {c.a, c.b};
             for (std::uint32_t t : {c.a, c.b})

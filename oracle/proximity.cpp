@@ -36,6 +36,7 @@ struct Hit {
 class ProximityOracle final : public Oracle {
 public:
     std::string_view name() const override { return "proximity"; }
+    std::vector<Metric> measures() const override { return {Metric::proximity_pairs}; }
     void check(const FrameInput& in, FrameVerdict& verdict) override
     {
         if (!in.x || !in.triangles) throw InputError("oracle proximity: the frame has no positions or no triangles");
@@ -45,7 +46,7 @@ public:
         for (const ProximityRecord& rec : r.first) {
             Discrepancy d;
             d.frame = in.frame;
-            d.kind = "proximity";
+            d.kind = DiscrepancyKind::proximity;
             d.oracle = "proximity";
             d.ids.assign(rec.vertices.begin(), rec.vertices.end());
             if (!rec.edge_edge) d.ids.push_back(rec.triangle);

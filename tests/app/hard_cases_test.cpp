@@ -130,7 +130,7 @@ Verdicts judge(const Positions& x, const Cloth& c, const std::vector<ParticlePai
         in.engine_contacts = engine;
         oracle::FrameVerdict verdict;
         o->check(in, verdict);
-        for (const auto& d : verdict.discrepancies) v.insert({d.kind, d.ids});
+        for (const auto& d : verdict.discrepancies) v.insert({std::string(oracle::to_string(d.kind)), d.ids});
         v.insert({std::string(name) + "_counts", {static_cast<std::int64_t>(verdict.penetrations),
                                                   static_cast<std::int64_t>(verdict.contacts)}});
     }

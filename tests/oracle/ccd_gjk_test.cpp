@@ -82,7 +82,7 @@ TEST(CcdGjk, FindsLibccdMissesAtClothScale)
     ASSERT_EQ(v.discrepancies.size(), v.oracle_disagreements);
     std::size_t gjk = 0, mpr = 0;
     for (const Discrepancy& d : v.discrepancies) {
-        EXPECT_EQ(d.kind, "oracle_disagreement");
+        EXPECT_EQ(d.kind, DiscrepancyKind::oracle_disagreement);
         EXPECT_EQ(d.oracle, "ccd");
         EXPECT_EQ(d.frame, 9);
         ASSERT_EQ(d.ids.size(), 2u);

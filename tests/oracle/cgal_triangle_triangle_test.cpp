@@ -245,7 +245,7 @@ TEST(CgalTriangleTriangle, OracleReportsPenetrationsWithCoordinates)
     EXPECT_EQ(v.penetrations, 1u);
     ASSERT_EQ(v.discrepancies.size(), 1u);
     const Discrepancy& d = v.discrepancies[0];
-    EXPECT_EQ(d.kind, "penetration");
+    EXPECT_EQ(d.kind, DiscrepancyKind::penetration);
     EXPECT_EQ(d.frame, 4);
     EXPECT_EQ(d.ids, (std::vector<std::int64_t>{0, 1}));
     ASSERT_EQ(d.coordinates.size(), 6u);

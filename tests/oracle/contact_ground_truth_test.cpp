@@ -135,13 +135,13 @@ TEST(ContactGroundTruth, OracleReportsMissedAndExtraContacts)
     int missed = 0, neighbour = 0, not_close = 0, invalid = 0;
     for (const Discrepancy& d : v.discrepancies) {
         EXPECT_EQ(d.frame, 2);
-        if (d.kind == "missed_contact") {
+        if (d.kind == DiscrepancyKind::missed_contact) {
             ++missed;
             EXPECT_TRUE((ParticlePair{static_cast<std::uint32_t>(d.ids[0]), static_cast<std::uint32_t>(d.ids[1])} == truth[0] ||
                          ParticlePair{static_cast<std::uint32_t>(d.ids[0]), static_cast<std::uint32_t>(d.ids[1])} == truth[1]));
             EXPECT_LT(d.distance, c.thickness);
             EXPECT_EQ(d.coordinates.size(), 2u);
-        } else if (d.kind == "extra_contact") {
+        } else if (d.kind == DiscrepancyKind::extra_contact) {
             neighbour += d.detail.find("neighbour") != std::string::npos;
             not_close += d.detail.find("not closer") != std::string::npos;
             invalid += d.detail.find("invalid") != std::string::npos;

@@ -78,7 +78,7 @@ TEST(FclDistanceData, DisagreementsOnTouchingFacesAreLogged)
     ASSERT_EQ(v.discrepancies.size(), expected);
     const double size = (m.V.rowwise().maxCoeff() - m.V.rowwise().minCoeff()).norm();
     for (const Discrepancy& d : v.discrepancies) {
-        EXPECT_EQ(d.kind, "oracle_disagreement");
+        EXPECT_EQ(d.kind, DiscrepancyKind::oracle_disagreement);
         EXPECT_EQ(d.oracle, "fcl");
         EXPECT_EQ(d.ids.size(), 2u);
         EXPECT_EQ(d.coordinates.size(), 6u);

@@ -181,7 +181,7 @@ TEST(Proximity, OracleLogsAtMostOneHundredPerFrame)
     EXPECT_GT(v.proximity_pairs, 100u);
     ASSERT_EQ(v.discrepancies.size(), 100u);
     for (const Discrepancy& d : v.discrepancies) {
-        EXPECT_EQ(d.kind, "proximity");
+        EXPECT_EQ(d.kind, DiscrepancyKind::proximity);
         EXPECT_EQ(d.frame, 3);
         EXPECT_LT(d.distance, 0.1);
         EXPECT_EQ(d.coordinates.size(), 4u);
