@@ -13,6 +13,7 @@ option(FIXDEC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FIXDEC_BUILD_BENCH "Build fixdec_bench (Google Benchmark)" ON)
 option(FIXDEC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FIXDEC_NATIVE "Tune for the build machine (-march=native); never fast-math" OFF)
+option(FIXDEC_WERROR "Treat warnings as errors (CI builds with it)" OFF)
 
 # Every dependency is a Debian package (setup.sh installs them); nothing is fetched.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -29,6 +30,13 @@ find_package(Threads REQUIRED)
 add_library(fixdec_warnings INTERFACE)
 add_library(fixdec::warnings ALIAS fixdec_warnings)
 target_compile_options(fixdec_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-sign-compare)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports -Wrestrict on std::string concatenation inside libstdc++ (GCC bug 105329).
+  target_compile_options(fixdec_warnings INTERFACE -Wno-restrict)
+endif()
+if(FIXDEC_WERROR)
+  target_compile_options(fixdec_warnings INTERFACE -Werror)
+endif()
 
 add_library(fixdec_options INTERFACE)
 add_library(fixdec::options ALIAS fixdec_options)

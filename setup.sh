@@ -4,6 +4,7 @@
 #   bash setup.sh test     runs the whole test suite through ctest and prints its result
 #   bash setup.sh deps     only installs the packages
 #   bash setup.sh asan     builds the asan-ubsan preset and runs the sanitizer subset (see README)
+#   bash setup.sh format   checks that every C++ file is formatted by .clang-format (clang-format-14)
 set -euo pipefail
 cd "$(dirname "$0")"
 mode="${1:-run}"
@@ -14,7 +15,7 @@ packages=(build-essential cmake ninja-build pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libfcl-dev libccd-dev libnanoflann-dev libtbb-dev libcli11-dev
   libtomlplusplus-dev nlohmann-json3-dev
-  clang-14 libclang-rt-14-dev)
+  clang-14 libclang-rt-14-dev clang-format-14)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -28,6 +29,21 @@ if [ "${#missing[@]}" -gt 0 ]; then
 fi
 [ "$mode" = deps ] && exit 0
 
+if [ "$mode" = format ]; then
+  # Every tracked C++ source, header and test; tests/data holds upstream files and is left as is.
+  unformatted=()
+  while IFS= read -r f; do
+    clang-format-14 --style=file --dry-run --Werror "$f" >/dev/null 2>&1 || unformatted+=("$f")
+  done < <(git ls-files '*.cpp' '*.hpp' | grep -v '^tests/data/')
+  if [ "${#unformatted[@]}" -gt 0 ]; then
+    echo "format: ${#unformatted[@]} files differ from .clang-format (run clang-format-14 -i on them):" >&2
+    printf '  %s\n' "${unformatted[@]}" >&2
+    exit 1
+  fi
+  echo "format: every C++ file matches .clang-format"
+  exit 0
+fi
+
 if [ "$mode" = asan ]; then
   # The sanitizer subset: every core test (engine, broad phases, parser, responses) and the
   # command-line tests that feed mutated and hard inputs through the binary.
@@ -38,7 +54,8 @@ if [ "$mode" = asan ]; then
   exit $?
 fi
 
-cmake --preset release -G Ninja >/dev/null
+# FIXDEC_WERROR=1 (set by .ci/run) builds with warnings as errors.
+cmake --preset release -G Ninja -DFIXDEC_WERROR="${FIXDEC_WERROR:-OFF}" >/dev/null
 cmake --build --preset release -j "$jobs"
 
 case "$mode" in
