@@ -1,0 +1,74 @@
+// FixDeC's thread scheduling: one TBB arena of `threads` workers (none for one thread: every
+// loop then runs inline on the caller, with one state), and per-worker states that persist
+// across calls so their buffers are reused (nothing is allocated after warm-up).
+#pragma once
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace fixdec::broadphase_backends::fixdec_details {
+
+template <class State>
+class Scheduler {
+public:
+    explicit Scheduler(int threads)
+    {
+        if (threads > 1) m_arena = std::make_unique<tbb::task_arena>(threads);
+    }
+
+    bool parallel() const { return m_arena != nullptr; }
+
+    // body(begin, end) over chunks of [0, n) of about `grain` indices, in parallel when there
+    // are workers; every index in exactly one chunk.
+    template <class Body>
+    void for_ranges(std::size_t n, std::size_t grain, Body&& body)
+    {
+        if (!m_arena) {
+            body(std::size_t{0}, n);
+            return;
+        }
+        m_arena->execute([&] {
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                              [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+        });
+    }
+
+    // body(state, begin, end) over chunks of [0, n), each with its worker's state; every state
+    // kept from earlier calls is reset(state) first. states() lists the states of this call
+    // afterwards (some may have had no chunk: they are reset, so they add nothing).
+    template <class Reset, class Body>
+    void for_states(std::size_t n, std::size_t grain, Reset&& reset, Body&& body)
+    {
+        m_view.clear();
+        if (!m_arena) {
+            reset(m_serial);
+            body(m_serial, std::size_t{0}, n);
+            m_view.push_back(&m_serial);
+            return;
+        }
+        for (State& s : m_tls) reset(s);
+        m_arena->execute([&] {
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                              [&](const tbb::blocked_range<std::size_t>& r) { body(m_tls.local(), r.begin(), r.end()); });
+        });
+        for (State& s : m_tls) m_view.push_back(&s);
+    }
+
+    const std::vector<const State*>& states() const { return m_view; }
+    // The state of the single-threaded path (where buffers are reserved ahead of the first call).
+    State& serial() { return m_serial; }
+
+private:
+    std::unique_ptr<tbb::task_arena> m_arena;
+    State m_serial;
+    tbb::enumerable_thread_specific<State> m_tls;
+    std::vector<const State*> m_view;  // the states that worked in this call
+};
+
+} // namespace fixdec::broadphase_backends::fixdec_details
