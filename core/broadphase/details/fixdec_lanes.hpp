@@ -4,6 +4,7 @@
 
 #include "core/broadphase/details/fixdec_constants.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
