@@ -71,7 +71,7 @@ TEST(FixdecTilePairs, SearchFindsExactlyTheOverlapsOfAllPairs)
         std::sort(got.begin(), got.end());
         std::vector<ParticlePair> want = all_pairs_reference(layout, c.thickness);
         std::sort(want.begin(), want.end());
-        EXPECT_EQ(got, want) << what << ": " << test::first_difference(got, want);
+        EXPECT_EQ(got, want) << what << ": " << got.size() << " tile pairs found, " << want.size() << " overlap";
         // Border tiles: those paired with another tile.
         std::vector<char> border(layout.size(), 0);
         for (const ParticlePair& p : want)
