@@ -208,8 +208,10 @@ TEST(FixdecKernels, SurvivorTestsFindEveryPairCloserThanR)
     expect_pairs_found<ScalarKernels>("scalar");
 #if defined(__SSE2__)
     expect_pairs_found<Sse2Kernels>("sse2");
+    EXPECT_STREQ(Kernels::kName, "sse2") << "an SSE2 build runs the SSE2 kernels";
+#else
+    EXPECT_STREQ(Kernels::kName, "scalar");
 #endif
-    EXPECT_STREQ(Kernels::kName, "sse2") << "the x86-64 build runs the SSE2 kernels";
 }
 
 // tile_tests on the folded tiles of real layouts: the twins agree, and every non-neighbour
