@@ -1,6 +1,7 @@
 // FixDeC's pair kernels behind one interface and one switch (as Tight-Inclusion keeps its SIMD
 // kernels behind avx.hpp): `Kernels` is the SSE2 set where the target has SSE2 (every x86-64),
-// else the scalar twins, which give identical survivors, hits and candidate counts.
+// else the scalar twins, which give identical survivors, hits and candidate counts. Defining
+// FIXDEC_SCALAR_KERNELS selects the twins on any target (to compare whole runs).
 //
 // filter(out, tile, s, lo, hi, c, radius_sq): the members of `tile`, shifted by s into the pair's
 //   frame, inside the box [lo, hi] and closer than sqrt(radius_sq) to c, kept in duos (a member's
@@ -23,7 +24,7 @@
 
 namespace fixdec::broadphase_backends::fixdec_details {
 
-#if defined(__SSE2__)
+#if defined(__SSE2__) && !defined(FIXDEC_SCALAR_KERNELS)
 using Kernels = Sse2Kernels;
 #else
 using Kernels = ScalarKernels;
