@@ -28,7 +28,9 @@ find_package(Threads REQUIRED)
 
 add_library(fixdec_warnings INTERFACE)
 add_library(fixdec::warnings ALIAS fixdec_warnings)
-target_compile_options(fixdec_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-sign-compare)
+# -Werror=switch: a switch over an enum without a default must name every enumerator, so a new
+# effect type, response or mode does not compile until each switch handles it (core/enum_names.hpp).
+target_compile_options(fixdec_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-sign-compare -Werror=switch)
 
 add_library(fixdec_options INTERFACE)
 add_library(fixdec::options ALIAS fixdec_options)

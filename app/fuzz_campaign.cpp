@@ -38,14 +38,13 @@ struct Rng {
     const T& pick(const std::vector<T>& v) { return v[next() % v.size()]; }
 };
 
-EffectSpec effect(const std::string& type)
+// An effect with the parser's default iterations, except strain limiting: 1000 passes (the
+// parser's default is 50).
+EffectSpec effect(EffectType type)
 {
     EffectSpec e;
     e.type = type;
-    if (type == "springs") e.iterations = 4;
-    if (type == "bending") e.iterations = 1;
-    if (type == "strain_limit") e.iterations = 1000;
-    if (type == "self_collision") e.iterations = 4;
+    e.iterations = type == EffectType::strain_limit ? 1000 : effect_info(type).default_iterations;
     return e;
 }
 
@@ -89,9 +88,9 @@ Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
     s.time.substeps = rng.integer(1, 6);
     s.time.frames = rng.integer(10, 40);
 
-    s.effects.push_back(effect("gravity"));
+    s.effects.push_back(effect(EffectType::gravity));
     if (rng.chance(0.7)) {
-        auto d = effect("damping");
+        auto d = effect(EffectType::damping);
         d.coefficient = rng.uniform(0.0, 1.0);
         s.effects.push_back(d);
     }
@@ -102,14 +101,14 @@ Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
         s.pins.push_back(p);
     };
     if (scenario == "twist") {
-        auto t = effect("twist");
+        auto t = effect(EffectType::twist);
         t.edge = "top";
         t.rate = rng.uniform(2.0, 10.0) * (rng.chance(0.5) ? 1.0 : -1.0);
         t.start = 0.0;
         t.stop = s.time.dt * s.time.frames;
         s.effects.push_back(t);
     } else if (scenario == "squeeze") {
-        auto q = effect("squeeze");
+        auto q = effect(EffectType::squeeze);
         q.edges = rng.chance(0.5) ? std::vector<std::string>{"left", "right"} : std::vector<std::string>{"top", "bottom"};
         q.speed = rng.uniform(0.1, 0.5);
         q.min_gap = rng.uniform(0.05, 0.3) * std::min(c.width, c.height);
@@ -117,7 +116,7 @@ Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
     } else if (scenario == "push") {
         pin(0, 0);
         pin(c.nx - 1, 0);
-        auto p = effect("push");
+        auto p = effect(EffectType::push);
         p.radius = rng.uniform(0.05, 0.3);
         p.center = Vec3(rng.uniform(-0.2, 0.2), 1.0 + 0.5 * c.height, -0.5 - p.radius);
         p.velocity = Vec3(0.0, 0.0, rng.uniform(0.5, 2.0));
@@ -127,38 +126,38 @@ Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
         pin(0, 0);
         if (rng.chance(0.5)) pin(c.nx - 1, 0);
         if (rng.chance(0.3)) pin(c.nx / 2, 0);
-        auto w = effect("wind");
+        auto w = effect(EffectType::wind);
         w.direction = Vec3(rng.uniform(-1.0, 1.0), 0.0, 1.0).normalized();
         w.strength = rng.uniform(0.5, 5.0);
         w.turbulence = rng.uniform(0.0, 1.0);
         w.frequency = rng.uniform(0.2, 2.0);
         s.effects.push_back(w);
     }
-    s.effects.push_back(effect("springs"));
-    if (rng.chance(0.6)) s.effects.push_back(effect("bending"));
+    s.effects.push_back(effect(EffectType::springs));
+    if (rng.chance(0.6)) s.effects.push_back(effect(EffectType::bending));
     if (scenario == "drop") {
-        auto sp = effect("sphere");
+        auto sp = effect(EffectType::sphere);
         sp.center = Vec3(rng.uniform(-0.1, 0.1), 0.0, rng.uniform(-0.1, 0.1));
         sp.radius = rng.uniform(0.1, 0.3);
         sp.friction = rng.uniform(0.0, 0.5);
         s.effects.push_back(sp);
     }
     if (horizontal) {
-        auto pl = effect("plane");
+        auto pl = effect(EffectType::plane);
         pl.point = Vec3(0.0, -0.4, 0.0);
         pl.normal = Vec3(0.0, 1.0, 0.0);
         pl.friction = rng.uniform(0.0, 0.5);
         s.effects.push_back(pl);
     }
-    s.effects.push_back(effect("strain_limit"));
-    auto sc = effect("self_collision");
+    s.effects.push_back(effect(EffectType::strain_limit));
+    auto sc = effect(EffectType::self_collision);
     sc.broadphase.backend = rng.pick(broadphase_names());
-    const std::vector<std::string> responses{"im", "im", "pcm", "none"};
+    const std::vector<Response> responses{Response::im, Response::im, Response::pcm, Response::none};
     sc.response = rng.pick(responses);
     sc.iterations = rng.integer(1, 8);
     sc.broadphase.k = rng.integer(1, 3);
     s.effects.push_back(sc);
-    s.effects.push_back(effect("strain_limit"));
+    s.effects.push_back(effect(EffectType::strain_limit));
     s.oracles = {"cgal", "contacts"};
     return s;
 }
@@ -244,7 +243,7 @@ FuzzCaseResult run_fuzz_case(std::uint64_t seed, std::uint64_t index, int max_tr
                     progress = true;
             }
             for (std::size_t e = 0; e < best.effects.size();) {
-                if (best.effects[e].type == "self_collision") {
+                if (best.effects[e].type == EffectType::self_collision) {
                     ++e;
                     continue;
                 }

@@ -75,7 +75,7 @@ report::StoredSweep run_sweep(const ReportArgs& a, const CLI::App& cmd, const fs
     const auto cases = load_cases(a.cases, plan);
     std::vector<CaseDefaults> defaults;
     for (const auto& [name, s] : cases) {
-        const EffectSpec* sc = s.find_effect("self_collision");
+        const EffectSpec* sc = s.find_effect(EffectType::self_collision);
         defaults.push_back({name, s.cloth.nx, s.time.substeps, sc ? sc->broadphase.k : 2, s.time.frames});
     }
     const auto configs = build_sweep(plan, defaults);

@@ -48,7 +48,7 @@ int run(const RunArgs& a, const CLI::App& cmd)
     Scene scene = load_scene(a.scene);
     EffectSpec* sc = nullptr;
     for (auto& e : scene.effects)
-        if (e.type == "self_collision") sc = &e;
+        if (e.type == EffectType::self_collision) sc = &e;
     if (!a.broadphase.empty() || !a.response.empty() || a.threads > 0) {
         if (!sc) throw InputError(a.scene + ": --broadphase/--response/--threads given but the scene declares no "
                                             "self_collision effect");
@@ -59,9 +59,10 @@ int run(const RunArgs& a, const CLI::App& cmd)
             sc->broadphase.backend = a.broadphase;
         }
         if (!a.response.empty()) {
-            if (a.response != "none" && a.response != "pcm" && a.response != "im")
-                throw InputError("--response: expected none, pcm or im, got '" + a.response + "'");
-            sc->response = a.response;
+            const auto response = enum_from_name<Response>(a.response);
+            if (!response)
+                throw InputError("--response: expected " + enum_names_text<Response>() + ", got '" + a.response + "'");
+            sc->response = *response;
         }
         if (a.threads > 0) sc->broadphase.threads = a.threads;
     }
@@ -95,7 +96,7 @@ int run(const RunArgs& a, const CLI::App& cmd)
         if (sc)
             std::printf("  self-collision %s/%s: %llu contacts, %llu candidate tests of %llu (pair reduction %.6f), "
                         "%llu bound violations\n",
-                        sc->broadphase.backend.c_str(), sc->response.c_str(),
+                        sc->broadphase.backend.c_str(), std::string(name_of(sc->response)).c_str(),
                         static_cast<unsigned long long>(t.pairs_contact),
                         static_cast<unsigned long long>(t.pairs_candidate),
                         static_cast<unsigned long long>(t.pairs_brute_force),
@@ -171,7 +172,7 @@ void register_run(CLI::App& root, CommandAction& action)
     cmd->add_flag("--export-meshes", args->export_meshes, "Write DIR/meshes/frame_NNNNN.obj every frame");
     cmd->add_option("--broadphase", args->broadphase,
                     "Self-collision broad phase: brute, fixdec-seed, fixdec, dbscan, spatial-hash, grid, fcl, kdtree");
-    cmd->add_option("--response", args->response, "Self-collision response: none, pcm, im");
+    cmd->add_option("--response", args->response, "Self-collision response: " + enum_names_text<Response>(", "));
     cmd->add_option("--threads", args->threads, "Threads for the broad phase")->check(CLI::Range(1, 256));
     cmd->add_option("--oracle", args->oracles,
                     "Comma-separated oracles: cgal,contacts,proximity,fcl,ccd or none (default: the scene's)");

@@ -263,7 +263,7 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
     if (sc) {
         nlohmann::json scj;
         scj["broadphase"] = std::string(sc->broadphase().name());
-        scj["response"] = sc->response();
+        scj["response"] = std::string(name_of(sc->response()));
         scj["pairs_brute_force"] = tot.pairs_brute_force;
         scj["pairs_candidate"] = tot.pairs_candidate;
         scj["pairs_contact"] = tot.pairs_contact;

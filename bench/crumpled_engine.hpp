@@ -20,7 +20,7 @@ namespace fixdec::bench {
 inline const SyntheticConfiguration& crumpled_configuration(int n) { return crumpled_frame(n).config; }
 
 // k: FixDeC's tile half-width (0: the default, 2).
-inline Scene crumpled_scene(int n, const std::string& broadphase, const std::string& response, int k = 0)
+inline Scene crumpled_scene(int n, const std::string& broadphase, Response response, int k = 0)
 {
     const SyntheticConfiguration& c = crumpled_configuration(n);
     Scene s;
@@ -31,24 +31,24 @@ inline Scene crumpled_scene(int n, const std::string& broadphase, const std::str
     s.cloth.strain_limit = kSyntheticStrainSlack;
     s.cloth.neighbour_rings = c.neighbour_rings;
     s.time.substeps = 4;
-    auto effect = [&](const std::string& type, int iterations) -> EffectSpec& {
+    auto effect = [&](EffectType type, int iterations) -> EffectSpec& {
         EffectSpec e;
         e.type = type;
         e.iterations = iterations;
         s.effects.push_back(e);
         return s.effects.back();
     };
-    effect("gravity", 0);
-    effect("springs", 4);
-    effect("strain_limit", 1000);
-    EffectSpec& sc = effect("self_collision", 4);
+    effect(EffectType::gravity, 0);
+    effect(EffectType::springs, 4);
+    effect(EffectType::strain_limit, 1000);
+    EffectSpec& sc = effect(EffectType::self_collision, 4);
     sc.broadphase.backend = broadphase;
     if (k > 0) {
         sc.broadphase.k = k;
         sc.broadphase.dense_k = 0;  // this k in every call
     }
     sc.response = response;
-    effect("strain_limit", 1000);
+    effect(EffectType::strain_limit, 1000);
     return s;
 }
 
@@ -63,7 +63,7 @@ inline void reset_to_crumpled(Engine& e, int n)
 
 // Times one frame from the crumpled state per iteration (bench/frame_timing.hpp for the counters).
 inline void time_crumpled_frames(benchmark::State& state, int n, const std::string& broadphase,
-                                 const std::string& response, int k = 0)
+                                 Response response, int k = 0)
 {
     Engine e(crumpled_scene(n, broadphase, response, k));
     reset_to_crumpled(e, n);

@@ -25,16 +25,16 @@ fixdec::Scene hanging(int n, bool springs)
         s.pins.push_back(p);
     }
     fixdec::EffectSpec g;
-    g.type = "gravity";
+    g.type = EffectType::gravity;
     s.effects.push_back(g);
     if (springs) {
         fixdec::EffectSpec sp;
-        sp.type = "springs";
+        sp.type = EffectType::springs;
         sp.iterations = 4;
         s.effects.push_back(sp);
     }
     fixdec::EffectSpec sl;
-    sl.type = "strain_limit";
+    sl.type = EffectType::strain_limit;
     sl.iterations = 1000;
     s.effects.push_back(sl);
     return s;
@@ -76,7 +76,7 @@ namespace {
 void effect_springs(benchmark::State& state, int n)
 {
     using namespace fixdec;
-    Engine e(bench::crumpled_scene(n, "fixdec", "im"));
+    Engine e(bench::crumpled_scene(n, "fixdec", fixdec::Response::im));
     bench::reset_to_crumpled(e, n);
     Cloth& c = e.cloth_mutable();
     XpbdSprings springs("springs", c.stretch, std::vector<double>(c.stretch.size(), 1e4), 4);
@@ -92,10 +92,10 @@ void effect_springs(benchmark::State& state, int n)
 void effect_strain_limit(benchmark::State& state, int n)
 {
     using namespace fixdec;
-    Engine e(bench::crumpled_scene(n, "fixdec", "im"));
+    Engine e(bench::crumpled_scene(n, "fixdec", fixdec::Response::im));
     Cloth& c = e.cloth_mutable();
     EffectSpec spec;
-    spec.type = "strain_limit";
+    spec.type = EffectType::strain_limit;
     spec.iterations = 1000;
     StrainLimit limit(spec, c);
     Positions accel = Positions::Zero(3, c.size());

@@ -14,7 +14,7 @@ const bool registered = [] {
         for (const std::string backend : {"fixdec", "grid", "brute"})
             benchmark::RegisterBenchmark(("BM_frame/" + backend + "/im/crumpled/" + std::to_string(n)).c_str(),
                                          [n, backend](benchmark::State& s) {
-                                             fixdec::bench::time_crumpled_frames(s, n, backend, "im");
+                                             fixdec::bench::time_crumpled_frames(s, n, backend, fixdec::Response::im);
                                          })
                 ->Unit(benchmark::kMillisecond);
         // FixDeC with larger tiles: in this frame the cloth is near its rest lengths (looser
@@ -22,7 +22,7 @@ const bool registered = [] {
         for (int k : {3, 4})
             benchmark::RegisterBenchmark(("BM_frame/fixdec-k" + std::to_string(k) + "/im/crumpled/" + std::to_string(n)).c_str(),
                                          [n, k](benchmark::State& s) {
-                                             fixdec::bench::time_crumpled_frames(s, n, "fixdec", "im", k);
+                                             fixdec::bench::time_crumpled_frames(s, n, "fixdec", fixdec::Response::im, k);
                                          })
                 ->Unit(benchmark::kMillisecond);
     }

@@ -31,11 +31,15 @@ inline Scene configured_scene(const Scene& base, const SweepConfig& c)
     s.limits.max_frames = std::max(s.limits.max_frames, c.frames);
     EffectSpec* sc = nullptr;
     for (auto& e : s.effects)
-        if (e.type == "self_collision") sc = &e;
+        if (e.type == EffectType::self_collision) sc = &e;
     if (!sc) throw InputError(base.source_path + ": the report needs a self_collision effect in every case");
     sc->broadphase.backend = c.backend;
     sc->broadphase.k = c.k;
-    sc->response = c.response;
+    const auto response = enum_from_name<Response>(c.response);
+    if (!response)
+        throw InputError(base.source_path + " [" + c.id() + "]: response '" + c.response + "': expected " +
+                         enum_names_text<Response>());
+    sc->response = *response;
     return validated_scene(s, base.source_path + " [" + c.id() + "]");
 }
 

@@ -1,11 +1,14 @@
 // The self-collision responses of the accuracy ladder (design/algorithms.md), cheapest first.
-// This is the one list the report reads: every sweep, table and verdict iterates over it, so a
-// new rung is added here and nowhere else in the report. The engine's own list is the parser's
-// `response` choice (core/scene/scene_parser.cpp); tests/app/report/response_rungs_test.cpp fails
-// when the two differ.
+// This is the one list the report reads: every sweep, table and verdict iterates over it. It is
+// the engine's own Response enum (core/scene/effect_type.hpp) in enumerator order, with the
+// report's label of each value; a new response is added there and labelled in rung_label below
+// (a switch without default: it does not compile until the new value has a label).
 #pragma once
 
+#include "core/scene/effect_type.hpp"
+
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fixdec::app::report {
@@ -15,13 +18,23 @@ struct ResponseRung {
     std::string label;  // how the report names it
 };
 
+constexpr std::string_view rung_label(Response r)
+{
+    switch (r) {
+    case Response::none: return "no self-collision response";
+    case Response::pcm: return "PCM (seed Fig. 3)";
+    case Response::im: return "IM (seed Fig. 5)";
+    }
+    return {};
+}
+
 inline const std::vector<ResponseRung>& response_rungs()
 {
-    static const std::vector<ResponseRung> rungs = {
-        {"none", "no self-collision response"},
-        {"pcm", "PCM (seed Fig. 3)"},
-        {"im", "IM (seed Fig. 5)"},
-    };
+    static const std::vector<ResponseRung> rungs = [] {
+        std::vector<ResponseRung> r;
+        for (const Response v : enum_values<Response>()) r.push_back({std::string(name_of(v)), std::string(rung_label(v))});
+        return r;
+    }();
     return rungs;
 }
 

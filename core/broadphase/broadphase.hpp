@@ -6,6 +6,7 @@
 #pragma once
 
 #include "core/cloth/grid_topology.hpp"
+#include "core/enum_names.hpp"
 #include "core/types.hpp"
 
 #include <cstdint>
@@ -16,6 +17,18 @@
 
 namespace fixdec {
 
+// FixDeC's cluster radius: "fixed", R = k SL_max (seed Fig. 6), or "tight", the measured bound.
+enum class RadiusMode : std::uint8_t { fixed, tight };
+
+constexpr std::string_view name_of(RadiusMode m)
+{
+    switch (m) {
+    case RadiusMode::fixed: return "fixed";
+    case RadiusMode::tight: return "tight";
+    }
+    return {};
+}
+
 struct BroadphaseConfig {
     std::string backend = "fixdec";  // brute | fixdec-seed | fixdec | dbscan | spatial-hash | grid | fcl | kdtree
     int k = 2;                       // FixDeC: R = k * SL_max (seed Fig. 6); tile = (2k+1) x (2k+1)
@@ -23,7 +36,7 @@ struct BroadphaseConfig {
     // contacts per particle, until a call finds fewer than 0.95; fixdec.cpp). 0: always k.
     int dense_k = 4;
     int centroid_stride = 0;         // fixdec-seed: grid stride between centroids (0: 2k+1)
-    std::string radius_mode = "tight";  // fixdec: "fixed" (R = k SL_max) or "tight" (measured bound)
+    RadiusMode radius_mode = RadiusMode::tight;  // fixdec
     int threads = 1;                 // backends that can use more than one core
     // fixdec: near-list reuse across calls (a Verlet skin). A tile pass at the inflated distance
     // r (1 + 2 skin) keeps every pair it finds; while no particle has moved more than r skin

@@ -214,12 +214,7 @@ public:
         if (!(m_skin >= 0.0 && m_skin <= 1.0)) throw InputError("fixdec: skin must be in [0, 1]");
         if (m_k < 1 || m_k > kMaxK) throw InputError("fixdec: k must be in [1, 16]");
         static_assert(kMaxK == 16, "update the message above");
-        if (config.radius_mode == "tight")
-            m_tight = true;
-        else if (config.radius_mode == "fixed")
-            m_tight = false;
-        else
-            throw InputError("fixdec: radius_mode must be 'fixed' or 'tight' (got '" + config.radius_mode + "')");
+        m_tight = config.radius_mode == RadiusMode::tight;
         if (m_threads < 1) throw InputError("fixdec: threads must be >= 1");
         if (m_threads > 1) m_arena = std::make_unique<tbb::task_arena>(m_threads);
     }

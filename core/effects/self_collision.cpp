@@ -32,10 +32,12 @@ SelfCollision::SelfCollision(const EffectSpec& spec, const Cloth& cloth)
 
 unsigned SelfCollision::phases() const
 {
-    unsigned p = kEndFrame;
-    if (m_response == "im") p |= kPositions;
-    if (m_response == "pcm") p |= kVelocities;
-    return p;
+    switch (m_response) {
+    case Response::none: return kEndFrame;
+    case Response::pcm: return kEndFrame | kVelocities;
+    case Response::im: return kEndFrame | kPositions;
+    }
+    return kEndFrame;
 }
 
 void SelfCollision::reset_frame_stats()

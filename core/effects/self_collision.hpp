@@ -42,13 +42,13 @@ public:
     void reset_frame_stats();
     const std::vector<ParticlePair>& frame_contacts() const { return m_frame_contacts; }
     const Broadphase& broadphase() const { return *m_broadphase; }
-    const std::string& response() const { return m_response; }
+    Response response() const { return m_response; }
     void set_observer(StepObserver* observer) { m_observer = observer; }
 
 private:
     void detect(const StepContext& ctx, bool end_of_frame, std::vector<ParticlePair>& out, BroadphaseStats& stats);
     std::unique_ptr<Broadphase> m_broadphase;
-    std::string m_response;
+    Response m_response;
     int m_iterations;
     PcmParams m_pcm;
     BroadphaseInput m_input;

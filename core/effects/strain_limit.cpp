@@ -31,7 +31,7 @@ double clear_square(double limit)
 } // namespace
 
 StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
-    : m_iterations(spec.iterations), m_jacobi(spec.method == "pbd")
+    : m_iterations(spec.iterations), m_jacobi(spec.method == StrainLimitMethod::pbd)
 {
     m_limit.reserve(cloth.stretch.size());
     m_target.reserve(cloth.stretch.size());

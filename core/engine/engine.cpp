@@ -33,36 +33,36 @@ std::vector<double> stretch_stiffness(const Cloth& c, double k_structural, doubl
 }
 } // namespace
 
-std::unique_ptr<Effect> make_effect(const EffectSpec& spec, Cloth& cloth, std::uint64_t seed)
+std::unique_ptr<Effect> make_effect(const EffectSpec& spec, const Scene& scene, Cloth& cloth)
 {
-    const std::string& t = spec.type;
-    if (t == "gravity") return std::make_unique<Gravity>(spec);
-    if (t == "damping") return std::make_unique<Damping>(spec);
-    if (t == "wind") return std::make_unique<Wind>(spec, seed);
-    if (t == "strain_limit") return std::make_unique<StrainLimit>(spec, cloth);
-    if (t == "sphere") return std::make_unique<SphereObstacle>(spec, "sphere");
-    if (t == "push") return std::make_unique<SphereObstacle>(spec, "push");
-    if (t == "plane") return std::make_unique<PlaneObstacle>(spec);
-    if (t == "twist") return std::make_unique<Twist>(spec, cloth);
-    if (t == "squeeze") return std::make_unique<Squeeze>(spec, cloth);
-    if (t == "self_collision") return std::make_unique<SelfCollision>(spec, cloth);
-    throw InputError("unknown effect type '" + t + "'");
+    switch (spec.type) {
+    case EffectType::gravity: return std::make_unique<Gravity>(spec);
+    case EffectType::damping: return std::make_unique<Damping>(spec);
+    case EffectType::springs:
+        return std::make_unique<XpbdSprings>(
+            "springs", cloth.stretch, stretch_stiffness(cloth, scene.cloth.k_structural, scene.cloth.k_shear),
+            spec.iterations);
+    case EffectType::bending:
+        return std::make_unique<XpbdSprings>("bending", cloth.bend,
+                                             std::vector<double>(cloth.bend.size(), scene.cloth.k_bend),
+                                             spec.iterations);
+    case EffectType::wind: return std::make_unique<Wind>(spec, scene.seed);
+    case EffectType::strain_limit: return std::make_unique<StrainLimit>(spec, cloth);
+    case EffectType::sphere: return std::make_unique<SphereObstacle>(spec, "sphere");
+    case EffectType::push: return std::make_unique<SphereObstacle>(spec, "push");
+    case EffectType::plane: return std::make_unique<PlaneObstacle>(spec);
+    case EffectType::twist: return std::make_unique<Twist>(spec, cloth);
+    case EffectType::squeeze: return std::make_unique<Squeeze>(spec, cloth);
+    case EffectType::self_collision: return std::make_unique<SelfCollision>(spec, cloth);
+    }
+    throw InputError("effect type " + std::to_string(static_cast<int>(spec.type)) + " is not an EffectType");
 }
 
 Engine::Engine(const Scene& scene) : m_scene(scene), m_cloth(build_cloth(scene.cloth, scene.seed))
 {
     if (!scene.pins.empty()) m_effects.push_back(std::make_unique<Pins>(scene.pins, m_cloth));
     for (const auto& spec : scene.effects) {
-        if (spec.type == "springs")
-            m_effects.push_back(std::make_unique<XpbdSprings>(
-                "springs", m_cloth.stretch,
-                stretch_stiffness(m_cloth, scene.cloth.k_structural, scene.cloth.k_shear), spec.iterations));
-        else if (spec.type == "bending")
-            m_effects.push_back(std::make_unique<XpbdSprings>(
-                "bending", m_cloth.bend, std::vector<double>(m_cloth.bend.size(), scene.cloth.k_bend),
-                spec.iterations));
-        else
-            m_effects.push_back(make_effect(spec, m_cloth, scene.seed));
+        m_effects.push_back(make_effect(spec, scene, m_cloth));
         if (auto* sc = dynamic_cast<SelfCollision*>(m_effects.back().get())) m_self_collision = sc;
     }
     for (std::size_t e = 0; e < m_effects.size(); ++e) {

@@ -84,7 +84,8 @@ private:
     double m_time = 0.0;
 };
 
-// Constructs the effect a spec declares (the one place that maps names to classes).
-std::unique_ptr<Effect> make_effect(const EffectSpec& spec, Cloth& cloth, std::uint64_t seed);
+// Constructs the effect a spec declares (the one place that maps effect types to classes); the
+// scene gives the cloth's stiffnesses (springs, bending) and the seed (wind).
+std::unique_ptr<Effect> make_effect(const EffectSpec& spec, const Scene& scene, Cloth& cloth);
 
 } // namespace fixdec

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/broadphase/broadphase.hpp"
+#include "core/scene/effect_type.hpp"
 #include "core/types.hpp"
 
 #include <cstdint>
@@ -45,9 +46,7 @@ struct PinSpec {
 };
 
 struct EffectSpec {
-    std::string type;                   // gravity | damping | springs | bending | wind |
-                                        // strain_limit | sphere | plane | twist | squeeze |
-                                        // push | self_collision
+    EffectType type = EffectType::gravity;  // core/scene/effect_type.hpp lists the types
     // gravity
     Vec3 g = Vec3(0.0, -9.81, 0.0);
     // damping (1/s)
@@ -60,7 +59,7 @@ struct EffectSpec {
     double turbulence = 0.0;            // relative amplitude of the seeded gusts, >= 0
     double frequency = 1.0;             // Hz of the gusts
     // strain_limit
-    std::string method = "provot";      // provot | pbd
+    StrainLimitMethod method = StrainLimitMethod::provot;
     // sphere, plane, push: obstacles
     Vec3 center = Vec3::Zero();
     double radius = 0.0;
@@ -77,7 +76,7 @@ struct EffectSpec {
     double min_gap = 0.0;               // squeeze: stop when the edges are this close (m)
     // self_collision
     BroadphaseConfig broadphase;
-    std::string response = "im";        // none | pcm | im
+    Response response = Response::im;
     double restitution = 0.1;           // pcm
     double pcm_friction = 0.1;          // pcm
 };
@@ -117,7 +116,7 @@ struct Scene {
     bool export_meshes = false;
     std::optional<GateSpec> gate;       // set when the file declares [gate]
 
-    const EffectSpec* find_effect(const std::string& type) const
+    const EffectSpec* find_effect(EffectType type) const
     {
         for (const auto& e : effects)
             if (e.type == type) return &e;

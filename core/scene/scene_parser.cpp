@@ -2,6 +2,7 @@
 // schema below. A returned Scene is always complete and in range (thickness resolved to r > 0,
 // axes unit length, pins inside the grid, every number finite); anything else throws one
 // InputError "FILE:LINE:COL: key 'a.b': expected ..., got ...".
+#include "core/scene/effect_parser.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/toml_reader.hpp"
 
@@ -30,8 +31,6 @@ constexpr std::int64_t kMaxSubstepsCeiling = 1'000'000;
 constexpr std::size_t kMaxFileBytes = 16u << 20;
 // |u x v| of the unit axes below this counts as parallel (angle below ~1e-6 rad).
 constexpr double kParallelTolerance = 1e-6;
-// `stop` may be written as large as its default, which means "never".
-constexpr double kStopMaxMagnitude = 1e300;
 
 const std::vector<std::string_view> kTopKeys = {"name",   "description", "seed",   "oracles", "export_meshes",
                                                 "cloth",  "time",        "limits", "pins",    "effects",
@@ -47,48 +46,7 @@ const std::vector<std::string_view> kGateKeys = {"enabled", "max_penetrations", 
 const std::vector<std::string_view> kPinKeys = {"node", "corner", "path"};
 const std::vector<std::string_view> kPathKeys = {"t", "offset"};
 const std::vector<std::string_view> kCorners = {"top-left", "top-right", "bottom-left", "bottom-right"};
-const std::vector<std::string_view> kEdges = {"top", "bottom", "left", "right"};
 const std::vector<std::string_view> kOracles = {"cgal", "contacts", "proximity", "fcl", "ccd", "none"};
-const std::vector<std::string_view> kBroadphases = {"brute", "fixdec-seed", "fixdec", "dbscan",
-                                                    "spatial-hash", "grid", "fcl", "kdtree"};
-
-struct EffectSchema {
-    std::string_view type;
-    std::vector<std::string_view> keys;  // including "type"
-    // At most one per scene: the engine reports the statistics of one self-collision and the
-    // oracles check one broad phase. Every other type may repeat (strain limiting before and
-    // after the response, several obstacles); the engine numbers the repeats in its timings.
-    bool singleton;
-};
-
-const std::vector<EffectSchema>& effect_schemas()
-{
-    static const std::vector<EffectSchema> schemas = {
-        {"gravity", {"type", "g"}, false},
-        {"damping", {"type", "coefficient"}, false},
-        {"springs", {"type", "iterations"}, false},
-        {"bending", {"type", "iterations"}, false},
-        {"wind", {"type", "direction", "strength", "turbulence", "frequency"}, false},
-        {"strain_limit", {"type", "iterations", "method"}, false},
-        {"sphere", {"type", "center", "radius", "friction"}, false},
-        {"plane", {"type", "point", "normal", "friction"}, false},
-        {"push", {"type", "center", "radius", "velocity", "start", "stop", "friction"}, false},
-        {"twist", {"type", "edge", "rate", "start", "stop"}, false},
-        {"squeeze", {"type", "edges", "speed", "min_gap", "start", "stop"}, false},
-        {"self_collision",
-         {"type", "broadphase", "response", "iterations", "k", "dense_k", "centroid_stride", "radius_mode", "threads", "skin",
-          "dbscan_eps", "dbscan_min_points", "restitution", "friction"},
-         true},
-    };
-    return schemas;
-}
-
-std::vector<std::string_view> effect_type_names()
-{
-    std::vector<std::string_view> names;
-    for (const auto& s : effect_schemas()) names.push_back(s.type);
-    return names;
-}
 
 // toml++ converts number literals with the C library, which raises the overflow flag on a
 // literal like 1e999 before rejecting it. With trapping enabled (FIXDEC_TRAP_FPE) that flag
@@ -466,143 +424,22 @@ void read_pins(const TableReader& top, Scene& s)
     }
 }
 
-void read_interval(const TableReader& r, EffectSpec& e)
-{
-    if (const auto v = r.real("start", real_non_negative())) e.start = *v;
-    RealRange stop;
-    stop.lo = e.start;
-    stop.lo_open = true;
-    stop.max_magnitude = kStopMaxMagnitude;
-    stop.note = "(the effect's start)";
-    if (const auto v = r.real("stop", stop)) e.stop = *v;
-}
-
-void read_obstacle_friction(const TableReader& r, EffectSpec& e)
-{
-    if (const auto v = r.real("friction", real_unit_interval())) e.friction = *v;
-}
-
-void read_required_radius(const TableReader& r, EffectSpec& e)
-{
-    if (!r.has("radius")) r.fail_missing("radius", e.type + " needs radius > 0");
-    e.radius = *r.real("radius", real_positive());
-}
-
-void read_squeeze_edges(const TableReader& r, EffectSpec& e)
-{
-    if (!r.has("edges")) r.fail_missing("edges", "two opposite edges: [\"top\", \"bottom\"] or [\"left\", \"right\"]");
-    const toml::node& n = *r.find("edges");
-    const std::string key = r.qualified("edges");
-    const toml::array* a = n.as_array();
-    if (!a || a->size() != 2)
-        r.errors().fail_key(position_of(n), key,
-                            "expected an array of 2 edge names, got " +
-                                (a ? "an array of " + std::to_string(a->size()) + " elements" : type_name(n)));
-    const std::string first = read_choice(*a->get(0), key + "[0]", kEdges, r.errors());
-    const std::string second = read_choice(*a->get(1), key + "[1]", kEdges, r.errors());
-    const auto is_pair = [&](std::string_view x, std::string_view y) {
-        return (first == x && second == y) || (first == y && second == x);
-    };
-    if (!is_pair("top", "bottom") && !is_pair("left", "right"))
-        r.errors().fail_key(position_of(n), key,
-                            "expected two opposite edges (top and bottom, or left and right), got " +
-                                quote_string(first) + " and " + quote_string(second));
-    e.edges = {first, second};
-}
-
-void read_self_collision(const TableReader& r, EffectSpec& e)
-{
-    BroadphaseConfig& b = e.broadphase;
-    if (const auto v = r.choice("broadphase", kBroadphases)) b.backend = *v;
-    if (const auto v = r.choice("response", {"none", "pcm", "im"})) e.response = *v;
-    if (const auto v = r.integer32("k", int_between(1, 64))) b.k = *v;
-    if (const auto v = r.integer32("dense_k", int_between(0, 16))) b.dense_k = *v;
-    if (const auto v = r.integer32("centroid_stride", int_at_least(0))) b.centroid_stride = *v;
-    if (const auto v = r.choice("radius_mode", {"fixed", "tight"})) b.radius_mode = *v;
-    if (const auto v = r.integer32("threads", int_between(1, 256))) b.threads = *v;
-    if (const auto v = r.real("skin", real_unit_interval())) b.skin = *v;
-    if (const auto v = r.real("dbscan_eps", real_non_negative())) b.dbscan_eps = *v;
-    if (const auto v = r.integer32("dbscan_min_points", int_between(1, 1000))) b.dbscan_min_points = *v;
-    if (const auto v = r.real("restitution", real_unit_interval())) e.restitution = *v;
-    if (const auto v = r.real("friction", real_unit_interval())) e.pcm_friction = *v;
-}
-
-EffectSpec read_effect(const TableReader& r)
-{
-    if (!r.has("type")) r.fail_missing("type", "one of " + join(effect_type_names()));
-    EffectSpec e;
-    e.type = *r.choice("type", effect_type_names());
-    const auto schema = std::find_if(effect_schemas().begin(), effect_schemas().end(),
-                                     [&](const EffectSchema& s) { return s.type == e.type; });
-    r.reject_unknown_keys(schema->keys, "for type " + e.type);
-
-    const auto iterations = [&](int dflt, std::int64_t hi) {
-        e.iterations = r.integer32("iterations", int_between(1, hi)).value_or(dflt);
-    };
-    const std::string& t = e.type;
-    if (t == "gravity") {
-        if (const auto v = r.vec3("g")) e.g = *v;
-    } else if (t == "damping") {
-        if (const auto v = r.real("coefficient", real_non_negative())) e.coefficient = *v;
-    } else if (t == "springs") {
-        iterations(4, 1000);
-    } else if (t == "bending") {
-        iterations(1, 1000);
-    } else if (t == "wind") {
-        if (const auto v = r.direction("direction")) e.direction = *v;
-        if (const auto v = r.real("strength", real_non_negative())) e.strength = *v;
-        if (const auto v = r.real("turbulence", real_non_negative())) e.turbulence = *v;
-        if (const auto v = r.real("frequency", real_positive())) e.frequency = *v;
-    } else if (t == "strain_limit") {
-        iterations(50, 10000);
-        if (const auto v = r.choice("method", {"provot", "pbd"})) e.method = *v;
-    } else if (t == "sphere") {
-        if (const auto v = r.vec3("center")) e.center = *v;
-        read_required_radius(r, e);
-        read_obstacle_friction(r, e);
-    } else if (t == "plane") {
-        if (const auto v = r.vec3("point")) e.point = *v;
-        if (const auto v = r.direction("normal")) e.normal = *v;
-        read_obstacle_friction(r, e);
-    } else if (t == "push") {
-        if (const auto v = r.vec3("center")) e.center = *v;
-        read_required_radius(r, e);
-        if (const auto v = r.vec3("velocity")) e.velocity = *v;
-        read_interval(r, e);
-        read_obstacle_friction(r, e);
-    } else if (t == "twist") {
-        if (const auto v = r.choice("edge", kEdges)) e.edge = *v;
-        if (const auto v = r.real("rate", real_any())) e.rate = *v;
-        read_interval(r, e);
-    } else if (t == "squeeze") {
-        read_squeeze_edges(r, e);
-        if (const auto v = r.real("speed", real_non_negative())) e.speed = *v;
-        if (const auto v = r.real("min_gap", real_non_negative())) e.min_gap = *v;
-        read_interval(r, e);
-    } else if (t == "self_collision") {
-        iterations(4, 1000);
-        read_self_collision(r, e);
-    }
-    return e;
-}
-
 void read_effects(const TableReader& top, Scene& s)
 {
     const toml::array* effects = top.array("effects");
     if (!effects) return;
-    std::map<std::string, std::size_t> first_of;  // singleton type -> its first index
+    std::map<EffectType, std::size_t> first_of;  // singleton type -> its first index
     for (std::size_t k = 0; k < effects->size(); ++k) {
         const std::string name = element_name("effects", k);
         const toml::table& t = read_table(*effects->get(k), name, top.errors());
         TableReader r(t, name, top.errors());
         EffectSpec e = read_effect(r);
-        const auto schema = std::find_if(effect_schemas().begin(), effect_schemas().end(),
-                                         [&](const EffectSchema& sc) { return sc.type == e.type; });
-        if (schema->singleton) {
+        if (effect_info(e.type).singleton) {
             const auto [it, inserted] = first_of.emplace(e.type, k);
             if (!inserted)
-                r.fail_at("type", "expected at most one " + e.type + " effect, got a second one (the first is " +
-                                      element_name("effects", it->second) + ")");
+                r.fail_at("type", "expected at most one " + std::string(name_of(e.type)) +
+                                      " effect, got a second one (the first is " + element_name("effects", it->second) +
+                                      ")");
         }
         s.effects.push_back(std::move(e));
     }

@@ -27,7 +27,7 @@ std::string vec(const Vec3& v)
     out += ']';
     return out;
 }
-std::string str(const std::string& s)
+std::string str(std::string_view s)
 {
     std::string out(1, '"');
     for (unsigned char c : s) {
@@ -46,37 +46,60 @@ std::string str(const std::string& s)
     return out;
 }
 
+void write_interval(std::ostringstream& o, const EffectSpec& e)
+{
+    o << "start = " << num(e.start) << "\nstop = " << num(e.stop) << "\n";
+}
+
+// Keys in the order the files of cases/ write them. No default: a new EffectType does not
+// compile until it is written here.
 void write_effect(std::ostringstream& o, const EffectSpec& e)
 {
-    o << "\n[[effects]]\ntype = " << str(e.type) << "\n";
-    const std::string& t = e.type;
-    if (t == "gravity") o << "g = " << vec(e.g) << "\n";
-    if (t == "damping") o << "coefficient = " << num(e.coefficient) << "\n";
-    if (t == "springs" || t == "bending" || t == "strain_limit" || t == "self_collision")
-        o << "iterations = " << e.iterations << "\n";
-    if (t == "strain_limit") o << "method = " << str(e.method) << "\n";
-    if (t == "wind")
+    o << "\n[[effects]]\ntype = " << str(name_of(e.type)) << "\n";
+    if (effect_info(e.type).default_iterations > 0) o << "iterations = " << e.iterations << "\n";
+    switch (e.type) {
+    case EffectType::gravity: o << "g = " << vec(e.g) << "\n"; break;
+    case EffectType::damping: o << "coefficient = " << num(e.coefficient) << "\n"; break;
+    case EffectType::springs:
+    case EffectType::bending: break;
+    case EffectType::strain_limit: o << "method = " << str(name_of(e.method)) << "\n"; break;
+    case EffectType::wind:
         o << "direction = " << vec(e.direction) << "\nstrength = " << num(e.strength)
           << "\nturbulence = " << num(e.turbulence) << "\nfrequency = " << num(e.frequency) << "\n";
-    if (t == "sphere" || t == "push") o << "center = " << vec(e.center) << "\nradius = " << num(e.radius) << "\n";
-    if (t == "plane") o << "point = " << vec(e.point) << "\nnormal = " << vec(e.normal) << "\n";
-    if (t == "sphere" || t == "plane" || t == "push") o << "friction = " << num(e.friction) << "\n";
-    if (t == "push") o << "velocity = " << vec(e.velocity) << "\n";
-    if (t == "twist") o << "edge = " << str(e.edge) << "\nrate = " << num(e.rate) << "\n";
-    if (t == "squeeze") {
+        break;
+    case EffectType::sphere:
+        o << "center = " << vec(e.center) << "\nradius = " << num(e.radius) << "\nfriction = " << num(e.friction)
+          << "\n";
+        break;
+    case EffectType::plane:
+        o << "point = " << vec(e.point) << "\nnormal = " << vec(e.normal) << "\nfriction = " << num(e.friction)
+          << "\n";
+        break;
+    case EffectType::push:
+        o << "center = " << vec(e.center) << "\nradius = " << num(e.radius) << "\nfriction = " << num(e.friction)
+          << "\nvelocity = " << vec(e.velocity) << "\n";
+        write_interval(o, e);
+        break;
+    case EffectType::twist:
+        o << "edge = " << str(e.edge) << "\nrate = " << num(e.rate) << "\n";
+        write_interval(o, e);
+        break;
+    case EffectType::squeeze:
         o << "edges = [";
         for (std::size_t k = 0; k < e.edges.size(); ++k) o << (k ? ", " : "") << str(e.edges[k]);
         o << "]\nspeed = " << num(e.speed) << "\nmin_gap = " << num(e.min_gap) << "\n";
-    }
-    if (t == "push" || t == "twist" || t == "squeeze")
-        o << "start = " << num(e.start) << "\nstop = " << num(e.stop) << "\n";
-    if (t == "self_collision") {
+        write_interval(o, e);
+        break;
+    case EffectType::self_collision: {
         const auto& b = e.broadphase;
-        o << "broadphase = " << str(b.backend) << "\nresponse = " << str(e.response) << "\nk = " << b.k << "\ndense_k = " << b.dense_k
-          << "\ncentroid_stride = " << b.centroid_stride << "\nradius_mode = " << str(b.radius_mode)
-          << "\nthreads = " << b.threads << "\nskin = " << num(b.skin) << "\ndbscan_eps = " << num(b.dbscan_eps)
+        o << "broadphase = " << str(b.backend) << "\nresponse = " << str(name_of(e.response)) << "\nk = " << b.k
+          << "\ndense_k = " << b.dense_k << "\ncentroid_stride = " << b.centroid_stride
+          << "\nradius_mode = " << str(name_of(b.radius_mode)) << "\nthreads = " << b.threads
+          << "\nskin = " << num(b.skin) << "\ndbscan_eps = " << num(b.dbscan_eps)
           << "\ndbscan_min_points = " << b.dbscan_min_points << "\nrestitution = " << num(e.restitution)
           << "\nfriction = " << num(e.pcm_friction) << "\n";
+        break;
+    }
     }
 }
 } // namespace

@@ -88,7 +88,7 @@ TEST_P(PerFrameAllocation, NoAllocationAfterWarmUp)
     Scene s = load_scene((test::source_dir() / "cases" / (std::string(GetParam().scene) + ".toml")).string());
     s.oracles.clear();
     for (auto& e : s.effects)
-        if (e.type == "self_collision") e.broadphase.backend = GetParam().backend;
+        if (e.type == EffectType::self_collision) e.broadphase.backend = GetParam().backend;
     Engine e(s);
     // Warm-up: buffers grow to the working size of this trajectory.
     for (int f = 0; f < 40; ++f) e.step_frame();

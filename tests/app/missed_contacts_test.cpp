@@ -29,7 +29,7 @@ TEST_P(CaseByBackend, NoMissedContactWhileStrainLimitingHolds)
             p.j = std::min(p.j, s.cloth.ny - 1);
         }
         for (auto& e : s.effects)
-            if (e.type == "self_collision") e.broadphase.backend = GetParam();
+            if (e.type == EffectType::self_collision) e.broadphase.backend = GetParam();
         s.oracles = {"contacts"};
         s.time.frames = 40;
         test::TempDir dir;

@@ -14,7 +14,8 @@ flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recov
        -fno-fast-math -I"$src" -I/usr/include/eigen3 -DFIXDEC_VERSION=\"fuzz\")
 case "$target" in
   scene)
-    sources=("$src/tests/fuzz/scene_parser_fuzzer.cpp" "$src/core/scene/scene_parser.cpp" "$src/core/scene/toml_reader.cpp")
+    sources=("$src/tests/fuzz/scene_parser_fuzzer.cpp" "$src/core/scene/scene_parser.cpp" "$src/core/scene/effect_parser.cpp"
+             "$src/core/scene/toml_reader.cpp")
     # toml++ 3.3.0 asserts (TOML_ASSERT_ASSUME in parse_key) on inputs such as "[\n" just before
     # it reports them as the syntax errors they are; its asserts are disabled here (toml++ is
     # built header-only into the target) so the fuzzer tests fixdec's handling, not that assert.

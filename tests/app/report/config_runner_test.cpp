@@ -20,11 +20,11 @@ TEST(ConfigRunner, ConfiguredSceneSetsEveryDial)
     EXPECT_EQ(s.cloth.ny, 12);
     EXPECT_EQ(s.time.substeps, 3);
     EXPECT_EQ(s.time.frames, 9);
-    const EffectSpec* sc = s.find_effect("self_collision");
+    const EffectSpec* sc = s.find_effect(EffectType::self_collision);
     ASSERT_NE(sc, nullptr);
     EXPECT_EQ(sc->broadphase.backend, "grid");
     EXPECT_EQ(sc->broadphase.k, 4);
-    EXPECT_EQ(sc->response, "pcm");
+    EXPECT_EQ(sc->response, Response::pcm);
     EXPECT_EQ(s.oracles, hanging1().oracles);
 }
 
@@ -35,7 +35,7 @@ TEST(ConfigRunner, CasesWithoutSelfCollisionOrBadDialsAreInputErrors)
     SweepConfig bad_backend = c;
     bad_backend.backend = "no-such-backend";
     EXPECT_THROW(configured_scene(s, bad_backend), InputError);
-    std::erase_if(s.effects, [](const EffectSpec& e) { return e.type == "self_collision"; });
+    std::erase_if(s.effects, [](const EffectSpec& e) { return e.type == EffectType::self_collision; });
     EXPECT_THROW(configured_scene(s, c), InputError);
 }
 
@@ -82,7 +82,7 @@ TEST(ConfigRunner, KeptRunsHoldTheirSceneAndOutputs)
     // The kept scene reproduces the configuration.
     const Scene back = load_scene((dir.path / "run" / "repeat-1" / "scene.toml").string());
     EXPECT_EQ(back.cloth.nx, 8);
-    EXPECT_EQ(back.find_effect("self_collision")->broadphase.backend, "brute");
+    EXPECT_EQ(back.find_effect(EffectType::self_collision)->broadphase.backend, "brute");
 }
 
 } // namespace

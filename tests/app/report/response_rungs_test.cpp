@@ -18,7 +18,7 @@ TEST(ResponseRungs, EveryRungIsAcceptedByTheParser)
 {
     for (const auto& r : response_rungs()) {
         const Scene s = parse_scene(scene_with_response(r.name), "t.toml");
-        EXPECT_EQ(s.find_effect("self_collision")->response, r.name);
+        EXPECT_EQ(name_of(s.find_effect(EffectType::self_collision)->response), r.name);
         EXPECT_FALSE(r.label.empty());
     }
 }

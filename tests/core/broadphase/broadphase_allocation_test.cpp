@@ -83,7 +83,7 @@ TEST(BroadphaseAllocation, FixdecEveryModeAndTileSizeAfterWarmUp)
         for (int k : {1, 2, 3}) {
             BroadphaseConfig config;
             config.backend = "fixdec";
-            config.radius_mode = mode;
+            config.radius_mode = *enum_from_name<RadiusMode>(mode);
             config.k = k;
             auto backend = make_broadphase(config);
             std::vector<ParticlePair> contacts;

@@ -44,9 +44,6 @@ TEST(BroadphaseFactory, BadBackendOptionsThrowInputError)
     c.k = 0;
     rejected(c);
     c.k = 2;
-    c.radius_mode = "loose";
-    rejected(c);
-    c.radius_mode = "tight";
     c.threads = 0;
     rejected(c);
     c = BroadphaseConfig{};

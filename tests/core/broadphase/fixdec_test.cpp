@@ -21,7 +21,7 @@ BroadphaseConfig fixdec_config(int k, const char* mode, int threads = 1, double 
     BroadphaseConfig c;
     c.backend = "fixdec";
     c.k = k;
-    c.radius_mode = mode;
+    c.radius_mode = *enum_from_name<RadiusMode>(mode);
     c.threads = threads;
     c.skin = skin;
     return c;

@@ -24,7 +24,7 @@ Scene load_case(const std::string& name)
 EffectSpec& self_collision_of(Scene& s)
 {
     for (auto& e : s.effects)
-        if (e.type == "self_collision") return e;
+        if (e.type == EffectType::self_collision) return e;
     throw std::runtime_error("scene has no self_collision");
 }
 
@@ -112,8 +112,8 @@ INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::ValuesIn(broadphase_
 TEST(SelfCollision, ImSeparatesAccordionLayersToTheThickness)
 {
     Scene s = load_case("accordion-fold");
-    std::erase_if(s.effects, [](const EffectSpec& e) { return e.type == "strain_limit" || e.type == "springs" ||
-                                                            e.type == "bending" || e.type == "plane"; });
+    std::erase_if(s.effects, [](const EffectSpec& e) { return e.type == EffectType::strain_limit || e.type == EffectType::springs ||
+                                                            e.type == EffectType::bending || e.type == EffectType::plane; });
     Engine e(s);
     const double r = e.cloth().thickness;
     const double tolerance = 0.05;
@@ -136,7 +136,7 @@ TEST(SelfCollision, FixdecBoundCheckFiresWithoutStrainLimiting)
         Scene s = load_case("hanging-1");
         s.cloth.nx = s.cloth.ny = 17;
         s.cloth.k_structural = s.cloth.k_shear = 50.0;  // soft: the cloth sags well past 10 %
-        std::erase_if(s.effects, [](const EffectSpec& e) { return e.type == "strain_limit"; });
+        std::erase_if(s.effects, [](const EffectSpec& e) { return e.type == EffectType::strain_limit; });
         self_collision_of(s).broadphase.backend = backend;
         Engine e(s);
         std::uint64_t violations = 0;

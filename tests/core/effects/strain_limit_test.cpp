@@ -31,7 +31,7 @@ TEST(StrainLimit, ASpringAtTheLimitPassesAndOneUlpLongerIsProjected)
     ASSERT_EQ(top.b, 1u);
     const double limit = (1.0 + c.strain_limit) * top.rest;
     EffectSpec e;
-    e.type = "strain_limit";
+    e.type = EffectType::strain_limit;
     e.iterations = 100;
     for (const double length : {limit, std::nextafter(limit, 2.0 * limit)}) {
         // Rows 0 and 1 both stretched to `length` along x (the two horizontal springs at the
@@ -69,7 +69,7 @@ TEST(StrainLimit, ATetherAtItsLengthHoldsAndOneUlpLongerPulls)
     ASSERT_EQ(c.stretch[0].rest, 1.0);
     const double tether = (1.0 + c.strain_limit) * 2.0;  // from particle 0 to particle 2
     EffectSpec e;
-    e.type = "strain_limit";
+    e.type = EffectType::strain_limit;
     e.iterations = 100;
     for (const double length : {tether, std::nextafter(tether, 2.0 * tether)}) {
         // Rows stretched along x so particle 2 is `length` from the driven particle 0 and the
@@ -165,7 +165,7 @@ TEST(StrainLimit, TethersAndPassesEqualTheReference)
     std::mt19937 rng(21);
     std::uniform_real_distribution<double> u(-0.02, 0.02);
     EffectSpec e;
-    e.type = "strain_limit";
+    e.type = EffectType::strain_limit;
     e.iterations = 1000;
     int pulled = 0;
     for (int driven : {1, 3, 29}) {
@@ -200,7 +200,7 @@ TEST(StrainLimit, MarkedSpringPassesEqualCheckingEverySpring)
     Cloth c = build_cloth(spec, 2);
     std::mt19937 rng(9);
     EffectSpec e;
-    e.type = "strain_limit";
+    e.type = EffectType::strain_limit;
     int most_passes = 0;
     for (int iterations : {1, 3, 1000}) {
         e.iterations = iterations;

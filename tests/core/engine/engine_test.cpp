@@ -22,7 +22,7 @@ Scene gravity_only(int substeps)
     s.time.dt = 0.1;
     s.time.substeps = substeps;
     EffectSpec g;
-    g.type = "gravity";
+    g.type = EffectType::gravity;
     g.g = Vec3(0.0, -9.81, 0.0);
     s.effects.push_back(g);
     return s;
@@ -71,7 +71,7 @@ TEST(Engine, StrainLimitReportsTheMostPassesOfTheFrame)
 {
     Scene s = gravity_only(4);
     EffectSpec sl;
-    sl.type = "strain_limit";
+    sl.type = EffectType::strain_limit;
     sl.iterations = 200;
     s.effects.push_back(sl);
     Engine e(s);
@@ -161,7 +161,7 @@ TEST_P(RestoreCase, RestoredStateContinuesBitIdentically)
     for (int f = 0; f < 12; ++f) a.step_frame();
     const EngineState saved = a.state();
     for (EffectSpec& e : s.effects)
-        if (e.type == "self_collision") e.broadphase.backend = "brute";
+        if (e.type == EffectType::self_collision) e.broadphase.backend = "brute";
     Engine b(s);
     b.restore(saved);
     EXPECT_EQ(b.frames_done(), 12);

@@ -220,7 +220,7 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     ASSERT_EQ(s.effects.size(), 12u);
     const std::vector<std::string> order = {"gravity", "damping", "springs", "bending", "wind", "strain_limit",
                                             "sphere", "plane", "push", "twist", "squeeze", "self_collision"};
-    for (std::size_t k = 0; k < order.size(); ++k) EXPECT_EQ(s.effects[k].type, order[k]);
+    for (std::size_t k = 0; k < order.size(); ++k) EXPECT_EQ(name_of(s.effects[k].type), order[k]);
     const auto& e = s.effects;
     expect_vec(e[0].g, 0.0, 0.0, -1.62);
     EXPECT_DOUBLE_EQ(e[1].coefficient, 0.3);
@@ -231,7 +231,7 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_DOUBLE_EQ(e[4].turbulence, 0.2);
     EXPECT_DOUBLE_EQ(e[4].frequency, 2.5);
     EXPECT_EQ(e[5].iterations, 77);
-    EXPECT_EQ(e[5].method, "pbd");
+    EXPECT_EQ(e[5].method, StrainLimitMethod::pbd);
     expect_vec(e[6].center, 0.5, -0.5, 0.25);
     EXPECT_DOUBLE_EQ(e[6].radius, 0.3);
     EXPECT_DOUBLE_EQ(e[6].friction, 0.4);
@@ -255,19 +255,19 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_DOUBLE_EQ(e[10].stop, 4.0);
     const EffectSpec& sc = e[11];
     EXPECT_EQ(sc.broadphase.backend, "dbscan");
-    EXPECT_EQ(sc.response, "pcm");
+    EXPECT_EQ(sc.response, Response::pcm);
     EXPECT_EQ(sc.iterations, 9);
     EXPECT_EQ(sc.broadphase.k, 3);
     EXPECT_EQ(sc.broadphase.dense_k, 0);
     EXPECT_EQ(sc.broadphase.centroid_stride, 5);
-    EXPECT_EQ(sc.broadphase.radius_mode, "fixed");
+    EXPECT_EQ(sc.broadphase.radius_mode, RadiusMode::fixed);
     EXPECT_EQ(sc.broadphase.threads, 2);
     EXPECT_DOUBLE_EQ(sc.broadphase.skin, 0.5);
     EXPECT_DOUBLE_EQ(sc.broadphase.dbscan_eps, 0.03);
     EXPECT_EQ(sc.broadphase.dbscan_min_points, 6);
     EXPECT_DOUBLE_EQ(sc.restitution, 0.35);
     EXPECT_DOUBLE_EQ(sc.pcm_friction, 0.45);
-    EXPECT_EQ(s.find_effect("self_collision"), &sc);
+    EXPECT_EQ(s.find_effect(EffectType::self_collision), &sc);
 }
 
 // An empty document is a valid scene: every field at the default of scene.hpp, the name from
@@ -394,9 +394,9 @@ radius = 1
     EXPECT_EQ(s.effects[0].iterations, 4);
     EXPECT_EQ(s.effects[1].iterations, 1);
     EXPECT_EQ(s.effects[2].iterations, 50);
-    EXPECT_EQ(s.effects[2].method, "provot");
+    EXPECT_EQ(s.effects[2].method, StrainLimitMethod::provot);
     EXPECT_EQ(s.effects[3].iterations, 4);
-    EXPECT_EQ(s.effects[3].response, "im");
+    EXPECT_EQ(s.effects[3].response, Response::im);
     EXPECT_EQ(s.effects[3].broadphase.backend, "fixdec");
     EXPECT_EQ(s.effects[4].stop, 1e300);
 }
@@ -925,7 +925,7 @@ void expect_valid_scene(const Scene& s, const std::string& variant)
     const std::set<std::string> types = {"gravity", "damping", "springs", "bending", "wind", "strain_limit",
                                          "sphere", "plane", "push", "twist", "squeeze", "self_collision"};
     for (const EffectSpec& e : s.effects) {
-        EXPECT_TRUE(types.count(e.type)) << e.type;
+        EXPECT_TRUE(types.count(std::string(name_of(e.type)))) << name_of(e.type);
         for (const Vec3& v : {e.g, e.direction, e.center, e.normal, e.point, e.velocity}) EXPECT_TRUE(finite(v));
         for (const double x : {e.coefficient, e.strength, e.turbulence, e.frequency, e.radius, e.friction, e.start,
                                e.stop, e.rate, e.speed, e.min_gap, e.restitution, e.pcm_friction,
@@ -933,10 +933,11 @@ void expect_valid_scene(const Scene& s, const std::string& variant)
             EXPECT_TRUE(std::isfinite(x));
         EXPECT_LT(e.start, e.stop);
         EXPECT_TRUE(e.friction >= 0.0 && e.friction <= 1.0);
-        if (e.type == "springs" || e.type == "bending" || e.type == "strain_limit" || e.type == "self_collision") {
+        if (e.type == EffectType::springs || e.type == EffectType::bending || e.type == EffectType::strain_limit ||
+            e.type == EffectType::self_collision) {
             EXPECT_GE(e.iterations, 1);
         }
-        if (e.type == "sphere" || e.type == "push") {
+        if (e.type == EffectType::sphere || e.type == EffectType::push) {
             EXPECT_GT(e.radius, 0.0);
         }
     }

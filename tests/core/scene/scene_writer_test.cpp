@@ -40,7 +40,7 @@ TEST(SceneWriter, AwkwardDoublesRoundTrip)
     s.cloth.origin = Vec3(1.0 / 3.0, -2e-7, 123456.789);
     s.time.dt = 1.0 / 240.0;
     EffectSpec g;
-    g.type = "gravity";
+    g.type = EffectType::gravity;
     g.g = Vec3(0.0, -9.80665, 1e-9);
     s.effects.push_back(g);
     const Scene b = parse_scene(scene_to_toml(s), "awkward.toml");
