@@ -46,6 +46,20 @@ if(FIXDEC_SANITIZE)
 endif()
 target_compile_definitions(fixdec_options INTERFACE FIXDEC_VERSION="${PROJECT_VERSION}")
 
+# The layering (core/ includes neither oracle/ nor app/, oracle/ not app/) is checked by
+# cmake/check_layering.cmake before fixdec_core compiles and again whenever a source under core/
+# or oracle/ changes, so a forbidden include fails the build; ctest runs it too (Layering.*).
+file(GLOB_RECURSE FIXDEC_LAYERED_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/core/*.hpp ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h
+     ${PROJECT_SOURCE_DIR}/oracle/*.hpp ${PROJECT_SOURCE_DIR}/oracle/*.cpp ${PROJECT_SOURCE_DIR}/oracle/*.h)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/layering.stamp
+  COMMAND ${CMAKE_COMMAND} -DFIXDEC_ROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake
+  COMMAND ${CMAKE_COMMAND} -E touch ${PROJECT_BINARY_DIR}/layering.stamp
+  DEPENDS ${FIXDEC_LAYERED_SOURCES} ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake
+  COMMENT "Checking that core/ and oracle/ include no higher layer"
+  VERBATIM)
+add_custom_target(fixdec_layering DEPENDS ${PROJECT_BINARY_DIR}/layering.stamp)
+
 add_subdirectory(core)
 add_subdirectory(oracle)
 add_subdirectory(app)

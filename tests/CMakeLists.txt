@@ -22,6 +22,12 @@ fixdec_test_folder(fixdec_core_tests core fixdec::core TBB::tbb)
 fixdec_test_folder(fixdec_oracle_tests oracle fixdec::oracle fixdec::core)
 fixdec_test_folder(fixdec_app_tests app fixdec_app)
 
+# The layering check (cmake/check_layering.cmake) on the tree, and on a fixture it must reject.
+add_test(NAME Layering.CoreAndOracleIncludeNoHigherLayer
+  COMMAND ${CMAKE_COMMAND} -DFIXDEC_ROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+add_test(NAME Layering.RejectsForbiddenIncludes
+  COMMAND ${CMAKE_COMMAND} -DFIXDEC_ROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/expect_rejected.cmake)
+
 # The allocation test interposes malloc, which the sanitizers do too: only in plain builds.
 if(NOT FIXDEC_SANITIZE)
   fixdec_test_folder(fixdec_alloc_tests alloc fixdec::core)

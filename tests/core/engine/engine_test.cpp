@@ -65,6 +65,43 @@ TEST(Engine, GravityOnlySceneConstructsOnlyGravity)
     EXPECT_GT(e.timings()[0].total_ms, 0.0);
 }
 
+// make_effect builds every EffectType (its switch has no default, so a new type does not
+// compile without a case) as an effect named after its type: frames.csv's <effect>_ms columns
+// and summary.json's effects carry these names.
+TEST(Engine, MakeEffectBuildsEveryTypeNamedAfterIt)
+{
+    Scene s = gravity_only(1);
+    Cloth cloth = build_cloth(s.cloth, s.seed);
+    for (const EffectType t : enum_values<EffectType>()) {
+        EffectSpec spec;
+        spec.type = t;
+        spec.iterations = effect_info(t).default_iterations;
+        spec.radius = 0.25;
+        spec.edges = {"top", "bottom"};
+        const auto effect = make_effect(spec, s, cloth);
+        ASSERT_NE(effect, nullptr) << name_of(t);
+        EXPECT_EQ(effect->name(), name_of(t));
+    }
+}
+
+// A spec of each response runs self-collision in the phase of that response (IM: positions,
+// PCM: velocities, none: only the end-of-frame detection).
+TEST(Engine, SelfCollisionPhasesFollowTheResponse)
+{
+    Scene s = gravity_only(1);
+    Cloth cloth = build_cloth(s.cloth, s.seed);
+    EffectSpec spec;
+    spec.type = EffectType::self_collision;
+    spec.iterations = 4;
+    const auto phases_of = [&](Response r) {
+        spec.response = r;
+        return make_effect(spec, s, cloth)->phases();
+    };
+    EXPECT_EQ(phases_of(Response::none), unsigned(kEndFrame));
+    EXPECT_EQ(phases_of(Response::pcm), unsigned(kEndFrame | kVelocities));
+    EXPECT_EQ(phases_of(Response::im), unsigned(kEndFrame | kPositions));
+}
+
 // frames.csv's <effect>_passes: the most passes one strain-limit call took in the frame, reset
 // every frame; -1 for effects that do not iterate.
 TEST(Engine, StrainLimitReportsTheMostPassesOfTheFrame)

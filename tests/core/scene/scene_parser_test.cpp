@@ -666,7 +666,7 @@ TEST(SceneParserErrors, EffectsStructure)
                                 "a.toml");
     ASSERT_EQ(s.effects.size(), 3u);
     EXPECT_EQ(s.effects[0].iterations, 7);
-    EXPECT_EQ(s.effects[1].type, "sphere");
+    EXPECT_EQ(s.effects[1].type, EffectType::sphere);
     EXPECT_EQ(s.effects[2].iterations, 50);
 }
 
