@@ -44,7 +44,7 @@ Scene scaled_case(const std::string& name, int n, const std::string& backend)
     // Neither case sets a thickness: the parser's default, 0.5 x the grid spacing, for the scaled grid.
     s.cloth.thickness = 0.5 * std::min(s.cloth.width / (n - 1), s.cloth.height / (n - 1));
     for (fixdec::EffectSpec& e : s.effects)
-        if (e.type == EffectType::self_collision) {
+        if (e.type == fixdec::EffectType::self_collision) {
             e.broadphase.backend = backend;
             e.broadphase.threads = 1;
         }

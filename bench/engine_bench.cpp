@@ -25,16 +25,16 @@ fixdec::Scene hanging(int n, bool springs)
         s.pins.push_back(p);
     }
     fixdec::EffectSpec g;
-    g.type = EffectType::gravity;
+    g.type = fixdec::EffectType::gravity;
     s.effects.push_back(g);
     if (springs) {
         fixdec::EffectSpec sp;
-        sp.type = EffectType::springs;
+        sp.type = fixdec::EffectType::springs;
         sp.iterations = 4;
         s.effects.push_back(sp);
     }
     fixdec::EffectSpec sl;
-    sl.type = EffectType::strain_limit;
+    sl.type = fixdec::EffectType::strain_limit;
     sl.iterations = 1000;
     s.effects.push_back(sl);
     return s;

@@ -32,7 +32,8 @@ inline const std::vector<ResponseRung>& response_rungs()
 {
     static const std::vector<ResponseRung> rungs = [] {
         std::vector<ResponseRung> r;
-        for (const Response v : enum_values<Response>()) r.push_back({std::string(name_of(v)), std::string(rung_label(v))});
+        for (const Response v : enum_values<Response>())
+            r.push_back({std::string(name_of(v)), std::string(rung_label(v))});
         return r;
     }();
     return rungs;

@@ -112,8 +112,10 @@ INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::ValuesIn(broadphase_
 TEST(SelfCollision, ImSeparatesAccordionLayersToTheThickness)
 {
     Scene s = load_case("accordion-fold");
-    std::erase_if(s.effects, [](const EffectSpec& e) { return e.type == EffectType::strain_limit || e.type == EffectType::springs ||
-                                                            e.type == EffectType::bending || e.type == EffectType::plane; });
+    std::erase_if(s.effects, [](const EffectSpec& e) {
+        return e.type == EffectType::strain_limit || e.type == EffectType::springs || e.type == EffectType::bending ||
+               e.type == EffectType::plane;
+    });
     Engine e(s);
     const double r = e.cloth().thickness;
     const double tolerance = 0.05;
