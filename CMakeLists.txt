@@ -29,7 +29,9 @@ find_package(Threads REQUIRED)
 
 add_library(fixdec_warnings INTERFACE)
 add_library(fixdec::warnings ALIAS fixdec_warnings)
-target_compile_options(fixdec_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-sign-compare)
+# -Werror=switch: a switch over an enum without a default must name every enumerator, so a new
+# effect type, response or mode does not compile until each switch handles it (core/enum_names.hpp).
+target_compile_options(fixdec_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-sign-compare -Werror=switch)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 reports -Wrestrict on std::string concatenation inside libstdc++ (GCC bug 105329).
   target_compile_options(fixdec_warnings INTERFACE -Wno-restrict)
@@ -51,6 +53,20 @@ if(FIXDEC_SANITIZE)
   target_link_options(fixdec_options INTERFACE -fsanitize=address,undefined)
 endif()
 target_compile_definitions(fixdec_options INTERFACE FIXDEC_VERSION="${PROJECT_VERSION}")
+
+# The layering (core/ includes neither oracle/ nor app/, oracle/ not app/) is checked by
+# cmake/check_layering.cmake before fixdec_core compiles and again whenever a source under core/
+# or oracle/ changes, so a forbidden include fails the build; ctest runs it too (Layering.*).
+file(GLOB_RECURSE FIXDEC_LAYERED_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/core/*.hpp ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h
+     ${PROJECT_SOURCE_DIR}/oracle/*.hpp ${PROJECT_SOURCE_DIR}/oracle/*.cpp ${PROJECT_SOURCE_DIR}/oracle/*.h)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/layering.stamp
+  COMMAND ${CMAKE_COMMAND} -DFIXDEC_ROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake
+  COMMAND ${CMAKE_COMMAND} -E touch ${PROJECT_BINARY_DIR}/layering.stamp
+  DEPENDS ${FIXDEC_LAYERED_SOURCES} ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake
+  COMMENT "Checking that core/ and oracle/ include no higher layer"
+  VERBATIM)
+add_custom_target(fixdec_layering DEPENDS ${PROJECT_BINARY_DIR}/layering.stamp)
 
 add_subdirectory(core)
 add_subdirectory(oracle)
