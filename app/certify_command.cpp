@@ -2,6 +2,7 @@
 // (oracle/certify.hpp). Exit 0 clean, 1 violations (intersecting triangle pairs, or crossings
 // between consecutive frames), 2 bad input; on bad input nothing is written.
 #include "app/commands.hpp"
+#include "app/path_checks.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/types.hpp"
 #include "oracle/certify.hpp"
@@ -26,6 +27,7 @@ struct CertifyArgs {
 
 int run_certify(const CertifyArgs& args)
 {
+    check_output_folder("--out", args.out);
     oracle::CertifyOptions options;
     for (const std::string& m : args.meshes) options.meshes.emplace_back(m);
     options.thickness = oracle::parse_thickness(args.thickness);

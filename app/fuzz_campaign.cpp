@@ -2,6 +2,8 @@
 
 #include "app/junit.hpp"
 #include "app/progress_bar.hpp"
+#include "app/replay.hpp"
+#include "app/report/scene_resize.hpp"
 #include "core/broadphase/broadphase.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/scene/scene_writer.hpp"
@@ -188,26 +190,15 @@ Trial judge(const Scene& s)
     return r;
 }
 
-// Maps a pin to the same relative place on a smaller grid.
-int remap(int i, int n_old, int n_new) { return static_cast<int>(std::lround(double(i) * (n_new - 1) / (n_old - 1))); }
-
-Scene with_grid(const Scene& s, int nx, int ny)
-{
-    Scene t = s;
-    t.cloth.nx = nx;
-    t.cloth.ny = ny;
-    for (auto& p : t.pins) {
-        p.i = remap(p.i, s.cloth.nx, nx);
-        p.j = remap(p.j, s.cloth.ny, ny);
-    }
-    // Keep the contact distance relative to the spacing, as the original scene had it.
-    const double old_spacing = std::min(s.cloth.width / (s.cloth.nx - 1), s.cloth.height / (s.cloth.ny - 1));
-    const double new_spacing = std::min(t.cloth.width / (nx - 1), t.cloth.height / (ny - 1));
-    t.cloth.thickness = s.cloth.thickness * new_spacing / old_spacing;
-    return t;
-}
-
 } // namespace
+
+std::optional<Scene> smaller_grid(const Scene& s, int axis)
+{
+    const int n = axis == 0 ? s.cloth.nx : s.cloth.ny;
+    if (n <= 4) return std::nullopt;
+    const int m = std::max(4, n * 2 / 3);
+    return axis == 0 ? report::resize_scene(s, m, s.cloth.ny) : report::resize_scene(s, s.cloth.nx, m);
+}
 
 FuzzCaseResult run_fuzz_case(std::uint64_t seed, std::uint64_t index, int max_trials)
 {
@@ -228,6 +219,12 @@ FuzzCaseResult run_fuzz_case(std::uint64_t seed, std::uint64_t index, int max_tr
             best.time.frames = first.frame;
             auto keeps = [&](const Scene& candidate) {
                 if (r.shrink_trials >= max_trials) return false;
+                // A smaller grid can put two pins on one node: not a scene the parser accepts.
+                try {
+                    report::validated_scene(candidate, candidate.name);
+                } catch (const InputError&) {
+                    return false;
+                }
                 ++r.shrink_trials;
                 const Trial t = judge(candidate);
                 if (!t.failed || t.kind != r.kind) return false;
@@ -238,10 +235,8 @@ FuzzCaseResult run_fuzz_case(std::uint64_t seed, std::uint64_t index, int max_tr
             };
             for (bool progress = true; progress;) {
                 progress = false;
-                if (best.cloth.nx > 4 && keeps(with_grid(best, std::max(4, best.cloth.nx * 2 / 3), best.cloth.ny)))
-                    progress = true;
-                if (best.cloth.ny > 4 && keeps(with_grid(best, best.cloth.nx, std::max(4, best.cloth.ny * 2 / 3))))
-                    progress = true;
+                for (int axis = 0; axis < 2; ++axis)
+                    if (const auto candidate = smaller_grid(best, axis); candidate && keeps(*candidate)) progress = true;
             }
             for (std::size_t e = 0; e < best.effects.size();) {
                 if (best.effects[e].type == "self_collision") {
@@ -267,9 +262,29 @@ FuzzCaseResult run_fuzz_case(std::uint64_t seed, std::uint64_t index, int max_tr
 
 namespace {
 
-void write_failure(const std::filesystem::path& dir, const FuzzOptions& o, const FuzzCaseResult& r)
+std::filesystem::path failure_dir(const FuzzOptions& o, std::uint64_t index)
 {
-    const auto d = dir / "failures" / ("case-" + std::to_string(r.index));
+    return std::filesystem::absolute(o.out_dir) / "failures" / ("case-" + std::to_string(index));
+}
+
+// The command replay.sh runs, as it runs it (binary and paths absolute): exit 1 while the failure persists.
+std::string fuzz_replay_line(const std::filesystem::path& case_dir)
+{
+    return shell_quote(fixdec_executable().string()) + " run " + shell_quote((case_dir / "scene.toml").string()) +
+           " --out " + shell_quote((case_dir / "replay").string()) + " --gate";
+}
+
+// The failure's first discrepancy with its replay command (JUnit body, discrepancy.json).
+nlohmann::json failure_record(const FuzzOptions& o, const FuzzCaseResult& r)
+{
+    nlohmann::json d = r.discrepancy.empty() ? nlohmann::json::object() : nlohmann::json::parse(r.discrepancy);
+    d["replay"] = fuzz_replay_line(failure_dir(o, r.index));
+    return d;
+}
+
+void write_failure(const FuzzOptions& o, const FuzzCaseResult& r)
+{
+    const auto d = failure_dir(o, r.index);
     std::filesystem::create_directories(d);
     write_file_atomic(d / "scene.toml", "# minimised failing scene of fixdec fuzz --seed " + std::to_string(o.seed) +
                                             ", case " + std::to_string(r.index) + " (" + r.kind + ")\n" +
@@ -281,11 +296,18 @@ void write_failure(const std::filesystem::path& dir, const FuzzOptions& o, const
     j["bound_violations"] = r.bound_violations;
     j["shrink_trials"] = r.shrink_trials;
     if (!r.error.empty()) j["error"] = r.error;
-    if (!r.discrepancy.empty()) j["discrepancy"] = nlohmann::json::parse(r.discrepancy);
-    j["replay"] = "fixdec run " + (d / "scene.toml").string() + " --out " + (d / "replay").string() + " --gate";
+    if (!r.discrepancy.empty()) j["discrepancy"] = failure_record(o, r);
+    j["replay"] = fuzz_replay_line(d);
     write_file_atomic(d / "discrepancy.json", j.dump(2) + "\n");
+    // Runs from any folder: the paths are the script's own; $FIXDEC overrides the binary.
     write_file_atomic(d / "replay.sh", "#!/bin/sh\n# replays the minimised failure; exits 1 while it persists\n"
-                                       "exec fixdec run \"$(dirname \"$0\")/scene.toml\" --out \"$(dirname \"$0\")/replay\" --gate\n");
+                                       "# ($FIXDEC, when set, names the fixdec binary to run)\n"
+                                       "fixdec=${FIXDEC:-" + shell_quote(fixdec_executable().string()) + "}\n"
+                                       "here=$(cd \"$(dirname \"$0\")\" && pwd)\n"
+                                       "exec \"$fixdec\" run \"$here/scene.toml\" --out \"$here/replay\" --gate\n");
+    std::filesystem::permissions(d / "replay.sh", std::filesystem::perms::owner_exec | std::filesystem::perms::group_exec |
+                                                      std::filesystem::perms::others_exec,
+                                 std::filesystem::perm_options::add);
 }
 
 nlohmann::json summary_json(const FuzzOptions& o, const FuzzSummary& s, const std::vector<FuzzCaseResult>& results)
@@ -334,7 +356,7 @@ FuzzSummary run_fuzz_campaign(const FuzzOptions& o)
             results[k] = run_fuzz_case(o.seed, todo[k], o.max_shrink_trials);
             done[k] = 1;
             std::lock_guard<std::mutex> lock(io);
-            if (results[k].failed) write_failure(o.out_dir, o, results[k]);
+            if (results[k].failed) write_failure(o, results[k]);
             bar.update(static_cast<int>(++finished));
         }
     };
@@ -361,7 +383,7 @@ FuzzSummary run_fuzz_campaign(const FuzzOptions& o)
         jc.seconds = r.seconds;
         jc.failed = r.failed;
         jc.failure_message = r.kind + (r.error.empty() ? "" : ": " + r.error);
-        jc.failure_text = r.discrepancy;
+        if (r.failed) jc.failure_text = failure_record(o, r).dump();
         junit.push_back(jc);
     }
     s.wall_s = elapsed();

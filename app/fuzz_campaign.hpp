@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct FuzzCaseResult {
     Scene minimised;              // valid when failed
     int shrink_trials = 0;
 };
+
+// The minimiser's next smaller grid along one axis (0: nx, 1: ny): two thirds of the nodes, at
+// least 4 (none when already 4), resized by report::resize_scene (pins, thickness, fold gap).
+std::optional<Scene> smaller_grid(const Scene& s, int axis);
 
 // Runs one case and, when it fails, minimises it.
 FuzzCaseResult run_fuzz_case(std::uint64_t seed, std::uint64_t index, int max_shrink_trials);

@@ -1,6 +1,7 @@
 // `fixdec fuzz`: fuzzed crumpling campaigns (app/fuzz_campaign.hpp).
 #include "app/commands.hpp"
 #include "app/fuzz_campaign.hpp"
+#include "app/path_checks.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -21,10 +22,14 @@ struct FuzzArgs {
     std::string junit;
     int shrink = 24;
     std::string fail_on = "penetration,missed_contact,non_finite,internal_error";
+    bool force = false;
 };
 
 int run(const FuzzArgs& a)
 {
+    for (const auto& d : a.merge) check_input_folder("--merge", d);
+    if (!a.junit.empty()) check_output_file("--junit", a.junit);
+    prepare_output_folder("--out", a.out, fuzz_output_layout(), a.force);
     FuzzSummary s;
     if (!a.merge.empty()) {
         std::vector<std::filesystem::path> dirs(a.merge.begin(), a.merge.end());
@@ -69,16 +74,29 @@ void register_fuzz(CLI::App& root, CommandAction& action)
     auto a = std::make_shared<FuzzArgs>();
     auto* cmd = root.add_subcommand("fuzz", "Fuzzed crumpling campaign: random scenes under the oracles; failing cases are\n"
                                             "minimised into DIR/failures/case-N/ with a replay script. Exit 1 on failures.");
-    cmd->add_option("--seed", a->seed, "Campaign seed (same seed, same cases on any machine)");
-    cmd->add_option("--cases", a->cases, "Number of cases in the whole campaign")->check(CLI::Range(1ull, 100000000ull));
-    cmd->add_option("--out", a->out, "Output directory")->required();
-    cmd->add_option("--jobs", a->jobs, "Parallel workers")->check(CLI::Range(1, 256));
-    cmd->add_option("--time-budget", a->time_budget, "Stop starting new cases after SEC seconds")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--shard", a->shard, "Run the cases c with c % n == i (i/n), for job arrays");
-    cmd->add_option("--merge", a->merge, "Join the fuzz.json of these shard directories into --out")->expected(1, -1);
-    cmd->add_option("--junit", a->junit, "Write JUnit XML (a testcase per fuzz case)");
-    cmd->add_option("--max-shrink-trials", a->shrink, "Runs allowed for minimising one failure")->check(CLI::Range(0, 10000));
-    cmd->add_option("--fail-on", a->fail_on, "Failure kinds that make the exit code 1 (comma-separated)");
+    cmd->add_option("--seed", a->seed, "Campaign seed (same seed, same cases on any machine)")->capture_default_str();
+    cmd->add_option("--cases", a->cases, "Number of cases in the whole campaign")
+        ->check(CLI::Range(1ull, 100000000ull))
+        ->capture_default_str();
+    cmd->add_option("--out", a->out,
+                    "Output folder (created if missing). An earlier campaign's fuzz.json and failures/ in it are "
+                    "removed first; a folder holding other files is refused unless --force")
+        ->required();
+    cmd->add_flag("--force", a->force, "Write into an --out folder that holds files fixdec did not write");
+    cmd->add_option("--jobs", a->jobs, "Parallel workers")->check(CLI::Range(1, 256))->capture_default_str();
+    cmd->add_option("--time-budget", a->time_budget, "Stop starting new cases after SEC seconds (0: no limit)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--shard", a->shard, "Run the cases c with c % n == i (i/n), for job arrays")->capture_default_str();
+    cmd->add_option("--merge", a->merge, "Join the fuzz.json of these shard folders into --out")->expected(1, -1);
+    cmd->add_option("--junit", a->junit, "Write JUnit XML to FILE (its folder must exist): a testcase per fuzz case");
+    cmd->add_option("--max-shrink-trials", a->shrink, "Runs allowed for minimising one failure")
+        ->check(CLI::Range(0, 10000))
+        ->capture_default_str();
+    cmd->add_option("--fail-on", a->fail_on,
+                    "Failure kinds that make the exit code 1 (comma-separated, from penetration, missed_contact, "
+                    "non_finite, internal_error; none: never)")
+        ->capture_default_str();
     cmd->callback([a, &action] { action = [a] { return run(*a); }; });
 }
 

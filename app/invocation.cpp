@@ -1,20 +1,11 @@
 #include "app/commands.hpp"
+#include "app/replay.hpp"
 
 #include <string>
 
 namespace fixdec::app {
 namespace {
 std::string g_invocation;
-
-std::string shell_quote(const std::string& s)
-{
-    if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                          "0123456789-_./=:,+") == std::string::npos)
-        return s;
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
 } // namespace
 
 const std::string& invocation() { return g_invocation; }

@@ -15,6 +15,7 @@ int main(int argc, char** argv)
     CLI::App root{"fixdec: a validation harness for cloth self-collision.\n"
                   "Simulates cloth with PCM/IM self-collision and the FixDeC cull, and checks\n"
                   "every frame with exact oracles (CGAL, FCL, libccd)."};
+    root.set_version_flag("--version", std::string("fixdec ") + FIXDEC_VERSION, "Print the version and exit");
     root.require_subcommand(1);
     app::CommandAction action;
     app::register_run(root, action);
@@ -27,6 +28,8 @@ int main(int argc, char** argv)
     } catch (const CLI::CallForHelp& e) {
         return root.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
+        return root.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return root.exit(e);
     } catch (const CLI::ParseError& e) {
         root.exit(e);

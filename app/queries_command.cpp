@@ -3,6 +3,7 @@
 // */vertex-face/*.csv or */edge-edge/*.csv, at any depth) and compares them with the files' gt
 // column. Exit 0 when there is no false negative, 1 when there is one, 2 on bad input.
 #include "app/commands.hpp"
+#include "app/path_checks.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/types.hpp"
 #include "oracle/continuous/sample_queries.hpp"
@@ -126,6 +127,7 @@ nlohmann::json to_json(const Tally& t)
 int run(const QueriesArgs& a)
 {
     const fs::path dir(a.dir);
+    if (!a.json.empty()) check_output_file("--json", a.json);
     // Every file is parsed before anything is printed: bad input exits 2 with no partial report.
     const auto files = find_query_files(dir, a.kind);
     std::vector<std::vector<oracle::SampleQuery>> contents;
@@ -187,9 +189,10 @@ void register_queries(CLI::App& root, CommandAction& action)
         "Exit 0: no false negative; 1: some false negative; 2: bad input (missing DIR, no query\n"
         "files, malformed CSV).");
     cmd->add_option("dir", args->dir, "Directory holding the Sample-Queries scenes")->required();
-    cmd->add_option("--kind", args->kind, "Which queries to run: vertex-face, edge-edge or all (default all)")
-        ->check(CLI::IsMember({"vertex-face", "edge-edge", "all"}));
-    cmd->add_option("--json", args->json, "Also write the per-file and total counts as JSON to FILE");
+    cmd->add_option("--kind", args->kind, "Which queries to run")
+        ->check(CLI::IsMember({"vertex-face", "edge-edge", "all"}))
+        ->capture_default_str();
+    cmd->add_option("--json", args->json, "Also write the per-file and total counts as JSON to FILE (its folder must exist)");
     cmd->callback([args, &action] { action = [args] { return run(*args); }; });
 }
 

@@ -4,6 +4,7 @@
 // and DIR/sweep.json. The report's modules live in app/report/ as headers: app/CMakeLists.txt
 // compiles only app/*.cpp, and this file is their one translation unit.
 #include "app/commands.hpp"
+#include "app/path_checks.hpp"
 #include "app/report/config_runner.hpp"
 #include "app/report/machine_info.hpp"
 #include "app/report/number_format.hpp"
@@ -135,6 +136,9 @@ int run(const ReportArgs& a, const CLI::App& cmd)
 {
     using namespace report;
     const fs::path out(a.out);
+    check_output_folder("--out", out);
+    if (!a.from.empty()) check_input_file("--from", a.from);
+    else check_input_folder("--cases", a.cases);
     const StoredSweep sweep = a.from.empty() ? run_sweep(a, cmd, out) : read_stored_sweep(a.from);
     fs::create_directories(out);
     const auto plots = report_plots(sweep.measurements);
@@ -154,8 +158,8 @@ void register_report(CLI::App& root, CommandAction& action)
     auto* cmd = root.add_subcommand("report", "What accuracy costs in time: a sweep over cases, broad phases, response rungs,\n"
                                               "substeps and FixDeC's k under the oracles; writes DIR/README.md (tables, the\n"
                                               "seed's claims tested), SVG figures and DIR/sweep.json.");
-    cmd->add_option("--out", a->out, "Output directory (created if missing)")->required();
-    auto* cases = cmd->add_option("--cases", a->cases, "Folder with the case files (default: ./cases)");
+    cmd->add_option("--out", a->out, "Output folder (created if missing)")->required();
+    auto* cases = cmd->add_option("--cases", a->cases, "Folder with the case files")->capture_default_str();
     auto* quick = cmd->add_flag("--quick", a->quick, "A small sweep (under a minute): few frames, 16x16..24x24 grids, three backends");
     auto* repeats = cmd->add_option("--repeats", a->repeats, "Runs per configuration (default 3, --quick 2)")->check(CLI::Range(1, 100));
     auto* frames = cmd->add_option("--frames", a->frames, "Frames of every run (default: 500 for the seed's scenes, 100 otherwise)")

@@ -2,8 +2,12 @@
 #include "app/baseline.hpp"
 #include "app/commands.hpp"
 #include "app/junit.hpp"
+#include "app/path_checks.hpp"
+#include "app/replay.hpp"
 #include "app/run_job.hpp"
+#include "core/broadphase/broadphase.hpp"
 #include "core/scene/scene.hpp"
+#include "oracle/oracle.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -31,6 +35,7 @@ struct RunArgs {
     std::string junit;
     std::string baseline;
     double time_tolerance = 0.5;
+    bool force = false;
 };
 
 std::vector<std::string> split_list(const std::string& s)
@@ -41,6 +46,30 @@ std::vector<std::string> split_list(const std::string& s)
     while (std::getline(ss, item, ','))
         if (!item.empty()) out.push_back(item);
     return out;
+}
+
+// The options a replay repeats: every one given except those naming this run's own files or its
+// length (replay.hpp), in registration order, each once with the values it was given.
+ReplayCommand replay_command(const RunArgs& a, const CLI::App& cmd)
+{
+    ReplayCommand r;
+    r.scene = a.scene;
+    r.out_dir = a.out;
+    for (const CLI::Option* o : cmd.get_options()) {
+        const std::string name = o->get_name();
+        if (o->count() == 0 || o->get_positional() || name.rfind("--", 0) != 0) continue;
+        if (name == "--frames" || name == "--out" || name == "--junit" || name == "--baseline" ||
+            name == "--time-tolerance" || name == "--force" || name == "--help")
+            continue;
+        if (o->get_items_expected_max() == 0) {
+            r.options.emplace_back(name, "");
+            continue;
+        }
+        std::string value;
+        for (const auto& v : o->results()) value += (value.empty() ? "" : ",") + v;
+        r.options.emplace_back(name, value);
+    }
+    return r;
 }
 
 int run(const RunArgs& a, const CLI::App& cmd)
@@ -70,12 +99,14 @@ int run(const RunArgs& a, const CLI::App& cmd)
         for (const auto& o : split_list(a.oracles))
             if (o != "none") scene.oracles.push_back(o);
     }
+    if (!a.junit.empty()) check_output_file("--junit", a.junit);
+    if (!a.baseline.empty()) check_input_file("--baseline", a.baseline);
     RunOptions opt;
     opt.out_dir = a.out;
     if (cmd.count("--frames")) opt.frames = a.frames;
     opt.export_meshes = a.export_meshes;
     opt.progress = !a.quiet && ::isatty(STDERR_FILENO);
-    opt.invocation = invocation();
+    opt.replay = replay_command(a, cmd);
     nlohmann::json baseline;
     if (!a.baseline.empty()) {
         std::ifstream in(a.baseline);
@@ -86,6 +117,7 @@ int run(const RunArgs& a, const CLI::App& cmd)
             throw InputError(a.baseline + ": not valid JSON: " + e.what());
         }
     }
+    prepare_output_folder("--out", a.out, run_output_layout(), a.force);
     const RunTotals t = run_scene(scene, opt);
 
     if (!a.quiet) {
@@ -165,16 +197,24 @@ void register_run(CLI::App& root, CommandAction& action)
     auto* cmd = root.add_subcommand("run", "Simulate a scene; the oracles judge every frame.\n"
                                            "Writes DIR/summary.json, DIR/frames.csv, DIR/discrepancies.jsonl.");
     cmd->add_option("scene", args->scene, "Scene file (TOML, see README 'Scene format')")->required();
-    cmd->add_option("--out", args->out, "Output directory (created if missing)")->required();
-    cmd->add_option("--frames", args->frames, "Number of frames (overrides the scene's time.frames)")
+    cmd->add_option("--out", args->out,
+                    "Output folder (created if missing). An earlier run's outputs in it are removed first; a folder "
+                    "holding other files is refused unless --force")
+        ->required();
+    cmd->add_flag("--force", args->force, "Write into an --out folder that holds files fixdec did not write");
+    cmd->add_option("--frames", args->frames, "Number of frames (default: the scene's time.frames)")
         ->check(CLI::Range(1, 1000000));
     cmd->add_flag("--export-meshes", args->export_meshes, "Write DIR/meshes/frame_NNNNN.obj every frame");
-    cmd->add_option("--broadphase", args->broadphase,
-                    "Self-collision broad phase: brute, fixdec-seed, fixdec, dbscan, spatial-hash, grid, fcl, kdtree");
-    cmd->add_option("--response", args->response, "Self-collision response: none, pcm, im");
-    cmd->add_option("--threads", args->threads, "Threads for the broad phase")->check(CLI::Range(1, 256));
+    cmd->add_option("--broadphase", args->broadphase, "Self-collision broad phase (default: the scene's)")
+        ->check(CLI::IsMember(broadphase_names()));
+    cmd->add_option("--response", args->response, "Self-collision response (default: the scene's)")
+        ->check(CLI::IsMember({"none", "pcm", "im"}));
+    cmd->add_option("--threads", args->threads, "Threads for the broad phase (default: the scene's)")
+        ->check(CLI::Range(1, 256));
+    std::string oracles;
+    for (const std::string& n : oracle::oracle_names()) oracles += (oracles.empty() ? "" : ",") + n;
     cmd->add_option("--oracle", args->oracles,
-                    "Comma-separated oracles: cgal,contacts,proximity,fcl,ccd or none (default: the scene's)");
+                    "Comma-separated oracles from {" + oracles + "}, or none (default: the scene's)");
     cmd->add_flag("--gate", args->gate,
                   "Exit 1 when penetrations or missed contacts exceed the maxima. A scene that declares [gate] "
                   "is gated without this flag (unless its enabled = false); --gate turns the gate on either way");
@@ -185,11 +225,14 @@ void register_run(CLI::App& root, CommandAction& action)
                     "Gate threshold; overrides the scene's [gate] max_missed_contacts (default: the scene's, else 0)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
-    cmd->add_option("--junit", args->junit, "Write JUnit XML: one testcase for this case, failing with its first discrepancy");
+    cmd->add_option("--junit", args->junit,
+                    "Write JUnit XML to FILE (its folder must exist): one testcase for this case, failing with its "
+                    "first discrepancy");
     cmd->add_option("--baseline", args->baseline,
                     "Compare with a stored summary.json; exit 1 on a regression (pair_reduction -0.005, counts 2%, time)");
-    cmd->add_option("--time-tolerance", args->time_tolerance, "Allowed relative slow-down against --baseline (default 0.5)")
-        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--time-tolerance", args->time_tolerance, "Allowed relative slow-down against --baseline")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     cmd->callback([args, cmd, &action] { action = [args, cmd] { return run(*args, *cmd); }; });
 }
 

@@ -211,9 +211,7 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
             tot.non_finite = true;
         }
         if (!verdict.discrepancies.empty()) {
-            const std::string replay = opt.invocation.empty()
-                                           ? "fixdec run " + scene.source_path + " --frames " + std::to_string(fs.frame)
-                                           : opt.invocation + " --frames " + std::to_string(fs.frame);
+            const std::string replay = opt.replay ? replay_line(*opt.replay, fs.frame) : std::string();
             for (const auto& d : verdict.discrepancies)
                 std::fprintf(jsonl.get(), "%s\n", discrepancy_json(d, replay).dump().c_str());
         }
@@ -224,7 +222,7 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
             const oracle::Discrepancy* first = nullptr;
             for (const auto& d : verdict.discrepancies)
                 if (!first || (oracle::to_string(d.kind) == tot.first_violation_kind && oracle::to_string(first->kind) != tot.first_violation_kind)) first = &d;
-            if (first) tot.first_discrepancy = discrepancy_json(*first, "").dump();
+            if (first) tot.first_discrepancy = discrepancy_json(*first, opt.replay ? replay_line(*opt.replay, fs.frame) : "").dump();
         }
         if (meshes) {
             char name[32];

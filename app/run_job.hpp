@@ -2,6 +2,7 @@
 // summary.json. Reused by the commands that run many scenes (fuzz, report).
 #pragma once
 
+#include "app/replay.hpp"
 #include "core/scene/scene.hpp"
 
 #include <cstdint>
@@ -17,7 +18,7 @@ struct RunOptions {
     std::optional<int> frames;              // overrides the scene
     bool export_meshes = false;
     bool progress = false;                  // progress bar on stderr
-    std::string invocation;                 // for reproduction records
+    std::optional<ReplayCommand> replay;    // the replay line of each discrepancy (none: empty)
     bool write_outputs = true;              // false: judge in memory only (fuzz trials)
     bool stop_at_first_violation = false;   // end the run at the first penetration or missed contact
 };

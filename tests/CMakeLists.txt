@@ -19,7 +19,11 @@ function(fixdec_test_folder name folder)
 endfunction()
 
 fixdec_test_folder(fixdec_core_tests core fixdec::core TBB::tbb)
-fixdec_test_folder(fixdec_oracle_tests oracle fixdec::oracle fixdec::core)
+fixdec_test_folder(fixdec_oracle_tests oracle fixdec::oracle fixdec::core CGAL::CGAL fcl ccd)
+# The oracle tests build CGAL's kernels themselves (Epeck, exact predicates; `grep -rl CGAL tests/`
+# lists them): CGAL requires -frounding-math wherever its interval arithmetic is compiled, and the
+# oracle library's own flag does not reach these files.
+target_compile_options(fixdec_oracle_tests PRIVATE -frounding-math)
 fixdec_test_folder(fixdec_app_tests app fixdec_app)
 
 # The allocation test interposes malloc, which the sanitizers do too: only in plain builds.
@@ -37,5 +41,12 @@ if(FIXDEC_CLANGXX AND NOT FIXDEC_SANITIZE)
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_libfuzzer.sh ${PROJECT_SOURCE_DIR}
               ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer ${target} ${FIXDEC_LIBFUZZER_SECONDS})
     set_tests_properties(libfuzzer_${target} PROPERTIES TIMEOUT 900 ENVIRONMENT "FIXDEC_DATA_DIR=${FIXDEC_SHARED_DATA}")
+  endforeach()
+elseif(NOT FIXDEC_SANITIZE)
+  # Without clang the fuzz targets cannot be built: the tests are registered anyway and fail,
+  # saying why, instead of vanishing from the suite.
+  foreach(target scene mesh)
+    add_test(NAME libfuzzer_${target}
+      COMMAND sh -c "echo 'libfuzzer_${target}: clang++ (clang++-14 from setup.sh) was not found when CMake ran; install it and re-run cmake' >&2; exit 1")
   endforeach()
 endif()

@@ -94,7 +94,7 @@ inline Measurement run_configuration(const SweepConfig& c, const Scene& scene, i
         write_file_atomic(dir / "scene.toml", scene_to_toml(scene));
         RunOptions opt;
         opt.out_dir = dir;
-        opt.invocation = "fixdec run " + (dir / "scene.toml").string() + " --out " + dir.string();
+        opt.replay = ReplayCommand{{}, dir / "scene.toml", dir, {}};
         const RunTotals t = run_scene(scene, opt);
         const auto summary = detail::read_json_file(dir / "summary.json");
         const auto frames = read_frames_csv((dir / "frames.csv").string());

@@ -12,8 +12,8 @@
 //     onto itself; a sphere always meets itself);
 //   - bound_violations: particles farther than R from a centroid of a cluster holding them. The
 //     seed has no remedy: a violation can hide a contact, and this backend then misses it (that
-//     is what the harness measures). With a stride above 2k + 1 the particles between patches
-//     belong to no cluster and are never tested either.
+//     is what the harness measures). A stride above 2k + 1 is refused: the particles between
+//     patches would belong to no cluster and never be tested, with no violation reported.
 #include "core/broadphase/backends.hpp"
 #include "core/broadphase/contact_sort.hpp"
 #include "core/broadphase/input_scan.hpp"
@@ -21,6 +21,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 namespace fixdec::broadphase_backends {
 
@@ -33,6 +35,12 @@ public:
         if (m_k < 1) throw InputError("fixdec-seed: k must be >= 1");
         if (m_stride < 0) throw InputError("fixdec-seed: centroid_stride must be >= 0 (0: 2k + 1)");
         if (m_stride == 0) m_stride = 2 * m_k + 1;
+        // Wider strides leave particles between the patches in no cluster: their contacts would be
+        // missed with no bound violation to explain them (252 of 672 on an accordion fold).
+        if (m_stride > 2 * m_k + 1)
+            throw InputError("fixdec-seed: centroid_stride " + std::to_string(m_stride) + " is above 2k + 1 = " +
+                             std::to_string(2 * m_k + 1) + " (k = " + std::to_string(m_k) +
+                             "): particles between the patches would belong to no cluster and never be tested");
     }
 
     std::string_view name() const override { return "fixdec-seed"; }
@@ -79,7 +87,8 @@ public:
         // Border clusters: the seed's all-pairs sphere test, |ca - cb| < 2R + r.
         m_touching.clear();
         m_border.assign(c_count, 0);
-        const double reach = 2.0 * radius + r;
+        // Rounded outward: a rounded-down 2R + r would call spheres apart that touch within r.
+        const double reach = std::nextafter(2.0 * radius + r, std::numeric_limits<double>::infinity());
         for (std::size_t a = 0; a < c_count; ++a)
             for (std::size_t b = a + 1; b < c_count; ++b)
                 if (closer_than(x.col(m_clusters[a].centroid), x.col(m_clusters[b].centroid), reach)) {

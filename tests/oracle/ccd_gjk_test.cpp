@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
+#include <tuple>
 
 namespace fixdec::oracle {
 namespace {
@@ -43,6 +45,47 @@ Soup shallow_crossings(double scale, double depth, int pairs, std::uint64_t seed
     return s;
 }
 
+bool share_vertex(const Triangle& a, const Triangle& b)
+{
+    for (auto i : a)
+        for (auto j : b)
+            if (i == j) return true;
+    return false;
+}
+
+using Record = std::tuple<std::uint32_t, std::uint32_t, std::string>;
+
+// The records the oracle must write, found without it: every pair of non-degenerate triangles
+// that share no vertex (all of them, no broad phase), libccd's GJK and MPR called here, CGAL's
+// exact verdict from the triangle-triangle predicate.
+std::multiset<Record> ccd_disagreements_by_brute_force(const Positions& V, const std::vector<Triangle>& F)
+{
+    std::multiset<Record> out;
+    const auto n = static_cast<std::uint32_t>(F.size());
+    for (std::uint32_t a = 0; a < n; ++a) {
+        if (triangle_is_degenerate(V, F[a])) continue;
+        const Vec3 ta[3] = {V.col(F[a][0]), V.col(F[a][1]), V.col(F[a][2])};
+        for (std::uint32_t b = a + 1; b < n; ++b) {
+            if (share_vertex(F[a], F[b]) || triangle_is_degenerate(V, F[b])) continue;
+            const Vec3 tb[3] = {V.col(F[b][0]), V.col(F[b][1]), V.col(F[b][2])};
+            const bool exact = triangles_intersect(V, F[a], F[b]);
+            const std::string what = exact ? " miss" : " false hit";
+            if (ccd_gjk_intersect(ta, tb) != exact) out.insert({a, b, "gjk" + what});
+            if (ccd_mpr_intersect(ta, tb) != exact) out.insert({a, b, "mpr" + what});
+        }
+    }
+    return out;
+}
+
+std::multiset<Record> records_of(const FrameVerdict& v)
+{
+    std::multiset<Record> out;
+    for (const Discrepancy& d : v.discrepancies)
+        if (d.ids.size() == 2)
+            out.insert({static_cast<std::uint32_t>(d.ids[0]), static_cast<std::uint32_t>(d.ids[1]), d.detail});
+    return out;
+}
+
 TEST(CcdGjk, AgreesOnAPlainCrossingAndASeparation)
 {
     const Vec3 a[3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
@@ -63,13 +106,15 @@ TEST(CcdGjk, AgreesOnAPlainCrossingAndASeparation)
 TEST(CcdGjk, FindsLibccdMissesAtClothScale)
 {
     const Soup s = shallow_crossings(0.01, 1e-3, 400, 1);
-    std::size_t real = 0, gjk_miss = 0, mpr_miss = 0;
-    for (const CcdComparison& c : compare_ccd_with_cgal(s.V, s.F)) {
-        real += c.cgal_intersect;
-        gjk_miss += c.cgal_intersect && !c.gjk_intersect;
-        mpr_miss += c.cgal_intersect && !c.mpr_intersect;
-    }
+    std::size_t real = 0;
+    for (std::size_t p = 0; p < s.F.size(); p += 2) real += triangles_intersect(s.V, s.F[p], s.F[p + 1]);
     EXPECT_GT(real, 380u);  // nearly every constructed pair crosses (CGAL, exact; slivers may not)
+    const auto expected = ccd_disagreements_by_brute_force(s.V, s.F);
+    std::size_t gjk_miss = 0, mpr_miss = 0;
+    for (const auto& [a, b, detail] : expected) {
+        gjk_miss += detail == "gjk miss";
+        mpr_miss += detail == "mpr miss";
+    }
     EXPECT_GT(gjk_miss + mpr_miss, 0u);
 
     FrameInput in;
@@ -77,7 +122,7 @@ TEST(CcdGjk, FindsLibccdMissesAtClothScale)
     in.x = &s.V;
     in.triangles = &s.F;
     FrameVerdict v;
-    make_oracle("ccd")->check(in, v);
+    make_ccd_oracle()->check(in, v);
     EXPECT_GT(v.oracle_disagreements, 0u);
     ASSERT_EQ(v.discrepancies.size(), v.oracle_disagreements);
     std::size_t gjk = 0, mpr = 0;
@@ -96,12 +141,13 @@ TEST(CcdGjk, FindsLibccdMissesAtClothScale)
     }
     EXPECT_EQ(gjk, gjk_miss);
     EXPECT_EQ(mpr, mpr_miss);
+    EXPECT_EQ(records_of(v), expected);
 
     // The same pairs scaled to edges about 1 are missed less often: the tolerance is absolute.
     const Soup big = shallow_crossings(1.0, 1e-3, 400, 1);
     std::size_t big_miss = 0;
-    for (const CcdComparison& c : compare_ccd_with_cgal(big.V, big.F))
-        big_miss += (c.cgal_intersect && !c.gjk_intersect) + (c.cgal_intersect && !c.mpr_intersect);
+    for (const auto& [a, b, detail] : ccd_disagreements_by_brute_force(big.V, big.F))
+        big_miss += detail == "gjk miss" || detail == "mpr miss";
     EXPECT_LT(big_miss, gjk_miss + mpr_miss);
 }
 
@@ -109,17 +155,16 @@ TEST(CcdGjkData, ThickClothMissesAreLogged)
 {
     FIXDEC_REQUIRE_DATA();
     const Mesh m = read_mesh(test::data_dir() / "ipc_toolkit_tests_data/thick-cloth/t1.ply");
-    std::size_t expected = 0;
-    for (const CcdComparison& c : compare_ccd_with_cgal(m.V, m.F))
-        expected += (c.gjk_intersect != c.cgal_intersect) + (c.mpr_intersect != c.cgal_intersect);
+    const auto expected = ccd_disagreements_by_brute_force(m.V, m.F);
+    ASSERT_GT(expected.size(), 0u);
     FrameInput in;
     in.x = &m.V;
     in.triangles = &m.F;
     FrameVerdict v;
-    make_oracle("ccd")->check(in, v);
-    EXPECT_GT(v.oracle_disagreements, 0u);
-    EXPECT_EQ(v.oracle_disagreements, expected);
-    EXPECT_EQ(v.discrepancies.size(), expected);
+    make_ccd_oracle()->check(in, v);
+    EXPECT_EQ(v.oracle_disagreements, expected.size());
+    EXPECT_EQ(v.discrepancies.size(), expected.size());
+    EXPECT_EQ(records_of(v), expected);
 }
 
 } // namespace

@@ -81,8 +81,8 @@ void reference_sweep(Cloth& c, const std::vector<Spring>& list, const std::vecto
         }
 }
 
-// Both lane widths (SSE2 pairs; AVX fours where the processor has AVX) against the reference.
-TEST(XpbdSprings, LanesComputeExactlyTheScalarSweep)
+// One lane width (SSE2 pairs, or AVX fours) against the reference sweep, bit for bit.
+void expect_lanes_match_scalar_sweep(bool avx)
 {
     Cloth c0 = cloth_of(23, 19, 0.01);
     std::mt19937 rng(3);
@@ -95,25 +95,26 @@ TEST(XpbdSprings, LanesComputeExactlyTheScalarSweep)
     c0.inv_mass[6] = 0.0;  // springs 5-6 join two driven particles: they never move
     c0.x.col(40) = c0.x.col(41);  // a coincident pair of neighbours: the spring between is skipped
     const double h = 1.0 / 240.0;
-    int widths = 0;
-    for (bool avx : {false, true}) {
-        Cloth c = c0, ref = c0;
-        XpbdSprings springs("s", c.stretch, k, 5);
-        springs.use_avx(avx);
-        if (springs.uses_avx() != avx) {
-            std::cout << "[   INFO   ] this processor has no AVX: the four-lane sweep is not tested here\n";
-            continue;
-        }
-        ++widths;
-        sweep(springs, c, h);
-        reference_sweep(ref, ref.stretch, k, springs.sweep_order(), 5, h);
-        ASSERT_TRUE(c.x.allFinite());
-        for (int p = 0; p < static_cast<int>(c.size()); ++p)
-            for (int a = 0; a < 3; ++a)
-                ASSERT_EQ(c.x(a, p), ref.x(a, p)) << "avx " << avx << " particle " << p << " axis " << a;
-        for (int p : {0, 5, 6}) EXPECT_EQ(c.x.col(p), c0.x.col(p)) << "driven particle " << p;
-    }
-    EXPECT_GE(widths, 1);
+    Cloth c = c0, ref = c0;
+    XpbdSprings springs("s", c.stretch, k, 5);
+    springs.use_avx(avx);
+    ASSERT_EQ(springs.uses_avx(), avx) << "the sweep did not take the " << (avx ? "AVX" : "SSE2") << " path";
+    sweep(springs, c, h);
+    reference_sweep(ref, ref.stretch, k, springs.sweep_order(), 5, h);
+    ASSERT_TRUE(c.x.allFinite());
+    for (int p = 0; p < static_cast<int>(c.size()); ++p)
+        for (int a = 0; a < 3; ++a) ASSERT_EQ(c.x(a, p), ref.x(a, p)) << "avx " << avx << " particle " << p << " axis " << a;
+    for (int p : {0, 5, 6}) EXPECT_EQ(c.x.col(p), c0.x.col(p)) << "driven particle " << p;
+}
+
+TEST(XpbdSprings, SseLanesComputeExactlyTheScalarSweep) { expect_lanes_match_scalar_sweep(false); }
+
+// Skipped, visibly, only when the processor itself has no AVX (asked here, not of the springs):
+// on an AVX machine a springs class that declines AVX fails this test.
+TEST(XpbdSprings, AvxLanesComputeExactlyTheScalarSweep)
+{
+    if (!__builtin_cpu_supports("avx")) GTEST_SKIP() << "this processor has no AVX: the four-lane sweep is not tested";
+    expect_lanes_match_scalar_sweep(true);
 }
 
 // A cloth hanging from two corners under gravity, springs only (4 iterations per substep, no
