@@ -29,7 +29,8 @@ int run(const FuzzArgs& a)
 {
     for (const auto& d : a.merge) check_input_folder("--merge", d);
     if (!a.junit.empty()) check_output_file("--junit", a.junit);
-    prepare_output_folder("--out", a.out, fuzz_output_layout(), a.force);
+    prepare_output_folder("--out", a.out, fuzz_output_layout(), a.force,
+                          a.junit.empty() ? std::vector<std::filesystem::path>{} : std::vector<std::filesystem::path>{a.junit});
     FuzzSummary s;
     if (!a.merge.empty()) {
         std::vector<std::filesystem::path> dirs(a.merge.begin(), a.merge.end());

@@ -85,7 +85,8 @@ const OutputLayout& fuzz_output_layout()
     return layout;
 }
 
-void prepare_output_folder(const std::string& option, const fs::path& dir, const OutputLayout& layout, bool force)
+void prepare_output_folder(const std::string& option, const fs::path& dir, const OutputLayout& layout, bool force,
+                           const std::vector<fs::path>& also_written)
 {
     check_output_folder(option, dir);
     std::error_code ec;
@@ -94,6 +95,10 @@ void prepare_output_folder(const std::string& option, const fs::path& dir, const
     std::vector<fs::path> foreign;
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string name = e.path().filename().string();
+        bool written = false;
+        for (const auto& w : also_written)
+            if (fs::equivalent(w, e.path(), ec)) written = true;
+        if (written) continue;  // overwritten by this run, not removed before it
         if (e.is_directory() && matches_any(name, layout.folders, "")) {
             outputs.push_back(e.path());
         } else if (e.is_directory() && matches_any(name, layout.listed_folders, "")) {

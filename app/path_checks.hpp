@@ -36,7 +36,9 @@ const OutputLayout& fuzz_output_layout();
 // Checks `dir` as an output folder and removes the outputs of an earlier run in it (temporary
 // files of an interrupted write included). Throws InputError, removing nothing, when the folder
 // holds anything else and `force` is false; with `force` the other files stay.
+// `also_written`: other files of this command that may sit in `dir` (a --junit file), counted as
+// its outputs.
 void prepare_output_folder(const std::string& option, const std::filesystem::path& dir, const OutputLayout& layout,
-                           bool force);
+                           bool force, const std::vector<std::filesystem::path>& also_written = {});
 
 } // namespace fixdec::app

@@ -117,7 +117,8 @@ int run(const RunArgs& a, const CLI::App& cmd)
             throw InputError(a.baseline + ": not valid JSON: " + e.what());
         }
     }
-    prepare_output_folder("--out", a.out, run_output_layout(), a.force);
+    prepare_output_folder("--out", a.out, run_output_layout(), a.force,
+                          a.junit.empty() ? std::vector<std::filesystem::path>{} : std::vector<std::filesystem::path>{a.junit});
     const RunTotals t = run_scene(scene, opt);
 
     if (!a.quiet) {

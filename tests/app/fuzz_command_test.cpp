@@ -84,6 +84,37 @@ TEST(Fuzz, FailuresAreMinimisedReplayableAndReportedInJunit)
     EXPECT_GT(replayed, 0);
 }
 
+// The minimiser shrinks a failing case's grid with the report's resize (one function): the
+// thickness and an accordion's fold gap keep their ratio to the grid spacing. Its own copy did
+// not scale fold_gap, so a shrunk accordion started with layers far apart in spacings.
+TEST(Fuzz, GridShrinkScalesTheFoldGap)
+{
+    Scene s = app::generate_fuzz_scene(3, 0);
+    s.cloth.nx = 18;
+    s.cloth.ny = 18;
+    s.cloth.width = 0.5;  // the u spacing is the smaller one, so shrinking nx changes the spacing
+    s.cloth.height = 1.0;
+    s.cloth.shape = "accordion";
+    s.cloth.fold_layers = 4;
+    s.cloth.thickness = 0.01;
+    s.cloth.fold_gap = 0.006;
+    s.pins.clear();
+    const auto t = app::smaller_grid(s, 0);
+    ASSERT_TRUE(t.has_value());
+    EXPECT_EQ(t->cloth.nx, 12);
+    EXPECT_EQ(t->cloth.ny, 18);
+    const double ratio = (0.5 / 11) / (0.5 / 17);
+    EXPECT_DOUBLE_EQ(t->cloth.fold_gap, 0.006 * ratio);
+    EXPECT_DOUBLE_EQ(t->cloth.thickness, 0.01 * ratio);
+    const auto u = app::smaller_grid(*t, 1);
+    ASSERT_TRUE(u.has_value());
+    EXPECT_EQ(u->cloth.ny, 12);
+    EXPECT_DOUBLE_EQ(u->cloth.fold_gap, t->cloth.fold_gap) << "the v spacing (1/11) is not the smaller one";
+    Scene four = s;
+    four.cloth.nx = 4;
+    EXPECT_FALSE(app::smaller_grid(four, 0).has_value());
+}
+
 TEST(Fuzz, BadOptionsExitTwo)
 {
     test::TempDir dir;

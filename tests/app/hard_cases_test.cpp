@@ -3,6 +3,8 @@
 // one), oracle verdicts unchanged under exact translations, and exact answers on constructed
 // degenerate contacts.
 #include "app/run_job.hpp"
+#include "core/broadphase/broadphase.hpp"
+#include "core/engine/step_observer.hpp"
 #include "core/engine/engine.hpp"
 #include "core/scene/scene.hpp"
 #include "oracle/oracle.hpp"
@@ -12,7 +14,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -93,29 +97,97 @@ INSTANTIATE_TEST_SUITE_P(Hard, HardCase,
                              return n;
                          });
 
-// A pin dragged 2 m away: strain limiting cannot hold, the harness says so, and each missed
-// contact of the seed-style fixed spheres happens in a frame that reports bound violations.
+// The seed's bound check, written again here from its definition (core/broadphase/fixdec_seed.cpp):
+// centroids every 2k + 1 nodes from (k, k), the last clamped onto the grid; a particle violates
+// when it is farther than R = k * SL_max from the centroid of a cluster holding it.
+std::vector<char> seed_violating_particles(const Positions& x, const GridTopology& g, int k, double max_spring_length)
+{
+    const auto axis = [k](int n) {
+        std::vector<int> c;
+        for (int v = k; v - k < n; v += 2 * k + 1) c.push_back(std::min(v, n - 1));
+        return c;
+    };
+    const double radius = k * max_spring_length;
+    std::vector<char> out(g.size(), 0);
+    for (int cj : axis(g.ny))
+        for (int ci : axis(g.nx)) {
+            const Vec3 centre = x.col(g.index(ci, cj));
+            for (int j = std::max(0, cj - k); j <= std::min(g.ny - 1, cj + k); ++j)
+                for (int i = std::max(0, ci - k); i <= std::min(g.nx - 1, ci + k); ++i)
+                    if ((x.col(g.index(i, j)) - centre).norm() > radius) out[g.index(i, j)] = 1;
+        }
+    return out;
+}
+
+// The end-of-frame detection of every frame: the positions it saw and the pairs it returned.
+struct EndOfFrameDetections : StepObserver {
+    std::vector<Positions> x;
+    std::vector<std::vector<ParticlePair>> contacts;
+    void on_detection(const DetectionEvent& e) override
+    {
+        if (!e.end_of_frame) return;
+        x.push_back(*e.x);
+        contacts.push_back(*e.contacts);
+        std::sort(contacts.back().begin(), contacts.back().end());
+    }
+};
+
+// A pin dragged 2 m away: strain limiting cannot hold, the harness says so, and each contact the
+// seed-style fixed spheres miss involves a particle outside its cluster's sphere (if neither
+// particle were, their spheres would be within r and the pair tested): the violation explains it.
 TEST(HardCases, PinPulledAwayReportsBoundViolationsAndExplainsEveryMiss)
 {
     const Scene s = load_scene(hard("pin-pulled-away").string());
-    test::TempDir dir;
-    app::RunOptions opt;
-    opt.out_dir = dir.path;
-    const app::RunTotals t = app::run_scene(s, opt);
-    EXPECT_GT(t.max_strain, s.cloth.strain_limit);
-    EXPECT_GT(t.bound_violations, 0u);
-    const Csv csv = read_csv(dir.path / "frames.csv");
-    const int bv = csv.col("bound_violations"), missed = csv.col("missed_contacts");
-    ASSERT_GE(bv, 0);
-    ASSERT_GE(missed, 0);
-    for (const auto& row : csv.rows)
-        if (row[missed] > 0) {
-            EXPECT_GT(row[bv], 0) << "missed contacts without a bound violation at frame " << row[0];
-        }
+    const EffectSpec* sc = s.find_effect("self_collision");
+    ASSERT_NE(sc, nullptr);
+    ASSERT_EQ(sc->broadphase.backend, "fixdec-seed");
+    Engine e(s);
+    EndOfFrameDetections seen;
+    e.set_observer(&seen);
+    double max_strain = 0.0;
+    std::uint64_t engine_violations = 0;
+    for (int f = 0; f < s.time.frames; ++f) {
+        e.step_frame();
+        max_strain = std::max(max_strain, e.last_frame().max_strain);
+        engine_violations += e.self_collision()->stats().bound_violations;
+    }
+    EXPECT_GT(max_strain, s.cloth.strain_limit);
+    EXPECT_GT(engine_violations, 0u);
+    ASSERT_EQ(seen.x.size(), static_cast<std::size_t>(s.time.frames));
+
+    const Cloth& c = e.cloth();
+    std::size_t missed = 0, frames_with_misses = 0;
+    for (std::size_t f = 0; f < seen.x.size(); ++f) {
+        BroadphaseInput in;
+        in.x = &seen.x[f];
+        in.grid = c.grid;
+        in.thickness = c.thickness;
+        in.neighbour_rings = c.neighbour_rings;
+        in.max_spring_length = c.max_spring_length();
+        BroadphaseConfig brute;
+        brute.backend = "brute";
+        std::vector<ParticlePair> truth;
+        BroadphaseStats stats;
+        make_broadphase(brute)->find_contacts(in, truth, stats);
+        std::sort(truth.begin(), truth.end());
+        std::vector<ParticlePair> lost;
+        std::set_difference(truth.begin(), truth.end(), seen.contacts[f].begin(), seen.contacts[f].end(),
+                            std::back_inserter(lost));
+        const auto violating = seed_violating_particles(seen.x[f], c.grid, sc->broadphase.k, c.max_spring_length());
+        for (const ParticlePair& p : lost)
+            EXPECT_TRUE(violating[p.i] || violating[p.j])
+                << "frame " << f + 1 << ": contact (" << p.i << ", " << p.j << ") missed with neither particle violating";
+        missed += lost.size();
+        frames_with_misses += !lost.empty();
+    }
+    EXPECT_GT(missed, 0u) << "the pulled pin is expected to make the seed's spheres miss contacts";
+    EXPECT_GT(frames_with_misses, 0u);
 }
 
 using Verdicts = std::set<std::pair<std::string, std::vector<std::int64_t>>>;
 
+// The discrepancy records (kind, ids) of the cgal and contacts oracles, and their counts as
+// records named "<oracle>_counts" {penetrations, contacts}.
 Verdicts judge(const Positions& x, const Cloth& c, const std::vector<ParticlePair>* engine)
 {
     Verdicts v;
@@ -145,7 +217,7 @@ TEST(HardCases, VerdictsUnchangedUnderExactTranslation)
     s.oracles.clear();
     Engine e(s);
     int checked = 0;
-    std::size_t nonempty = 0;
+    std::size_t records = 0, penetrations = 0, contacts = 0;
     for (int f = 0; f < 60; ++f) {
         e.step_frame();
         if (f % 10 != 9) continue;
@@ -156,11 +228,19 @@ TEST(HardCases, VerdictsUnchangedUnderExactTranslation)
         const Verdicts a = judge(snapped, c, nullptr);
         const Verdicts b = judge(moved, c, nullptr);
         EXPECT_EQ(a, b) << "frame " << f + 1;
-        nonempty += a.size();
+        for (const auto& [kind, ids] : a) {
+            if (kind == "cgal_counts") penetrations += static_cast<std::size_t>(ids[0]);
+            else if (kind == "contacts_counts") contacts += static_cast<std::size_t>(ids[1]);
+            else records += kind == "penetration";
+        }
         ++checked;
     }
     EXPECT_EQ(checked, 6);
-    EXPECT_GT(nonempty, 12u) << "the crushed ball must have penetrations or contacts to compare";
+    // Something to compare: penetration records (with their ids) and ground-truth contacts, not
+    // only the two count records every frame has.
+    EXPECT_GT(records, 0u) << "the crushed ball must have penetration records to compare";
+    EXPECT_EQ(records, penetrations);
+    EXPECT_GT(contacts, 0u) << "the crushed ball must have contacts to compare";
 }
 
 // Constructed exact answers: a vertex exactly on a face touches (intersecting); one ulp above it

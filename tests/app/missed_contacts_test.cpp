@@ -13,25 +13,27 @@
 namespace fixdec {
 namespace {
 
+// Each case at its own grid, run until it has ground-truth contacts (the first contact frame
+// with the default broad phase: hanging-1 38, crumple-squeeze 83, drop-on-sphere 24,
+// accordion-fold 1). hanging-2, hanging-3 and crumple-twist are not here: at their own size they
+// have no contact before frames 297, none in 500 and 162, and none at 20 x 20 in 200 frames even
+// with a contact distance of 1.8 spacings; a run that long per backend is not a unit test.
+struct CaseFrames {
+    const char* name;
+    int frames;
+};
+constexpr CaseFrames kCases[] = {{"hanging-1", 45}, {"crumple-squeeze", 90}, {"drop-on-sphere", 30}, {"accordion-fold", 10}};
+
 class CaseByBackend : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CaseByBackend, NoMissedContactWhileStrainLimitingHolds)
 {
-    std::uint64_t truth = 0;
-    for (const char* name : {"hanging-1", "hanging-2", "hanging-3", "crumple-twist", "crumple-squeeze", "drop-on-sphere",
-                             "accordion-fold"}) {
+    for (const auto& [name, frames] : kCases) {
         Scene s = load_scene((test::source_dir() / "cases" / (std::string(name) + ".toml")).string());
-        s.cloth.nx = std::min(s.cloth.nx, 20);
-        s.cloth.ny = std::min(s.cloth.ny, 20);
-        s.cloth.thickness = 0.5 * std::min(s.cloth.width / (s.cloth.nx - 1), s.cloth.height / (s.cloth.ny - 1));
-        for (auto& p : s.pins) {
-            p.i = std::min(p.i, s.cloth.nx - 1);
-            p.j = std::min(p.j, s.cloth.ny - 1);
-        }
         for (auto& e : s.effects)
             if (e.type == "self_collision") e.broadphase.backend = GetParam();
         s.oracles = {"contacts"};
-        s.time.frames = 40;
+        s.time.frames = frames;
         test::TempDir dir;
         app::RunOptions opt;
         opt.out_dir = dir.path;
@@ -46,17 +48,23 @@ TEST_P(CaseByBackend, NoMissedContactWhileStrainLimitingHolds)
         };
         const std::size_t bv = col("bound_violations"), missed = col("missed_contacts"), ct = col("contacts_truth");
         ASSERT_LT(missed, header.size());
+        ASSERT_LT(ct, header.size());
+        ASSERT_LT(bv, header.size());
+        std::uint64_t truth = 0, judged = 0;
         while (std::getline(csv, line)) {
             std::vector<double> row;
             for (std::istringstream r(line); std::getline(r, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
-            truth += static_cast<std::uint64_t>(row[ct]);
             if (row[bv] == 0) {
                 EXPECT_EQ(row[missed], 0) << name << " / " << GetParam() << " frame " << row[0];
+                truth += static_cast<std::uint64_t>(row[ct]);
+                ++judged;
             }
         }
         EXPECT_FALSE(t.non_finite);
+        // The rule is only tested where it applies: frames without bound violations, with contacts.
+        EXPECT_GT(judged, 0u) << name << " / " << GetParam() << ": every frame had bound violations";
+        EXPECT_GT(truth, 0u) << name << " / " << GetParam() << ": no ground-truth contact in frames that hold";
     }
-    EXPECT_GT(truth, 0u) << "the cases must contain contacts";
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, CaseByBackend, ::testing::ValuesIn(broadphase_names()), [](const auto& info) {
