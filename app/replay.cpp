@@ -42,8 +42,8 @@ std::string replay_line(const ReplayCommand& c, int frame)
                        " --frames " + std::to_string(frame) + " --out " +
                        shell_quote(replay_dir(std::filesystem::absolute(c.out_dir), frame).string());
     for (const auto& [option, value] : c.options) {
-        line += " " + option;
-        if (!value.empty()) line += " " + shell_quote(value);
+        line.append(" ").append(option);
+        if (!value.empty()) line.append(" ").append(shell_quote(value));
     }
     return line;
 }
