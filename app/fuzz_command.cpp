@@ -1,7 +1,9 @@
 // `fixdec fuzz`: fuzzed crumpling campaigns (app/fuzz_campaign.hpp).
 #include "app/commands.hpp"
 #include "app/fuzz_campaign.hpp"
+#include "oracle/discrepancy.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -20,11 +22,41 @@ struct FuzzArgs {
     std::vector<std::string> merge;
     std::string junit;
     int shrink = 24;
-    std::string fail_on = "penetration,missed_contact,non_finite,internal_error";
+    std::string fail_on = "penetration,missed_contact,crossing,non_finite,internal_error";
 };
+
+// The kinds --fail-on accepts: every discrepancy kind, plus internal_error (a case that threw).
+std::vector<std::string> fail_on_kinds()
+{
+    std::vector<std::string> v;
+    for (const auto& info : oracle::kDiscrepancyKinds) v.emplace_back(info.name);
+    v.emplace_back("internal_error");
+    return v;
+}
+
+// Exact names only (no case folding): a misspelt kind is exit 2, never a gate that is off.
+std::vector<std::string> parse_fail_on(const std::string& list)
+{
+    const std::vector<std::string> valid = fail_on_kinds();
+    std::string valid_text;
+    for (const auto& v : valid) valid_text += (valid_text.empty() ? "" : ", ") + v;
+    if (!list.empty() && list.back() == ',')
+        throw InputError("--fail-on: empty kind after the last ',' (valid: " + valid_text + ")");
+    std::vector<std::string> out;
+    std::stringstream kinds(list);
+    std::string k;
+    while (std::getline(kinds, k, ',')) {
+        if (std::find(valid.begin(), valid.end(), k) == valid.end())
+            throw InputError("--fail-on: unknown kind '" + k + "' (valid: " + valid_text + ")");
+        out.push_back(k);
+    }
+    if (out.empty()) throw InputError("--fail-on: expected at least one kind (valid: " + valid_text + ")");
+    return out;
+}
 
 int run(const FuzzArgs& a)
 {
+    const std::vector<std::string> fail_kinds = parse_fail_on(a.fail_on);
     FuzzSummary s;
     if (!a.merge.empty()) {
         std::vector<std::filesystem::path> dirs(a.merge.begin(), a.merge.end());
@@ -51,10 +83,6 @@ int run(const FuzzArgs& a)
                 static_cast<unsigned long long>(s.cases_run), s.wall_s, s.wall_s > 0 ? 60.0 * s.cases_run / s.wall_s : 0.0,
                 static_cast<unsigned long long>(s.failures));
     bool fail = false;
-    std::stringstream kinds(a.fail_on);
-    std::string k;
-    std::vector<std::string> fail_kinds;
-    while (std::getline(kinds, k, ',')) fail_kinds.push_back(k);
     for (const auto& [kind, count] : s.failures_by_kind) {
         std::printf("  %s: %llu\n", kind.c_str(), static_cast<unsigned long long>(count));
         if (std::find(fail_kinds.begin(), fail_kinds.end(), kind) != fail_kinds.end()) fail = true;
@@ -78,7 +106,8 @@ void register_fuzz(CLI::App& root, CommandAction& action)
     cmd->add_option("--merge", a->merge, "Join the fuzz.json of these shard directories into --out")->expected(1, -1);
     cmd->add_option("--junit", a->junit, "Write JUnit XML (a testcase per fuzz case)");
     cmd->add_option("--max-shrink-trials", a->shrink, "Runs allowed for minimising one failure")->check(CLI::Range(0, 10000));
-    cmd->add_option("--fail-on", a->fail_on, "Failure kinds that make the exit code 1 (comma-separated)");
+    cmd->add_option("--fail-on", a->fail_on, "Failure kinds that make the exit code 1 (comma-separated, exact names: penetration, missed_contact, "
+                    "crossing, non_finite, internal_error, ... any discrepancy kind; an unknown one is exit 2)");
     cmd->callback([a, &action] { action = [a] { return run(*a); }; });
 }
 

@@ -1,6 +1,7 @@
 // `fixdec run SCENE --out DIR`: simulate a scene with the oracles judging every frame.
 #include "app/baseline.hpp"
 #include "app/commands.hpp"
+#include "app/gate.hpp"
 #include "app/junit.hpp"
 #include "app/run_job.hpp"
 #include "core/scene/scene.hpp"
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <unistd.h>
@@ -27,6 +29,9 @@ struct RunArgs {
     bool gate = false;
     long long max_penetrations = 0;
     long long max_missed = 0;
+    long long max_crossings = 0;
+    bool judge_detections = false;
+    std::uint64_t max_records = kDefaultMaxRecords;
     bool quiet = false;
     std::string junit;
     std::string baseline;
@@ -41,6 +46,46 @@ std::vector<std::string> split_list(const std::string& s)
     while (std::getline(ss, item, ','))
         if (!item.empty()) out.push_back(item);
     return out;
+}
+
+// Every count, or "not measured" when no enabled oracle counts it.
+void print_counts(const Scene& scene, const RunTotals& t)
+{
+    std::string oracles;
+    for (const auto& o : scene.oracles) oracles += (oracles.empty() ? "" : ",") + o;
+    std::string line;
+    for (const MetricInfo& m : kMetrics) {
+        const auto v = t.measured_total(m.metric);
+        line += (line.empty() ? "" : ", ") + (v ? std::to_string(*v) + " " + std::string(m.words)
+                                                : std::string(m.words) + " not measured");
+    }
+    std::printf("  oracles %s: %s\n", oracles.empty() ? "none" : oracles.c_str(), line.c_str());
+    if (t.detections_measured)
+        std::printf("  detections judged: %llu (%s)\n", static_cast<unsigned long long>(t.detections_judged),
+                    t.judged_every_detection ? "every broad-phase call of every substep, and the end of each frame"
+                                             : "the end-of-frame detection only; --judge-detections judges every one");
+    else
+        std::printf("  detections judged: not measured\n");
+}
+
+// Per discrepancy kind present: count, first frame, frames affected, worst frame.
+void print_kinds(const RunTotals& t, std::uint64_t max_records)
+{
+    bool any = false;
+    for (std::size_t k = 0; k < t.kinds.size(); ++k) {
+        const KindStats& s = t.kinds[k];
+        if (s.count == 0) continue;
+        if (!any) std::printf("  discrepancies (discrepancies.jsonl):\n");
+        any = true;
+        std::printf("    %s: %llu in %d frames, first at frame %d, worst frame %d (%llu records)",
+                    std::string(oracle::kDiscrepancyKinds[k].name).c_str(), static_cast<unsigned long long>(s.count),
+                    s.frames, s.first_frame, s.worst_frame, static_cast<unsigned long long>(s.worst_records));
+        if (s.omitted)
+            std::printf("; %llu not written (--max-records %llu), frames %d-%d", static_cast<unsigned long long>(s.omitted),
+                        static_cast<unsigned long long>(max_records), s.omitted_first_frame, s.omitted_last_frame);
+        std::printf("\n");
+    }
+    if (!any) std::printf("  discrepancies: none\n");
 }
 
 int run(const RunArgs& a, const CLI::App& cmd)
@@ -70,12 +115,22 @@ int run(const RunArgs& a, const CLI::App& cmd)
         for (const auto& o : split_list(a.oracles))
             if (o != "none") scene.oracles.push_back(o);
     }
+    // The gate is resolved before simulating: a gate that could pass on an unmeasured count is exit 2.
+    GateRequest gate_request;
+    gate_request.gate_flag = a.gate;
+    const long long* cli_max[kGateMetrics.size()] = {&a.max_penetrations, &a.max_missed, &a.max_crossings};
+    for (std::size_t k = 0; k < kGateMetrics.size(); ++k)
+        if (cmd.count(std::string(kGateMetrics[k].option))) gate_request.max[k] = *cli_max[k];
+    const GatePlan gate = plan_gate(gate_request, scene.gate, MeasuredSet::of_names(scene.oracles));
+
     RunOptions opt;
     opt.out_dir = a.out;
     if (cmd.count("--frames")) opt.frames = a.frames;
     opt.export_meshes = a.export_meshes;
     opt.progress = !a.quiet && ::isatty(STDERR_FILENO);
     opt.invocation = invocation();
+    if (a.judge_detections) opt.judge_detections = true;
+    opt.max_records = a.max_records;
     nlohmann::json baseline;
     if (!a.baseline.empty()) {
         std::ifstream in(a.baseline);
@@ -87,6 +142,7 @@ int run(const RunArgs& a, const CLI::App& cmd)
         }
     }
     const RunTotals t = run_scene(scene, opt);
+    const std::vector<std::string> gate_failed = gate_failures(gate, t.counts());
 
     if (!a.quiet) {
         std::printf("fixdec run %s: %d frames, %u particles, wall %.1f ms, max strain %.4g (limit %.4g)\n",
@@ -101,11 +157,9 @@ int run(const RunArgs& a, const CLI::App& cmd)
                         static_cast<unsigned long long>(t.pairs_brute_force),
                         t.pairs_brute_force ? 1.0 - double(t.pairs_candidate) / double(t.pairs_brute_force) : 0.0,
                         static_cast<unsigned long long>(t.bound_violations));
-        if (!scene.oracles.empty())
-            std::printf("  oracles: %llu penetrations, %llu missed contacts, %llu oracle disagreements\n",
-                        static_cast<unsigned long long>(t.penetrations),
-                        static_cast<unsigned long long>(t.missed_contacts),
-                        static_cast<unsigned long long>(t.oracle_disagreements));
+        print_counts(scene, t);
+        std::printf("  %s\n", describe_gate(gate).c_str());
+        print_kinds(t, a.max_records);
         std::printf("  outputs in %s\n", a.out.c_str());
     }
     std::vector<std::string> regressions;
@@ -116,29 +170,17 @@ int run(const RunArgs& a, const CLI::App& cmd)
         regressions = compare_with_baseline(nlohmann::json::parse(in), baseline, tol);
         for (const auto& r : regressions) std::fprintf(stderr, "fixdec: regression against %s: %s\n", a.baseline.c_str(), r.c_str());
     }
-    // The scene's [gate] applies when declared; the command line overrides it: --gate turns the
-    // gate on, --max-penetrations / --max-missed-contacts replace the scene's maxima (0 when
-    // neither gives one).
-    const bool pen_from_cli = cmd.count("--max-penetrations") > 0;
-    const bool missed_from_cli = cmd.count("--max-missed-contacts") > 0;
-    const bool gate_on = a.gate || (scene.gate && scene.gate->enabled);
-    const long long max_pen = pen_from_cli ? a.max_penetrations : scene.gate ? scene.gate->max_penetrations : 0;
-    const long long max_missed = missed_from_cli ? a.max_missed : scene.gate ? scene.gate->max_missed_contacts : 0;
-    const auto source = [&](bool from_cli) {
-        return from_cli ? "command line" : scene.gate ? "scene [gate]" : "default";
-    };
-    const bool gate_failed = gate_on && (static_cast<long long>(t.penetrations) > max_pen ||
-                                         static_cast<long long>(t.missed_contacts) > max_missed);
+    std::string gate_message;
+    for (const auto& g : gate_failed) gate_message += (gate_message.empty() ? "" : ", ") + g;
     if (!a.junit.empty()) {
         JunitCase jc;
         jc.name = scene.name;
         jc.classname = "fixdec.run";
         jc.seconds = t.wall_ms / 1000.0;
-        jc.failed = t.non_finite || gate_failed || !regressions.empty();
+        jc.failed = t.non_finite || !gate_failed.empty() || !regressions.empty();
         if (t.non_finite) jc.failure_message = "NaN or Inf in the state";
-        else if (gate_failed)
-            jc.failure_message = std::to_string(t.penetrations) + " penetrations, " + std::to_string(t.missed_contacts) +
-                                 " missed contacts (first at frame " + std::to_string(t.first_violation_frame) + ")";
+        else if (!gate_failed.empty())
+            jc.failure_message = gate_message + " (first violation at frame " + std::to_string(t.first_violation_frame) + ")";
         else if (!regressions.empty()) jc.failure_message = "regression: " + regressions.front();
         jc.failure_text = t.first_discrepancy;
         write_junit(a.junit, "fixdec-run", {jc});
@@ -148,11 +190,8 @@ int run(const RunArgs& a, const CLI::App& cmd)
         return 3;
     }
     if (!regressions.empty()) return 1;
-    if (gate_failed) {
-        std::fprintf(stderr,
-                     "fixdec: gate failed: %llu penetrations (max %lld, %s), %llu missed contacts (max %lld, %s)\n",
-                     static_cast<unsigned long long>(t.penetrations), max_pen, source(pen_from_cli),
-                     static_cast<unsigned long long>(t.missed_contacts), max_missed, source(missed_from_cli));
+    if (!gate_failed.empty()) {
+        std::fprintf(stderr, "fixdec: gate failed: %s\n", gate_message.c_str());
         return 1;
     }
     return 0;
@@ -176,14 +215,27 @@ void register_run(CLI::App& root, CommandAction& action)
     cmd->add_option("--oracle", args->oracles,
                     "Comma-separated oracles: cgal,contacts,proximity,fcl,ccd or none (default: the scene's)");
     cmd->add_flag("--gate", args->gate,
-                  "Exit 1 when penetrations or missed contacts exceed the maxima. A scene that declares [gate] "
-                  "is gated without this flag (unless its enabled = false); --gate turns the gate on either way");
+                  "Exit 1 when a gated count exceeds its maximum. Gated: each metric whose maximum is given and "
+                  "each whose oracle is enabled (penetrations: cgal, missed contacts: contacts, crossings: "
+                  "continuous); a maximum for a metric whose oracle is off, or a gate with nothing to gate, is "
+                  "exit 2. A scene that declares [gate] is gated without this flag (unless its enabled = false); "
+                  "--gate turns the gate on either way");
     cmd->add_option("--max-penetrations", args->max_penetrations,
                     "Gate threshold; overrides the scene's [gate] max_penetrations (default: the scene's, else 0)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--max-missed-contacts", args->max_missed,
                     "Gate threshold; overrides the scene's [gate] max_missed_contacts (default: the scene's, else 0)")
         ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--max-crossings", args->max_crossings,
+                    "Gate threshold; overrides the scene's [gate] max_crossings (default: the scene's, else 0)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--judge-detections", args->judge_detections,
+                  "Judge every broad-phase call of every substep against the ground truth, not only the "
+                  "end-of-frame one (scene key judge_detections; default false)");
+    cmd->add_option("--max-records", args->max_records,
+                    "Records per discrepancy kind written to discrepancies.jsonl; the rest are counted in one "
+                    "summary record per kind (default 10000)")
+        ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
     cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
     cmd->add_option("--junit", args->junit, "Write JUnit XML: one testcase for this case, failing with its first discrepancy");
     cmd->add_option("--baseline", args->baseline,

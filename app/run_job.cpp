@@ -1,5 +1,7 @@
 #include "app/run_job.hpp"
 
+#include "app/detection_judge.hpp"
+#include "app/frame_columns.hpp"
 #include "app/progress_bar.hpp"
 #include "core/engine/engine.hpp"
 #include "core/io/atomic_file.hpp"
@@ -63,39 +65,63 @@ private:
     std::FILE* m_f = nullptr;
 };
 
-std::string fmt17(double v)
+// summary.json's counts: each metric, null when not measured.
+void write_counts(nlohmann::json& s, const RunTotals& t)
 {
-    char b[40];
-    std::snprintf(b, sizeof b, "%.17g", v);
-    return b;
-}
-
-nlohmann::json discrepancy_json(const oracle::Discrepancy& d, const std::string& replay)
-{
-    nlohmann::json j;
-    j["frame"] = d.frame;
-    j["kind"] = std::string(oracle::to_string(d.kind));
-    j["oracle"] = d.oracle;
-    j["ids"] = d.ids;
-    nlohmann::json coords = nlohmann::json::array();
-    // Coordinates as strings with 17 significant digits: parsing them back gives the exact double.
-    for (const auto& c : d.coordinates) coords.push_back({fmt17(c.x()), fmt17(c.y()), fmt17(c.z())});
-    j["coordinates"] = coords;
-    j["distance"] = fmt17(d.distance);
-    if (!d.detail.empty()) j["detail"] = d.detail;
-    j["replay"] = replay;
-    return j;
+    for (const MetricInfo& m : kMetrics) {
+        const auto v = t.measured_total(m.metric);
+        s[std::string(m.name)] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+    }
+    s["detections_judged"] = t.detections_measured ? nlohmann::json(t.detections_judged) : nlohmann::json(nullptr);
+    s["judge_detections"] = t.judged_every_detection;
+    nlohmann::json kinds = nlohmann::json::object(), omitted = nlohmann::json::object();
+    for (std::size_t k = 0; k < t.kinds.size(); ++k) {
+        const KindStats& ks = t.kinds[k];
+        const std::string name(oracle::kDiscrepancyKinds[k].name);
+        omitted[name] = ks.omitted;
+        if (ks.count == 0) continue;
+        kinds[name] = {{"count", ks.count},
+                       {"first_frame", ks.first_frame},
+                       {"frames", ks.frames},
+                       {"worst_frame", ks.worst_frame},
+                       {"worst_frame_records", ks.worst_records}};
+    }
+    s["discrepancies"] = kinds;
+    s["discrepancies_omitted"] = omitted;
 }
 } // namespace
+
+oracle::FrameVerdict RunTotals::counts() const
+{
+    oracle::FrameVerdict v;
+    v.penetrations = penetrations;
+    v.contacts = contacts_truth;
+    v.missed_contacts = missed_contacts;
+    v.extra_contacts = extra_contacts;
+    v.duplicate_contacts = duplicate_contacts;
+    v.detections_judged = detections_judged;
+    v.proximity_pairs = proximity_pairs;
+    v.crossings = crossings;
+    v.oracle_disagreements = oracle_disagreements;
+    return v;
+}
+
+std::optional<std::uint64_t> RunTotals::measured_total(oracle::Metric m) const
+{
+    if (!measured.has(m)) return std::nullopt;
+    return count_of(counts(), m);
+}
 
 RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
 {
     Scene scene = scene_in;
     if (opt.frames) scene.time.frames = *opt.frames;
     if (scene.time.frames < 1) throw InputError("--frames must be at least 1");
+    if (opt.max_records < 1) throw InputError("--max-records: expected a positive integer, got 0");
 
     std::vector<std::unique_ptr<oracle::Oracle>> oracles;
-    for (const auto& name : scene.oracles) oracles.push_back(oracle::make_oracle(name));
+    for (const auto& name : scene.oracles)
+        oracles.push_back(opt.make_oracle ? opt.make_oracle(name) : oracle::make_oracle(name));
 
     Engine engine(scene);
     const bool meshes = opt.write_outputs && (opt.export_meshes || scene.export_meshes);
@@ -103,42 +129,46 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
     if (meshes) std::filesystem::create_directories(opt.out_dir / "meshes");
 
     const SelfCollision* sc = engine.self_collision();
-    StagedFile csv(opt.write_outputs ? opt.out_dir / "frames.csv" : std::filesystem::path());
-    StagedFile jsonl(opt.write_outputs ? opt.out_dir / "discrepancies.jsonl" : std::filesystem::path());
-    {
-        std::string header = "frame,time,step_ms,integrate_ms";
-        for (const auto& t : engine.timings()) header += "," + t.name + "_ms";
-        header += ",max_strain,kinetic_energy";
-        for (const auto& t : engine.timings())
-            if (t.passes >= 0) header += "," + t.name + "_passes";
-        if (sc)
-            header += ",pairs_brute_force,pairs_candidate,pairs_contact,clusters,border_clusters,noise_points,"
-                      "bound_violations,broadphase_ms,response_ms,detect_ms";
-        if (!oracles.empty()) {
-            header += ",penetrations,contacts_truth,missed_contacts,proximity_pairs,oracle_disagreements";
-            for (const auto& o : oracles) header += ",oracle_" + std::string(o->name()) + "_ms";
-        }
-        std::fprintf(csv.get(), "%s\n", header.c_str());
-    }
-
     RunTotals tot;
+    tot.measured = MeasuredSet(oracles);
+    // A detection is compared with the ground truth when an oracle counts missed contacts and the
+    // engine has a broad phase to compare.
+    tot.detections_measured = sc && tot.measured.has(oracle::Metric::missed_contacts);
+
     std::vector<double> oracle_ms(oracles.size(), 0.0);
     std::vector<double> oracle_total_ms(oracles.size(), 0.0);
-    oracle::FrameVerdict verdict;
+    DetectionJudge judge(oracles, engine.cloth(), opt.judge_detections.value_or(scene.judge_detections), oracle_ms);
+    tot.judged_every_detection = judge.judges_detections();
+    if (judge.active()) engine.set_observer(&judge);
+
+    StagedFile csv(opt.write_outputs ? opt.out_dir / "frames.csv" : std::filesystem::path());
+    StagedFile jsonl(opt.write_outputs ? opt.out_dir / "discrepancies.jsonl" : std::filesystem::path());
+    std::vector<std::string> oracle_names;
+    for (const auto& o : oracles) oracle_names.emplace_back(o->name());
+    const std::vector<FrameColumn> columns = frame_columns(engine, oracle_names, tot.measured, tot.detections_measured);
+    write_header(csv.get(), columns);
+    DiscrepancyLog log(opt.write_outputs ? jsonl.get() : nullptr, opt.max_records);
+
+    oracle::FrameVerdict verdict, total;
     ProgressBar bar(opt.progress, scene.time.frames);
     const auto wall0 = Clock::now();
     double sum_step_ms = 0.0;
 
     for (int f = 0; f < scene.time.frames; ++f) {
+        // The substep judges add into this frame's verdict while the engine steps.
+        verdict.clear();
+        std::fill(oracle_ms.begin(), oracle_ms.end(), 0.0);
+        judge.begin_frame(&verdict);
         engine.step_frame();
+        judge.begin_frame(nullptr);
         const Cloth& c = engine.cloth();
         const FrameStats& fs = engine.last_frame();
         sum_step_ms += fs.step_ms;
         tot.max_strain = std::max(tot.max_strain, fs.max_strain);
         const bool finite = c.x.allFinite() && c.v.allFinite();
 
-        verdict.clear();
-        if (finite && !oracles.empty()) {
+        const bool judged = finite && !oracles.empty();
+        if (judged) {
             oracle::FrameInput in;
             in.frame = fs.frame;
             in.x = &c.x;
@@ -147,30 +177,20 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
             in.grid = c.grid;
             in.neighbour_rings = c.neighbour_rings;
             in.engine_contacts = sc ? &sc->frame_contacts() : nullptr;
+            const std::uint64_t judged_before = verdict.detections_judged;
             for (std::size_t o = 0; o < oracles.size(); ++o) {
                 const auto t0 = Clock::now();
                 oracles[o]->check(in, verdict);
-                oracle_ms[o] = ms_between(t0, Clock::now());
-                oracle_total_ms[o] += oracle_ms[o];
+                oracle_ms[o] += ms_between(t0, Clock::now());
             }
+            // The end-of-frame detection: one more judged (unless an oracle counted it).
+            if (tot.detections_measured && verdict.detections_judged == judged_before) ++verdict.detections_judged;
+            add_counts(total, verdict);
         }
+        for (std::size_t o = 0; o < oracles.size(); ++o) oracle_total_ms[o] += oracle_ms[o];
 
-        std::fprintf(csv.get(), "%d,%.9g,%.6f,%.6f", fs.frame, fs.time, fs.step_ms, fs.integrate_ms);
-        for (const auto& t : engine.timings()) std::fprintf(csv.get(), ",%.6f", t.frame_ms);
-        std::fprintf(csv.get(), ",%.9g,%.9g", fs.max_strain, fs.kinetic_energy);
-        for (const auto& t : engine.timings())
-            if (t.passes >= 0) std::fprintf(csv.get(), ",%d", t.passes);
         if (sc) {
             const auto& s = sc->stats();
-            std::fprintf(csv.get(), ",%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.6f,%.6f,%.6f",
-                         static_cast<unsigned long long>(s.pairs_brute_force),
-                         static_cast<unsigned long long>(s.broadphase.candidates),
-                         static_cast<unsigned long long>(s.contacts),
-                         static_cast<unsigned long long>(s.broadphase.clusters),
-                         static_cast<unsigned long long>(s.broadphase.border_clusters),
-                         static_cast<unsigned long long>(s.broadphase.noise_points),
-                         static_cast<unsigned long long>(s.bound_violations), s.broadphase_ms, s.response_ms,
-                         s.detect_ms);
             tot.pairs_brute_force += s.pairs_brute_force;
             tot.pairs_candidate += s.broadphase.candidates;
             tot.pairs_contact += s.contacts;
@@ -183,23 +203,12 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
                 d.distance = static_cast<double>(s.bound_violations);
                 d.detail = std::to_string(s.bound_violations) +
                            " particles outside their cluster's fixed sphere (strain limiting did not hold; "
-                           "max_strain " + fmt17(fs.max_strain) + ")";
+                           "max_strain " + format17(fs.max_strain) + ")";
                 verdict.discrepancies.push_back(std::move(d));
             }
         }
-        if (!oracles.empty()) {
-            std::fprintf(csv.get(), ",%llu,%llu,%llu,%llu,%llu", static_cast<unsigned long long>(verdict.penetrations),
-                         static_cast<unsigned long long>(verdict.contacts),
-                         static_cast<unsigned long long>(verdict.missed_contacts),
-                         static_cast<unsigned long long>(verdict.proximity_pairs),
-                         static_cast<unsigned long long>(verdict.oracle_disagreements));
-            for (double ms : oracle_ms) std::fprintf(csv.get(), ",%.6f", ms);
-            tot.penetrations += verdict.penetrations;
-            tot.missed_contacts += verdict.missed_contacts;
-            tot.proximity_pairs += verdict.proximity_pairs;
-            tot.oracle_disagreements += verdict.oracle_disagreements;
-        }
-        std::fputc('\n', csv.get());
+        const FrameRow row{&fs, &engine.timings(), sc ? &sc->stats() : nullptr, &verdict, judged, &oracle_ms};
+        write_row(csv.get(), columns, row);
 
         if (!finite) {
             oracle::Discrepancy d;
@@ -214,16 +223,21 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
             const std::string replay = opt.invocation.empty()
                                            ? "fixdec run " + scene.source_path + " --frames " + std::to_string(fs.frame)
                                            : opt.invocation + " --frames " + std::to_string(fs.frame);
-            for (const auto& d : verdict.discrepancies)
-                std::fprintf(jsonl.get(), "%s\n", discrepancy_json(d, replay).dump().c_str());
+            log.add_frame(fs.frame, verdict.discrepancies, replay);
         }
-        const bool violation = !finite || verdict.penetrations > 0 || verdict.missed_contacts > 0;
+        const bool violation = !finite || (judged && (verdict.penetrations > 0 || verdict.missed_contacts > 0 ||
+                                                      verdict.crossings > 0));
         if (violation && tot.first_violation_frame == 0) {
             tot.first_violation_frame = fs.frame;
-            tot.first_violation_kind = !finite ? "non_finite" : verdict.missed_contacts > 0 ? "missed_contact" : "penetration";
+            tot.first_violation_kind = !finite                       ? "non_finite"
+                                       : verdict.missed_contacts > 0 ? "missed_contact"
+                                       : verdict.penetrations > 0    ? "penetration"
+                                                                     : "crossing";
             const oracle::Discrepancy* first = nullptr;
             for (const auto& d : verdict.discrepancies)
-                if (!first || (oracle::to_string(d.kind) == tot.first_violation_kind && oracle::to_string(first->kind) != tot.first_violation_kind)) first = &d;
+                if (!first || (oracle::to_string(d.kind) == tot.first_violation_kind &&
+                               oracle::to_string(first->kind) != tot.first_violation_kind))
+                    first = &d;
             if (first) tot.first_discrepancy = discrepancy_json(*first, "").dump();
         }
         if (meshes) {
@@ -235,8 +249,20 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
         bar.update(fs.frame);
         if (!finite || (violation && opt.stop_at_first_violation)) break;
     }
+    engine.set_observer(nullptr);
     bar.finish();
     tot.wall_ms = ms_between(wall0, Clock::now());
+    log.finish();
+    tot.kinds = log.kinds();
+    tot.penetrations = total.penetrations;
+    tot.contacts_truth = total.contacts;
+    tot.missed_contacts = total.missed_contacts;
+    tot.extra_contacts = total.extra_contacts;
+    tot.duplicate_contacts = total.duplicate_contacts;
+    tot.detections_judged = total.detections_judged;
+    tot.proximity_pairs = total.proximity_pairs;
+    tot.crossings = total.crossings;
+    tot.oracle_disagreements = total.oracle_disagreements;
     csv.commit();
     jsonl.commit();
     if (!opt.write_outputs) return tot;
@@ -278,12 +304,7 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
     for (std::size_t o = 0; o < oracles.size(); ++o)
         oj.push_back({{"name", std::string(oracles[o]->name())}, {"time_ms", oracle_total_ms[o]}});
     s["oracles"] = oj;
-    if (!oracles.empty()) {
-        s["penetrations"] = tot.penetrations;
-        s["missed_contacts"] = tot.missed_contacts;
-        s["proximity_pairs"] = tot.proximity_pairs;
-        s["oracle_disagreements"] = tot.oracle_disagreements;
-    }
+    write_counts(s, tot);
     write_file_atomic(opt.out_dir / "summary.json", s.dump(2) + "\n");
     return tot;
 }

@@ -2,10 +2,15 @@
 // summary.json. Reused by the commands that run many scenes (fuzz, report).
 #pragma once
 
+#include "app/discrepancy_log.hpp"
+#include "app/run_metrics.hpp"
 #include "core/scene/scene.hpp"
+#include "oracle/oracle.hpp"
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,9 +24,14 @@ struct RunOptions {
     bool progress = false;                  // progress bar on stderr
     std::string invocation;                 // for reproduction records
     bool write_outputs = true;              // false: judge in memory only (fuzz trials)
-    bool stop_at_first_violation = false;   // end the run at the first penetration or missed contact
+    bool stop_at_first_violation = false;   // end the run at the first penetration, missed contact or crossing
+    std::optional<bool> judge_detections;   // overrides the scene's judge_detections
+    std::uint64_t max_records = kDefaultMaxRecords;  // per kind in discrepancies.jsonl (>= 1)
+    // Builds the oracles by name (empty: oracle::make_oracle); tests plug fakes in here.
+    std::function<std::unique_ptr<oracle::Oracle>(const std::string&)> make_oracle;
 };
 
+// Totals of a run. A count is meaningful only when measured: see `measured` and measured_total().
 struct RunTotals {
     int frames = 0;
     std::uint64_t penetrations = 0;
@@ -29,6 +39,15 @@ struct RunTotals {
     std::uint64_t bound_violations = 0;
     std::uint64_t oracle_disagreements = 0;
     std::uint64_t proximity_pairs = 0;
+    std::uint64_t contacts_truth = 0;
+    std::uint64_t extra_contacts = 0;
+    std::uint64_t duplicate_contacts = 0;
+    std::uint64_t detections_judged = 0;
+    std::uint64_t crossings = 0;
+    MeasuredSet measured;                   // what the enabled oracles measure
+    bool detections_measured = false;       // detections_judged counts (an oracle compares detections)
+    bool judged_every_detection = false;    // substep detections were judged (--judge-detections)
+    KindTable kinds{};                      // per discrepancy kind: count, frames, worst frame, omitted
     std::uint64_t pairs_candidate = 0;
     std::uint64_t pairs_brute_force = 0;
     std::uint64_t pairs_contact = 0;
@@ -38,6 +57,11 @@ struct RunTotals {
     int first_violation_frame = 0;          // 0: none (penetration, missed contact or NaN/Inf)
     std::string first_violation_kind;
     std::string first_discrepancy;          // JSON line of the first discrepancy of that frame
+
+    // The counts as a verdict (no discrepancies), for gates and console lines.
+    oracle::FrameVerdict counts() const;
+    // nullopt: metric not measured.
+    std::optional<std::uint64_t> measured_total(oracle::Metric m) const;
 };
 
 // Runs the scene and writes the outputs; throws InputError for bad options, std::runtime_error

@@ -1,12 +1,17 @@
 // Column means of a `fixdec run` frames.csv (one row per frame, a header naming the columns):
-// the per-stage times the report breaks a frame into.
+// the per-stage times the report breaks a frame into. An empty cell is "not measured" (never 0);
+// asking for a column the file does not have is an InputError naming the file and the column, so a
+// renamed column cannot turn into a column of zeros.
 #pragma once
+
+#include "core/types.hpp"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -15,16 +20,32 @@
 namespace fixdec::app::report {
 
 struct FramesTable {
+    std::string name;                     // the file, for errors
     std::vector<std::string> columns;     // in file order
-    std::map<std::string, double> sums;   // column -> sum over the rows
+    std::map<std::string, double> sums;   // column -> sum over its measured (non-empty) cells
+    std::map<std::string, int> measured;  // column -> number of non-empty cells
     int rows = 0;
 
     bool has(const std::string& column) const { return sums.count(column) > 0; }
-    // Mean over the rows; 0 for a missing column or an empty table.
-    double mean(const std::string& column) const
+    // Mean over the measured cells; nullopt when no cell is measured. InputError for a column the
+    // file does not have.
+    std::optional<double> mean_if_measured(const std::string& column) const
     {
         const auto it = sums.find(column);
-        return it == sums.end() || rows == 0 ? 0.0 : it->second / rows;
+        if (it == sums.end())
+            throw InputError(name + ": no column '" + column + "' (frames.csv written by another fixdec version?)");
+        const int n = measured.at(column);
+        if (n == 0) return std::nullopt;
+        return it->second / n;
+    }
+    // Mean over the measured cells; 0 for a table without rows. InputError for a missing column
+    // and for a column whose every cell is "not measured".
+    double mean(const std::string& column) const
+    {
+        const auto m = mean_if_measured(column);
+        if (m) return *m;
+        if (rows == 0) return 0.0;
+        throw InputError(name + ": column '" + column + "' is not measured in any row");
     }
 };
 
@@ -41,16 +62,21 @@ inline std::vector<std::string> split_csv_line(const std::string& line)
 } // namespace detail
 
 // Throws std::runtime_error naming the file and line when a row has the wrong number of cells
-// or a cell is not a finite number: frames.csv is written by run_scene, so this is a bug, not
-// bad user input.
+// or a non-empty cell is not a finite number: frames.csv is written by run_scene, so this is a
+// bug, not bad user input.
 inline FramesTable parse_frames_csv(const std::string& text, const std::string& name)
 {
     FramesTable t;
+    t.name = name;
     std::stringstream in(text);
     std::string line;
     if (!std::getline(in, line) || line.empty()) throw std::runtime_error(name + ": no header line");
     t.columns = detail::split_csv_line(line);
-    for (const auto& c : t.columns) t.sums[c] = 0.0;
+    for (const auto& c : t.columns) {
+        if (t.sums.count(c)) throw std::runtime_error(name + ":1: column '" + c + "' appears twice");
+        t.sums[c] = 0.0;
+        t.measured[c] = 0;
+    }
     int line_no = 1;
     while (std::getline(in, line)) {
         ++line_no;
@@ -60,13 +86,15 @@ inline FramesTable parse_frames_csv(const std::string& text, const std::string& 
             throw std::runtime_error(name + ":" + std::to_string(line_no) + ": expected " + std::to_string(t.columns.size()) +
                                      " cells, got " + std::to_string(cells.size()));
         for (std::size_t c = 0; c < cells.size(); ++c) {
+            if (cells[c].empty()) continue;   // not measured in this frame
             errno = 0;
             char* end = nullptr;
             const double v = std::strtod(cells[c].c_str(), &end);
-            if (cells[c].empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+            if (*end != '\0' || errno == ERANGE || !std::isfinite(v))
                 throw std::runtime_error(name + ":" + std::to_string(line_no) + ": column '" + t.columns[c] +
                                          "': not a finite number: '" + cells[c] + "'");
             t.sums[t.columns[c]] += v;
+            ++t.measured[t.columns[c]];
         }
         ++t.rows;
     }

@@ -94,13 +94,16 @@ struct LimitSpec {
     int max_substeps = 10'000;
 };
 
-// The `[gate]` table: CI thresholds for `fixdec run` (app/run_command.cpp), which exits 1 when
-// the oracles count more penetrations or missed contacts than allowed. Command-line flags
-// override it (--gate turns it on, --max-penetrations / --max-missed-contacts replace a maximum).
+// The `[gate]` table: CI thresholds for `fixdec run` (app/gate.cpp), which exits 1 when the
+// oracles count more penetrations, missed contacts or crossings than allowed. A maximum left out
+// stays unset: the metric is then gated (at 0) only when its oracle is enabled, while a maximum
+// given gates its metric and needs its oracle. Command-line flags override the table (--gate turns
+// it on, --max-penetrations / --max-missed-contacts / --max-crossings replace a maximum).
 struct GateSpec {
-    bool enabled = true;                    // default true once the table is declared
-    std::int64_t max_penetrations = 0;      // >= 0
-    std::int64_t max_missed_contacts = 0;   // >= 0
+    bool enabled = true;                                 // default true once the table is declared
+    std::optional<std::int64_t> max_penetrations;        // >= 0
+    std::optional<std::int64_t> max_missed_contacts;     // >= 0
+    std::optional<std::int64_t> max_crossings;           // >= 0
 };
 
 struct Scene {
@@ -115,6 +118,7 @@ struct Scene {
     std::vector<EffectSpec> effects;    // in declared order
     std::vector<std::string> oracles = {"cgal", "contacts"};
     bool export_meshes = false;
+    bool judge_detections = false;      // judge every broad-phase call, not only the end-of-frame one
     std::optional<GateSpec> gate;       // set when the file declares [gate]
 
     const EffectSpec* find_effect(const std::string& type) const

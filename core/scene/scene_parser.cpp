@@ -35,7 +35,7 @@ constexpr double kStopMaxMagnitude = 1e300;
 
 const std::vector<std::string_view> kTopKeys = {"name",   "description", "seed",   "oracles", "export_meshes",
                                                 "cloth",  "time",        "limits", "pins",    "effects",
-                                                "gate"};
+                                                "gate",   "judge_detections"};
 const std::vector<std::string_view> kClothKeys = {
     "nx",     "ny",     "width",        "height",  "mass",   "origin",    "axis_u",          "axis_v",
     "k_structural", "k_shear", "k_bend", "thickness", "strain_limit", "neighbour_rings", "jitter",
@@ -43,7 +43,8 @@ const std::vector<std::string_view> kClothKeys = {
 const std::vector<std::string_view> kShapes = {"flat", "accordion"};
 const std::vector<std::string_view> kTimeKeys = {"dt", "substeps", "frames"};
 const std::vector<std::string_view> kLimitKeys = {"max_particles", "max_frames", "max_substeps"};
-const std::vector<std::string_view> kGateKeys = {"enabled", "max_penetrations", "max_missed_contacts"};
+const std::vector<std::string_view> kGateKeys = {"enabled", "max_penetrations", "max_missed_contacts",
+                                                 "max_crossings"};
 const std::vector<std::string_view> kPinKeys = {"node", "corner", "path"};
 const std::vector<std::string_view> kPathKeys = {"t", "offset"};
 const std::vector<std::string_view> kCorners = {"top-left", "top-right", "bottom-left", "bottom-right"};
@@ -248,6 +249,7 @@ void read_header(const TableReader& top, Scene& s)
     if (const auto seed = top.integer("seed", int_at_least(0, std::numeric_limits<std::int64_t>::max())))
         s.seed = static_cast<std::uint64_t>(*seed);
     if (const auto b = top.boolean("export_meshes")) s.export_meshes = *b;
+    if (const auto b = top.boolean("judge_detections")) s.judge_detections = *b;
 
     if (const toml::array* oracles = top.array("oracles")) {
         std::vector<std::string> list;
@@ -377,7 +379,8 @@ void read_time(const TableReader& top, Scene& s)
     }
 }
 
-// [gate]: declared at all means a gate (enabled unless `enabled = false`), maxima default 0.
+// [gate]: declared at all means a gate (enabled unless `enabled = false`); a maximum left out
+// stays unset (app/gate.cpp gates it at 0 when its oracle is enabled).
 void read_gate(const TableReader& top, Scene& s)
 {
     const toml::table* t = top.subtable("gate");
@@ -389,6 +392,7 @@ void read_gate(const TableReader& top, Scene& s)
     const IntRange count = int_at_least(0, std::numeric_limits<std::int64_t>::max());
     if (const auto v = r.integer("max_penetrations", count)) g.max_penetrations = *v;
     if (const auto v = r.integer("max_missed_contacts", count)) g.max_missed_contacts = *v;
+    if (const auto v = r.integer("max_crossings", count)) g.max_crossings = *v;
     s.gate = g;
 }
 

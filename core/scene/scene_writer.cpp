@@ -91,6 +91,7 @@ std::string scene_to_toml(const Scene& s)
     if (s.oracles.empty()) o << "\"none\"";
     for (std::size_t k = 0; k < s.oracles.size(); ++k) o << (k ? ", " : "") << str(s.oracles[k]);
     o << "]\nexport_meshes = " << (s.export_meshes ? "true" : "false") << "\n";
+    if (s.judge_detections) o << "judge_detections = true\n";
     const auto& c = s.cloth;
     o << "\n[cloth]\nnx = " << c.nx << "\nny = " << c.ny << "\nwidth = " << num(c.width)
       << "\nheight = " << num(c.height) << "\nmass = " << num(c.mass) << "\norigin = " << vec(c.origin)
@@ -104,10 +105,12 @@ std::string scene_to_toml(const Scene& s)
       << "\n";
     o << "\n[limits]\nmax_particles = " << s.limits.max_particles << "\nmax_frames = " << s.limits.max_frames
       << "\nmax_substeps = " << s.limits.max_substeps << "\n";
-    if (s.gate)
-        o << "\n[gate]\nenabled = " << (s.gate->enabled ? "true" : "false")
-          << "\nmax_penetrations = " << s.gate->max_penetrations
-          << "\nmax_missed_contacts = " << s.gate->max_missed_contacts << "\n";
+    if (s.gate) {
+        o << "\n[gate]\nenabled = " << (s.gate->enabled ? "true" : "false") << "\n";
+        if (s.gate->max_penetrations) o << "max_penetrations = " << *s.gate->max_penetrations << "\n";
+        if (s.gate->max_missed_contacts) o << "max_missed_contacts = " << *s.gate->max_missed_contacts << "\n";
+        if (s.gate->max_crossings) o << "max_crossings = " << *s.gate->max_crossings << "\n";
+    }
     for (const auto& p : s.pins) {
         o << "\n[[pins]]\nnode = [" << p.i << ", " << p.j << "]\n";
         if (!p.path.empty()) {

@@ -171,8 +171,10 @@ TEST_F(RunCommandGate, SceneGateFailsWithoutGateFlag)
 {
     const auto r = run("[gate]\n", "");
     EXPECT_EQ(r.exit_code, 1) << r.output;
-    EXPECT_NE(r.output.find("gate failed: " + std::to_string(m_penetrations) + " penetrations (max 0, scene [gate])"),
+    // An empty [gate] gates what its enabled oracles (cgal, contacts) measure, at 0.
+    EXPECT_NE(r.output.find("gate failed: " + std::to_string(m_penetrations) + " penetrations (max 0, default)"),
               std::string::npos) << r.output;
+    EXPECT_EQ(run("[gate]\nmax_penetrations = 0\n", "").output.find("(max 0, scene [gate])") == std::string::npos, false);
     // At the run's counts the gate passes; one penetration fewer allowed and it fails.
     EXPECT_EQ(run("[gate]\n" + maxima(m_penetrations, m_missed), "").exit_code, 0);
     EXPECT_EQ(run("[gate]\n" + maxima(m_penetrations - 1, m_missed), "").exit_code, 1);

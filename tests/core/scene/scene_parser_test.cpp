@@ -312,7 +312,8 @@ TEST(SceneParser, EmptyDocumentIsTheDefaultScene)
     }
 }
 
-// Declaring [gate] at all turns the gate on; absent keys keep the GateSpec defaults.
+// Declaring [gate] at all turns the gate on; absent maxima stay unset (not 0: a maximum given
+// gates its metric, app/gate.cpp).
 TEST(SceneParser, GateTableDefaultsOnceDeclared)
 {
     const GateSpec d;
@@ -322,12 +323,18 @@ TEST(SceneParser, GateTableDefaultsOnceDeclared)
         EXPECT_TRUE(s.gate->enabled) << doc;
         EXPECT_EQ(s.gate->max_penetrations, d.max_penetrations) << doc;
         EXPECT_EQ(s.gate->max_missed_contacts, d.max_missed_contacts) << doc;
+        EXPECT_FALSE(s.gate->max_penetrations.has_value()) << doc;
+        EXPECT_FALSE(s.gate->max_missed_contacts.has_value()) << doc;
+        EXPECT_FALSE(s.gate->max_crossings.has_value()) << doc;
     }
     const Scene s = parse_scene("[gate]\nmax_missed_contacts = 5\n[cloth]\nnx = 4\n", "a.toml");
     ASSERT_TRUE(s.gate.has_value());
     EXPECT_TRUE(s.gate->enabled);
-    EXPECT_EQ(s.gate->max_penetrations, 0);
+    EXPECT_FALSE(s.gate->max_penetrations.has_value());
     EXPECT_EQ(s.gate->max_missed_contacts, 5);
+    EXPECT_EQ(parse_scene("[gate]\nmax_crossings = 0\n", "a.toml").gate->max_crossings, 0);
+    EXPECT_FALSE(parse_scene("", "a.toml").judge_detections);
+    EXPECT_TRUE(parse_scene("judge_detections = true\n", "a.toml").judge_detections);
     const Scene big = parse_scene("[gate]\nmax_penetrations = 9223372036854775807\n", "a.toml");
     EXPECT_EQ(big.gate->max_penetrations, std::numeric_limits<std::int64_t>::max());
     // After the arrays of tables too: [gate] is a top-level table wherever it is written.
@@ -700,7 +707,8 @@ TEST(SceneParserErrors, Gate)
     const std::string g = "[gate]\n";
     expect_errors({
         {g + "max_penetration = 1\n", "max_penetration ", "gate.max_penetration",
-         "unknown key 'gate.max_penetration' (valid keys: enabled, max_penetrations, max_missed_contacts)"},
+         "unknown key 'gate.max_penetration' (valid keys: enabled, max_penetrations, max_missed_contacts, max_crossings)"},
+        {g + "max_crossings = -1\n", "-1", "gate.max_crossings", "expected an integer >= 0, got -1"},
         {g + "enabled = 1\n", "1", "gate.enabled", "expected a boolean, got integer"},
         {g + "enabled = \"yes\"\n", "\"yes\"", "gate.enabled", "expected a boolean, got string"},
         {g + "max_penetrations = -1\n", "-1", "gate.max_penetrations", "expected an integer >= 0, got -1"},

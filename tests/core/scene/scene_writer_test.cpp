@@ -60,6 +60,7 @@ TEST(SceneWriter, GateTableRoundTrips)
         "[gate]\nenabled = false\n",
         "[gate]\nmax_penetrations = 12\nmax_missed_contacts = 9223372036854775807\n",
         "[[effects]]\ntype = \"gravity\"\n[gate]\nenabled = false\nmax_missed_contacts = 4\n",
+        "judge_detections = true\n[gate]\nmax_crossings = 0\n",
     };
     for (const std::string& doc : docs) {
         SCOPED_TRACE(doc);
@@ -73,16 +74,21 @@ TEST(SceneWriter, GateTableRoundTrips)
         EXPECT_EQ(b.gate->enabled, a.gate->enabled);
         EXPECT_EQ(b.gate->max_penetrations, a.gate->max_penetrations);
         EXPECT_EQ(b.gate->max_missed_contacts, a.gate->max_missed_contacts);
+        EXPECT_EQ(b.gate->max_crossings, a.gate->max_crossings);
+        EXPECT_EQ(b.judge_detections, a.judge_detections);
     }
     // Set in code (as the fuzz campaign would), not parsed: the values survive too.
     Scene s;
     s.name = "gate";
-    s.gate = GateSpec{false, 5, 6};
+    s.gate = GateSpec{false, 5, 6, 7};
+    s.judge_detections = true;
     const Scene b = parse_scene(scene_to_toml(s), "written.toml");
     ASSERT_TRUE(b.gate.has_value());
     EXPECT_FALSE(b.gate->enabled);
     EXPECT_EQ(b.gate->max_penetrations, 5);
     EXPECT_EQ(b.gate->max_missed_contacts, 6);
+    EXPECT_EQ(b.gate->max_crossings, 7);
+    EXPECT_TRUE(b.judge_detections);
 }
 
 } // namespace

@@ -1,0 +1,81 @@
+#include "app/frame_columns.hpp"
+
+#include "core/effects/self_collision.hpp"
+
+namespace fixdec::app {
+
+std::vector<FrameColumn> frame_columns(const Engine& engine, const std::vector<std::string>& oracle_names,
+                                       const MeasuredSet& measured, bool detections_measured)
+{
+    std::vector<FrameColumn> c;
+    c.push_back({"frame", [](const FrameRow& r) { return Cell::count(static_cast<std::uint64_t>(r.frame->frame)); }});
+    c.push_back({"time", [](const FrameRow& r) { return Cell::real9(r.frame->time); }});
+    c.push_back({"step_ms", [](const FrameRow& r) { return Cell::ms(r.frame->step_ms); }});
+    c.push_back({"integrate_ms", [](const FrameRow& r) { return Cell::ms(r.frame->integrate_ms); }});
+    const auto& timings = engine.timings();
+    for (std::size_t k = 0; k < timings.size(); ++k)
+        c.push_back({timings[k].name + "_ms", [k](const FrameRow& r) { return Cell::ms((*r.timings)[k].frame_ms); }});
+    c.push_back({"max_strain", [](const FrameRow& r) { return Cell::real9(r.frame->max_strain); }});
+    c.push_back({"kinetic_energy", [](const FrameRow& r) { return Cell::real9(r.frame->kinetic_energy); }});
+    for (std::size_t k = 0; k < timings.size(); ++k)
+        if (timings[k].passes >= 0)
+            c.push_back({timings[k].name + "_passes", [k](const FrameRow& r) {
+                             const int p = (*r.timings)[k].passes;
+                             return p >= 0 ? Cell::count(static_cast<std::uint64_t>(p)) : Cell::none();
+                         }});
+    if (engine.self_collision()) {
+        using S = SelfCollisionStats;
+        const auto counter = [&c](const char* name, std::uint64_t (*get)(const S&)) {
+            c.push_back({name, [get](const FrameRow& r) { return Cell::count(get(*r.self_collision)); }});
+        };
+        counter("pairs_brute_force", [](const S& s) { return s.pairs_brute_force; });
+        counter("pairs_candidate", [](const S& s) { return static_cast<std::uint64_t>(s.broadphase.candidates); });
+        counter("pairs_contact", [](const S& s) { return s.contacts; });
+        counter("clusters", [](const S& s) { return static_cast<std::uint64_t>(s.broadphase.clusters); });
+        counter("border_clusters", [](const S& s) { return static_cast<std::uint64_t>(s.broadphase.border_clusters); });
+        counter("noise_points", [](const S& s) { return static_cast<std::uint64_t>(s.broadphase.noise_points); });
+        counter("bound_violations", [](const S& s) { return s.bound_violations; });
+        c.push_back({"broadphase_ms", [](const FrameRow& r) { return Cell::ms(r.self_collision->broadphase_ms); }});
+        c.push_back({"response_ms", [](const FrameRow& r) { return Cell::ms(r.self_collision->response_ms); }});
+        c.push_back({"detect_ms", [](const FrameRow& r) { return Cell::ms(r.self_collision->detect_ms); }});
+    }
+    // Every count column is always there; its cells are empty where it was not measured.
+    for (const MetricInfo& m : kMetrics) {
+        const bool on = measured.has(m.metric);
+        c.push_back({std::string(m.name), [on, metric = m.metric](const FrameRow& r) {
+                         return on && r.judged ? Cell::count(count_of(*r.verdict, metric)) : Cell::none();
+                     }});
+    }
+    c.push_back({"detections_judged", [detections_measured](const FrameRow& r) {
+                     return detections_measured && r.judged ? Cell::count(r.verdict->detections_judged) : Cell::none();
+                 }});
+    for (std::size_t o = 0; o < oracle_names.size(); ++o)
+        c.push_back({"oracle_" + oracle_names[o] + "_ms", [o](const FrameRow& r) {
+                         return r.judged ? Cell::ms((*r.oracle_ms)[o]) : Cell::none();
+                     }});
+    return c;
+}
+
+void write_header(std::FILE* out, const std::vector<FrameColumn>& columns)
+{
+    for (std::size_t k = 0; k < columns.size(); ++k)
+        std::fprintf(out, "%s%s", k ? "," : "", columns[k].name.c_str());
+    std::fputc('\n', out);
+}
+
+void write_row(std::FILE* out, const std::vector<FrameColumn>& columns, const FrameRow& row)
+{
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+        if (k) std::fputc(',', out);
+        const Cell v = columns[k].cell(row);
+        switch (v.format) {
+        case Cell::Format::empty: break;
+        case Cell::Format::integer: std::fprintf(out, "%llu", static_cast<unsigned long long>(v.integer)); break;
+        case Cell::Format::fixed6: std::fprintf(out, "%.6f", v.real); break;
+        case Cell::Format::general9: std::fprintf(out, "%.9g", v.real); break;
+        }
+    }
+    std::fputc('\n', out);
+}
+
+} // namespace fixdec::app
