@@ -77,7 +77,7 @@ TEST(FrameColumns, HeaderAndRowsHaveTheSameCellsForEverySceneAndOracleSet)
             }
             EXPECT_EQ(rows, s.time.frames);
             // Every count column is there; measured exactly when an enabled oracle measures it.
-            const auto t = report::read_frames_csv((dir.path / "frames.csv").string());
+            const auto t = app::report::read_frames_csv((dir.path / "frames.csv").string());
             for (const app::MetricInfo& m : app::kMetrics)
                 EXPECT_EQ(t.mean_if_measured(std::string(m.name)).has_value(), measured.has(m.metric)) << m.name;
             EXPECT_EQ(t.has("pairs_candidate"), sc);
@@ -94,15 +94,15 @@ TEST(FrameColumns, ARenamedColumnFailsTheReport)
     app::run_scene(s, opt);
     const std::string text = test::read_text(dir.path / "frames.csv");
     // As written, the report's timing reader finds every column it asks for.
-    EXPECT_NO_THROW(report::detail::timing_of(report::parse_frames_csv(text, "frames.csv"), s.oracles, 1.0));
+    EXPECT_NO_THROW(app::report::detail::timing_of(app::report::parse_frames_csv(text, "frames.csv"), s.oracles, 1.0));
     // The self-collision effect renamed: the reader names the file and the column, not 0.
     std::string renamed = text;
     const auto at = renamed.find("self_collision_ms");
     ASSERT_NE(at, std::string::npos);
     renamed.replace(at, 17, "collision_ms");
-    const auto t = report::parse_frames_csv(renamed, "run/frames.csv");
+    const auto t = app::report::parse_frames_csv(renamed, "run/frames.csv");
     try {
-        report::detail::timing_of(t, s.oracles, 1.0);
+        app::report::detail::timing_of(t, s.oracles, 1.0);
         FAIL() << "a missing column was read";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("run/frames.csv"), std::string::npos) << e.what();

@@ -15,6 +15,7 @@ using app::GatePlan;
 using app::GateRequest;
 using app::MeasuredSet;
 using oracle::Metric;
+using test::run_process;
 
 MeasuredSet measured(std::initializer_list<Metric> ms)
 {

@@ -115,14 +115,14 @@ EventCount count_events(const Scene& s)
     return c;
 }
 
-struct Run {
+struct JudgedOutputs {
     app::RunTotals totals;
     nlohmann::json summary;
     std::vector<nlohmann::json> records;
-    report::FramesTable frames;
+    app::report::FramesTable frames;
 };
 
-Run run(const Scene& s, Calls& calls, bool judge_detections, int records_per_substep = 1,
+JudgedOutputs run(const Scene& s, Calls& calls, bool judge_detections, int records_per_substep = 1,
         std::uint64_t max_records = app::kDefaultMaxRecords)
 {
     test::TempDir dir;
@@ -133,13 +133,13 @@ Run run(const Scene& s, Calls& calls, bool judge_detections, int records_per_sub
     opt.make_oracle = [&calls, records_per_substep](const std::string&) {
         return std::make_unique<FakeJudge>(calls, true, true, records_per_substep);
     };
-    Run r;
+    JudgedOutputs r;
     r.totals = app::run_scene(s, opt);
     r.summary = nlohmann::json::parse(test::read_text(dir.path / "summary.json"));
     std::istringstream lines(test::read_text(dir.path / "discrepancies.jsonl"));
     std::string line;
     while (std::getline(lines, line)) r.records.push_back(nlohmann::json::parse(line));
-    r.frames = report::read_frames_csv((dir.path / "frames.csv").string());
+    r.frames = app::report::read_frames_csv((dir.path / "frames.csv").string());
     return r;
 }
 
@@ -153,7 +153,7 @@ TEST(JudgedRun, EverySubstepAndEverySubstepDetectionIsJudged)
     ASSERT_EQ(expected.end_of_frame, s.time.frames);
 
     Calls calls;
-    const Run r = run(s, calls, true);
+    const JudgedOutputs r = run(s, calls, true);
     EXPECT_EQ(calls.substeps, expected.substeps);
     EXPECT_EQ(calls.detections, expected.detections_in_substeps);  // the end-of-frame one is not among them
     EXPECT_EQ(calls.checks, s.time.frames);
@@ -211,7 +211,7 @@ TEST(JudgedRun, WithoutTheOptionOnlyTheEndOfFrameDetectionIsJudged)
     const Scene s = small_scene();
     const EventCount expected = count_events(s);
     Calls calls;
-    const Run r = run(s, calls, false);
+    const JudgedOutputs r = run(s, calls, false);
     EXPECT_EQ(calls.detections, 0);
     EXPECT_EQ(calls.substeps, expected.substeps);  // substep judges run either way
     EXPECT_EQ(calls.checks, s.time.frames);
@@ -238,7 +238,7 @@ TEST(JudgedRun, RecordsAreBoundedPerKindWithASummaryRecord)
     constexpr int kPerSubstep = 3;
     constexpr std::uint64_t kMax = 5;
     Calls calls;
-    const Run r = run(s, calls, false, kPerSubstep, kMax);
+    const JudgedOutputs r = run(s, calls, false, kPerSubstep, kMax);
     const std::uint64_t crossings = static_cast<std::uint64_t>(expected.substeps) * kPerSubstep;
     ASSERT_GT(crossings, kMax);
     EXPECT_EQ(r.totals.crossings, crossings);  // counted in full
@@ -274,7 +274,7 @@ TEST(JudgedRun, NoOracleMeansNothingMeasured)
     for (const char* key : {"penetrations", "missed_contacts", "extra_contacts", "duplicate_contacts", "crossings",
                             "proximity_pairs", "oracle_disagreements", "contacts_truth", "detections_judged"})
         EXPECT_TRUE(summary[key].is_null()) << key;
-    const auto frames = report::read_frames_csv((dir.path / "frames.csv").string());
+    const auto frames = app::report::read_frames_csv((dir.path / "frames.csv").string());
     EXPECT_FALSE(frames.mean_if_measured("penetrations").has_value());
     EXPECT_THROW(frames.mean("penetrations"), InputError);
 }
