@@ -34,12 +34,15 @@ std::vector<std::string> fail_on_kinds()
     return v;
 }
 
-// Exact names only (no case folding): a misspelt kind is exit 2, never a gate that is off.
+// Exact names only (no case folding): a misspelt kind is exit 2, never a gate that is off. `none`
+// alone: no kind fails the campaign (exit 0 whatever it finds).
 std::vector<std::string> parse_fail_on(const std::string& list)
 {
+    if (list == "none") return {};
     const std::vector<std::string> valid = fail_on_kinds();
     std::string valid_text;
     for (const auto& v : valid) valid_text += (valid_text.empty() ? "" : ", ") + v;
+    valid_text += "; or none alone";
     if (!list.empty() && list.back() == ',')
         throw InputError("--fail-on: empty kind after the last ',' (valid: " + valid_text + ")");
     std::vector<std::string> out;
@@ -107,7 +110,7 @@ void register_fuzz(CLI::App& root, CommandAction& action)
     cmd->add_option("--junit", a->junit, "Write JUnit XML (a testcase per fuzz case)");
     cmd->add_option("--max-shrink-trials", a->shrink, "Runs allowed for minimising one failure")->check(CLI::Range(0, 10000));
     cmd->add_option("--fail-on", a->fail_on, "Failure kinds that make the exit code 1 (comma-separated, exact names: penetration, missed_contact, "
-                    "crossing, non_finite, internal_error, ... any discrepancy kind; an unknown one is exit 2)");
+                    "crossing, non_finite, internal_error, ... any discrepancy kind; none alone: never; an unknown one is exit 2)");
     cmd->callback([a, &action] { action = [a] { return run(*a); }; });
 }
 
