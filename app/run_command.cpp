@@ -62,8 +62,10 @@ void print_counts(const Scene& scene, const RunTotals& t)
     std::printf("  oracles %s: %s\n", oracles.empty() ? "none" : oracles.c_str(), line.c_str());
     if (t.detections_measured)
         std::printf("  detections judged: %llu (%s)\n", static_cast<unsigned long long>(t.detections_judged),
-                    t.judged_every_detection ? "every broad-phase call of every substep, and the end of each frame"
-                                             : "the end-of-frame detection only; --judge-detections judges every one");
+                    t.judged_every_detection       ? "every broad-phase call of every substep, and the end of each frame"
+                    : t.judge_detections_requested ? "the end-of-frame detection only: judging every detection was "
+                                                     "asked, but no enabled oracle judges substep detections"
+                                                   : "the end-of-frame detection only; --judge-detections judges every one");
     else
         std::printf("  detections judged: not measured\n");
 }

@@ -137,7 +137,8 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
 
     std::vector<double> oracle_ms(oracles.size(), 0.0);
     std::vector<double> oracle_total_ms(oracles.size(), 0.0);
-    DetectionJudge judge(oracles, engine.cloth(), opt.judge_detections.value_or(scene.judge_detections), oracle_ms);
+    tot.judge_detections_requested = opt.judge_detections.value_or(scene.judge_detections);
+    DetectionJudge judge(oracles, engine.cloth(), tot.judge_detections_requested, oracle_ms);
     tot.judged_every_detection = judge.judges_detections();
     if (judge.active()) engine.set_observer(&judge);
 

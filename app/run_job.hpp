@@ -46,7 +46,8 @@ struct RunTotals {
     std::uint64_t crossings = 0;
     MeasuredSet measured;                   // what the enabled oracles measure
     bool detections_measured = false;       // detections_judged counts (an oracle compares detections)
-    bool judged_every_detection = false;    // substep detections were judged (--judge-detections)
+    bool judge_detections_requested = false;  // --judge-detections or the scene's judge_detections
+    bool judged_every_detection = false;    // substep detections were judged (asked, and an oracle can)
     KindTable kinds{};                      // per discrepancy kind: count, frames, worst frame, omitted
     std::uint64_t pairs_candidate = 0;
     std::uint64_t pairs_brute_force = 0;
