@@ -2,7 +2,9 @@
 #include "app/commands.hpp"
 #include "app/fuzz_campaign.hpp"
 #include "app/path_checks.hpp"
+#include "oracle/discrepancy.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -21,12 +23,50 @@ struct FuzzArgs {
     std::vector<std::string> merge;
     std::string junit;
     int shrink = 24;
-    std::string fail_on = "penetration,missed_contact,non_finite,internal_error";
+    std::string fail_on = "penetration,missed_contact,crossing,non_finite,internal_error";
     bool force = false;
 };
 
+// The kinds --fail-on accepts: every discrepancy kind, plus internal_error (a case that threw).
+std::vector<std::string> fail_on_kinds()
+{
+    std::vector<std::string> v;
+    for (const auto& info : oracle::kDiscrepancyKinds) v.emplace_back(info.name);
+    v.emplace_back("internal_error");
+    return v;
+}
+
+std::string fail_on_text()
+{
+    std::string t;
+    for (const auto& v : fail_on_kinds()) t += (t.empty() ? "" : ", ") + v;
+    return t;
+}
+
+// Exact names only (no case folding): a misspelt kind is exit 2, never a gate that is off. `none`
+// alone: no kind fails the campaign (exit 0 whatever it finds).
+std::vector<std::string> parse_fail_on(const std::string& list)
+{
+    if (list == "none") return {};
+    const std::vector<std::string> valid = fail_on_kinds();
+    const std::string valid_text = fail_on_text() + "; or none alone";
+    if (!list.empty() && list.back() == ',')
+        throw InputError("--fail-on: empty kind after the last ',' (valid: " + valid_text + ")");
+    std::vector<std::string> out;
+    std::stringstream kinds(list);
+    std::string k;
+    while (std::getline(kinds, k, ',')) {
+        if (std::find(valid.begin(), valid.end(), k) == valid.end())
+            throw InputError("--fail-on: unknown kind '" + k + "' (valid: " + valid_text + ")");
+        out.push_back(k);
+    }
+    if (out.empty()) throw InputError("--fail-on: expected at least one kind (valid: " + valid_text + ")");
+    return out;
+}
+
 int run(const FuzzArgs& a)
 {
+    const std::vector<std::string> fail_kinds = parse_fail_on(a.fail_on);
     for (const auto& d : a.merge) check_input_folder("--merge", d);
     if (!a.junit.empty()) check_output_file("--junit", a.junit);
     prepare_output_folder("--out", a.out, fuzz_output_layout(), a.force,
@@ -57,10 +97,6 @@ int run(const FuzzArgs& a)
                 static_cast<unsigned long long>(s.cases_run), s.wall_s, s.wall_s > 0 ? 60.0 * s.cases_run / s.wall_s : 0.0,
                 static_cast<unsigned long long>(s.failures));
     bool fail = false;
-    std::stringstream kinds(a.fail_on);
-    std::string k;
-    std::vector<std::string> fail_kinds;
-    while (std::getline(kinds, k, ',')) fail_kinds.push_back(k);
     for (const auto& [kind, count] : s.failures_by_kind) {
         std::printf("  %s: %llu\n", kind.c_str(), static_cast<unsigned long long>(count));
         if (std::find(fail_kinds.begin(), fail_kinds.end(), kind) != fail_kinds.end()) fail = true;
@@ -95,8 +131,8 @@ void register_fuzz(CLI::App& root, CommandAction& action)
         ->check(CLI::Range(0, 10000))
         ->capture_default_str();
     cmd->add_option("--fail-on", a->fail_on,
-                    "Failure kinds that make the exit code 1 (comma-separated, from penetration, missed_contact, "
-                    "non_finite, internal_error; none: never)")
+                    "Failure kinds that make the exit code 1 (comma-separated exact names, from " + fail_on_text() +
+                        "; none alone: never; an unknown one is exit 2)")
         ->capture_default_str();
     cmd->callback([a, &action] { action = [a] { return run(*a); }; });
 }
