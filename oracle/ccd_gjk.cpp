@@ -58,11 +58,11 @@ ccd_t make_ccd()
 
 class CcdOracle final : public Oracle {
 public:
-    std::string_view name() const override { return "ccd"; }
+    std::string_view name() const override { return "libccd"; }
     std::vector<Metric> measures() const override { return {Metric::oracle_disagreements}; }
     void check(const FrameInput& in, FrameVerdict& verdict) override
     {
-        if (!in.x || !in.triangles) throw InputError("oracle ccd: the frame has no positions or no triangles");
+        if (!in.x || !in.triangles) throw InputError("oracle libccd: the frame has no positions or no triangles");
         const Positions& V = *in.x;
         const std::vector<Triangle>& F = *in.triangles;
         for (const CcdComparison& c : compare_ccd_with_cgal(V, F)) {
@@ -73,7 +73,7 @@ public:
                 Discrepancy d;
                 d.frame = in.frame;
                 d.kind = DiscrepancyKind::oracle_disagreement;
-                d.oracle = "ccd";
+                d.oracle = "libccd";
                 d.ids = {c.a, c.b};
                 for (std::uint32_t t : {c.a, c.b})
                     for (int k = 0; k < 3; ++k) d.coordinates.push_back(V.col(F[t][k]));

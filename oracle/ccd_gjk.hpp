@@ -1,4 +1,4 @@
-// Oracle "ccd", an inexact cross-check: libccd's GJK (ccdGJKIntersect) and MPR
+// Oracle "libccd", an inexact cross-check: libccd's GJK (ccdGJKIntersect) and MPR
 // (ccdMPRIntersect) on each cross-check pair (cross_check_pairs.hpp), a triangle given to libccd
 // by its support function (the vertex farthest along the direction) and its centroid. Each
 // method that disagrees with CGAL's exact verdict gives one "oracle_disagreement" record (ids

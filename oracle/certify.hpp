@@ -8,7 +8,7 @@
 // Verdict: "violations" when any frame has an intersecting pair or any step has a crossing,
 // "clean" otherwise. Proximity pairs (closer than the thickness, not touching) and degenerate
 // triangles are reported but are not violations: the thickness is a modelling margin, an
-// intersection is a fault. Cross-check oracles (--oracle fcl|ccd) add their disagreements with
+// intersection is a fault. Cross-check oracles (--oracle fcl|libccd) add their disagreements with
 // the exact answer to the certificate; they never change the verdict.
 #pragma once
 

@@ -88,7 +88,7 @@ public:
             d.coordinates.reserve(6);
             for (std::uint32_t t : {a, b})
                 for (int c = 0; c < 3; ++c) d.coordinates.push_back(V.col(F[t][c]));
-            d.detail = adjacency_name(r.adjacency[k]);
+            d.detail = penetration_detail(r.adjacency[k]);
         }
         for (std::uint32_t t : r.degenerate) {
             Discrepancy d;
@@ -97,7 +97,7 @@ public:
             d.oracle = "cgal";
             d.ids = {t};
             for (int c = 0; c < 3; ++c) d.coordinates.push_back(V.col(F[t][c]));
-            d.detail = "zero-area triangle, left out of the pair tests";
+            d.detail = "zero-area triangle, tested as the segment or point it is";
             verdict.discrepancies.push_back(std::move(d));
         }
     }
@@ -116,6 +116,16 @@ const char* adjacency_name(Adjacency a)
     case Adjacency::shared_edge: return "shared_edge";
     }
     return "disjoint";
+}
+
+std::string penetration_detail(Adjacency a)
+{
+    switch (a) {
+    case Adjacency::disjoint: return "intersecting triangles; adjacency: no shared vertex";
+    case Adjacency::shared_vertex: return "intersecting triangles; adjacency: shared vertex";
+    case Adjacency::shared_edge: return "intersecting triangles; adjacency: shared edge";
+    }
+    return "intersecting triangles";
 }
 
 Adjacency adjacency_of(const Triangle& a, const Triangle& b)
@@ -155,6 +165,13 @@ bool triangles_intersect(const Positions& V, const Triangle& a, const Triangle& 
     return rule::triangles_intersect<K>(a, b, [&](std::uint32_t i) { return point(V, i); });
 }
 
+bool collapsed_pair_intersects(const Positions& V, const Triangle& a, bool a_degenerate, const Triangle& b,
+                               bool b_degenerate)
+{
+    return rule::collapsed_pair_intersects<K>(a, a_degenerate, b, b_degenerate,
+                                              [&](std::uint32_t i) { return point(V, i); });
+}
+
 std::vector<std::pair<std::uint32_t, std::uint32_t>> triangle_candidate_pairs(const Positions& V,
                                                                               const std::vector<Triangle>& F)
 {
@@ -173,7 +190,7 @@ TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<T
 {
     validate_mesh(V, F);
     TriTriResult r;
-    // Per triangle: its prepared plane, or (zero-area triangles) left out of the boxes.
+    // Per triangle: its prepared plane and box; zero-area triangles go to their own list (below).
     work.planes.resize(F.size());
     work.boxes.clear();
     work.box_triangle.clear();
@@ -191,22 +208,30 @@ TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<T
     }
     r.degenerate_triangles = r.degenerate.size();
 
-    // candidate_pairs counts every pair of overlapping boxes, degenerate triangles included.
-    std::uint64_t degenerate_candidates = 0;
-    if (!r.degenerate.empty()) {
-        work.degenerate_boxes.clear();
-        for (std::uint32_t t : r.degenerate)
-            work.degenerate_boxes.push_back(aabb_of(V.col(F[t][0]), V.col(F[t][1]), V.col(F[t][2])));
-        degenerate_candidates = overlapping_pairs(work.degenerate_boxes).size() +
-                                overlapping_pairs(work.degenerate_boxes, work.boxes).size();
-    }
     work.finder.self_pairs(work.boxes, work.candidates);
-    r.candidate_pairs = work.candidates.size() + degenerate_candidates;
+    r.candidate_pairs = work.candidates.size();
     for (const auto& [bi, bj] : work.candidates) {
         const std::uint32_t i = work.box_triangle[bi], j = work.box_triangle[bj];
         const std::uint32_t a = std::min(i, j), b = std::max(i, j);
         if (certainly_apart(V, F[a], F[b], work.planes[a], work.planes[b])) continue;
         if (triangles_intersect(V, F[a], F[b])) r.pairs.emplace_back(a, b);
+    }
+    // Zero-area triangles, as the segments or points they are, against every triangle whose box
+    // overlaps theirs (candidate_pairs counts these pairs too).
+    if (!r.degenerate.empty()) {
+        work.degenerate_boxes.clear();
+        for (std::uint32_t t : r.degenerate)
+            work.degenerate_boxes.push_back(aabb_of(V.col(F[t][0]), V.col(F[t][1]), V.col(F[t][2])));
+        auto judge = [&](std::uint32_t i, std::uint32_t j, bool j_degenerate) {
+            const std::uint32_t a = std::min(i, j), b = std::max(i, j);
+            const bool a_degenerate = a == i || j_degenerate, b_degenerate = b == i || j_degenerate;
+            ++r.candidate_pairs;
+            if (collapsed_pair_intersects(V, F[a], a_degenerate, F[b], b_degenerate)) r.pairs.emplace_back(a, b);
+        };
+        work.finder.self_pairs(work.degenerate_boxes, work.candidates);
+        for (const auto& [di, dj] : work.candidates) judge(r.degenerate[di], r.degenerate[dj], true);
+        work.finder.pairs(work.degenerate_boxes, work.boxes, work.candidates);
+        for (const auto& [di, bj] : work.candidates) judge(r.degenerate[di], work.box_triangle[bj], false);
     }
     std::sort(r.pairs.begin(), r.pairs.end());
     r.adjacency.reserve(r.pairs.size());

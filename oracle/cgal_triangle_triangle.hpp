@@ -11,8 +11,9 @@
 //    triangles are coplanar and lie on the same side of the shared edge, i.e. their interiors
 //    overlap beyond the edge (two coplanar triangles on opposite sides, a flat sheet, do not).
 // Zero-area triangles (collinear or coincident vertices, repeated indices included) have no
-// plane and no interior; they are counted and listed in `degenerate`, and left out of every pair
-// test instead of being fed to predicates whose precondition they violate.
+// plane and no interior; they are counted and listed in `degenerate`, and tested as the segment
+// or point they are, under the same rule (adjacency_rule.hpp, collapsed_pair_intersects): a
+// collapsed triangle that pierces a sheet is a penetration like any other.
 #pragma once
 
 #include "core/types.hpp"
@@ -22,6 +23,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -29,6 +31,9 @@ namespace fixdec::oracle {
 
 enum class Adjacency { disjoint, shared_vertex, shared_edge };
 const char* adjacency_name(Adjacency a);
+// What a penetration record's detail says: "intersecting triangles; adjacency: no shared vertex"
+// (shared vertex, shared edge).
+std::string penetration_detail(Adjacency a);
 
 // Topological relation of two triangles by their vertex indices.
 Adjacency adjacency_of(const Triangle& a, const Triangle& b);
@@ -69,6 +74,9 @@ TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<T
 // The exact verdict of one pair under the adjacency rule above. Both must be non-degenerate
 // (triangle_is_degenerate false).
 bool triangles_intersect(const Positions& V, const Triangle& a, const Triangle& b);
+// The same for a pair of which at least one has zero area (the flags say which).
+bool collapsed_pair_intersects(const Positions& V, const Triangle& a, bool a_degenerate, const Triangle& b,
+                               bool b_degenerate);
 // Exact: the three vertices are collinear (or coincide), or an index repeats.
 bool triangle_is_degenerate(const Positions& V, const Triangle& t);
 // The plain exact closed-triangle intersection test, ignoring shared indices (for the
@@ -76,7 +84,7 @@ bool triangle_is_degenerate(const Positions& V, const Triangle& t);
 bool triangles_touch_exact(const Vec3& a0, const Vec3& a1, const Vec3& a2, const Vec3& b0,
                            const Vec3& b1, const Vec3& b2);
 
-// Pairs of triangles whose boxes overlap, (a < b): the broad phase shared by cgal, fcl and ccd.
+// Pairs of triangles whose boxes overlap, (a < b): the broad phase shared by cgal, fcl and libccd.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> triangle_candidate_pairs(const Positions& V,
                                                                               const std::vector<Triangle>& F);
 
@@ -84,8 +92,9 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> triangle_candidate_pairs(co
 void validate_mesh(const Positions& V, const std::vector<Triangle>& F);
 
 // Oracle "cgal": penetrations += intersecting pairs; one "penetration" discrepancy per pair
-// (ids {ta, tb}, coordinates = the 6 vertices, detail = adjacency class) and one
-// "degenerate_triangle" record per zero-area triangle (ids {t}, its 3 vertices).
+// (ids {ta, tb}, coordinates = the 6 vertices, detail = penetration_detail) and one
+// "degenerate_triangle" record per zero-area triangle (ids {t}, its 3 vertices), which is
+// judged in the pair tests all the same.
 std::unique_ptr<Oracle> make_cgal_oracle();
 
 } // namespace fixdec::oracle

@@ -47,47 +47,67 @@ private:
     std::vector<std::uint32_t> m_list;
 };
 
+// The engine's neighbour rule for one frame. A mesh's adjacency is built once and kept while the
+// triangles stay the same (the oracle judges every detection of every substep on one mesh).
 class NeighbourRule {
 public:
-    explicit NeighbourRule(const FrameInput& in) : m_in(in)
+    void prepare(const FrameInput& in)
     {
         const auto n = static_cast<std::size_t>(in.x->cols());
+        m_grid = in.grid;
+        m_rings = in.neighbour_rings;
         if (in.grid.nx > 0) {
             if (in.grid.ny <= 0 || static_cast<std::size_t>(in.grid.size()) != n)
                 throw InputError("contacts: grid " + std::to_string(in.grid.nx) + " x " + std::to_string(in.grid.ny) +
                                  " does not match the " + std::to_string(n) + " particles");
-        } else {
-            if (!in.triangles) throw InputError("contacts: a mesh frame (grid.nx == 0) needs its triangles");
-            for (const Triangle& t : *in.triangles)
-                for (std::uint32_t i : t)
-                    if (i >= n) throw InputError("contacts: a triangle indexes past the particles");
-            m_mesh = std::make_unique<MeshNeighbours>(n, *in.triangles);
+            m_mesh_active = false;
+            return;
         }
+        if (!in.triangles) throw InputError("contacts: a mesh frame (grid.nx == 0) needs its triangles");
+        m_mesh_active = true;
+        if (m_mesh && m_mesh_particles == n && m_mesh_triangles == *in.triangles) return;
+        for (const Triangle& t : *in.triangles)
+            for (std::uint32_t i : t)
+                if (i >= n) throw InputError("contacts: a triangle indexes past the particles");
+        m_mesh = std::make_unique<MeshNeighbours>(n, *in.triangles);
+        m_mesh_particles = n;
+        m_mesh_triangles = *in.triangles;
     }
     bool neighbours(std::uint32_t a, std::uint32_t b) const
     {
         if (a == b) return true;
-        return m_mesh ? m_mesh->linked(a, b) : m_in.grid.are_neighbours(a, b, m_in.neighbour_rings);
+        return m_mesh_active ? m_mesh->linked(a, b) : m_grid.are_neighbours(a, b, m_rings);
     }
 
 private:
-    const FrameInput& m_in;
+    GridTopology m_grid;
+    int m_rings = 2;
+    bool m_mesh_active = false;
     std::unique_ptr<MeshNeighbours> m_mesh;
+    std::size_t m_mesh_particles = 0;
+    std::vector<Triangle> m_mesh_triangles;
 };
 
-// Buffers reused from one frame to the next by the oracle.
+// Buffers reused from one call to the next by the oracle (it runs on every detection).
 struct ContactWorkspace {
     std::vector<Aabb> boxes;
     std::vector<IndexPair> candidates;
     OverlapFinder finder;
+    NeighbourRule rule;
+    std::vector<ParticlePair> truth;
+    std::vector<ParticlePair> engine;  // canonical (i < j) and sorted, copies kept
+    std::vector<ParticlePair> unique_engine;
+    std::vector<ParticlePair> missed;
+    std::vector<ParticlePair> extra;
 };
 
-std::vector<ParticlePair> contacts_with(const FrameInput& in, const NeighbourRule& rule, ContactWorkspace& work)
+// The ground-truth pairs of `in` into `out` (cleared first), sorted ascending.
+void contacts_with(const FrameInput& in, const NeighbourRule& rule, ContactWorkspace& work, std::vector<ParticlePair>& out)
 {
     const Positions& x = *in.x;
     const double r = in.thickness;
-    std::vector<ParticlePair> out;
-    if (r == 0.0) return out;
+    out.clear();
+    if (r == 0.0) return;
     std::vector<Aabb>& boxes = work.boxes;
     boxes.resize(static_cast<std::size_t>(x.cols()));
     for (Eigen::Index i = 0; i < x.cols(); ++i) boxes[static_cast<std::size_t>(i)] = inflated(aabb_of(x.col(i)), 0.5 * r);
@@ -97,7 +117,6 @@ std::vector<ParticlePair> contacts_with(const FrameInput& in, const NeighbourRul
         if (point_point_closer(x.col(i), x.col(j), r)) out.push_back(make_pair_canonical(i, j));
     }
     std::sort(out.begin(), out.end());
-    return out;
 }
 
 void check_input(const FrameInput& in)
@@ -115,58 +134,98 @@ std::string format_distance(double d)
     return s.str();
 }
 
+Discrepancy& new_record(const FrameInput& in, DiscrepancyKind kind, const ParticlePair& p, FrameVerdict& verdict)
+{
+    Discrepancy& d = verdict.discrepancies.emplace_back();
+    d.frame = in.frame;
+    d.substep = in.substep;
+    d.kind = kind;
+    d.oracle = "contacts";
+    d.ids = {p.i, p.j};
+    return d;
+}
+
+// Compares the engine's pairs (as returned: any order, either orientation, copies) with the
+// ground truth `work.truth`: missed, extra and duplicate contacts, counted and recorded.
+void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerdict& verdict)
+{
+    const Positions& x = *in.x;
+    const auto n = static_cast<std::uint32_t>(x.cols());
+    const std::string where = in.substep < 0 ? std::string("the end-of-frame detection")
+                                             : "the detection of substep " + std::to_string(in.substep);
+    std::vector<ParticlePair>& engine = work.engine;
+    engine.clear();
+    for (const ParticlePair& p : *in.engine_contacts) engine.push_back(make_pair_canonical(p.i, p.j));
+    std::sort(engine.begin(), engine.end());
+
+    // Every copy beyond the first of a pair ((i, j) and (j, i) are one pair) is a duplicate.
+    work.unique_engine.clear();
+    for (std::size_t k = 0; k < engine.size();) {
+        std::size_t end = k + 1;
+        while (end < engine.size() && engine[end] == engine[k]) ++end;
+        work.unique_engine.push_back(engine[k]);
+        const std::size_t copies = end - k;
+        for (std::size_t c = 1; c < copies; ++c) {
+            Discrepancy& d = new_record(in, DiscrepancyKind::duplicate_contact, engine[k], verdict);
+            d.detail = "pair returned " + std::to_string(copies) + " times by " + where;
+            ++verdict.duplicate_contacts;
+        }
+        k = end;
+    }
+
+    const std::vector<ParticlePair>& truth = work.truth;
+    work.missed.clear();
+    work.extra.clear();
+    std::set_difference(truth.begin(), truth.end(), work.unique_engine.begin(), work.unique_engine.end(),
+                        std::back_inserter(work.missed));
+    std::set_difference(work.unique_engine.begin(), work.unique_engine.end(), truth.begin(), truth.end(),
+                        std::back_inserter(work.extra));
+    verdict.missed_contacts += work.missed.size();
+    verdict.extra_contacts += work.extra.size();
+    for (const ParticlePair& p : work.missed) {
+        Discrepancy& d = new_record(in, DiscrepancyKind::missed_contact, p, verdict);
+        d.coordinates = {x.col(p.i), x.col(p.j)};
+        d.distance = (x.col(p.i) - x.col(p.j)).norm();
+        d.detail = "ground-truth contact (distance < thickness) absent from " + where;
+    }
+    for (const ParticlePair& p : work.extra) {
+        Discrepancy& d = new_record(in, DiscrepancyKind::extra_contact, p, verdict);
+        if (p.i >= n || p.j >= n || p.i == p.j) {
+            d.detail = "invalid pair (index out of range or a particle with itself)";
+        } else {
+            d.coordinates = {x.col(p.i), x.col(p.j)};
+            d.distance = (x.col(p.i) - x.col(p.j)).norm();
+            d.detail = work.rule.neighbours(p.i, p.j)
+                           ? "engine pair is a topological neighbour pair, never a contact"
+                           : "engine pair is not closer than the thickness (distance " + format_distance(d.distance) + ")";
+        }
+    }
+}
+
 class ContactsOracle final : public Oracle {
 public:
     std::string_view name() const override { return "contacts"; }
-    std::vector<Metric> measures() const override { return {Metric::contacts, Metric::missed_contacts, Metric::extra_contacts, Metric::duplicate_contacts}; }
+    std::vector<Metric> measures() const override
+    {
+        return {Metric::contacts, Metric::missed_contacts, Metric::extra_contacts, Metric::duplicate_contacts};
+    }
     void check(const FrameInput& in, FrameVerdict& verdict) override
     {
         check_input(in);
-        const NeighbourRule rule(in);
-        const std::vector<ParticlePair> truth = contacts_with(in, rule, m_work);
-        verdict.contacts += truth.size();
-        if (!in.engine_contacts) return;
-
-        std::vector<ParticlePair> engine = *in.engine_contacts;
-        for (ParticlePair& p : engine) p = make_pair_canonical(p.i, p.j);
-        std::sort(engine.begin(), engine.end());
-        engine.erase(std::unique(engine.begin(), engine.end()), engine.end());
-
-        const Positions& x = *in.x;
-        const auto n = static_cast<std::uint32_t>(x.cols());
-        std::vector<ParticlePair> missed, extra;
-        std::set_difference(truth.begin(), truth.end(), engine.begin(), engine.end(), std::back_inserter(missed));
-        std::set_difference(engine.begin(), engine.end(), truth.begin(), truth.end(), std::back_inserter(extra));
-        verdict.missed_contacts += missed.size();
-        for (const ParticlePair& p : missed) {
-            Discrepancy d;
-            d.frame = in.frame;
-            d.kind = DiscrepancyKind::missed_contact;
-            d.oracle = "contacts";
-            d.ids = {p.i, p.j};
-            d.coordinates = {x.col(p.i), x.col(p.j)};
-            d.distance = (x.col(p.i) - x.col(p.j)).norm();
-            d.detail = "ground-truth contact (distance < thickness) absent from the engine's pairs";
-            verdict.discrepancies.push_back(std::move(d));
-        }
-        for (const ParticlePair& p : extra) {
-            Discrepancy d;
-            d.frame = in.frame;
-            d.kind = DiscrepancyKind::extra_contact;
-            d.oracle = "contacts";
-            d.ids = {p.i, p.j};
-            if (p.i >= n || p.j >= n || p.i == p.j) {
-                d.detail = "invalid pair (index out of range or a particle with itself)";
-            } else {
-                d.coordinates = {x.col(p.i), x.col(p.j)};
-                d.distance = (x.col(p.i) - x.col(p.j)).norm();
-                d.detail = rule.neighbours(p.i, p.j)
-                               ? "engine pair is a topological neighbour pair, never a contact"
-                               : "engine pair is not closer than the thickness (distance " +
-                                     format_distance(d.distance) + ")";
-            }
-            verdict.discrepancies.push_back(std::move(d));
-        }
+        m_work.rule.prepare(in);
+        contacts_with(in, m_work.rule, m_work, m_work.truth);
+        verdict.contacts += m_work.truth.size();
+        if (in.engine_contacts) compare_with_engine(in, m_work, verdict);
+    }
+    bool judges_detections() const override { return true; }
+    void check_detection(const FrameInput& in, FrameVerdict& verdict) override
+    {
+        check_input(in);
+        if (!in.engine_contacts) throw InputError("contacts: a detection to judge needs the engine's pairs");
+        m_work.rule.prepare(in);
+        contacts_with(in, m_work.rule, m_work, m_work.truth);
+        ++verdict.detections_judged;
+        compare_with_engine(in, m_work, verdict);
     }
 
 private:
@@ -178,9 +237,11 @@ private:
 std::vector<ParticlePair> ground_truth_contacts(const FrameInput& in)
 {
     check_input(in);
-    const NeighbourRule rule(in);
     ContactWorkspace work;
-    return contacts_with(in, rule, work);
+    work.rule.prepare(in);
+    std::vector<ParticlePair> out;
+    contacts_with(in, work.rule, work, out);
+    return out;
 }
 
 std::unique_ptr<Oracle> make_contacts_oracle() { return std::make_unique<ContactsOracle>(); }

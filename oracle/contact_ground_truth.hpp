@@ -18,11 +18,14 @@ namespace fixdec::oracle {
 // whose size is not the particle count, or a mesh frame without triangles.
 std::vector<ParticlePair> ground_truth_contacts(const FrameInput& in);
 
-// Oracle "contacts": contacts += ground-truth pairs. With engine contacts given: every
-// ground-truth pair the engine lacks is a "missed_contact" (ids {i, j}, both positions, distance;
-// missed_contacts += 1); every engine pair that is not a ground-truth contact is an
-// "extra_contact" record (an engine error of the narrow test; detail says why: neighbours, not
-// closer than r, or an invalid pair) that adds to no counter.
+// Oracle "contacts". check() (the end-of-frame configuration, substep -1): contacts += ground-truth
+// pairs. check_detection() judges one broad-phase call inside a substep (in.substep >= 0) and adds
+// detections_judged += 1, never contacts. Both compare the engine's pairs when given, as returned
+// (any order, (i, j) or (j, i), copies): every ground-truth pair the engine lacks is a
+// "missed_contact" (ids {i, j}, both positions, distance; missed_contacts += 1); every engine pair
+// that is not a ground-truth contact an "extra_contact" (detail says why: neighbours, not closer
+// than r, or an invalid pair; extra_contacts += 1); every copy of a pair beyond its first a
+// "duplicate_contact" (duplicate_contacts += 1). Each record carries in.substep.
 std::unique_ptr<Oracle> make_contacts_oracle();
 
 } // namespace fixdec::oracle

@@ -1,6 +1,6 @@
 // The oracle interface: judges one frame of cloth (positions + triangles + the engine's contact
 // pairs). Exact backends (cgal, contacts, proximity) decide with exact predicates; inexact ones
-// (fcl, ccd) are cross-checks whose disagreements with the exact answer are logged as
+// (fcl, libccd) are cross-checks whose disagreements with the exact answer are logged as
 // `oracle_disagreement`, never as engine errors. oracle/ reads core/ data; core/ never includes
 // oracle/.
 #pragma once
@@ -90,7 +90,7 @@ public:
     virtual void check_detection(const FrameInput&, FrameVerdict&) {}
 };
 
-// names: cgal | contacts | proximity | fcl | ccd. Throws InputError for an unknown name.
+// names: cgal | contacts | proximity | fcl | libccd | continuous. Throws InputError for an unknown name.
 std::unique_ptr<Oracle> make_oracle(const std::string& name);
 const std::vector<std::string>& oracle_names();
 

@@ -1,10 +1,11 @@
-// The five oracles by name: exact ones (cgal, contacts, proximity) and inexact cross-checks
-// (fcl, ccd).
+// The oracles by name: exact ones (cgal, contacts, proximity, continuous) and inexact
+// cross-checks (fcl, libccd).
 #include "oracle/oracle.hpp"
 
 #include "oracle/ccd_gjk.hpp"
 #include "oracle/cgal_triangle_triangle.hpp"
 #include "oracle/contact_ground_truth.hpp"
+#include "oracle/continuous_oracle.hpp"
 #include "oracle/fcl_distance.hpp"
 #include "oracle/proximity.hpp"
 
@@ -12,7 +13,7 @@ namespace fixdec::oracle {
 
 const std::vector<std::string>& oracle_names()
 {
-    static const std::vector<std::string> names{"cgal", "contacts", "proximity", "fcl", "ccd"};
+    static const std::vector<std::string> names{"cgal", "contacts", "proximity", "fcl", "libccd", "continuous"};
     return names;
 }
 
@@ -22,7 +23,8 @@ std::unique_ptr<Oracle> make_oracle(const std::string& name)
     if (name == "contacts") return make_contacts_oracle();
     if (name == "proximity") return make_proximity_oracle();
     if (name == "fcl") return make_fcl_oracle();
-    if (name == "ccd") return make_ccd_oracle();
+    if (name == "libccd") return make_ccd_oracle();
+    if (name == "continuous") return make_continuous_oracle();
     std::string valid;
     for (const std::string& n : oracle_names()) valid += (valid.empty() ? "" : ", ") + n;
     throw InputError("unknown oracle '" + name + "' (valid: " + valid + ")");

@@ -21,6 +21,7 @@ ReferenceIntersections reference_self_intersections(const Positions& V, const st
 
     ReferenceIntersections r;
     std::vector<Box> boxes;
+    std::vector<char> degenerate(F.size(), 0);
     boxes.reserve(F.size());
     for (std::uint32_t t = 0; t < F.size(); ++t) {
         const Triangle& f = F[t];
@@ -28,14 +29,17 @@ ReferenceIntersections reference_self_intersections(const Positions& V, const st
         // Repeated indices are collinear too.
         if (tri.is_degenerate()) {
             r.degenerate.push_back(t);
-            continue;
+            degenerate[t] = 1;
         }
         boxes.emplace_back(tri.bbox(), t);
     }
     const auto point = [&](std::uint32_t i) -> const K::Point_3& { return P[i]; };
     CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
         const std::uint32_t a = std::min(x.info(), y.info()), b = std::max(x.info(), y.info());
-        if (rule::triangles_intersect<K>(F[a], F[b], point)) r.pairs.emplace_back(a, b);
+        const bool hit = degenerate[a] || degenerate[b]
+                             ? rule::collapsed_pair_intersects<K>(F[a], degenerate[a] != 0, F[b], degenerate[b] != 0, point)
+                             : rule::triangles_intersect<K>(F[a], F[b], point);
+        if (hit) r.pairs.emplace_back(a, b);
     });
     std::sort(r.pairs.begin(), r.pairs.end());
     return r;

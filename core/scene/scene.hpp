@@ -113,7 +113,7 @@ struct Scene {
     TimeSpec time;
     LimitSpec limits;
     std::vector<EffectSpec> effects;    // in declared order
-    std::vector<std::string> oracles = {"cgal", "contacts"};
+    std::vector<std::string> oracles = {"cgal", "contacts", "continuous"};
     bool export_meshes = false;
     std::optional<GateSpec> gate;       // set when the file declares [gate]
 

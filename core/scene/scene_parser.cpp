@@ -48,7 +48,7 @@ const std::vector<std::string_view> kPinKeys = {"node", "corner", "path"};
 const std::vector<std::string_view> kPathKeys = {"t", "offset"};
 const std::vector<std::string_view> kCorners = {"top-left", "top-right", "bottom-left", "bottom-right"};
 const std::vector<std::string_view> kEdges = {"top", "bottom", "left", "right"};
-const std::vector<std::string_view> kOracles = {"cgal", "contacts", "proximity", "fcl", "ccd", "none"};
+const std::vector<std::string_view> kOracles = {"cgal", "contacts", "proximity", "fcl", "libccd", "continuous", "none"};
 const std::vector<std::string_view> kBroadphases = {"brute", "fixdec-seed", "fixdec", "dbscan",
                                                     "spatial-hash", "grid", "fcl", "kdtree"};
 

@@ -109,9 +109,11 @@ void for_each_run(std::vector<Entry>& entries, Emit&& emit)
     }
 }
 
+} // namespace
+
 constexpr double kMaxCoordinate = 1e150;
 
-void check_input(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F)
+void check_crossing_input(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F)
 {
     if (x_t0.cols() != x_t1.cols())
         throw InputError("find_crossings: the two frames have " + std::to_string(x_t0.cols()) +
@@ -133,12 +135,10 @@ void check_input(const Positions& x_t0, const Positions& x_t1, const std::vector
                                  std::to_string(x_t0.cols()));
 }
 
-} // namespace
-
 std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t1,
                                      const std::vector<Triangle>& F)
 {
-    check_input(x_t0, x_t1, F);
+    check_crossing_input(x_t0, x_t1, F);
     const std::size_t n = std::size_t(x_t0.cols());
     if (n == 0 || F.empty()) return {};
 

@@ -36,4 +36,7 @@ struct Crossing {
 std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t1,
                                      const std::vector<Triangle>& F);
 
+// The input checks of find_crossings (InputError naming the vertex or triangle at fault).
+void check_crossing_input(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
+
 } // namespace fixdec::oracle

@@ -43,7 +43,7 @@ TEST(CertifyCommand, IntersectingMeshExitsOne)
     FIXDEC_REQUIRE_DATA();
     test::TempDir dir;
     const auto r = run_process(bin() + " certify " + data("ipc_toolkit_tests_data/two-cubes-intersecting.obj") +
-                               " --thickness 0.001 --oracle fcl --oracle ccd --out " + dir.path.string());
+                               " --thickness 0.001 --oracle fcl --oracle libccd --out " + dir.path.string());
     ASSERT_EQ(r.exit_code, 1) << r.output;
     const auto c = certificate(dir);
     EXPECT_EQ(c["verdict"], "violations");
@@ -51,7 +51,7 @@ TEST(CertifyCommand, IntersectingMeshExitsOne)
     EXPECT_GT(f["intersecting_pairs"].get<int>(), 0);  // EXTERNAL: has_intersections == true
     EXPECT_EQ(f["pairs"].size(), f["intersecting_pairs"].get<std::size_t>());
     EXPECT_TRUE(f["cross_checks"].contains("fcl"));
-    EXPECT_TRUE(f["cross_checks"].contains("ccd"));
+    EXPECT_TRUE(f["cross_checks"].contains("libccd"));
 }
 
 TEST(CertifyCommand, SequenceReportsCrossingsAndExitsOne)

@@ -77,13 +77,13 @@ TEST(CcdGjk, FindsLibccdMissesAtClothScale)
     in.x = &s.V;
     in.triangles = &s.F;
     FrameVerdict v;
-    make_oracle("ccd")->check(in, v);
+    make_oracle("libccd")->check(in, v);
     EXPECT_GT(v.oracle_disagreements, 0u);
     ASSERT_EQ(v.discrepancies.size(), v.oracle_disagreements);
     std::size_t gjk = 0, mpr = 0;
     for (const Discrepancy& d : v.discrepancies) {
         EXPECT_EQ(d.kind, DiscrepancyKind::oracle_disagreement);
-        EXPECT_EQ(d.oracle, "ccd");
+        EXPECT_EQ(d.oracle, "libccd");
         EXPECT_EQ(d.frame, 9);
         ASSERT_EQ(d.ids.size(), 2u);
         EXPECT_EQ(d.coordinates.size(), 6u);
@@ -116,7 +116,7 @@ TEST(CcdGjkData, ThickClothMissesAreLogged)
     in.x = &m.V;
     in.triangles = &m.F;
     FrameVerdict v;
-    make_oracle("ccd")->check(in, v);
+    make_oracle("libccd")->check(in, v);
     EXPECT_GT(v.oracle_disagreements, 0u);
     EXPECT_EQ(v.oracle_disagreements, expected);
     EXPECT_EQ(v.discrepancies.size(), expected);

@@ -80,7 +80,7 @@ TEST(CertifyData, IntersectingMeshAndCrossChecks)
     CertifyOptions o;
     o.meshes = {data("ipc_toolkit_tests_data/two-cubes-intersecting.ply")};
     o.thickness = 1e-3;
-    o.oracles = {"fcl", "ccd", "contacts", "cgal"};
+    o.oracles = {"fcl", "libccd", "contacts", "cgal"};
     const CertifyResult r = certify(o);
     EXPECT_TRUE(r.violations);
     const auto& c = r.certificate;
@@ -94,9 +94,9 @@ TEST(CertifyData, IntersectingMeshAndCrossChecks)
     EXPECT_EQ(b["disjoint"].get<int>() + b["shared_vertex"].get<int>() + b["shared_edge"].get<int>(), 96);
     for (const auto& p : f["pairs"]) EXPECT_LT(p[0].get<int>(), p[1].get<int>());
     EXPECT_TRUE(f["cross_checks"].contains("fcl"));
-    EXPECT_TRUE(f["cross_checks"].contains("ccd"));
+    EXPECT_TRUE(f["cross_checks"].contains("libccd"));
     EXPECT_TRUE(f.contains("contacts"));
-    EXPECT_EQ(c["oracles"], (std::vector<std::string>{"cgal", "proximity", "fcl", "ccd", "contacts"}));
+    EXPECT_EQ(c["oracles"], (std::vector<std::string>{"cgal", "proximity", "fcl", "libccd", "contacts"}));
 }
 
 TEST(CertifyData, SequenceWithCrossings)

@@ -212,16 +212,96 @@ TEST(CgalTriangleTriangle, BroadPhaseLosesNoPairAgainstAllPairs)
     EXPECT_EQ(r.pairs.size(), r.by_adjacency.disjoint + r.by_adjacency.shared_vertex + r.by_adjacency.shared_edge);
 }
 
-TEST(CgalTriangleTriangle, DegenerateTrianglesAreCountedAndSkipped)
+TEST(CgalTriangleTriangle, DegenerateTrianglesAreCountedAndJudged)
 {
-    // A collinear triangle, a repeated-index one and a point-like one, all lying across a normal
-    // triangle: counted as degenerate, never passed to the pair predicates.
+    // Across the triangle (0, 1, 2) in z = 0: a collinear triangle (3, 4, 5) and a repeated-index
+    // one (3, 5, 5), both the vertical segment x = y = 0.2, z in [-1, 1], which pierces it; a
+    // point-like one far away. The two segments share the edge (3, 5) and lie on one another,
+    // reaching nowhere beyond it: not a pair.
     const Positions V = cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, -1}, {0.2, 0.2, 0}, {0.2, 0.2, 1}, {3, 3, 3}});
     const std::vector<Triangle> F{{0, 1, 2}, {3, 4, 5}, {3, 5, 5}, {6, 6, 6}};
     const TriTriResult r = find_intersecting_triangles(V, F);
     EXPECT_EQ(r.degenerate_triangles, 3u);
     EXPECT_EQ(r.degenerate, (std::vector<std::uint32_t>{1, 2, 3}));
-    EXPECT_TRUE(r.pairs.empty());
+    EXPECT_EQ(r.pairs, (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 1}, {0, 2}}));
+    EXPECT_EQ(r.by_adjacency.disjoint, 2u);
+}
+
+// Positions: a 2 x 2 sheet (0, 1, 2, 3) in z = 0 split into (0, 1, 3) and (0, 3, 2), and the
+// three vertices 4, 5, 6 of a collapsed triangle.
+TriTriResult sheet_and_collapsed(const Vec3& p4, const Vec3& p5, const Vec3& p6)
+{
+    const Positions V = cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, p4, p5, p6});
+    return find_intersecting_triangles(V, {{0, 1, 3}, {0, 3, 2}, {4, 5, 6}});
+}
+
+TEST(CgalTriangleTriangle, CollinearTrianglePiercingASheetIsAPenetration)
+{
+    // All three on the vertical line through (0.7, 0.2), the middle one in the sheet's plane.
+    const TriTriResult r = sheet_and_collapsed({0.7, 0.2, -0.5}, {0.7, 0.2, 0.1}, {0.7, 0.2, 0.5});
+    EXPECT_EQ(r.degenerate, (std::vector<std::uint32_t>{2}));
+    EXPECT_EQ(r.pairs, (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 2}}));
+    // Through the sheet's diagonal (0, 3): both of its triangles are pierced.
+    const TriTriResult diag = sheet_and_collapsed({0.5, 0.5, 1}, {0.5, 0.5, -1}, {0.5, 0.5, 0.25});
+    EXPECT_EQ(diag.pairs, (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 2}, {1, 2}}));
+    // Lying flat in the sheet (a collinear triangle along y = 0.2): it touches both triangles.
+    EXPECT_EQ(sheet_and_collapsed({0.1, 0.2, 0}, {0.5, 0.2, 0}, {0.9, 0.2, 0}).pairs.size(), 2u);
+}
+
+TEST(CgalTriangleTriangle, CollinearTriangleBesideASheetIsNone)
+{
+    // Vertical, beside the sheet (x = 1 + 2^-40), and above it (z >= 2^-40).
+    EXPECT_TRUE(sheet_and_collapsed({1 + std::ldexp(1.0, -40), 0.2, -0.5}, {1 + std::ldexp(1.0, -40), 0.2, 0.1},
+                                    {1 + std::ldexp(1.0, -40), 0.2, 0.5})
+                    .pairs.empty());
+    EXPECT_TRUE(sheet_and_collapsed({0.5, 0.5, std::ldexp(1.0, -40)}, {0.5, 0.5, 1}, {0.5, 0.5, 0.3}).pairs.empty());
+    // Lying along y = 0.2 from the sheet's edge x = 1 outward: just below the sheet (z = -0.5),
+    // none; in its plane, its end touches the edge, and touching counts as for closed triangles.
+    EXPECT_EQ(sheet_and_collapsed({1, 0.2, -0.5}, {1.5, 0.2, -0.5}, {2, 0.2, -0.5}).pairs.size(), 0u);
+    EXPECT_EQ(sheet_and_collapsed({1, 0.2, 0}, {1.5, 0.2, 0}, {2, 0.2, 0}).pairs.size(), 1u);
+}
+
+TEST(CgalTriangleTriangle, PointTriangleInsideAnotherTriangleIsAPenetration)
+{
+    // All three vertices at one point inside (0, 1, 3); then just beside it, off the plane.
+    const TriTriResult in = sheet_and_collapsed({0.7, 0.2, 0}, {0.7, 0.2, 0}, {0.7, 0.2, 0});
+    EXPECT_EQ(in.degenerate, (std::vector<std::uint32_t>{2}));
+    EXPECT_EQ(in.pairs, (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 2}}));
+    EXPECT_TRUE(sheet_and_collapsed({0.7, 0.2, 1e-300}, {0.7, 0.2, 1e-300}, {0.7, 0.2, 1e-300}).pairs.empty());
+}
+
+TEST(CgalTriangleTriangle, CollapsedTriangleSharingAVertexCountsOnlyBeyondIt)
+{
+    // A collapsed triangle (3, 4, 5) sharing vertex 3 with (0, 1, 3) and (0, 3, 2), pointing
+    // straight up from the sheet's corner: it meets the sheet only in vertex 3.
+    const auto run = [](const Vec3& p4, const Vec3& p5) {
+        const Positions V = cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, p4, p5});
+        return find_intersecting_triangles(V, {{0, 1, 3}, {0, 3, 2}, {3, 4, 5}});
+    };
+    EXPECT_TRUE(run({1, 1, 1}, {1, 1, 2}).pairs.empty());
+    // Pointing out of the sheet in its plane: still only vertex 3.
+    EXPECT_TRUE(run({1.5, 1.5, 0}, {2, 2, 0}).pairs.empty());
+    // Pointing into the sheet along its diagonal: it lies on both triangles beyond vertex 3.
+    EXPECT_EQ(run({0.5, 0.5, 0}, {0.7, 0.7, 0}).pairs.size(), 2u);
+    // Through the middle of the sheet with vertex 3 in the middle of the segment: beyond too.
+    EXPECT_EQ(run({0.5, 0.5, 0}, {1.5, 1.5, 0}).pairs.size(), 2u);
+    // Into the interior of (0, 1, 3) only, in its plane.
+    EXPECT_EQ(run({0.875, 0.5, 0}, {0.9375, 0.75, 0}).pairs, (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 2}}));
+}
+
+TEST(CgalTriangleTriangle, CollapsedTrianglesSharingAnEdge)
+{
+    // (0, 1, 2) collapsed on the x axis, (0, 1, 3) too; u = 0 at x = 0, v = 1 at x = 1.
+    const auto run = [](double a, double b) {
+        const Positions V = cols({{0, 0, 0}, {1, 0, 0}, {a, 0, 0}, {b, 0, 0}});
+        return find_intersecting_triangles(V, {{0, 1, 2}, {0, 1, 3}}).pairs.size();
+    };
+    EXPECT_EQ(run(2, 3), 1u);    // both beyond v, on one side: they overlap on [1, 2]
+    EXPECT_EQ(run(-1, 2), 0u);   // beyond u and beyond v: they meet only on [u, v]
+    EXPECT_EQ(run(0.5, 3), 0u);  // one within [u, v]
+    // Against a non-degenerate triangle sharing the edge: never beyond it.
+    const Positions V = cols({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}});
+    EXPECT_TRUE(find_intersecting_triangles(V, {{0, 1, 2}, {0, 1, 3}}).pairs.empty());
 }
 
 TEST(CgalTriangleTriangle, BadIndexIsAnInputError)
@@ -250,7 +330,7 @@ TEST(CgalTriangleTriangle, OracleReportsPenetrationsWithCoordinates)
     EXPECT_EQ(d.ids, (std::vector<std::int64_t>{0, 1}));
     ASSERT_EQ(d.coordinates.size(), 6u);
     EXPECT_EQ(d.coordinates[3], Vec3(0.2, 0.2, -1));
-    EXPECT_EQ(d.detail, "disjoint");
+    EXPECT_EQ(d.detail, "intersecting triangles; adjacency: no shared vertex");
 }
 
 // --- External answers (shared/data/README.txt) ------------------------------------------------
@@ -363,7 +443,8 @@ TEST(CgalTriangleTriangleData, CgalOverlappingAndDegenerate)
     ASSERT_EQ(overlap.pairs.size(), 1u);
     EXPECT_EQ(overlap.by_adjacency.shared_edge, 1u);
     EXPECT_EQ(overlap.adjacency[0], Adjacency::shared_edge);
-    // A single collinear triangle: reported as degenerate, not crashed on.
+    // A single collinear triangle: reported as degenerate, not crashed on; alone, it intersects
+    // no other triangle (CGAL's "self-intersecting" for it is the degeneracy, our separate count).
     const TriTriResult deg = on_file("cgal_pmp_test_data/degtri_single.off");
     EXPECT_EQ(deg.degenerate_triangles, 1u);
     EXPECT_TRUE(deg.pairs.empty());

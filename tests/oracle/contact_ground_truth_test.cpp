@@ -154,6 +154,174 @@ TEST(ContactGroundTruth, OracleReportsMissedAndExtraContacts)
     EXPECT_EQ(v.oracle_disagreements, 0u);
 }
 
+// A 8 x 1 strip folded twice by hand: particle 7 lies 0.01 above particle 0 and particle 6 0.02
+// above particle 1; every other non-neighbour pair is at least 0.1 apart. With r = 0.05 the
+// ground truth is exactly {0, 7} and {1, 6}.
+struct FoldedStrip {
+    Positions x{3, 8};
+    FrameInput in;
+    FoldedStrip()
+    {
+        for (int i = 0; i < 6; ++i) x.col(i) = Vec3(0.1 * i, 0, 0);
+        x.col(7) = Vec3(0, 0, 0.01);
+        x.col(6) = Vec3(0.1, 0, 0.02);
+        in.frame = 3;
+        in.substep = 2;
+        in.x = &x;
+        in.grid = GridTopology{8, 1};
+        in.neighbour_rings = 2;
+        in.thickness = 0.05;
+    }
+};
+
+struct DetectionCounts {
+    int missed = 0, extra = 0, duplicate = 0, neighbour = 0, not_close = 0, invalid = 0;
+};
+
+DetectionCounts records(const FrameVerdict& v, int substep)
+{
+    DetectionCounts c;
+    for (const Discrepancy& d : v.discrepancies) {
+        EXPECT_EQ(d.frame, 3);
+        EXPECT_EQ(d.substep, substep);
+        EXPECT_EQ(d.oracle, "contacts");
+        EXPECT_EQ(d.ids.size(), 2u);
+        if (d.kind == DiscrepancyKind::missed_contact) ++c.missed;
+        if (d.kind == DiscrepancyKind::duplicate_contact) ++c.duplicate;
+        if (d.kind == DiscrepancyKind::extra_contact) {
+            ++c.extra;
+            c.neighbour += d.detail.find("neighbour") != std::string::npos;
+            c.not_close += d.detail.find("not closer") != std::string::npos;
+            c.invalid += d.detail.find("invalid") != std::string::npos;
+        }
+    }
+    return c;
+}
+
+TEST(ContactDetection, FoldedStripGroundTruthIsTheTwoFolds)
+{
+    FoldedStrip s;
+    EXPECT_EQ(ground_truth_contacts(s.in), (std::vector<ParticlePair>{{0, 7}, {1, 6}}));
+}
+
+TEST(ContactDetection, MissedPairAndReversedPair)
+{
+    FoldedStrip s;
+    const std::vector<ParticlePair> engine{{7, 0}};  // reversed, and {1, 6} missing
+    s.in.engine_contacts = &engine;
+    auto oracle = make_oracle("contacts");
+    ASSERT_TRUE(oracle->judges_detections());
+    FrameVerdict v;
+    oracle->check_detection(s.in, v);
+    EXPECT_EQ(v.detections_judged, 1u);
+    EXPECT_EQ(v.contacts, 0u);  // the end-of-frame ground truth only
+    EXPECT_EQ(v.missed_contacts, 1u);
+    EXPECT_EQ(v.extra_contacts, 0u);
+    EXPECT_EQ(v.duplicate_contacts, 0u);
+    ASSERT_EQ(v.discrepancies.size(), 1u);
+    const Discrepancy& d = v.discrepancies[0];
+    EXPECT_EQ(d.kind, DiscrepancyKind::missed_contact);
+    EXPECT_EQ(d.ids, (std::vector<std::int64_t>{1, 6}));
+    EXPECT_NEAR(d.distance, 0.02, 1e-15);
+    EXPECT_EQ(records(v, 2).missed, 1);
+}
+
+TEST(ContactDetection, DuplicatesCountEveryCopyBeyondTheFirstInEitherOrder)
+{
+    FoldedStrip s;
+    const std::vector<ParticlePair> engine{{1, 6}, {7, 0}, {0, 7}, {6, 1}, {0, 7}};
+    s.in.engine_contacts = &engine;
+    FrameVerdict v;
+    make_oracle("contacts")->check_detection(s.in, v);
+    EXPECT_EQ(v.missed_contacts, 0u);
+    EXPECT_EQ(v.extra_contacts, 0u);
+    EXPECT_EQ(v.duplicate_contacts, 3u);  // {0, 7} twice more, {1, 6} once more
+    const DetectionCounts c = records(v, 2);
+    EXPECT_EQ(c.duplicate, 3);
+    EXPECT_EQ(c.missed + c.extra, 0);
+}
+
+TEST(ContactDetection, ExtraPairsSayWhy)
+{
+    FoldedStrip s;
+    // A neighbour pair, a far pair (0.3 apart), a particle with itself and an index past the end.
+    const std::vector<ParticlePair> engine{{0, 7}, {2, 0}, {1, 6}, {0, 3}, {4, 4}, {100, 2}};
+    s.in.engine_contacts = &engine;
+    FrameVerdict v;
+    make_oracle("contacts")->check_detection(s.in, v);
+    EXPECT_EQ(v.missed_contacts, 0u);
+    EXPECT_EQ(v.extra_contacts, 4u);
+    EXPECT_EQ(v.duplicate_contacts, 0u);
+    const DetectionCounts c = records(v, 2);
+    EXPECT_EQ(c.extra, 4);
+    EXPECT_EQ(c.neighbour, 1);
+    EXPECT_EQ(c.not_close, 1);
+    EXPECT_EQ(c.invalid, 2);
+}
+
+TEST(ContactDetection, EndOfFrameCheckCountsExtraAndDuplicates)
+{
+    FoldedStrip s;
+    s.in.substep = -1;
+    const std::vector<ParticlePair> engine{{6, 1}, {0, 7}, {1, 6}, {0, 2}};
+    s.in.engine_contacts = &engine;
+    FrameVerdict v;
+    make_oracle("contacts")->check(s.in, v);
+    EXPECT_EQ(v.contacts, 2u);
+    EXPECT_EQ(v.detections_judged, 0u);
+    EXPECT_EQ(v.missed_contacts, 0u);
+    EXPECT_EQ(v.extra_contacts, 1u);
+    EXPECT_EQ(v.duplicate_contacts, 1u);
+    const DetectionCounts c = records(v, -1);
+    EXPECT_EQ(c.extra, 1);
+    EXPECT_EQ(c.neighbour, 1);
+    EXPECT_EQ(c.duplicate, 1);
+}
+
+TEST(ContactDetection, ReusedBuffersDoNotLeakBetweenCalls)
+{
+    // One oracle judges detection after detection: each verdict depends on its own input only.
+    FoldedStrip s;
+    auto oracle = make_oracle("contacts");
+    const std::vector<ParticlePair> bad{{0, 1}, {0, 7}, {0, 7}};
+    const std::vector<ParticlePair> good{{6, 1}, {0, 7}};
+    s.in.engine_contacts = &bad;
+    FrameVerdict first;
+    oracle->check_detection(s.in, first);
+    EXPECT_EQ(first.missed_contacts + first.extra_contacts + first.duplicate_contacts, 3u);
+    s.in.engine_contacts = &good;
+    FrameVerdict second;
+    oracle->check_detection(s.in, second);
+    EXPECT_EQ(second.detections_judged, 1u);
+    EXPECT_TRUE(second.discrepancies.empty());
+    EXPECT_EQ(second.missed_contacts + second.extra_contacts + second.duplicate_contacts, 0u);
+}
+
+TEST(ContactDetection, MeshNeighbourPairIsExtra)
+{
+    // On a mesh frame (grid.nx == 0) vertices sharing a triangle are neighbours; the adjacency
+    // built for the first detection serves the next.
+    Positions x(3, 4);
+    x << 0, 1, 0, 0.001, 0, 0, 1, 0.001, 0, 0, 0, 0.001;
+    const std::vector<Triangle> F{{0, 1, 2}};
+    FrameInput in;
+    in.x = &x;
+    in.triangles = &F;
+    in.thickness = 0.01;
+    in.substep = 0;
+    const std::vector<ParticlePair> engine{{0, 3}, {0, 1}};
+    in.engine_contacts = &engine;
+    auto oracle = make_oracle("contacts");
+    for (int call = 0; call < 2; ++call) {
+        FrameVerdict v;
+        oracle->check_detection(in, v);
+        EXPECT_EQ(v.missed_contacts, 0u);
+        EXPECT_EQ(v.extra_contacts, 1u);
+        ASSERT_EQ(v.discrepancies.size(), 1u);
+        EXPECT_NE(v.discrepancies[0].detail.find("neighbour"), std::string::npos);
+    }
+}
+
 TEST(ContactGroundTruth, BadInput)
 {
     Positions x = Positions::Zero(3, 4);

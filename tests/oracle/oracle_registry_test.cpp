@@ -7,7 +7,7 @@ namespace {
 
 TEST(OracleRegistry, EveryNameMakesItsOracle)
 {
-    EXPECT_EQ(oracle_names(), (std::vector<std::string>{"cgal", "contacts", "proximity", "fcl", "ccd"}));
+    EXPECT_EQ(oracle_names(), (std::vector<std::string>{"cgal", "contacts", "proximity", "fcl", "libccd", "continuous"}));
     for (const std::string& n : oracle_names()) {
         auto o = make_oracle(n);
         ASSERT_TRUE(o);
@@ -21,7 +21,7 @@ TEST(OracleRegistry, UnknownNameIsAnInputErrorNamingTheValidOnes)
         make_oracle("bullet");
         FAIL() << "no exception";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("cgal, contacts, proximity, fcl, ccd"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("cgal, contacts, proximity, fcl, libccd, continuous"), std::string::npos);
     }
 }
 
@@ -51,7 +51,9 @@ TEST(OracleRegistry, EveryOracleHandlesADegenerateFrame)
             for (const Vec3& c : d.coordinates) EXPECT_TRUE(c.allFinite()) << n;
         }
         if (n == "cgal") {
-            EXPECT_EQ(v.penetrations, 0u);
+            // Each collapsed to the one point: the pairs that share no vertex meet there (0-1,
+            // 0-2, 1-2, 1-3, 2-3); 0 and 3 share the vertices 0 and 1 and nothing beyond them.
+            EXPECT_EQ(v.penetrations, 5u);
         }
     }
 }

@@ -84,7 +84,7 @@ TEST(ReferenceSelfIntersections, HandMadeAdjacencyCases)
               1u);
     EXPECT_EQ(expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, -1}, {0.2, 0.2, 0}, {0.2, 0.2, 1}, {3, 3, 3}}),
                           {{0, 1, 2}, {3, 4, 5}, {3, 5, 5}, {6, 6, 6}}, "degenerate"),
-              0u);
+              2u);  // both collapsed triangles pierce (0, 1, 2)
     // Just apart / just through by one tiny offset: the filter must not decide these wrongly.
     for (const double z : {1e-300, -1e-300, 1e-17, -1e-17, 0.0})
         expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, z}, {0.2, 0.2, 1}, {1, 1, 1}}), {{0, 1, 2}, {3, 4, 5}},

@@ -30,7 +30,7 @@ const std::string kFullScene = R"(# every key, none at its default
 name = "full-scene"
 description = "every key"
 seed = 42
-oracles = ["proximity", "fcl", "ccd"]
+oracles = ["proximity", "fcl", "libccd"]
 export_meshes = true
 
 [cloth]
@@ -170,7 +170,7 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_EQ(s.description, "every key");
     EXPECT_EQ(s.source_path, "cases/full.toml");
     EXPECT_EQ(s.seed, 42u);
-    EXPECT_EQ(s.oracles, (std::vector<std::string>{"proximity", "fcl", "ccd"}));
+    EXPECT_EQ(s.oracles, (std::vector<std::string>{"proximity", "fcl", "libccd"}));
     EXPECT_TRUE(s.export_meshes);
 
     const ClothSpec& c = s.cloth;
@@ -631,7 +631,7 @@ TEST(SceneParserErrors, NamesAndChoices)
         {e + "type = \"squeeze\"\nedges = [\"top\", \"up\"]\n", "\"up\"", "effects[0].edges[1]", "one of top, bottom"},
         {"[[pins]]\ncorner = \"centre\"\n", "\"centre\"", "pins[0].corner", "one of top-left, top-right"},
         {"oracles = [\"cgal\", \"bullet\"]\n", "\"bullet\"", "oracles[1]",
-         "one of cgal, contacts, proximity, fcl, ccd, none, got \"bullet\""},
+         "one of cgal, contacts, proximity, fcl, libccd, continuous, none, got \"bullet\""},
         {"oracles = [\"cgal\", \"cgal\"]\n", "\"cgal\"", "oracles[1]", "expected each oracle once", 2},
         {"oracles = [\"cgal\", \"none\"]\n", "\"none\"", "oracles", "expected \"none\" alone"},
         {"[cloth]\nshape = \"sphere\"\n", "\"sphere\"", "cloth.shape", "one of flat, accordion"},
@@ -940,7 +940,7 @@ void expect_valid_scene(const Scene& s, const std::string& variant)
             EXPECT_GT(e.radius, 0.0);
         }
     }
-    const std::set<std::string> oracles = {"cgal", "contacts", "proximity", "fcl", "ccd"};
+    const std::set<std::string> oracles = {"cgal", "contacts", "proximity", "fcl", "libccd", "continuous"};
     for (const std::string& o : s.oracles) EXPECT_TRUE(oracles.count(o)) << o;
 }
 

@@ -1,0 +1,69 @@
+// The crossings of find_crossings (crossings.hpp: same definition, same exact answer, same order)
+// for a caller that asks again and again on one mesh moving a little each time: the continuous
+// oracle, once per substep. It keeps its buffers, the mesh's edges and its candidate pairs from
+// one call to the next, so after warm-up a call allocates nothing unless the candidates grow.
+//
+// Candidates (a Verlet list): at a rebuild every vertex gets a cached box, its swept box of that
+// call grown by a margin, and a triangle's or an edge's cached box is the union of its vertices'.
+// The pairs whose cached boxes overlap (OverlapFinder, exact comparisons) are kept. A later call
+// reuses them while every vertex's start and end position lie in its cached box (exact
+// comparisons): then every swept box lies in its cached box, so no pair whose swept boxes overlap
+// is missing from the list. Otherwise the list is rebuilt. Each kept pair then passes its swept
+// boxes' overlap test, the certified separation filter (separation_filter.hpp) and, if still
+// undecided, the exact rational check.
+#pragma once
+
+#include "core/types.hpp"
+#include "oracle/aabb_grid.hpp"
+#include "oracle/continuous/crossings.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace fixdec::oracle {
+
+struct CrossingFinderStats {
+    std::uint64_t calls = 0;
+    std::uint64_t rebuilds = 0;              // calls that rebuilt the candidate list
+    std::uint64_t vertex_face_candidates = 0;  // in the current list
+    std::uint64_t edge_edge_candidates = 0;
+    std::uint64_t exact_checks = 0;          // pairs the filter left undecided, all calls
+};
+
+class CrossingFinder {
+public:
+    // margin: the cached boxes grow by margin x the mean edge length (plus the largest motion
+    // of the rebuilding call); 0 rebuilds every call.
+    explicit CrossingFinder(double margin = 0.5) : m_margin(margin) {}
+
+    // Writes to `out` (cleared first) what find_crossings(x_t0, x_t1, F) returns; the same
+    // InputError for the same bad input.
+    void find(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F, std::vector<Crossing>& out);
+
+    const CrossingFinderStats& stats() const { return m_stats; }
+
+private:
+    using Edge = std::array<std::uint32_t, 2>;
+    void set_mesh(std::size_t n, const std::vector<Triangle>& F);
+    bool cache_holds(const Positions& x_t0, const Positions& x_t1) const;
+    void rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
+
+    double m_margin;
+    CrossingFinderStats m_stats;
+    // The mesh the cache belongs to.
+    std::size_t m_vertices = 0;
+    std::vector<Triangle> m_triangles;
+    std::vector<Edge> m_edges;  // each mesh edge once, (low, high), sorted
+    double m_mean_edge = 0.0;   // at the last rebuild
+    bool m_cache_valid = false;
+    // Cached boxes (vertices, triangles, edges) and the candidate pairs they give, sorted.
+    std::vector<Aabb> m_cached_vertex, m_cached_face, m_cached_edge;
+    std::vector<IndexPair> m_vf, m_ee;
+    OverlapFinder m_finder;
+    // This call's swept boxes and per-pair results (-1: no contact).
+    std::vector<Aabb> m_vertex_box, m_face_box, m_edge_box;
+    std::vector<double> m_vf_hit, m_ee_hit;
+};
+
+} // namespace fixdec::oracle

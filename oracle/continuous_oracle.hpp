@@ -1,0 +1,22 @@
+// Oracle "continuous": judges the motion within every substep, not only where the frame ends.
+// Between a substep's start and end positions every vertex and every edge moves linearly; each
+// vertex that meets a non-incident triangle and each edge that meets a non-adjacent edge (no
+// shared vertex) at some t in [0, 1] is a crossing, found exactly (crossing_finder.hpp: the same
+// answer as find_crossings, crossings.hpp). Touching counts, at t = 0 too: for a cloth of
+// thickness r > 0, primitives at distance 0 are already a failure.
+//
+// check_substep adds one "crossing" record per crossing (crossings += 1): ids the 4 vertex ids
+// (vertex_face: v, f0, f1, f2; edge_edge: ea0, ea1, eb0, eb1), coordinates those 4 vertices at the
+// substep's start then at its end, time_of_impact the first contact time in [0, 1], substep, and
+// detail the kind. The end-of-frame check() counts nothing.
+#pragma once
+
+#include "oracle/oracle.hpp"
+
+#include <memory>
+
+namespace fixdec::oracle {
+
+std::unique_ptr<Oracle> make_continuous_oracle();
+
+} // namespace fixdec::oracle

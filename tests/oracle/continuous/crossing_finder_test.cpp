@@ -1,0 +1,114 @@
+// CrossingFinder against find_crossings (the same exact answer, the same order) on random small
+// meshes, one call at a time and along a sequence of substeps where its candidate list is reused.
+#include "oracle/continuous/crossing_finder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <tuple>
+
+namespace fixdec::oracle {
+namespace {
+
+struct Mesh {
+    Positions x;
+    std::vector<Triangle> F;
+};
+
+// n x n vertices, spacing h, at height z, squares split along one diagonal; appended to m.
+void add_sheet(Mesh& m, int n, double h, const Vec3& corner)
+{
+    const auto base = std::uint32_t(m.x.cols());
+    m.x.conservativeResize(3, m.x.cols() + n * n);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) m.x.col(base + j * n + i) = corner + Vec3(h * i, h * j, 0.0);
+    for (int j = 0; j + 1 < n; ++j)
+        for (int i = 0; i + 1 < n; ++i) {
+            const std::uint32_t a = base + j * n + i, b = a + 1, c = a + n, d = c + 1;
+            m.F.push_back({a, b, d});
+            m.F.push_back({a, d, c});
+        }
+}
+
+void expect_same(const std::vector<Crossing>& got, const std::vector<Crossing>& want, const std::string& what)
+{
+    ASSERT_EQ(got.size(), want.size()) << what;
+    for (std::size_t k = 0; k < got.size(); ++k) {
+        EXPECT_EQ(got[k].kind, want[k].kind) << what;
+        EXPECT_EQ(got[k].ids, want[k].ids) << what;
+        EXPECT_EQ(got[k].t, want[k].t) << what;
+    }
+}
+
+// Two 4 x 4 sheets 0.3 apart with jittered vertices, moved by random displacements of up to
+// `step` per axis: both finders on the same substep.
+TEST(CrossingFinder, AgreesWithFindCrossingsOnRandomMeshes)
+{
+    std::size_t total = 0;
+    for (unsigned seed = 1; seed <= 40; ++seed) {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> jitter(-0.1, 0.1), move(-0.6, 0.6);
+        Mesh m;
+        add_sheet(m, 4, 1.0, Vec3(0, 0, 0));
+        add_sheet(m, 4, 1.0, Vec3(0.4, 0.3, 0.3));
+        for (Eigen::Index v = 0; v < m.x.cols(); ++v) m.x.col(v) += Vec3(jitter(rng), jitter(rng), jitter(rng));
+        Positions x1 = m.x;
+        for (Eigen::Index v = 0; v < x1.cols(); ++v) x1.col(v) += Vec3(move(rng), move(rng), move(rng));
+        CrossingFinder finder;
+        std::vector<Crossing> got;
+        finder.find(m.x, x1, m.F, got);
+        const std::vector<Crossing> want = find_crossings(m.x, x1, m.F);
+        expect_same(got, want, "seed " + std::to_string(seed));
+        total += want.size();
+    }
+    EXPECT_GT(total, 100u);  // the meshes do cross: the comparison is not of two empty lists
+}
+
+// One finder along 60 substeps of a random walk: the candidate list is reused while the motion
+// stays inside its margin and rebuilt when it leaves it; every answer matches find_crossings.
+TEST(CrossingFinder, ReusedCandidatesAgreeAlongASequenceOfSubsteps)
+{
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jitter(-0.1, 0.1), move(-0.08, 0.08);
+    Mesh m;
+    add_sheet(m, 5, 1.0, Vec3(0, 0, 0));
+    add_sheet(m, 4, 1.0, Vec3(0.6, 0.5, 0.15));
+    for (Eigen::Index v = 0; v < m.x.cols(); ++v) m.x.col(v) += Vec3(jitter(rng), jitter(rng), jitter(rng));
+    // The upper sheet sinks through the lower one over the sequence.
+    const auto lower = Eigen::Index(25);
+    CrossingFinder finder;
+    std::vector<Crossing> got;
+    Positions x0 = m.x;
+    std::size_t total = 0;
+    for (int s = 0; s < 60; ++s) {
+        Positions x1 = x0;
+        for (Eigen::Index v = 0; v < x1.cols(); ++v)
+            x1.col(v) += Vec3(move(rng), move(rng), move(rng)) + (v >= lower ? Vec3(0, 0, -0.01) : Vec3::Zero());
+        finder.find(x0, x1, m.F, got);
+        const std::vector<Crossing> want = find_crossings(x0, x1, m.F);
+        expect_same(got, want, "substep " + std::to_string(s));
+        total += want.size();
+        x0 = x1;
+    }
+    EXPECT_GT(total, 0u);
+    EXPECT_EQ(finder.stats().calls, 60u);
+    EXPECT_GT(finder.stats().rebuilds, 1u);   // the walk leaves the margin
+    EXPECT_LT(finder.stats().rebuilds, 60u);  // and the list is reused in between
+}
+
+TEST(CrossingFinder, BadInputIsRejectedLikeFindCrossings)
+{
+    Positions x0 = Positions::Zero(3, 3), x1 = Positions::Zero(3, 4);
+    const std::vector<Triangle> F{{0, 1, 2}};
+    CrossingFinder finder;
+    std::vector<Crossing> out;
+    EXPECT_THROW(finder.find(x0, x1, F, out), InputError);
+    x1 = x0;
+    x1(1, 2) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(finder.find(x0, x1, F, out), InputError);
+    const std::vector<Triangle> past{{0, 1, 3}};
+    EXPECT_THROW(finder.find(x0, x0, past, out), InputError);
+}
+
+} // namespace
+} // namespace fixdec::oracle
