@@ -1,0 +1,105 @@
+// BM_continuous_oracle/crumple-squeeze/<n>: the continuous oracle's cost against the engine's
+// self-collision step in the same run. cases/crumple-squeeze.toml resized to n x n (thickness
+// kept at its ratio to the grid spacing, as app/report/scene_resize.hpp does) runs `frames`
+// frames with an observer (Engine::set_observer) that calls the continuous oracle on every
+// substep, as `fixdec run` does. Per frame: the oracle's wall time (all substeps) and the
+// engine's self_collision frame_ms (EffectTiming). Counters: ratio = oracle / self-collision over
+// the whole run, both per frame in ms, the crossings counted, and how often the oracle rebuilt its
+// candidate list. One iteration is the whole run; the manual time is the oracle's.
+#include "core/engine/engine.hpp"
+#include "core/engine/step_observer.hpp"
+#include "core/scene/scene.hpp"
+#include "oracle/oracle.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace {
+
+using namespace fixdec;
+
+std::filesystem::path crumple_squeeze() { return std::filesystem::path(FIXDEC_SOURCE_DIR) / "cases" / "crumple-squeeze.toml"; }
+
+Scene resized(int n)
+{
+    Scene s = load_scene(crumple_squeeze().string());
+    const double old_h = std::min(s.cloth.width / (s.cloth.nx - 1), s.cloth.height / (s.cloth.ny - 1));
+    const double new_h = std::min(s.cloth.width / (n - 1), s.cloth.height / (n - 1));
+    s.cloth.nx = s.cloth.ny = n;
+    s.cloth.thickness *= new_h / old_h;
+    s.oracles.clear();
+    return s;
+}
+
+class TimedContinuous final : public StepObserver {
+public:
+    TimedContinuous(const std::vector<Triangle>& triangles, double thickness)
+        : m_oracle(oracle::make_oracle("continuous")), m_triangles(triangles), m_thickness(thickness)
+    {
+    }
+    void on_substep(const SubstepEvent& e) override
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        oracle::SubstepInput in;
+        in.frame = e.frame;
+        in.substep = e.substep;
+        in.x_start = e.x_start;
+        in.x_end = e.x_end;
+        in.triangles = &m_triangles;
+        in.thickness = m_thickness;
+        m_verdict.discrepancies.clear();
+        m_oracle->check_substep(in, m_verdict);
+        m_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    double ms() const { return m_ms; }
+    std::uint64_t crossings() const { return m_verdict.crossings; }
+
+private:
+    std::unique_ptr<oracle::Oracle> m_oracle;
+    const std::vector<Triangle>& m_triangles;
+    double m_thickness;
+    oracle::FrameVerdict m_verdict;
+    double m_ms = 0.0;
+};
+
+void bm_continuous(benchmark::State& state, int n, int frames)
+{
+    if (!std::filesystem::exists(crumple_squeeze())) {
+        state.SkipWithError(("case file missing: " + crumple_squeeze().string()).c_str());
+        return;
+    }
+    for (auto _ : state) {
+        Engine e(resized(n));
+        TimedContinuous observer(e.cloth().triangles, e.scene().cloth.thickness);
+        e.set_observer(&observer);
+        double self_collision_ms = 0.0;
+        for (int f = 0; f < frames; ++f) {
+            e.step_frame();
+            for (const EffectTiming& t : e.timings())
+                if (t.name == "self_collision") self_collision_ms += t.frame_ms;
+        }
+        state.SetIterationTime(observer.ms() / 1000.0);
+        state.counters["frames"] = frames;
+        state.counters["oracle_ms_per_frame"] = observer.ms() / frames;
+        state.counters["self_collision_ms_per_frame"] = self_collision_ms / frames;
+        state.counters["ratio"] = observer.ms() / self_collision_ms;
+        state.counters["crossings"] = static_cast<double>(observer.crossings());
+    }
+}
+
+const bool registered = [] {
+    for (int n : {32, 64, 128})
+        benchmark::RegisterBenchmark(("BM_continuous_oracle/crumple-squeeze/" + std::to_string(n)).c_str(),
+                                     [n](benchmark::State& s) { bm_continuous(s, n, 240); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseManualTime()
+            ->Iterations(1);
+    return true;
+}();
+
+} // namespace
