@@ -1,7 +1,7 @@
 // BM_continuous_oracle/crumple-squeeze/<n>: the continuous oracle's cost against the engine's
 // self-collision step in the same run. cases/crumple-squeeze.toml resized to n x n (thickness
 // kept at its ratio to the grid spacing, as app/report/scene_resize.hpp does) runs `frames`
-// frames with an observer (Engine::set_observer) that calls the continuous oracle on every
+// frames (240, the whole case; 120 at 128 x 128) with an observer (Engine::set_observer) that calls the continuous oracle on every
 // substep, as `fixdec run` does. Per frame: the oracle's wall time (all substeps) and the
 // engine's self_collision frame_ms (EffectTiming). Counters: ratio = oracle / self-collision over
 // the whole run, both per frame in ms, the crossings counted, and how often the oracle rebuilt its
@@ -9,6 +9,7 @@
 #include "core/engine/engine.hpp"
 #include "core/engine/step_observer.hpp"
 #include "core/scene/scene.hpp"
+#include "oracle/continuous_oracle.hpp"
 #include "oracle/oracle.hpp"
 
 #include <benchmark/benchmark.h>
@@ -58,6 +59,7 @@ public:
     }
     double ms() const { return m_ms; }
     std::uint64_t crossings() const { return m_verdict.crossings; }
+    const oracle::CrossingFinderStats& finder_stats() const { return *oracle::continuous_oracle_stats(*m_oracle); }
 
 private:
     std::unique_ptr<oracle::Oracle> m_oracle;
@@ -89,13 +91,17 @@ void bm_continuous(benchmark::State& state, int n, int frames)
         state.counters["self_collision_ms_per_frame"] = self_collision_ms / frames;
         state.counters["ratio"] = observer.ms() / self_collision_ms;
         state.counters["crossings"] = static_cast<double>(observer.crossings());
+        state.counters["substeps"] = static_cast<double>(observer.finder_stats().calls);
+        state.counters["rebuilds"] = static_cast<double>(observer.finder_stats().rebuilds);
+        state.counters["exact_per_substep"] = static_cast<double>(observer.finder_stats().exact_checks) / observer.finder_stats().calls;
+        state.counters["touching_at_start"] = static_cast<double>(observer.finder_stats().touching_at_start);
     }
 }
 
 const bool registered = [] {
     for (int n : {32, 64, 128})
         benchmark::RegisterBenchmark(("BM_continuous_oracle/crumple-squeeze/" + std::to_string(n)).c_str(),
-                                     [n](benchmark::State& s) { bm_continuous(s, n, 240); })
+                                     [n](benchmark::State& s) { bm_continuous(s, n, n <= 64 ? 240 : 120); })
             ->Unit(benchmark::kMillisecond)
             ->UseManualTime()
             ->Iterations(1);

@@ -50,6 +50,8 @@ public:
         }
     }
 
+    const CrossingFinderStats& stats() const { return m_finder.stats(); }
+
 private:
     CrossingFinder m_finder;
     std::vector<Crossing> m_crossings;
@@ -58,5 +60,11 @@ private:
 } // namespace
 
 std::unique_ptr<Oracle> make_continuous_oracle() { return std::make_unique<ContinuousOracle>(); }
+
+const CrossingFinderStats* continuous_oracle_stats(const Oracle& oracle)
+{
+    const auto* c = dynamic_cast<const ContinuousOracle*>(&oracle);
+    return c ? &c->stats() : nullptr;
+}
 
 } // namespace fixdec::oracle

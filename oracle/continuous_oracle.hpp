@@ -11,6 +11,7 @@
 // detail the kind. The end-of-frame check() counts nothing.
 #pragma once
 
+#include "oracle/continuous/crossing_finder.hpp"
 #include "oracle/oracle.hpp"
 
 #include <memory>
@@ -18,5 +19,9 @@
 namespace fixdec::oracle {
 
 std::unique_ptr<Oracle> make_continuous_oracle();
+
+// The work counters of a continuous oracle (calls, candidate rebuilds, exact checks); nullptr
+// for any other oracle. For benchmarks.
+const CrossingFinderStats* continuous_oracle_stats(const Oracle& oracle);
 
 } // namespace fixdec::oracle

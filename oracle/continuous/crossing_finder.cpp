@@ -4,11 +4,16 @@
 #include "oracle/continuous/separation_filter.hpp"
 #include "oracle/continuous/vertex_face_ccd.hpp"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Intersections_3/Point_3_Triangle_3.h>
+#include <CGAL/Intersections_3/Segment_3_Segment_3.h>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <tuple>
 
 namespace fixdec::oracle {
@@ -47,6 +52,31 @@ void primitive_boxes(const std::vector<Aabb>& vertex, const std::vector<Triangle
 }
 
 Vec3 col(const Positions& x, std::uint32_t i) { return x.col(i); }
+
+// Resting contact, the common case of a cloth pressed flat: primitives that already touch at
+// t = 0 have their first contact at t = 0 exactly. Decided by CGAL's filtered exact predicates,
+// far cheaper than the rational trajectory test; false for a zero-area triangle or a zero-length
+// edge (left to the exact test, whose degenerate cases these predicates do not take).
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+K::Point_3 point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+bool vertex_face_touch_at_start(const Vec3& v, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    const K::Point_3 pa = point(a), pb = point(b), pc = point(c);
+    if (CGAL::collinear(pa, pb, pc)) return false;
+    return CGAL::do_intersect(point(v), K::Triangle_3(pa, pb, pc));
+}
+
+bool edge_edge_touch_at_start(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1)
+{
+    if (p0 == p1 || q0 == q1) return false;
+    return CGAL::do_intersect(K::Segment_3(point(p0), point(p1)), K::Segment_3(point(q0), point(q1)));
+}
+
+// A pair's result slot: a contact time in [0, 1], or one of these.
+constexpr double kNotChecked = -1.0;       // its swept boxes do not overlap, or the filter separated it
+constexpr double kNoContact = -2.0;        // decided exactly: no contact
+constexpr double kTouchingAtStart = -3.0;  // touching at t = 0: first contact t = 0
 
 // Pairs per parallel task: enough work to amortize the scheduling.
 constexpr std::size_t kGrain = 256;
@@ -143,10 +173,13 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     primitive_boxes(m_vertex_box, F, m_edges, m_face_box, m_edge_box);
 
     // Results land by index, so the output does not depend on scheduling.
-    m_vf_hit.assign(m_vf.size(), -1.0);
-    m_ee_hit.assign(m_ee.size(), -1.0);
-    std::uint64_t exact = 0;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_vf.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    m_vf_hit.assign(m_vf.size(), kNotChecked);
+    m_ee_hit.assign(m_ee.size(), kNotChecked);
+    std::uint64_t exact = 0, touching = 0;
+    auto for_range = [&](std::size_t n, auto&& body) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), body);
+    };
+    for_range(m_vf.size(), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t k = r.begin(); k < r.end(); ++k) {
             const auto [v, f] = m_vf[k];
             if (!m_vertex_box[v].overlaps(m_face_box[f])) continue;
@@ -154,11 +187,15 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
             const Vec3 v0 = col(x_t0, v), a0 = col(x_t0, t[0]), b0 = col(x_t0, t[1]), c0 = col(x_t0, t[2]);
             const Vec3 v1 = col(x_t1, v), a1 = col(x_t1, t[0]), b1 = col(x_t1, t[1]), c1 = col(x_t1, t[2]);
             if (certainly_separated_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1)) continue;
+            if (vertex_face_touch_at_start(v0, a0, b0, c0)) {
+                m_vf_hit[k] = kTouchingAtStart;
+                continue;
+            }
             if (const auto hit = vertex_face_first_contact(v0, a0, b0, c0, v1, a1, b1, c1)) m_vf_hit[k] = *hit;
-            else m_vf_hit[k] = -2.0;  // checked exactly, no contact
+            else m_vf_hit[k] = kNoContact;
         }
     });
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_ee.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for_range(m_ee.size(), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t k = r.begin(); k < r.end(); ++k) {
             const auto [e, g] = m_ee[k];
             if (!m_edge_box[e].overlaps(m_edge_box[g])) continue;
@@ -167,27 +204,41 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
             const Vec3 p0 = col(x_t0, p[0]), p1 = col(x_t0, p[1]), q0 = col(x_t0, q[0]), q1 = col(x_t0, q[1]);
             const Vec3 r0 = col(x_t1, p[0]), r1 = col(x_t1, p[1]), s0 = col(x_t1, q[0]), s1 = col(x_t1, q[1]);
             if (certainly_separated_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1)) continue;
+            if (edge_edge_touch_at_start(p0, p1, q0, q1)) {
+                m_ee_hit[k] = kTouchingAtStart;
+                continue;
+            }
             if (const auto hit = edge_edge_first_contact(p0, p1, q0, q1, r0, r1, s0, s1)) m_ee_hit[k] = *hit;
-            else m_ee_hit[k] = -2.0;
+            else m_ee_hit[k] = kNoContact;
         }
     });
 
-    for (std::size_t k = 0; k < m_ee.size(); ++k) {
-        if (m_ee_hit[k] == -1.0) continue;
+    // The first contact time of a pair, or nullopt; counts the pairs the filter left.
+    auto first_contact = [&](double hit) -> std::optional<double> {
+        if (hit == kNotChecked) return std::nullopt;
         ++exact;
-        if (m_ee_hit[k] < 0.0) continue;
+        if (hit == kTouchingAtStart) {
+            ++touching;
+            return 0.0;
+        }
+        if (hit == kNoContact) return std::nullopt;
+        return hit;
+    };
+    for (std::size_t k = 0; k < m_ee.size(); ++k) {
+        const auto t = first_contact(m_ee_hit[k]);
+        if (!t) continue;
         const Edge& p = m_edges[m_ee[k].first];
         const Edge& q = m_edges[m_ee[k].second];
-        out.push_back({"edge_edge", {p[0], p[1], q[0], q[1]}, m_ee_hit[k]});
+        out.push_back({"edge_edge", {p[0], p[1], q[0], q[1]}, *t});
     }
     for (std::size_t k = 0; k < m_vf.size(); ++k) {
-        if (m_vf_hit[k] == -1.0) continue;
-        ++exact;
-        if (m_vf_hit[k] < 0.0) continue;
-        const Triangle& t = F[m_vf[k].second];
-        out.push_back({"vertex_face", {m_vf[k].first, t[0], t[1], t[2]}, m_vf_hit[k]});
+        const auto t = first_contact(m_vf_hit[k]);
+        if (!t) continue;
+        const Triangle& f = F[m_vf[k].second];
+        out.push_back({"vertex_face", {m_vf[k].first, f[0], f[1], f[2]}, *t});
     }
     m_stats.exact_checks += exact;
+    m_stats.touching_at_start += touching;
     // find_crossings' order: (kind, ids); the lists are nearly in that order already.
     std::stable_sort(out.begin(), out.end(),
                      [](const Crossing& a, const Crossing& b) { return std::tie(a.kind, a.ids) < std::tie(b.kind, b.ids); });

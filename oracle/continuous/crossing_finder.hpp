@@ -9,8 +9,9 @@
 // reuses them while every vertex's start and end position lie in its cached box (exact
 // comparisons): then every swept box lies in its cached box, so no pair whose swept boxes overlap
 // is missing from the list. Otherwise the list is rebuilt. Each kept pair then passes its swept
-// boxes' overlap test, the certified separation filter (separation_filter.hpp) and, if still
-// undecided, the exact rational check.
+// boxes' overlap test, the certified separation filter (separation_filter.hpp), an exact
+// predicate test of touching at t = 0 (then t = 0 is the first contact: the resting contact of
+// a cloth pressed flat, cheap to decide) and, if still undecided, the exact rational check.
 #pragma once
 
 #include "core/types.hpp"
@@ -29,13 +30,16 @@ struct CrossingFinderStats {
     std::uint64_t vertex_face_candidates = 0;  // in the current list
     std::uint64_t edge_edge_candidates = 0;
     std::uint64_t exact_checks = 0;          // pairs the filter left undecided, all calls
+    std::uint64_t touching_at_start = 0;     // of those, decided by touching at t = 0
 };
 
 class CrossingFinder {
 public:
     // margin: the cached boxes grow by margin x the mean edge length (plus the largest motion
     // of the rebuilding call); 0 rebuilds every call.
-    explicit CrossingFinder(double margin = 0.5) : m_margin(margin) {}
+    // 0.15: on crumple-squeeze (32 x 32) a rebuild every ~9 substeps; 0.5 keeps lists 2x longer
+    // for 3x fewer rebuilds and costs more, 0.05 rebuilds every ~4 substeps and costs more too.
+    explicit CrossingFinder(double margin = 0.15) : m_margin(margin) {}
 
     // Writes to `out` (cleared first) what find_crossings(x_t0, x_t1, F) returns; the same
     // InputError for the same bad input.
