@@ -25,7 +25,8 @@ struct FrameInput {
     // Particle-pair neighbour rule of the engine (grid cloth only; grid.nx == 0 for a mesh).
     GridTopology grid;
     int neighbour_rings = 2;
-    // The engine's broad-phase contacts of this frame, sorted (nullptr: not compared).
+    // The engine's broad-phase contacts of this frame, in any order and orientation, copies
+    // included (nullptr: not compared).
     const std::vector<ParticlePair>* engine_contacts = nullptr;
     // -1: the end-of-frame configuration; else the substep whose detection is judged
     // (check_detection), and engine_contacts are that detection's pairs as returned.

@@ -408,6 +408,11 @@ TEST(SceneParser, NumbersAndOracleLists)
     EXPECT_EQ(s.cloth.mass, 1000.0);
     EXPECT_TRUE(parse_scene("oracles = [\"none\"]\n", "a.toml").oracles.empty());
     EXPECT_TRUE(parse_scene("oracles = []\n", "a.toml").oracles.empty());
+    // The default: the exact static, contact and continuous oracles; libccd by its own name.
+    const std::vector<std::string> defaults{"cgal", "contacts", "continuous"};
+    EXPECT_EQ(s.oracles, defaults);
+    EXPECT_EQ(parse_scene("oracles = [\"cgal\", \"contacts\", \"continuous\"]\n", "a.toml").oracles, defaults);
+    EXPECT_EQ(parse_scene("oracles = [\"libccd\"]\n", "a.toml").oracles, std::vector<std::string>{"libccd"});
     // Tiny values are fine where nothing divides by them (a computed cos(pi / 2) axis component).
     const Scene tiny = parse_scene("[cloth]\naxis_v = [6.123233995736766e-17, -1, 0]\njitter = 1e-20\n"
                                    "k_bend = 0\n", "a.toml");
