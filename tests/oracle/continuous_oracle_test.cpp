@@ -161,6 +161,44 @@ TEST(ContinuousOracle, TranslatingFlatSheetHasNoCrossing)
     EXPECT_TRUE(v.discrepancies.empty());
 }
 
+// Resting contact: touching at t = 0 is a crossing at t = 0 (find_crossings' semantics), also
+// when the vertex then leaves; arriving only at the end is one at t = 1.
+TEST(ContinuousOracle, TouchingAtTheStartIsACrossingAtTimeZero)
+{
+    Substep rest = falling_vertex(0.25, 0.25);
+    rest.x0.col(3) = Vec3(0.25, 0.25, 0);
+    rest.x1.col(3) = Vec3(0.25, 0.25, 1);  // leaves upward
+    const FrameVerdict leaving = judge(rest);
+    ASSERT_EQ(leaving.discrepancies.size(), 1u);
+    EXPECT_EQ(leaving.discrepancies[0].time_of_impact, 0.0);
+    rest.x1 = rest.x0;  // stays
+    const FrameVerdict staying = judge(rest);
+    ASSERT_EQ(staying.discrepancies.size(), 1u);
+    EXPECT_EQ(staying.discrepancies[0].time_of_impact, 0.0);
+    // Edge-edge: two crossed edges of two triangles touching at the start.
+    Substep ee;
+    ee.x0.resize(3, 6);
+    ee.x0.col(0) = Vec3(-1, 0, 0);
+    ee.x0.col(1) = Vec3(1, 0, 0);
+    ee.x0.col(2) = Vec3(0, 0, -1);
+    ee.x0.col(3) = Vec3(0, -1, 0);
+    ee.x0.col(4) = Vec3(0, 1, 0);
+    ee.x0.col(5) = Vec3(0, 0, 1);
+    ee.x1 = ee.x0;
+    for (int v = 3; v < 6; ++v) ee.x1(2, v) += 0.5;  // B rises away from A
+    ee.F = {{0, 1, 2}, {3, 4, 5}};
+    const FrameVerdict touch = judge(ee);
+    ASSERT_EQ(touch.discrepancies.size(), 1u);
+    EXPECT_EQ(touch.discrepancies[0].ids, (std::vector<std::int64_t>{0, 1, 3, 4}));
+    EXPECT_EQ(touch.discrepancies[0].time_of_impact, 0.0);
+
+    Substep arriving = falling_vertex(0.25, 0.25);
+    arriving.x1.col(3) = Vec3(0.25, 0.25, 0);  // from z = 1 down onto the triangle at t = 1
+    const FrameVerdict end = judge(arriving);
+    ASSERT_EQ(end.discrepancies.size(), 1u);
+    EXPECT_EQ(end.discrepancies[0].time_of_impact, 1.0);
+}
+
 TEST(ContinuousOracle, BadSubstepInputIsAnInputError)
 {
     Substep s = falling_vertex(0.2, 0.3);
