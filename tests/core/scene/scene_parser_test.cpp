@@ -30,7 +30,7 @@ const std::string kFullScene = R"(# every key, none at its default
 name = "full-scene"
 description = "every key"
 seed = 42
-oracles = ["proximity", "fcl", "ccd"]
+oracles = ["proximity", "fcl", "libccd"]
 export_meshes = true
 
 [cloth]
@@ -170,7 +170,7 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_EQ(s.description, "every key");
     EXPECT_EQ(s.source_path, "cases/full.toml");
     EXPECT_EQ(s.seed, 42u);
-    EXPECT_EQ(s.oracles, (std::vector<std::string>{"proximity", "fcl", "ccd"}));
+    EXPECT_EQ(s.oracles, (std::vector<std::string>{"proximity", "fcl", "libccd"}));
     EXPECT_TRUE(s.export_meshes);
 
     const ClothSpec& c = s.cloth;
@@ -415,6 +415,11 @@ TEST(SceneParser, NumbersAndOracleLists)
     EXPECT_EQ(s.cloth.mass, 1000.0);
     EXPECT_TRUE(parse_scene("oracles = [\"none\"]\n", "a.toml").oracles.empty());
     EXPECT_TRUE(parse_scene("oracles = []\n", "a.toml").oracles.empty());
+    // The default: the exact static, contact and continuous oracles; libccd by its own name.
+    const std::vector<std::string> defaults{"cgal", "contacts", "continuous"};
+    EXPECT_EQ(s.oracles, defaults);
+    EXPECT_EQ(parse_scene("oracles = [\"cgal\", \"contacts\", \"continuous\"]\n", "a.toml").oracles, defaults);
+    EXPECT_EQ(parse_scene("oracles = [\"libccd\"]\n", "a.toml").oracles, std::vector<std::string>{"libccd"});
     // Tiny values are fine where nothing divides by them (a computed cos(pi / 2) axis component).
     const Scene tiny = parse_scene("[cloth]\naxis_v = [6.123233995736766e-17, -1, 0]\njitter = 1e-20\n"
                                    "k_bend = 0\n", "a.toml");
@@ -638,7 +643,7 @@ TEST(SceneParserErrors, NamesAndChoices)
         {e + "type = \"squeeze\"\nedges = [\"top\", \"up\"]\n", "\"up\"", "effects[0].edges[1]", "one of top, bottom"},
         {"[[pins]]\ncorner = \"centre\"\n", "\"centre\"", "pins[0].corner", "one of top-left, top-right"},
         {"oracles = [\"cgal\", \"bullet\"]\n", "\"bullet\"", "oracles[1]",
-         "one of cgal, contacts, proximity, fcl, ccd, none, got \"bullet\""},
+         "one of cgal, contacts, proximity, fcl, libccd, continuous, none, got \"bullet\""},
         {"oracles = [\"cgal\", \"cgal\"]\n", "\"cgal\"", "oracles[1]", "expected each oracle once", 2},
         {"oracles = [\"cgal\", \"none\"]\n", "\"none\"", "oracles", "expected \"none\" alone"},
         {"[cloth]\nshape = \"sphere\"\n", "\"sphere\"", "cloth.shape", "one of flat, accordion"},
@@ -949,7 +954,7 @@ void expect_valid_scene(const Scene& s, const std::string& variant)
             EXPECT_GT(e.radius, 0.0);
         }
     }
-    const std::set<std::string> oracles = {"cgal", "contacts", "proximity", "fcl", "ccd"};
+    const std::set<std::string> oracles = {"cgal", "contacts", "proximity", "fcl", "libccd", "continuous"};
     for (const std::string& o : s.oracles) EXPECT_TRUE(oracles.count(o)) << o;
 }
 
