@@ -41,7 +41,8 @@ struct Tally {
     std::size_t gt_positives = 0;  // gt = 1
     std::size_t false_positives = 0;
     std::size_t false_negatives = 0;
-    double seconds = 0.0;
+    std::size_t by_filter = 0;     // decided by the certified filter (the rest by the exact check)
+    std::vector<double> us;        // time of each query, microseconds
     std::vector<std::size_t> fp_lines, fn_lines;  // first line of each wrong query
 
     void add(const Tally& o)
@@ -51,10 +52,30 @@ struct Tally {
         gt_positives += o.gt_positives;
         false_positives += o.false_positives;
         false_negatives += o.false_negatives;
-        seconds += o.seconds;
+        by_filter += o.by_filter;
+        us.insert(us.end(), o.us.begin(), o.us.end());
     }
-    double mean_us() const { return queries ? 1e6 * seconds / double(queries) : 0.0; }
 };
+
+// Median, 99th percentile (nearest rank) and mean of the per-query times.
+struct TimeStats {
+    double median_us = 0.0, p99_us = 0.0, mean_us = 0.0;
+};
+
+TimeStats time_stats(std::vector<double> us)
+{
+    TimeStats s;
+    if (us.empty()) return s;
+    double sum = 0.0;
+    for (double x : us) sum += x;
+    s.mean_us = sum / double(us.size());
+    std::sort(us.begin(), us.end());
+    const std::size_t n = us.size();
+    s.median_us = n % 2 ? us[n / 2] : 0.5 * (us[n / 2 - 1] + us[n / 2]);
+    const std::size_t rank = (99 * n + 99) / 100;  // ceil(0.99 n), at least 1
+    s.p99_us = us[std::min(n, std::max<std::size_t>(rank, 1)) - 1];
+    return s;
+}
 
 const char* kind_name(QueryKind k) { return k == QueryKind::vertex_face ? "vertex-face" : "edge-edge"; }
 
@@ -84,10 +105,15 @@ std::vector<QueryFile> find_query_files(const fs::path& dir, const std::string& 
 Tally run_file(const QueryFile& f, const std::vector<oracle::SampleQuery>& queries)
 {
     Tally t;
-    const auto start = std::chrono::steady_clock::now();
+    t.us.reserve(queries.size());
     for (const auto& q : queries) {
-        const bool hit = oracle::collides(f.kind, q);
+        const auto start = std::chrono::steady_clock::now();
+        const oracle::CcdDecision d = oracle::check(f.kind, q);
+        const auto stop = std::chrono::steady_clock::now();
+        t.us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+        const bool hit = d.collides;
         ++t.queries;
+        t.by_filter += d.by_filter;
         t.positives += hit;
         t.gt_positives += q.expected;
         if (hit && !q.expected) {
@@ -99,28 +125,34 @@ Tally run_file(const QueryFile& f, const std::vector<oracle::SampleQuery>& queri
             t.fn_lines.push_back(q.line);
         }
     }
-    t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return t;
 }
 
 std::string counts(const Tally& t)
 {
-    char buf[256];
+    const TimeStats s = time_stats(t.us);
+    char buf[320];
     std::snprintf(buf, sizeof buf,
                   "queries: %zu, positives: %zu (gt %zu), false positives: %zu, false negatives: %zu, "
-                  "mean time: %.1f us/query",
-                  t.queries, t.positives, t.gt_positives, t.false_positives, t.false_negatives, t.mean_us());
+                  "filter decided: %zu, exact check: %zu, time per query: median %.2f us, p99 %.2f us, mean %.2f us",
+                  t.queries, t.positives, t.gt_positives, t.false_positives, t.false_negatives, t.by_filter,
+                  t.queries - t.by_filter, s.median_us, s.p99_us, s.mean_us);
     return buf;
 }
 
 nlohmann::json to_json(const Tally& t)
 {
+    const TimeStats s = time_stats(t.us);
     return {{"queries", t.queries},
             {"positives", t.positives},
             {"gt_positives", t.gt_positives},
             {"false_positives", t.false_positives},
             {"false_negatives", t.false_negatives},
-            {"mean_time_us", t.mean_us()}};
+            {"filter_decided", t.by_filter},
+            {"exact_checked", t.queries - t.by_filter},
+            {"median_time_us", s.median_us},
+            {"p99_time_us", s.p99_us},
+            {"mean_time_us", s.mean_us}};
 }
 
 int run(const QueriesArgs& a)
@@ -131,7 +163,7 @@ int run(const QueriesArgs& a)
     std::vector<std::vector<oracle::SampleQuery>> contents;
     for (const auto& f : files) contents.push_back(oracle::read_sample_queries(f.path));
 
-    std::printf("fixdec queries %s: %zu files (kind %s), exact continuous checks against gt\n", a.dir.c_str(),
+    std::printf("fixdec queries %s: %zu files (kind %s), certified filter + exact continuous checks against gt\n", a.dir.c_str(),
                 files.size(), a.kind.c_str());
     Tally total;
     nlohmann::json jfiles = nlohmann::json::array();

@@ -3,6 +3,7 @@
 #include "oracle/continuous/edge_edge_ccd.hpp"
 #include "oracle/continuous/vertex_face_ccd.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -94,6 +95,16 @@ std::vector<SampleQuery> parse_sample_queries(std::string_view text, const std::
                  "gt differs from the query's first row (line " + std::to_string(q.line) + ")");
         ++rows;
     }
+    for (auto& q : queries) {
+        q.exact_doubles = true;
+        for (std::size_t i = 0; i < 8; ++i)
+            for (int axis = 0; axis < 3; ++axis) {
+                // mpq_get_d truncates; the conversion is kept only when it is exact.
+                const double d = q.points[i][axis].get_d();
+                q.doubles[i][axis] = d;
+                if (!std::isfinite(d) || Rational(d) != q.points[i][axis]) q.exact_doubles = false;
+            }
+    }
     if (rows == 0) fail(name, 1, 1, "no rows (expected 8 rows per query)");
     if (rows % 8 != 0)
         fail(name, line_no, 1,
@@ -111,12 +122,17 @@ std::vector<SampleQuery> read_sample_queries(const std::filesystem::path& file)
     return parse_sample_queries(text.str(), file.string());
 }
 
-bool collides(QueryKind kind, const SampleQuery& query)
+CcdDecision check(QueryKind kind, const SampleQuery& query)
 {
+    if (query.exact_doubles) {
+        const auto& d = query.doubles;
+        if (kind == QueryKind::vertex_face)
+            return vertex_face_ccd_decision(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]);
+        return edge_edge_ccd_decision(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]);
+    }
     const auto& p = query.points;
-    if (kind == QueryKind::vertex_face)
-        return vertex_face_ccd(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
-    return edge_edge_ccd(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
+    if (kind == QueryKind::vertex_face) return {vertex_face_ccd(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]), false};
+    return {edge_edge_ccd(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]), false};
 }
 
 } // namespace fixdec::oracle

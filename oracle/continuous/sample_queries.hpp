@@ -7,6 +7,8 @@
 // are arbitrary-size integers (denominators up to 2^106 occur), read into GMP rationals.
 #pragma once
 
+#include "core/types.hpp"
+#include "oracle/continuous/certified_filter.hpp"
 #include "oracle/continuous/rational_point.hpp"
 
 #include <array>
@@ -22,6 +24,11 @@ enum class QueryKind { vertex_face, edge_edge };
 
 struct SampleQuery {
     std::array<RationalPoint, 8> points;  // the 8 rows in file order
+    // The same points as doubles, set when every coordinate is exactly a double (true of every
+    // upstream file: they were written from doubles). The check then runs on the doubles, as an
+    // engine would call it: the certified filter first, the exact check when it cannot decide.
+    std::array<Vec3, 8> doubles;
+    bool exact_doubles = false;
     bool expected = false;                // gt
     std::size_t line = 0;                 // 1-based line of the query's first row
 };
@@ -34,7 +41,9 @@ std::vector<SampleQuery> read_sample_queries(const std::filesystem::path& file);
 // The same for text already in memory; `name` stands for FILE in messages.
 std::vector<SampleQuery> parse_sample_queries(std::string_view text, const std::string& name);
 
-// The exact continuous check for one query (vertex_face_ccd or edge_edge_ccd).
-bool collides(QueryKind kind, const SampleQuery& query);
+// The continuous check for one query (exact answer): vertex_face_ccd_decision or
+// edge_edge_ccd_decision on the doubles when exact_doubles, else the exact rational check.
+CcdDecision check(QueryKind kind, const SampleQuery& query);
+inline bool collides(QueryKind kind, const SampleQuery& query) { return check(kind, query).collides; }
 
 } // namespace fixdec::oracle

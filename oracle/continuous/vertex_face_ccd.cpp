@@ -84,22 +84,29 @@ std::optional<double> vertex_face_first_contact(
     return run(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1, ContactSearch::earliest);
 }
 
+CcdDecision vertex_face_ccd_decision(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                     const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
+{
+    switch (filter_vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1)) {
+    case FilterVerdict::apart: return {false, true};
+    case FilterVerdict::collides: return {true, true};
+    case FilterVerdict::undecided: break;
+    }
+    return {vertex_face_ccd(to_rational(v_t0), to_rational(f0_t0), to_rational(f1_t0), to_rational(f2_t0), to_rational(v_t1), to_rational(f0_t1), to_rational(f1_t1), to_rational(f2_t1)), false};
+}
+
 bool vertex_face_ccd(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
                      const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
 {
-    return vertex_face_ccd(to_rational(v_t0), to_rational(f0_t0), to_rational(f1_t0),
-                           to_rational(f2_t0), to_rational(v_t1), to_rational(f0_t1),
-                           to_rational(f1_t1), to_rational(f2_t1));
+    return vertex_face_ccd_decision(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1).collides;
 }
 
-std::optional<double> vertex_face_first_contact(const Vec3& v_t0, const Vec3& f0_t0,
-                                                const Vec3& f1_t0, const Vec3& f2_t0,
-                                                const Vec3& v_t1, const Vec3& f0_t1,
-                                                const Vec3& f1_t1, const Vec3& f2_t1)
+std::optional<double> vertex_face_first_contact(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                                const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
 {
-    return vertex_face_first_contact(to_rational(v_t0), to_rational(f0_t0), to_rational(f1_t0),
-                                     to_rational(f2_t0), to_rational(v_t1), to_rational(f0_t1),
-                                     to_rational(f1_t1), to_rational(f2_t1));
+    // Only "apart" helps here: "collides" carries no time.
+    if (filter_vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1) == FilterVerdict::apart) return std::nullopt;
+    return vertex_face_first_contact(to_rational(v_t0), to_rational(f0_t0), to_rational(f1_t0), to_rational(f2_t0), to_rational(v_t1), to_rational(f0_t1), to_rational(f1_t1), to_rational(f2_t1));
 }
 
 } // namespace fixdec::oracle

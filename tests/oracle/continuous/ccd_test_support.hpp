@@ -1,14 +1,21 @@
-// Helpers for the continuous-check tests: rational points, random small-integer queries (which
-// are full of coplanar / collinear / coincident degeneracies), exact affine maps, and simple
-// static contact tests written independently of the library's algorithm (2D projection and
-// orientation signs) to cross-check it at sampled rational times.
+// The one harness of the continuous-check tests (vertex-face and edge-edge alike): rational
+// points, random small-integer queries (which are full of coplanar / collinear / coincident
+// degeneracies), exact affine maps, simple static contact tests written independently of the
+// library's algorithm (2D projection and orientation signs) to cross-check it at sampled rational
+// times, and the invariance and randomized checks both kinds of query run (CcdUnderTest).
 #pragma once
 
+#include "core/types.hpp"
 #include "oracle/continuous/rational_point.hpp"
+
+#include <gtest/gtest.h>
 
 #include <array>
 #include <cstdlib>
+#include <functional>
+#include <optional>
 #include <random>
+#include <vector>
 
 namespace fixdec::oracle::test_support {
 
@@ -106,6 +113,91 @@ inline Static static_segment_segment(const RationalPoint& a0, const RationalPoin
     const bool hit = orient2(a0, a1, b0, ax) * orient2(a0, a1, b1, ax) <= 0 &&
                      orient2(b0, b1, a0, ax) * orient2(b0, b1, a1, ax) <= 0;
     return hit ? Static::hit : Static::miss;
+}
+
+const Rational tiny(1, mpz_class(1) << 40);  // 2^-40
+
+// A query's points as doubles (exact for the dyadic coordinates the tests use).
+inline std::array<Vec3, 8> to_doubles(const Query& q)
+{
+    std::array<Vec3, 8> d;
+    for (int i = 0; i < 8; ++i) d[i] = Vec3(q[i][0].get_d(), q[i][1].get_d(), q[i][2].get_d());
+    return d;
+}
+
+inline bool exactly_doubles(const Query& q)
+{
+    const auto d = to_doubles(q);
+    for (int i = 0; i < 8; ++i)
+        for (int k = 0; k < 3; ++k)
+            if (Rational(d[i][k]) != q[i][k]) return false;
+    return true;
+}
+
+// One kind of continuous check as the shared tests see it.
+struct CcdUnderTest {
+    std::function<std::optional<double>(const Query&)> first;  // exact earliest contact
+    std::function<bool(const Query&)> hit;                     // exact decision
+    std::function<bool(const std::array<Vec3, 8>&)> hit_doubles;  // the filtered double entry point
+    // Contact at one instant, from the independent static test above.
+    std::function<Static(const RationalPoint&, const RationalPoint&, const RationalPoint&,
+                         const RationalPoint&)>
+        static_contact;
+    // Argument orders that describe the same geometry (the answer and the time may not change).
+    std::function<std::vector<Query>(const Query&)> reorderings;
+};
+
+// Same answer and time under every reordering and under time reversal; the filtered double entry
+// point gives the same answer whenever the query is exactly doubles.
+inline void expect_same_under_reordering(const CcdUnderTest& c, const Query& q)
+{
+    const auto t = c.first(q);
+    for (const Query& r : c.reorderings(q)) {
+        const auto tr = c.first(r);
+        ASSERT_EQ(tr.has_value(), t.has_value());
+        if (t) {
+            EXPECT_NEAR(*tr, *t, 1e-15);
+        }
+        EXPECT_EQ(c.hit(r), t.has_value());
+    }
+    EXPECT_EQ(c.hit(reversed(q)), t.has_value()) << "time reversal";
+    if (exactly_doubles(q)) {
+        EXPECT_EQ(c.hit_doubles(to_doubles(q)), t.has_value()) << "filtered double entry point";
+        EXPECT_EQ(c.hit_doubles(to_doubles(reversed(q))), t.has_value()) << "filtered, time reversal";
+    }
+}
+
+// Random queries on a coarse integer grid. Cross-checks: invariance (above) and under an exact
+// affine map; and whenever the independent static test finds contact at a sampled time k/8, the
+// continuous check reports a contact no later than that time.
+inline void expect_random_degenerate_queries_consistent(const CcdUnderTest& c, unsigned seed,
+                                                        const std::array<std::array<Rational, 3>, 3>& m,
+                                                        const RationalPoint& shift)
+{
+    std::mt19937 rng(seed);
+    int hits = 0, sampled_hits = 0;
+    for (int k = 0; k < 400; ++k) {
+        Query q;
+        for (auto& p : q) p = random_point(rng, 1);
+        const auto t = c.first(q);
+        hits += t.has_value();
+        expect_same_under_reordering(c, q);
+        EXPECT_EQ(c.hit(mapped(q, m, shift)), t.has_value()) << "affine map, query " << k;
+        for (int s = 0; s <= 8; ++s) {
+            const Rational ts(s, 8);
+            const Static st = c.static_contact(lerp(q[0], q[4], ts), lerp(q[1], q[5], ts),
+                                               lerp(q[2], q[6], ts), lerp(q[3], q[7], ts));
+            if (st != Static::hit) continue;
+            ++sampled_hits;
+            ASSERT_TRUE(t.has_value()) << "missed contact at t = " << s << "/8, query " << k;
+            EXPECT_LE(*t, ts.get_d() + 1e-15);
+            break;
+        }
+    }
+    // Both outcomes occur, so the invariance checks compared something on both sides.
+    EXPECT_GT(hits, 20);
+    EXPECT_LT(hits, 380);
+    EXPECT_GT(sampled_hits, 10);
 }
 
 } // namespace fixdec::oracle::test_support

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <vector>
 
 namespace fixdec::oracle {
 namespace {
@@ -28,20 +29,16 @@ Query swapped_edges(const Query& q) { return {q[2], q[3], q[0], q[1], q[6], q[7]
 Query flipped_a(const Query& q) { return {q[1], q[0], q[2], q[3], q[5], q[4], q[6], q[7]}; }
 Query flipped_b(const Query& q) { return {q[0], q[1], q[3], q[2], q[4], q[5], q[7], q[6]}; }
 
+const CcdUnderTest edge_edge{
+    first, hit,
+    [](const std::array<Vec3, 8>& d) { return edge_edge_ccd(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]); },
+    static_segment_segment,
+    [](const Query& q) {
+        return std::vector<Query>{swapped_edges(q), flipped_a(q), flipped_b(q), flipped_a(swapped_edges(q))};
+    }};
+
 // Swapping the edges, or the ends of either edge, may not change the answer or the time.
-void expect_same_under_reordering(const Query& q)
-{
-    const auto t = first(q);
-    for (const Query& r : {swapped_edges(q), flipped_a(q), flipped_b(q), flipped_a(swapped_edges(q))}) {
-        const auto tr = first(r);
-        ASSERT_EQ(tr.has_value(), t.has_value());
-        if (t) {
-            EXPECT_NEAR(*tr, *t, 1e-15);
-        }
-        EXPECT_EQ(hit(r), t.has_value());
-    }
-    EXPECT_EQ(hit(reversed(q)), t.has_value()) << "time reversal";
-}
+void expect_same_under_reordering(const Query& q) { test_support::expect_same_under_reordering(edge_edge, q); }
 
 // Edge a fixed on the x axis from -1 to 1; edge b moves from (b0, b1) to (c0, c1).
 Query fixed_a(const RationalPoint& b0, const RationalPoint& b1, const RationalPoint& c0,
@@ -50,8 +47,6 @@ Query fixed_a(const RationalPoint& b0, const RationalPoint& b1, const RationalPo
     const RationalPoint a0 = pt(-1, 0, 0), a1 = pt(1, 0, 0);
     return {a0, a1, b0, b1, a0, a1, c0, c1};
 }
-
-const Rational tiny(1, mpz_class(1) << 40);  // 2^-40
 
 TEST(EdgeEdgeCcd, CrossingEdgesHitAtTheCrossingTime)
 {
@@ -166,36 +161,11 @@ TEST(EdgeEdgeCcd, DoubleInputIsConvertedExactlyAndNonFiniteIsRejected)
     EXPECT_THROW(edge_edge_ccd(a0, a1, Vec3(0, inf, 0), a1, a0, a1, a0, a1), InputError);
 }
 
-// Random queries on a coarse integer grid. Cross-checks: invariance under edge swaps, end point
-// swaps, time reversal and an exact affine map; and whenever an independent static test finds
-// contact at a sampled time k/8, the continuous check reports a contact no later than that.
+// Random queries on a coarse integer grid, checked by the shared harness (ccd_test_support.hpp).
 TEST(EdgeEdgeCcd, RandomDegenerateQueriesAreConsistent)
 {
-    std::mt19937 rng(99);
     const std::array<std::array<Rational, 3>, 3> m{{{1, 1, 0}, {0, Rational(-2, 3), 0}, {4, 0, 1}}};
-    const RationalPoint shift = pt(-1, Rational(5, 2), Rational(1, 7));
-    int hits = 0, sampled_hits = 0;
-    for (int k = 0; k < 400; ++k) {
-        Query q;
-        for (auto& p : q) p = random_point(rng, 1);
-        const auto t = first(q);
-        hits += t.has_value();
-        expect_same_under_reordering(q);
-        EXPECT_EQ(hit(mapped(q, m, shift)), t.has_value()) << "affine map, query " << k;
-        for (int s = 0; s <= 8; ++s) {
-            const Rational ts(s, 8);
-            const Static st = static_segment_segment(lerp(q[0], q[4], ts), lerp(q[1], q[5], ts),
-                                                     lerp(q[2], q[6], ts), lerp(q[3], q[7], ts));
-            if (st != Static::hit) continue;
-            ++sampled_hits;
-            ASSERT_TRUE(t.has_value()) << "missed contact at t = " << s << "/8, query " << k;
-            EXPECT_LE(*t, ts.get_d() + 1e-15);
-            break;
-        }
-    }
-    EXPECT_GT(hits, 20);
-    EXPECT_LT(hits, 380);
-    EXPECT_GT(sampled_hits, 10);
+    expect_random_degenerate_queries_consistent(edge_edge, 99, m, pt(-1, Rational(5, 2), Rational(1, 7)));
 }
 
 // Constructed contacts: random trajectories for a and for b's first end; a random time t* and

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <vector>
 
 namespace fixdec::oracle {
 namespace {
@@ -24,23 +25,25 @@ std::optional<double> first(const Query& q)
 
 bool hit(const Query& q) { return vertex_face_ccd(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]); }
 
-// The answer (and the first-contact time) may not depend on the order of the face's corners.
-void expect_same_under_face_permutations(const Query& q)
+// The face's corners in every order describe the same face.
+std::vector<Query> face_permutations(const Query& q)
 {
-    const auto t = first(q);
+    std::vector<Query> out;
     std::array<int, 3> perm{1, 2, 3};
     do {
-        const Query p{q[0], q[perm[0]], q[perm[1]], q[perm[2]],
-                      q[4], q[perm[0] + 4], q[perm[1] + 4], q[perm[2] + 4]};
-        const auto tp = first(p);
-        ASSERT_EQ(tp.has_value(), t.has_value()) << perm[0] << perm[1] << perm[2];
-        if (t) {
-            EXPECT_NEAR(*tp, *t, 1e-15);
-        }
-        EXPECT_EQ(hit(p), t.has_value());
+        out.push_back({q[0], q[perm[0]], q[perm[1]], q[perm[2]], q[4], q[perm[0] + 4], q[perm[1] + 4],
+                       q[perm[2] + 4]});
     } while (std::next_permutation(perm.begin(), perm.end()));
-    EXPECT_EQ(hit(reversed(q)), t.has_value()) << "time reversal";
+    return out;
 }
+
+const CcdUnderTest vertex_face{
+    first, hit,
+    [](const std::array<Vec3, 8>& d) { return vertex_face_ccd(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]); },
+    static_point_triangle, face_permutations};
+
+// The answer (and the first-contact time) may not depend on the order of the face's corners.
+void expect_same_under_face_permutations(const Query& q) { expect_same_under_reordering(vertex_face, q); }
 
 // Static triangle (0,0,0), (1,0,0), (0,1,0) and a point moving from p0 to p1.
 Query static_triangle(const RationalPoint& p0, const RationalPoint& p1)
@@ -48,8 +51,6 @@ Query static_triangle(const RationalPoint& p0, const RationalPoint& p1)
     const RationalPoint a = pt(0, 0, 0), b = pt(1, 0, 0), c = pt(0, 1, 0);
     return {p0, a, b, c, p1, a, b, c};
 }
-
-const Rational tiny(1, mpz_class(1) << 40);  // 2^-40
 
 TEST(VertexFaceCcd, PointThroughCentreHitsAtHalfTime)
 {
@@ -221,37 +222,11 @@ TEST(VertexFaceCcd, DoubleInputIsConvertedExactlyAndNonFiniteIsRejected)
 }
 
 // Random queries on a coarse integer grid (coplanar, collinear and coincident configurations
-// galore). Cross-checks: (1) invariance under face permutations, time reversal and an exact
-// affine map; (2) whenever an independent static test finds contact at a sampled time k/8, the
-// continuous check must report a contact no later than that time.
+// galore), checked by the shared harness (ccd_test_support.hpp).
 TEST(VertexFaceCcd, RandomDegenerateQueriesAreConsistent)
 {
-    std::mt19937 rng(20240611);
     const std::array<std::array<Rational, 3>, 3> m{{{0, 2, 1}, {Rational(1, 3), 0, 0}, {1, -1, 5}}};
-    const RationalPoint shift = pt(Rational(7, 5), -3, Rational(1, 9));
-    int hits = 0, sampled_hits = 0;
-    for (int k = 0; k < 400; ++k) {
-        Query q;
-        for (auto& p : q) p = random_point(rng, 1);
-        const auto t = first(q);
-        hits += t.has_value();
-        expect_same_under_face_permutations(q);
-        EXPECT_EQ(hit(mapped(q, m, shift)), t.has_value()) << "affine map, query " << k;
-        for (int s = 0; s <= 8; ++s) {
-            const Rational ts(s, 8);
-            const Static st = static_point_triangle(lerp(q[0], q[4], ts), lerp(q[1], q[5], ts),
-                                                    lerp(q[2], q[6], ts), lerp(q[3], q[7], ts));
-            if (st != Static::hit) continue;
-            ++sampled_hits;
-            ASSERT_TRUE(t.has_value()) << "missed contact at t = " << s << "/8, query " << k;
-            EXPECT_LE(*t, ts.get_d() + 1e-15);
-            break;
-        }
-    }
-    // Both outcomes occur, so the invariance checks compared something on both sides.
-    EXPECT_GT(hits, 20);
-    EXPECT_LT(hits, 380);
-    EXPECT_GT(sampled_hits, 10);
+    expect_random_degenerate_queries_consistent(vertex_face, 20240611, m, pt(Rational(7, 5), -3, Rational(1, 9)));
 }
 
 // Constructed contacts: random face trajectories, a random time t* (0 and 1 included) and
