@@ -163,7 +163,7 @@ int run(const QueriesArgs& a)
     std::vector<std::vector<oracle::SampleQuery>> contents;
     for (const auto& f : files) contents.push_back(oracle::read_sample_queries(f.path));
 
-    std::printf("fixdec queries %s: %zu files (kind %s), certified filter + exact continuous checks against gt\n", a.dir.c_str(),
+    std::printf("fixdec queries %s: %zu files (kind %s), exact continuous checks against gt\n", a.dir.c_str(),
                 files.size(), a.kind.c_str());
     Tally total;
     nlohmann::json jfiles = nlohmann::json::array();

@@ -17,13 +17,6 @@ bool in_range(const Vec3& p)
     return std::abs(p.x()) <= kRange && std::abs(p.y()) <= kRange && std::abs(p.z()) <= kRange;
 }
 
-int certain_sign(double value, double err)
-{
-    if (value > err) return 1;
-    if (value < -err) return -1;
-    return 0;
-}
-
 // A blossom value being accumulated: the computed sum and the permanent (sum of |terms|).
 struct Sum {
     double value = 0.0;
@@ -42,15 +35,70 @@ void add_det3(const Vec3& x, const Vec3& y, const Vec3& z, Sum& s)
                    std::abs(x.z()) * (std::abs(p2) + std::abs(q2));
 }
 
-int cubic_sign(const Sum& s) { return certain_sign(s.value, kRelative * s.permanent + 3 * kCubicUnderflow); }
-
-// The four Bernstein coefficient signs (0: uncertain) of f(t) = det(e1(t), e2(t), e3(t)) on
-// [0, 1], e_i(t) = (1 - t) e_i[0] + t e_i[1]; the middle two are scaled by 3 (signs unchanged).
-struct CubicSigns {
-    int b[4];
+// A certain enclosure [lo, hi] of a real number.
+struct Interval {
+    double lo = 0.0, hi = 0.0;
+    int sign() const { return lo > 0.0 ? 1 : (hi < 0.0 ? -1 : 0); }
 };
 
-CubicSigns coplanarity_signs(const Vec3 (&e1)[2], const Vec3 (&e2)[2], const Vec3 (&e3)[2])
+// The enclosure of a computed sum with bound err. fl(value -/+ err) is still an enclosure: err is
+// at least 2e-15 P against a true error of at most 1.12e-15 P (header), and the rounding of the
+// subtraction, at most 2^-53 (|value| + err), fits in the difference.
+Interval enclose(const Sum& s, double underflow)
+{
+    const double err = kRelative * s.permanent + underflow;
+    return {s.value - err, s.value + err};
+}
+
+// m, the result of at most two roundings of a real x (each within 2^-53 relative, or 2^-1075
+// absolute on underflow), moved outwards past x: 2^-51 |m| + 1e-310 covers both roundings and
+// the rounding of this subtraction (addition) itself.
+double down(double m) { return m - (std::abs(m) * 0x1p-51 + 1e-310); }
+double up(double m) { return m + (std::abs(m) * 0x1p-51 + 1e-310); }
+
+// (a + b) / 2 and x / k, enclosed.
+Interval half_sum(const Interval& a, const Interval& b)
+{
+    return {down((a.lo + b.lo) * 0.5), up((a.hi + b.hi) * 0.5)};
+}
+Interval divided(const Interval& x, double k) { return {down(x.lo / k), up(x.hi / k)}; }
+Interval third(const Interval& x) { return divided(x, 3.0); }
+
+// A polynomial of degree <= 3 in Bernstein form on a subinterval of [0, 1], each coefficient an
+// enclosure. De Casteljau at the midpoint gives both halves; every new coefficient is a positive
+// combination of the old ones, so enclosures map to enclosures.
+struct Bernstein {
+    int degree = 0;
+    Interval c[4];
+
+    // The sign of the polynomial on the whole subinterval when all coefficients certainly share it.
+    int sign_throughout() const
+    {
+        const int s = c[0].sign();
+        for (int k = 1; k <= degree; ++k)
+            if (c[k].sign() != s) return 0;
+        return s;
+    }
+    // Certain opposite signs at the two ends: a root inside.
+    bool certain_root() const { return c[0].sign() * c[degree].sign() < 0; }
+
+    void split(Bernstein& left, Bernstein& right) const
+    {
+        Interval w[4];
+        for (int k = 0; k <= degree; ++k) w[k] = c[k];
+        left.degree = right.degree = degree;
+        for (int level = 0; level <= degree; ++level) {
+            left.c[level] = w[0];
+            right.c[degree - level] = w[degree - level];
+            for (int k = 0; k < degree - level; ++k) w[k] = half_sum(w[k], w[k + 1]);
+        }
+    }
+};
+
+// f(t) = det(e1(t), e2(t), e3(t)) on [0, 1], e_i(t) = (1 - t) e_i[0] + t e_i[1], in Bernstein form:
+// the coefficients are the blossoms (the middle two scaled by 3, which keeps their signs but not
+// the polynomial, so they are divided by 3 in interval arithmetic).
+Bernstein coplanarity(const Vec3 (&e1)[2], const Vec3 (&e2)[2], const Vec3 (&e3)[2])
 {
     Sum b0, b1, b2, b3;
     add_det3(e1[0], e2[0], e3[0], b0);
@@ -61,16 +109,14 @@ CubicSigns coplanarity_signs(const Vec3 (&e1)[2], const Vec3 (&e2)[2], const Vec
     add_det3(e1[1], e2[0], e3[1], b2);
     add_det3(e1[1], e2[1], e3[0], b2);
     add_det3(e1[1], e2[1], e3[1], b3);
-    return {{cubic_sign(b0), cubic_sign(b1), cubic_sign(b2), cubic_sign(b3)}};
+    Bernstein f;
+    f.degree = 3;
+    f.c[0] = enclose(b0, kCubicUnderflow);
+    f.c[1] = third(enclose(b1, 3 * kCubicUnderflow));
+    f.c[2] = third(enclose(b2, 3 * kCubicUnderflow));
+    f.c[3] = enclose(b3, kCubicUnderflow);
+    return f;
 }
-
-bool one_strict_sign(const CubicSigns& s)
-{
-    return s.b[0] != 0 && s.b[0] == s.b[1] && s.b[0] == s.b[2] && s.b[0] == s.b[3];
-}
-
-// f(0) and f(1) certainly of opposite signs: f has a root in (0, 1).
-bool certain_root(const CubicSigns& s) { return s.b[0] * s.b[3] < 0; }
 
 // The dropped axis of a coordinate projection in which `normal` is not foreshortened much (any
 // choice is correct; a poor one only decides less).
@@ -86,9 +132,9 @@ class Projection {
 public:
     explicit Projection(int k) : u_((k + 1) % 3), v_((k + 2) % 3) {}
 
-    // The sign of orient2(q(t), r(t), s(t)) for EVERY t in [0, 1] when its three quadratic
-    // Bernstein coefficients certainly share it, else 0. Arrays hold the t = 0 and t = 1 points.
-    int sign_throughout(const Vec3 (&q)[2], const Vec3 (&r)[2], const Vec3 (&s)[2]) const
+    // orient2(q(t), r(t), s(t)), a quadratic, in Bernstein form on [0, 1]. Arrays hold the t = 0
+    // and t = 1 points.
+    Bernstein orientation(const Vec3 (&q)[2], const Vec3 (&r)[2], const Vec3 (&s)[2]) const
     {
         double x[2][2], y[2][2];
         for (int t = 0; t < 2; ++t) {
@@ -102,9 +148,12 @@ public:
         add_det2(x[0], y[1], g1);
         add_det2(x[1], y[0], g1);
         add_det2(x[1], y[1], g2);
-        const int s0 = quadratic_sign(g0);
-        if (s0 == 0 || quadratic_sign(g2) != s0 || quadratic_sign(g1) != s0) return 0;
-        return s0;
+        Bernstein g;
+        g.degree = 2;
+        g.c[0] = enclose(g0, kQuadraticUnderflow);
+        g.c[1] = divided(enclose(g1, 2 * kQuadraticUnderflow), 2.0);
+        g.c[2] = enclose(g2, kQuadraticUnderflow);
+        return g;
     }
 
 private:
@@ -114,12 +163,28 @@ private:
         s.value += p - q;
         s.permanent += std::abs(p) + std::abs(q);
     }
-    static int quadratic_sign(const Sum& s)
-    {
-        return certain_sign(s.value, kRelative * s.permanent + 2 * kQuadraticUnderflow);
-    }
     int u_, v_;
 };
+
+// Subintervals are halved down to 2^-kDepth of [0, 1] before giving up.
+constexpr int kDepth = 6;
+
+// The polynomials of one query on one subinterval (poly[0] the coplanarity cubic, the others
+// projected orientations); decide() says what they prove there.
+template <int N, class Decide>
+FilterVerdict subdivide(const Bernstein (&poly)[N], const Decide& decide, int depth)
+{
+    const FilterVerdict v = decide(poly);
+    if (v != FilterVerdict::undecided || depth == kDepth) return v;
+    Bernstein left[N], right[N];
+    for (int i = 0; i < N; ++i) poly[i].split(left[i], right[i]);
+    const FilterVerdict l = subdivide(left, decide, depth + 1);
+    if (l == FilterVerdict::collides) return l;
+    const FilterVerdict r = subdivide(right, decide, depth + 1);
+    if (r == FilterVerdict::collides) return r;
+    // Apart over the whole interval only when apart over both halves.
+    return l == FilterVerdict::apart && r == FilterVerdict::apart ? FilterVerdict::apart : FilterVerdict::undecided;
+}
 
 bool all_in_range(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e, const Vec3& f,
                   const Vec3& g, const Vec3& h)
@@ -137,24 +202,27 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
     const Vec3 e1[2] = {f1_t0 - f0_t0, f1_t1 - f0_t1};
     const Vec3 e2[2] = {f2_t0 - f0_t0, f2_t1 - f0_t1};
     const Vec3 e3[2] = {v_t0 - f0_t0, v_t1 - f0_t1};
-    const CubicSigns f = coplanarity_signs(e1, e2, e3);
-    if (one_strict_sign(f)) return FilterVerdict::apart;
+    const Bernstein f = coplanarity(e1, e2, e3);
+    if (f.sign_throughout() != 0) return FilterVerdict::apart;  // the common case, before more work
 
     const Projection proj(dominant_axis((e1[0] + e1[1]).cross(e2[0] + e2[1])));
     const Vec3 p[2] = {v_t0, v_t1}, a[2] = {f0_t0, f0_t1}, b[2] = {f1_t0, f1_t1}, c[2] = {f2_t0, f2_t1};
-    const int s_ab = proj.sign_throughout(a, b, p);
-    const int s_bc = proj.sign_throughout(b, c, p);
-    const int s_ca = proj.sign_throughout(c, a, p);
-    // Strictly inside the projected triangle throughout (the three signs agree; their sum is the
-    // triangle's own orientation, so it is non-degenerate) and a certain coplanarity root.
-    if (s_ab != 0 && s_ab == s_bc && s_ab == s_ca) return certain_root(f) ? FilterVerdict::collides
-                                                                           : FilterVerdict::undecided;
-    // Strictly beyond one edge's line, on the side away from the triangle, throughout.
-    if (s_ab != 0 || s_bc != 0 || s_ca != 0) {
-        const int s_abc = proj.sign_throughout(a, b, c);
+    const Bernstein poly[5] = {f, proj.orientation(a, b, p), proj.orientation(b, c, p), proj.orientation(c, a, p),
+                               proj.orientation(a, b, c)};
+    const auto decide = [](const Bernstein (&q)[5]) {
+        // Never coplanar on this subinterval.
+        if (q[0].sign_throughout() != 0) return FilterVerdict::apart;
+        const int s_ab = q[1].sign_throughout(), s_bc = q[2].sign_throughout(), s_ca = q[3].sign_throughout();
+        // Strictly inside the projected triangle throughout (the three signs agree; their sum is
+        // the triangle's own orientation, so it is non-degenerate) and a certain coplanarity root.
+        if (s_ab != 0 && s_ab == s_bc && s_ab == s_ca)
+            return q[0].certain_root() ? FilterVerdict::collides : FilterVerdict::undecided;
+        // Strictly beyond one edge's line, on the side away from the triangle, throughout.
+        const int s_abc = q[4].sign_throughout();
         if (s_abc != 0 && (s_ab == -s_abc || s_bc == -s_abc || s_ca == -s_abc)) return FilterVerdict::apart;
-    }
-    return FilterVerdict::undecided;
+        return FilterVerdict::undecided;
+    };
+    return subdivide(poly, decide, 0);
 }
 
 FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
@@ -165,23 +233,26 @@ FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec
     const Vec3 da[2] = {ea1_t0 - ea0_t0, ea1_t1 - ea0_t1};
     const Vec3 db[2] = {eb1_t0 - eb0_t0, eb1_t1 - eb0_t1};
     const Vec3 e[2] = {eb0_t0 - ea0_t0, eb0_t1 - ea0_t1};
-    const CubicSigns f = coplanarity_signs(da, db, e);
-    if (one_strict_sign(f)) return FilterVerdict::apart;
+    const Bernstein f = coplanarity(da, db, e);
+    if (f.sign_throughout() != 0) return FilterVerdict::apart;
 
     const Projection proj(dominant_axis((da[0] + da[1]).cross(db[0] + db[1])));
     const Vec3 a0[2] = {ea0_t0, ea0_t1}, a1[2] = {ea1_t0, ea1_t1};
     const Vec3 b0[2] = {eb0_t0, eb0_t1}, b1[2] = {eb1_t0, eb1_t1};
-    const int s_a0 = proj.sign_throughout(b0, b1, a0);
-    const int s_a1 = proj.sign_throughout(b0, b1, a1);
-    // Edge a strictly on one side of b's line throughout.
-    if (s_a0 != 0 && s_a0 == s_a1) return FilterVerdict::apart;
-    const int s_b0 = proj.sign_throughout(a0, a1, b0);
-    const int s_b1 = proj.sign_throughout(a0, a1, b1);
-    if (s_b0 != 0 && s_b0 == s_b1) return FilterVerdict::apart;
-    // The projected segments strictly cross throughout (so they are not parallel) and a certain
-    // coplanarity root.
-    if (s_a0 * s_a1 < 0 && s_b0 * s_b1 < 0 && certain_root(f)) return FilterVerdict::collides;
-    return FilterVerdict::undecided;
+    const Bernstein poly[5] = {f, proj.orientation(b0, b1, a0), proj.orientation(b0, b1, a1),
+                               proj.orientation(a0, a1, b0), proj.orientation(a0, a1, b1)};
+    const auto decide = [](const Bernstein (&q)[5]) {
+        if (q[0].sign_throughout() != 0) return FilterVerdict::apart;
+        const int s_a0 = q[1].sign_throughout(), s_a1 = q[2].sign_throughout();
+        const int s_b0 = q[3].sign_throughout(), s_b1 = q[4].sign_throughout();
+        // One edge strictly on one side of the other's line throughout.
+        if ((s_a0 != 0 && s_a0 == s_a1) || (s_b0 != 0 && s_b0 == s_b1)) return FilterVerdict::apart;
+        // The projected segments strictly cross throughout (so they are not parallel) and a
+        // certain coplanarity root.
+        if (s_a0 * s_a1 < 0 && s_b0 * s_b1 < 0 && q[0].certain_root()) return FilterVerdict::collides;
+        return FilterVerdict::undecided;
+    };
+    return subdivide(poly, decide, 0);
 }
 
 } // namespace fixdec::oracle

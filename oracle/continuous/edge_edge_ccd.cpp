@@ -98,7 +98,8 @@ CcdDecision edge_edge_ccd_decision(const Vec3& ea0_t0, const Vec3& ea1_t0, const
     case FilterVerdict::collides: return {true, true};
     case FilterVerdict::undecided: break;
     }
-    return {edge_edge_ccd(to_rational(ea0_t0), to_rational(ea1_t0), to_rational(eb0_t0), to_rational(eb1_t0), to_rational(ea0_t1), to_rational(ea1_t1), to_rational(eb0_t1), to_rational(eb1_t1)), false};
+    const RationalQuery q = to_rational_query(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1);
+    return {edge_edge_ccd(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]), false};
 }
 
 bool edge_edge_ccd(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
@@ -112,7 +113,8 @@ std::optional<double> edge_edge_first_contact(const Vec3& ea0_t0, const Vec3& ea
 {
     // Only "apart" helps here: "collides" carries no time.
     if (filter_edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1) == FilterVerdict::apart) return std::nullopt;
-    return edge_edge_first_contact(to_rational(ea0_t0), to_rational(ea1_t0), to_rational(eb0_t0), to_rational(eb1_t0), to_rational(ea0_t1), to_rational(ea1_t1), to_rational(eb0_t1), to_rational(eb1_t1));
+    const RationalQuery q = to_rational_query(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1);
+    return edge_edge_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]);
 }
 
 } // namespace fixdec::oracle

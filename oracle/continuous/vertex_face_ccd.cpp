@@ -92,7 +92,8 @@ CcdDecision vertex_face_ccd_decision(const Vec3& v_t0, const Vec3& f0_t0, const 
     case FilterVerdict::collides: return {true, true};
     case FilterVerdict::undecided: break;
     }
-    return {vertex_face_ccd(to_rational(v_t0), to_rational(f0_t0), to_rational(f1_t0), to_rational(f2_t0), to_rational(v_t1), to_rational(f0_t1), to_rational(f1_t1), to_rational(f2_t1)), false};
+    const RationalQuery q = to_rational_query(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1);
+    return {vertex_face_ccd(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]), false};
 }
 
 bool vertex_face_ccd(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
@@ -106,7 +107,8 @@ std::optional<double> vertex_face_first_contact(const Vec3& v_t0, const Vec3& f0
 {
     // Only "apart" helps here: "collides" carries no time.
     if (filter_vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1) == FilterVerdict::apart) return std::nullopt;
-    return vertex_face_first_contact(to_rational(v_t0), to_rational(f0_t0), to_rational(f1_t0), to_rational(f2_t0), to_rational(v_t1), to_rational(f0_t1), to_rational(f1_t1), to_rational(f2_t1));
+    const RationalQuery q = to_rational_query(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1);
+    return vertex_face_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]);
 }
 
 } // namespace fixdec::oracle
