@@ -118,8 +118,9 @@ Bernstein coplanarity(const Vec3 (&e1)[2], const Vec3 (&e2)[2], const Vec3 (&e3)
     return f;
 }
 
-// The dropped axis of a coordinate projection in which `normal` is not foreshortened much (any
-// choice is correct; a poor one only decides less).
+// The dropped axis of the coordinate projection tried first, the one in which `normal` is not
+// foreshortened much (any choice is correct; the other two are tried when it decides nothing:
+// the normal turns during the step, and near-degenerate projections decide less).
 int dominant_axis(const Vec3& normal)
 {
     const Vec3 a = normal.cwiseAbs();
@@ -205,10 +206,7 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
     const Bernstein f = coplanarity(e1, e2, e3);
     if (f.sign_throughout() != 0) return FilterVerdict::apart;  // the common case, before more work
 
-    const Projection proj(dominant_axis((e1[0] + e1[1]).cross(e2[0] + e2[1])));
     const Vec3 p[2] = {v_t0, v_t1}, a[2] = {f0_t0, f0_t1}, b[2] = {f1_t0, f1_t1}, c[2] = {f2_t0, f2_t1};
-    const Bernstein poly[5] = {f, proj.orientation(a, b, p), proj.orientation(b, c, p), proj.orientation(c, a, p),
-                               proj.orientation(a, b, c)};
     const auto decide = [](const Bernstein (&q)[5]) {
         // Never coplanar on this subinterval.
         if (q[0].sign_throughout() != 0) return FilterVerdict::apart;
@@ -222,7 +220,15 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
         if (s_abc != 0 && (s_ab == -s_abc || s_bc == -s_abc || s_ca == -s_abc)) return FilterVerdict::apart;
         return FilterVerdict::undecided;
     };
-    return subdivide(poly, decide, 0);
+    const int first = dominant_axis((e1[0] + e1[1]).cross(e2[0] + e2[1]));
+    FilterVerdict v = FilterVerdict::undecided;
+    for (int k = 0; k < 3 && v == FilterVerdict::undecided; ++k) {
+        const Projection proj((first + k) % 3);
+        const Bernstein poly[5] = {f, proj.orientation(a, b, p), proj.orientation(b, c, p),
+                                   proj.orientation(c, a, p), proj.orientation(a, b, c)};
+        v = subdivide(poly, decide, 0);
+    }
+    return v;
 }
 
 FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
@@ -236,11 +242,8 @@ FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec
     const Bernstein f = coplanarity(da, db, e);
     if (f.sign_throughout() != 0) return FilterVerdict::apart;
 
-    const Projection proj(dominant_axis((da[0] + da[1]).cross(db[0] + db[1])));
     const Vec3 a0[2] = {ea0_t0, ea0_t1}, a1[2] = {ea1_t0, ea1_t1};
     const Vec3 b0[2] = {eb0_t0, eb0_t1}, b1[2] = {eb1_t0, eb1_t1};
-    const Bernstein poly[5] = {f, proj.orientation(b0, b1, a0), proj.orientation(b0, b1, a1),
-                               proj.orientation(a0, a1, b0), proj.orientation(a0, a1, b1)};
     const auto decide = [](const Bernstein (&q)[5]) {
         if (q[0].sign_throughout() != 0) return FilterVerdict::apart;
         const int s_a0 = q[1].sign_throughout(), s_a1 = q[2].sign_throughout();
@@ -252,7 +255,15 @@ FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec
         if (s_a0 * s_a1 < 0 && s_b0 * s_b1 < 0 && q[0].certain_root()) return FilterVerdict::collides;
         return FilterVerdict::undecided;
     };
-    return subdivide(poly, decide, 0);
+    const int first = dominant_axis((da[0] + da[1]).cross(db[0] + db[1]));
+    FilterVerdict v = FilterVerdict::undecided;
+    for (int k = 0; k < 3 && v == FilterVerdict::undecided; ++k) {
+        const Projection proj((first + k) % 3);
+        const Bernstein poly[5] = {f, proj.orientation(b0, b1, a0), proj.orientation(b0, b1, a1),
+                                   proj.orientation(a0, a1, b0), proj.orientation(a0, a1, b1)};
+        v = subdivide(poly, decide, 0);
+    }
+    return v;
 }
 
 } // namespace fixdec::oracle

@@ -5,20 +5,24 @@
 // Method. Both checks reduce to the coplanarity function f(t) = det(e1(t), e2(t), e3(t)) of three
 // difference vectors that move linearly (vertex-face: b-a, c-a, p-a; edge-edge: a1-a0, b1-b0,
 // b0-a0). f is trilinear in the e_i, so its cubic Bernstein coefficients on [0, 1] are blossom
-// values, i.e. sums of determinants of the t = 0 and t = 1 differences. Each is computed in
-// doubles with a rigorous bound on its rounding error (below); a coefficient counts only when it
-// exceeds its bound.
-//  * All four Bernstein coefficients of one strict sign: f has no root in [0, 1], the points are
-//    never coplanar, so they never meet -> apart.
-//  * In a coordinate projection (dropping the normal's dominant axis), every 2D orientation that
-//    decides "inside" is a quadratic in t whose Bernstein coefficients are blossoms too. If they
-//    prove the point strictly outside the projected triangle (edges: one segment strictly on one
-//    side of the other's line) at every t -> apart (contact in 3D implies contact in projection).
-//  * f(0) and f(1) of certain opposite signs (a root in (0, 1)) AND the projection proves the
-//    point strictly inside the triangle (edges: the segments strictly cross) at EVERY t -> at the
-//    root the four points are coplanar, the projection is a bijection of their plane (the
-//    projected triangle / edge pair is non-degenerate), so they meet in 3D -> collides.
-// Anything touching, coplanar, degenerate or within rounding of contact is left undecided.
+// values, i.e. sums of determinants of the t = 0 and t = 1 differences. In a coordinate
+// projection (dropping the dominant axis of the normal), the 2D orientations that decide
+// "inside" are quadratics whose Bernstein coefficients are blossoms too. Every coefficient is
+// computed in doubles and enclosed in an interval by a rigorous error bound (below); a sign
+// counts only when the interval excludes 0. On a subinterval of [0, 1]:
+//  * all coefficients of f of one strict sign: never coplanar there, so no contact there;
+//  * the projected orientations prove the point strictly outside the projected triangle (edges:
+//    one segment strictly on one side of the other's line) throughout: no contact there
+//    (contact in 3D implies contact in the projection);
+//  * f certainly changes sign between the subinterval's ends (a root inside) AND the projection
+//    proves the point strictly inside the triangle (edges: the segments strictly cross)
+//    throughout: at the root the four points are coplanar and the projection is a bijection of
+//    their plane (the projected triangle / edge pair is non-degenerate), so they meet in 3D.
+// [0, 1] is tried first, then halves by de Casteljau in interval arithmetic, down to 1/64:
+// "collides" when some subinterval proves a contact, "apart" when every one proves none.
+// Anything touching, coplanar, degenerate or within rounding of contact stays undecided: touching
+// at t = 0 makes f(0) = 0 and puts the point in the closed triangle, so no subinterval holding 0
+// can pass a test; only a separate, certain crossing later in the step could prove "collides".
 //
 // Error bounds (u = 2^-53). A term is a product of k rounded differences (each fl(x - y) =
 // (x - y)(1 + d), |d| <= u) computed with k - 1 multiplications; a sum of such terms adds one
@@ -26,8 +30,10 @@
 // sum of |terms| (the permanent) and gamma_10 = 10u / (1 - 10u) < 1.12e-15; P itself is computed
 // within a factor (1 + gamma_10), so 2e-15 fl(P) bounds the error. Underflow adds at most 2^-1075
 // per operation, multiplied by later factors of at most 2e75; the absolute terms (1e-240 for
-// cubic terms, 1e-300 for quadratic ones) cover it. Inputs beyond 1e75 in magnitude, NaN or
-// infinite are never decided, so nothing overflows (cubic terms stay below 1e228).
+// cubic terms, 1e-300 for quadratic ones) cover it. Subdivision takes half sums of interval
+// ends, each widened outwards by 2^-51 of its magnitude plus 1e-310 (two roundings and the
+// widening's own). Inputs beyond 1e75 in magnitude, NaN or infinite are never decided, so
+// nothing overflows (cubic terms stay below 1e228).
 #pragma once
 
 #include "core/types.hpp"
