@@ -2,7 +2,7 @@
 // ground truth) timed twice per pass, interleaved query by query so that both see the same
 // machine state: the exact rational check alone (the baseline: what `fixdec queries` ran before
 // the filter) and the filtered entry point (oracle::check: certified filter, exact fallback).
-// Counters: median, p99 (nearest rank) and mean microseconds per query of each, their ratios
+// Counters: median, p99 (nearest rank) and mean microseconds per query of each (least of 5 passes), their ratios
 // (filtered / exact), how many queries the filter decided, and the wrong answers of each (must
 // be 0).
 #include "oracle/continuous/edge_edge_ccd.hpp"
@@ -78,28 +78,36 @@ double time_us(F&& f, bool& answer)
     return std::chrono::duration<double, std::micro>(stop - start).count();
 }
 
+// Per query, the least time over kPasses passes: the machine is shared, and a query preempted in
+// one pass is not in all of them.
+constexpr int kPasses = 5;
+
 void BM_ccd_sample_queries(benchmark::State& state)
 {
     const std::vector<KindedQuery> queries = load_queries();
+    const std::size_t n = queries.size();
     std::vector<double> exact_us, filtered_us;
     std::size_t by_filter = 0, exact_wrong = 0, filtered_wrong = 0;
     for (auto _ : state) {
-        exact_us.clear();
-        filtered_us.clear();
-        by_filter = exact_wrong = filtered_wrong = 0;
-        for (const auto& k : queries) {
-            bool a = false, b = false;
-            exact_us.push_back(time_us([&] { return exact_only(k); }, a));
-            oracle::CcdDecision d;
-            filtered_us.push_back(time_us(
-                [&] {
-                    d = oracle::check(k.kind, k.query);
-                    return d.collides;
-                },
-                b));
-            by_filter += d.by_filter;
-            exact_wrong += a != k.query.expected;
-            filtered_wrong += b != k.query.expected;
+        exact_us.assign(n, 1e300);
+        filtered_us.assign(n, 1e300);
+        for (int pass = 0; pass < kPasses; ++pass) {
+            by_filter = exact_wrong = filtered_wrong = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const KindedQuery& k = queries[i];
+                bool a = false, b = false;
+                exact_us[i] = std::min(exact_us[i], time_us([&] { return exact_only(k); }, a));
+                oracle::CcdDecision d;
+                filtered_us[i] = std::min(filtered_us[i], time_us(
+                                                              [&] {
+                                                                  d = oracle::check(k.kind, k.query);
+                                                                  return d.collides;
+                                                              },
+                                                              b));
+                by_filter += d.by_filter;
+                exact_wrong += a != k.query.expected;
+                filtered_wrong += b != k.query.expected;
+            }
         }
     }
     const Stats e = stats(exact_us), f = stats(filtered_us);
