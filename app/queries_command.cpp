@@ -1,7 +1,9 @@
 // `fixdec queries DIR [--kind vertex-face|edge-edge|all] [--json FILE]`: runs the exact
-// continuous collision checks on every Sample-Queries CSV under DIR (files named
-// */vertex-face/*.csv or */edge-edge/*.csv, at any depth) and compares them with the files' gt
-// column. Exit 0 when there is no false negative, 1 when there is one, 2 on bad input.
+// continuous collision checks (certified filter, exact rational fallback: oracle::check) on every
+// Sample-Queries CSV under DIR (files named */vertex-face/*.csv or */edge-edge/*.csv, at any
+// depth) and compares them with the files' gt column. Reports, per file and in total, how many
+// queries the filter decided and the median, 99th percentile and mean wall-clock time per query.
+// Exit 0 when there is no false negative, 1 when there is one, 2 on bad input.
 #include "app/commands.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/types.hpp"

@@ -91,9 +91,10 @@ TEST(SampleQueries, MalformedRowsReportFileLineColumn)
     EXPECT_THROW(read_sample_queries(test::source_dir() / "no-such-file.csv"), InputError);
 }
 
-// Every Sample-Queries file: zero false negatives (the requirement). The checks are exact (no
-// rounding anywhere, see vertex_face_ccd.hpp), so the justified bound on false positives is also
-// 0: a measured FP would be a bug here or a wrong gt label. Times are printed per file.
+// Every Sample-Queries file: zero false negatives (the requirement). The checks are exact (the
+// certified filter answers only what it proves, the exact rational check the rest; see
+// certified_filter.hpp and vertex_face_ccd.hpp), so the justified bound on false positives is
+// also 0: a measured FP would be a bug here or a wrong gt label. Times are printed per file.
 TEST(SampleQueries, ExactChecksAgreeWithEveryGroundTruthLabel)
 {
     FIXDEC_REQUIRE_DATA();
