@@ -108,11 +108,13 @@ bool edge_edge_ccd(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, c
     return edge_edge_ccd_decision(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1).collides;
 }
 
-std::optional<double> edge_edge_first_contact(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
-                                              const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
+std::optional<double> edge_edge_first_contact(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                              const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                              const Vec3& eb0_t1, const Vec3& eb1_t1)
 {
     // Only "apart" helps here: "collides" carries no time.
-    if (filter_edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1) == FilterVerdict::apart) return std::nullopt;
+    if (filter_edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1) == FilterVerdict::apart)
+        return std::nullopt;
     const RationalQuery q = to_rational_query(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1);
     return edge_edge_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]);
 }

@@ -102,11 +102,13 @@ bool vertex_face_ccd(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, con
     return vertex_face_ccd_decision(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1).collides;
 }
 
-std::optional<double> vertex_face_first_contact(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
-                                                const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
+std::optional<double> vertex_face_first_contact(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                                const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                                const Vec3& f1_t1, const Vec3& f2_t1)
 {
     // Only "apart" helps here: "collides" carries no time.
-    if (filter_vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1) == FilterVerdict::apart) return std::nullopt;
+    if (filter_vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1) == FilterVerdict::apart)
+        return std::nullopt;
     const RationalQuery q = to_rational_query(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1);
     return vertex_face_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]);
 }
