@@ -34,8 +34,11 @@ public:
         if (!in.x_start || !in.x_end || !in.triangles)
             throw InputError("oracle continuous: the substep has no start or end positions or no triangles");
         m_finder.find(*in.x_start, *in.x_end, *in.triangles, m_crossings);
-        verdict.crossings += m_crossings.size();
+        const bool first_substep = !m_judged_any;
+        m_judged_any = true;
         for (const Crossing& c : m_crossings) {
+            if (c.t == 0.0 && !first_substep) continue;  // began in an earlier substep, reported there
+            ++verdict.crossings;
             Discrepancy& d = verdict.discrepancies.emplace_back();
             d.frame = in.frame;
             d.substep = in.substep;
@@ -55,6 +58,7 @@ public:
 private:
     CrossingFinder m_finder;
     std::vector<Crossing> m_crossings;
+    bool m_judged_any = false;  // a substep was judged before (t = 0 contacts were reported then)
 };
 
 } // namespace

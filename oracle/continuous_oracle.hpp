@@ -2,8 +2,15 @@
 // Between a substep's start and end positions every vertex and every edge moves linearly; each
 // vertex that meets a non-incident triangle and each edge that meets a non-adjacent edge (no
 // shared vertex) at some t in [0, 1] is a crossing, found exactly (crossing_finder.hpp: the same
-// answer as find_crossings, crossings.hpp). Touching counts, at t = 0 too: for a cloth of
-// thickness r > 0, primitives at distance 0 are already a failure.
+// answer as find_crossings, crossings.hpp). Touching counts: for a cloth of thickness r > 0,
+// primitives at distance 0 are already a failure.
+//
+// Each contact is counted in the substep where it begins. A pair whose first contact is at t = 0
+// of a substep was touching at t = 1 of the substep before (its start positions are that one's
+// end positions, exactly), which reported it; so t = 0 contacts are reported only by the first
+// substep this oracle judges (contact already present where the run starts). A cloth pressed
+// flat on a plane (crumple-squeeze: folded layers projected onto y = 0) would otherwise report
+// the same resting contact again in every substep.
 //
 // check_substep adds one "crossing" record per crossing (crossings += 1): ids the 4 vertex ids
 // (vertex_face: v, f0, f1, f2; edge_edge: ea0, ea1, eb0, eb1), coordinates those 4 vertices at the

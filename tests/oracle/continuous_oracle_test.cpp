@@ -199,6 +199,43 @@ TEST(ContinuousOracle, TouchingAtTheStartIsACrossingAtTimeZero)
     EXPECT_EQ(end.discrepancies[0].time_of_impact, 1.0);
 }
 
+// A resting contact is counted once, in the substep where it began: the substep after an arrival
+// at t = 1 starts touching and reports nothing; a contact present in the very first substep the
+// oracle judges is reported at t = 0.
+TEST(ContinuousOracle, RestingContactIsCountedWhereItBegan)
+{
+    auto oracle = make_oracle("continuous");
+    Substep arriving = falling_vertex(0.25, 0.25);
+    arriving.x1.col(3) = Vec3(0.25, 0.25, 0);
+    FrameVerdict v;
+    oracle->check_substep(arriving.in(), v);
+    ASSERT_EQ(v.crossings, 1u);
+    EXPECT_EQ(v.discrepancies.at(0).time_of_impact, 1.0);
+    Substep resting = arriving;
+    resting.x0 = arriving.x1;  // the next substep starts where this one ended
+    resting.x1 = resting.x0;
+    for (int k = 0; k < 3; ++k) {
+        FrameVerdict again;
+        oracle->check_substep(resting.in(), again);
+        EXPECT_EQ(again.crossings, 0u) << "substep " << k;
+        EXPECT_TRUE(again.discrepancies.empty());
+    }
+    // The vertex is pushed through the triangle from resting on it: the contact began earlier.
+    Substep through = resting;
+    through.x1.col(3) = Vec3(0.25, 0.25, -1);
+    FrameVerdict pushed;
+    oracle->check_substep(through.in(), pushed);
+    EXPECT_EQ(pushed.crossings, 0u);
+    // It leaves below and comes back up through the triangle: a new contact, counted.
+    Substep below = falling_vertex(0.25, 0.25);
+    below.x0.col(3) = Vec3(0.25, 0.25, -1);
+    below.x1.col(3) = Vec3(0.25, 0.25, 1);
+    FrameVerdict back;
+    oracle->check_substep(below.in(), back);
+    ASSERT_EQ(back.crossings, 1u);
+    EXPECT_EQ(back.discrepancies.at(0).time_of_impact, 0.5);
+}
+
 TEST(ContinuousOracle, BadSubstepInputIsAnInputError)
 {
     Substep s = falling_vertex(0.2, 0.3);
