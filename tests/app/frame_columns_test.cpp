@@ -37,7 +37,7 @@ Scene small(const char* name, bool self_collision)
         p.j = std::min(p.j, 9);
     }
     if (!self_collision)
-        std::erase_if(s.effects, [](const EffectSpec& e) { return e.type == "self_collision"; });
+        std::erase_if(s.effects, [](const EffectSpec& e) { return e.type == EffectType::self_collision; });
     s.time.frames = 3;
     return s;
 }

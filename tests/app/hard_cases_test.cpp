@@ -138,7 +138,7 @@ struct EndOfFrameDetections : StepObserver {
 TEST(HardCases, PinPulledAwayReportsBoundViolationsAndExplainsEveryMiss)
 {
     const Scene s = load_scene(hard("pin-pulled-away").string());
-    const EffectSpec* sc = s.find_effect("self_collision");
+    const EffectSpec* sc = s.find_effect(EffectType::self_collision);
     ASSERT_NE(sc, nullptr);
     ASSERT_EQ(sc->broadphase.backend, "fixdec-seed");
     Engine e(s);

@@ -146,7 +146,7 @@ JudgedOutputs run(const Scene& s, Calls& calls, bool judge_detections, int recor
 TEST(JudgedRun, EverySubstepAndEverySubstepDetectionIsJudged)
 {
     const Scene s = small_scene();
-    ASSERT_NE(s.find_effect("self_collision"), nullptr);
+    ASSERT_NE(s.find_effect(EffectType::self_collision), nullptr);
     const EventCount expected = count_events(s);
     ASSERT_EQ(expected.substeps, s.time.frames * s.time.substeps);
     ASSERT_GT(expected.detections_in_substeps, 0);

@@ -81,7 +81,7 @@ TEST(RunReplay, ReplayLineReproducesTheDiscrepancy)
     EXPECT_EQ(line.find("--baseline"), std::string::npos) << line;
     // Every record of the frame carries the same line.
     for (const auto& rec : all)
-        if (rec["frame"] == frame) EXPECT_EQ(rec["replay"], line);
+        if (rec["frame"] == frame) { EXPECT_EQ(rec["replay"], line); }
     // The JUnit body carries it too.
     const std::string xml = test::read_text(junit);
     EXPECT_NE(xml.find(line.substr(0, line.find(" --out"))), std::string::npos) << xml;

@@ -259,7 +259,7 @@ TEST(ContactDetection, ExtraPairsSayWhy)
     EXPECT_EQ(c.invalid, 2);
     // Each pair with its own reason.
     for (const Discrepancy& d : v.discrepancies) {
-        if (d.ids == std::vector<std::int64_t>{0, 2}) EXPECT_NE(d.detail.find("neighbour"), std::string::npos);
+        if (d.ids == std::vector<std::int64_t>{0, 2}) { EXPECT_NE(d.detail.find("neighbour"), std::string::npos); }
         if (d.ids == std::vector<std::int64_t>{0, 3}) {
             EXPECT_NE(d.detail.find("not closer"), std::string::npos);
             EXPECT_NEAR(d.distance, 0.3, 1e-15);

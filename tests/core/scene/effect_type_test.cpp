@@ -85,7 +85,7 @@ TEST(EffectTypeTable, EveryTypeAcceptsTypeAndOnlySelfCollisionIsASingleton)
         EXPECT_EQ(keys.size(), info.keys.size()) << "a key listed twice";
         // A type has iterations exactly when it has a default for them.
         EXPECT_EQ(keys.count("iterations") == 1, info.default_iterations > 0);
-        if (info.default_iterations > 0) EXPECT_GE(info.max_iterations, info.default_iterations);
+        if (info.default_iterations > 0) { EXPECT_GE(info.max_iterations, info.default_iterations); }
         EXPECT_EQ(info.singleton, t == EffectType::self_collision);
     }
     EXPECT_EQ(effect_info(EffectType::springs).default_iterations, 4);
@@ -137,7 +137,7 @@ TEST(EffectTypeTable, WriterWritesEveryKeyOfEveryType)
         EXPECT_EQ(back.effects[0].type, t);
         EXPECT_EQ(back.effects[0].iterations, e.iterations);
         EXPECT_EQ(scene_to_toml(back), text);
-        if (t == EffectType::strain_limit) EXPECT_EQ(back.effects[0].method, StrainLimitMethod::pbd);
+        if (t == EffectType::strain_limit) { EXPECT_EQ(back.effects[0].method, StrainLimitMethod::pbd); }
         if (t == EffectType::self_collision) {
             EXPECT_EQ(back.effects[0].response, Response::pcm);
             EXPECT_EQ(back.effects[0].broadphase.radius_mode, RadiusMode::fixed);
