@@ -6,14 +6,10 @@
 
 #include "core/types.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
+#include "core/types.hpp"
+
 #include <map>
 #include <optional>
-#include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,85 +25,17 @@ struct FramesTable {
     bool has(const std::string& column) const { return sums.count(column) > 0; }
     // Mean over the measured cells; nullopt when no cell is measured. InputError for a column the
     // file does not have.
-    std::optional<double> mean_if_measured(const std::string& column) const
-    {
-        const auto it = sums.find(column);
-        if (it == sums.end())
-            throw InputError(name + ": no column '" + column + "' (frames.csv written by another fixdec version?)");
-        const int n = measured.at(column);
-        if (n == 0) return std::nullopt;
-        return it->second / n;
-    }
+    std::optional<double> mean_if_measured(const std::string& column) const;
     // Mean over the measured cells; 0 for a table without rows. InputError for a missing column
     // and for a column whose every cell is "not measured".
-    double mean(const std::string& column) const
-    {
-        const auto m = mean_if_measured(column);
-        if (m) return *m;
-        if (rows == 0) return 0.0;
-        throw InputError(name + ": column '" + column + "' is not measured in any row");
-    }
+    double mean(const std::string& column) const;
 };
-
-namespace detail {
-inline std::vector<std::string> split_csv_line(const std::string& line)
-{
-    std::vector<std::string> cells;
-    std::string cell;
-    std::stringstream ss(line);
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    return cells;
-}
-} // namespace detail
 
 // Throws std::runtime_error naming the file and line when a row has the wrong number of cells
 // or a non-empty cell is not a finite number: frames.csv is written by run_scene, so this is a
 // bug, not bad user input.
-inline FramesTable parse_frames_csv(const std::string& text, const std::string& name)
-{
-    FramesTable t;
-    t.name = name;
-    std::stringstream in(text);
-    std::string line;
-    if (!std::getline(in, line) || line.empty()) throw std::runtime_error(name + ": no header line");
-    t.columns = detail::split_csv_line(line);
-    for (const auto& c : t.columns) {
-        if (t.sums.count(c)) throw std::runtime_error(name + ":1: column '" + c + "' appears twice");
-        t.sums[c] = 0.0;
-        t.measured[c] = 0;
-    }
-    int line_no = 1;
-    while (std::getline(in, line)) {
-        ++line_no;
-        if (line.empty()) continue;
-        const auto cells = detail::split_csv_line(line);
-        if (cells.size() != t.columns.size())
-            throw std::runtime_error(name + ":" + std::to_string(line_no) + ": expected " + std::to_string(t.columns.size()) +
-                                     " cells, got " + std::to_string(cells.size()));
-        for (std::size_t c = 0; c < cells.size(); ++c) {
-            if (cells[c].empty()) continue;   // not measured in this frame
-            errno = 0;
-            char* end = nullptr;
-            const double v = std::strtod(cells[c].c_str(), &end);
-            if (*end != '\0' || errno == ERANGE || !std::isfinite(v))
-                throw std::runtime_error(name + ":" + std::to_string(line_no) + ": column '" + t.columns[c] +
-                                         "': not a finite number: '" + cells[c] + "'");
-            t.sums[t.columns[c]] += v;
-            ++t.measured[t.columns[c]];
-        }
-        ++t.rows;
-    }
-    return t;
-}
+FramesTable parse_frames_csv(const std::string& text, const std::string& name);
 
-inline FramesTable read_frames_csv(const std::string& path)
-{
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw std::runtime_error("cannot read " + path);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return parse_frames_csv(ss.str(), path);
-}
+FramesTable read_frames_csv(const std::string& path);
 
 } // namespace fixdec::app::report

@@ -6,7 +6,6 @@
 #include "app/report/statistics.hpp"
 #include "app/report/sweep_definition.hpp"
 
-#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -62,21 +61,8 @@ struct Measurement {
     Spread broadphase() const { return spread([](const RepeatTiming& r) { return r.broadphase_ms; }); }
     Spread response() const { return spread([](const RepeatTiming& r) { return r.response_ms; }); }
     Spread effects() const { return spread([](const RepeatTiming& r) { return r.effects_ms; }); }
-    std::vector<std::string> oracle_names() const
-    {
-        std::vector<std::string> n;
-        if (!repeats.empty())
-            for (const auto& [name, ms] : repeats.front().oracle_ms) n.push_back(name);
-        return n;
-    }
-    Spread oracle(const std::string& name) const
-    {
-        return spread([&](const RepeatTiming& r) {
-            for (const auto& [n, ms] : r.oracle_ms)
-                if (n == name) return ms;
-            return 0.0;
-        });
-    }
+    std::vector<std::string> oracle_names() const;  // in the scene's order
+    Spread oracle(const std::string& name) const;    // 0 in a repeat without that oracle
     double per_frame(std::uint64_t count) const
     {
         return frames_run > 0 ? static_cast<double>(count) / frames_run : 0.0;

@@ -15,36 +15,14 @@ struct MeasurementQuery {
     std::string response;  // empty: any
 };
 
-inline bool matches(const Measurement& m, const MeasurementQuery& q)
-{
-    const auto& c = m.config;
-    return (q.group.empty() || c.group == q.group) && (q.case_name.empty() || c.case_name == q.case_name) &&
-           (q.backend.empty() || c.backend == q.backend) && (q.response.empty() || c.response == q.response);
-}
+bool matches(const Measurement& m, const MeasurementQuery& q);
 
-inline std::vector<const Measurement*> select(const std::vector<Measurement>& all, const MeasurementQuery& q)
-{
-    std::vector<const Measurement*> out;
-    for (const auto& m : all)
-        if (matches(m, q)) out.push_back(&m);
-    return out;
-}
+std::vector<const Measurement*> select(const std::vector<Measurement>& all, const MeasurementQuery& q);
 
 // The first match, or nullptr (the seed group holds one configuration per case, backend and rung).
-inline const Measurement* find_one(const std::vector<Measurement>& all, const MeasurementQuery& q)
-{
-    for (const auto& m : all)
-        if (matches(m, q)) return &m;
-    return nullptr;
-}
+const Measurement* find_one(const std::vector<Measurement>& all, const MeasurementQuery& q);
 
 // The backends present in a selection, in first-seen order.
-inline std::vector<std::string> backends_in(const std::vector<const Measurement*>& ms)
-{
-    std::vector<std::string> out;
-    for (const auto* m : ms)
-        if (std::find(out.begin(), out.end(), m->config.backend) == out.end()) out.push_back(m->config.backend);
-    return out;
-}
+std::vector<std::string> backends_in(const std::vector<const Measurement*>& ms);
 
 } // namespace fixdec::app::report

@@ -3,16 +3,11 @@
 // per stage.
 #pragma once
 
-#include "app/report/measurement_lookup.hpp"
-#include "app/report/number_format.hpp"
-#include "app/report/response_rungs.hpp"
-#include "app/report/scatter_plot.hpp"
-#include "app/report/stacked_bar_chart.hpp"
-#include "app/report/statistics.hpp"
+#include "app/report/measurement.hpp"
 
-#include <algorithm>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fixdec::app::report {
@@ -25,157 +20,31 @@ struct PlotFile {
 };
 
 // Points no other point beats on both axes (fewer or equal errors and less time), by errors.
-inline std::vector<std::pair<double, double>> pareto_front(std::vector<std::pair<double, double>> pts)
-{
-    std::sort(pts.begin(), pts.end());
-    std::vector<std::pair<double, double>> front;
-    for (const auto& p : pts)
-        if (front.empty() || p.second < front.back().second) front.push_back(p);
-    return front;
-}
+std::vector<std::pair<double, double>> pareto_front(std::vector<std::pair<double, double>> pts);
 
-inline PlotFile frontier_plot(const std::vector<Measurement>& all)
-{
-    ScatterPlot p;
-    p.title = "Accuracy against time: one point per configuration";
-    p.x_label = "penetrations + missed contacts per frame (log(1 + v) scale)";
-    p.y_label = "engine time per frame (ms, log scale, median of repeats)";
-    p.x_scale = Scale::Log1p;
-    p.y_scale = Scale::Log;
-    std::vector<std::pair<double, double>> pts;
-    for (const auto& rung : response_rungs()) {
-        PlotSeries s;
-        s.name = rung.name;
-        s.legend = rung.label;
-        for (const auto* m : select(all, {"", "", "", rung.name})) {
-            s.points.push_back({m->errors_per_frame(), m->frame().median, m->config.id()});
-            pts.emplace_back(m->errors_per_frame(), m->frame().median);
-        }
-        if (!s.points.empty()) p.series.push_back(std::move(s));
-    }
-    p.overlays.push_back({"Pareto front", pareto_front(pts)});
-    p.notes.push_back("Pareto front: the configurations no other one beats on both time and errors.");
-    p.notes.push_back("Every group of the sweep is shown: cloth sizes differ, so time also reflects size.");
-    return {"frontier.svg", p.title,
-            "Each point is one configuration (case, grid, backend, response, substeps, k); errors are what the oracles "
-            "found (triangle-triangle penetrations plus contacts the engine missed), time is the engine's frame "
-            "without the oracles.",
-            render_scatter_svg(p)};
-}
+// Errors per frame against engine time per frame, one point per configuration, with the Pareto front.
+PlotFile frontier_plot(const std::vector<Measurement>& all);
 
-inline std::vector<std::string> size_cases_in(const std::vector<Measurement>& all)
-{
-    std::vector<std::string> out;
-    for (const auto& m : all)
-        if (m.config.group == "size" && std::find(out.begin(), out.end(), m.config.case_name) == out.end())
-            out.push_back(m.config.case_name);
-    return out;
-}
+// The cases of the size group, in first-seen order.
+std::vector<std::string> size_cases_in(const std::vector<Measurement>& all);
 
-inline PlotFile pair_reduction_plot(const std::vector<Measurement>& all, const std::string& case_name)
-{
-    ScatterPlot p;
-    p.title = "Pair-count reduction against cloth size: " + case_name;
-    p.x_label = "cloth size (particles, log scale)";
-    p.y_label = "1 - pair_reduction: pair tests / brute-force pairs (log)";
-    p.x_scale = Scale::Log;
-    p.y_scale = Scale::Log;
-    const auto ms = select(all, {"size", case_name, "", ""});
-    for (const auto& b : backends_in(ms)) {
-        PlotSeries s;
-        s.name = b;
-        s.connect = true;
-        for (const auto* m : select(all, {"size", case_name, b, ""}))
-            s.points.push_back({static_cast<double>(m->particles), 1.0 - m->pair_reduction, m->config.id()});
-        p.series.push_back(std::move(s));
-    }
-    p.notes.push_back("pair_reduction = 1 - candidate pair tests / non-neighbour pairs (what brute force tests); lower is fewer tests.");
-    p.notes.push_back("Backends with identical counts draw on top of each other (the last one listed shows).");
-    return {"pair_reduction_" + case_name + ".svg", p.title,
-            "The fraction of brute force's pair tests each backend still performs, summed over all frames.",
-            render_scatter_svg(p)};
-}
+// 1 - pair_reduction against particles, per backend of the size group's case.
+PlotFile pair_reduction_plot(const std::vector<Measurement>& all, const std::string& case_name);
 
 // The fitted exponent b of time = a * particles^b for one backend of the size group.
-inline std::optional<double> size_exponent(const std::vector<Measurement>& all, const std::string& case_name,
-                                           const std::string& backend, bool broadphase_only)
-{
-    std::vector<double> x, y;
-    for (const auto* m : select(all, {"size", case_name, backend, ""})) {
-        x.push_back(m->particles);
-        y.push_back(broadphase_only ? m->broadphase().median : m->frame().median);
-    }
-    return power_law_exponent(x, y);
-}
+std::optional<double> size_exponent(const std::vector<Measurement>& all, const std::string& case_name,
+                                    const std::string& backend, bool broadphase_only);
 
-inline std::string exponent_text(std::optional<double> e) { return e ? fixed(*e, 2) : std::string("n/a"); }
+// The exponent with two decimals, or "n/a".
+std::string exponent_text(std::optional<double> e);
 
-inline PlotFile time_vs_size_plot(const std::vector<Measurement>& all, const std::string& case_name)
-{
-    ScatterPlot p;
-    p.title = "Broad-phase time against cloth size: " + case_name;
-    p.x_label = "cloth size (particles, log scale)";
-    p.y_label = "broad-phase time per frame (ms, log, median)";
-    p.x_scale = Scale::Log;
-    p.y_scale = Scale::Log;
-    const auto ms = select(all, {"size", case_name, "", ""});
-    for (const auto& b : backends_in(ms)) {
-        PlotSeries s;
-        s.name = b;
-        s.legend = b + ": exponent " + exponent_text(size_exponent(all, case_name, b, true));
-        s.connect = true;
-        for (const auto* m : select(all, {"size", case_name, b, ""}))
-            s.points.push_back({static_cast<double>(m->particles), m->broadphase().median, m->config.id()});
-        p.series.push_back(std::move(s));
-    }
-    p.notes.push_back("Exponent: least-squares slope of log(time) on log(particles); 1 is linear, 2 is brute force's n^2.");
-    p.notes.push_back("Broad-phase time: detection in every substep plus the end-of-frame detection the oracles compare.");
-    return {"time_vs_size_" + case_name + ".svg", p.title,
-            "Broad-phase time per frame against particles on log-log axes; the legend gives each backend's fitted exponent.",
-            render_scatter_svg(p)};
-}
+// Broad-phase time against particles, per backend of the size group's case, with fitted exponents.
+PlotFile time_vs_size_plot(const std::vector<Measurement>& all, const std::string& case_name);
 
-inline PlotFile stage_share_plot(const std::vector<Measurement>& all)
-{
-    StackedBarChart c;
-    c.title = "Share of frame time per stage (the seed's scenes)";
-    c.x_label = "share of the frame's time, engine and oracles (%)";
-    const auto ms = select(all, {"seed", "", "", ""});
-    std::vector<std::string> oracles;
-    for (const auto* m : ms)
-        for (const auto& o : m->oracle_names())
-            if (std::find(oracles.begin(), oracles.end(), o) == oracles.end()) oracles.push_back(o);
-    c.stacks = {"effects and integration", "broad phase", "response"};
-    for (const auto& o : oracles) c.stacks.push_back("oracle " + o);
-    for (const auto* m : ms) {
-        StackedBar b;
-        b.label = m->config.case_name + " " + m->config.backend + " " + m->config.response;
-        b.values = {m->effects().median, m->broadphase().median, m->response().median};
-        double total = m->frame().median;
-        for (const auto& o : oracles) {
-            b.values.push_back(m->oracle(o).median);
-            total += m->oracle(o).median;
-        }
-        b.annotation = fixed(total) + " ms";
-        c.bars.push_back(std::move(b));
-    }
-    c.notes.push_back("Medians of the repeats, per frame; the number after each bar is the frame's total (engine + oracles).");
-    c.notes.push_back("Effects and integration: the engine step minus broad phase and response (springs, strain limiting, wind, ...).");
-    return {"stage_shares.svg", c.title,
-            "Where a frame's time goes, from frames.csv: effects, broad phase, response, and each oracle.",
-            render_stacked_bars_svg(c)};
-}
+// The share of the frame's time per stage for the seed group's configurations.
+PlotFile stage_share_plot(const std::vector<Measurement>& all);
 
-inline std::vector<PlotFile> report_plots(const std::vector<Measurement>& all)
-{
-    std::vector<PlotFile> out;
-    out.push_back(frontier_plot(all));
-    for (const auto& c : size_cases_in(all)) {
-        out.push_back(pair_reduction_plot(all, c));
-        out.push_back(time_vs_size_plot(all, c));
-    }
-    out.push_back(stage_share_plot(all));
-    return out;
-}
+// Every figure of the report, in the order it shows them.
+std::vector<PlotFile> report_plots(const std::vector<Measurement>& all);
 
 } // namespace fixdec::app::report

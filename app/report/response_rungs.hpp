@@ -28,30 +28,12 @@ constexpr std::string_view rung_label(Response r)
     return {};
 }
 
-inline const std::vector<ResponseRung>& response_rungs()
-{
-    static const std::vector<ResponseRung> rungs = [] {
-        std::vector<ResponseRung> r;
-        for (const Response v : enum_values<Response>())
-            r.push_back({std::string(name_of(v)), std::string(rung_label(v))});
-        return r;
-    }();
-    return rungs;
-}
+// Every rung, in the enum's order.
+const std::vector<ResponseRung>& response_rungs();
 
-inline std::vector<std::string> response_rung_names()
-{
-    std::vector<std::string> names;
-    for (const auto& r : response_rungs()) names.push_back(r.name);
-    return names;
-}
+std::vector<std::string> response_rung_names();
 
 // The label of a rung, or the name itself when it is not on the ladder.
-inline std::string response_label(const std::string& name)
-{
-    for (const auto& r : response_rungs())
-        if (r.name == name) return r.label;
-    return name;
-}
+std::string response_label(const std::string& name);
 
 } // namespace fixdec::app::report

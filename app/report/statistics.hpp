@@ -1,10 +1,7 @@
 // Statistics of repeated measurements (min / median / max / mean) and the least-squares slope
-// used for scaling exponents. Header-only: app/CMakeLists.txt compiles only app/*.cpp, so the
-// report's modules under app/report/ are inline and reach the build through report_command.cpp.
+// used for scaling exponents.
 #pragma once
 
-#include <algorithm>
-#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -20,67 +17,16 @@ struct Spread {
 
 // Non-finite samples are dropped, so no NaN or Inf leaves; an empty (or all non-finite) sample
 // gives a zero Spread with count 0.
-inline Spread spread_of(const std::vector<double>& samples)
-{
-    std::vector<double> v;
-    v.reserve(samples.size());
-    for (double s : samples)
-        if (std::isfinite(s)) v.push_back(s);
-    Spread r;
-    if (v.empty()) return r;
-    std::sort(v.begin(), v.end());
-    r.count = static_cast<int>(v.size());
-    r.min = v.front();
-    r.max = v.back();
-    const std::size_t n = v.size();
-    r.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    double sum = 0.0;
-    for (double s : v) sum += s;
-    r.mean = sum / static_cast<double>(n);
-    return r;
-}
+Spread spread_of(const std::vector<double>& samples);
 
-inline double mean_of(const std::vector<double>& samples) { return spread_of(samples).mean; }
+double mean_of(const std::vector<double>& samples);
 
 // Ordinary least-squares slope of y on x. Empty when fewer than two finite points or when every
 // x is the same (the slope is undefined, not infinite).
-inline std::optional<double> least_squares_slope(const std::vector<double>& x, const std::vector<double>& y)
-{
-    const std::size_t n = std::min(x.size(), y.size());
-    double sx = 0.0, sy = 0.0;
-    int m = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (std::isfinite(x[i]) && std::isfinite(y[i])) {
-            sx += x[i];
-            sy += y[i];
-            ++m;
-        }
-    if (m < 2) return std::nullopt;
-    const double mx = sx / m, my = sy / m;
-    double sxx = 0.0, sxy = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (std::isfinite(x[i]) && std::isfinite(y[i])) {
-            sxx += (x[i] - mx) * (x[i] - mx);
-            sxy += (x[i] - mx) * (y[i] - my);
-        }
-    if (!(sxx > 0.0)) return std::nullopt;
-    const double slope = sxy / sxx;
-    if (!std::isfinite(slope)) return std::nullopt;
-    return slope;
-}
+std::optional<double> least_squares_slope(const std::vector<double>& x, const std::vector<double>& y);
 
 // The exponent b of y = a x^b fitted by least squares on log y against log x, over the points
 // with x > 0 and y > 0 (a log-log plot cannot show the others).
-inline std::optional<double> power_law_exponent(const std::vector<double>& x, const std::vector<double>& y)
-{
-    std::vector<double> lx, ly;
-    const std::size_t n = std::min(x.size(), y.size());
-    for (std::size_t i = 0; i < n; ++i)
-        if (x[i] > 0.0 && y[i] > 0.0 && std::isfinite(x[i]) && std::isfinite(y[i])) {
-            lx.push_back(std::log(x[i]));
-            ly.push_back(std::log(y[i]));
-        }
-    return least_squares_slope(lx, ly);
-}
+std::optional<double> power_law_exponent(const std::vector<double>& x, const std::vector<double>& y);
 
 } // namespace fixdec::app::report

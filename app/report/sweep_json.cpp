@@ -1,0 +1,153 @@
+#include "app/report/sweep_json.hpp"
+
+#include "core/types.hpp"
+
+namespace fixdec::app::report {
+
+nlohmann::json spread_json(const Spread& s)
+{
+    return {{"min", s.min}, {"median", s.median}, {"max", s.max}, {"mean", s.mean}, {"count", s.count}};
+}
+
+nlohmann::json measurement_json(const Measurement& m)
+{
+    const auto& c = m.config;
+    nlohmann::json j;
+    j["id"] = c.id();
+    j["group"] = c.group;
+    j["case"] = c.case_name;
+    j["grid"] = c.grid;
+    j["particles"] = m.particles;
+    j["backend"] = c.backend;
+    j["response"] = c.response;
+    j["substeps"] = c.substeps;
+    j["k"] = c.k;
+    j["frames"] = c.frames;
+    j["frames_run"] = m.frames_run;
+    j["thickness"] = m.thickness;
+    j["max_strain"] = m.max_strain;
+    j["strain_limit"] = m.strain_limit;
+    j["pair_reduction"] = m.pair_reduction;
+    j["repeatable"] = m.repeatable;
+    j["counts"] = {{"penetrations", m.counts.penetrations},
+                   {"missed_contacts", m.counts.missed_contacts},
+                   {"bound_violations", m.counts.bound_violations},
+                   {"pairs_candidate", m.counts.pairs_candidate},
+                   {"pairs_brute_force", m.counts.pairs_brute_force},
+                   {"pairs_contact", m.counts.pairs_contact},
+                   {"proximity_pairs", m.counts.proximity_pairs},
+                   {"oracle_disagreements", m.counts.oracle_disagreements},
+                   {"non_finite", m.counts.non_finite}};
+    j["per_frame"] = {{"penetrations", m.penetrations_per_frame()}, {"missed_contacts", m.missed_per_frame()}};
+    nlohmann::json t;
+    t["frame"] = spread_json(m.frame());
+    t["self_collision"] = spread_json(m.collision());
+    t["broad_phase"] = spread_json(m.broadphase());
+    t["response"] = spread_json(m.response());
+    t["effects"] = spread_json(m.effects());
+    nlohmann::json o = nlohmann::json::object();
+    for (const auto& name : m.oracle_names()) o[name] = spread_json(m.oracle(name));
+    t["oracles"] = o;
+    j["ms_per_frame"] = t;
+    nlohmann::json reps = nlohmann::json::array();
+    for (const auto& r : m.repeats) {
+        nlohmann::json rj = {{"frame_ms", r.frame_ms},       {"self_collision_ms", r.collision_ms},
+                             {"broad_phase_ms", r.broadphase_ms}, {"response_ms", r.response_ms},
+                             {"effects_ms", r.effects_ms},   {"wall_ms", r.wall_ms}};
+        for (const auto& [name, ms] : r.oracle_ms) rj["oracle_" + name + "_ms"] = ms;
+        reps.push_back(rj);
+    }
+    j["repeats"] = reps;
+    return j;
+}
+
+nlohmann::json sweep_json(const ReportContext& ctx, const std::vector<Measurement>& all)
+{
+    nlohmann::json j;
+    j["fixdec_version"] = ctx.machine.fixdec_version;
+    j["compiler"] = ctx.machine.compiler;
+    j["assertions"] = ctx.machine.assertions;
+    j["machine"] = {{"uname", ctx.machine.uname}, {"nproc", ctx.machine.nproc}, {"cpu_model", ctx.machine.cpu_model},
+                    {"load_average_before", ctx.load_before}, {"load_average_after", ctx.load_after}};
+    j["command"] = ctx.command;
+    j["started_utc"] = ctx.started_utc;
+    j["quick"] = ctx.plan.quick;
+    j["repeats"] = ctx.plan.repeats;
+    j["frames"] = {{"seed", ctx.plan.seed_frames}, {"size", ctx.plan.size_frames}, {"knobs", ctx.plan.knob_frames}};
+    j["configuration_count"] = ctx.configurations;
+    j["wall_s"] = ctx.wall_s;
+    j["runs"] = ctx.runs;
+    nlohmann::json c = nlohmann::json::array();
+    for (const auto& m : all) c.push_back(measurement_json(m));
+    j["configurations"] = c;
+    return j;
+}
+
+StoredSweep read_sweep_json(const nlohmann::json& j, const std::string& name)
+{
+    StoredSweep s;
+    try {
+        auto& c = s.context;
+        c.machine.fixdec_version = j.at("fixdec_version").get<std::string>();
+        c.machine.compiler = j.at("compiler").get<std::string>();
+        c.machine.assertions = j.at("assertions").get<bool>();
+        const auto& m = j.at("machine");
+        c.machine.uname = m.at("uname").get<std::string>();
+        c.machine.nproc = m.at("nproc").get<long>();
+        c.machine.cpu_model = m.at("cpu_model").get<std::string>();
+        c.load_before = m.at("load_average_before").get<std::string>();
+        c.load_after = m.at("load_average_after").get<std::string>();
+        c.command = j.at("command").get<std::string>();
+        c.started_utc = j.at("started_utc").get<std::string>();
+        c.plan.quick = j.at("quick").get<bool>();
+        c.plan.repeats = j.at("repeats").get<int>();
+        c.plan.seed_frames = j.at("frames").at("seed").get<int>();
+        c.plan.size_frames = j.at("frames").at("size").get<int>();
+        c.plan.knob_frames = j.at("frames").at("knobs").get<int>();
+        c.wall_s = j.at("wall_s").get<double>();
+        c.runs = j.at("runs").get<int>();
+        for (const auto& cj : j.at("configurations")) {
+            Measurement me;
+            me.config = {cj.at("group").get<std::string>(), cj.at("case").get<std::string>(), cj.at("grid").get<int>(),
+                         cj.at("backend").get<std::string>(), cj.at("response").get<std::string>(), cj.at("substeps").get<int>(),
+                         cj.at("k").get<int>(), cj.at("frames").get<int>()};
+            me.particles = cj.at("particles").get<int>();
+            me.frames_run = cj.at("frames_run").get<int>();
+            me.thickness = cj.at("thickness").get<double>();
+            me.max_strain = cj.at("max_strain").get<double>();
+            me.strain_limit = cj.at("strain_limit").get<double>();
+            me.pair_reduction = cj.at("pair_reduction").get<double>();
+            me.repeatable = cj.at("repeatable").get<bool>();
+            const auto& k = cj.at("counts");
+            me.counts.penetrations = k.at("penetrations").get<std::uint64_t>();
+            me.counts.missed_contacts = k.at("missed_contacts").get<std::uint64_t>();
+            me.counts.bound_violations = k.at("bound_violations").get<std::uint64_t>();
+            me.counts.pairs_candidate = k.at("pairs_candidate").get<std::uint64_t>();
+            me.counts.pairs_brute_force = k.at("pairs_brute_force").get<std::uint64_t>();
+            me.counts.pairs_contact = k.at("pairs_contact").get<std::uint64_t>();
+            me.counts.proximity_pairs = k.at("proximity_pairs").get<std::uint64_t>();
+            me.counts.oracle_disagreements = k.at("oracle_disagreements").get<std::uint64_t>();
+            me.counts.non_finite = k.at("non_finite").get<bool>();
+            const auto oracles = cj.at("ms_per_frame").at("oracles");
+            for (const auto& rj : cj.at("repeats")) {
+                RepeatTiming r;
+                r.frame_ms = rj.at("frame_ms").get<double>();
+                r.collision_ms = rj.at("self_collision_ms").get<double>();
+                r.broadphase_ms = rj.at("broad_phase_ms").get<double>();
+                r.response_ms = rj.at("response_ms").get<double>();
+                r.effects_ms = rj.at("effects_ms").get<double>();
+                r.wall_ms = rj.at("wall_ms").get<double>();
+                for (const auto& [oracle, spread] : oracles.items())
+                    r.oracle_ms.emplace_back(oracle, rj.at("oracle_" + oracle + "_ms").get<double>());
+                me.repeats.push_back(std::move(r));
+            }
+            s.measurements.push_back(std::move(me));
+        }
+        c.configurations = static_cast<int>(s.measurements.size());
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(name + ": not a sweep.json of fixdec report: " + e.what());
+    }
+    return s;
+}
+
+} // namespace fixdec::app::report
