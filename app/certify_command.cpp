@@ -91,7 +91,7 @@ void register_certify(CLI::App& root, CommandAction& action)
     cmd->add_option("--oracle", args->oracles,
                     "Extra oracle to run on every frame (repeatable): " + names +
                         ". cgal and proximity always run; contacts adds the ground-truth contact count "
-                        "(vertices sharing no triangle closer than T); fcl and ccd add their "
+                        "(vertices sharing no triangle closer than T); fcl and libccd add their "
                         "disagreements with the exact answer (never a violation)")
         ->type_name("NAME");
     cmd->callback([&action, args] { action = [args] { return run_certify(*args); }; });

@@ -1,6 +1,6 @@
 // The oracle interface: judges one frame of cloth (positions + triangles + the engine's contact
 // pairs). Exact backends (cgal, contacts, proximity) decide with exact predicates; inexact ones
-// (fcl, ccd) are cross-checks whose disagreements with the exact answer are logged as
+// (fcl, libccd) are cross-checks whose disagreements with the exact answer are logged as
 // `oracle_disagreement`, never as engine errors. oracle/ reads core/ data; core/ never includes
 // oracle/.
 #pragma once
@@ -25,7 +25,8 @@ struct FrameInput {
     // Particle-pair neighbour rule of the engine (grid cloth only; grid.nx == 0 for a mesh).
     GridTopology grid;
     int neighbour_rings = 2;
-    // The engine's broad-phase contacts of this frame, sorted (nullptr: not compared).
+    // The engine's broad-phase contacts of this frame, in any order and orientation, copies
+    // included (nullptr: not compared).
     const std::vector<ParticlePair>* engine_contacts = nullptr;
     // -1: the end-of-frame configuration; else the substep whose detection is judged
     // (check_detection), and engine_contacts are that detection's pairs as returned.
@@ -90,7 +91,7 @@ public:
     virtual void check_detection(const FrameInput&, FrameVerdict&) {}
 };
 
-// names: cgal | contacts | proximity | fcl | ccd. Throws InputError for an unknown name.
+// names: cgal | contacts | proximity | fcl | libccd | continuous. Throws InputError for an unknown name.
 std::unique_ptr<Oracle> make_oracle(const std::string& name);
 const std::vector<std::string>& oracle_names();
 

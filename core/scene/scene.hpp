@@ -115,7 +115,7 @@ struct Scene {
     TimeSpec time;
     LimitSpec limits;
     std::vector<EffectSpec> effects;    // in declared order
-    std::vector<std::string> oracles = {"cgal", "contacts"};
+    std::vector<std::string> oracles = {"cgal", "contacts", "continuous"};
     bool export_meshes = false;
     bool judge_detections = false;      // judge every broad-phase call, not only the end-of-frame one
     std::optional<GateSpec> gate;       // set when the file declares [gate]

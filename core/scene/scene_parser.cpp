@@ -47,7 +47,7 @@ const std::vector<std::string_view> kGateKeys = {"enabled", "max_penetrations", 
 const std::vector<std::string_view> kPinKeys = {"node", "corner", "path"};
 const std::vector<std::string_view> kPathKeys = {"t", "offset"};
 const std::vector<std::string_view> kCorners = {"top-left", "top-right", "bottom-left", "bottom-right"};
-const std::vector<std::string_view> kOracles = {"cgal", "contacts", "proximity", "fcl", "ccd", "none"};
+const std::vector<std::string_view> kOracles = {"cgal", "contacts", "proximity", "fcl", "libccd", "continuous", "none"};
 
 // toml++ converts number literals with the C library, which raises the overflow flag on a
 // literal like 1e999 before rejecting it. With trapping enabled (FIXDEC_TRAP_FPE) that flag

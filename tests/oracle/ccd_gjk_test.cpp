@@ -128,7 +128,7 @@ TEST(CcdGjk, FindsLibccdMissesAtClothScale)
     std::size_t gjk = 0, mpr = 0;
     for (const Discrepancy& d : v.discrepancies) {
         EXPECT_EQ(d.kind, DiscrepancyKind::oracle_disagreement);
-        EXPECT_EQ(d.oracle, "ccd");
+        EXPECT_EQ(d.oracle, "libccd");
         EXPECT_EQ(d.frame, 9);
         ASSERT_EQ(d.ids.size(), 2u);
         EXPECT_EQ(d.coordinates.size(), 6u);
