@@ -68,10 +68,7 @@ private:
 // summary.json's counts: each metric, null when not measured.
 void write_counts(nlohmann::json& s, const RunTotals& t)
 {
-    for (const MetricInfo& m : kMetrics) {
-        const auto v = t.measured_total(m.metric);
-        s[std::string(m.name)] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-    }
+    metrics_to_json(s, measured_counts(t.counts(), t.measured));
     s["detections_judged"] = t.detections_measured ? nlohmann::json(t.detections_judged) : nlohmann::json(nullptr);
     s["judge_detections"] = t.judged_every_detection;
     nlohmann::json kinds = nlohmann::json::object(), omitted = nlohmann::json::object();

@@ -1,5 +1,9 @@
 #include "app/run_metrics.hpp"
 
+#include "core/types.hpp"
+
+#include <nlohmann/json.hpp>
+
 namespace fixdec::app {
 
 MeasuredSet::MeasuredSet(const std::vector<std::unique_ptr<oracle::Oracle>>& oracles)
@@ -62,6 +66,69 @@ void add_counts(oracle::FrameVerdict& t, const oracle::FrameVerdict& f)
     t.proximity_pairs += f.proximity_pairs;
     t.crossings += f.crossings;
     t.oracle_disagreements += f.oracle_disagreements;
+}
+
+MetricCounts measured_counts(const oracle::FrameVerdict& v, const MeasuredSet& measured)
+{
+    MetricCounts c{};
+    for (const MetricInfo& m : kMetrics)
+        if (measured.has(m.metric)) c[static_cast<std::size_t>(m.metric)] = count_of(v, m.metric);
+    return c;
+}
+
+void metrics_to_json(nlohmann::json& obj, const MetricCounts& c)
+{
+    for (const MetricInfo& m : kMetrics) {
+        const auto& v = c[static_cast<std::size_t>(m.metric)];
+        obj[std::string(m.name)] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+    }
+}
+
+nlohmann::json counts_to_json(const RunCounts& c)
+{
+    nlohmann::json j = nlohmann::json::object();
+    metrics_to_json(j, c.metrics);
+    j["bound_violations"] = c.bound_violations;
+    j["pairs_candidate"] = c.pairs_candidate;
+    j["pairs_brute_force"] = c.pairs_brute_force;
+    j["pairs_contact"] = c.pairs_contact;
+    j["non_finite"] = c.non_finite;
+    return j;
+}
+
+namespace {
+const nlohmann::json& key_of(const nlohmann::json& j, const std::string& key, const std::string& where)
+{
+    if (!j.is_object()) throw InputError(where + ": counts: expected an object, got " + std::string(j.type_name()));
+    const auto it = j.find(key);
+    if (it == j.end()) throw InputError(where + ": counts: no key '" + key + "'");
+    return *it;
+}
+
+std::uint64_t count_from(const nlohmann::json& v, const std::string& key, const std::string& where)
+{
+    if (!v.is_number_unsigned())
+        throw InputError(where + ": counts: '" + key + "': expected a count (an integer >= 0), got " + v.dump());
+    return v.get<std::uint64_t>();
+}
+} // namespace
+
+RunCounts counts_from_json(const nlohmann::json& j, const std::string& where)
+{
+    RunCounts c;
+    for (const MetricInfo& m : kMetrics) {
+        const std::string key(m.name);
+        const auto& v = key_of(j, key, where);
+        if (!v.is_null()) c[m.metric] = count_from(v, key, where);
+    }
+    c.bound_violations = count_from(key_of(j, "bound_violations", where), "bound_violations", where);
+    c.pairs_candidate = count_from(key_of(j, "pairs_candidate", where), "pairs_candidate", where);
+    c.pairs_brute_force = count_from(key_of(j, "pairs_brute_force", where), "pairs_brute_force", where);
+    c.pairs_contact = count_from(key_of(j, "pairs_contact", where), "pairs_contact", where);
+    const auto& nf = key_of(j, "non_finite", where);
+    if (!nf.is_boolean()) throw InputError(where + ": counts: 'non_finite': expected true or false, got " + nf.dump());
+    c.non_finite = nf.get<bool>();
+    return c;
 }
 
 } // namespace fixdec::app

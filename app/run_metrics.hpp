@@ -5,6 +5,8 @@
 
 #include "oracle/oracle.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -67,5 +69,34 @@ std::string oracles_measuring(oracle::Metric m);
 // The count of metric `m` in a verdict.
 std::uint64_t count_of(const oracle::FrameVerdict& v, oracle::Metric m);
 void add_counts(oracle::FrameVerdict& total, const oracle::FrameVerdict& frame);
+
+// One count per metric, in kMetrics order; nullopt: not measured.
+using MetricCounts = std::array<std::optional<std::uint64_t>, kMetrics.size()>;
+
+// The counts of a verdict, the metrics `measured` lacks left unmeasured.
+MetricCounts measured_counts(const oracle::FrameVerdict& v, const MeasuredSet& measured);
+
+// Every count a run reports: the oracles' metrics (which may be unmeasured) and the engine's own
+// counts, which every run measures.
+struct RunCounts {
+    MetricCounts metrics{};
+    std::uint64_t bound_violations = 0;   // FixDeC's distance bound
+    std::uint64_t pairs_candidate = 0;
+    std::uint64_t pairs_brute_force = 0;
+    std::uint64_t pairs_contact = 0;
+    bool non_finite = false;              // a NaN or Inf appeared in the state
+
+    std::optional<std::uint64_t> operator[](oracle::Metric m) const { return metrics[static_cast<std::size_t>(m)]; }
+    std::optional<std::uint64_t>& operator[](oracle::Metric m) { return metrics[static_cast<std::size_t>(m)]; }
+    friend bool operator==(const RunCounts&, const RunCounts&) = default;
+};
+
+// Writes each metric into `obj` under its kMetrics name, null when not measured.
+void metrics_to_json(nlohmann::json& obj, const MetricCounts& c);
+// The counts as one JSON object: every metric (null: not measured) and the engine's counts.
+nlohmann::json counts_to_json(const RunCounts& c);
+// Reads counts_to_json's object back (null: not measured). InputError naming `where` and the key
+// when a key is missing or is not a count.
+RunCounts counts_from_json(const nlohmann::json& j, const std::string& where);
 
 } // namespace fixdec::app

@@ -87,17 +87,21 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
         for (const auto& rung : response_rungs()) {
             std::vector<double> rates;
             for (const auto& c : seed_cases())
-                if (const Measurement* m = find_one(all, {"seed", c, primary, rung.name})) rates.push_back(m->penetrations_per_frame());
+                if (const Measurement* m = find_one(all, {"seed", c, primary, rung.name}))
+                    if (const auto r = m->penetrations_per_frame()) rates.push_back(*r);
             if (rates.empty()) continue;
             const double r = mean_of(rates);
             if (rung.name == "im") im_rate = r;
             if (rung.name == "pcm") pcm_rate = r;
             parts.push_back(rung.name + " " + sig3(r));
         }
+        // Configurations whose oracles do not count penetrations can neither support nor refute it.
         std::uint64_t im_runs = 0, im_penetrating = 0;
         for (const auto* m : select(all, {"", "", "", "im"})) {
+            const auto pen = m->counts[oracle::Metric::penetrations];
+            if (!pen) continue;
             ++im_runs;
-            if (m->counts.penetrations > 0) ++im_penetrating;
+            if (*pen > 0) ++im_penetrating;
         }
         if (!parts.empty()) {
             v.measured = "triangle-triangle penetrations per frame, mean over the seed's scenes: ";
@@ -122,21 +126,28 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
             if (is_fixdec_backend(b)) all_fixdec.push_back(b);
         // Agrees when no FixDeC backend misses anything; disagrees when the primary one does;
         // partly when only another FixDeC variant (the seed-faithful one, say) misses contacts.
-        bool primary_clean = true, others_clean = true;
+        bool primary_clean = true, others_clean = true, measured_any = false;
         for (const auto& b : all_fixdec) {
-            std::uint64_t missed = 0, bounds = 0, runs = 0, runs_missing = 0;
+            std::uint64_t missed = 0, bounds = 0, runs = 0, runs_missing = 0, unmeasured = 0;
             for (const auto* m : select(all, {"", "", b, ""})) {
-                ++runs;
-                missed += m->counts.missed_contacts;
                 bounds += m->counts.bound_violations;
-                if (m->counts.missed_contacts > 0) ++runs_missing;
+                const auto mc = m->counts[oracle::Metric::missed_contacts];
+                if (!mc) {
+                    ++unmeasured;
+                    continue;
+                }
+                ++runs;
+                missed += *mc;
+                if (*mc > 0) ++runs_missing;
             }
             v.measured += (v.measured.empty() ? "" : "; ") + b + ": " + count(missed) + " missed contacts in " +
                           std::to_string(runs_missing) + " of " + std::to_string(runs) + " configurations, " +
-                          count(bounds) + " bound violations";
+                          count(bounds) + " bound violations" +
+                          (unmeasured ? " (" + count(unmeasured) + " configurations without missed contacts measured)" : "");
             if (missed > 0) (b == primary ? primary_clean : others_clean) = false;
+            measured_any = measured_any || runs > 0;
         }
-        v.verdict = all_fixdec.empty() ? Verdict::NotMeasured
+        v.verdict = !measured_any ? Verdict::NotMeasured
                     : !primary_clean           ? Verdict::Disagrees
                     : !others_clean            ? Verdict::Partly
                                                : Verdict::Agrees;
@@ -187,9 +198,11 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
         std::uint64_t runs = 0, penetrating = 0, total = 0;
         for (const auto* m : select(all, {})) {
             if (!is_fixdec_backend(m->config.backend) || m->config.response == "none") continue;
+            const auto pen = m->counts[oracle::Metric::penetrations];
+            if (!pen) continue;
             ++runs;
-            total += m->counts.penetrations;
-            if (m->counts.penetrations > 0) ++penetrating;
+            total += *pen;
+            if (*pen > 0) ++penetrating;
         }
         if (runs > 0) {
             v.measured = std::to_string(penetrating) + " of " + std::to_string(runs) +
@@ -238,7 +251,8 @@ std::vector<ClaimVerdict> judge_harness(const std::vector<Measurement>& all)
             ++checked;
             const auto& ref = ms.front()->counts;
             for (const auto* m : ms)
-                if (m->counts.pairs_contact != ref.pairs_contact || m->counts.penetrations != ref.penetrations ||
+                if (m->counts.pairs_contact != ref.pairs_contact ||
+                    m->counts[oracle::Metric::penetrations] != ref[oracle::Metric::penetrations] ||
                     m->frames_run != ms.front()->frames_run) {
                     ++differing;
                     if (first_difference.empty())

@@ -46,17 +46,15 @@ T json_or(const nlohmann::json& j, const char* key, T fallback)
     return j.contains(key) ? j[key].get<T>() : fallback;
 }
 
-OracleCounts counts_of(const RunTotals& t)
+// The one place a run's totals become the report's counts.
+RunCounts counts_of(const RunTotals& t)
 {
-    OracleCounts c;
-    c.penetrations = t.penetrations;
-    c.missed_contacts = t.missed_contacts;
+    RunCounts c;
+    c.metrics = measured_counts(t.counts(), t.measured);
     c.bound_violations = t.bound_violations;
     c.pairs_candidate = t.pairs_candidate;
     c.pairs_brute_force = t.pairs_brute_force;
     c.pairs_contact = t.pairs_contact;
-    c.proximity_pairs = t.proximity_pairs;
-    c.oracle_disagreements = t.oracle_disagreements;
     c.non_finite = t.non_finite;
     return c;
 }
@@ -96,7 +94,7 @@ Measurement run_configuration(const SweepConfig& c, const Scene& scene, int repe
         for (const auto& o : summary["oracles"]) oracle_names.push_back(o["name"].get<std::string>());
         m.repeats.push_back(detail::timing_of(frames, oracle_names, t.wall_ms));
 
-        const OracleCounts counts = counts_of(t);
+        const RunCounts counts = counts_of(t);
         if (rep == 0) {
             m.counts = counts;
             m.particles = summary["particles"].get<int>();

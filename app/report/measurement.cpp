@@ -19,4 +19,17 @@ Spread Measurement::oracle(const std::string& name) const
     });
 }
 
+std::optional<double> Measurement::per_frame(std::optional<std::uint64_t> count) const
+{
+    if (!count) return std::nullopt;
+    return frames_run > 0 ? static_cast<double>(*count) / frames_run : 0.0;
+}
+
+std::optional<double> Measurement::errors_per_frame() const
+{
+    const auto pen = counts[oracle::Metric::penetrations], missed = counts[oracle::Metric::missed_contacts];
+    if (!pen || !missed) return std::nullopt;
+    return per_frame(*pen + *missed);
+}
+
 } // namespace fixdec::app::report

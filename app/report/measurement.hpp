@@ -1,12 +1,14 @@
 // What one sweep configuration measured: the time of every repeat broken into stages, and the
-// oracles' counts (the same in every repeat: the simulation is deterministic, and the runner
+// run's counts (app/run_metrics.hpp) (the same in every repeat: the simulation is deterministic, and the runner
 // checks it).
 #pragma once
 
 #include "app/report/statistics.hpp"
 #include "app/report/sweep_definition.hpp"
+#include "app/run_metrics.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,19 +26,6 @@ struct RepeatTiming {
     double wall_ms = 0.0;        // the whole run, oracles and output included
 };
 
-struct OracleCounts {
-    std::uint64_t penetrations = 0;
-    std::uint64_t missed_contacts = 0;
-    std::uint64_t bound_violations = 0;
-    std::uint64_t pairs_candidate = 0;
-    std::uint64_t pairs_brute_force = 0;
-    std::uint64_t pairs_contact = 0;
-    std::uint64_t proximity_pairs = 0;
-    std::uint64_t oracle_disagreements = 0;
-    bool non_finite = false;
-    friend bool operator==(const OracleCounts&, const OracleCounts&) = default;
-};
-
 struct Measurement {
     SweepConfig config;
     int particles = 0;
@@ -45,7 +34,7 @@ struct Measurement {
     double max_strain = 0.0;
     double strain_limit = 0.0;
     double pair_reduction = 0.0;
-    OracleCounts counts;
+    RunCounts counts;            // the oracles' metrics (some may be unmeasured) and the engine's counts
     bool repeatable = true;      // every repeat gave exactly the same counts
     std::vector<RepeatTiming> repeats;
 
@@ -63,14 +52,13 @@ struct Measurement {
     Spread effects() const { return spread([](const RepeatTiming& r) { return r.effects_ms; }); }
     std::vector<std::string> oracle_names() const;  // in the scene's order
     Spread oracle(const std::string& name) const;    // 0 in a repeat without that oracle
-    double per_frame(std::uint64_t count) const
-    {
-        return frames_run > 0 ? static_cast<double>(count) / frames_run : 0.0;
-    }
-    double penetrations_per_frame() const { return per_frame(counts.penetrations); }
-    double missed_per_frame() const { return per_frame(counts.missed_contacts); }
-    // The accuracy axis of the frontier: what the oracles found wrong, per frame.
-    double errors_per_frame() const { return per_frame(counts.penetrations + counts.missed_contacts); }
+    // A count per frame of the run; nullopt when the count was not measured.
+    std::optional<double> per_frame(std::optional<std::uint64_t> count) const;
+    std::optional<double> penetrations_per_frame() const { return per_frame(counts[oracle::Metric::penetrations]); }
+    std::optional<double> missed_per_frame() const { return per_frame(counts[oracle::Metric::missed_contacts]); }
+    // The accuracy axis of the frontier: what the oracles found wrong, per frame; nullopt unless
+    // both penetrations and missed contacts were measured.
+    std::optional<double> errors_per_frame() const;
 };
 
 } // namespace fixdec::app::report

@@ -26,6 +26,10 @@ std::string sig3(double v)
     return b;
 }
 
+std::string sig3(std::optional<double> v) { return v ? sig3(*v) : std::string("not measured"); }
+
+std::string count(std::optional<std::uint64_t> v) { return v ? count(*v) : std::string("not measured"); }
+
 std::string percent(double fraction, int decimals)
 {
     if (!std::isfinite(fraction)) return "n/a";

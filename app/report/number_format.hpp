@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace fixdec::app::report {
@@ -13,6 +14,10 @@ std::string fixed(double v, int decimals = 2);
 std::string sig3(double v);
 
 inline std::string count(std::uint64_t v) { return std::to_string(v); }
+
+// sig3 and count of what may not have been measured: "not measured" then, never 0.
+std::string sig3(std::optional<double> v);
+std::string count(std::optional<std::uint64_t> v);
 
 std::string percent(double fraction, int decimals = 1);
 

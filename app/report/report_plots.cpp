@@ -30,19 +30,28 @@ PlotFile frontier_plot(const std::vector<Measurement>& all)
     p.x_scale = Scale::Log1p;
     p.y_scale = Scale::Log;
     std::vector<std::pair<double, double>> pts;
+    int unmeasured = 0;   // configurations without both penetrations and missed contacts measured
     for (const auto& rung : response_rungs()) {
         PlotSeries s;
         s.name = rung.name;
         s.legend = rung.label;
         for (const auto* m : select(all, {"", "", "", rung.name})) {
-            s.points.push_back({m->errors_per_frame(), m->frame().median, m->config.id()});
-            pts.emplace_back(m->errors_per_frame(), m->frame().median);
+            const auto errors = m->errors_per_frame();
+            if (!errors) {
+                ++unmeasured;
+                continue;
+            }
+            s.points.push_back({*errors, m->frame().median, m->config.id()});
+            pts.emplace_back(*errors, m->frame().median);
         }
         if (!s.points.empty()) p.series.push_back(std::move(s));
     }
     p.overlays.push_back({"Pareto front", pareto_front(pts)});
     p.notes.push_back("Pareto front: the configurations no other one beats on both time and errors.");
     p.notes.push_back("Every group of the sweep is shown: cloth sizes differ, so time also reflects size.");
+    if (unmeasured > 0)
+        p.notes.push_back("Not shown: " + std::to_string(unmeasured) +
+                          " configurations whose oracles did not measure both penetrations and missed contacts.");
     return {"frontier.svg", p.title,
             "Each point is one configuration (case, grid, backend, response, substeps, k); errors are what the oracles "
             "found (triangle-triangle penetrations plus contacts the engine missed), time is the engine's frame "

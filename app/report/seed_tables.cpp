@@ -79,14 +79,20 @@ MarkdownTable seed_table_2_reproduced(const std::vector<Measurement>& all)
         row.push_back(ms(fx));
         for (std::size_t b = 1; b < fixdec_backends.size(); ++b) row.push_back(ms(mean_median(fixdec_backends[b], rows)));
         const auto br = mean_median("brute", rows);
-        std::uint64_t missed = 0;
+        // A sum or mean over the rows is "not measured" when any row's count is.
+        std::optional<std::uint64_t> missed = 0;
         std::vector<double> pen;
+        bool pen_measured = true;
         for (const auto& r : rows)
             if (const Measurement* m = find_one(all, {"seed", r.case_name, primary, r.response})) {
-                missed += m->counts.missed_contacts;
-                pen.push_back(m->penetrations_per_frame());
+                const auto mc = m->counts[oracle::Metric::missed_contacts];
+                missed = missed && mc ? std::optional<std::uint64_t>(*missed + *mc) : std::nullopt;
+                const auto p = m->penetrations_per_frame();
+                if (p) pen.push_back(*p);
+                pen_measured = pen_measured && p;
             }
-        row.insert(row.end(), {ms(br), ratio(br, fx), count(missed), sig3(mean_of(pen))});
+        row.insert(row.end(), {ms(br), ratio(br, fx), count(missed),
+                               pen_measured ? sig3(mean_of(pen)) : std::string("not measured")});
         t.add_row(row);
     }
     const std::vector<std::tuple<std::string, std::string, double>> without = {
@@ -112,7 +118,7 @@ MarkdownTable seed_table_2_reproduced(const std::vector<Measurement>& all)
         }
         const std::string br = brute ? fixed(brute->collision().median) : "not measured";
         row.insert(row.end(), {br, m && brute && m->collision().median > 0 ? sig3(brute->collision().median / m->collision().median) + "x" : "n/a",
-                               m ? count(m->counts.missed_contacts) : "", m ? sig3(m->penetrations_per_frame()) : ""});
+                               m ? count(m->counts[oracle::Metric::missed_contacts]) : "", m ? sig3(m->penetrations_per_frame()) : ""});
         t.add_row(row);
     }
     return t;

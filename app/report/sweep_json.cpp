@@ -4,6 +4,10 @@
 
 namespace fixdec::app::report {
 
+namespace {
+nlohmann::json optional_json(std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+} // namespace
+
 nlohmann::json spread_json(const Spread& s)
 {
     return {{"min", s.min}, {"median", s.median}, {"max", s.max}, {"mean", s.mean}, {"count", s.count}};
@@ -29,16 +33,9 @@ nlohmann::json measurement_json(const Measurement& m)
     j["strain_limit"] = m.strain_limit;
     j["pair_reduction"] = m.pair_reduction;
     j["repeatable"] = m.repeatable;
-    j["counts"] = {{"penetrations", m.counts.penetrations},
-                   {"missed_contacts", m.counts.missed_contacts},
-                   {"bound_violations", m.counts.bound_violations},
-                   {"pairs_candidate", m.counts.pairs_candidate},
-                   {"pairs_brute_force", m.counts.pairs_brute_force},
-                   {"pairs_contact", m.counts.pairs_contact},
-                   {"proximity_pairs", m.counts.proximity_pairs},
-                   {"oracle_disagreements", m.counts.oracle_disagreements},
-                   {"non_finite", m.counts.non_finite}};
-    j["per_frame"] = {{"penetrations", m.penetrations_per_frame()}, {"missed_contacts", m.missed_per_frame()}};
+    j["counts"] = counts_to_json(m.counts);
+    j["per_frame"] = {{"penetrations", optional_json(m.penetrations_per_frame())},
+                      {"missed_contacts", optional_json(m.missed_per_frame())}};
     nlohmann::json t;
     t["frame"] = spread_json(m.frame());
     t["self_collision"] = spread_json(m.collision());
@@ -118,16 +115,8 @@ StoredSweep read_sweep_json(const nlohmann::json& j, const std::string& name)
             me.strain_limit = cj.at("strain_limit").get<double>();
             me.pair_reduction = cj.at("pair_reduction").get<double>();
             me.repeatable = cj.at("repeatable").get<bool>();
-            const auto& k = cj.at("counts");
-            me.counts.penetrations = k.at("penetrations").get<std::uint64_t>();
-            me.counts.missed_contacts = k.at("missed_contacts").get<std::uint64_t>();
-            me.counts.bound_violations = k.at("bound_violations").get<std::uint64_t>();
-            me.counts.pairs_candidate = k.at("pairs_candidate").get<std::uint64_t>();
-            me.counts.pairs_brute_force = k.at("pairs_brute_force").get<std::uint64_t>();
-            me.counts.pairs_contact = k.at("pairs_contact").get<std::uint64_t>();
-            me.counts.proximity_pairs = k.at("proximity_pairs").get<std::uint64_t>();
-            me.counts.oracle_disagreements = k.at("oracle_disagreements").get<std::uint64_t>();
-            me.counts.non_finite = k.at("non_finite").get<bool>();
+            const std::string where = name + ": configuration " + std::to_string(s.measurements.size() + 1);
+            me.counts = counts_from_json(cj.at("counts"), where);
             const auto oracles = cj.at("ms_per_frame").at("oracles");
             for (const auto& rj : cj.at("repeats")) {
                 RepeatTiming r;

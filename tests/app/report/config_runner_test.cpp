@@ -54,8 +54,11 @@ TEST(ConfigRunner, RepeatsMatchADirectRunAndTheScratchFolderGoes)
     RunOptions direct;
     direct.write_outputs = false;
     const RunTotals t = run_scene(scene, direct);
-    EXPECT_EQ(m.counts.penetrations, t.penetrations);
-    EXPECT_EQ(m.counts.missed_contacts, t.missed_contacts);
+    // Every metric, measured or not, is the direct run's.
+    for (const MetricInfo& k : kMetrics) EXPECT_EQ(m.counts[k.metric], t.measured_total(k.metric)) << k.name;
+    EXPECT_TRUE(m.counts[oracle::Metric::penetrations].has_value());
+    EXPECT_EQ(m.counts[oracle::Metric::penetrations], t.penetrations);
+    EXPECT_EQ(m.counts.bound_violations, t.bound_violations);
     EXPECT_EQ(m.counts.pairs_candidate, t.pairs_candidate);
     EXPECT_EQ(m.counts.pairs_brute_force, t.pairs_brute_force);
     EXPECT_GT(m.counts.pairs_brute_force, 0u);

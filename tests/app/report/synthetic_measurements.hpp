@@ -18,8 +18,8 @@ inline app::report::Measurement synthetic(const std::string& group, const std::s
     m.config = {group, scene, 33, backend, response, 4, 2, 100};
     m.particles = 33 * 33;
     m.frames_run = 100;
-    m.counts.penetrations = penetrations;
-    m.counts.missed_contacts = missed;
+    m.counts[oracle::Metric::penetrations] = penetrations;
+    m.counts[oracle::Metric::missed_contacts] = missed;
     m.pair_reduction = backend == "brute" ? 0.0 : 0.99;
     for (double t : ms) {
         app::report::RepeatTiming r;
