@@ -172,7 +172,8 @@ TEST(BaselineCommand, RunAgainstItsOwnSummaryAndAgainstAWorseOne)
 {
     test::TempDir dir;
     const std::string run = test::fixdec_binary().string() + " run " +
-                            (test::source_dir() / "cases" / "hanging-2.toml").string() + " --frames 3 --quiet";
+                            (test::source_dir() / "cases" / "hanging-2.toml").string() +
+                            " --frames 3 --oracle cgal,contacts --quiet";
     ASSERT_EQ(test::run_process(run + " --out " + (dir.path / "a").string()).exit_code, 0);
     const json summary = json::parse(test::read_text(dir.path / "a" / "summary.json"));
     ASSERT_TRUE(summary["self_collision"]["pairs_contact"].is_number());

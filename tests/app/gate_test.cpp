@@ -146,7 +146,7 @@ TEST(GateCommand, UnmeasuredGatesExitTwoBeforeSimulating)
         {case_file("drop-on-sphere.toml") + " --oracle none --gate", "cgal"},
         {case_file("drop-on-sphere.toml") + " --oracle proximity --gate", "contacts"},
         {(dir.path / "contacts-only.toml").string(), "cgal"},
-        {case_file("drop-on-sphere.toml") + " --gate --max-crossings 0", "crossings"},
+        {case_file("drop-on-sphere.toml") + " --oracle cgal,contacts --gate --max-crossings 0", "continuous"},
     };
     int k = 0;
     for (const Case& c : cases) {

@@ -57,7 +57,12 @@ class HardCase : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(HardCase, StaysFiniteWithBoundedEnergy)
 {
-    const Scene s = load_scene(hard(GetParam()).string());
+    Scene s = load_scene(hard(GetParam()).string());
+    // pin-pulled-away tears the cloth through itself: about 878,000 crossings in 60 frames, each
+    // given its exact time of impact by the rational check (274 s of the continuous oracle against
+    // 0.1 s of cgal, measured). Finiteness and energy do not need it; its crossings are a known
+    // cost problem of the continuous oracle (README, "The continuous oracle").
+    if (GetParam() == "pin-pulled-away") std::erase(s.oracles, std::string("continuous"));
     test::TempDir dir;
     app::RunOptions opt;
     opt.out_dir = dir.path;

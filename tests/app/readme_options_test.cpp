@@ -88,7 +88,7 @@ TEST(ReadmeOptions, HelpShowsDefaultsAndValidValues)
         {"fuzz", "--jobs", "=1"},
         {"fuzz", "--shard", "=0/1"},
         {"fuzz", "--max-shrink-trials", "=24"},
-        {"fuzz", "--fail-on", "=penetration,missed_contact,non_finite,internal_error"},
+        {"fuzz", "--fail-on", "=penetration,missed_contact,crossing,non_finite,internal_error"},
         {"queries", "--kind", ":{vertex-face,edge-edge,all}=all"},
         {"report", "--cases", "=cases"},
         {"report", "--repeats", "default 3, --quick 2"},

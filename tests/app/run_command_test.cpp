@@ -126,7 +126,9 @@ TEST(RunCommand, UsageErrorsExitTwo)
 
 // The scene's [gate] and its command-line overrides, on a case that penetrates (the crushed ball:
 // particle responses cannot keep triangles apart). The counts come from an ungated run first, so
-// the thresholds sit exactly at and just below what the run produces.
+// the thresholds sit exactly at and just below what the run produces. The runs use the cgal and
+// contacts oracles only, so the gate is on penetrations and missed contacts (crossings have their
+// own tests in gate_test.cpp).
 class RunCommandGate : public ::testing::Test {
 protected:
     static constexpr const char* kFrames = " --frames 20";
@@ -149,7 +151,7 @@ protected:
         ++m_runs;
         const auto scene = m_dir.path / ("s" + std::to_string(m_runs) + ".toml");
         test::write_text(scene, m_scene + "\n" + gate);
-        return run_process(bin() + " run " + scene.string() + kFrames + " --quiet " + flags + " --out " +
+        return run_process(bin() + " run " + scene.string() + kFrames + " --oracle cgal,contacts --quiet " + flags + " --out " +
                            (m_dir.path / ("o" + std::to_string(m_runs))).string());
     }
     std::string maxima(long long pen, long long missed) const
@@ -171,7 +173,7 @@ TEST_F(RunCommandGate, SceneGateFailsWithoutGateFlag)
 {
     const auto r = run("[gate]\n", "");
     EXPECT_EQ(r.exit_code, 1) << r.output;
-    // An empty [gate] gates what its enabled oracles (cgal, contacts) measure, at 0.
+    // An empty [gate] gates what its enabled oracles (here cgal, contacts) measure, at 0.
     EXPECT_NE(r.output.find("gate failed: " + std::to_string(m_penetrations) + " penetrations (max 0, default)"),
               std::string::npos) << r.output;
     EXPECT_EQ(run("[gate]\nmax_penetrations = 0\n", "").output.find("(max 0, scene [gate])") == std::string::npos, false);
