@@ -30,11 +30,12 @@ fi
 [ "$mode" = deps ] && exit 0
 
 if [ "$mode" = format ]; then
-  # Every tracked C++ source, header and test; tests/data holds upstream files and is left as is.
+  # Every tracked C++ source, header and test; tests/data holds upstream files and
+  # tests/layering/broken the layering check's fixtures (odd spacing on purpose): both left as is.
   unformatted=()
   while IFS= read -r f; do
     clang-format-14 --style=file --dry-run --Werror "$f" >/dev/null 2>&1 || unformatted+=("$f")
-  done < <(git ls-files '*.cpp' '*.hpp' | grep -v '^tests/data/')
+  done < <(git ls-files '*.cpp' '*.hpp' | grep -v -e '^tests/data/' -e '^tests/layering/broken/')
   if [ "${#unformatted[@]}" -gt 0 ]; then
     echo "format: ${#unformatted[@]} files differ from .clang-format (run clang-format-14 -i on them):" >&2
     printf '  %s\n' "${unformatted[@]}" >&2

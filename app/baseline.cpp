@@ -56,7 +56,7 @@ std::optional<Pair> compare_pair(const nlohmann::json& cur, const nlohmann::json
     }
     return Pair{a->get<double>(), b->get<double>()};
 }
-} // namespace
+}  // namespace
 
 std::vector<std::string> compare_with_baseline(const nlohmann::json& cur, const nlohmann::json& base,
                                                const BaselineTolerance& tol)
@@ -64,7 +64,8 @@ std::vector<std::string> compare_with_baseline(const nlohmann::json& cur, const 
     std::vector<std::string> out;
     if (!base.is_object() || !base.contains("frames"))
         throw InputError("baseline: not a fixdec summary.json (no 'frames')");
-    if (const auto p = compare_pair(cur, base, nullptr, "pair_reduction", out); p && p->run < p->base - tol.pair_reduction)
+    if (const auto p = compare_pair(cur, base, nullptr, "pair_reduction", out);
+        p && p->run < p->base - tol.pair_reduction)
         out.push_back(fmt("pair_reduction %.6f < baseline %.6f - %.4f", p->run, p->base, tol.pair_reduction));
     if (const auto p = compare_pair(cur, base, "self_collision", "pairs_contact", out);
         p && std::abs(p->run - p->base) > std::max(1.0, tol.counts * p->base))
@@ -97,4 +98,4 @@ std::vector<std::string> compare_with_baseline(const nlohmann::json& cur, const 
     return out;
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -23,4 +23,4 @@ struct BaselineTolerance {
 std::vector<std::string> compare_with_baseline(const nlohmann::json& current, const nlohmann::json& baseline,
                                                const BaselineTolerance& tol);
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

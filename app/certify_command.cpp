@@ -58,23 +58,22 @@ int run_certify(const CertifyArgs& args)
     return result.violations ? 1 : 0;
 }
 
-} // namespace
+}  // namespace
 
 void register_certify(CLI::App& root, CommandAction& action)
 {
     auto args = std::make_shared<CertifyArgs>();
     auto* cmd = root.add_subcommand(
-        "certify",
-        "Certify triangle meshes with the exact oracles and write DIR/certificate.json.\n"
-        "Each MESH (.obj, .ply ascii/binary, .off) is one frame; several meshes are a sequence of\n"
-        "one moving mesh (same vertices and triangles) and are also checked for continuous\n"
-        "crossings between consecutive frames.\n"
-        "Per frame: SHA-256, intersecting triangle pairs (exact CGAL predicates; pairs sharing an\n"
-        "edge count only when coplanar and overlapping, pairs sharing a vertex only when they\n"
-        "meet beyond it), zero-area triangles, and vertex-triangle / edge-edge pairs closer than\n"
-        "the thickness (exact). Verdict 'violations' = any intersecting pair or crossing;\n"
-        "proximity pairs and degenerate triangles are reported but are not violations.\n"
-        "Exit codes: 0 clean, 1 violations, 2 bad input (nothing is written then).");
+        "certify", "Certify triangle meshes with the exact oracles and write DIR/certificate.json.\n"
+                   "Each MESH (.obj, .ply ascii/binary, .off) is one frame; several meshes are a sequence of\n"
+                   "one moving mesh (same vertices and triangles) and are also checked for continuous\n"
+                   "crossings between consecutive frames.\n"
+                   "Per frame: SHA-256, intersecting triangle pairs (exact CGAL predicates; pairs sharing an\n"
+                   "edge count only when coplanar and overlapping, pairs sharing a vertex only when they\n"
+                   "meet beyond it), zero-area triangles, and vertex-triangle / edge-edge pairs closer than\n"
+                   "the thickness (exact). Verdict 'violations' = any intersecting pair or crossing;\n"
+                   "proximity pairs and degenerate triangles are reported but are not violations.\n"
+                   "Exit codes: 0 clean, 1 violations, 2 bad input (nothing is written then).");
     cmd->add_option("meshes", args->meshes, "Mesh files, one frame each, in order (.obj, .ply, .off)")
         ->required()
         ->type_name("MESH...");
@@ -97,4 +96,4 @@ void register_certify(CLI::App& root, CommandAction& action)
     cmd->callback([&action, args] { action = [args] { return run_certify(*args); }; });
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -21,4 +21,4 @@ void register_report(CLI::App& root, CommandAction& action);
 const std::string& invocation();
 void set_invocation(int argc, char** argv);
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -5,7 +5,7 @@ namespace fixdec::app {
 namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-} // namespace
+}  // namespace
 
 DetectionJudge::DetectionJudge(const std::vector<std::unique_ptr<oracle::Oracle>>& oracles, const Cloth& cloth,
                                bool judge_detections, std::vector<double>& oracle_ms)
@@ -60,4 +60,4 @@ void DetectionJudge::on_substep(const SubstepEvent& e)
     }
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

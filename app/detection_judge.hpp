@@ -32,10 +32,10 @@ public:
 
 private:
     const Cloth& m_cloth;
-    std::vector<std::size_t> m_substep_judges, m_detection_judges;   // indices into m_oracles
+    std::vector<std::size_t> m_substep_judges, m_detection_judges;  // indices into m_oracles
     const std::vector<std::unique_ptr<oracle::Oracle>>& m_oracles;
     std::vector<double>& m_ms;
     oracle::FrameVerdict* m_verdict = nullptr;
 };
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

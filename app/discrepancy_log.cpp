@@ -78,4 +78,4 @@ void DiscrepancyLog::finish()
     }
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

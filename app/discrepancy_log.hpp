@@ -26,11 +26,11 @@ nlohmann::json discrepancy_json(const oracle::Discrepancy& d, const std::string&
 
 struct KindStats {
     std::uint64_t count = 0;
-    int first_frame = 0;             // 0: none
-    int frames = 0;                  // frames with at least one record of this kind
-    int worst_frame = 0;             // the frame with the most records (the first such)
+    int first_frame = 0;  // 0: none
+    int frames = 0;       // frames with at least one record of this kind
+    int worst_frame = 0;  // the frame with the most records (the first such)
     std::uint64_t worst_records = 0;
-    std::uint64_t omitted = 0;       // records beyond max_records, not written
+    std::uint64_t omitted = 0;  // records beyond max_records, not written
     int omitted_first_frame = 0;
     int omitted_last_frame = 0;
 };
@@ -62,4 +62,4 @@ private:
     std::array<std::uint64_t, oracle::kDiscrepancyKinds.size()> m_frame_counts{};
 };
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

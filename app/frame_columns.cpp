@@ -50,16 +50,14 @@ std::vector<FrameColumn> frame_columns(const Engine& engine, const std::vector<s
                      return detections_measured && r.judged ? Cell::count(r.verdict->detections_judged) : Cell::none();
                  }});
     for (std::size_t o = 0; o < oracle_names.size(); ++o)
-        c.push_back({"oracle_" + oracle_names[o] + "_ms", [o](const FrameRow& r) {
-                         return r.judged ? Cell::ms((*r.oracle_ms)[o]) : Cell::none();
-                     }});
+        c.push_back({"oracle_" + oracle_names[o] + "_ms",
+                     [o](const FrameRow& r) { return r.judged ? Cell::ms((*r.oracle_ms)[o]) : Cell::none(); }});
     return c;
 }
 
 void write_header(std::FILE* out, const std::vector<FrameColumn>& columns)
 {
-    for (std::size_t k = 0; k < columns.size(); ++k)
-        std::fprintf(out, "%s%s", k ? "," : "", columns[k].name.c_str());
+    for (std::size_t k = 0; k < columns.size(); ++k) std::fprintf(out, "%s%s", k ? "," : "", columns[k].name.c_str());
     std::fputc('\n', out);
 }
 
@@ -78,4 +76,4 @@ void write_row(std::FILE* out, const std::vector<FrameColumn>& columns, const Fr
     std::fputc('\n', out);
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

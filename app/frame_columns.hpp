@@ -19,10 +19,10 @@ namespace fixdec::app {
 struct FrameRow {
     const FrameStats* frame = nullptr;
     const std::vector<EffectTiming>* timings = nullptr;
-    const SelfCollisionStats* self_collision = nullptr;   // nullptr: no self_collision effect
+    const SelfCollisionStats* self_collision = nullptr;  // nullptr: no self_collision effect
     const oracle::FrameVerdict* verdict = nullptr;
-    bool judged = false;                                  // the oracles ran on this frame
-    const std::vector<double>* oracle_ms = nullptr;       // per enabled oracle, this frame
+    bool judged = false;                             // the oracles ran on this frame
+    const std::vector<double>* oracle_ms = nullptr;  // per enabled oracle, this frame
 };
 
 struct Cell {
@@ -53,4 +53,4 @@ void write_header(std::FILE* out, const std::vector<FrameColumn>& columns);
 // Formats into a fixed buffer: allocates nothing.
 void write_row(std::FILE* out, const std::vector<FrameColumn>& columns, const FrameRow& row);
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

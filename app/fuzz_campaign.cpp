@@ -37,7 +37,10 @@ struct Rng {
     int integer(int lo, int hi) { return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1)); }
     bool chance(double p) { return uniform(0.0, 1.0) < p; }
     template <class T>
-    const T& pick(const std::vector<T>& v) { return v[next() % v.size()]; }
+    const T& pick(const std::vector<T>& v)
+    {
+        return v[next() % v.size()];
+    }
 };
 
 // An effect with the parser's default iterations, except strain limiting: 1000 passes (the
@@ -50,7 +53,7 @@ EffectSpec effect(EffectType type)
     return e;
 }
 
-} // namespace
+}  // namespace
 
 Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
 {
@@ -111,7 +114,8 @@ Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
         s.effects.push_back(t);
     } else if (scenario == "squeeze") {
         auto q = effect(EffectType::squeeze);
-        q.edges = rng.chance(0.5) ? std::vector<std::string>{"left", "right"} : std::vector<std::string>{"top", "bottom"};
+        q.edges =
+            rng.chance(0.5) ? std::vector<std::string>{"left", "right"} : std::vector<std::string>{"top", "bottom"};
         q.speed = rng.uniform(0.1, 0.5);
         q.min_gap = rng.uniform(0.05, 0.3) * std::min(c.width, c.height);
         s.effects.push_back(q);
@@ -189,7 +193,7 @@ Trial judge(const Scene& s)
     return r;
 }
 
-} // namespace
+}  // namespace
 
 std::optional<Scene> smaller_grid(const Scene& s, int axis)
 {
@@ -235,7 +239,8 @@ FuzzCaseResult run_fuzz_case(std::uint64_t seed, std::uint64_t index, int max_tr
             for (bool progress = true; progress;) {
                 progress = false;
                 for (int axis = 0; axis < 2; ++axis)
-                    if (const auto candidate = smaller_grid(best, axis); candidate && keeps(*candidate)) progress = true;
+                    if (const auto candidate = smaller_grid(best, axis); candidate && keeps(*candidate))
+                        progress = true;
             }
             for (std::size_t e = 0; e < best.effects.size();) {
                 if (best.effects[e].type == EffectType::self_collision) {
@@ -301,11 +306,14 @@ void write_failure(const FuzzOptions& o, const FuzzCaseResult& r)
     // Runs from any folder: the paths are the script's own; $FIXDEC overrides the binary.
     write_file_atomic(d / "replay.sh", "#!/bin/sh\n# replays the minimised failure; exits 1 while it persists\n"
                                        "# ($FIXDEC, when set, names the fixdec binary to run)\n"
-                                       "fixdec=${FIXDEC:-" + shell_quote(fixdec_executable().string()) + "}\n"
-                                       "here=$(cd \"$(dirname \"$0\")\" && pwd)\n"
-                                       "exec \"$fixdec\" run \"$here/scene.toml\" --out \"$here/replay\" --gate\n");
-    std::filesystem::permissions(d / "replay.sh", std::filesystem::perms::owner_exec | std::filesystem::perms::group_exec |
-                                                      std::filesystem::perms::others_exec,
+                                       "fixdec=${FIXDEC:-" +
+                                           shell_quote(fixdec_executable().string()) +
+                                           "}\n"
+                                           "here=$(cd \"$(dirname \"$0\")\" && pwd)\n"
+                                           "exec \"$fixdec\" run \"$here/scene.toml\" --out \"$here/replay\" --gate\n");
+    std::filesystem::permissions(d / "replay.sh",
+                                 std::filesystem::perms::owner_exec | std::filesystem::perms::group_exec |
+                                     std::filesystem::perms::others_exec,
                                  std::filesystem::perm_options::add);
 }
 
@@ -324,13 +332,15 @@ nlohmann::json summary_json(const FuzzOptions& o, const FuzzSummary& s, const st
     nlohmann::json list = nlohmann::json::array();
     for (const auto& r : results)
         if (r.failed)
-            list.push_back({{"case", r.index}, {"kind", r.kind}, {"dir", "failures/case-" + std::to_string(r.index)},
+            list.push_back({{"case", r.index},
+                            {"kind", r.kind},
+                            {"dir", "failures/case-" + std::to_string(r.index)},
                             {"bound_violations", r.bound_violations}});
     j["failed_cases"] = list;
     return j;
 }
 
-} // namespace
+}  // namespace
 
 FuzzSummary run_fuzz_campaign(const FuzzOptions& o)
 {
@@ -431,4 +441,4 @@ FuzzSummary merge_fuzz_results(const std::vector<std::filesystem::path>& dirs, c
     return s;
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

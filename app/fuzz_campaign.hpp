@@ -20,12 +20,12 @@ Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index);
 struct FuzzCaseResult {
     std::uint64_t index = 0;
     bool failed = false;
-    std::string kind;             // penetration | missed_contact | non_finite | internal_error
-    std::string discrepancy;      // first discrepancy (JSON)
-    std::string error;            // internal error message
+    std::string kind;         // penetration | missed_contact | non_finite | internal_error
+    std::string discrepancy;  // first discrepancy (JSON)
+    std::string error;        // internal error message
     std::uint64_t bound_violations = 0;
     double seconds = 0.0;
-    Scene minimised;              // valid when failed
+    Scene minimised;  // valid when failed
     int shrink_trials = 0;
 };
 
@@ -40,7 +40,7 @@ struct FuzzOptions {
     std::uint64_t seed = 1;
     std::uint64_t cases = 100;
     int jobs = 1;
-    double time_budget_s = 0.0;   // 0: none
+    double time_budget_s = 0.0;  // 0: none
     std::uint64_t shard = 0, shards = 1;
     int max_shrink_trials = 24;
     bool progress = false;
@@ -61,4 +61,4 @@ FuzzSummary run_fuzz_campaign(const FuzzOptions& options);
 // Joins the fuzz.json of several shard directories into out_dir/fuzz.json.
 FuzzSummary merge_fuzz_results(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out_dir);
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -70,7 +70,8 @@ int run(const FuzzArgs& a)
     for (const auto& d : a.merge) check_input_folder("--merge", d);
     if (!a.junit.empty()) check_output_file("--junit", a.junit);
     prepare_output_folder("--out", a.out, fuzz_output_layout(), a.force,
-                          a.junit.empty() ? std::vector<std::filesystem::path>{} : std::vector<std::filesystem::path>{a.junit});
+                          a.junit.empty() ? std::vector<std::filesystem::path>{}
+                                          : std::vector<std::filesystem::path>{a.junit});
     FuzzSummary s;
     if (!a.merge.empty()) {
         std::vector<std::filesystem::path> dirs(a.merge.begin(), a.merge.end());
@@ -94,8 +95,8 @@ int run(const FuzzArgs& a)
         s = run_fuzz_campaign(o);
     }
     std::printf("fixdec fuzz: %llu cases in %.1f s (%.1f cases/min), %llu failures\n",
-                static_cast<unsigned long long>(s.cases_run), s.wall_s, s.wall_s > 0 ? 60.0 * s.cases_run / s.wall_s : 0.0,
-                static_cast<unsigned long long>(s.failures));
+                static_cast<unsigned long long>(s.cases_run), s.wall_s,
+                s.wall_s > 0 ? 60.0 * s.cases_run / s.wall_s : 0.0, static_cast<unsigned long long>(s.failures));
     bool fail = false;
     for (const auto& [kind, count] : s.failures_by_kind) {
         std::printf("  %s: %llu\n", kind.c_str(), static_cast<unsigned long long>(count));
@@ -104,13 +105,14 @@ int run(const FuzzArgs& a)
     std::printf("  summary: %s/fuzz.json\n", a.out.c_str());
     return fail ? 1 : 0;
 }
-} // namespace
+}  // namespace
 
 void register_fuzz(CLI::App& root, CommandAction& action)
 {
     auto a = std::make_shared<FuzzArgs>();
-    auto* cmd = root.add_subcommand("fuzz", "Fuzzed crumpling campaign: random scenes under the oracles; failing cases are\n"
-                                            "minimised into DIR/failures/case-N/ with a replay script. Exit 1 on failures.");
+    auto* cmd =
+        root.add_subcommand("fuzz", "Fuzzed crumpling campaign: random scenes under the oracles; failing cases are\n"
+                                    "minimised into DIR/failures/case-N/ with a replay script. Exit 1 on failures.");
     cmd->add_option("--seed", a->seed, "Campaign seed (same seed, same cases on any machine)")->capture_default_str();
     cmd->add_option("--cases", a->cases, "Number of cases in the whole campaign")
         ->check(CLI::Range(1ull, 100000000ull))
@@ -124,7 +126,8 @@ void register_fuzz(CLI::App& root, CommandAction& action)
     cmd->add_option("--time-budget", a->time_budget, "Stop starting new cases after SEC seconds (0: no limit)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-    cmd->add_option("--shard", a->shard, "Run the cases c with c % n == i (i/n), for job arrays")->capture_default_str();
+    cmd->add_option("--shard", a->shard, "Run the cases c with c % n == i (i/n), for job arrays")
+        ->capture_default_str();
     cmd->add_option("--merge", a->merge, "Join the fuzz.json of these shard folders into --out")->expected(1, -1);
     cmd->add_option("--junit", a->junit, "Write JUnit XML to FILE (its folder must exist): a testcase per fuzz case");
     cmd->add_option("--max-shrink-trials", a->shrink, "Runs allowed for minimising one failure")
@@ -137,4 +140,4 @@ void register_fuzz(CLI::App& root, CommandAction& action)
     cmd->callback([a, &action] { action = [a] { return run(*a); }; });
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -11,7 +11,7 @@ std::string needed_oracle(oracle::Metric m)
     return names.empty() ? "an oracle that measures " + std::string(metric_info(m).name) + " (none in this build)"
                          : "the " + names + " oracle";
 }
-} // namespace
+}  // namespace
 
 GatePlan plan_gate(const GateRequest& req, const std::optional<GateSpec>& scene_gate, const MeasuredSet& measured)
 {
@@ -54,8 +54,8 @@ GatePlan plan_gate(const GateRequest& req, const std::optional<GateSpec>& scene_
     if (plan.metrics.empty()) {
         std::string needs;
         for (const GateMetricInfo& g : kGateMetrics)
-            needs += (needs.empty() ? "" : "; ") + std::string(metric_info(g.metric).name) + ": " +
-                     needed_oracle(g.metric);
+            needs +=
+                (needs.empty() ? "" : "; ") + std::string(metric_info(g.metric).name) + ": " + needed_oracle(g.metric);
         throw InputError(std::string(req.gate_flag ? "--gate" : "the scene's [gate]") +
                          ": no enabled oracle measures a gated metric, so the gate could not fail (" + needs + ")");
     }
@@ -85,4 +85,4 @@ std::string describe_gate(const GatePlan& plan)
     return s;
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

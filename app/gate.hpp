@@ -22,8 +22,8 @@ namespace fixdec::app {
 
 struct GateMetricInfo {
     oracle::Metric metric;
-    std::string_view option;   // command line
-    std::string_view key;      // [gate] key
+    std::string_view option;  // command line
+    std::string_view key;     // [gate] key
 };
 
 inline constexpr std::array<GateMetricInfo, 3> kGateMetrics{{
@@ -41,7 +41,7 @@ struct GateRequest {
 struct GatedMetric {
     oracle::Metric metric;
     std::int64_t max = 0;
-    std::string source;   // "command line", "scene [gate]" or "default"
+    std::string source;  // "command line", "scene [gate]" or "default"
 };
 
 struct GatePlan {
@@ -59,4 +59,4 @@ std::vector<std::string> gate_failures(const GatePlan& plan, const oracle::Frame
 // "gated: penetrations <= 0 (default), ..." or "ungated: no --gate and no [gate] table".
 std::string describe_gate(const GatePlan& plan);
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -6,7 +6,7 @@
 namespace fixdec::app {
 namespace {
 std::string g_invocation;
-} // namespace
+}  // namespace
 
 const std::string& invocation() { return g_invocation; }
 
@@ -19,4 +19,4 @@ void set_invocation(int argc, char** argv)
     }
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -18,8 +18,10 @@ std::string xml_escape(const std::string& s)
         case '\'': out += "&apos;"; break;
         default:
             // XML 1.0 forbids most control characters even escaped.
-            if (c < 0x20 && c != '\n' && c != '\t' && c != '\r') out += '?';
-            else out += static_cast<char>(c);
+            if (c < 0x20 && c != '\n' && c != '\t' && c != '\r')
+                out += '?';
+            else
+                out += static_cast<char>(c);
         }
     }
     return out;
@@ -35,15 +37,17 @@ void write_junit(const std::filesystem::path& path, const std::string& suite, co
     }
     std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     char buf[256];
-    std::snprintf(buf, sizeof buf, "<testsuites tests=\"%zu\" failures=\"%zu\" time=\"%.3f\">\n", cases.size(), failures, total);
+    std::snprintf(buf, sizeof buf, "<testsuites tests=\"%zu\" failures=\"%zu\" time=\"%.3f\">\n", cases.size(),
+                  failures, total);
     x += buf;
-    std::snprintf(buf, sizeof buf, "  <testsuite name=\"%s\" tests=\"%zu\" failures=\"%zu\" errors=\"0\" time=\"%.3f\">\n",
+    std::snprintf(buf, sizeof buf,
+                  "  <testsuite name=\"%s\" tests=\"%zu\" failures=\"%zu\" errors=\"0\" time=\"%.3f\">\n",
                   xml_escape(suite).c_str(), cases.size(), failures, total);
     x += buf;
     for (const auto& c : cases) {
         std::snprintf(buf, sizeof buf, "%.3f", c.seconds);
-        x += "    <testcase name=\"" + xml_escape(c.name) + "\" classname=\"" + xml_escape(c.classname) +
-             "\" time=\"" + buf + "\"";
+        x += "    <testcase name=\"" + xml_escape(c.name) + "\" classname=\"" + xml_escape(c.classname) + "\" time=\"" +
+             buf + "\"";
         if (!c.failed) {
             x += "/>\n";
             continue;
@@ -55,4 +59,4 @@ void write_junit(const std::filesystem::path& path, const std::string& suite, co
     write_file_atomic(path, x);
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -20,4 +20,4 @@ std::string xml_escape(const std::string& s);
 // Written atomically.
 void write_junit(const std::filesystem::path& path, const std::string& suite, const std::vector<JunitCase>& cases);
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -27,7 +27,7 @@ bool matches_any(const std::string& name, const std::vector<std::string>& patter
     return false;
 }
 
-} // namespace
+}  // namespace
 
 void check_output_folder(const std::string& option, const fs::path& dir)
 {
@@ -104,7 +104,8 @@ void prepare_output_folder(const std::string& option, const fs::path& dir, const
         } else if (e.is_directory() && matches_any(name, layout.listed_folders, "")) {
             bool all_outputs = true;
             for (const auto& inner : fs::directory_iterator(e.path()))
-                if (!inner.is_regular_file() || !matches_any(inner.path().filename().string(), layout.files_inside, kTemporary))
+                if (!inner.is_regular_file() ||
+                    !matches_any(inner.path().filename().string(), layout.files_inside, kTemporary))
                     all_outputs = false;
             (all_outputs ? outputs : foreign).push_back(e.path());
         } else if (e.is_regular_file() && matches_any(name, layout.files, kTemporary)) {
@@ -125,4 +126,4 @@ void prepare_output_folder(const std::string& option, const fs::path& dir, const
     }
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

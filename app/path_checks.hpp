@@ -41,4 +41,4 @@ const OutputLayout& fuzz_output_layout();
 void prepare_output_folder(const std::string& option, const std::filesystem::path& dir, const OutputLayout& layout,
                            bool force, const std::vector<std::filesystem::path>& also_written = {});
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

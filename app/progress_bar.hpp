@@ -30,4 +30,4 @@ private:
     int m_last = -1;
 };
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -44,8 +44,8 @@ struct Tally {
     std::size_t gt_positives = 0;  // gt = 1
     std::size_t false_positives = 0;
     std::size_t false_negatives = 0;
-    std::size_t by_filter = 0;     // decided by the certified filter (the rest by the exact check)
-    std::vector<double> us;        // time of each query, microseconds
+    std::size_t by_filter = 0;                    // decided by the certified filter (the rest by the exact check)
+    std::vector<double> us;                       // time of each query, microseconds
     std::vector<std::size_t> fp_lines, fn_lines;  // first line of each wrong query
 
     void add(const Tally& o)
@@ -208,26 +208,26 @@ int run(const QueriesArgs& a)
     return 0;
 }
 
-} // namespace
+}  // namespace
 
 void register_queries(CLI::App& root, CommandAction& action)
 {
     auto args = std::make_shared<QueriesArgs>();
     auto* cmd = root.add_subcommand(
-        "queries",
-        "Run the exact continuous collision checks (vertex-face, edge-edge; linear motion over\n"
-        "t in [0,1], exact rational arithmetic) on Sample-Queries CSV files and compare with their\n"
-        "ground truth. DIR is searched recursively for */vertex-face/*.csv and */edge-edge/*.csv\n"
-        "(8 rows per query: x_num,x_den,y_num,y_den,z_num,z_den,gt). Prints, per file and in total,\n"
-        "queries, positives, false positives, false negatives and the mean time per query.\n"
-        "Exit 0: no false negative; 1: some false negative; 2: bad input (missing DIR, no query\n"
-        "files, malformed CSV).");
+        "queries", "Run the exact continuous collision checks (vertex-face, edge-edge; linear motion over\n"
+                   "t in [0,1], exact rational arithmetic) on Sample-Queries CSV files and compare with their\n"
+                   "ground truth. DIR is searched recursively for */vertex-face/*.csv and */edge-edge/*.csv\n"
+                   "(8 rows per query: x_num,x_den,y_num,y_den,z_num,z_den,gt). Prints, per file and in total,\n"
+                   "queries, positives, false positives, false negatives and the mean time per query.\n"
+                   "Exit 0: no false negative; 1: some false negative; 2: bad input (missing DIR, no query\n"
+                   "files, malformed CSV).");
     cmd->add_option("dir", args->dir, "Directory holding the Sample-Queries scenes")->required();
     cmd->add_option("--kind", args->kind, "Which queries to run")
         ->check(CLI::IsMember({"vertex-face", "edge-edge", "all"}))
         ->capture_default_str();
-    cmd->add_option("--json", args->json, "Also write the per-file and total counts as JSON to FILE (its folder must exist)");
+    cmd->add_option("--json", args->json,
+                    "Also write the per-file and total counts as JSON to FILE (its folder must exist)");
     cmd->callback([args, &action] { action = [args] { return run(*args); }; });
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

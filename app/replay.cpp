@@ -12,7 +12,8 @@ std::filesystem::path fixdec_executable()
     if (const char* env = std::getenv("FIXDEC"); env && *env) return std::filesystem::absolute(env);
     std::error_code ec;
     const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec || self.empty()) throw std::runtime_error("cannot resolve the running executable (/proc/self/exe); set FIXDEC");
+    if (ec || self.empty())
+        throw std::runtime_error("cannot resolve the running executable (/proc/self/exe); set FIXDEC");
     return self;
 }
 
@@ -23,8 +24,10 @@ std::string shell_quote(const std::string& word)
         return word;
     std::string q(1, '\'');
     for (char c : word) {
-        if (c == '\'') q.append("'\\''");
-        else q.push_back(c);
+        if (c == '\'')
+            q.append("'\\''");
+        else
+            q.push_back(c);
     }
     q.push_back('\'');
     return q;
@@ -38,9 +41,9 @@ std::filesystem::path replay_dir(const std::filesystem::path& out_dir, int frame
 std::string replay_line(const ReplayCommand& c, int frame)
 {
     const auto binary = c.binary.empty() ? fixdec_executable() : std::filesystem::absolute(c.binary);
-    std::string line = shell_quote(binary.string()) + " run " + shell_quote(std::filesystem::absolute(c.scene).string()) +
-                       " --frames " + std::to_string(frame) + " --out " +
-                       shell_quote(replay_dir(std::filesystem::absolute(c.out_dir), frame).string());
+    std::string line = shell_quote(binary.string()) + " run " +
+                       shell_quote(std::filesystem::absolute(c.scene).string()) + " --frames " + std::to_string(frame) +
+                       " --out " + shell_quote(replay_dir(std::filesystem::absolute(c.out_dir), frame).string());
     for (const auto& [option, value] : c.options) {
         line.append(" ").append(option);
         if (!value.empty()) line.append(" ").append(shell_quote(value));
@@ -48,4 +51,4 @@ std::string replay_line(const ReplayCommand& c, int frame)
     return line;
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -34,4 +34,4 @@ std::filesystem::path replay_dir(const std::filesystem::path& out_dir, int frame
 // `/abs/fixdec run /abs/scene.toml --frames N --out /abs/out/replay-frame-N [options...]`.
 std::string replay_line(const ReplayCommand& command, int frame);
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -55,11 +55,13 @@ std::map<std::string, Scene> load_cases(const fs::path& dir, const report::Sweep
     if (!fs::is_directory(dir))
         throw InputError("--cases: '" + dir.string() + "' is not a directory (pass --cases <source>/cases)");
     std::set<std::string> names;
-    for (const auto* list : {&plan.seed_cases, &plan.size_cases, &plan.knob_cases}) names.insert(list->begin(), list->end());
+    for (const auto* list : {&plan.seed_cases, &plan.size_cases, &plan.knob_cases})
+        names.insert(list->begin(), list->end());
     std::map<std::string, Scene> out;
     for (const auto& n : names) {
         const fs::path p = dir / (n + ".toml");
-        if (!fs::is_regular_file(p)) throw InputError("--cases: '" + p.string() + "' not found (the report needs " + n + ")");
+        if (!fs::is_regular_file(p))
+            throw InputError("--cases: '" + p.string() + "' not found (the report needs " + n + ")");
         out.emplace(n, load_scene(p.string()));
     }
     return out;
@@ -95,7 +97,8 @@ report::StoredSweep run_sweep(const ReportArgs& a, const CLI::App& cmd, const fs
     ctx.plan = plan;
     ctx.configurations = static_cast<int>(configs.size());
     ctx.runs = ctx.configurations * plan.repeats;
-    std::printf("fixdec report: %zu configurations x %d repeats%s\n", configs.size(), plan.repeats, plan.quick ? " (quick)" : "");
+    std::printf("fixdec report: %zu configurations x %d repeats%s\n", configs.size(), plan.repeats,
+                plan.quick ? " (quick)" : "");
     std::fflush(stdout);
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -104,8 +107,9 @@ report::StoredSweep run_sweep(const ReportArgs& a, const CLI::App& cmd, const fs
         sweep.measurements.push_back(run_configuration(configs[i], scenes[i], plan.repeats, scratch, a.keep_runs));
         const auto& m = sweep.measurements.back();
         std::printf("[%zu/%zu] %s: frame %s ms, self-collision %s ms, %s penetrations + %s missed per frame\n", i + 1,
-                    configs.size(), configs[i].id().c_str(), fixed(m.frame().median).c_str(), fixed(m.collision().median).c_str(),
-                    sig3(m.penetrations_per_frame()).c_str(), sig3(m.missed_per_frame()).c_str());
+                    configs.size(), configs[i].id().c_str(), fixed(m.frame().median).c_str(),
+                    fixed(m.collision().median).c_str(), sig3(m.penetrations_per_frame()).c_str(),
+                    sig3(m.missed_per_frame()).c_str());
         std::fflush(stdout);
     }
     ctx.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -137,8 +141,10 @@ int run(const ReportArgs& a, const CLI::App& cmd)
     using namespace report;
     const fs::path out(a.out);
     check_output_folder("--out", out);
-    if (!a.from.empty()) check_input_file("--from", a.from);
-    else check_input_folder("--cases", a.cases);
+    if (!a.from.empty())
+        check_input_file("--from", a.from);
+    else
+        check_input_folder("--cases", a.cases);
     const StoredSweep sweep = a.from.empty() ? run_sweep(a, cmd, out) : read_stored_sweep(a.from);
     fs::create_directories(out);
     const auto plots = report_plots(sweep.measurements);
@@ -150,20 +156,24 @@ int run(const ReportArgs& a, const CLI::App& cmd)
                 a.out.c_str());
     return 0;
 }
-} // namespace
+}  // namespace
 
 void register_report(CLI::App& root, CommandAction& action)
 {
     auto a = std::make_shared<ReportArgs>();
-    auto* cmd = root.add_subcommand("report", "What accuracy costs in time: a sweep over cases, broad phases, response rungs,\n"
-                                              "substeps and FixDeC's k under the oracles; writes DIR/README.md (tables, the\n"
-                                              "seed's claims tested), SVG figures and DIR/sweep.json.");
+    auto* cmd =
+        root.add_subcommand("report", "What accuracy costs in time: a sweep over cases, broad phases, response rungs,\n"
+                                      "substeps and FixDeC's k under the oracles; writes DIR/README.md (tables, the\n"
+                                      "seed's claims tested), SVG figures and DIR/sweep.json.");
     cmd->add_option("--out", a->out, "Output folder (created if missing)")->required();
     auto* cases = cmd->add_option("--cases", a->cases, "Folder with the case files")->capture_default_str();
-    auto* quick = cmd->add_flag("--quick", a->quick, "A small sweep (under a minute): few frames, 16x16..24x24 grids, three backends");
-    auto* repeats = cmd->add_option("--repeats", a->repeats, "Runs per configuration (default 3, --quick 2)")->check(CLI::Range(1, 100));
-    auto* frames = cmd->add_option("--frames", a->frames, "Frames of every run (default: 500 for the seed's scenes, 100 otherwise)")
-        ->check(CLI::Range(1, 100000));
+    auto* quick = cmd->add_flag("--quick", a->quick,
+                                "A small sweep (under a minute): few frames, 16x16..24x24 grids, three backends");
+    auto* repeats = cmd->add_option("--repeats", a->repeats, "Runs per configuration (default 3, --quick 2)")
+                        ->check(CLI::Range(1, 100));
+    auto* frames = cmd->add_option("--frames", a->frames,
+                                   "Frames of every run (default: 500 for the seed's scenes, 100 otherwise)")
+                       ->check(CLI::Range(1, 100000));
     auto* keep = cmd->add_flag("--keep-runs", a->keep_runs, "Keep every run's outputs under DIR/runs/");
     cmd->add_option("--from", a->from, "Render the report from a stored sweep.json instead of running the sweep")
         ->excludes(quick)
@@ -174,4 +184,4 @@ void register_report(CLI::App& root, CommandAction& action)
     cmd->callback([a, cmd, &action] { action = [a, cmd] { return run(*a, *cmd); }; });
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -85,16 +85,17 @@ void print_counts(const Scene& scene, const RunTotals& t)
     std::string line;
     for (const MetricInfo& m : kMetrics) {
         const auto v = t.measured_total(m.metric);
-        line += (line.empty() ? "" : ", ") + (v ? std::to_string(*v) + " " + std::string(m.words)
-                                                : std::string(m.words) + " not measured");
+        line += (line.empty() ? "" : ", ") +
+                (v ? std::to_string(*v) + " " + std::string(m.words) : std::string(m.words) + " not measured");
     }
     std::printf("  oracles %s: %s\n", oracles.empty() ? "none" : oracles.c_str(), line.c_str());
     if (t.detections_measured)
         std::printf("  detections judged: %llu (%s)\n", static_cast<unsigned long long>(t.detections_judged),
-                    t.judged_every_detection       ? "every broad-phase call of every substep, and the end of each frame"
-                    : t.judge_detections_requested ? "the end-of-frame detection only: judging every detection was "
-                                                     "asked, but no enabled oracle judges substep detections"
-                                                   : "the end-of-frame detection only; --judge-detections judges every one");
+                    t.judged_every_detection ? "every broad-phase call of every substep, and the end of each frame"
+                    : t.judge_detections_requested
+                        ? "the end-of-frame detection only: judging every detection was "
+                          "asked, but no enabled oracle judges substep detections"
+                        : "the end-of-frame detection only; --judge-detections judges every one");
     else
         std::printf("  detections judged: not measured\n");
 }
@@ -112,8 +113,9 @@ void print_kinds(const RunTotals& t, std::uint64_t max_records)
                     std::string(oracle::kDiscrepancyKinds[k].name).c_str(), static_cast<unsigned long long>(s.count),
                     s.frames, s.first_frame, s.worst_frame, static_cast<unsigned long long>(s.worst_records));
         if (s.omitted)
-            std::printf("; %llu not written (--max-records %llu), frames %d-%d", static_cast<unsigned long long>(s.omitted),
-                        static_cast<unsigned long long>(max_records), s.omitted_first_frame, s.omitted_last_frame);
+            std::printf("; %llu not written (--max-records %llu), frames %d-%d",
+                        static_cast<unsigned long long>(s.omitted), static_cast<unsigned long long>(max_records),
+                        s.omitted_first_frame, s.omitted_last_frame);
         std::printf("\n");
     }
     if (!any) std::printf("  discrepancies: none\n");
@@ -126,8 +128,9 @@ int run(const RunArgs& a, const CLI::App& cmd)
     for (auto& e : scene.effects)
         if (e.type == EffectType::self_collision) sc = &e;
     if (!a.broadphase.empty() || !a.response.empty() || a.threads > 0) {
-        if (!sc) throw InputError(a.scene + ": --broadphase/--response/--threads given but the scene declares no "
-                                            "self_collision effect");
+        if (!sc)
+            throw InputError(a.scene + ": --broadphase/--response/--threads given but the scene declares no "
+                                       "self_collision effect");
         if (!a.broadphase.empty()) {
             const auto& names = broadphase_names();
             if (std::find(names.begin(), names.end(), a.broadphase) == names.end())
@@ -176,7 +179,8 @@ int run(const RunArgs& a, const CLI::App& cmd)
         }
     }
     prepare_output_folder("--out", a.out, run_output_layout(), a.force,
-                          a.junit.empty() ? std::vector<std::filesystem::path>{} : std::vector<std::filesystem::path>{a.junit});
+                          a.junit.empty() ? std::vector<std::filesystem::path>{}
+                                          : std::vector<std::filesystem::path>{a.junit});
     const RunTotals t = run_scene(scene, opt);
     const std::vector<std::string> gate_failed = gate_failures(gate, t.counts());
 
@@ -204,7 +208,8 @@ int run(const RunArgs& a, const CLI::App& cmd)
         BaselineTolerance tol;
         tol.time = a.time_tolerance;
         regressions = compare_with_baseline(nlohmann::json::parse(in), baseline, tol);
-        for (const auto& r : regressions) std::fprintf(stderr, "fixdec: regression against %s: %s\n", a.baseline.c_str(), r.c_str());
+        for (const auto& r : regressions)
+            std::fprintf(stderr, "fixdec: regression against %s: %s\n", a.baseline.c_str(), r.c_str());
     }
     std::string gate_message;
     for (const auto& g : gate_failed) gate_message += (gate_message.empty() ? "" : ", ") + g;
@@ -214,10 +219,13 @@ int run(const RunArgs& a, const CLI::App& cmd)
         jc.classname = "fixdec.run";
         jc.seconds = t.wall_ms / 1000.0;
         jc.failed = t.non_finite || !gate_failed.empty() || !regressions.empty();
-        if (t.non_finite) jc.failure_message = "NaN or Inf in the state";
+        if (t.non_finite)
+            jc.failure_message = "NaN or Inf in the state";
         else if (!gate_failed.empty())
-            jc.failure_message = gate_message + " (first violation at frame " + std::to_string(t.first_violation_frame) + ")";
-        else if (!regressions.empty()) jc.failure_message = "regression: " + regressions.front();
+            jc.failure_message =
+                gate_message + " (first violation at frame " + std::to_string(t.first_violation_frame) + ")";
+        else if (!regressions.empty())
+            jc.failure_message = "regression: " + regressions.front();
         jc.failure_text = t.first_discrepancy;
         write_junit(a.junit, "fixdec-run", {jc});
     }
@@ -232,7 +240,7 @@ int run(const RunArgs& a, const CLI::App& cmd)
     }
     return 0;
 }
-} // namespace
+}  // namespace
 
 void register_run(CLI::App& root, CommandAction& action)
 {
@@ -286,12 +294,13 @@ void register_run(CLI::App& root, CommandAction& action)
     cmd->add_option("--junit", args->junit,
                     "Write JUnit XML to FILE (its folder must exist): one testcase for this case, failing with its "
                     "first discrepancy");
-    cmd->add_option("--baseline", args->baseline,
-                    "Compare with a stored summary.json; exit 1 on a regression (pair_reduction -0.005, counts 2%, time)");
+    cmd->add_option(
+        "--baseline", args->baseline,
+        "Compare with a stored summary.json; exit 1 on a regression (pair_reduction -0.005, counts 2%, time)");
     cmd->add_option("--time-tolerance", args->time_tolerance, "Allowed relative slow-down against --baseline")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     cmd->callback([args, cmd, &action] { action = [args, cmd] { return run(*args, *cmd); }; });
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

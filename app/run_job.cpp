@@ -86,7 +86,7 @@ void write_counts(nlohmann::json& s, const RunTotals& t)
     s["discrepancies"] = kinds;
     s["discrepancies_omitted"] = omitted;
 }
-} // namespace
+}  // namespace
 
 oracle::FrameVerdict RunTotals::counts() const
 {
@@ -201,7 +201,8 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
                 d.distance = static_cast<double>(s.bound_violations);
                 d.detail = std::to_string(s.bound_violations) +
                            " particles outside their cluster's fixed sphere (strain limiting did not hold; "
-                           "max_strain " + format17(fs.max_strain) + ")";
+                           "max_strain " +
+                           format17(fs.max_strain) + ")";
                 verdict.discrepancies.push_back(std::move(d));
             }
         }
@@ -221,8 +222,8 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
             const std::string replay = opt.replay ? replay_line(*opt.replay, fs.frame) : std::string();
             log.add_frame(fs.frame, verdict.discrepancies, replay);
         }
-        const bool violation = !finite || (judged && (verdict.penetrations > 0 || verdict.missed_contacts > 0 ||
-                                                      verdict.crossings > 0));
+        const bool violation =
+            !finite || (judged && (verdict.penetrations > 0 || verdict.missed_contacts > 0 || verdict.crossings > 0));
         if (violation && tot.first_violation_frame == 0) {
             tot.first_violation_frame = fs.frame;
             tot.first_violation_kind = !finite                       ? "non_finite"
@@ -307,4 +308,4 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
     return tot;
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

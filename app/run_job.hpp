@@ -2,8 +2,8 @@
 // summary.json. Reused by the commands that run many scenes (fuzz, report).
 #pragma once
 
-#include "app/replay.hpp"
 #include "app/discrepancy_log.hpp"
+#include "app/replay.hpp"
 #include "app/run_metrics.hpp"
 #include "core/scene/scene.hpp"
 #include "oracle/oracle.hpp"
@@ -20,13 +20,13 @@ namespace fixdec::app {
 
 struct RunOptions {
     std::filesystem::path out_dir;
-    std::optional<int> frames;              // overrides the scene
+    std::optional<int> frames;  // overrides the scene
     bool export_meshes = false;
-    bool progress = false;                  // progress bar on stderr
-    std::optional<ReplayCommand> replay;    // the replay line of each discrepancy (none: empty)
-    bool write_outputs = true;              // false: judge in memory only (fuzz trials)
-    bool stop_at_first_violation = false;   // end the run at the first penetration, missed contact or crossing
-    std::optional<bool> judge_detections;   // overrides the scene's judge_detections
+    bool progress = false;                           // progress bar on stderr
+    std::optional<ReplayCommand> replay;             // the replay line of each discrepancy (none: empty)
+    bool write_outputs = true;                       // false: judge in memory only (fuzz trials)
+    bool stop_at_first_violation = false;            // end the run at the first penetration, missed contact or crossing
+    std::optional<bool> judge_detections;            // overrides the scene's judge_detections
     std::uint64_t max_records = kDefaultMaxRecords;  // per kind in discrepancies.jsonl (>= 1)
     // Builds the oracles by name (empty: oracle::make_oracle); tests plug fakes in here.
     std::function<std::unique_ptr<oracle::Oracle>(const std::string&)> make_oracle;
@@ -45,20 +45,20 @@ struct RunTotals {
     std::uint64_t duplicate_contacts = 0;
     std::uint64_t detections_judged = 0;
     std::uint64_t crossings = 0;
-    MeasuredSet measured;                   // what the enabled oracles measure
-    bool detections_measured = false;       // detections_judged counts (an oracle compares detections)
+    MeasuredSet measured;                     // what the enabled oracles measure
+    bool detections_measured = false;         // detections_judged counts (an oracle compares detections)
     bool judge_detections_requested = false;  // --judge-detections or the scene's judge_detections
-    bool judged_every_detection = false;    // substep detections were judged (asked, and an oracle can)
-    KindTable kinds{};                      // per discrepancy kind: count, frames, worst frame, omitted
+    bool judged_every_detection = false;      // substep detections were judged (asked, and an oracle can)
+    KindTable kinds{};                        // per discrepancy kind: count, frames, worst frame, omitted
     std::uint64_t pairs_candidate = 0;
     std::uint64_t pairs_brute_force = 0;
     std::uint64_t pairs_contact = 0;
     double max_strain = 0.0;
     double wall_ms = 0.0;
-    bool non_finite = false;                // a NaN or Inf appeared in the state
-    int first_violation_frame = 0;          // 0: none (penetration, missed contact or NaN/Inf)
+    bool non_finite = false;        // a NaN or Inf appeared in the state
+    int first_violation_frame = 0;  // 0: none (penetration, missed contact or NaN/Inf)
     std::string first_violation_kind;
-    std::string first_discrepancy;          // JSON line of the first discrepancy of that frame
+    std::string first_discrepancy;  // JSON line of the first discrepancy of that frame
 
     // The counts as a verdict (no discrepancies), for gates and console lines.
     oracle::FrameVerdict counts() const;
@@ -70,4 +70,4 @@ struct RunTotals {
 // for I/O failures.
 RunTotals run_scene(const Scene& scene, const RunOptions& options);
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -111,7 +111,7 @@ std::uint64_t count_from(const nlohmann::json& v, const std::string& key, const 
         throw InputError(where + ": counts: '" + key + "': expected a count (an integer >= 0), got " + v.dump());
     return v.get<std::uint64_t>();
 }
-} // namespace
+}  // namespace
 
 RunCounts counts_from_json(const nlohmann::json& j, const std::string& where)
 {
@@ -131,4 +131,4 @@ RunCounts counts_from_json(const nlohmann::json& j, const std::string& where)
     return c;
 }
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

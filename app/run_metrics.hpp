@@ -20,8 +20,8 @@ namespace fixdec::app {
 
 struct MetricInfo {
     oracle::Metric metric;
-    std::string_view name;    // key in summary.json, column in frames.csv
-    std::string_view words;   // on the console
+    std::string_view name;   // key in summary.json, column in frames.csv
+    std::string_view words;  // on the console
 };
 
 // One entry per oracle::Metric, in enum order.
@@ -80,11 +80,11 @@ MetricCounts measured_counts(const oracle::FrameVerdict& v, const MeasuredSet& m
 // counts, which every run measures.
 struct RunCounts {
     MetricCounts metrics{};
-    std::uint64_t bound_violations = 0;   // FixDeC's distance bound
+    std::uint64_t bound_violations = 0;  // FixDeC's distance bound
     std::uint64_t pairs_candidate = 0;
     std::uint64_t pairs_brute_force = 0;
     std::uint64_t pairs_contact = 0;
-    bool non_finite = false;              // a NaN or Inf appeared in the state
+    bool non_finite = false;  // a NaN or Inf appeared in the state
 
     std::optional<std::uint64_t> operator[](oracle::Metric m) const { return metrics[static_cast<std::size_t>(m)]; }
     std::optional<std::uint64_t>& operator[](oracle::Metric m) { return metrics[static_cast<std::size_t>(m)]; }
@@ -99,4 +99,4 @@ nlohmann::json counts_to_json(const RunCounts& c);
 // when a key is missing or is not a count.
 RunCounts counts_from_json(const nlohmann::json& j, const std::string& where);
 
-} // namespace fixdec::app
+}  // namespace fixdec::app

@@ -61,8 +61,9 @@ void register_one(const std::string& family, const std::string& label, const Bro
                   const std::string& config_name, int n)
 {
     const std::string name = family + "/" + label + "/" + config_name + "/" + std::to_string(n);
-    benchmark::RegisterBenchmark(name.c_str(), [config, config_name, n](benchmark::State& s) { run(s, config, config_name, n); })
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(name.c_str(), [config, config_name, n](benchmark::State& s) {
+        run(s, config, config_name, n);
+    })->Unit(benchmark::kMillisecond);
 }
 
 const bool registered = [] {
@@ -92,4 +93,4 @@ const bool registered = [] {
     return true;
 }();
 
-} // namespace
+}  // namespace

@@ -52,8 +52,8 @@ Scene scaled_case(const std::string& name, int n, const std::string& backend)
 }
 
 struct CaseFrame {
-    EngineState lead_in;                          // one frame before the timed frame
-    std::vector<fixdec::ParticlePair> contacts;   // fixdec's contacts at the timed frame's end
+    EngineState lead_in;                         // one frame before the timed frame
+    std::vector<fixdec::ParticlePair> contacts;  // fixdec's contacts at the timed frame's end
 };
 
 const CaseFrame& case_frame(const std::string& name, int n, int frame)
@@ -104,8 +104,8 @@ const bool registered = [] {
     for (const Case c : {Case{"crumple-squeeze", 160}, Case{"drop-on-sphere", 100}})
         for (const std::string backend : {"fixdec", "grid", "brute"}) {
             const int n = 128;
-            const std::string bench_name = "BM_frame/" + backend + "/im/" + c.name + "-f" + std::to_string(c.frame) +
-                                           "/" + std::to_string(n);
+            const std::string bench_name =
+                "BM_frame/" + backend + "/im/" + c.name + "-f" + std::to_string(c.frame) + "/" + std::to_string(n);
             benchmark::RegisterBenchmark(bench_name.c_str(), [c, n, backend](benchmark::State& s) {
                 time_case_frame(s, c.name, n, c.frame, backend);
             })->Unit(benchmark::kMillisecond);
@@ -113,4 +113,4 @@ const bool registered = [] {
     return true;
 }();
 
-} // namespace
+}  // namespace

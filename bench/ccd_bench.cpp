@@ -128,4 +128,4 @@ void BM_ccd_sample_queries(benchmark::State& state)
 
 BENCHMARK(BM_ccd_sample_queries)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-} // namespace
+}  // namespace

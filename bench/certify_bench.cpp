@@ -76,11 +76,12 @@ const bool registered = [] {
                                      [n](benchmark::State& s) { bm_baseline(s, n); })
             ->Unit(benchmark::kMillisecond)
             ->Iterations(3);
-        benchmark::RegisterBenchmark(("BM_certify_proximity" + tail).c_str(), [n](benchmark::State& s) { bm_proximity(s, n); })
+        benchmark::RegisterBenchmark(("BM_certify_proximity" + tail).c_str(),
+                                     [n](benchmark::State& s) { bm_proximity(s, n); })
             ->Unit(benchmark::kMillisecond)
             ->Iterations(1);
     }
     return true;
 }();
 
-} // namespace
+}  // namespace

@@ -24,7 +24,10 @@ namespace {
 
 using namespace fixdec;
 
-std::filesystem::path crumple_squeeze() { return std::filesystem::path(FIXDEC_SOURCE_DIR) / "cases" / "crumple-squeeze.toml"; }
+std::filesystem::path crumple_squeeze()
+{
+    return std::filesystem::path(FIXDEC_SOURCE_DIR) / "cases" / "crumple-squeeze.toml";
+}
 
 Scene resized(int n)
 {
@@ -41,8 +44,7 @@ class TimedContinuous final : public StepObserver {
 public:
     TimedContinuous(const std::vector<Triangle>& triangles, double thickness)
         : m_oracle(oracle::make_oracle("continuous")), m_triangles(triangles), m_thickness(thickness)
-    {
-    }
+    {}
     void on_substep(const SubstepEvent& e) override
     {
         const auto t0 = std::chrono::steady_clock::now();
@@ -93,7 +95,8 @@ void bm_continuous(benchmark::State& state, int n, int frames)
         state.counters["crossings"] = static_cast<double>(observer.crossings());
         state.counters["substeps"] = static_cast<double>(observer.finder_stats().calls);
         state.counters["rebuilds"] = static_cast<double>(observer.finder_stats().rebuilds);
-        state.counters["exact_per_substep"] = static_cast<double>(observer.finder_stats().exact_checks) / observer.finder_stats().calls;
+        state.counters["exact_per_substep"] =
+            static_cast<double>(observer.finder_stats().exact_checks) / observer.finder_stats().calls;
         state.counters["touching_at_start"] = static_cast<double>(observer.finder_stats().touching_at_start);
     }
 }
@@ -108,4 +111,4 @@ const bool registered = [] {
     return true;
 }();
 
-} // namespace
+}  // namespace

@@ -62,8 +62,8 @@ inline void reset_to_crumpled(Engine& e, int n)
 }
 
 // Times one frame from the crumpled state per iteration (bench/frame_timing.hpp for the counters).
-inline void time_crumpled_frames(benchmark::State& state, int n, const std::string& broadphase,
-                                 Response response, int k = 0)
+inline void time_crumpled_frames(benchmark::State& state, int n, const std::string& broadphase, Response response,
+                                 int k = 0)
 {
     Engine e(crumpled_scene(n, broadphase, response, k));
     reset_to_crumpled(e, n);
@@ -71,4 +71,4 @@ inline void time_crumpled_frames(benchmark::State& state, int n, const std::stri
     time_frames(state, e, [n](Engine& engine) { reset_to_crumpled(engine, n); });
 }
 
-} // namespace fixdec::bench
+}  // namespace fixdec::bench

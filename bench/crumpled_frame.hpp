@@ -24,11 +24,12 @@ inline const CrumpledFrame& crumpled_frame(int n)
     const GridTopology& g = f.config.grid;
     for (int j = 0; j + 1 < g.ny; ++j)
         for (int i = 0; i + 1 < g.nx; ++i) {
-            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1), d = g.index(i, j + 1);
+            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1),
+                                d = g.index(i, j + 1);
             f.triangles.push_back({a, b, c});
             f.triangles.push_back({a, c, d});
         }
     return cache.emplace(n, std::move(f)).first->second;
 }
 
-} // namespace fixdec::bench
+}  // namespace fixdec::bench

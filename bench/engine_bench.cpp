@@ -47,24 +47,22 @@ void engine_step(benchmark::State& state, int n, bool springs)
     for (auto _ : state) e.step_frame();
     const double particles = double(n) * n;
     state.counters["particles"] = particles;
-    state.counters["ns_per_particle"] =
-        benchmark::Counter(particles * double(state.iterations()) * 1e-9,
-                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["ns_per_particle"] = benchmark::Counter(particles * double(state.iterations()) * 1e-9,
+                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 const bool registered = [] {
     for (bool springs : {false, true})
         for (int n : {64, 128})
-            benchmark::RegisterBenchmark(
-                (std::string("BM_engine_step/gravity+") + (springs ? "springs+" : "") + "strain_limit/" +
-                 std::to_string(n))
-                    .c_str(),
-                [n, springs](benchmark::State& s) { engine_step(s, n, springs); })
+            benchmark::RegisterBenchmark((std::string("BM_engine_step/gravity+") + (springs ? "springs+" : "") +
+                                          "strain_limit/" + std::to_string(n))
+                                             .c_str(),
+                                         [n, springs](benchmark::State& s) { engine_step(s, n, springs); })
                 ->Unit(benchmark::kMillisecond);
     return true;
 }();
 
-} // namespace
+}  // namespace
 
 // One effect's positions() on the crumpled frame of bench/crumpled_engine.hpp at n x n, alone:
 // BM_effect/springs/<n> (XPBD stretch springs, 4 iterations, one call per iteration; the
@@ -102,11 +100,10 @@ void effect_strain_limit(benchmark::State& state, int n)
     StepContext ctx{c, accel, 0.0, 1.0 / 240.0, 0, 0};
     // The crumpled state stretched by 3% about its centroid, which leaves springs over the limit
     // for the passes to correct (the `passes` counter: 4 at 64 and at 128 in our runs).
-    const Positions stretched = ((bench::crumpled_configuration(n).x.colwise() -
-                                  bench::crumpled_configuration(n).x.rowwise().mean()) *
-                                 1.03)
-                                    .colwise() +
-                                bench::crumpled_configuration(n).x.rowwise().mean();
+    const Positions stretched =
+        ((bench::crumpled_configuration(n).x.colwise() - bench::crumpled_configuration(n).x.rowwise().mean()) * 1.03)
+            .colwise() +
+        bench::crumpled_configuration(n).x.rowwise().mean();
     for (auto _ : state) {
         state.PauseTiming();
         c.x = stretched;
@@ -119,14 +116,14 @@ void effect_strain_limit(benchmark::State& state, int n)
 
 const bool registered_effects = [] {
     for (int n : {64, 128}) {
-        benchmark::RegisterBenchmark(("BM_effect/springs/" + std::to_string(n)).c_str(),
-                                     [n](benchmark::State& s) { effect_springs(s, n); })
-            ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("BM_effect/strain_limit/" + std::to_string(n)).c_str(),
-                                     [n](benchmark::State& s) { effect_strain_limit(s, n); })
-            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_effect/springs/" + std::to_string(n)).c_str(), [n](benchmark::State& s) {
+            effect_springs(s, n);
+        })->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_effect/strain_limit/" + std::to_string(n)).c_str(), [n](benchmark::State& s) {
+            effect_strain_limit(s, n);
+        })->Unit(benchmark::kMillisecond);
     }
     return true;
 }();
 
-} // namespace
+}  // namespace

@@ -20,13 +20,14 @@ const bool registered = [] {
         // FixDeC with larger tiles: in this frame the cloth is near its rest lengths (looser
         // than the compressed configuration BM_broadphase measures), where larger tiles pay.
         for (int k : {3, 4})
-            benchmark::RegisterBenchmark(("BM_frame/fixdec-k" + std::to_string(k) + "/im/crumpled/" + std::to_string(n)).c_str(),
-                                         [n, k](benchmark::State& s) {
-                                             fixdec::bench::time_crumpled_frames(s, n, "fixdec", fixdec::Response::im, k);
-                                         })
+            benchmark::RegisterBenchmark(
+                ("BM_frame/fixdec-k" + std::to_string(k) + "/im/crumpled/" + std::to_string(n)).c_str(),
+                [n, k](benchmark::State& s) {
+                    fixdec::bench::time_crumpled_frames(s, n, "fixdec", fixdec::Response::im, k);
+                })
                 ->Unit(benchmark::kMillisecond);
     }
     return true;
 }();
 
-} // namespace
+}  // namespace

@@ -44,4 +44,4 @@ void time_frames(benchmark::State& state, Engine& e, Reset reset)
         state.counters["contacts"] = static_cast<double>(sc->frame_contacts().size());
 }
 
-} // namespace fixdec::bench
+}  // namespace fixdec::bench

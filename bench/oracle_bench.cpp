@@ -62,7 +62,9 @@ void bm_box_self_intersection_d(benchmark::State& state, int n)
         boxes.reserve(f.triangles.size());
         for (std::uint32_t t = 0; t < f.triangles.size(); ++t) {
             const Triangle& tri = f.triangles[t];
-            auto point_box = [&](std::uint32_t i) { return CGAL::Bbox_3(V(0, i), V(1, i), V(2, i), V(0, i), V(1, i), V(2, i)); };
+            auto point_box = [&](std::uint32_t i) {
+                return CGAL::Bbox_3(V(0, i), V(1, i), V(2, i), V(0, i), V(1, i), V(2, i));
+            };
             const CGAL::Bbox_3 b = point_box(tri[0]) + point_box(tri[1]) + point_box(tri[2]);
             boxes.emplace_back(b, t);
         }
@@ -80,18 +82,20 @@ void bm_box_self_intersection_d(benchmark::State& state, int n)
 
 const bool registered = [] {
     for (int n : {32, 64, 128}) {
-        benchmark::RegisterBenchmark(("BM_oracle/engine_step/crumpled/" + std::to_string(n)).c_str(),
-                                     [n](benchmark::State& s) { fixdec::bench::time_crumpled_frames(s, n, "fixdec", fixdec::Response::im); })
+        benchmark::RegisterBenchmark(
+            ("BM_oracle/engine_step/crumpled/" + std::to_string(n)).c_str(),
+            [n](benchmark::State& s) { fixdec::bench::time_crumpled_frames(s, n, "fixdec", fixdec::Response::im); })
             ->Unit(benchmark::kMillisecond);
         for (const std::string& name : oracle::oracle_names())
             benchmark::RegisterBenchmark(("BM_oracle/" + name + "/crumpled/" + std::to_string(n)).c_str(),
                                          [name, n](benchmark::State& s) { bm_oracle(s, name, n); })
                 ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("BM_oracle_baseline/box_self_intersection_d/crumpled/" + std::to_string(n)).c_str(),
-                                     [n](benchmark::State& s) { bm_box_self_intersection_d(s, n); })
+        benchmark::RegisterBenchmark(
+            ("BM_oracle_baseline/box_self_intersection_d/crumpled/" + std::to_string(n)).c_str(),
+            [n](benchmark::State& s) { bm_box_self_intersection_d(s, n); })
             ->Unit(benchmark::kMillisecond);
     }
     return true;
 }();
 
-} // namespace
+}  // namespace

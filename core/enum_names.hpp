@@ -20,10 +20,12 @@ namespace fixdec {
 // An enum with a fixed std::uint8_t underlying type (so every value 0..255 is a value of the
 // type and may be passed to name_of) whose name_of returns "" for non-enumerators.
 template <class E>
-concept NamedEnum = std::is_enum_v<E> && std::same_as<std::underlying_type_t<E>, std::uint8_t> &&
-                    requires(E e) {
-                        { name_of(e) } -> std::convertible_to<std::string_view>;
-                    };
+concept NamedEnum = std::is_enum_v<E> && std::same_as<std::underlying_type_t<E>, std::uint8_t> && requires(E e)
+{
+    {
+        name_of(e)
+        } -> std::convertible_to<std::string_view>;
+};
 
 // Enumerators are 0, 1, ..., n - 1: checked at compile time by enum_values.
 template <NamedEnum E>
@@ -82,4 +84,4 @@ std::string enum_names_text(std::string_view last_separator = " or ")
     return out;
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -37,4 +37,4 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-} // namespace fixdec
+}  // namespace fixdec

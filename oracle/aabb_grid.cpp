@@ -69,7 +69,10 @@ struct Grid {
         c = c <= top ? c : top;
         return static_cast<std::uint32_t>(c);
     }
-    std::uint32_t key(std::uint32_t i, std::uint32_t j, std::uint32_t l) const { return (i * dims[1] + j) * dims[2] + l; }
+    std::uint32_t key(std::uint32_t i, std::uint32_t j, std::uint32_t l) const
+    {
+        return (i * dims[1] + j) * dims[2] + l;
+    }
 };
 
 // The cells a box covers, per axis.
@@ -129,7 +132,8 @@ Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets)
         for (int k = 0; k < 3; ++k) total_cells *= std::floor((hi[k] - lo[k]) / cell) + 1.0;
         if (total_cells <= max_cells) {
             g.inv_cell = 1.0 / cell;
-            for (int k = 0; k < 3; ++k) g.dims[k] = static_cast<std::uint32_t>(std::floor((hi[k] - lo[k]) / cell) + 1.0);
+            for (int k = 0; k < 3; ++k)
+                g.dims[k] = static_cast<std::uint32_t>(std::floor((hi[k] - lo[k]) / cell) + 1.0);
             std::uint64_t total = 0;
             for (const auto* set : sets)
                 for (const Aabb& b : *set) total += range_of(g, b).count();
@@ -167,7 +171,7 @@ bool has_nan(const Aabb& b)
     return false;
 }
 
-} // namespace
+}  // namespace
 
 // Every box goes into each cell it covers. A pair is reported only from the cell holding the
 // lower corner of the two boxes' intersection: the component-wise maximum of their lowest cells
@@ -198,15 +202,19 @@ void OverlapFinder::run(const std::vector<const std::vector<Aabb>*>& sets, std::
                 ++box;
             }
     }
-    if (total >= (std::uint64_t{1} << 32)) throw std::length_error("overlapping_pairs: more than 2^32 box-cell entries");
+    if (total >= (std::uint64_t{1} << 32))
+        throw std::length_error("overlapping_pairs: more than 2^32 box-cell entries");
     const std::size_t first_size = sets.front()->size();
     const auto tagged = [&](std::size_t box) {
-        return box < first_size ? static_cast<std::uint32_t>(box) : static_cast<std::uint32_t>(box - first_size) | set_bit;
+        return box < first_size ? static_cast<std::uint32_t>(box)
+                                : static_cast<std::uint32_t>(box - first_size) | set_bit;
     };
     const auto box_of = [&](std::uint32_t id) -> const Aabb& {
         return (id & set_bit) ? (*sets[1])[id & ~set_bit] : (*sets[0])[id];
     };
-    const auto global = [&](std::uint32_t id) { return (id & set_bit) ? first_size + (id & ~set_bit) : std::size_t{id}; };
+    const auto global = [&](std::uint32_t id) {
+        return (id & set_bit) ? first_size + (id & ~set_bit) : std::size_t{id};
+    };
     // Calls f(key) for every cell the box covers (none for a box with a NaN bound).
     const auto for_each_cell = [&](std::size_t box, const Aabb& b, auto&& f) {
         if (has_nan(b)) return;
@@ -358,4 +366,4 @@ std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& a, const std::
     return out;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -22,8 +22,8 @@ struct Aabb {
 
     bool overlaps(const Aabb& o) const
     {
-        return lo[0] <= o.hi[0] && o.lo[0] <= hi[0] && lo[1] <= o.hi[1] && o.lo[1] <= hi[1] &&
-               lo[2] <= o.hi[2] && o.lo[2] <= hi[2];
+        return lo[0] <= o.hi[0] && o.lo[0] <= hi[0] && lo[1] <= o.hi[1] && o.lo[1] <= hi[1] && lo[2] <= o.hi[2] &&
+               o.lo[2] <= hi[2];
     }
 };
 
@@ -62,13 +62,13 @@ private:
     template <bool Bipartite>
     void run(const std::vector<const std::vector<Aabb>*>& sets, std::vector<IndexPair>& out);
 
-    std::vector<std::uint32_t> m_lo_cells;     // 3 per box: its lowest cell on each axis
-    std::vector<std::uint32_t> m_hi_cells;     // 3 per box: its highest cell on each axis
-    std::vector<std::uint32_t> m_cell_begin;   // counting sort: offsets per cell
-    std::vector<std::uint64_t> m_entries;      // radix sort: (cell key << 32 | tagged id)
+    std::vector<std::uint32_t> m_lo_cells;    // 3 per box: its lowest cell on each axis
+    std::vector<std::uint32_t> m_hi_cells;    // 3 per box: its highest cell on each axis
+    std::vector<std::uint32_t> m_cell_begin;  // counting sort: offsets per cell
+    std::vector<std::uint64_t> m_entries;     // radix sort: (cell key << 32 | tagged id)
     std::vector<std::uint64_t> m_tmp;
-    std::vector<std::uint32_t> m_ids;          // tagged ids, grouped by cell
-    std::vector<Item> m_items;                 // one cell's boxes
+    std::vector<std::uint32_t> m_ids;  // tagged ids, grouped by cell
+    std::vector<Item> m_items;         // one cell's boxes
 };
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

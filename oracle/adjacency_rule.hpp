@@ -102,7 +102,7 @@ Collapsed<K> collapsed(const typename K::Point_3& a, const typename K::Point_3& 
 {
     if (CGAL::collinear_are_ordered_along_line(a, c, b)) return {a, b};  // c between a and b
     if (CGAL::collinear_are_ordered_along_line(b, a, c)) return {b, c};  // a between b and c
-    return {a, c};                                                      // b between a and c
+    return {a, c};                                                       // b between a and c
 }
 
 // p lies on the closed segment [s, t] (a point when s == t).
@@ -213,4 +213,4 @@ bool collapsed_pair_intersects(const Triangle& a, bool a_degenerate, const Trian
     return !on_segment<K>(pa, pb, u);
 }
 
-} // namespace fixdec::oracle::rule
+}  // namespace fixdec::oracle::rule

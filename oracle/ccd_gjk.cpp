@@ -84,7 +84,7 @@ public:
     }
 };
 
-} // namespace
+}  // namespace
 
 bool ccd_gjk_intersect(const Vec3 ta[3], const Vec3 tb[3])
 {
@@ -115,4 +115,4 @@ std::vector<CcdComparison> compare_ccd_with_cgal(const Positions& V, const std::
 
 std::unique_ptr<Oracle> make_ccd_oracle() { return std::make_unique<CcdOracle>(); }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

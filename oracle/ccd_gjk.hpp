@@ -32,4 +32,4 @@ std::vector<CcdComparison> compare_ccd_with_cgal(const Positions& V, const std::
 
 std::unique_ptr<Oracle> make_ccd_oracle();
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

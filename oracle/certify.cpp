@@ -72,7 +72,7 @@ nlohmann::json frame_entry(const std::filesystem::path& path, const std::string&
     return f;
 }
 
-} // namespace
+}  // namespace
 
 double parse_thickness(std::string_view text)
 {
@@ -144,4 +144,4 @@ CertifyResult certify(const CertifyOptions& options)
     return result;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

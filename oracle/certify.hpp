@@ -40,4 +40,4 @@ CertifyResult certify(const CertifyOptions& options);
 // The text of --thickness as a finite, non-negative number (InputError otherwise).
 double parse_thickness(std::string_view text);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -31,7 +31,9 @@ Point point(const Positions& V, std::uint32_t i) { return Point(V(0, i), V(1, i)
 bool certainly_apart(const Positions& V, const Triangle& a, const Triangle& b, const FilteredPlane& pa,
                      const FilteredPlane& pb)
 {
-    auto side = [&](const FilteredPlane& plane, std::uint32_t i) { return filtered_orientation(plane, V(0, i), V(1, i), V(2, i)); };
+    auto side = [&](const FilteredPlane& plane, std::uint32_t i) {
+        return filtered_orientation(plane, V(0, i), V(1, i), V(2, i));
+    };
     int in_b[3];
     int shared = 0;
     for (int i = 0; i < 3; ++i) {
@@ -106,7 +108,7 @@ private:
     TriTriWorkspace m_work;
 };
 
-} // namespace
+}  // namespace
 
 const char* adjacency_name(Adjacency a)
 {
@@ -238,7 +240,7 @@ TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<T
     for (const auto& [a, b] : r.pairs) {
         const Adjacency adj = adjacency_of(F[a], F[b]);
         r.adjacency.push_back(adj);
-        (adj == Adjacency::disjoint ? r.by_adjacency.disjoint
+        (adj == Adjacency::disjoint        ? r.by_adjacency.disjoint
          : adj == Adjacency::shared_vertex ? r.by_adjacency.shared_vertex
                                            : r.by_adjacency.shared_edge)++;
     }
@@ -247,4 +249,4 @@ TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<T
 
 std::unique_ptr<Oracle> make_cgal_oracle() { return std::make_unique<CgalOracle>(); }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -81,8 +81,8 @@ bool collapsed_pair_intersects(const Positions& V, const Triangle& a, bool a_deg
 bool triangle_is_degenerate(const Positions& V, const Triangle& t);
 // The plain exact closed-triangle intersection test, ignoring shared indices (for the
 // cross-check oracles, which only compare vertex-disjoint pairs). Non-degenerate input only.
-bool triangles_touch_exact(const Vec3& a0, const Vec3& a1, const Vec3& a2, const Vec3& b0,
-                           const Vec3& b1, const Vec3& b2);
+bool triangles_touch_exact(const Vec3& a0, const Vec3& a1, const Vec3& a2, const Vec3& b0, const Vec3& b1,
+                           const Vec3& b2);
 
 // Pairs of triangles whose boxes overlap, (a < b): the broad phase shared by cgal, fcl and libccd.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> triangle_candidate_pairs(const Positions& V,
@@ -97,4 +97,4 @@ void validate_mesh(const Positions& V, const std::vector<Triangle>& F);
 // judged in the pair tests all the same.
 std::unique_ptr<Oracle> make_cgal_oracle();
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

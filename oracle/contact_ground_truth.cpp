@@ -15,8 +15,7 @@ namespace {
 
 void check_thickness(double r)
 {
-    if (!std::isfinite(r) || r < 0.0)
-        throw InputError("thickness must be finite and >= 0, got " + std::to_string(r));
+    if (!std::isfinite(r) || r < 0.0) throw InputError("thickness must be finite and >= 0, got " + std::to_string(r));
 }
 
 // Vertices sharing a triangle, as sorted adjacency lists (compressed rows).
@@ -102,7 +101,8 @@ struct ContactWorkspace {
 };
 
 // The ground-truth pairs of `in` into `out` (cleared first), sorted ascending.
-void contacts_with(const FrameInput& in, const NeighbourRule& rule, ContactWorkspace& work, std::vector<ParticlePair>& out)
+void contacts_with(const FrameInput& in, const NeighbourRule& rule, ContactWorkspace& work,
+                   std::vector<ParticlePair>& out)
 {
     const Positions& x = *in.x;
     const double r = in.thickness;
@@ -110,7 +110,8 @@ void contacts_with(const FrameInput& in, const NeighbourRule& rule, ContactWorks
     if (r == 0.0) return;
     std::vector<Aabb>& boxes = work.boxes;
     boxes.resize(static_cast<std::size_t>(x.cols()));
-    for (Eigen::Index i = 0; i < x.cols(); ++i) boxes[static_cast<std::size_t>(i)] = inflated(aabb_of(x.col(i)), 0.5 * r);
+    for (Eigen::Index i = 0; i < x.cols(); ++i)
+        boxes[static_cast<std::size_t>(i)] = inflated(aabb_of(x.col(i)), 0.5 * r);
     work.finder.self_pairs(boxes, work.candidates);
     for (const auto& [i, j] : work.candidates) {
         if (rule.neighbours(i, j)) continue;
@@ -195,9 +196,9 @@ void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerd
         } else {
             d.coordinates = {x.col(p.i), x.col(p.j)};
             d.distance = (x.col(p.i) - x.col(p.j)).norm();
-            d.detail = work.rule.neighbours(p.i, p.j)
-                           ? "engine pair is a topological neighbour pair, never a contact"
-                           : "engine pair is not closer than the thickness (distance " + format_distance(d.distance) + ")";
+            d.detail = work.rule.neighbours(p.i, p.j) ? "engine pair is a topological neighbour pair, never a contact"
+                                                      : "engine pair is not closer than the thickness (distance " +
+                                                            format_distance(d.distance) + ")";
         }
     }
 }
@@ -232,7 +233,7 @@ private:
     ContactWorkspace m_work;
 };
 
-} // namespace
+}  // namespace
 
 std::vector<ParticlePair> ground_truth_contacts(const FrameInput& in)
 {
@@ -246,4 +247,4 @@ std::vector<ParticlePair> ground_truth_contacts(const FrameInput& in)
 
 std::unique_ptr<Oracle> make_contacts_oracle() { return std::make_unique<ContactsOracle>(); }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

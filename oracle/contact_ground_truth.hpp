@@ -28,4 +28,4 @@ std::vector<ParticlePair> ground_truth_contacts(const FrameInput& in);
 // "duplicate_contact" (duplicate_contacts += 1). Each record carries in.substep.
 std::unique_ptr<Oracle> make_contacts_oracle();
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

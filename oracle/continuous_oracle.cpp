@@ -61,7 +61,7 @@ private:
     bool m_judged_any = false;  // a substep was judged before (t = 0 contacts were reported then)
 };
 
-} // namespace
+}  // namespace
 
 std::unique_ptr<Oracle> make_continuous_oracle() { return std::make_unique<ContinuousOracle>(); }
 
@@ -71,4 +71,4 @@ const CrossingFinderStats* continuous_oracle_stats(const Oracle& oracle)
     return c ? &c->stats() : nullptr;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -31,4 +31,4 @@ std::unique_ptr<Oracle> make_continuous_oracle();
 // for any other oracle. For benchmarks.
 const CrossingFinderStats* continuous_oracle_stats(const Oracle& oracle);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

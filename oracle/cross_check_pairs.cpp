@@ -19,14 +19,13 @@ std::vector<CrossCheckPair> cross_check_pairs(const Positions& V, const std::vec
         p.b = std::max(i, j);
         const Triangle& ta = F[p.a];
         const Triangle& tb = F[p.b];
-        p.cgal_intersect = triangles_touch_exact(V.col(ta[0]), V.col(ta[1]), V.col(ta[2]), V.col(tb[0]),
-                                                 V.col(tb[1]), V.col(tb[2]));
+        p.cgal_intersect =
+            triangles_touch_exact(V.col(ta[0]), V.col(ta[1]), V.col(ta[2]), V.col(tb[0]), V.col(tb[1]), V.col(tb[2]));
         out.push_back(p);
     }
-    std::sort(out.begin(), out.end(), [](const CrossCheckPair& x, const CrossCheckPair& y) {
-        return x.a != y.a ? x.a < y.a : x.b < y.b;
-    });
+    std::sort(out.begin(), out.end(),
+              [](const CrossCheckPair& x, const CrossCheckPair& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
     return out;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -20,4 +20,4 @@ struct CrossCheckPair {
 // Sorted by (a, b), a < b. Throws InputError for an invalid mesh.
 std::vector<CrossCheckPair> cross_check_pairs(const Positions& V, const std::vector<Triangle>& F);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

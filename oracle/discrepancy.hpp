@@ -63,14 +63,14 @@ inline std::optional<DiscrepancyKind> parse_discrepancy_kind(std::string_view na
 // One reproducible record, written as a JSON line to discrepancies.jsonl.
 struct Discrepancy {
     int frame = 0;
-    int substep = -1;      // the substep it was found in; -1: at the end of the frame
+    int substep = -1;  // the substep it was found in; -1: at the end of the frame
     DiscrepancyKind kind = DiscrepancyKind::penetration;
-    std::string oracle;    // which oracle found it
-    std::vector<std::int64_t> ids;   // triangle ids, particle ids, ... (documented per kind)
-    std::vector<Vec3> coordinates;   // the vertices involved, written to 17 significant digits
-    double distance = 0.0;           // the distance involved (or the margin of a disagreement)
-    double time_of_impact = -1.0;    // crossings: first contact time in [0, 1] of the substep; else -1
+    std::string oracle;             // which oracle found it
+    std::vector<std::int64_t> ids;  // triangle ids, particle ids, ... (documented per kind)
+    std::vector<Vec3> coordinates;  // the vertices involved, written to 17 significant digits
+    double distance = 0.0;          // the distance involved (or the margin of a disagreement)
+    double time_of_impact = -1.0;   // crossings: first contact time in [0, 1] of the substep; else -1
     std::string detail;
 };
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -117,8 +117,7 @@ bool decide(F&& f)
     try {
         CGAL::Protect_FPU_rounding<true> guard;
         return f(I());
-    } catch (const CGAL::Uncertain_conversion_exception&) {
-    }
+    } catch (const CGAL::Uncertain_conversion_exception&) {}
     ++g_fallbacks;
     return f(CGAL::Gmpq());
 }
@@ -150,7 +149,7 @@ int point_point_filter(const Vec3& p, const Vec3& q, double r)
     return -1;
 }
 
-} // namespace
+}  // namespace
 
 bool point_point_closer(const Vec3& p, const Vec3& q, double r)
 {
@@ -223,4 +222,4 @@ double approx_segment_segment_distance(const Vec3& p0, const Vec3& p1, const Vec
 
 unsigned long long exact_closer_than_fallbacks() { return g_fallbacks.load(); }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

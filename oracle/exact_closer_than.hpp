@@ -24,4 +24,4 @@ double approx_segment_segment_distance(const Vec3& p0, const Vec3& p1, const Vec
 // How many decisions needed the exact fallback since the program started (for the benchmarks).
 unsigned long long exact_closer_than_fallbacks();
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -45,15 +45,16 @@ public:
             for (std::uint32_t t : {c.a, c.b})
                 for (int k = 0; k < 3; ++k) d.coordinates.push_back(V.col(F[t][k]));
             d.distance = c.fcl_distance;
-            d.detail = !c.fcl_finite      ? std::string("fcl returned a non-finite distance")
-                       : c.cgal_intersect ? "fcl miss: distance " + format(c.fcl_distance) + " but CGAL says intersecting"
-                                        : "fcl false hit: distance 0 but CGAL says disjoint";
+            d.detail = !c.fcl_finite ? std::string("fcl returned a non-finite distance")
+                       : c.cgal_intersect
+                           ? "fcl miss: distance " + format(c.fcl_distance) + " but CGAL says intersecting"
+                           : "fcl false hit: distance 0 but CGAL says disjoint";
             verdict.discrepancies.push_back(std::move(d));
         }
     }
 };
 
-} // namespace
+}  // namespace
 
 std::vector<FclComparison> compare_fcl_with_cgal(const Positions& V, const std::vector<Triangle>& F)
 {
@@ -89,4 +90,4 @@ std::vector<FclComparison> compare_fcl_with_cgal(const Positions& V, const std::
 
 std::unique_ptr<Oracle> make_fcl_oracle() { return std::make_unique<FclOracle>(); }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

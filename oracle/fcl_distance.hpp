@@ -26,4 +26,4 @@ std::vector<FclComparison> compare_fcl_with_cgal(const Positions& V, const std::
 
 std::unique_ptr<Oracle> make_fcl_oracle();
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -32,4 +32,4 @@ private:
     std::fexcept_t m_flags;
 };
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -19,9 +19,9 @@ namespace fixdec::oracle {
 
 struct FrameInput {
     int frame = 0;
-    const Positions* x = nullptr;                        // 3 x N particle positions
-    const std::vector<Triangle>* triangles = nullptr;    // #F triangles indexing into x
-    double thickness = 0.0;                              // contact / proximity distance r
+    const Positions* x = nullptr;                      // 3 x N particle positions
+    const std::vector<Triangle>* triangles = nullptr;  // #F triangles indexing into x
+    double thickness = 0.0;                            // contact / proximity distance r
     // Particle-pair neighbour rule of the engine (grid cloth only; grid.nx == 0 for a mesh).
     GridTopology grid;
     int neighbour_rings = 2;
@@ -35,8 +35,8 @@ struct FrameInput {
 
 // One substep's linear trajectory x(t) = (1 - t) x_start + t x_end, t in [0, 1].
 struct SubstepInput {
-    int frame = 0;      // 1-based frame being stepped
-    int substep = 0;    // 0 .. substeps-1
+    int frame = 0;    // 1-based frame being stepped
+    int substep = 0;  // 0 .. substeps-1
     const Positions* x_start = nullptr;
     const Positions* x_end = nullptr;
     const std::vector<Triangle>* triangles = nullptr;
@@ -55,7 +55,6 @@ enum class Metric : std::uint8_t {
     crossings,             // continuous
     oracle_disagreements,  // fcl, libccd
 };
-
 
 struct FrameVerdict {
     std::uint64_t penetrations = 0;          // intersecting non-adjacent triangle pairs (cgal)
@@ -95,4 +94,4 @@ public:
 std::unique_ptr<Oracle> make_oracle(const std::string& name);
 const std::vector<std::string>& oracle_names();
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

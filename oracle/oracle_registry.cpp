@@ -30,4 +30,4 @@ std::unique_ptr<Oracle> make_oracle(const std::string& name)
     throw InputError("unknown oracle '" + name + "' (valid: " + valid + ")");
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -60,4 +60,4 @@ inline int filtered_orientation(const FilteredPlane& f, double sx, double sy, do
     return 0;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

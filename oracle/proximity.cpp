@@ -58,7 +58,7 @@ public:
     }
 };
 
-} // namespace
+}  // namespace
 
 ProximityResult find_proximity_pairs(const Positions& V, const std::vector<Triangle>& F, double r, std::size_t keep)
 {
@@ -83,7 +83,9 @@ ProximityResult find_proximity_pairs(const Positions& V, const std::vector<Trian
     // r^2 is near underflow or overflow the shortcut is off.
     const double rr = r * r;
     const double surely = rr > 0x1p-900 && rr < 0x1p+900 ? rr * (1.0 - 0x1p-40) : 0.0;
-    const auto points_closer = [&](std::uint32_t p, std::uint32_t q) { return (V.col(p) - V.col(q)).squaredNorm() < surely; };
+    const auto points_closer = [&](std::uint32_t p, std::uint32_t q) {
+        return (V.col(p) - V.col(q)).squaredNorm() < surely;
+    };
     std::vector<Hit> vt;
     for (const auto& [k, t] : overlapping_pairs(vboxes, tboxes)) {
         const std::uint32_t v = used[k];
@@ -103,14 +105,16 @@ ProximityResult find_proximity_pairs(const Positions& V, const std::vector<Trian
     double half = 0.5 * r;
     if (half + half < r) half = std::nextafter(half, r);  // only where r / 2 is subnormal
     std::vector<Aabb> ehalf(edges.size());
-    for (std::size_t e = 0; e < edges.size(); ++e) ehalf[e] = inflated(aabb_of(V.col(edges[e][0]), V.col(edges[e][1])), half);
+    for (std::size_t e = 0; e < edges.size(); ++e)
+        ehalf[e] = inflated(aabb_of(V.col(edges[e][0]), V.col(edges[e][1])), half);
     std::vector<Hit> ee;
     for (const auto& [i, j] : overlapping_pairs(ehalf)) {
         const Edge& ea = edges[i];
         const Edge& eb = edges[j];
         if (ea[0] == eb[0] || ea[0] == eb[1] || ea[1] == eb[0] || ea[1] == eb[1]) continue;
         if (points_closer(ea[0], eb[0]) || points_closer(ea[0], eb[1]) || points_closer(ea[1], eb[0]) ||
-            points_closer(ea[1], eb[1]) || segment_segment_closer(V.col(ea[0]), V.col(ea[1]), V.col(eb[0]), V.col(eb[1]), r))
+            points_closer(ea[1], eb[1]) ||
+            segment_segment_closer(V.col(ea[0]), V.col(ea[1]), V.col(eb[0]), V.col(eb[1]), r))
             ee.push_back({i, j});
     }
     std::sort(ee.begin(), ee.end());
@@ -139,4 +143,4 @@ ProximityResult find_proximity_pairs(const Positions& V, const std::vector<Trian
 
 std::unique_ptr<Oracle> make_proximity_oracle() { return std::make_unique<ProximityOracle>(); }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

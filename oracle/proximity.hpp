@@ -43,4 +43,4 @@ ProximityResult find_proximity_pairs(const Positions& V, const std::vector<Trian
 // ids {ea0, ea1, eb0, eb1}).
 std::unique_ptr<Oracle> make_proximity_oracle();
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -36,13 +36,14 @@ ReferenceIntersections reference_self_intersections(const Positions& V, const st
     const auto point = [&](std::uint32_t i) -> const K::Point_3& { return P[i]; };
     CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
         const std::uint32_t a = std::min(x.info(), y.info()), b = std::max(x.info(), y.info());
-        const bool hit = degenerate[a] || degenerate[b]
-                             ? rule::collapsed_pair_intersects<K>(F[a], degenerate[a] != 0, F[b], degenerate[b] != 0, point)
-                             : rule::triangles_intersect<K>(F[a], F[b], point);
+        const bool hit =
+            degenerate[a] || degenerate[b]
+                ? rule::collapsed_pair_intersects<K>(F[a], degenerate[a] != 0, F[b], degenerate[b] != 0, point)
+                : rule::triangles_intersect<K>(F[a], F[b], point);
         if (hit) r.pairs.emplace_back(a, b);
     });
     std::sort(r.pairs.begin(), r.pairs.end());
     return r;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -22,4 +22,4 @@ struct ReferenceIntersections {
 // Throws InputError when a triangle indexes past V or a coordinate is not finite.
 ReferenceIntersections reference_self_intersections(const Positions& V, const std::vector<Triangle>& F);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -18,12 +18,10 @@ constexpr std::array<std::uint32_t, 64> k_round{
 
 constexpr std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
 
-} // namespace
+}  // namespace
 
-Sha256::Sha256()
-    : m_h{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19}
-{
-}
+Sha256::Sha256() : m_h{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19}
+{}
 
 void Sha256::block(const std::uint8_t* p)
 {
@@ -110,4 +108,4 @@ std::string sha256_hex(std::string_view bytes)
     return hex;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

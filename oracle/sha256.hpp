@@ -26,4 +26,4 @@ private:
 
 std::string sha256_hex(std::string_view bytes);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

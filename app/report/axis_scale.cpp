@@ -36,8 +36,10 @@ std::string tick_label(double v)
     if (v == 0.0) return "0";
     char b[48];
     const double a = std::fabs(v);
-    if (a >= 1e-3 && a < 1e5) std::snprintf(b, sizeof b, "%.6g", v);
-    else std::snprintf(b, sizeof b, "%.0e", v);
+    if (a >= 1e-3 && a < 1e5)
+        std::snprintf(b, sizeof b, "%.6g", v);
+    else
+        std::snprintf(b, sizeof b, "%.0e", v);
     return b;
 }
 
@@ -107,4 +109,4 @@ AxisMap fit_axis(Scale scale, const std::vector<double>& values, bool include_ze
     return a;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

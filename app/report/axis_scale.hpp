@@ -11,7 +11,7 @@ namespace fixdec::app::report {
 enum class Scale { Linear, Log, Log1p };
 
 struct AxisTick {
-    double value = 0.0;   // data value
+    double value = 0.0;  // data value
     std::string label;
 };
 
@@ -40,4 +40,4 @@ double nice_step(double span, int target = 5);
 // starts at 0.
 AxisMap fit_axis(Scale scale, const std::vector<double>& values, bool include_zero = false);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -26,7 +26,7 @@ Order compare_spreads(const Spread& a, const Spread& b)
 
 std::string order_words(Order o)
 {
-    return o == Order::Slower ? "slower beyond the repeat spread"
+    return o == Order::Slower   ? "slower beyond the repeat spread"
            : o == Order::Faster ? "faster beyond the repeat spread"
                                 : "within the repeat spread";
 }
@@ -40,13 +40,16 @@ Verdict tally(int expected, int contrary, int total)
     return Verdict::Unconfirmed;
 }
 
-Order opposite(Order o) { return o == Order::Slower ? Order::Faster : o == Order::Faster ? Order::Slower : Order::Overlap; }
+Order opposite(Order o)
+{
+    return o == Order::Slower ? Order::Faster : o == Order::Faster ? Order::Slower : Order::Overlap;
+}
 
 namespace {
 // Compares rung `a` with rung `b` on `backend` for every seed case; `expect` is the order the
 // seed claims for a against b.
 ClaimVerdict compare_rungs(const std::vector<Measurement>& all, const std::string& backend, const std::string& a,
-                                  const std::string& b, Order expect, ClaimVerdict v)
+                           const std::string& b, Order expect, ClaimVerdict v)
 {
     int expected = 0, contrary = 0, total = 0;
     for (const auto& c : seed_cases()) {
@@ -58,14 +61,15 @@ ClaimVerdict compare_rungs(const std::vector<Measurement>& all, const std::strin
         if (o == expect) ++expected;
         if (o == opposite(expect)) ++contrary;
         const double ratio = mb->collision().median > 0 ? ma->collision().median / mb->collision().median : 0.0;
-        v.measured += (v.measured.empty() ? "" : "; ") + c + ": " + a + " " + fixed(ma->collision().median) + " ms vs " + b +
-                      " " + fixed(mb->collision().median) + " ms (" + sig3(ratio) + "x, " + order_words(o) + ")";
+        v.measured += (v.measured.empty() ? "" : "; ") + c + ": " + a + " " + fixed(ma->collision().median) +
+                      " ms vs " + b + " " + fixed(mb->collision().median) + " ms (" + sig3(ratio) + "x, " +
+                      order_words(o) + ")";
     }
     if (total == 0) v.measured = "the seed group has no " + backend + " runs of both rungs";
     v.verdict = tally(expected, contrary, total);
     return v;
 }
-} // namespace
+}  // namespace
 
 std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
 {
@@ -74,8 +78,8 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
     const std::string primary = fixdec_backends.empty() ? "fixdec" : fixdec_backends.front();
 
     out.push_back(compare_rungs(all, "brute", "im", "pcm", Order::Slower,
-                                        {"im-costs-more", "IM takes more time than PCM (6/9/16 ms vs 11/13/18 ms)",
-                                         "Table I", "", Verdict::NotMeasured}));
+                                {"im-costs-more", "IM takes more time than PCM (6/9/16 ms vs 11/13/18 ms)", "Table I",
+                                 "", Verdict::NotMeasured}));
 
     {
         // Trajectories are the same for every backend, so one backend per case and rung suffices;
@@ -112,7 +116,9 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
                 v.measured += "; IM has " + percent(im_rate / pcm_rate, 0) + " of PCM's penetration rate";
             // "Solves" is absolute: any penetrating IM configuration contradicts it; the rates
             // above say how much IM helps all the same.
-            v.verdict = im_runs == 0 ? Verdict::NotMeasured : im_penetrating == 0 ? Verdict::Agrees : Verdict::Disagrees;
+            v.verdict = im_runs == 0          ? Verdict::NotMeasured
+                        : im_penetrating == 0 ? Verdict::Agrees
+                                              : Verdict::Disagrees;
         }
         out.push_back(v);
     }
@@ -140,17 +146,18 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
                 missed += *mc;
                 if (*mc > 0) ++runs_missing;
             }
-            v.measured += (v.measured.empty() ? "" : "; ") + b + ": " + count(missed) + " missed contacts in " +
-                          std::to_string(runs_missing) + " of " + std::to_string(runs) + " configurations, " +
-                          count(bounds) + " bound violations" +
-                          (unmeasured ? " (" + count(unmeasured) + " configurations without missed contacts measured)" : "");
+            v.measured +=
+                (v.measured.empty() ? "" : "; ") + b + ": " + count(missed) + " missed contacts in " +
+                std::to_string(runs_missing) + " of " + std::to_string(runs) + " configurations, " + count(bounds) +
+                " bound violations" +
+                (unmeasured ? " (" + count(unmeasured) + " configurations without missed contacts measured)" : "");
             if (missed > 0) (b == primary ? primary_clean : others_clean) = false;
             measured_any = measured_any || runs > 0;
         }
-        v.verdict = !measured_any ? Verdict::NotMeasured
-                    : !primary_clean           ? Verdict::Disagrees
-                    : !others_clean            ? Verdict::Partly
-                                               : Verdict::Agrees;
+        v.verdict = !measured_any    ? Verdict::NotMeasured
+                    : !primary_clean ? Verdict::Disagrees
+                    : !others_clean  ? Verdict::Partly
+                                     : Verdict::Agrees;
         out.push_back(v);
     }
 
@@ -178,9 +185,10 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
             if (total == 0) continue;
             const Spread r = spread_of(ratios);
             v.measured += (v.measured.empty() ? "" : "; ") + std::string("brute / ") + b +
-                          " self-collision time: " + sig3(r.min) + "x to " + sig3(r.max) + "x (median " + sig3(r.median) +
-                          "x) over " + std::to_string(total) + " scene-rung pairs, faster beyond the repeat spread in " +
-                          std::to_string(faster) + "; whole engine frame: median " + sig3(spread_of(frame_ratios).median) + "x";
+                          " self-collision time: " + sig3(r.min) + "x to " + sig3(r.max) + "x (median " +
+                          sig3(r.median) + "x) over " + std::to_string(total) +
+                          " scene-rung pairs, faster beyond the repeat spread in " + std::to_string(faster) +
+                          "; whole engine frame: median " + sig3(spread_of(frame_ratios).median) + "x";
             if (b == primary) v.verdict = tally(faster, slower, total);
         }
         if (v.measured.empty()) v.measured = "no seed-group configuration has both a FixDeC backend and brute force";
@@ -188,12 +196,13 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
     }
 
     out.push_back(compare_rungs(all, primary, "im", "pcm", Order::Faster,
-                                        {"fixdec-im-faster-than-pcm",
-                                         "With FixDeC, IM is faster than PCM (23/30/37 ms against 31/33/49 ms)", "Table II",
-                                         "", Verdict::NotMeasured}));
+                                {"fixdec-im-faster-than-pcm",
+                                 "With FixDeC, IM is faster than PCM (23/30/37 ms against 31/33/49 ms)", "Table II", "",
+                                 Verdict::NotMeasured}));
 
     {
-        ClaimVerdict v{"fixdec-no-penetration", "The FixDeC technique can guarantee penetration among cloth surfaces would not occur",
+        ClaimVerdict v{"fixdec-no-penetration",
+                       "The FixDeC technique can guarantee penetration among cloth surfaces would not occur",
                        "Abstract, Conclusion", "", Verdict::NotMeasured};
         std::uint64_t runs = 0, penetrating = 0, total = 0;
         for (const auto* m : select(all, {})) {
@@ -214,8 +223,8 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
     }
 
     {
-        ClaimVerdict v{"fixdec-fewer-tests", "FixDeC reduces the brute-force collision checks", "Abstract, Section V.C", "",
-                       Verdict::NotMeasured};
+        ClaimVerdict v{"fixdec-fewer-tests", "FixDeC reduces the brute-force collision checks", "Abstract, Section V.C",
+                       "", Verdict::NotMeasured};
         int reduced = 0, total = 0;
         std::vector<double> red;
         for (const auto* m : select(all, {"seed", "", primary, ""})) {
@@ -225,8 +234,8 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
         }
         if (total > 0) {
             const Spread s = spread_of(red);
-            v.measured = "pair_reduction (1 - candidate tests / brute-force pairs) of " + primary + " on the seed's scenes: " +
-                         percent(s.min, 2) + " to " + percent(s.max, 2);
+            v.measured = "pair_reduction (1 - candidate tests / brute-force pairs) of " + primary +
+                         " on the seed's scenes: " + percent(s.min, 2) + " to " + percent(s.max, 2);
             v.verdict = tally(reduced, total - reduced, total);
         }
         out.push_back(v);
@@ -242,7 +251,8 @@ std::vector<ClaimVerdict> judge_harness(const std::vector<Measurement>& all)
         using Key = std::tuple<std::string, std::string, int, std::string, int, int>;
         std::map<Key, std::vector<const Measurement*>> groups;
         for (const auto& m : all)
-            groups[{m.config.group, m.config.case_name, m.config.grid, m.config.response, m.config.substeps, m.config.frames}]
+            groups[{m.config.group, m.config.case_name, m.config.grid, m.config.response, m.config.substeps,
+                    m.config.frames}]
                 .push_back(&m);
         int checked = 0, differing = 0;
         std::string first_difference;
@@ -260,10 +270,14 @@ std::vector<ClaimVerdict> judge_harness(const std::vector<Measurement>& all)
                     break;
                 }
         }
-        out.push_back({"backend-invariance", "Every backend and every k gives the same contacts and the same trajectory",
-                       "README, Self-collision", std::to_string(differing) + " of " + std::to_string(checked) +
-                       " groups of configurations differing only in backend or k disagree" + first_difference,
-                       checked == 0 ? Verdict::NotMeasured : differing == 0 ? Verdict::Agrees : Verdict::Disagrees});
+        out.push_back({"backend-invariance",
+                       "Every backend and every k gives the same contacts and the same trajectory",
+                       "README, Self-collision",
+                       std::to_string(differing) + " of " + std::to_string(checked) +
+                           " groups of configurations differing only in backend or k disagree" + first_difference,
+                       checked == 0     ? Verdict::NotMeasured
+                       : differing == 0 ? Verdict::Agrees
+                                        : Verdict::Disagrees});
     }
     {
         int unrepeatable = 0, non_finite = 0;
@@ -272,13 +286,15 @@ std::vector<ClaimVerdict> judge_harness(const std::vector<Measurement>& all)
             if (m.counts.non_finite) ++non_finite;
         }
         out.push_back({"repeatable", "Repeated runs give identical oracle counts, and no state is NaN or Inf",
-                       "design: determinism", std::to_string(unrepeatable) + " of " + std::to_string(all.size()) +
-                       " configurations changed between repeats; " + std::to_string(non_finite) + " went non-finite",
-                       all.empty() ? Verdict::NotMeasured
-                                   : unrepeatable == 0 && non_finite == 0 ? Verdict::Agrees
-                                                                          : Verdict::Disagrees});
+                       "design: determinism",
+                       std::to_string(unrepeatable) + " of " + std::to_string(all.size()) +
+                           " configurations changed between repeats; " + std::to_string(non_finite) +
+                           " went non-finite",
+                       all.empty()                            ? Verdict::NotMeasured
+                       : unrepeatable == 0 && non_finite == 0 ? Verdict::Agrees
+                                                              : Verdict::Disagrees});
     }
     return out;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

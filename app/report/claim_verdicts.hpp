@@ -49,4 +49,4 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
 // Checks of the harness itself (not claims of the seed), computed the same way.
 std::vector<ClaimVerdict> judge_harness(const std::vector<Measurement>& all);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

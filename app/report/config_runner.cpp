@@ -58,7 +58,7 @@ RunCounts counts_of(const RunTotals& t)
     c.non_finite = t.non_finite;
     return c;
 }
-} // namespace
+}  // namespace
 
 namespace detail {
 RepeatTiming timing_of(const FramesTable& t, const std::vector<std::string>& oracles, double wall_ms)
@@ -73,7 +73,7 @@ RepeatTiming timing_of(const FramesTable& t, const std::vector<std::string>& ora
     r.wall_ms = wall_ms;
     return r;
 }
-} // namespace detail
+}  // namespace detail
 
 Measurement run_configuration(const SweepConfig& c, const Scene& scene, int repeats,
                               const std::filesystem::path& scratch, bool keep)
@@ -114,4 +114,4 @@ Measurement run_configuration(const SweepConfig& c, const Scene& scene, int repe
     return m;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

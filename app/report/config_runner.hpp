@@ -22,10 +22,10 @@ Scene configured_scene(const Scene& base, const SweepConfig& c);
 namespace detail {
 // One repeat's stage times from its frames.csv (`oracles`: the run's oracles, in order).
 RepeatTiming timing_of(const FramesTable& t, const std::vector<std::string>& oracles, double wall_ms);
-} // namespace detail
+}  // namespace detail
 
 // `scratch` is the run folder of this configuration (created, and removed again unless `keep`).
 Measurement run_configuration(const SweepConfig& c, const Scene& scene, int repeats,
                               const std::filesystem::path& scratch, bool keep);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

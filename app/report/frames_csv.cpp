@@ -38,7 +38,7 @@ std::vector<std::string> split_csv_line(const std::string& line)
     if (!line.empty() && line.back() == ',') cells.emplace_back();
     return cells;
 }
-} // namespace
+}  // namespace
 
 FramesTable parse_frames_csv(const std::string& text, const std::string& name)
 {
@@ -59,10 +59,10 @@ FramesTable parse_frames_csv(const std::string& text, const std::string& name)
         if (line.empty()) continue;
         const auto cells = split_csv_line(line);
         if (cells.size() != t.columns.size())
-            throw std::runtime_error(name + ":" + std::to_string(line_no) + ": expected " + std::to_string(t.columns.size()) +
-                                     " cells, got " + std::to_string(cells.size()));
+            throw std::runtime_error(name + ":" + std::to_string(line_no) + ": expected " +
+                                     std::to_string(t.columns.size()) + " cells, got " + std::to_string(cells.size()));
         for (std::size_t c = 0; c < cells.size(); ++c) {
-            if (cells[c].empty()) continue;   // not measured in this frame
+            if (cells[c].empty()) continue;  // not measured in this frame
             errno = 0;
             char* end = nullptr;
             const double v = std::strtod(cells[c].c_str(), &end);
@@ -86,4 +86,4 @@ FramesTable read_frames_csv(const std::string& path)
     return parse_frames_csv(ss.str(), path);
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

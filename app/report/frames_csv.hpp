@@ -38,4 +38,4 @@ FramesTable parse_frames_csv(const std::string& text, const std::string& name);
 
 FramesTable read_frames_csv(const std::string& path);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

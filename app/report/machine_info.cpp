@@ -1,8 +1,8 @@
 #include "app/report/machine_info.hpp"
 
+#include <fstream>
 #include <sys/utsname.h>
 #include <unistd.h>
-#include <fstream>
 
 namespace fixdec::app::report {
 
@@ -52,4 +52,4 @@ MachineInfo read_machine_info()
     return m;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -7,9 +7,9 @@
 namespace fixdec::app::report {
 
 struct MachineInfo {
-    std::string uname;        // sysname release version machine
-    long nproc = 0;           // online processors
-    std::string cpu_model;    // /proc/cpuinfo "model name" (first processor)
+    std::string uname;      // sysname release version machine
+    long nproc = 0;         // online processors
+    std::string cpu_model;  // /proc/cpuinfo "model name" (first processor)
     std::string fixdec_version = FIXDEC_VERSION;
     std::string compiler = __VERSION__;
     bool assertions = false;  // NDEBUG not defined
@@ -26,4 +26,4 @@ std::string read_load_average();
 // This machine, and whether this build (fixdec_app) has assertions.
 MachineInfo read_machine_info();
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

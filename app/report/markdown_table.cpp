@@ -6,9 +6,12 @@ std::string markdown_cell(const std::string& s)
 {
     std::string o;
     for (char c : s) {
-        if (c == '|') o += "\\|";
-        else if (c == '\n' || c == '\r') o += ' ';
-        else o += c;
+        if (c == '|')
+            o += "\\|";
+        else if (c == '\n' || c == '\r')
+            o += ' ';
+        else
+            o += c;
     }
     return o;
 }
@@ -34,4 +37,4 @@ std::string render_markdown_table(const MarkdownTable& t)
     return o;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

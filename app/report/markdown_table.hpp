@@ -13,7 +13,7 @@ enum class Align { Left, Right };
 struct MarkdownTable {
     std::string id;
     std::vector<std::string> headers;
-    std::vector<Align> aligns;                 // missing entries: Left
+    std::vector<Align> aligns;  // missing entries: Left
     std::vector<std::vector<std::string>> rows;
 
     void add_row(std::vector<std::string> cells) { rows.push_back(std::move(cells)); }
@@ -26,4 +26,4 @@ std::string markdown_cell(const std::string& s);
 // caller and are cut to the header's width so the table stays well-formed.
 std::string render_markdown_table(const MarkdownTable& t);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

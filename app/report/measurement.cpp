@@ -32,4 +32,4 @@ std::optional<double> Measurement::errors_per_frame() const
     return per_frame(*pen + *missed);
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -23,19 +23,19 @@ struct RepeatTiming {
     double response_ms = 0.0;    // PCM or IM
     double effects_ms = 0.0;     // the rest of the step: integration and every other effect
     std::vector<std::pair<std::string, double>> oracle_ms;  // per oracle, in the scene's order
-    double wall_ms = 0.0;        // the whole run, oracles and output included
+    double wall_ms = 0.0;                                   // the whole run, oracles and output included
 };
 
 struct Measurement {
     SweepConfig config;
     int particles = 0;
-    int frames_run = 0;          // < config.frames only when the state went non-finite
+    int frames_run = 0;  // < config.frames only when the state went non-finite
     double thickness = 0.0;
     double max_strain = 0.0;
     double strain_limit = 0.0;
     double pair_reduction = 0.0;
-    RunCounts counts;            // the oracles' metrics (some may be unmeasured) and the engine's counts
-    bool repeatable = true;      // every repeat gave exactly the same counts
+    RunCounts counts;        // the oracles' metrics (some may be unmeasured) and the engine's counts
+    bool repeatable = true;  // every repeat gave exactly the same counts
     std::vector<RepeatTiming> repeats;
 
     template <class F>
@@ -45,13 +45,28 @@ struct Measurement {
         for (const auto& r : repeats) v.push_back(field(r));
         return spread_of(v);
     }
-    Spread frame() const { return spread([](const RepeatTiming& r) { return r.frame_ms; }); }
-    Spread collision() const { return spread([](const RepeatTiming& r) { return r.collision_ms; }); }
-    Spread broadphase() const { return spread([](const RepeatTiming& r) { return r.broadphase_ms; }); }
-    Spread response() const { return spread([](const RepeatTiming& r) { return r.response_ms; }); }
-    Spread effects() const { return spread([](const RepeatTiming& r) { return r.effects_ms; }); }
+    Spread frame() const
+    {
+        return spread([](const RepeatTiming& r) { return r.frame_ms; });
+    }
+    Spread collision() const
+    {
+        return spread([](const RepeatTiming& r) { return r.collision_ms; });
+    }
+    Spread broadphase() const
+    {
+        return spread([](const RepeatTiming& r) { return r.broadphase_ms; });
+    }
+    Spread response() const
+    {
+        return spread([](const RepeatTiming& r) { return r.response_ms; });
+    }
+    Spread effects() const
+    {
+        return spread([](const RepeatTiming& r) { return r.effects_ms; });
+    }
     std::vector<std::string> oracle_names() const;  // in the scene's order
-    Spread oracle(const std::string& name) const;    // 0 in a repeat without that oracle
+    Spread oracle(const std::string& name) const;   // 0 in a repeat without that oracle
     // A count per frame of the run; nullopt when the count was not measured.
     std::optional<double> per_frame(std::optional<std::uint64_t> count) const;
     std::optional<double> penetrations_per_frame() const { return per_frame(counts[oracle::Metric::penetrations]); }
@@ -61,4 +76,4 @@ struct Measurement {
     std::optional<double> errors_per_frame() const;
 };
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

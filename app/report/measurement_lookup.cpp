@@ -34,4 +34,4 @@ std::vector<std::string> backends_in(const std::vector<const Measurement*>& ms)
     return out;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

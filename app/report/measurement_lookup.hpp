@@ -9,10 +9,10 @@
 namespace fixdec::app::report {
 
 struct MeasurementQuery {
-    std::string group;     // empty: any
-    std::string case_name; // empty: any
-    std::string backend;   // empty: any
-    std::string response;  // empty: any
+    std::string group;      // empty: any
+    std::string case_name;  // empty: any
+    std::string backend;    // empty: any
+    std::string response;   // empty: any
 };
 
 bool matches(const Measurement& m, const MeasurementQuery& q);
@@ -25,4 +25,4 @@ const Measurement* find_one(const std::vector<Measurement>& all, const Measureme
 // The backends present in a selection, in first-seen order.
 std::vector<std::string> backends_in(const std::vector<const Measurement*>& ms);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

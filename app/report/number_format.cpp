@@ -20,7 +20,14 @@ std::string sig3(double v)
     char b[64];
     const double a = std::fabs(v);
     if (a >= 1e-3 && a < 1e6)
-        std::snprintf(b, sizeof b, "%.*f", a >= 100 ? 0 : a >= 10 ? 1 : a >= 1 ? 2 : a >= 0.1 ? 3 : a >= 0.01 ? 4 : 5, v);
+        std::snprintf(b, sizeof b, "%.*f",
+                      a >= 100    ? 0
+                      : a >= 10   ? 1
+                      : a >= 1    ? 2
+                      : a >= 0.1  ? 3
+                      : a >= 0.01 ? 4
+                                  : 5,
+                      v);
     else
         std::snprintf(b, sizeof b, "%.2e", v);
     return b;
@@ -36,4 +43,4 @@ std::string percent(double fraction, int decimals)
     return fixed(100.0 * fraction, decimals) + "%";
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

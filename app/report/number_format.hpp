@@ -21,4 +21,4 @@ std::string count(std::optional<std::uint64_t> v);
 
 std::string percent(double fraction, int decimals = 1);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -51,7 +51,11 @@ MarkdownTable exponent_table(const std::vector<Measurement>& all)
 {
     MarkdownTable t;
     t.id = "exponents";
-    t.headers = {"case", "backend", "sizes (particles)", "broad-phase exponent", "frame exponent",
+    t.headers = {"case",
+                 "backend",
+                 "sizes (particles)",
+                 "broad-phase exponent",
+                 "frame exponent",
                  "broad-phase ms at the largest size (median)"};
     t.aligns = {Align::Left, Align::Left, Align::Left, Align::Right, Align::Right, Align::Right};
     for (const auto& c : size_cases_in(all))
@@ -63,7 +67,8 @@ MarkdownTable exponent_table(const std::vector<Measurement>& all)
                 sizes += (sizes.empty() ? "" : ", ") + std::to_string(m->particles);
                 if (!largest || m->particles > largest->particles) largest = m;
             }
-            t.add_row({c, b, sizes, exponent_text(size_exponent(all, c, b, true)), exponent_text(size_exponent(all, c, b, false)),
+            t.add_row({c, b, sizes, exponent_text(size_exponent(all, c, b, true)),
+                       exponent_text(size_exponent(all, c, b, false)),
                        largest ? fixed(largest->broadphase().median) : ""});
         }
     return t;
@@ -73,10 +78,18 @@ MarkdownTable knobs_table(const std::vector<Measurement>& all)
 {
     MarkdownTable t;
     t.id = "knobs";
-    t.headers = {"case", "backend", "response", "substeps", "k", "frame ms (min / median / max)", "self-collision ms (median)",
-                 "penetrations / frame", "missed contacts / frame", "max strain"};
-    t.aligns = {Align::Left, Align::Left, Align::Left, Align::Right, Align::Right, Align::Right, Align::Right, Align::Right,
-                Align::Right, Align::Right};
+    t.headers = {"case",
+                 "backend",
+                 "response",
+                 "substeps",
+                 "k",
+                 "frame ms (min / median / max)",
+                 "self-collision ms (median)",
+                 "penetrations / frame",
+                 "missed contacts / frame",
+                 "max strain"};
+    t.aligns = {Align::Left,  Align::Left,  Align::Left,  Align::Right, Align::Right,
+                Align::Right, Align::Right, Align::Right, Align::Right, Align::Right};
     for (const auto* m : select(all, {"knobs", "", "", ""}))
         t.add_row({m->config.case_name, m->config.backend, m->config.response, std::to_string(m->config.substeps),
                    std::to_string(m->config.k), min_median_max(m->frame()), fixed(m->collision().median),
@@ -88,18 +101,28 @@ MarkdownTable sweep_table(const std::vector<Measurement>& all)
 {
     MarkdownTable t;
     t.id = "sweep";
-    t.headers = {"configuration", "particles", "frames", "frame ms (min / median / max)", "self-collision ms (median)",
-                 "broad phase ms (median)", "oracle ms (median)", "penetrations / frame", "missed / frame",
-                 "pair_reduction", "bound violations", "max strain", "repeatable"};
+    t.headers = {"configuration",
+                 "particles",
+                 "frames",
+                 "frame ms (min / median / max)",
+                 "self-collision ms (median)",
+                 "broad phase ms (median)",
+                 "oracle ms (median)",
+                 "penetrations / frame",
+                 "missed / frame",
+                 "pair_reduction",
+                 "bound violations",
+                 "max strain",
+                 "repeatable"};
     t.aligns.assign(t.headers.size(), Align::Right);
     t.aligns[0] = Align::Left;
     for (const auto& m : all) {
         double oracle = 0.0;
         for (const auto& o : m.oracle_names()) oracle += m.oracle(o).median;
-        t.add_row({"`" + m.config.id() + "`", std::to_string(m.particles), std::to_string(m.frames_run), min_median_max(m.frame()),
-                   fixed(m.collision().median), fixed(m.broadphase().median), fixed(oracle), sig3(m.penetrations_per_frame()),
-                   sig3(m.missed_per_frame()), fixed(m.pair_reduction, 6), count(m.counts.bound_violations), fixed(m.max_strain, 4),
-                   m.repeatable ? "yes" : "**no**"});
+        t.add_row({"`" + m.config.id() + "`", std::to_string(m.particles), std::to_string(m.frames_run),
+                   min_median_max(m.frame()), fixed(m.collision().median), fixed(m.broadphase().median), fixed(oracle),
+                   sig3(m.penetrations_per_frame()), sig3(m.missed_per_frame()), fixed(m.pair_reduction, 6),
+                   count(m.counts.bound_violations), fixed(m.max_strain, 4), m.repeatable ? "yes" : "**no**"});
     }
     return t;
 }
@@ -122,18 +145,16 @@ std::vector<std::string> absolute_time_remarks(const std::vector<Measurement>& a
     for (const auto& r : seed_table_2_rows()) t2_min = std::min(t2_min, r.seed_ms);
     const SeedAverages a;
     if (t2_min > t1_max && a.fixdec_ms < a.pcm_brute_ms)
-        out.push_back("The seed's own tables do not agree with each other: every FixDeC row of Table II (" + fixed(t2_min, 0) +
-                      " ms and up) is slower than every no-cluster row of Table I (" + fixed(t1_max, 0) +
-                      " ms at most), while Table II's averages put FixDeC (" + fixed(a.fixdec_ms, 0) +
-                      " ms) below no clusters (" + fixed(a.pcm_brute_ms, 0) + " and " + fixed(a.im_brute_ms, 0) +
+        out.push_back("The seed's own tables do not agree with each other: every FixDeC row of Table II (" +
+                      fixed(t2_min, 0) + " ms and up) is slower than every no-cluster row of Table I (" +
+                      fixed(t1_max, 0) + " ms at most), while Table II's averages put FixDeC (" +
+                      fixed(a.fixdec_ms, 0) + " ms) below no clusters (" + fixed(a.pcm_brute_ms, 0) + " and " +
+                      fixed(a.im_brute_ms, 0) +
                       " ms). Our tables compare each row with its own brute-force run instead.");
     return out;
 }
 
-std::string image(const PlotFile& p)
-{
-    return "![" + p.title + "](" + p.file + ")\n\n" + p.caption + "\n\n";
-}
+std::string image(const PlotFile& p) { return "![" + p.title + "](" + p.file + ")\n\n" + p.caption + "\n\n"; }
 
 std::string render_report_markdown(const ReportContext& ctx, const std::vector<Measurement>& all,
                                    const std::vector<PlotFile>& plots)
@@ -142,35 +163,40 @@ std::string render_report_markdown(const ReportContext& ctx, const std::vector<M
     o += "# What accuracy costs in time: the seed's claims tested\n\n";
     o += "Generated by `fixdec report` (app/report_command.cpp) from the measurements in [sweep.json](sweep.json); "
          "every number and every verdict below is computed from them.";
-    if (ctx.plan.quick) o += " **This is a --quick sweep** (few frames, small grids): it checks the machinery, not the claims.";
+    if (ctx.plan.quick)
+        o += " **This is a --quick sweep** (few frames, small grids): it checks the machinery, not the claims.";
     o += "\n\n## Machine and build\n\n" + render_markdown_table(machine_table(ctx)) + "\n";
 
     const auto claims = judge_seed_claims(all);
     o += "## The seed's claims, tested\n\n";
-    o += "Each claim of the seed paper against what the oracles and timers measured in this sweep. Times are the "
-         "self-collision time per frame (broad phase in every substep, the response, and the end-of-frame detection), "
-         "median of the repeats; \"beyond the repeat spread\" means the fastest repeat of one is slower than the slowest "
-         "of the other. Penetrations are intersecting non-adjacent triangle pairs (exact CGAL predicates), counted per "
-         "frame; missed contacts are particle pairs closer than the thickness that the engine's broad phase did not "
-         "return.\n\n";
+    o +=
+        "Each claim of the seed paper against what the oracles and timers measured in this sweep. Times are the "
+        "self-collision time per frame (broad phase in every substep, the response, and the end-of-frame detection), "
+        "median of the repeats; \"beyond the repeat spread\" means the fastest repeat of one is slower than the slowest "
+        "of the other. Penetrations are intersecting non-adjacent triangle pairs (exact CGAL predicates), counted per "
+        "frame; missed contacts are particle pairs closer than the thickness that the engine's broad phase did not "
+        "return.\n\n";
     o += render_markdown_table(verdict_table("claims", claims)) + "\n";
     o += "### Where our figures disagree with the paper\n\n";
     int disagreements = 0;
     for (const auto& v : claims)
         if (v.verdict == Verdict::Disagrees || v.verdict == Verdict::Partly || v.verdict == Verdict::Unconfirmed) {
             ++disagreements;
-            const std::string lead = v.verdict == Verdict::Partly      ? "only partly. "
-                                     : v.verdict == Verdict::Unconfirmed ? "not confirmed: no difference beyond the repeat spread. "
-                                                                         : "no. ";
+            const std::string lead = v.verdict == Verdict::Partly ? "only partly. "
+                                     : v.verdict == Verdict::Unconfirmed
+                                         ? "not confirmed: no difference beyond the repeat spread. "
+                                         : "no. ";
             o += "- **" + v.claim + "** (" + v.source + "): " + lead + v.measured + ".\n";
         }
     if (disagreements == 0) o += "- Nowhere: no claim tested here is contradicted by these measurements.\n";
     for (const auto& r : absolute_time_remarks(all)) o += "- " + r + "\n";
-    o += "\n### Checks of the harness itself\n\n" + render_markdown_table(verdict_table("checks", judge_harness(all))) + "\n";
+    o += "\n### Checks of the harness itself\n\n" + render_markdown_table(verdict_table("checks", judge_harness(all))) +
+         "\n";
 
     o += "## Table I reproduced: PCM against IM without clusters\n\n";
     o += "The seed's rows with its average times; ours are brute force (\"Spherical Cluster: No\") on the case that "
-         "reproduces each scene.\n\n" + render_markdown_table(seed_table_1_reproduced(all)) + "\n";
+         "reproduces each scene.\n\n" +
+         render_markdown_table(seed_table_1_reproduced(all)) + "\n";
     o += "## Table II reproduced: FixDeC with PCM and IM, against brute force\n\n";
     o += "The FixDeC columns use the project's cull (`fixdec`) and, when measured, the seed-faithful one "
          "(`fixdec-seed`); \"brute / fixdec\" is the speed-up against brute force in the same run.\n\n" +
@@ -181,19 +207,22 @@ std::string render_report_markdown(const ReportContext& ctx, const std::vector<M
 
     o += "## Scaling with cloth size\n\n";
     o += "Least-squares slopes of log(time) on log(particles) over the size group (broad phase alone, and the whole "
-         "engine frame).\n\n" + render_markdown_table(exponent_table(all)) + "\n";
+         "engine frame).\n\n" +
+         render_markdown_table(exponent_table(all)) + "\n";
     o += "## The other dials: substeps and k\n\n";
     o += "More substeps per frame should remove errors at a cost; k changes FixDeC's cluster size, never its "
-         "result.\n\n" + render_markdown_table(knobs_table(all)) + "\n";
+         "result.\n\n" +
+         render_markdown_table(knobs_table(all)) + "\n";
     o += "## Every configuration\n\n";
     o += "Configuration ids read group/case/grid/backend/response/substeps/k/frames. Frame ms is the engine step "
          "(every effect, integration and the end-of-frame detection, without the oracles).\n\n" +
          render_markdown_table(sweep_table(all)) + "\n";
     o += "## Reproducing\n\n";
-    o += "`" + ctx.command + "` (add `--keep-runs` to keep every run's summary.json, frames.csv, discrepancies.jsonl and "
+    o += "`" + ctx.command +
+         "` (add `--keep-runs` to keep every run's summary.json, frames.csv, discrepancies.jsonl and "
          "scene.toml under DIR/runs/). The response rungs come from app/report/response_rungs.hpp, the backends from "
          "`broadphase_names()`, the sweep from app/report/sweep_definition.hpp.\n";
     return o;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

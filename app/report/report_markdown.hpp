@@ -32,4 +32,4 @@ std::string image(const PlotFile& p);
 std::string render_report_markdown(const ReportContext& ctx, const std::vector<Measurement>& all,
                                    const std::vector<PlotFile>& plots);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

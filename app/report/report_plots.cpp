@@ -30,7 +30,7 @@ PlotFile frontier_plot(const std::vector<Measurement>& all)
     p.x_scale = Scale::Log1p;
     p.y_scale = Scale::Log;
     std::vector<std::pair<double, double>> pts;
-    int unmeasured = 0;   // configurations without both penetrations and missed contacts measured
+    int unmeasured = 0;  // configurations without both penetrations and missed contacts measured
     for (const auto& rung : response_rungs()) {
         PlotSeries s;
         s.name = rung.name;
@@ -72,8 +72,8 @@ namespace {
 // What differs between the plots of the size group: one series per backend of the case, cloth
 // size (particles) on a log x axis against `y` on a log y axis.
 struct SizeGroupPlot {
-    std::string file_stem;   // the file is FILE_STEM_CASE.svg
-    std::string title;       // followed by ": CASE"
+    std::string file_stem;  // the file is FILE_STEM_CASE.svg
+    std::string title;      // followed by ": CASE"
     std::string y_label;
     std::string caption;
     std::vector<std::string> notes;
@@ -102,7 +102,7 @@ PlotFile size_group_plot(const std::vector<Measurement>& all, const std::string&
     p.notes = spec.notes;
     return {spec.file_stem + "_" + case_name + ".svg", p.title, spec.caption, render_scatter_svg(p)};
 }
-} // namespace
+}  // namespace
 
 PlotFile pair_reduction_plot(const std::vector<Measurement>& all, const std::string& case_name)
 {
@@ -111,14 +111,15 @@ PlotFile pair_reduction_plot(const std::vector<Measurement>& all, const std::str
     spec.title = "Pair-count reduction against cloth size";
     spec.y_label = "1 - pair_reduction: pair tests / brute-force pairs (log)";
     spec.caption = "The fraction of brute force's pair tests each backend still performs, summed over all frames.";
-    spec.notes = {"pair_reduction = 1 - candidate pair tests / non-neighbour pairs (what brute force tests); lower is fewer tests.",
-                  "Backends with identical counts draw on top of each other (the last one listed shows)."};
+    spec.notes = {
+        "pair_reduction = 1 - candidate pair tests / non-neighbour pairs (what brute force tests); lower is fewer tests.",
+        "Backends with identical counts draw on top of each other (the last one listed shows)."};
     spec.y = [](const Measurement& m) { return 1.0 - m.pair_reduction; };
     return size_group_plot(all, case_name, spec);
 }
 
 std::optional<double> size_exponent(const std::vector<Measurement>& all, const std::string& case_name,
-                                           const std::string& backend, bool broadphase_only)
+                                    const std::string& backend, bool broadphase_only)
 {
     std::vector<double> x, y;
     for (const auto* m : select(all, {"size", case_name, backend, ""})) {
@@ -136,7 +137,8 @@ PlotFile time_vs_size_plot(const std::vector<Measurement>& all, const std::strin
     spec.file_stem = "time_vs_size";
     spec.title = "Broad-phase time against cloth size";
     spec.y_label = "broad-phase time per frame (ms, log, median)";
-    spec.caption = "Broad-phase time per frame against particles on log-log axes; the legend gives each backend's fitted exponent.";
+    spec.caption =
+        "Broad-phase time per frame against particles on log-log axes; the legend gives each backend's fitted exponent.";
     spec.notes = {"Exponent: least-squares slope of log(time) on log(particles); 1 is linear, 2 is brute force's n^2.",
                   "Broad-phase time: detection in every substep plus the end-of-frame detection the oracles compare."};
     spec.y = [](const Measurement& m) { return m.broadphase().median; };
@@ -170,8 +172,10 @@ PlotFile stage_share_plot(const std::vector<Measurement>& all)
         b.annotation = fixed(total) + " ms";
         c.bars.push_back(std::move(b));
     }
-    c.notes.push_back("Medians of the repeats, per frame; the number after each bar is the frame's total (engine + oracles).");
-    c.notes.push_back("Effects and integration: the engine step minus broad phase and response (springs, strain limiting, wind, ...).");
+    c.notes.push_back(
+        "Medians of the repeats, per frame; the number after each bar is the frame's total (engine + oracles).");
+    c.notes.push_back(
+        "Effects and integration: the engine step minus broad phase and response (springs, strain limiting, wind, ...).");
     return {"stage_shares.svg", c.title,
             "Where a frame's time goes, from frames.csv: effects, broad phase, response, and each oracle.",
             render_stacked_bars_svg(c)};
@@ -189,4 +193,4 @@ std::vector<PlotFile> report_plots(const std::vector<Measurement>& all)
     return out;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

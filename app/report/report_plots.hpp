@@ -13,9 +13,9 @@
 namespace fixdec::app::report {
 
 struct PlotFile {
-    std::string file;      // relative to the report folder
+    std::string file;  // relative to the report folder
     std::string title;
-    std::string caption;   // markdown under the image
+    std::string caption;  // markdown under the image
     std::string svg;
 };
 
@@ -47,4 +47,4 @@ PlotFile stage_share_plot(const std::vector<Measurement>& all);
 // Every figure of the report, in the order it shows them.
 std::vector<PlotFile> report_plots(const std::vector<Measurement>& all);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

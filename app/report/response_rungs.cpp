@@ -27,4 +27,4 @@ std::string response_label(const std::string& name)
     return name;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

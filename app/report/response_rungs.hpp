@@ -36,4 +36,4 @@ std::vector<std::string> response_rung_names();
 // The label of a rung, or the name itself when it is not on the ladder.
 std::string response_label(const std::string& name);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

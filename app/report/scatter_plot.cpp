@@ -39,11 +39,12 @@ std::string render_scatter_svg(const ScatterPlot& p)
         svg.text(plot_left - 8, y + 4, t.label, {{"class", "tick-label"}, {"text-anchor", "end"}});
     }
     svg.rect(plot_left, plot_top, plot_right - plot_left, plot_bottom - plot_top, {{"class", "frame"}});
-    svg.text(0.5 * (plot_left + plot_right), plot_bottom + 42, p.x_label, {{"class", "axis-label"}, {"text-anchor", "middle"}});
+    svg.text(0.5 * (plot_left + plot_right), plot_bottom + 42, p.x_label,
+             {{"class", "axis-label"}, {"text-anchor", "middle"}});
     const double ymid = 0.5 * (plot_top + plot_bottom);
-    svg.text(18, ymid, p.y_label,
-             {{"class", "axis-label"}, {"text-anchor", "middle"},
-              {"transform", "rotate(-90 18 " + svg_number(ymid) + ")"}});
+    svg.text(
+        18, ymid, p.y_label,
+        {{"class", "axis-label"}, {"text-anchor", "middle"}, {"transform", "rotate(-90 18 " + svg_number(ymid) + ")"}});
 
     bool clamped_any = false;
     for (std::size_t si = 0; si < p.series.size(); ++si) {
@@ -64,8 +65,10 @@ std::string render_scatter_svg(const ScatterPlot& p)
             clamped_any = clamped_any || clamped;
             SvgAttributes a = {{"class", clamped ? "data clamped" : "data"}, {"data-series", s.name}};
             if (!pt.tooltip.empty()) a.emplace_back("data-label", pt.tooltip);
-            if (clamped) a.insert(a.end(), {{"fill", "none"}, {"stroke", colour}, {"stroke-width", "1.5"}});
-            else a.insert(a.end(), {{"fill", colour}, {"fill-opacity", "0.8"}});
+            if (clamped)
+                a.insert(a.end(), {{"fill", "none"}, {"stroke", colour}, {"stroke-width", "1.5"}});
+            else
+                a.insert(a.end(), {{"fill", colour}, {"fill-opacity", "0.8"}});
             svg.circle(px(pt.x), py(pt.y), 4, a);
         }
     }
@@ -74,8 +77,11 @@ std::string render_scatter_svg(const ScatterPlot& p)
         for (const auto& [x, y] : o.points)
             if (ax.representable(x) && ay.representable(y)) line.emplace_back(px(x), py(y));
         if (line.size() > 1)
-            svg.path(svg_polyline_path(line), {{"class", "overlay"}, {"fill", "none"}, {"stroke", "#444"},
-                                               {"stroke-width", "1.2"}, {"stroke-dasharray", "5 4"}});
+            svg.path(svg_polyline_path(line), {{"class", "overlay"},
+                                               {"fill", "none"},
+                                               {"stroke", "#444"},
+                                               {"stroke-width", "1.2"},
+                                               {"stroke-dasharray", "5 4"}});
     }
 
     double ly = plot_top + 10;
@@ -105,4 +111,4 @@ std::string render_scatter_svg(const ScatterPlot& p)
     return svg.str();
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -14,12 +14,12 @@ namespace fixdec::app::report {
 
 struct PlotPoint {
     double x = 0.0, y = 0.0;
-    std::string tooltip;   // shown by browsers on hover (<title> is not used to keep one element per point)
+    std::string tooltip;  // shown by browsers on hover (<title> is not used to keep one element per point)
 };
 
 struct PlotSeries {
-    std::string name;      // identifies the series (data-series attribute)
-    std::string legend;    // legend text; empty: the name
+    std::string name;    // identifies the series (data-series attribute)
+    std::string legend;  // legend text; empty: the name
     std::vector<PlotPoint> points;
     bool connect = false;  // draw a line through the points in x order
 };
@@ -32,7 +32,7 @@ struct PlotOverlay {
 
 struct ScatterPlot {
     std::string title;
-    std::string x_label, y_label;   // with units, e.g. "time per frame (ms)"
+    std::string x_label, y_label;  // with units, e.g. "time per frame (ms)"
     Scale x_scale = Scale::Linear, y_scale = Scale::Linear;
     bool x_include_zero = false, y_include_zero = false;
     std::vector<PlotSeries> series;
@@ -43,4 +43,4 @@ struct ScatterPlot {
 // The plot as a standalone SVG document.
 std::string render_scatter_svg(const ScatterPlot& p);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

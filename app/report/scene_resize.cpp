@@ -17,7 +17,8 @@ int remap_grid_index(int i, int n_old, int n_new)
 Scene resize_scene(const Scene& s, int nx, int ny)
 {
     if (nx < 2 || ny < 2)
-        throw InputError(s.source_path + ": cannot resize to a " + std::to_string(nx) + "x" + std::to_string(ny) + " grid");
+        throw InputError(s.source_path + ": cannot resize to a " + std::to_string(nx) + "x" + std::to_string(ny) +
+                         " grid");
     Scene t = s;
     t.cloth.nx = nx;
     t.cloth.ny = ny;
@@ -41,4 +42,4 @@ Scene validated_scene(const Scene& s, const std::string& what)
     return v;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -25,4 +25,4 @@ Scene resize_scene(const Scene& s, int n);
 // any run starts. The source path is kept for the records.
 Scene validated_scene(const Scene& s, const std::string& what);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -34,4 +34,4 @@ const std::vector<std::string>& seed_cases()
     return c;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -31,8 +31,13 @@ MarkdownTable seed_table_1_reproduced(const std::vector<Measurement>& all)
 {
     MarkdownTable t;
     t.id = "table-1";
-    t.headers = {"seed row", "our case", "seed (ms)", "ours: self-collision ms/frame (min / median / max)",
-                 "ours: frame ms (median)", "penetrations / frame", "missed contacts / frame"};
+    t.headers = {"seed row",
+                 "our case",
+                 "seed (ms)",
+                 "ours: self-collision ms/frame (min / median / max)",
+                 "ours: frame ms (median)",
+                 "penetrations / frame",
+                 "missed contacts / frame"};
     t.aligns = {Align::Left, Align::Left, Align::Right, Align::Right, Align::Right, Align::Right, Align::Right};
     for (const auto& r : seed_table_1()) {
         const Measurement* m = find_one(all, {"seed", r.case_name, r.backend, r.response});
@@ -53,9 +58,10 @@ MarkdownTable seed_table_2_reproduced(const std::vector<Measurement>& all)
     MarkdownTable t;
     t.id = "table-2";
     t.headers = {"seed row", "our case", "seed (ms)", "ours: " + primary + " (min / median / max)"};
-    for (std::size_t b = 1; b < fixdec_backends.size(); ++b) t.headers.push_back("ours: " + fixdec_backends[b] + " (median)");
-    t.headers.insert(t.headers.end(), {"ours: brute force (median)", "brute / " + primary, "missed contacts (" + primary + ")",
-                                       "penetrations / frame (" + primary + ")"});
+    for (std::size_t b = 1; b < fixdec_backends.size(); ++b)
+        t.headers.push_back("ours: " + fixdec_backends[b] + " (median)");
+    t.headers.insert(t.headers.end(), {"ours: brute force (median)", "brute / " + primary,
+                                       "missed contacts (" + primary + ")", "penetrations / frame (" + primary + ")"});
     t.aligns.assign(t.headers.size(), Align::Right);
     t.aligns[0] = t.aligns[1] = Align::Left;
 
@@ -64,7 +70,8 @@ MarkdownTable seed_table_2_reproduced(const std::vector<Measurement>& all)
     auto mean_median = [&](const std::string& backend, const std::vector<SeedRow>& rows) -> std::optional<double> {
         std::vector<double> v;
         for (const auto& r : rows)
-            if (const Measurement* m = find_one(all, {"seed", r.case_name, backend, r.response})) v.push_back(m->collision().median);
+            if (const Measurement* m = find_one(all, {"seed", r.case_name, backend, r.response}))
+                v.push_back(m->collision().median);
         if (v.empty() || v.size() != rows.size()) return std::nullopt;
         return mean_of(v);
     };
@@ -77,7 +84,8 @@ MarkdownTable seed_table_2_reproduced(const std::vector<Measurement>& all)
         std::vector<std::string> row = {"FixDeC (average)", "mean of the six rows below", fixed(seed.fixdec_ms, 0)};
         const auto fx = mean_median(primary, rows);
         row.push_back(ms(fx));
-        for (std::size_t b = 1; b < fixdec_backends.size(); ++b) row.push_back(ms(mean_median(fixdec_backends[b], rows)));
+        for (std::size_t b = 1; b < fixdec_backends.size(); ++b)
+            row.push_back(ms(mean_median(fixdec_backends[b], rows)));
         const auto br = mean_median("brute", rows);
         // A sum or mean over the rows is "not measured" when any row's count is.
         std::optional<std::uint64_t> missed = 0;
@@ -117,11 +125,15 @@ MarkdownTable seed_table_2_reproduced(const std::vector<Measurement>& all)
             row.push_back(o ? fixed(o->collision().median) : "not measured");
         }
         const std::string br = brute ? fixed(brute->collision().median) : "not measured";
-        row.insert(row.end(), {br, m && brute && m->collision().median > 0 ? sig3(brute->collision().median / m->collision().median) + "x" : "n/a",
-                               m ? count(m->counts[oracle::Metric::missed_contacts]) : "", m ? sig3(m->penetrations_per_frame()) : ""});
+        row.insert(row.end(), {br,
+                               m && brute && m->collision().median > 0
+                                   ? sig3(brute->collision().median / m->collision().median) + "x"
+                                   : "n/a",
+                               m ? count(m->counts[oracle::Metric::missed_contacts]) : "",
+                               m ? sig3(m->penetrations_per_frame()) : ""});
         t.add_row(row);
     }
     return t;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -29,4 +29,4 @@ MarkdownTable seed_table_1_reproduced(const std::vector<Measurement>& all);
 // The seed's Table II (its averages, then its rows) beside our FixDeC and brute-force runs.
 MarkdownTable seed_table_2_reproduced(const std::vector<Measurement>& all);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

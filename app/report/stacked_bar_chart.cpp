@@ -33,7 +33,8 @@ std::string render_stacked_bars_svg(const StackedBarChart& c)
         svg.line(x, plot_bottom, x, plot_bottom + 5, {{"stroke", "#444"}});
         svg.text(x, plot_bottom + 18, t.label, {{"class", "tick-label"}, {"text-anchor", "middle"}});
     }
-    svg.text(0.5 * (plot_left + plot_right), plot_bottom + 38, c.x_label, {{"class", "axis-label"}, {"text-anchor", "middle"}});
+    svg.text(0.5 * (plot_left + plot_right), plot_bottom + 38, c.x_label,
+             {{"class", "axis-label"}, {"text-anchor", "middle"}});
 
     for (std::size_t bi = 0; bi < c.bars.size(); ++bi) {
         const auto& b = c.bars[bi];
@@ -46,11 +47,14 @@ std::string render_stacked_bars_svg(const StackedBarChart& c)
             const double x0 = px(acc), x1 = px(acc + v);
             const std::string d = "M " + svg_number(x0) + " " + svg_number(y) + " H " + svg_number(x1) + " V " +
                                   svg_number(y + bar_height) + " H " + svg_number(x0) + " Z";
-            svg.path(d, {{"class", "data"}, {"data-series", c.stacks[si]}, {"data-label", b.label},
+            svg.path(d, {{"class", "data"},
+                         {"data-series", c.stacks[si]},
+                         {"data-label", b.label},
                          {"fill", series_colour(si)}});
             acc += v;
         }
-        if (!b.annotation.empty()) svg.text(plot_right + 6, y + bar_height - 5, b.annotation, {{"class", "tick-label"}});
+        if (!b.annotation.empty())
+            svg.text(plot_right + 6, y + bar_height - 5, b.annotation, {{"class", "tick-label"}});
     }
     svg.rect(plot_left, plot_top, plot_right - plot_left, plot_bottom - plot_top, {{"class", "frame"}});
 
@@ -71,4 +75,4 @@ std::string render_stacked_bars_svg(const StackedBarChart& c)
     return svg.str();
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

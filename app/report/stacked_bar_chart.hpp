@@ -13,13 +13,13 @@ namespace fixdec::app::report {
 
 struct StackedBar {
     std::string label;
-    std::vector<double> values;   // one per stack, in stack order; negative or non-finite count as 0
+    std::vector<double> values;  // one per stack, in stack order; negative or non-finite count as 0
     std::string annotation;
 };
 
 struct StackedBarChart {
     std::string title;
-    std::string x_label;          // with units
+    std::string x_label;  // with units
     std::vector<std::string> stacks;
     std::vector<StackedBar> bars;
     bool normalise = true;
@@ -29,4 +29,4 @@ struct StackedBarChart {
 // The chart as a standalone SVG document.
 std::string render_stacked_bars_svg(const StackedBarChart& c);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -64,4 +64,4 @@ std::optional<double> power_law_exponent(const std::vector<double>& x, const std
     return least_squares_slope(lx, ly);
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -29,4 +29,4 @@ std::optional<double> least_squares_slope(const std::vector<double>& x, const st
 // with x > 0 and y > 0 (a log-log plot cannot show the others).
 std::optional<double> power_law_exponent(const std::vector<double>& x, const std::vector<double>& y);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

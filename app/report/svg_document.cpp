@@ -19,8 +19,10 @@ std::string xml_escape(std::string_view s)
         case '\'': o += "&apos;"; break;
         default:
             // Control characters are not allowed in XML 1.0 text; tabs and newlines are.
-            if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') o += ' ';
-            else o += c;
+            if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')
+                o += ' ';
+            else
+                o += c;
         }
     }
     return o;
@@ -49,13 +51,18 @@ SvgDocument::SvgDocument(double width, double height, const std::string& title, 
 
 void SvgDocument::line(double x1, double y1, double x2, double y2, const SvgAttributes& a)
 {
-    element("line", {{"x1", svg_number(x1)}, {"y1", svg_number(y1)}, {"x2", svg_number(x2)}, {"y2", svg_number(y2)}}, a);
+    element("line", {{"x1", svg_number(x1)}, {"y1", svg_number(y1)}, {"x2", svg_number(x2)}, {"y2", svg_number(y2)}},
+            a);
 }
 
 void SvgDocument::rect(double x, double y, double w, double h, const SvgAttributes& a)
 {
-    element("rect", {{"x", svg_number(x)}, {"y", svg_number(y)}, {"width", svg_number(std::max(0.0, w))},
-                     {"height", svg_number(std::max(0.0, h))}}, a);
+    element("rect",
+            {{"x", svg_number(x)},
+             {"y", svg_number(y)},
+             {"width", svg_number(std::max(0.0, w))},
+             {"height", svg_number(std::max(0.0, h))}},
+            a);
 }
 
 void SvgDocument::circle(double cx, double cy, double r, const SvgAttributes& a)
@@ -104,4 +111,4 @@ std::string series_colour(std::size_t i)
     return palette[i % (sizeof palette / sizeof palette[0])];
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

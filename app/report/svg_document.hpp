@@ -48,4 +48,4 @@ std::string svg_polyline_path(const std::vector<std::pair<double, double>>& pts)
 // Distinct colours (Okabe-Ito, then Tableau) for series, by index.
 std::string series_colour(std::size_t i);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -52,7 +52,9 @@ std::vector<SweepConfig> build_sweep(const SweepPlan& p, const std::vector<CaseD
     auto add = [&](SweepConfig c) {
         if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(std::move(c));
     };
-    auto has_backend = [&](const std::string& b) { return std::find(p.backends.begin(), p.backends.end(), b) != p.backends.end(); };
+    auto has_backend = [&](const std::string& b) {
+        return std::find(p.backends.begin(), p.backends.end(), b) != p.backends.end();
+    };
     auto brute_allowed = [&](int grid) { return grid * grid <= p.brute_max_particles; };
 
     for (const auto& name : p.seed_cases) {
@@ -84,9 +86,10 @@ std::vector<SweepConfig> build_sweep(const SweepPlan& p, const std::vector<CaseD
                     add({"knobs", name, grid, main_fixdec, response, s, d.k, p.knob_frames});
         for (int k : p.ks)
             for (const auto& backend : p.backends)
-                if (is_fixdec_backend(backend)) add({"knobs", name, grid, backend, p.size_response, d.substeps, k, p.knob_frames});
+                if (is_fixdec_backend(backend))
+                    add({"knobs", name, grid, backend, p.size_response, d.substeps, k, p.knob_frames});
     }
     return out;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -18,9 +18,9 @@
 namespace fixdec::app::report {
 
 struct SweepConfig {
-    std::string group;       // seed | size | knobs
-    std::string case_name;   // file stem under --cases
-    int grid = 0;            // n of the n x n grid (resolved: never 0)
+    std::string group;      // seed | size | knobs
+    std::string case_name;  // file stem under --cases
+    int grid = 0;           // n of the n x n grid (resolved: never 0)
     std::string backend;
     std::string response;
     int substeps = 0;
@@ -36,7 +36,7 @@ struct SweepConfig {
 // A case's own settings, read from its file: what a configuration keeps when it does not vary it.
 struct CaseDefaults {
     std::string name;
-    int grid = 0;            // the scene's nx (the cases are square)
+    int grid = 0;  // the scene's nx (the cases are square)
     int substeps = 0;
     int k = 0;
     int frames = 0;
@@ -46,13 +46,13 @@ struct SweepPlan {
     std::vector<std::string> seed_cases = {"hanging-1", "hanging-2", "hanging-3"};
     std::vector<std::string> size_cases = {"hanging-1", "crumple-twist", "crumple-squeeze"};
     std::vector<std::string> knob_cases = {"hanging-1", "crumple-squeeze"};
-    int seed_grid = 0;       // 0: the case's own grid
-    int seed_frames = 500;   // the seed averages over 500 frames
+    int seed_grid = 0;      // 0: the case's own grid
+    int seed_frames = 500;  // the seed averages over 500 frames
     // Up to 48 x 48: the engine's frame (strain limiting above all) grows faster than n, and a
     // 64 x 64 grid alone would take the full sweep past half an hour on two cores.
     std::vector<int> sizes = {16, 24, 32, 48};
     int size_frames = 100;
-    int knob_grid = 0;       // 0: the case's own grid
+    int knob_grid = 0;  // 0: the case's own grid
     int knob_frames = 100;
     std::vector<std::string> backends = broadphase_names();
     std::vector<std::string> responses = response_rung_names();
@@ -83,4 +83,4 @@ void set_all_frames(SweepPlan& p, int frames);
 // for a case the plan names that `defaults` lacks.
 std::vector<SweepConfig> build_sweep(const SweepPlan& p, const std::vector<CaseDefaults>& defaults);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

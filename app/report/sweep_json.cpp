@@ -6,7 +6,7 @@ namespace fixdec::app::report {
 
 namespace {
 nlohmann::json optional_json(std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-} // namespace
+}  // namespace
 
 nlohmann::json spread_json(const Spread& s)
 {
@@ -48,9 +48,9 @@ nlohmann::json measurement_json(const Measurement& m)
     j["ms_per_frame"] = t;
     nlohmann::json reps = nlohmann::json::array();
     for (const auto& r : m.repeats) {
-        nlohmann::json rj = {{"frame_ms", r.frame_ms},       {"self_collision_ms", r.collision_ms},
-                             {"broad_phase_ms", r.broadphase_ms}, {"response_ms", r.response_ms},
-                             {"effects_ms", r.effects_ms},   {"wall_ms", r.wall_ms}};
+        nlohmann::json rj = {
+            {"frame_ms", r.frame_ms},       {"self_collision_ms", r.collision_ms}, {"broad_phase_ms", r.broadphase_ms},
+            {"response_ms", r.response_ms}, {"effects_ms", r.effects_ms},          {"wall_ms", r.wall_ms}};
         for (const auto& [name, ms] : r.oracle_ms) rj["oracle_" + name + "_ms"] = ms;
         reps.push_back(rj);
     }
@@ -64,8 +64,11 @@ nlohmann::json sweep_json(const ReportContext& ctx, const std::vector<Measuremen
     j["fixdec_version"] = ctx.machine.fixdec_version;
     j["compiler"] = ctx.machine.compiler;
     j["assertions"] = ctx.machine.assertions;
-    j["machine"] = {{"uname", ctx.machine.uname}, {"nproc", ctx.machine.nproc}, {"cpu_model", ctx.machine.cpu_model},
-                    {"load_average_before", ctx.load_before}, {"load_average_after", ctx.load_after}};
+    j["machine"] = {{"uname", ctx.machine.uname},
+                    {"nproc", ctx.machine.nproc},
+                    {"cpu_model", ctx.machine.cpu_model},
+                    {"load_average_before", ctx.load_before},
+                    {"load_average_after", ctx.load_after}};
     j["command"] = ctx.command;
     j["started_utc"] = ctx.started_utc;
     j["quick"] = ctx.plan.quick;
@@ -105,9 +108,14 @@ StoredSweep read_sweep_json(const nlohmann::json& j, const std::string& name)
         c.runs = j.at("runs").get<int>();
         for (const auto& cj : j.at("configurations")) {
             Measurement me;
-            me.config = {cj.at("group").get<std::string>(), cj.at("case").get<std::string>(), cj.at("grid").get<int>(),
-                         cj.at("backend").get<std::string>(), cj.at("response").get<std::string>(), cj.at("substeps").get<int>(),
-                         cj.at("k").get<int>(), cj.at("frames").get<int>()};
+            me.config = {cj.at("group").get<std::string>(),
+                         cj.at("case").get<std::string>(),
+                         cj.at("grid").get<int>(),
+                         cj.at("backend").get<std::string>(),
+                         cj.at("response").get<std::string>(),
+                         cj.at("substeps").get<int>(),
+                         cj.at("k").get<int>(),
+                         cj.at("frames").get<int>()};
             me.particles = cj.at("particles").get<int>();
             me.frames_run = cj.at("frames_run").get<int>();
             me.thickness = cj.at("thickness").get<double>();
@@ -139,4 +147,4 @@ StoredSweep read_sweep_json(const nlohmann::json& j, const std::string& name)
     return s;
 }
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -29,4 +29,4 @@ struct StoredSweep {
 // or mistyped key: the file may have been edited by hand.
 StoredSweep read_sweep_json(const nlohmann::json& j, const std::string& name);
 
-} // namespace fixdec::app::report
+}  // namespace fixdec::app::report

@@ -14,8 +14,7 @@ namespace fixdec::broadphase_backends {
 // is possible (r > 0 and at least two particles).
 class ScanningBroadphase : public Broadphase {
 public:
-    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
-                       BroadphaseStats& stats) final
+    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts, BroadphaseStats& stats) final
     {
         contacts.clear();
         stats = BroadphaseStats{};
@@ -39,4 +38,4 @@ std::unique_ptr<Broadphase> make_dbscan(const BroadphaseConfig& config);
 std::unique_ptr<Broadphase> make_fixdec_seed(const BroadphaseConfig& config);
 std::unique_ptr<Broadphase> make_fixdec(const BroadphaseConfig& config);
 
-} // namespace fixdec::broadphase_backends
+}  // namespace fixdec::broadphase_backends

@@ -35,15 +35,15 @@ struct BroadphaseConfig {
     // fixdec: the k used while the cloth is dense (the previous call found more than 1.2
     // contacts per particle, until a call finds fewer than 0.95; fixdec.cpp). 0: always k.
     int dense_k = 4;
-    int centroid_stride = 0;         // fixdec-seed: grid stride between centroids (0: 2k+1)
+    int centroid_stride = 0;                     // fixdec-seed: grid stride between centroids (0: 2k+1)
     RadiusMode radius_mode = RadiusMode::tight;  // fixdec
-    int threads = 1;                 // backends that can use more than one core
+    int threads = 1;                             // backends that can use more than one core
     // fixdec: near-list reuse across calls (a Verlet skin). A tile pass at the inflated distance
     // r (1 + 2 skin) keeps every pair it finds; while no particle has moved more than r skin
     // since, the contacts are exactly the kept pairs still closer than r, so later calls test
     // only those. 0 turns it off (every call is a tile pass).
     double skin = 0.25;
-    double dbscan_eps = 0.0;         // dbscan: neighbourhood radius (0: the thickness)
+    double dbscan_eps = 0.0;  // dbscan: neighbourhood radius (0: the thickness)
     int dbscan_min_points = 4;
 };
 
@@ -51,8 +51,8 @@ struct BroadphaseConfig {
 struct BroadphaseInput {
     const Positions* x = nullptr;
     GridTopology grid;
-    double thickness = 0.0;        // contact distance r: a pair is a contact when |xi - xj| < r
-    int neighbour_rings = 2;       // pairs with Chebyshev grid distance <= rings are never tested
+    double thickness = 0.0;          // contact distance r: a pair is a contact when |xi - xj| < r
+    int neighbour_rings = 2;         // pairs with Chebyshev grid distance <= rings are never tested
     double max_spring_length = 0.0;  // SL_max of the longest structural/shear spring (the shear one)
 };
 
@@ -86,4 +86,4 @@ const std::vector<std::string>& broadphase_names();
 // Number of non-neighbour pairs of a grid: what brute force tests (pairs_brute_force).
 std::uint64_t count_non_neighbour_pairs(const GridTopology& grid, int neighbour_rings);
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -26,7 +26,7 @@ const std::vector<std::pair<std::string, Maker>>& registry()
     return r;
 }
 
-} // namespace
+}  // namespace
 
 const std::vector<std::string>& broadphase_names()
 {
@@ -64,4 +64,4 @@ std::uint64_t count_non_neighbour_pairs(const GridTopology& grid, int neighbour_
     return n * (n - 1) / 2 - ordered_neighbours / 2;
 }
 
-} // namespace fixdec
+}  // namespace fixdec

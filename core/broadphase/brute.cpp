@@ -47,11 +47,8 @@ protected:
     }
 };
 
-} // namespace
+}  // namespace
 
-std::unique_ptr<Broadphase> make_brute(const BroadphaseConfig&)
-{
-    return std::make_unique<BruteBroadphase>();
-}
+std::unique_ptr<Broadphase> make_brute(const BroadphaseConfig&) { return std::make_unique<BruteBroadphase>(); }
 
-} // namespace fixdec::broadphase_backends
+}  // namespace fixdec::broadphase_backends

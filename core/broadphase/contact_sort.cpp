@@ -43,4 +43,4 @@ void ContactSorter::sort(std::vector<ParticlePair>& pairs, std::uint32_t particl
     }
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -23,4 +23,4 @@ private:
     std::vector<ParticlePair> m_scratch;
 };
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -149,11 +149,11 @@ private:
     ContactSorter m_sorter;
 };
 
-} // namespace
+}  // namespace
 
 std::unique_ptr<Broadphase> make_dbscan(const BroadphaseConfig& config)
 {
     return std::make_unique<DbscanBroadphase>(config);
 }
 
-} // namespace fixdec::broadphase_backends
+}  // namespace fixdec::broadphase_backends

@@ -92,11 +92,8 @@ private:
     ContactSorter m_sorter;
 };
 
-} // namespace
+}  // namespace
 
-std::unique_ptr<Broadphase> make_fcl_tree(const BroadphaseConfig&)
-{
-    return std::make_unique<FclTreeBroadphase>();
-}
+std::unique_ptr<Broadphase> make_fcl_tree(const BroadphaseConfig&) { return std::make_unique<FclTreeBroadphase>(); }
 
-} // namespace fixdec::broadphase_backends
+}  // namespace fixdec::broadphase_backends

@@ -70,8 +70,7 @@ struct ThreadState {
 class FixdecTiles final : public Broadphase {
 public:
     explicit FixdecTiles(const BroadphaseConfig& config)
-        : m_k(config.k), m_skin(config.skin), m_near(config.skin), m_layout(config.k),
-          m_scheduler(config.threads)
+        : m_k(config.k), m_skin(config.skin), m_near(config.skin), m_layout(config.k), m_scheduler(config.threads)
     {
         if (!(m_skin >= 0.0 && m_skin <= 1.0)) throw InputError("fixdec: skin must be in [0, 1]");
         if (m_k < 1 || m_k > kMaxK) throw InputError("fixdec: k must be in [1, 16]");
@@ -82,8 +81,7 @@ public:
 
     std::string_view name() const override { return "fixdec"; }
 
-    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
-                       BroadphaseStats& stats) override
+    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts, BroadphaseStats& stats) override
     {
         contacts.clear();
         stats = BroadphaseStats{};
@@ -113,9 +111,7 @@ public:
             stats.bound_violations = m_layout.count_bound_violations(*in.x, m_fixed_radius);
             m_near.filter(in, contacts, stats);
             return;
-        case NearListAction::plain_pass:
-            tile_pass(in.thickness, contacts, stats);
-            return;
+        case NearListAction::plain_pass: tile_pass(in.thickness, contacts, stats); return;
         case NearListAction::build: {
             const double r_near = m_near.build_distance(in.thickness);
             tile_pass(r_near, m_near.pairs(), stats);
@@ -148,8 +144,10 @@ private:
         m_search.find(m_layout, m_r);
         const std::vector<char>& border = m_search.border();
         for (std::size_t t = 0; t < m_layout.size(); ++t)
-            if (!border[t]) stats.noise_points += m_layout.tile(t).count;
-            else ++stats.border_clusters;
+            if (!border[t])
+                stats.noise_points += m_layout.tile(t).count;
+            else
+                ++stats.border_clusters;
 
         process_pairs();
         std::size_t total = 0;
@@ -169,7 +167,8 @@ private:
     {
         m_search.reserve(m_layout.size());
         // Contacts at 8 per particle, or the near list's pairs at r (1 + 2 skin), up to 3x that.
-        const std::size_t reserve_pairs = (m_skin > 0.0 ? 24 : 8) * static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
+        const std::size_t reserve_pairs =
+            (m_skin > 0.0 ? 24 : 8) * static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
         m_scheduler.serial().contacts.reserve(reserve_pairs);
         if (m_skin > 0.0) m_near.reserve(reserve_pairs);
     }
@@ -228,7 +227,8 @@ private:
     void exact_test(ThreadState& s, std::uint32_t sp, std::uint32_t sq)
     {
         const std::uint32_t p = m_layout.particle(sp), q = m_layout.particle(sq);
-        if (closer_than_in_range(m_in->x->col(p), m_in->x->col(q), m_r)) s.contacts.push_back(make_pair_canonical(p, q));
+        if (closer_than_in_range(m_in->x->col(p), m_in->x->col(q), m_r))
+            s.contacts.push_back(make_pair_canonical(p, q));
     }
 
     // Tiles whose float coordinates would be too coarse: every member pair in double.
@@ -286,21 +286,24 @@ private:
         Survivors& outer = fa.n <= fb.n ? fa : fb;
         Survivors& inner = fa.n <= fb.n ? fb : fa;
         inner.pad();
-        Kernels::survivor_tests(outer, inner, s.duos, limit, reach, neighbours, static_cast<float>(m_in->neighbour_rings),
-                                s.candidates, [&](std::uint32_t sp, std::uint32_t sq) { exact_test(s, sp, sq); });
+        Kernels::survivor_tests(outer, inner, s.duos, limit, reach, neighbours,
+                                static_cast<float>(m_in->neighbour_rings), s.candidates,
+                                [&](std::uint32_t sp, std::uint32_t sq) { exact_test(s, sp, sq); });
     }
 
     // The float block of a tile about to be processed.
     void prefetch_tile(const Tile& t) const
     {
         const char* p = reinterpret_cast<const char*>(m_layout.fields(t));
-        for (std::size_t off = 0; off < m_layout.slot_stride() * kFields * sizeof(float); off += 64) Kernels::prefetch(p + off);
+        for (std::size_t off = 0; off < m_layout.slot_stride() * kFields * sizeof(float); off += 64)
+            Kernels::prefetch(p + off);
     }
 
     void prefetch_exact_data(const Survivors& f) const
     {
         const double* x = m_in->x->data();
-        for (std::uint32_t k = 0; k < f.n; ++k) Kernels::prefetch(x + 3 * static_cast<std::size_t>(m_layout.particle(f.slot[k])));
+        for (std::uint32_t k = 0; k < f.n; ++k)
+            Kernels::prefetch(x + 3 * static_cast<std::size_t>(m_layout.particle(f.slot[k])));
     }
 
     int m_k;
@@ -344,8 +347,7 @@ public:
 
     std::string_view name() const override { return "fixdec"; }
 
-    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
-                       BroadphaseStats& stats) override
+    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts, BroadphaseStats& stats) override
     {
         if (!m_dense) {
             m_dilute.find_contacts(in, contacts, stats);
@@ -368,11 +370,11 @@ private:
     bool m_is_dense = false;
 };
 
-} // namespace
+}  // namespace
 
 std::unique_ptr<Broadphase> make_fixdec(const BroadphaseConfig& config)
 {
     return std::make_unique<FixdecBroadphase>(config);
 }
 
-} // namespace fixdec::broadphase_backends
+}  // namespace fixdec::broadphase_backends

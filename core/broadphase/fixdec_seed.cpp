@@ -38,15 +38,14 @@ public:
         // Wider strides leave particles between the patches in no cluster: their contacts would be
         // missed with no bound violation to explain them (252 of 672 on an accordion fold).
         if (m_stride > 2 * m_k + 1)
-            throw InputError("fixdec-seed: centroid_stride " + std::to_string(m_stride) + " is above 2k + 1 = " +
-                             std::to_string(2 * m_k + 1) + " (k = " + std::to_string(m_k) +
+            throw InputError("fixdec-seed: centroid_stride " + std::to_string(m_stride) +
+                             " is above 2k + 1 = " + std::to_string(2 * m_k + 1) + " (k = " + std::to_string(m_k) +
                              "): particles between the patches would belong to no cluster and never be tested");
     }
 
     std::string_view name() const override { return "fixdec-seed"; }
 
-    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts,
-                       BroadphaseStats& stats) override
+    void find_contacts(const BroadphaseInput& in, std::vector<ParticlePair>& contacts, BroadphaseStats& stats) override
     {
         contacts.clear();
         stats = BroadphaseStats{};
@@ -156,11 +155,11 @@ private:
     ContactSorter m_sorter;
 };
 
-} // namespace
+}  // namespace
 
 std::unique_ptr<Broadphase> make_fixdec_seed(const BroadphaseConfig& config)
 {
     return std::make_unique<FixdecSeedBroadphase>(config);
 }
 
-} // namespace fixdec::broadphase_backends
+}  // namespace fixdec::broadphase_backends

@@ -12,7 +12,7 @@ namespace {
     throw InputError("broadphase '" + std::string(backend) + "': " + what);
 }
 
-} // namespace
+}  // namespace
 
 void check_input_header(const BroadphaseInput& in, std::string_view backend)
 {
@@ -20,12 +20,11 @@ void check_input_header(const BroadphaseInput& in, std::string_view backend)
     if (in.grid.nx < 0 || in.grid.ny < 0) fail(backend, "negative grid size");
     const Positions& x = *in.x;
     if (static_cast<std::uint64_t>(x.cols()) != static_cast<std::uint64_t>(in.grid.nx) * in.grid.ny)
-        fail(backend, "grid " + std::to_string(in.grid.nx) + " x " + std::to_string(in.grid.ny) +
-                          " does not match " + std::to_string(x.cols()) + " positions");
+        fail(backend, "grid " + std::to_string(in.grid.nx) + " x " + std::to_string(in.grid.ny) + " does not match " +
+                          std::to_string(x.cols()) + " positions");
     if (in.neighbour_rings < 0) fail(backend, "neighbour_rings must be >= 0");
     if (!std::isfinite(in.thickness)) fail(backend, "thickness must be finite");
-    if (in.thickness > 0.0 &&
-        (in.thickness < kBroadphaseMinThickness || in.thickness > kBroadphaseMaxThickness))
+    if (in.thickness > 0.0 && (in.thickness < kBroadphaseMinThickness || in.thickness > kBroadphaseMaxThickness))
         fail(backend, "thickness outside the supported range [2^-400, 2^400]");
 }
 
@@ -54,4 +53,4 @@ InputScan scan_input(const BroadphaseInput& in, std::string_view backend)
     return scan;
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -20,8 +20,8 @@ inline constexpr double kBroadphaseMinThickness = 0x1p-400;
 inline constexpr double kBroadphaseMaxThickness = 0x1p+400;
 
 struct InputScan {
-    std::uint32_t count = 0;      // particles
-    Vec3 lo = Vec3::Zero();       // bounding box (zero when there are no particles)
+    std::uint32_t count = 0;  // particles
+    Vec3 lo = Vec3::Zero();   // bounding box (zero when there are no particles)
     Vec3 hi = Vec3::Zero();
     bool any_contact_possible = false;  // r > 0 and at least two particles
 };
@@ -45,4 +45,4 @@ inline bool position_in_range(const Vec3& v)
 }
 [[noreturn]] void reject_position(std::uint32_t particle, std::string_view backend);
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -141,11 +141,8 @@ private:
     ContactSorter m_sorter;
 };
 
-} // namespace
+}  // namespace
 
-std::unique_ptr<Broadphase> make_kdtree(const BroadphaseConfig&)
-{
-    return std::make_unique<KdTreeBroadphase>();
-}
+std::unique_ptr<Broadphase> make_kdtree(const BroadphaseConfig&) { return std::make_unique<KdTreeBroadphase>(); }
 
-} // namespace fixdec::broadphase_backends
+}  // namespace fixdec::broadphase_backends

@@ -68,4 +68,4 @@ void SortedCellGrid::sort_keys()
     m_cell_begin.push_back(static_cast<std::uint32_t>(count));
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -44,7 +44,7 @@ private:
 
     std::array<std::int64_t, 3> m_dims{};  // cells per axis including one padding cell each side
     double m_inv_cell = 0.0;
-    std::vector<std::uint64_t> m_key;      // per point, then reused as scratch
+    std::vector<std::uint64_t> m_key;  // per point, then reused as scratch
     std::vector<std::uint32_t> m_id;
     std::vector<std::uint64_t> m_key_tmp;
     std::vector<std::uint32_t> m_id_tmp;
@@ -112,4 +112,4 @@ void SortedCellGrid::for_each_forward_cell_pair(F&& f) const
     }
 }
 
-} // namespace fixdec
+}  // namespace fixdec

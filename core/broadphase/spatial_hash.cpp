@@ -90,9 +90,20 @@ private:
 
     // Own cell first, then the 13 forward neighbours: each unordered neighbouring cell pair once.
     static constexpr std::array<std::array<int, 3>, 14> kOffsets = {{
-        {0, 0, 0}, {0, 0, 1}, {0, 1, -1}, {0, 1, 0}, {0, 1, 1},
-        {1, -1, -1}, {1, -1, 0}, {1, -1, 1}, {1, 0, -1}, {1, 0, 0},
-        {1, 0, 1}, {1, 1, -1}, {1, 1, 0}, {1, 1, 1},
+        {0, 0, 0},
+        {0, 0, 1},
+        {0, 1, -1},
+        {0, 1, 0},
+        {0, 1, 1},
+        {1, -1, -1},
+        {1, -1, 0},
+        {1, -1, 1},
+        {1, 0, -1},
+        {1, 0, 0},
+        {1, 0, 1},
+        {1, 1, -1},
+        {1, 1, 0},
+        {1, 1, 1},
     }};
 
     std::uint64_t m_table_size = 1;
@@ -108,11 +119,11 @@ private:
     ContactSorter m_sorter;
 };
 
-} // namespace
+}  // namespace
 
 std::unique_ptr<Broadphase> make_spatial_hash(const BroadphaseConfig&)
 {
     return std::make_unique<SpatialHashBroadphase>();
 }
 
-} // namespace fixdec::broadphase_backends
+}  // namespace fixdec::broadphase_backends

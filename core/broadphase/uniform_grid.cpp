@@ -42,7 +42,8 @@ protected:
         auto test = [&](std::uint32_t sa, std::uint32_t sb) {
             if (std::abs(m_col[sa] - m_col[sb]) <= rings && std::abs(m_row[sa] - m_row[sb]) <= rings) return;
             ++stats.candidates;
-            if (closer_than_in_range(m_pos[sa], m_pos[sb], r)) contacts.push_back(make_pair_canonical(order[sa], order[sb]));
+            if (closer_than_in_range(m_pos[sa], m_pos[sb], r))
+                contacts.push_back(make_pair_canonical(order[sa], order[sb]));
         };
         m_grid.for_each_forward_cell_pair([&](std::uint32_t ca, std::uint32_t cb) {
             const std::uint32_t a0 = m_grid.begin(ca), a1 = m_grid.end(ca);
@@ -66,11 +67,11 @@ private:
     ContactSorter m_sorter;
 };
 
-} // namespace
+}  // namespace
 
 std::unique_ptr<Broadphase> make_uniform_grid(const BroadphaseConfig&)
 {
     return std::make_unique<UniformGridBroadphase>();
 }
 
-} // namespace fixdec::broadphase_backends
+}  // namespace fixdec::broadphase_backends

@@ -49,8 +49,8 @@ Cloth build_cloth(const ClothSpec& spec, std::uint64_t seed)
             for (int i = 0; i < spec.nx; ++i) {
                 const int layer = i / width, k = i % width;
                 const int along = layer % 2 == 0 ? k : width - 1 - k;
-                c.x.col(c.grid.index(i, j)) = spec.origin + (along * c.spacing_u) * u + (j * c.spacing_v) * v +
-                                              (layer * gap) * normal;
+                c.x.col(c.grid.index(i, j)) =
+                    spec.origin + (along * c.spacing_u) * u + (j * c.spacing_v) * v + (layer * gap) * normal;
             }
     }
     c.x_start = c.x;
@@ -110,4 +110,4 @@ double kinetic_energy(const Cloth& cloth)
     return e;
 }
 
-} // namespace fixdec
+}  // namespace fixdec

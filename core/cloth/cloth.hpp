@@ -19,12 +19,12 @@ struct Spring {
 struct Cloth {
     GridTopology grid;
     double spacing_u = 0.0, spacing_v = 0.0;  // rest grid spacing along the two axes
-    Positions x;        // current positions
-    Positions v;        // velocities
-    Positions x_start;  // positions at the start of the current substep
-    Positions x_rest;   // rest (initial) positions
+    Positions x;                              // current positions
+    Positions v;                              // velocities
+    Positions x_start;                        // positions at the start of the current substep
+    Positions x_rest;                         // rest (initial) positions
     Eigen::VectorXd mass;
-    Eigen::VectorXd inv_mass;  // 0 for kinematic particles (pins, driven edges)
+    Eigen::VectorXd inv_mass;     // 0 for kinematic particles (pins, driven edges)
     std::vector<Spring> stretch;  // structural + shear: the springs strain limiting bounds
     std::vector<Spring> bend;     // two grid steps apart
     std::vector<Triangle> triangles;
@@ -48,4 +48,4 @@ double kinetic_energy(const Cloth& cloth);
 // Length of a spring in the current configuration; the one function every strain check uses.
 inline double spring_length(const Positions& x, const Spring& s) { return (x.col(s.a) - x.col(s.b)).norm(); }
 
-} // namespace fixdec
+}  // namespace fixdec

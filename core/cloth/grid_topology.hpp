@@ -26,10 +26,7 @@ struct GridTopology {
     // Topological neighbour rule (documented in README "Self-collision"): two particles whose
     // Chebyshev grid distance is at most `rings` are never a candidate pair. With rings = 2 this
     // excludes every pair joined by a structural, shear or bending spring.
-    bool are_neighbours(std::uint32_t a, std::uint32_t b, int rings) const
-    {
-        return chebyshev(a, b) <= rings;
-    }
+    bool are_neighbours(std::uint32_t a, std::uint32_t b, int rings) const { return chebyshev(a, b) <= rings; }
 };
 
-} // namespace fixdec
+}  // namespace fixdec

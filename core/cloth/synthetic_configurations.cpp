@@ -34,8 +34,8 @@ private:
 void require_grid_size(int n, const char* what)
 {
     if (n < 2)
-        throw InputError(std::string(what) + ": the grid needs at least 2 x 2 particles (n = " +
-                         std::to_string(n) + ")");
+        throw InputError(std::string(what) + ": the grid needs at least 2 x 2 particles (n = " + std::to_string(n) +
+                         ")");
 }
 
 SyntheticConfiguration make_base(const char* name, int n)
@@ -72,7 +72,7 @@ void finish_spring_bound(SyntheticConfiguration& c)
     c.max_spring_length = std::max(shear_bound(c.h), max_structural_shear_spring(c.x, c.grid));
 }
 
-} // namespace
+}  // namespace
 
 double max_structural_shear_spring(const Positions& x, const GridTopology& grid)
 {
@@ -97,8 +97,7 @@ SyntheticConfiguration accordion_fold(int n, int layers, double gap_ratio)
         const int layer = j / rows_per_layer;
         const int t = j - layer * rows_per_layer;
         const int along = (layer % 2 == 0) ? t : rows_per_layer - 1 - t;
-        for (int i = 0; i < n; ++i)
-            c.x.col(c.grid.index(i, j)) = Vec3(i * c.h, along * c.h, layer * gap);
+        for (int i = 0; i < n; ++i) c.x.col(c.grid.index(i, j)) = Vec3(i * c.h, along * c.h, layer * gap);
     }
     finish_spring_bound(c);
     return c;
@@ -139,8 +138,7 @@ SyntheticConfiguration crumpled_ball(int n, std::uint64_t seed)
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
             Vec3 p(kCompression * i * c.h, kCompression * j * c.h, 0.0);
-            for (const Wave& w : waves)
-                p += w.amplitude * std::sin(w.kx * i + w.ky * j + w.phase) * w.direction;
+            for (const Wave& w : waves) p += w.amplitude * std::sin(w.kx * i + w.ky * j + w.phase) * w.direction;
             c.x.col(c.grid.index(i, j)) = p;
         }
 
@@ -177,4 +175,4 @@ SyntheticConfiguration flat_sheet(int n)
     return c;
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -16,8 +16,8 @@ struct SyntheticConfiguration {
     std::string name;
     Positions x;
     GridTopology grid;
-    double h = 0.0;                  // rest spacing of the grid
-    double thickness = 0.0;          // contact distance r = 0.5 h
+    double h = 0.0;          // rest spacing of the grid
+    double thickness = 0.0;  // contact distance r = 0.5 h
     int neighbour_rings = 2;
     double max_spring_length = 0.0;  // SL_max: max((1 + s) sqrt(2) h, longest actual spring)
 };
@@ -46,4 +46,4 @@ SyntheticConfiguration flat_sheet(int n);
 // Longest structural (grid edge) or shear (quad diagonal) spring of a configuration.
 double max_structural_shear_spring(const Positions& x, const GridTopology& grid);
 
-} // namespace fixdec
+}  // namespace fixdec

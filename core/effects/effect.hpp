@@ -29,9 +29,9 @@ enum Phase : unsigned {
 
 struct StepContext {
     Cloth& cloth;
-    Positions& accel;      // forces phase: accumulate accelerations here (zeroed by the engine)
-    double t = 0.0;        // time at the start of the substep
-    double h = 0.0;        // substep length
+    Positions& accel;  // forces phase: accumulate accelerations here (zeroed by the engine)
+    double t = 0.0;    // time at the start of the substep
+    double h = 0.0;    // substep length
     int frame = 0;
     int substep = 0;
 };
@@ -52,4 +52,4 @@ public:
     virtual int take_max_passes() { return -1; }
 };
 
-} // namespace fixdec
+}  // namespace fixdec

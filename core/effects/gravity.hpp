@@ -28,4 +28,4 @@ private:
     double m_c;
 };
 
-} // namespace fixdec
+}  // namespace fixdec

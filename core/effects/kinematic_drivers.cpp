@@ -53,11 +53,10 @@ Vec3 mean_of(const Positions& x, const std::vector<std::uint32_t>& ids)
     for (auto p : ids) m += x.col(p);
     return m / static_cast<double>(ids.size());
 }
-} // namespace
+}  // namespace
 
 Twist::Twist(const EffectSpec& spec, Cloth& cloth)
-    : m_particles(edge_particles(cloth.grid, spec.edge)), m_rate(spec.rate), m_start(spec.start),
-      m_stop(spec.stop)
+    : m_particles(edge_particles(cloth.grid, spec.edge)), m_rate(spec.rate), m_start(spec.start), m_stop(spec.stop)
 {
     for (auto p : m_particles) {
         cloth.inv_mass[p] = 0.0;
@@ -81,11 +80,20 @@ void Twist::kinematics(StepContext& ctx)
 }
 
 Squeeze::Squeeze(const EffectSpec& spec, Cloth& cloth)
-    : m_a(edge_particles(cloth.grid, spec.edges.at(0))), m_b(edge_particles(cloth.grid, spec.edges.at(1))),
-      m_speed(spec.speed), m_start(spec.start), m_stop(spec.stop)
+    : m_a(edge_particles(cloth.grid, spec.edges.at(0))),
+      m_b(edge_particles(cloth.grid, spec.edges.at(1))),
+      m_speed(spec.speed),
+      m_start(spec.start),
+      m_stop(spec.stop)
 {
-    for (auto p : m_a) { cloth.inv_mass[p] = 0.0; m_rest_a.push_back(cloth.x.col(p)); }
-    for (auto p : m_b) { cloth.inv_mass[p] = 0.0; m_rest_b.push_back(cloth.x.col(p)); }
+    for (auto p : m_a) {
+        cloth.inv_mass[p] = 0.0;
+        m_rest_a.push_back(cloth.x.col(p));
+    }
+    for (auto p : m_b) {
+        cloth.inv_mass[p] = 0.0;
+        m_rest_b.push_back(cloth.x.col(p));
+    }
     const Vec3 gap = mean_of(cloth.x, m_b) - mean_of(cloth.x, m_a);
     const double len = gap.norm();
     m_dir = len > 0.0 ? Vec3(gap / len) : Vec3(1.0, 0.0, 0.0);
@@ -100,4 +108,4 @@ void Squeeze::kinematics(StepContext& ctx)
     for (std::size_t k = 0; k < m_b.size(); ++k) ctx.cloth.x.col(m_b[k]) = m_rest_b[k] - travel * m_dir;
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -59,9 +59,9 @@ public:
 private:
     std::vector<std::uint32_t> m_a, m_b;
     std::vector<Vec3> m_rest_a, m_rest_b;
-    Vec3 m_dir;          // unit, from edge a toward edge b
-    double m_max_travel; // per edge
+    Vec3 m_dir;           // unit, from edge a toward edge b
+    double m_max_travel;  // per edge
     double m_speed, m_start, m_stop;
 };
 
-} // namespace fixdec
+}  // namespace fixdec

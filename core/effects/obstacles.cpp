@@ -6,8 +6,7 @@ namespace fixdec {
 
 namespace {
 // Moves x to `surface` and removes `friction` of the tangential part of the substep motion.
-void project_with_friction(Cloth& c, std::uint32_t p, const Vec3& surface, const Vec3& n,
-                           double friction)
+void project_with_friction(Cloth& c, std::uint32_t p, const Vec3& surface, const Vec3& n, double friction)
 {
     c.x.col(p) = surface;
     if (friction > 0.0) {
@@ -16,13 +15,17 @@ void project_with_friction(Cloth& c, std::uint32_t p, const Vec3& surface, const
         c.x.col(p) -= friction * tangential;
     }
 }
-} // namespace
+}  // namespace
 
 SphereObstacle::SphereObstacle(const EffectSpec& spec, std::string_view name)
-    : m_name(name), m_centre(spec.center), m_velocity(name == "push" ? spec.velocity : Vec3::Zero()),
-      m_radius(spec.radius), m_friction(spec.friction), m_start(spec.start), m_stop(spec.stop)
-{
-}
+    : m_name(name),
+      m_centre(spec.center),
+      m_velocity(name == "push" ? spec.velocity : Vec3::Zero()),
+      m_radius(spec.radius),
+      m_friction(spec.friction),
+      m_start(spec.start),
+      m_stop(spec.stop)
+{}
 
 Vec3 SphereObstacle::centre_at(double t) const
 {
@@ -50,8 +53,7 @@ void SphereObstacle::positions(StepContext& ctx)
 
 PlaneObstacle::PlaneObstacle(const EffectSpec& spec)
     : m_point(spec.point), m_normal(spec.normal.normalized()), m_friction(spec.friction)
-{
-}
+{}
 
 void PlaneObstacle::positions(StepContext& ctx)
 {
@@ -65,4 +67,4 @@ void PlaneObstacle::positions(StepContext& ctx)
     }
 }
 
-} // namespace fixdec
+}  // namespace fixdec

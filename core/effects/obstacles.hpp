@@ -35,4 +35,4 @@ private:
     double m_friction;
 };
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -12,7 +12,7 @@ double ms_since(std::chrono::steady_clock::time_point t0)
 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
-} // namespace
+}  // namespace
 
 SelfCollision::SelfCollision(const EffectSpec& spec, const Cloth& cloth)
     : m_broadphase(make_broadphase(spec.broadphase)), m_response(spec.response), m_iterations(spec.iterations)
@@ -89,4 +89,4 @@ void SelfCollision::end_frame(StepContext& ctx)
     m_stats.detect_ms += ms_since(t0);
 }
 
-} // namespace fixdec
+}  // namespace fixdec

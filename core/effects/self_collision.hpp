@@ -15,13 +15,13 @@ namespace fixdec {
 // all substeps.
 struct SelfCollisionStats {
     std::uint64_t pairs_brute_force = 0;
-    BroadphaseStats broadphase;   // of the end-of-frame detection
-    std::uint64_t contacts = 0;   // of the end-of-frame detection
+    BroadphaseStats broadphase;           // of the end-of-frame detection
+    std::uint64_t contacts = 0;           // of the end-of-frame detection
     std::uint64_t response_contacts = 0;  // contacts the response handled, summed over substeps
     std::uint64_t bound_violations = 0;   // maximum over the frame's detections
-    double broadphase_ms = 0.0;   // detections inside substeps
+    double broadphase_ms = 0.0;           // detections inside substeps
     double response_ms = 0.0;
-    double detect_ms = 0.0;       // end-of-frame detection
+    double detect_ms = 0.0;  // end-of-frame detection
 };
 
 // Self-collision: a broad phase (one backend of core/broadphase) finds the contact pairs and a
@@ -58,4 +58,4 @@ private:
     StepObserver* m_observer = nullptr;
 };
 
-} // namespace fixdec
+}  // namespace fixdec

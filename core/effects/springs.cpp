@@ -25,7 +25,7 @@ bool cpu_has_avx()
     return false;
 #endif
 }
-} // namespace
+}  // namespace
 
 void XpbdSprings::use_avx(bool on) { m_avx = on && cpu_has_avx(); }
 
@@ -144,9 +144,9 @@ __attribute__((target("avx"))) std::size_t project_fours_avx(double* x, const do
         const __m256d safe_len = _mm256_blendv_pd(one, len, ok);
         const __m256d safe_den = _mm256_blendv_pd(one, den, ok);
         __m256d lambda = _mm256_loadu_pd(lambda_of + s);
-        const __m256d dl = _mm256_and_pd(
-            ok, _mm256_div_pd(_mm256_sub_pd(_mm256_sub_pd(zero, _mm256_sub_pd(len, rest)), _mm256_mul_pd(alpha, lambda)),
-                              safe_den));
+        const __m256d dl = _mm256_and_pd(ok, _mm256_div_pd(_mm256_sub_pd(_mm256_sub_pd(zero, _mm256_sub_pd(len, rest)),
+                                                                         _mm256_mul_pd(alpha, lambda)),
+                                                           safe_den));
         lambda = _mm256_add_pd(lambda, dl);
         _mm256_storeu_pd(lambda_of + s, lambda);
         const __m256d f = _mm256_div_pd(dl, safe_len);
@@ -163,7 +163,7 @@ __attribute__((target("avx"))) std::size_t project_fours_avx(double* x, const do
 }
 #endif
 
-} // namespace
+}  // namespace
 
 void XpbdSprings::positions(StepContext& ctx)
 {
@@ -183,8 +183,7 @@ void XpbdSprings::positions(StepContext& ctx)
             // The 64th class may hold springs that share particles: projected one at a time.
             const bool independent = c < 63;
 #if defined(FIXDEC_SPRINGS_AVX)
-            if (independent && m_avx)
-                s = project_fours_avx(x, w, m_sweep.data(), m_lambda.data(), s, end, inv_h2);
+            if (independent && m_avx) s = project_fours_avx(x, w, m_sweep.data(), m_lambda.data(), s, end, inv_h2);
 #endif
             for (; independent && s + 1 < end; s += 2) {
                 const Projection& p = m_sweep[s];
@@ -200,8 +199,8 @@ void XpbdSprings::positions(StepContext& ctx)
                 const __m128d dx = _mm_sub_pd(gb[0], ga[0]);
                 const __m128d dy = _mm_sub_pd(gb[1], ga[1]);
                 const __m128d dz = _mm_sub_pd(gb[2], ga[2]);
-                const __m128d len = _mm_sqrt_pd(
-                    _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz)));
+                const __m128d len =
+                    _mm_sqrt_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz)));
                 const __m128d alpha = _mm_mul_pd(_mm_set_pd(q.compliance, p.compliance), vinv_h2);
                 const __m128d den = _mm_add_pd(wsum, alpha);
                 // Lanes the scalar projection would skip (see project) get zero corrections;
@@ -236,4 +235,4 @@ void XpbdSprings::positions(StepContext& ctx)
         }
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -26,8 +26,8 @@ namespace fixdec {
 // four springs at a time, the same way.
 class XpbdSprings final : public Effect {
 public:
-    XpbdSprings(std::string_view name, const std::vector<Spring>& springs,
-                const std::vector<double>& stiffness, int iterations);
+    XpbdSprings(std::string_view name, const std::vector<Spring>& springs, const std::vector<double>& stiffness,
+                int iterations);
     std::string_view name() const override { return m_name; }
     unsigned phases() const override { return kPositions; }
     void positions(StepContext& ctx) override;
@@ -58,4 +58,4 @@ private:
     bool m_avx = false;  // four springs per step (AVX) where the processor has it
 };
 
-} // namespace fixdec
+}  // namespace fixdec

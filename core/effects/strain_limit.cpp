@@ -28,7 +28,7 @@ double clear_square(double limit)
     const double sq = limit * limit;
     return sq > 0x1p-960 && sq < 0x1p+960 ? sq * (1.0 - 1e-12) : -1.0;
 }
-} // namespace
+}  // namespace
 
 StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
     : m_iterations(spec.iterations), m_jacobi(spec.method == StrainLimitMethod::pbd)
@@ -264,4 +264,4 @@ void StrainLimit::positions(StepContext& ctx)
     m_max_passes = std::max(m_max_passes, pass);
 }
 
-} // namespace fixdec
+}  // namespace fixdec

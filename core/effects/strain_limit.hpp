@@ -50,7 +50,7 @@ private:
     std::vector<std::uint32_t> m_anchors, m_tethered;
     std::vector<double> m_tether_limit, m_tether_clear;
     std::size_t m_tether_stride = 0;
-    std::vector<double> m_limit;   // SL_max per stretch spring
+    std::vector<double> m_limit;  // SL_max per stretch spring
     // clear_square(m_limit) (strain_limit.cpp): a squared length at or below it is certainly not
     // over the limit, so most springs are decided without a root, as the root would decide them.
     std::vector<double> m_clear_sq;
@@ -66,4 +66,4 @@ private:
     bool m_tethers_built = false;
 };
 
-} // namespace fixdec
+}  // namespace fixdec

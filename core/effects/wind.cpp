@@ -7,8 +7,10 @@
 namespace fixdec {
 
 Wind::Wind(const EffectSpec& spec, std::uint64_t seed)
-    : m_direction(spec.direction.normalized()), m_strength(spec.strength),
-      m_turbulence(spec.turbulence), m_frequency(spec.frequency)
+    : m_direction(spec.direction.normalized()),
+      m_strength(spec.strength),
+      m_turbulence(spec.turbulence),
+      m_frequency(spec.frequency)
 {
     std::mt19937_64 rng(seed ^ 0x77696e64ull);
     std::normal_distribution<double> normal(0.0, 1.0);
@@ -44,4 +46,4 @@ void Wind::forces(StepContext& ctx)
     }
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -25,4 +25,4 @@ private:
     std::array<double, 3> m_phase;
 };
 
-} // namespace fixdec
+}  // namespace fixdec

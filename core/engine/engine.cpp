@@ -31,7 +31,7 @@ std::vector<double> stretch_stiffness(const Cloth& c, double k_structural, doubl
     }
     return k;
 }
-} // namespace
+}  // namespace
 
 std::unique_ptr<Effect> make_effect(const EffectSpec& spec, const Scene& scene, Cloth& cloth)
 {
@@ -39,13 +39,12 @@ std::unique_ptr<Effect> make_effect(const EffectSpec& spec, const Scene& scene, 
     case EffectType::gravity: return std::make_unique<Gravity>(spec);
     case EffectType::damping: return std::make_unique<Damping>(spec);
     case EffectType::springs:
-        return std::make_unique<XpbdSprings>(
-            "springs", cloth.stretch, stretch_stiffness(cloth, scene.cloth.k_structural, scene.cloth.k_shear),
-            spec.iterations);
-    case EffectType::bending:
-        return std::make_unique<XpbdSprings>("bending", cloth.bend,
-                                             std::vector<double>(cloth.bend.size(), scene.cloth.k_bend),
+        return std::make_unique<XpbdSprings>("springs", cloth.stretch,
+                                             stretch_stiffness(cloth, scene.cloth.k_structural, scene.cloth.k_shear),
                                              spec.iterations);
+    case EffectType::bending:
+        return std::make_unique<XpbdSprings>(
+            "bending", cloth.bend, std::vector<double>(cloth.bend.size(), scene.cloth.k_bend), spec.iterations);
     case EffectType::wind: return std::make_unique<Wind>(spec, scene.seed);
     case EffectType::strain_limit: return std::make_unique<StrainLimit>(spec, cloth);
     case EffectType::sphere: return std::make_unique<SphereObstacle>(spec, "sphere");
@@ -99,8 +98,7 @@ void Engine::restore(const EngineState& s)
     const auto n = static_cast<Eigen::Index>(m_cloth.size());
     if (s.x.cols() != n || s.v.cols() != n)
         throw InputError("engine state: " + std::to_string(s.x.cols()) + " positions and " +
-                         std::to_string(s.v.cols()) + " velocities for a cloth of " + std::to_string(n) +
-                         " particles");
+                         std::to_string(s.v.cols()) + " velocities for a cloth of " + std::to_string(n) + " particles");
     if (!s.x.allFinite() || !s.v.allFinite() || !std::isfinite(s.time) || s.frame < 0)
         throw InputError("engine state: non-finite position, velocity or time, or a negative frame");
     m_cloth.x = s.x;
@@ -171,4 +169,4 @@ void Engine::step_frame()
     m_frame.step_ms = ms_between(frame_start, Clock::now());
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -27,11 +27,11 @@ struct EffectTiming {
 };
 
 struct FrameStats {
-    int frame = 0;          // 1-based index of the frame just finished
-    double time = 0.0;      // simulated time at its end (s)
+    int frame = 0;      // 1-based index of the frame just finished
+    double time = 0.0;  // simulated time at its end (s)
     double integrate_ms = 0.0;
-    double step_ms = 0.0;   // whole frame, all stages
-    double max_strain = 0.0;      // largest stretch-spring strain at the end of any substep
+    double step_ms = 0.0;     // whole frame, all stages
+    double max_strain = 0.0;  // largest stretch-spring strain at the end of any substep
     double kinetic_energy = 0.0;
 };
 
@@ -88,4 +88,4 @@ private:
 // scene gives the cloth's stiffnesses (springs, bending) and the seed (wind).
 std::unique_ptr<Effect> make_effect(const EffectSpec& spec, const Scene& scene, Cloth& cloth);
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -11,16 +11,16 @@
 namespace fixdec {
 
 struct DetectionEvent {
-    int frame = 0;             // 1-based index of the frame being stepped
-    int substep = 0;           // 0 .. substeps-1; equal to substeps for the end-of-frame detection
-    bool end_of_frame = false; // the extra detection on the frame's final positions
-    const Positions* x = nullptr;                         // the positions the broad phase saw
+    int frame = 0;                 // 1-based index of the frame being stepped
+    int substep = 0;               // 0 .. substeps-1; equal to substeps for the end-of-frame detection
+    bool end_of_frame = false;     // the extra detection on the frame's final positions
+    const Positions* x = nullptr;  // the positions the broad phase saw
     const std::vector<ParticlePair>* contacts = nullptr;  // what it returned, unsorted as returned
 };
 
 struct SubstepEvent {
-    int frame = 0;    // 1-based index of the frame being stepped
-    int substep = 0;  // 0 .. substeps-1
+    int frame = 0;                       // 1-based index of the frame being stepped
+    int substep = 0;                     // 0 .. substeps-1
     const Positions* x_start = nullptr;  // positions at the start of the substep
     const Positions* x_end = nullptr;    // positions at its end (after every projection)
 };
@@ -32,4 +32,4 @@ public:
     virtual void on_substep(const SubstepEvent&) {}
 };
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -184,7 +184,7 @@ BinaryValue decompose(double x)
     return v;
 }
 
-} // namespace
+}  // namespace
 
 namespace detail {
 
@@ -267,7 +267,7 @@ int compare_distance_exact(const Vec3& a, const Vec3& b, double r)
     return compare_distance_integer(a, b, r);
 }
 
-} // namespace detail
+}  // namespace detail
 
 double distance(const Vec3& a, const Vec3& b)
 {
@@ -278,12 +278,11 @@ double distance(const Vec3& a, const Vec3& b)
     // are far below the rounding of a distance above 2^1000); hypot has no intermediate overflow
     // or underflow.
     bool huge = false;
-    for (int i = 0; i < 3; ++i)
-        huge = huge || std::fabs(a[i]) > 0x1p+1000 || std::fabs(b[i]) > 0x1p+1000;
+    for (int i = 0; i < 3; ++i) huge = huge || std::fabs(a[i]) > 0x1p+1000 || std::fabs(b[i]) > 0x1p+1000;
     const double f = huge ? 0.5 : 1.0;
     const double d = std::hypot(f * a.x() - f * b.x(), f * a.y() - f * b.y(), f * a.z() - f * b.z());
     if (!huge) return d;
     return d > kMax / 2.0 ? kMax : 2.0 * d;
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -45,7 +45,7 @@ int compare_distance_integer(const Vec3& a, const Vec3& b, double r);
 inline constexpr double kFilterLower = 1.0 - 0x1p-48;
 inline constexpr double kFilterUpper = 1.0 + 0x1p-48;
 
-} // namespace detail
+}  // namespace detail
 
 // The same exact sign for inputs known to lie in the filter's range: every |coordinate| <= 2^500
 // and 2^-450 <= r <= 2^500 (no NaN). There no intermediate overflows, so it needs no range
@@ -68,21 +68,16 @@ inline int compare_distance_in_range(const Vec3& a, const Vec3& b, double r)
 inline int compare_distance(const Vec3& a, const Vec3& b, double r)
 {
     constexpr double kMaxCoordinate = 0x1p+500;
-    const bool in_range = std::islessequal(std::fabs(a.x()), kMaxCoordinate) &&
-                          std::islessequal(std::fabs(a.y()), kMaxCoordinate) &&
-                          std::islessequal(std::fabs(a.z()), kMaxCoordinate) &&
-                          std::islessequal(std::fabs(b.x()), kMaxCoordinate) &&
-                          std::islessequal(std::fabs(b.y()), kMaxCoordinate) &&
-                          std::islessequal(std::fabs(b.z()), kMaxCoordinate) &&
-                          std::isgreaterequal(r, 0x1p-450) && std::islessequal(r, kMaxCoordinate);
+    const bool in_range =
+        std::islessequal(std::fabs(a.x()), kMaxCoordinate) && std::islessequal(std::fabs(a.y()), kMaxCoordinate) &&
+        std::islessequal(std::fabs(a.z()), kMaxCoordinate) && std::islessequal(std::fabs(b.x()), kMaxCoordinate) &&
+        std::islessequal(std::fabs(b.y()), kMaxCoordinate) && std::islessequal(std::fabs(b.z()), kMaxCoordinate) &&
+        std::isgreaterequal(r, 0x1p-450) && std::islessequal(r, kMaxCoordinate);
     return in_range ? compare_distance_in_range(a, b, r) : detail::compare_distance_exact(a, b, r);
 }
 
 // |a - b| < r, exactly.
-inline bool closer_than(const Vec3& a, const Vec3& b, double r)
-{
-    return compare_distance(a, b, r) < 0;
-}
+inline bool closer_than(const Vec3& a, const Vec3& b, double r) { return compare_distance(a, b, r) < 0; }
 
 // closer_than for inputs in the range of compare_distance_in_range.
 inline bool closer_than_in_range(const Vec3& a, const Vec3& b, double r)
@@ -95,4 +90,4 @@ inline bool closer_than_in_range(const Vec3& a, const Vec3& b, double r)
 // Non-finite coordinates give DBL_MAX (infinitely far, but finite).
 double distance(const Vec3& a, const Vec3& b);
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -11,13 +11,11 @@ namespace fixdec {
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content)
 {
-    const std::filesystem::path tmp =
-        path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+    const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f)
-        throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
-    const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() &&
-                    std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+    if (!f) throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+    const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() && std::fflush(f) == 0 &&
+                    ::fsync(::fileno(f)) == 0;
     const int err = errno;
     std::fclose(f);
     if (!ok) {
@@ -28,9 +26,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
     std::filesystem::rename(tmp, path, ec);
     if (ec) {
         std::remove(tmp.c_str());
-        throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
-                                 ec.message());
+        throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
     }
 }
 
-} // namespace fixdec
+}  // namespace fixdec

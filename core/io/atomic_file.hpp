@@ -10,4 +10,4 @@ namespace fixdec {
 // Throws std::runtime_error (with the path and the OS reason) when the file cannot be written.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -23,4 +23,4 @@ void write_obj(const std::filesystem::path& path, const Positions& x, const std:
     write_file_atomic(path, out);
 }
 
-} // namespace fixdec
+}  // namespace fixdec

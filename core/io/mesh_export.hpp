@@ -10,4 +10,4 @@ namespace fixdec {
 // file reproduces the double configuration exactly). Atomic (temporary file, then rename).
 void write_obj(const std::filesystem::path& path, const Positions& x, const std::vector<Triangle>& triangles);
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -36,4 +36,4 @@ void apply_im(Positions& x, const Positions& x_rest, const Eigen::VectorXd& w,
     }
 }
 
-} // namespace fixdec
+}  // namespace fixdec

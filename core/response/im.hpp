@@ -13,12 +13,12 @@
 namespace fixdec {
 
 // One pair; symmetric in (i, j). Returns true when it moved the pair.
-bool im_pair(Positions& x, const Positions& x_rest, const Eigen::VectorXd& inv_mass, std::uint32_t i,
-             std::uint32_t j, double thickness);
+bool im_pair(Positions& x, const Positions& x_rest, const Eigen::VectorXd& inv_mass, std::uint32_t i, std::uint32_t j,
+             double thickness);
 
 // `iterations` Gauss-Seidel passes over the contacts in the given (canonical, sorted) order;
 // stops early after a pass that moved nothing.
 void apply_im(Positions& x, const Positions& x_rest, const Eigen::VectorXd& inv_mass,
               const std::vector<ParticlePair>& contacts, double thickness, int iterations);
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -4,8 +4,8 @@
 
 namespace fixdec {
 
-void pcm_pair(const Positions& x, const Positions& x_rest, Positions& v, const Eigen::VectorXd& w,
-              std::uint32_t i, std::uint32_t j, const PcmParams& prm)
+void pcm_pair(const Positions& x, const Positions& x_rest, Positions& v, const Eigen::VectorXd& w, std::uint32_t i,
+              std::uint32_t j, const PcmParams& prm)
 {
     const double wsum = w[i] + w[j];
     if (wsum == 0.0) return;
@@ -29,4 +29,4 @@ void apply_pcm(const Positions& x, const Positions& x_rest, Positions& v, const 
     for (const auto& c : contacts) pcm_pair(x, x_rest, v, w, c.i, c.j, prm);
 }
 
-} // namespace fixdec
+}  // namespace fixdec

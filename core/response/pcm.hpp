@@ -24,4 +24,4 @@ void pcm_pair(const Positions& x, const Positions& x_rest, Positions& v, const E
 void apply_pcm(const Positions& x, const Positions& x_rest, Positions& v, const Eigen::VectorXd& inv_mass,
                const std::vector<ParticlePair>& contacts, const PcmParams& params);
 
-} // namespace fixdec
+}  // namespace fixdec

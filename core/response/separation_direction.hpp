@@ -18,12 +18,12 @@ inline Vec3 separation_direction_of(const Vec3& d, double dist, const Vec3& rest
 }
 
 // Returns the unit vector from xi toward xj and writes the distance to `dist`.
-inline Vec3 separation_direction(const Vec3& xi, const Vec3& xj, const Vec3& rest_i, const Vec3& rest_j,
-                                 double scale, double& dist)
+inline Vec3 separation_direction(const Vec3& xi, const Vec3& xj, const Vec3& rest_i, const Vec3& rest_j, double scale,
+                                 double& dist)
 {
     const Vec3 d = xj - xi;
     dist = d.norm();
     return separation_direction_of(d, dist, rest_i, rest_j, scale);
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -12,8 +12,8 @@ namespace {
 constexpr double kStopMaxMagnitude = 1e300;
 
 const std::vector<std::string_view> kEdges = {"top", "bottom", "left", "right"};
-const std::vector<std::string_view> kBroadphases = {"brute", "fixdec-seed", "fixdec", "dbscan",
-                                                    "spatial-hash", "grid", "fcl", "kdtree"};
+const std::vector<std::string_view> kBroadphases = {"brute",        "fixdec-seed", "fixdec", "dbscan",
+                                                    "spatial-hash", "grid",        "fcl",    "kdtree"};
 
 void read_interval(const TableReader& r, EffectSpec& e)
 {
@@ -76,7 +76,7 @@ void read_self_collision(const TableReader& r, EffectSpec& e)
     if (const auto v = r.real("friction", real_unit_interval())) e.pcm_friction = *v;
 }
 
-} // namespace
+}  // namespace
 
 EffectSpec read_effect(const TableReader& r)
 {
@@ -140,4 +140,4 @@ EffectSpec read_effect(const TableReader& r)
     return e;
 }
 
-} // namespace fixdec::scene_detail
+}  // namespace fixdec::scene_detail

@@ -22,4 +22,4 @@ std::optional<E> read_enum(const TableReader& r, std::string_view key)
     return enum_from_name<E>(*name);
 }
 
-} // namespace fixdec::scene_detail
+}  // namespace fixdec::scene_detail

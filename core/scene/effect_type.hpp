@@ -31,13 +31,13 @@ enum class EffectType : std::uint8_t {
 
 // What the parser (and the fuzzer) needs to know of a type besides its own fields.
 struct EffectTypeInfo {
-    std::string_view name;                  // the `type` value in a scene file
+    std::string_view name;                   // the `type` value in a scene file
     std::span<const std::string_view> keys;  // every key the type accepts, "type" included
     // At most one per scene: the engine reports the statistics of one self-collision and the
     // oracles check one broad phase. Every other type may repeat (strain limiting before and
     // after the response, several obstacles); the engine numbers the repeats in its timings.
     bool singleton = false;
-    int default_iterations = 0;             // solver iterations when the file gives none; 0: no key
+    int default_iterations = 0;  // solver iterations when the file gives none; 0: no key
     int max_iterations = 0;
 };
 
@@ -54,9 +54,10 @@ inline constexpr std::array<std::string_view, 7> push = {"type",  "center", "rad
 inline constexpr std::array<std::string_view, 5> twist = {"type", "edge", "rate", "start", "stop"};
 inline constexpr std::array<std::string_view, 6> squeeze = {"type", "edges", "speed", "min_gap", "start", "stop"};
 inline constexpr std::array<std::string_view, 14> self_collision = {
-    "type", "broadphase", "response", "iterations", "k",          "dense_k",           "centroid_stride",
-    "radius_mode", "threads", "skin", "dbscan_eps", "dbscan_min_points", "restitution", "friction"};
-} // namespace effect_keys
+    "type",       "broadphase",        "response",    "iterations", "k",
+    "dense_k",    "centroid_stride",   "radius_mode", "threads",    "skin",
+    "dbscan_eps", "dbscan_min_points", "restitution", "friction"};
+}  // namespace effect_keys
 
 // The one table of effect types (a switch without default: see the top of this file). Values
 // outside the enumerators give an empty name, which enum_values uses to count them.
@@ -107,4 +108,4 @@ constexpr std::string_view name_of(StrainLimitMethod m)
     return {};
 }
 
-} // namespace fixdec
+}  // namespace fixdec

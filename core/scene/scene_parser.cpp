@@ -32,18 +32,17 @@ constexpr std::size_t kMaxFileBytes = 16u << 20;
 // |u x v| of the unit axes below this counts as parallel (angle below ~1e-6 rad).
 constexpr double kParallelTolerance = 1e-6;
 
-const std::vector<std::string_view> kTopKeys = {"name",   "description", "seed",   "oracles", "export_meshes",
-                                                "cloth",  "time",        "limits", "pins",    "effects",
-                                                "gate",   "judge_detections"};
-const std::vector<std::string_view> kClothKeys = {
-    "nx",     "ny",     "width",        "height",  "mass",   "origin",    "axis_u",          "axis_v",
-    "k_structural", "k_shear", "k_bend", "thickness", "strain_limit", "neighbour_rings", "jitter",
-    "shape", "fold_layers", "fold_gap"};
+const std::vector<std::string_view> kTopKeys = {"name",          "description", "seed", "oracles",
+                                                "export_meshes", "cloth",       "time", "limits",
+                                                "pins",          "effects",     "gate", "judge_detections"};
+const std::vector<std::string_view> kClothKeys = {"nx",     "ny",          "width",        "height",          "mass",
+                                                  "origin", "axis_u",      "axis_v",       "k_structural",    "k_shear",
+                                                  "k_bend", "thickness",   "strain_limit", "neighbour_rings", "jitter",
+                                                  "shape",  "fold_layers", "fold_gap"};
 const std::vector<std::string_view> kShapes = {"flat", "accordion"};
 const std::vector<std::string_view> kTimeKeys = {"dt", "substeps", "frames"};
 const std::vector<std::string_view> kLimitKeys = {"max_particles", "max_frames", "max_substeps"};
-const std::vector<std::string_view> kGateKeys = {"enabled", "max_penetrations", "max_missed_contacts",
-                                                 "max_crossings"};
+const std::vector<std::string_view> kGateKeys = {"enabled", "max_penetrations", "max_missed_contacts", "max_crossings"};
 const std::vector<std::string_view> kPinKeys = {"node", "corner", "path"};
 const std::vector<std::string_view> kPathKeys = {"t", "offset"};
 const std::vector<std::string_view> kCorners = {"top-left", "top-right", "bottom-left", "bottom-right"};
@@ -200,7 +199,8 @@ void read_header(const TableReader& top, Scene& s)
     if (const auto name = top.string("name")) {
         if (!is_valid_name(*name))
             top.fail_at("name", "expected a non-empty name of at most 200 bytes without '/', '\\' or control "
-                                "characters (it names output files), got " + quote_string(*name));
+                                "characters (it names output files), got " +
+                                    quote_string(*name));
         s.name = *name;
     }
     if (const auto d = top.string("description")) s.description = *d;
@@ -217,7 +217,8 @@ void read_header(const TableReader& top, Scene& s)
             const std::string key = element_name("oracles", k);
             std::string o = read_choice(n, key, kOracles, top.errors());
             if (std::find(list.begin(), list.end(), o) != list.end())
-                top.errors().fail_key(position_of(n), key, "expected each oracle once, got " + quote_string(o) + " twice");
+                top.errors().fail_key(position_of(n), key,
+                                      "expected each oracle once, got " + quote_string(o) + " twice");
             if (o == "none") none_node = &n;
             list.push_back(std::move(o));
         }
@@ -283,10 +284,10 @@ void read_cloth(const TableReader& top, Scene& s)
     if (const auto v = r->direction("axis_v")) c.axis_v = *v;
     if (c.axis_u.normalized().cross(c.axis_v.normalized()).norm() < kParallelTolerance) {
         const char* key = r->has("axis_v") ? "axis_v" : "axis_u";
-        r->fail_at(key, "expected cloth.axis_u and cloth.axis_v not parallel, got u = [" +
-                            format_number(c.axis_u.x()) + ", " + format_number(c.axis_u.y()) + ", " +
-                            format_number(c.axis_u.z()) + "], v = [" + format_number(c.axis_v.x()) + ", " +
-                            format_number(c.axis_v.y()) + ", " + format_number(c.axis_v.z()) + "]");
+        r->fail_at(key, "expected cloth.axis_u and cloth.axis_v not parallel, got u = [" + format_number(c.axis_u.x()) +
+                            ", " + format_number(c.axis_u.y()) + ", " + format_number(c.axis_u.z()) + "], v = [" +
+                            format_number(c.axis_v.x()) + ", " + format_number(c.axis_v.y()) + ", " +
+                            format_number(c.axis_v.z()) + "]");
     }
     if (const auto v = r->real("k_structural", real_divisor())) c.k_structural = *v;
     if (const auto v = r->real("k_shear", real_divisor())) c.k_shear = *v;
@@ -302,7 +303,8 @@ void read_cloth(const TableReader& top, Scene& s)
     // Fold settings without a fold would be silently ignored: most likely a forgotten shape.
     for (const char* key : {"fold_layers", "fold_gap"})
         if (c.shape != "accordion" && r->has(key))
-            r->fail_at(key, "expected only with cloth.shape = \"accordion\", got cloth.shape = " + quote_string(c.shape));
+            r->fail_at(key,
+                       "expected only with cloth.shape = \"accordion\", got cloth.shape = " + quote_string(c.shape));
     if (const auto v = r->integer32("fold_layers", int_between(1, c.nx, "(cloth.nx)"))) c.fold_layers = *v;
     if (c.shape == "accordion" && c.fold_layers > c.nx)
         r->fail_at("shape", "expected cloth.fold_layers <= cloth.nx (" + std::to_string(c.nx) + "), got the default " +
@@ -403,16 +405,16 @@ void read_pins(const TableReader& top, Scene& s)
             const std::string key = r.qualified("node");
             const toml::array* a = n.as_array();
             if (!a || a->size() != 2)
-                top.errors().fail_key(position_of(n), key,
-                                      "expected an array of 2 integers [i, j], got " +
-                                          (a ? "an array of " + std::to_string(a->size()) + " elements"
-                                             : type_name(n)));
-            pin.i = static_cast<int>(read_integer(*a->get(0), key + "[0]",
-                                                  int_between(0, c.nx - 1, "(i < cloth.nx = " + std::to_string(c.nx) + ")"),
-                                                  top.errors()));
-            pin.j = static_cast<int>(read_integer(*a->get(1), key + "[1]",
-                                                  int_between(0, c.ny - 1, "(j < cloth.ny = " + std::to_string(c.ny) + ")"),
-                                                  top.errors()));
+                top.errors().fail_key(
+                    position_of(n), key,
+                    "expected an array of 2 integers [i, j], got " +
+                        (a ? "an array of " + std::to_string(a->size()) + " elements" : type_name(n)));
+            pin.i = static_cast<int>(
+                read_integer(*a->get(0), key + "[0]",
+                             int_between(0, c.nx - 1, "(i < cloth.nx = " + std::to_string(c.nx) + ")"), top.errors()));
+            pin.j = static_cast<int>(
+                read_integer(*a->get(1), key + "[1]",
+                             int_between(0, c.ny - 1, "(j < cloth.ny = " + std::to_string(c.ny) + ")"), top.errors()));
         } else {
             const std::string corner = *r.choice("corner", kCorners);
             pin.i = corner.ends_with("right") ? c.nx - 1 : 0;
@@ -455,7 +457,7 @@ void read_effects(const TableReader& top, Scene& s)
     throw InputError(path + ":0:0: " + what);
 }
 
-} // namespace
+}  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& source_name)
 {
@@ -499,4 +501,4 @@ Scene load_scene(const std::string& path)
     return parse_scene(text, path);
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -72,8 +72,7 @@ void write_effect(std::ostringstream& o, const EffectSpec& e)
           << "\n";
         break;
     case EffectType::plane:
-        o << "point = " << vec(e.point) << "\nnormal = " << vec(e.normal) << "\nfriction = " << num(e.friction)
-          << "\n";
+        o << "point = " << vec(e.point) << "\nnormal = " << vec(e.normal) << "\nfriction = " << num(e.friction) << "\n";
         break;
     case EffectType::push:
         o << "center = " << vec(e.center) << "\nradius = " << num(e.radius) << "\nfriction = " << num(e.friction)
@@ -102,7 +101,7 @@ void write_effect(std::ostringstream& o, const EffectSpec& e)
     }
     }
 }
-} // namespace
+}  // namespace
 
 std::string scene_to_toml(const Scene& s)
 {
@@ -118,9 +117,8 @@ std::string scene_to_toml(const Scene& s)
     const auto& c = s.cloth;
     o << "\n[cloth]\nnx = " << c.nx << "\nny = " << c.ny << "\nwidth = " << num(c.width)
       << "\nheight = " << num(c.height) << "\nmass = " << num(c.mass) << "\norigin = " << vec(c.origin)
-      << "\naxis_u = " << vec(c.axis_u) << "\naxis_v = " << vec(c.axis_v)
-      << "\nk_structural = " << num(c.k_structural) << "\nk_shear = " << num(c.k_shear)
-      << "\nk_bend = " << num(c.k_bend) << "\nthickness = " << num(c.thickness)
+      << "\naxis_u = " << vec(c.axis_u) << "\naxis_v = " << vec(c.axis_v) << "\nk_structural = " << num(c.k_structural)
+      << "\nk_shear = " << num(c.k_shear) << "\nk_bend = " << num(c.k_bend) << "\nthickness = " << num(c.thickness)
       << "\nstrain_limit = " << num(c.strain_limit) << "\nneighbour_rings = " << c.neighbour_rings
       << "\njitter = " << num(c.jitter) << "\nshape = " << str(c.shape) << "\n";
     if (c.shape == "accordion") o << "fold_layers = " << c.fold_layers << "\nfold_gap = " << num(c.fold_gap) << "\n";
@@ -147,4 +145,4 @@ std::string scene_to_toml(const Scene& s)
     return o.str();
 }
 
-} // namespace fixdec
+}  // namespace fixdec

@@ -10,4 +10,4 @@ namespace fixdec {
 // scenes of `fixdec fuzz` and for replay records.
 std::string scene_to_toml(const Scene& scene);
 
-} // namespace fixdec
+}  // namespace fixdec

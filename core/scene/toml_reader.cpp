@@ -21,8 +21,7 @@ SourcePos position_of(const toml::key& key)
 
 void ErrorContext::fail(SourcePos pos, const std::string& message) const
 {
-    throw InputError(m_file + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column) + ": " +
-                     message);
+    throw InputError(m_file + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column) + ": " + message);
 }
 
 void ErrorContext::fail_key(SourcePos pos, std::string_view key, const std::string& message) const
@@ -102,11 +101,16 @@ std::string escape(std::string_view s, std::size_t max_bytes)
     for (; taken < s.size(); ++taken) {
         const auto c = static_cast<unsigned char>(s[taken]);
         if (out.size() >= max_bytes && (c & 0xC0) != 0x80) break;
-        if (c == '"') out += "\\\"";
-        else if (c == '\\') out += "\\\\";
-        else if (c == '\n') out += "\\n";
-        else if (c == '\t') out += "\\t";
-        else if (c == '\r') out += "\\r";
+        if (c == '"')
+            out += "\\\"";
+        else if (c == '\\')
+            out += "\\\\";
+        else if (c == '\n')
+            out += "\\n";
+        else if (c == '\t')
+            out += "\\t";
+        else if (c == '\r')
+            out += "\\r";
         else if (c < 0x20 || c == 0x7F) {
             char buf[8];
             std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned>(c));
@@ -153,7 +157,7 @@ bool in_range(const RealRange& r, double x)
     return true;
 }
 
-} // namespace
+}  // namespace
 
 std::string quote_string(std::string_view s)
 {
@@ -220,8 +224,7 @@ std::int64_t read_integer(const toml::node& node, const std::string& key, const 
     return x;
 }
 
-double read_real(const toml::node& node, const std::string& key, const RealRange& range,
-                 const ErrorContext& errors)
+double read_real(const toml::node& node, const std::string& key, const RealRange& range, const ErrorContext& errors)
 {
     double x = 0.0;
     if (const auto* i = node.as_integer())
@@ -231,11 +234,9 @@ double read_real(const toml::node& node, const std::string& key, const RealRange
     else
         errors.fail_key(position_of(node), key, "expected a number, got " + type_name(node));
     // Finiteness first: every ordered comparison below would be invalid on NaN.
-    if (!std::isfinite(x))
-        errors.fail_key(position_of(node), key, "expected a finite number, got " + format_number(x));
+    if (!std::isfinite(x)) errors.fail_key(position_of(node), key, "expected a finite number, got " + format_number(x));
     if (!in_range(range, x))
-        errors.fail_key(position_of(node), key,
-                        "expected a number " + describe(range) + ", got " + format_number(x));
+        errors.fail_key(position_of(node), key, "expected a number " + describe(range) + ", got " + format_number(x));
     const double m = std::fabs(x);
     if (m > range.max_magnitude)
         errors.fail_key(position_of(node), key,
@@ -262,8 +263,8 @@ std::string read_string(const toml::node& node, const std::string& key, const Er
     return v->get();
 }
 
-std::string read_choice(const toml::node& node, const std::string& key,
-                        const std::vector<std::string_view>& options, const ErrorContext& errors)
+std::string read_choice(const toml::node& node, const std::string& key, const std::vector<std::string_view>& options,
+                        const ErrorContext& errors)
 {
     std::string s = read_string(node, key, errors);
     if (std::find(options.begin(), options.end(), s) == options.end())
@@ -271,8 +272,7 @@ std::string read_choice(const toml::node& node, const std::string& key,
     return s;
 }
 
-Vec3 read_vec3(const toml::node& node, const std::string& key, const RealRange& range,
-               const ErrorContext& errors)
+Vec3 read_vec3(const toml::node& node, const std::string& key, const RealRange& range, const ErrorContext& errors)
 {
     const auto* a = node.as_array();
     if (!a) errors.fail_key(position_of(node), key, "expected an array of 3 numbers, got " + type_name(node));
@@ -312,8 +312,7 @@ const toml::array& read_array(const toml::node& node, const std::string& key, co
 
 TableReader::TableReader(const toml::table& table, std::string path, const ErrorContext& errors)
     : m_table(table), m_path(std::move(path)), m_errors(errors)
-{
-}
+{}
 
 std::string TableReader::qualified(std::string_view key) const
 {
@@ -435,4 +434,4 @@ void TableReader::fail_at(std::string_view key, const std::string& message) cons
     m_errors.fail_key(position_of_key(key), qualified(key), message);
 }
 
-} // namespace fixdec::scene_detail
+}  // namespace fixdec::scene_detail

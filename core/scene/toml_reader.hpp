@@ -55,7 +55,7 @@ struct IntRange {
     std::int64_t lo = std::numeric_limits<std::int64_t>::min();
     std::int64_t hi = std::numeric_limits<std::int64_t>::max();
     bool soft_hi = false;
-    std::string note;                   // appended to the expectation, e.g. "(cloth.nx - 1)"
+    std::string note;  // appended to the expectation, e.g. "(cloth.nx - 1)"
 };
 
 IntRange int_between(std::int64_t lo, std::int64_t hi, std::string note = {});
@@ -68,15 +68,15 @@ struct RealRange {
     std::optional<double> hi;
     bool hi_open = false;
     double max_magnitude = kMaxMagnitude;
-    double min_magnitude = 0.0;         // of a non-zero value
+    double min_magnitude = 0.0;  // of a non-zero value
     std::string note;
 };
 
 RealRange real_any();
-RealRange real_positive();          // > 0, and >= kMinMagnitude
-RealRange real_non_negative();      // >= 0
-RealRange real_divisor();           // >= 0, and 0 or >= kMinMagnitude (a stiffness)
-RealRange real_unit_interval();     // [0, 1]
+RealRange real_positive();       // > 0, and >= kMinMagnitude
+RealRange real_non_negative();   // >= 0
+RealRange real_divisor();        // >= 0, and 0 or >= kMinMagnitude (a stiffness)
+RealRange real_unit_interval();  // [0, 1]
 
 // Text helpers for messages. `format_number` gives the shortest text that reads back exactly;
 // `quote_string` renders a user string TOML-style in double quotes with control characters
@@ -92,15 +92,13 @@ std::string join(const std::vector<std::string_view>& items, std::string_view se
 // Readers for one node; `key` is the fully qualified name used in messages ("cloth.nx").
 std::int64_t read_integer(const toml::node& node, const std::string& key, const IntRange& range,
                           const ErrorContext& errors);
-double read_real(const toml::node& node, const std::string& key, const RealRange& range,
-                 const ErrorContext& errors);
+double read_real(const toml::node& node, const std::string& key, const RealRange& range, const ErrorContext& errors);
 bool read_boolean(const toml::node& node, const std::string& key, const ErrorContext& errors);
 std::string read_string(const toml::node& node, const std::string& key, const ErrorContext& errors);
-std::string read_choice(const toml::node& node, const std::string& key,
-                        const std::vector<std::string_view>& options, const ErrorContext& errors);
+std::string read_choice(const toml::node& node, const std::string& key, const std::vector<std::string_view>& options,
+                        const ErrorContext& errors);
 // Exactly 3 finite numbers, each checked against `range`.
-Vec3 read_vec3(const toml::node& node, const std::string& key, const RealRange& range,
-               const ErrorContext& errors);
+Vec3 read_vec3(const toml::node& node, const std::string& key, const RealRange& range, const ErrorContext& errors);
 // A non-zero vec3 scaled to unit length (scaled by its largest component first, so neither
 // tiny nor huge components can underflow or overflow the norm).
 Vec3 read_direction(const toml::node& node, const std::string& key, const ErrorContext& errors);
@@ -150,4 +148,4 @@ private:
     const ErrorContext& m_errors;
 };
 
-} // namespace fixdec::scene_detail
+}  // namespace fixdec::scene_detail

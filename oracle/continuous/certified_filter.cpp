@@ -30,8 +30,7 @@ void add_det3(const Vec3& x, const Vec3& y, const Vec3& z, Sum& s)
     const double p1 = y.z() * z.x(), q1 = y.x() * z.z();
     const double p2 = y.x() * z.y(), q2 = y.y() * z.x();
     s.value += x.x() * (p0 - q0) + x.y() * (p1 - q1) + x.z() * (p2 - q2);
-    s.permanent += std::abs(x.x()) * (std::abs(p0) + std::abs(q0)) +
-                   std::abs(x.y()) * (std::abs(p1) + std::abs(q1)) +
+    s.permanent += std::abs(x.x()) * (std::abs(p0) + std::abs(q0)) + std::abs(x.y()) * (std::abs(p1) + std::abs(q1)) +
                    std::abs(x.z()) * (std::abs(p2) + std::abs(q2));
 }
 
@@ -57,10 +56,7 @@ double down(double m) { return m - (std::abs(m) * 0x1p-51 + 1e-310); }
 double up(double m) { return m + (std::abs(m) * 0x1p-51 + 1e-310); }
 
 // (a + b) / 2 and x / k, enclosed.
-Interval half_sum(const Interval& a, const Interval& b)
-{
-    return {down((a.lo + b.lo) * 0.5), up((a.hi + b.hi) * 0.5)};
-}
+Interval half_sum(const Interval& a, const Interval& b) { return {down((a.lo + b.lo) * 0.5), up((a.hi + b.hi) * 0.5)}; }
 Interval divided(const Interval& x, double k) { return {down(x.lo / k), up(x.hi / k)}; }
 Interval third(const Interval& x) { return divided(x, 3.0); }
 
@@ -190,11 +186,11 @@ FilterVerdict subdivide(const Bernstein (&poly)[N], const Decide& decide, int de
 bool all_in_range(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e, const Vec3& f,
                   const Vec3& g, const Vec3& h)
 {
-    return in_range(a) && in_range(b) && in_range(c) && in_range(d) && in_range(e) && in_range(f) &&
-           in_range(g) && in_range(h);
+    return in_range(a) && in_range(b) && in_range(c) && in_range(d) && in_range(e) && in_range(f) && in_range(g) &&
+           in_range(h);
 }
 
-} // namespace
+}  // namespace
 
 FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
                                  const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
@@ -207,7 +203,7 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
     if (f.sign_throughout() != 0) return FilterVerdict::apart;  // the common case, before more work
 
     const Vec3 p[2] = {v_t0, v_t1}, a[2] = {f0_t0, f0_t1}, b[2] = {f1_t0, f1_t1}, c[2] = {f2_t0, f2_t1};
-    const auto decide = [](const Bernstein (&q)[5]) {
+    const auto decide = [](const Bernstein(&q)[5]) {
         // Never coplanar on this subinterval.
         if (q[0].sign_throughout() != 0) return FilterVerdict::apart;
         const int s_ab = q[1].sign_throughout(), s_bc = q[2].sign_throughout(), s_ca = q[3].sign_throughout();
@@ -224,8 +220,8 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
     FilterVerdict v = FilterVerdict::undecided;
     for (int k = 0; k < 3 && v == FilterVerdict::undecided; ++k) {
         const Projection proj((first + k) % 3);
-        const Bernstein poly[5] = {f, proj.orientation(a, b, p), proj.orientation(b, c, p),
-                                   proj.orientation(c, a, p), proj.orientation(a, b, c)};
+        const Bernstein poly[5] = {f, proj.orientation(a, b, p), proj.orientation(b, c, p), proj.orientation(c, a, p),
+                                   proj.orientation(a, b, c)};
         v = subdivide(poly, decide, 0);
     }
     return v;
@@ -234,8 +230,7 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
 FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
                                const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
 {
-    if (!all_in_range(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1))
-        return FilterVerdict::undecided;
+    if (!all_in_range(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1)) return FilterVerdict::undecided;
     const Vec3 da[2] = {ea1_t0 - ea0_t0, ea1_t1 - ea0_t1};
     const Vec3 db[2] = {eb1_t0 - eb0_t0, eb1_t1 - eb0_t1};
     const Vec3 e[2] = {eb0_t0 - ea0_t0, eb0_t1 - ea0_t1};
@@ -244,7 +239,7 @@ FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec
 
     const Vec3 a0[2] = {ea0_t0, ea0_t1}, a1[2] = {ea1_t0, ea1_t1};
     const Vec3 b0[2] = {eb0_t0, eb0_t1}, b1[2] = {eb1_t0, eb1_t1};
-    const auto decide = [](const Bernstein (&q)[5]) {
+    const auto decide = [](const Bernstein(&q)[5]) {
         if (q[0].sign_throughout() != 0) return FilterVerdict::apart;
         const int s_a0 = q[1].sign_throughout(), s_a1 = q[2].sign_throughout();
         const int s_b0 = q[3].sign_throughout(), s_b1 = q[4].sign_throughout();
@@ -266,4 +261,4 @@ FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec
     return v;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

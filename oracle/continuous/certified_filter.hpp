@@ -57,4 +57,4 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
 FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
                                const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -36,7 +36,8 @@ bool contains(const Aabb& box, const Positions& x, Eigen::Index v)
 
 // The boxes of the triangles and edges as unions of their vertices' boxes.
 void primitive_boxes(const std::vector<Aabb>& vertex, const std::vector<Triangle>& F,
-                     const std::vector<std::array<std::uint32_t, 2>>& E, std::vector<Aabb>& face, std::vector<Aabb>& edge)
+                     const std::vector<std::array<std::uint32_t, 2>>& E, std::vector<Aabb>& face,
+                     std::vector<Aabb>& edge)
 {
     face.resize(F.size());
     for (std::size_t f = 0; f < F.size(); ++f) {
@@ -81,7 +82,7 @@ constexpr double kTouchingAtStart = -3.0;  // touching at t = 0: first contact t
 // Pairs per parallel task: enough work to amortize the scheduling.
 constexpr std::size_t kGrain = 256;
 
-} // namespace
+}  // namespace
 
 void CrossingFinder::set_mesh(std::size_t n, const std::vector<Triangle>& F)
 {
@@ -191,8 +192,10 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 m_vf_hit[k] = kTouchingAtStart;
                 continue;
             }
-            if (const auto hit = vertex_face_first_contact(v0, a0, b0, c0, v1, a1, b1, c1)) m_vf_hit[k] = *hit;
-            else m_vf_hit[k] = kNoContact;
+            if (const auto hit = vertex_face_first_contact(v0, a0, b0, c0, v1, a1, b1, c1))
+                m_vf_hit[k] = *hit;
+            else
+                m_vf_hit[k] = kNoContact;
         }
     });
     for_range(m_ee.size(), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -208,8 +211,10 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 m_ee_hit[k] = kTouchingAtStart;
                 continue;
             }
-            if (const auto hit = edge_edge_first_contact(p0, p1, q0, q1, r0, r1, s0, s1)) m_ee_hit[k] = *hit;
-            else m_ee_hit[k] = kNoContact;
+            if (const auto hit = edge_edge_first_contact(p0, p1, q0, q1, r0, r1, s0, s1))
+                m_ee_hit[k] = *hit;
+            else
+                m_ee_hit[k] = kNoContact;
         }
     });
 
@@ -240,8 +245,9 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     m_stats.exact_checks += exact;
     m_stats.touching_at_start += touching;
     // find_crossings' order: (kind, ids); the lists are nearly in that order already.
-    std::stable_sort(out.begin(), out.end(),
-                     [](const Crossing& a, const Crossing& b) { return std::tie(a.kind, a.ids) < std::tie(b.kind, b.ids); });
+    std::stable_sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) {
+        return std::tie(a.kind, a.ids) < std::tie(b.kind, b.ids);
+    });
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

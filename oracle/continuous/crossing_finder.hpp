@@ -26,11 +26,11 @@ namespace fixdec::oracle {
 
 struct CrossingFinderStats {
     std::uint64_t calls = 0;
-    std::uint64_t rebuilds = 0;              // calls that rebuilt the candidate list
+    std::uint64_t rebuilds = 0;                // calls that rebuilt the candidate list
     std::uint64_t vertex_face_candidates = 0;  // in the current list
     std::uint64_t edge_edge_candidates = 0;
-    std::uint64_t exact_checks = 0;          // pairs the filter left undecided, all calls
-    std::uint64_t touching_at_start = 0;     // of those, decided by touching at t = 0
+    std::uint64_t exact_checks = 0;       // pairs the filter left undecided, all calls
+    std::uint64_t touching_at_start = 0;  // of those, decided by touching at t = 0
 };
 
 class CrossingFinder {
@@ -70,4 +70,4 @@ private:
     std::vector<double> m_vf_hit, m_ee_hit;
 };
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -63,8 +63,7 @@ private:
     double cell_;
 };
 
-Grid make_grid(const std::vector<Box>& element_boxes, const std::vector<Box>& all_boxes,
-               const Box& world)
+Grid make_grid(const std::vector<Box>& element_boxes, const std::vector<Box>& all_boxes, const Box& world)
 {
     // Cell size: the mean element extent, grown until the total cell coverage is bounded, so one
     // long swept box cannot blow up memory.
@@ -91,10 +90,7 @@ struct Entry {
     std::uint64_t cell;
     std::uint32_t kind;  // 0 vertex, 1 triangle (vertex-face grid); 0 edge (edge-edge grid)
     std::uint32_t id;
-    bool operator<(const Entry& o) const
-    {
-        return std::tie(cell, kind, id) < std::tie(o.cell, o.kind, o.id);
-    }
+    bool operator<(const Entry& o) const { return std::tie(cell, kind, id) < std::tie(o.cell, o.kind, o.id); }
 };
 
 template <class Emit>
@@ -109,34 +105,31 @@ void for_each_run(std::vector<Entry>& entries, Emit&& emit)
     }
 }
 
-} // namespace
+}  // namespace
 
 constexpr double kMaxCoordinate = 1e150;
 
 void check_crossing_input(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F)
 {
     if (x_t0.cols() != x_t1.cols())
-        throw InputError("find_crossings: the two frames have " + std::to_string(x_t0.cols()) +
-                         " and " + std::to_string(x_t1.cols()) + " vertices");
+        throw InputError("find_crossings: the two frames have " + std::to_string(x_t0.cols()) + " and " +
+                         std::to_string(x_t1.cols()) + " vertices");
     for (const Positions* x : {&x_t0, &x_t1})
         for (Eigen::Index v = 0; v < x->cols(); ++v) {
             const Vec3 p = x->col(v);
             if (!all_finite(p)) throw InputError("find_crossings: non-finite position of vertex " + std::to_string(v));
             // The grid arithmetic (differences, extents) must not overflow.
             if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinate))
-                throw InputError("find_crossings: vertex " + std::to_string(v) +
-                                 " lies beyond 1e150 from the origin");
+                throw InputError("find_crossings: vertex " + std::to_string(v) + " lies beyond 1e150 from the origin");
         }
     for (std::size_t f = 0; f < F.size(); ++f)
         for (auto v : F[f])
             if (v >= std::uint64_t(x_t0.cols()))
-                throw InputError("find_crossings: triangle " + std::to_string(f) +
-                                 " refers to vertex " + std::to_string(v) + " of " +
-                                 std::to_string(x_t0.cols()));
+                throw InputError("find_crossings: triangle " + std::to_string(f) + " refers to vertex " +
+                                 std::to_string(v) + " of " + std::to_string(x_t0.cols()));
 }
 
-std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t1,
-                                     const std::vector<Triangle>& F)
+std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F)
 {
     check_crossing_input(x_t0, x_t1, F);
     const std::size_t n = std::size_t(x_t0.cols());
@@ -158,8 +151,7 @@ std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t
     std::vector<Box> vbox(n);
     Box world{x_t0.col(0).array(), x_t0.col(0).array()};
     for (std::size_t v = 0; v < n; ++v) {
-        vbox[v] = {x_t0.col(v).array().min(x_t1.col(v).array()),
-                   x_t0.col(v).array().max(x_t1.col(v).array())};
+        vbox[v] = {x_t0.col(v).array().min(x_t1.col(v).array()), x_t0.col(v).array().max(x_t1.col(v).array())};
         world.extend(vbox[v]);
     }
     std::vector<Box> fbox(F.size());
@@ -229,18 +221,16 @@ std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t
     tbb::parallel_for(std::size_t(0), vf.size(), [&](std::size_t k) {
         const auto [v, f] = vf[k];
         const Triangle& t = F[f];
-        const std::array<Vec3, 8> q{col(x_t0, v),    col(x_t0, t[0]), col(x_t0, t[1]),
-                                    col(x_t0, t[2]), col(x_t1, v),    col(x_t1, t[0]),
-                                    col(x_t1, t[1]), col(x_t1, t[2])};
+        const std::array<Vec3, 8> q{col(x_t0, v), col(x_t0, t[0]), col(x_t0, t[1]), col(x_t0, t[2]),
+                                    col(x_t1, v), col(x_t1, t[0]), col(x_t1, t[1]), col(x_t1, t[2])};
         if (certainly_separated_vertex_face(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7])) return;
         vf_hit[k] = vertex_face_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]);
     });
     tbb::parallel_for(std::size_t(0), ee.size(), [&](std::size_t k) {
         const auto& p = edges[ee[k].first];
         const auto& r = edges[ee[k].second];
-        const std::array<Vec3, 8> q{col(x_t0, p[0]), col(x_t0, p[1]), col(x_t0, r[0]),
-                                    col(x_t0, r[1]), col(x_t1, p[0]), col(x_t1, p[1]),
-                                    col(x_t1, r[0]), col(x_t1, r[1])};
+        const std::array<Vec3, 8> q{col(x_t0, p[0]), col(x_t0, p[1]), col(x_t0, r[0]), col(x_t0, r[1]),
+                                    col(x_t1, p[0]), col(x_t1, p[1]), col(x_t1, r[0]), col(x_t1, r[1])};
         if (certainly_separated_edge_edge(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7])) return;
         ee_hit[k] = edge_edge_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]);
     });
@@ -263,4 +253,4 @@ std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t
     return out;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

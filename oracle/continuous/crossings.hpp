@@ -33,10 +33,9 @@ struct Crossing {
 // pair once (ids[0] < ids[1], ids[2] < ids[3], (ids[0], ids[1]) < (ids[2], ids[3])); a vertex-
 // face crossing lists the face's corners in the triangle's own order. Vertices that no triangle
 // uses are still tested against every triangle.
-std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t1,
-                                     const std::vector<Triangle>& F);
+std::vector<Crossing> find_crossings(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
 
 // The input checks of find_crossings (InputError naming the vertex or triangle at fault).
 void check_crossing_input(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -11,11 +11,12 @@ namespace {
 
 class EdgeEdge {
 public:
-    EdgeEdge(const RationalPoint& a0_0, const RationalPoint& a1_0, const RationalPoint& b0_0,
-             const RationalPoint& b1_0, const RationalPoint& a0_1, const RationalPoint& a1_1,
-             const RationalPoint& b0_1, const RationalPoint& b1_1)
-        : a0_(linear_trajectory(a0_0, a0_1)), a1_(linear_trajectory(a1_0, a1_1)),
-          b0_(linear_trajectory(b0_0, b0_1)), b1_(linear_trajectory(b1_0, b1_1))
+    EdgeEdge(const RationalPoint& a0_0, const RationalPoint& a1_0, const RationalPoint& b0_0, const RationalPoint& b1_0,
+             const RationalPoint& a0_1, const RationalPoint& a1_1, const RationalPoint& b0_1, const RationalPoint& b1_1)
+        : a0_(linear_trajectory(a0_0, a0_1)),
+          a1_(linear_trajectory(a1_0, a1_1)),
+          b0_(linear_trajectory(b0_0, b0_1)),
+          b1_(linear_trajectory(b1_0, b1_1))
     {
         da_ = a1_ - a0_;
         db_ = b1_ - b0_;
@@ -47,8 +48,7 @@ public:
             return r.sign_of(q.u) >= 0 && r.sign_of(q.m2 - q.u) >= 0 && r.sign_of(q.w) >= 0 &&
                    r.sign_of(q.m2 - q.w) >= 0;
         // Parallel or zero-length: they meet iff an end point of one lies on the other.
-        return PointSegment(a0_, b0_, b1_).contains_at(r) ||
-               PointSegment(a1_, b0_, b1_).contains_at(r) ||
+        return PointSegment(a0_, b0_, b1_).contains_at(r) || PointSegment(a1_, b0_, b1_).contains_at(r) ||
                PointSegment(b0_, a0_, a1_).contains_at(r) || PointSegment(b1_, a0_, a1_).contains_at(r);
     }
 
@@ -61,33 +61,30 @@ private:
     std::optional<Params> params_;
 };
 
-std::optional<double> run(const RationalPoint& a0_0, const RationalPoint& a1_0,
-                          const RationalPoint& b0_0, const RationalPoint& b1_0,
-                          const RationalPoint& a0_1, const RationalPoint& a1_1,
+std::optional<double> run(const RationalPoint& a0_0, const RationalPoint& a1_0, const RationalPoint& b0_0,
+                          const RationalPoint& b1_0, const RationalPoint& a0_1, const RationalPoint& a1_1,
                           const RationalPoint& b0_1, const RationalPoint& b1_1, ContactSearch mode)
 {
     EdgeEdge q(a0_0, a1_0, b0_0, b1_0, a0_1, a1_1, b0_1, b1_1);
-    return first_contact(q.candidates(), [&q](RealRoot& r) { return q.intersect_at(r); }, mode);
+    return first_contact(
+        q.candidates(), [&q](RealRoot& r) { return q.intersect_at(r); }, mode);
 }
 
-} // namespace
+}  // namespace
 
-bool edge_edge_ccd(const RationalPoint& ea0_t0, const RationalPoint& ea1_t0,
-                   const RationalPoint& eb0_t0, const RationalPoint& eb1_t0,
-                   const RationalPoint& ea0_t1, const RationalPoint& ea1_t1,
+bool edge_edge_ccd(const RationalPoint& ea0_t0, const RationalPoint& ea1_t0, const RationalPoint& eb0_t0,
+                   const RationalPoint& eb1_t0, const RationalPoint& ea0_t1, const RationalPoint& ea1_t1,
                    const RationalPoint& eb0_t1, const RationalPoint& eb1_t1)
 {
-    return run(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, ContactSearch::any)
-        .has_value();
+    return run(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, ContactSearch::any).has_value();
 }
 
-std::optional<double> edge_edge_first_contact(
-    const RationalPoint& ea0_t0, const RationalPoint& ea1_t0, const RationalPoint& eb0_t0,
-    const RationalPoint& eb1_t0, const RationalPoint& ea0_t1, const RationalPoint& ea1_t1,
-    const RationalPoint& eb0_t1, const RationalPoint& eb1_t1)
+std::optional<double> edge_edge_first_contact(const RationalPoint& ea0_t0, const RationalPoint& ea1_t0,
+                                              const RationalPoint& eb0_t0, const RationalPoint& eb1_t0,
+                                              const RationalPoint& ea0_t1, const RationalPoint& ea1_t1,
+                                              const RationalPoint& eb0_t1, const RationalPoint& eb1_t1)
 {
-    return run(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1,
-               ContactSearch::earliest);
+    return run(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, ContactSearch::earliest);
 }
 
 CcdDecision edge_edge_ccd_decision(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
@@ -102,8 +99,8 @@ CcdDecision edge_edge_ccd_decision(const Vec3& ea0_t0, const Vec3& ea1_t0, const
     return {edge_edge_ccd(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]), false};
 }
 
-bool edge_edge_ccd(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
-                   const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
+bool edge_edge_ccd(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0, const Vec3& ea0_t1,
+                   const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
 {
     return edge_edge_ccd_decision(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1).collides;
 }
@@ -119,4 +116,4 @@ std::optional<double> edge_edge_first_contact(const Vec3& ea0_t0, const Vec3& ea
     return edge_edge_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]);
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -23,30 +23,28 @@
 namespace fixdec::oracle {
 
 // Arguments in the order of a Sample-Queries edge-edge query.
-bool edge_edge_ccd(const RationalPoint& ea0_t0, const RationalPoint& ea1_t0,
-                   const RationalPoint& eb0_t0, const RationalPoint& eb1_t0,
-                   const RationalPoint& ea0_t1, const RationalPoint& ea1_t1,
+bool edge_edge_ccd(const RationalPoint& ea0_t0, const RationalPoint& ea1_t0, const RationalPoint& eb0_t0,
+                   const RationalPoint& eb1_t0, const RationalPoint& ea0_t1, const RationalPoint& ea1_t1,
                    const RationalPoint& eb0_t1, const RationalPoint& eb1_t1);
 
 // The earliest contact time (a double within about 1e-16 of the exact algebraic time), or
 // nullopt when the edges never meet.
-std::optional<double> edge_edge_first_contact(
-    const RationalPoint& ea0_t0, const RationalPoint& ea1_t0, const RationalPoint& eb0_t0,
-    const RationalPoint& eb1_t0, const RationalPoint& ea0_t1, const RationalPoint& ea1_t1,
-    const RationalPoint& eb0_t1, const RationalPoint& eb1_t1);
+std::optional<double> edge_edge_first_contact(const RationalPoint& ea0_t0, const RationalPoint& ea1_t0,
+                                              const RationalPoint& eb0_t0, const RationalPoint& eb1_t0,
+                                              const RationalPoint& ea0_t1, const RationalPoint& ea1_t1,
+                                              const RationalPoint& eb0_t1, const RationalPoint& eb1_t1);
 
 // Double input: the certified filter (certified_filter.hpp) first, then, when it cannot decide,
 // the exact check on the doubles converted exactly (InputError on NaN or infinity). The answer
 // is exact for the given doubles either way. These are the entry points every caller uses.
-bool edge_edge_ccd(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
-                   const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
-std::optional<double> edge_edge_first_contact(const Vec3& ea0_t0, const Vec3& ea1_t0,
-                                              const Vec3& eb0_t0, const Vec3& eb1_t0,
-                                              const Vec3& ea0_t1, const Vec3& ea1_t1,
+bool edge_edge_ccd(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0, const Vec3& ea0_t1,
+                   const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
+std::optional<double> edge_edge_first_contact(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                              const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
                                               const Vec3& eb0_t1, const Vec3& eb1_t1);
 
 // The same answer, and whether the filter gave it (statistics for `fixdec queries`).
 CcdDecision edge_edge_ccd_decision(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
                                    const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -3,8 +3,7 @@
 namespace fixdec::oracle {
 
 std::optional<double> first_contact(const std::vector<Polynomial>& candidates,
-                                    const std::function<bool(RealRoot&)>& holds,
-                                    ContactSearch mode)
+                                    const std::function<bool(RealRoot&)>& holds, ContactSearch mode)
 {
     std::optional<double> best;
     for (const auto& q : candidates) {
@@ -21,4 +20,4 @@ std::optional<double> first_contact(const std::vector<Polynomial>& candidates,
     return best;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -19,7 +19,6 @@ enum class ContactSearch {
 // The (approximate) time of a root of some candidate at which `holds` is true, or nullopt when
 // there is none. Exactness comes from `holds`; completeness from the caller's candidates.
 std::optional<double> first_contact(const std::vector<Polynomial>& candidates,
-                                    const std::function<bool(RealRoot&)>& holds,
-                                    ContactSearch mode);
+                                    const std::function<bool(RealRoot&)>& holds, ContactSearch mode);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -2,8 +2,7 @@
 
 namespace fixdec::oracle {
 
-PointSegment::PointSegment(const PolyVec3& p, const PolyVec3& a, const PolyVec3& b)
-    : pa_(p - a), pb_(p - b), ba_(b - a)
+PointSegment::PointSegment(const PolyVec3& p, const PolyVec3& a, const PolyVec3& b) : pa_(p - a), pb_(p - b), ba_(b - a)
 {
     c_ = cross(pa_, ba_);
     len2_ = dot(ba_, ba_);
@@ -49,4 +48,4 @@ void append_zero_candidates(const PolyVec3& d, std::vector<Polynomial>& out)
     }
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

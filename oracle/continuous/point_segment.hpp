@@ -24,16 +24,16 @@ public:
     void append_candidates(std::vector<Polynomial>& out) const;
 
 private:
-    PolyVec3 pa_;        // p - a
-    PolyVec3 pb_;        // p - b
-    PolyVec3 ba_;        // b - a
-    PolyVec3 c_;         // (p - a) x (b - a): zero iff p is on the line (or a = b)
-    Polynomial len2_;    // |b - a|^2
-    Polynomial along_;   // (p - a) . (b - a)
+    PolyVec3 pa_;       // p - a
+    PolyVec3 pb_;       // p - b
+    PolyVec3 ba_;       // b - a
+    PolyVec3 c_;        // (p - a) x (b - a): zero iff p is on the line (or a = b)
+    Polynomial len2_;   // |b - a|^2
+    Polynomial along_;  // (p - a) . (b - a)
 };
 
 // Appends candidate polynomials for the earliest t at which the linear vector d(t) is zero
 // (nothing when it never is).
 void append_zero_candidates(const PolyVec3& d, std::vector<Polynomial>& out);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

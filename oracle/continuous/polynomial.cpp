@@ -108,7 +108,7 @@ Polynomial monic(const Polynomial& p)
     for (auto& x : c) x /= lead;
     return Polynomial(std::move(c));
 }
-} // namespace
+}  // namespace
 
 Polynomial gcd(const Polynomial& a, const Polynomial& b)
 {
@@ -140,10 +140,7 @@ PolyVec3 linear_trajectory(const RationalPoint& x0, const RationalPoint& x1)
     return p;
 }
 
-PolyVec3 operator-(const PolyVec3& a, const PolyVec3& b)
-{
-    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
+PolyVec3 operator-(const PolyVec3& a, const PolyVec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 
 PolyVec3 cross(const PolyVec3& a, const PolyVec3& b)
 {
@@ -154,4 +151,4 @@ Polynomial dot(const PolyVec3& a, const PolyVec3& b) { return a[0] * b[0] + a[1]
 
 bool is_zero(const PolyVec3& a) { return a[0].is_zero() && a[1].is_zero() && a[2].is_zero(); }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

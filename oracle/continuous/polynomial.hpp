@@ -16,7 +16,7 @@ public:
     explicit Polynomial(std::vector<Rational> coefficients);
     static Polynomial constant(const Rational& c);
     static Polynomial linear(const Rational& c0, const Rational& c1);  // c0 + c1 t
-    static Polynomial identity();                                     // t
+    static Polynomial identity();                                      // t
 
     bool is_zero() const { return c_.empty(); }
     int degree() const { return static_cast<int>(c_.size()) - 1; }  // -1 for the zero polynomial
@@ -24,7 +24,7 @@ public:
     const Rational& leading() const { return c_.back(); }  // precondition: not zero
 
     Rational operator()(const Rational& x) const;  // exact Horner evaluation
-    int sign_at(const Rational& x) const;           // -1, 0 or +1
+    int sign_at(const Rational& x) const;          // -1, 0 or +1
     Polynomial derivative() const;
 
     friend Polynomial operator+(const Polynomial& a, const Polynomial& b);
@@ -56,4 +56,4 @@ PolyVec3 cross(const PolyVec3& a, const PolyVec3& b);
 Polynomial dot(const PolyVec3& a, const PolyVec3& b);
 bool is_zero(const PolyVec3& a);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

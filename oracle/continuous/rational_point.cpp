@@ -5,10 +5,7 @@
 
 namespace fixdec::oracle {
 
-bool all_finite(const Vec3& x)
-{
-    return std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z());
-}
+bool all_finite(const Vec3& x) { return std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z()); }
 
 RationalPoint to_rational(const Vec3& x)
 {
@@ -30,4 +27,4 @@ RationalQuery to_rational_query(const Vec3& x0, const Vec3& x1, const Vec3& x2, 
             to_rational(x4), to_rational(x5), to_rational(x6), to_rational(x7)};
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

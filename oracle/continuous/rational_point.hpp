@@ -25,4 +25,4 @@ RationalQuery to_rational_query(const Vec3& x0, const Vec3& x1, const Vec3& x2, 
 // (Eigen's allFinite computes x - x, which raises FE_INVALID on infinity).
 bool all_finite(const Vec3& x);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

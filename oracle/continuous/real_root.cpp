@@ -53,7 +53,7 @@ int sign_variations(const std::vector<Polynomial>& s, const Rational& x)
     return v;
 }
 
-} // namespace
+}  // namespace
 
 RealRoot RealRoot::exact(const Rational& value)
 {
@@ -188,4 +188,4 @@ std::vector<RealRoot> roots_in_unit_interval(const Polynomial& p)
     return roots;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -42,4 +42,4 @@ private:
 // from the others. Precondition: p is not the zero polynomial (std::invalid_argument otherwise).
 std::vector<RealRoot> roots_in_unit_interval(const Polynomial& p);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -10,8 +10,7 @@
 namespace fixdec::oracle {
 namespace {
 
-[[noreturn]] void fail(const std::string& name, std::size_t line, std::size_t col,
-                       const std::string& why)
+[[noreturn]] void fail(const std::string& name, std::size_t line, std::size_t col, const std::string& why)
 {
     throw InputError(name + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + why);
 }
@@ -32,7 +31,7 @@ mpz_class to_integer(std::string_view s)
     return mpz_class(std::string(s), 10);
 }
 
-} // namespace
+}  // namespace
 
 std::vector<SampleQuery> parse_sample_queries(std::string_view text, const std::string& name)
 {
@@ -68,8 +67,7 @@ std::vector<SampleQuery> parse_sample_queries(std::string_view text, const std::
             fail(name, line_no, line.size() + 1,
                  "expected 7 columns (x_num,x_den,y_num,y_den,z_num,z_den,gt), found " + std::to_string(n));
         for (std::size_t k = 0; k < 7; ++k)
-            if (!is_integer(field[k]))
-                fail(name, line_no, col[k], "not an integer: '" + std::string(field[k]) + "'");
+            if (!is_integer(field[k])) fail(name, line_no, col[k], "not an integer: '" + std::string(field[k]) + "'");
 
         const std::size_t slot = rows % 8;
         if (slot == 0) {
@@ -91,8 +89,7 @@ std::vector<SampleQuery> parse_sample_queries(std::string_view text, const std::
         if (slot == 0)
             q.expected = expected;
         else if (q.expected != expected)
-            fail(name, line_no, col[6],
-                 "gt differs from the query's first row (line " + std::to_string(q.line) + ")");
+            fail(name, line_no, col[6], "gt differs from the query's first row (line " + std::to_string(q.line) + ")");
         ++rows;
     }
     for (auto& q : queries) {
@@ -107,8 +104,7 @@ std::vector<SampleQuery> parse_sample_queries(std::string_view text, const std::
     }
     if (rows == 0) fail(name, 1, 1, "no rows (expected 8 rows per query)");
     if (rows % 8 != 0)
-        fail(name, line_no, 1,
-             "row count " + std::to_string(rows) + " is not a multiple of 8 (8 rows per query)");
+        fail(name, line_no, 1, "row count " + std::to_string(rows) + " is not a multiple of 8 (8 rows per query)");
     return queries;
 }
 
@@ -135,4 +131,4 @@ CcdDecision check(QueryKind kind, const SampleQuery& query)
     return {edge_edge_ccd(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]), false};
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -29,8 +29,8 @@ struct SampleQuery {
     // engine would call it: the certified filter first, the exact check when it cannot decide.
     std::array<Vec3, 8> doubles;
     bool exact_doubles = false;
-    bool expected = false;                // gt
-    std::size_t line = 0;                 // 1-based line of the query's first row
+    bool expected = false;  // gt
+    std::size_t line = 0;   // 1-based line of the query's first row
 };
 
 // Throws InputError "FILE:LINE:COL: reason" for a malformed file: a row without exactly 7
@@ -46,4 +46,4 @@ std::vector<SampleQuery> parse_sample_queries(std::string_view text, const std::
 CcdDecision check(QueryKind kind, const SampleQuery& query);
 inline bool collides(QueryKind kind, const SampleQuery& query) { return check(kind, query).collides; }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -54,11 +54,10 @@ bool separated_along(std::span<const Vec3> a0, std::span<const Vec3> a1, std::sp
     return true;
 }
 
-} // namespace
+}  // namespace
 
-bool certainly_separated_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
-                                     const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
-                                     const Vec3& f1_t1, const Vec3& f2_t1)
+bool certainly_separated_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                     const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
 {
     const std::array<Vec3, 1> p0{v_t0}, p1{v_t1};
     const std::array<Vec3, 3> t0{f0_t0, f1_t0, f2_t0}, t1{f0_t1, f1_t1, f2_t1};
@@ -74,9 +73,8 @@ bool certainly_separated_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const 
     return separated_along(p0, p1, t0, t1, v_t0 - (f0_t0 + f1_t0 + f2_t0) / 3.0);
 }
 
-bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
-                                   const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
-                                   const Vec3& eb0_t1, const Vec3& eb1_t1)
+bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                                   const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
 {
     const std::array<Vec3, 2> a0{ea0_t0, ea1_t0}, a1{ea0_t1, ea1_t1};
     const std::array<Vec3, 2> b0{eb0_t0, eb1_t0}, b1{eb0_t1, eb1_t1};
@@ -86,11 +84,10 @@ bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const
         const auto& B = time == 0 ? b0 : b1;
         const Vec3 da = A[1] - A[0], db = B[1] - B[0];
         const Vec3 m = da.cross(db);
-        for (const Vec3& u : {m, da.cross(m), db.cross(m), da, db,
-                              Vec3((B[0] + B[1] - A[0] - A[1]) / 2.0)})
+        for (const Vec3& u : {m, da.cross(m), db.cross(m), da, db, Vec3((B[0] + B[1] - A[0] - A[1]) / 2.0)})
             if (separated_along(a0, a1, b0, b1, u)) return true;
     }
     return false;
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -15,13 +15,11 @@
 namespace fixdec::oracle {
 
 // True only if the vertex and the face provably never meet on [0, 1].
-bool certainly_separated_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
-                                     const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
-                                     const Vec3& f1_t1, const Vec3& f2_t1);
+bool certainly_separated_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                     const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1);
 
 // True only if the two edges provably never meet on [0, 1].
-bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
-                                   const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
-                                   const Vec3& eb0_t1, const Vec3& eb1_t1);
+bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                                   const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -11,11 +11,12 @@ namespace {
 
 class VertexFace {
 public:
-    VertexFace(const RationalPoint& v0, const RationalPoint& a0, const RationalPoint& b0,
-               const RationalPoint& c0, const RationalPoint& v1, const RationalPoint& a1,
-               const RationalPoint& b1, const RationalPoint& c1)
-        : p_(linear_trajectory(v0, v1)), a_(linear_trajectory(a0, a1)),
-          b_(linear_trajectory(b0, b1)), c_(linear_trajectory(c0, c1))
+    VertexFace(const RationalPoint& v0, const RationalPoint& a0, const RationalPoint& b0, const RationalPoint& c0,
+               const RationalPoint& v1, const RationalPoint& a1, const RationalPoint& b1, const RationalPoint& c1)
+        : p_(linear_trajectory(v0, v1)),
+          a_(linear_trajectory(a0, a1)),
+          b_(linear_trajectory(b0, b1)),
+          c_(linear_trajectory(c0, c1))
     {
         n_ = cross(b_ - a_, c_ - a_);
         coplanar_ = dot(n_, p_ - a_);
@@ -37,12 +38,11 @@ public:
         if (!sides_) {
             // s_k >= 0 iff p is on the inner side of edge k, measured against the triangle's own
             // normal, so either winding works.
-            sides_ = Sides{dot(n_, n_), dot(cross(b_ - a_, p_ - a_), n_),
-                           dot(cross(c_ - b_, p_ - b_), n_), dot(cross(a_ - c_, p_ - c_), n_)};
+            sides_ = Sides{dot(n_, n_), dot(cross(b_ - a_, p_ - a_), n_), dot(cross(c_ - b_, p_ - b_), n_),
+                           dot(cross(a_ - c_, p_ - c_), n_)};
         }
         if (r.sign_of(sides_->area2) > 0)
-            return r.sign_of(sides_->s_a) >= 0 && r.sign_of(sides_->s_b) >= 0 &&
-                   r.sign_of(sides_->s_c) >= 0;
+            return r.sign_of(sides_->s_a) >= 0 && r.sign_of(sides_->s_b) >= 0 && r.sign_of(sides_->s_c) >= 0;
         // Zero area: the triangle is the union of its edges.
         return PointSegment(p_, a_, b_).contains_at(r) || PointSegment(p_, b_, c_).contains_at(r) ||
                PointSegment(p_, c_, a_).contains_at(r);
@@ -62,24 +62,23 @@ std::optional<double> run(const RationalPoint& v0, const RationalPoint& a0, cons
                           const RationalPoint& b1, const RationalPoint& c1, ContactSearch mode)
 {
     VertexFace q(v0, a0, b0, c0, v1, a1, b1, c1);
-    return first_contact(q.candidates(), [&q](RealRoot& r) { return q.inside_at(r); }, mode);
+    return first_contact(
+        q.candidates(), [&q](RealRoot& r) { return q.inside_at(r); }, mode);
 }
 
-} // namespace
+}  // namespace
 
-bool vertex_face_ccd(const RationalPoint& v_t0, const RationalPoint& f0_t0,
-                     const RationalPoint& f1_t0, const RationalPoint& f2_t0,
-                     const RationalPoint& v_t1, const RationalPoint& f0_t1,
+bool vertex_face_ccd(const RationalPoint& v_t0, const RationalPoint& f0_t0, const RationalPoint& f1_t0,
+                     const RationalPoint& f2_t0, const RationalPoint& v_t1, const RationalPoint& f0_t1,
                      const RationalPoint& f1_t1, const RationalPoint& f2_t1)
 {
-    return run(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1, ContactSearch::any)
-        .has_value();
+    return run(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1, ContactSearch::any).has_value();
 }
 
-std::optional<double> vertex_face_first_contact(
-    const RationalPoint& v_t0, const RationalPoint& f0_t0, const RationalPoint& f1_t0,
-    const RationalPoint& f2_t0, const RationalPoint& v_t1, const RationalPoint& f0_t1,
-    const RationalPoint& f1_t1, const RationalPoint& f2_t1)
+std::optional<double> vertex_face_first_contact(const RationalPoint& v_t0, const RationalPoint& f0_t0,
+                                                const RationalPoint& f1_t0, const RationalPoint& f2_t0,
+                                                const RationalPoint& v_t1, const RationalPoint& f0_t1,
+                                                const RationalPoint& f1_t1, const RationalPoint& f2_t1)
 {
     return run(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1, ContactSearch::earliest);
 }
@@ -96,8 +95,8 @@ CcdDecision vertex_face_ccd_decision(const Vec3& v_t0, const Vec3& f0_t0, const 
     return {vertex_face_ccd(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]), false};
 }
 
-bool vertex_face_ccd(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
-                     const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
+bool vertex_face_ccd(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0, const Vec3& v_t1,
+                     const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
 {
     return vertex_face_ccd_decision(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1).collides;
 }
@@ -113,4 +112,4 @@ std::optional<double> vertex_face_first_contact(const Vec3& v_t0, const Vec3& f0
     return vertex_face_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]);
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

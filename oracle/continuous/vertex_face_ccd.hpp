@@ -23,30 +23,28 @@
 namespace fixdec::oracle {
 
 // Arguments in the order of a Sample-Queries vertex-face query.
-bool vertex_face_ccd(const RationalPoint& v_t0, const RationalPoint& f0_t0,
-                     const RationalPoint& f1_t0, const RationalPoint& f2_t0,
-                     const RationalPoint& v_t1, const RationalPoint& f0_t1,
+bool vertex_face_ccd(const RationalPoint& v_t0, const RationalPoint& f0_t0, const RationalPoint& f1_t0,
+                     const RationalPoint& f2_t0, const RationalPoint& v_t1, const RationalPoint& f0_t1,
                      const RationalPoint& f1_t1, const RationalPoint& f2_t1);
 
 // The earliest contact time (a double within about 1e-16 of the exact algebraic time), or
 // nullopt when the trajectories never meet.
-std::optional<double> vertex_face_first_contact(
-    const RationalPoint& v_t0, const RationalPoint& f0_t0, const RationalPoint& f1_t0,
-    const RationalPoint& f2_t0, const RationalPoint& v_t1, const RationalPoint& f0_t1,
-    const RationalPoint& f1_t1, const RationalPoint& f2_t1);
+std::optional<double> vertex_face_first_contact(const RationalPoint& v_t0, const RationalPoint& f0_t0,
+                                                const RationalPoint& f1_t0, const RationalPoint& f2_t0,
+                                                const RationalPoint& v_t1, const RationalPoint& f0_t1,
+                                                const RationalPoint& f1_t1, const RationalPoint& f2_t1);
 
 // Double input: the certified filter (certified_filter.hpp) first, then, when it cannot decide,
 // the exact check on the doubles converted exactly (InputError on NaN or infinity). The answer
 // is exact for the given doubles either way. These are the entry points every caller uses.
-bool vertex_face_ccd(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
-                     const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1);
-std::optional<double> vertex_face_first_contact(const Vec3& v_t0, const Vec3& f0_t0,
-                                                const Vec3& f1_t0, const Vec3& f2_t0,
-                                                const Vec3& v_t1, const Vec3& f0_t1,
+bool vertex_face_ccd(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0, const Vec3& v_t1,
+                     const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1);
+std::optional<double> vertex_face_first_contact(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                                const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
                                                 const Vec3& f1_t1, const Vec3& f2_t1);
 
 // The same answer, and whether the filter gave it (statistics for `fixdec queries`).
 CcdDecision vertex_face_ccd_decision(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
                                      const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

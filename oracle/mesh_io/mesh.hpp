@@ -13,7 +13,7 @@
 namespace fixdec::oracle {
 
 struct Mesh {
-    Positions V;                  // 3 x #V vertex positions, all finite
+    Positions V;  // 3 x #V vertex positions, all finite
     // #F triangles, every index < #V, the three indices of each distinct (a file face that names
     // a vertex twice is rejected). Zero-area triangles with distinct indices (collinear or
     // coincident points) are kept; the triangle oracle reports them as degenerate.
@@ -37,4 +37,4 @@ Mesh parse_mesh(std::string_view bytes, const std::string& name, MeshFormat form
 // read_file_bytes + parse_mesh with the format from the extension.
 Mesh read_mesh(const std::filesystem::path& path);
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

@@ -100,4 +100,4 @@ private:
     std::vector<std::pair<std::uint32_t, std::size_t>> m_scratch;
 };
 
-} // namespace fixdec::oracle::mesh_io
+}  // namespace fixdec::oracle::mesh_io

@@ -18,8 +18,8 @@ namespace {
 
 bool ignored_statement(std::string_view k)
 {
-    static constexpr std::array<std::string_view, 13> names{
-        "vt", "vn", "vp", "g", "o", "s", "usemtl", "mtllib", "l", "p", "mg", "lod", "shadow_obj"};
+    static constexpr std::array<std::string_view, 13> names{"vt",     "vn", "vp", "g",  "o",   "s",         "usemtl",
+                                                            "mtllib", "l",  "p",  "mg", "lod", "shadow_obj"};
     for (std::string_view n : names)
         if (k == n) return true;
     return false;
@@ -33,7 +33,8 @@ std::string_view corner_vertex(const std::string& name, const Token& t)
     const std::string_view rest = slash == std::string_view::npos ? std::string_view{} : t.text.substr(slash);
     int slashes = 0;
     for (char c : rest) {
-        if (c == '/') ++slashes;
+        if (c == '/')
+            ++slashes;
         else if (!(c == '-' || (c >= '0' && c <= '9')))
             fail_at(name, t.line, t.col, "malformed face corner '" + printable_token(t.text) + "'");
     }
@@ -41,7 +42,7 @@ std::string_view corner_vertex(const std::string& name, const Token& t)
     return t.text.substr(0, slash);
 }
 
-} // namespace
+}  // namespace
 
 Mesh parse_obj(std::string_view bytes, const std::string& name)
 {
@@ -124,4 +125,4 @@ Mesh parse_obj(std::string_view bytes, const std::string& name)
     return builder.finish();
 }
 
-} // namespace fixdec::oracle::mesh_io
+}  // namespace fixdec::oracle::mesh_io

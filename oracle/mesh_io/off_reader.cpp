@@ -25,8 +25,8 @@ bool next_content_line(LineScanner& lines, std::string_view& line)
 
 // A declared count larger than the bytes left could hold is rejected before anything is
 // allocated for it: each record needs at least `min_bytes` characters.
-void check_count_fits(const std::string& name, const Token& at, std::uint64_t count,
-                      std::size_t remaining, std::size_t min_bytes, const char* what)
+void check_count_fits(const std::string& name, const Token& at, std::uint64_t count, std::size_t remaining,
+                      std::size_t min_bytes, const char* what)
 {
     if (count > remaining / min_bytes + 1)
         fail_at(name, at.line, at.col,
@@ -34,7 +34,7 @@ void check_count_fits(const std::string& name, const Token& at, std::uint64_t co
                     std::to_string(remaining) + " bytes follow");
 }
 
-} // namespace
+}  // namespace
 
 Mesh parse_off(std::string_view bytes, const std::string& name)
 {
@@ -44,8 +44,8 @@ Mesh parse_off(std::string_view bytes, const std::string& name)
     TokenScanner header(line, lines.line_number());
     Token keyword;
     header.next(keyword);
-    if (keyword.text != "OFF" && keyword.text != "COFF" && keyword.text != "NOFF" &&
-        keyword.text != "CNOFF" && keyword.text != "NCOFF")
+    if (keyword.text != "OFF" && keyword.text != "COFF" && keyword.text != "NOFF" && keyword.text != "CNOFF" &&
+        keyword.text != "NCOFF")
         fail_at(name, keyword.line, keyword.col,
                 "expected the header 'OFF' (or COFF, NOFF, CNOFF), found '" + printable_token(keyword.text) + "'");
 
@@ -82,8 +82,7 @@ Mesh parse_off(std::string_view bytes, const std::string& name)
         TokenScanner tokens(line, lines.line_number());
         double xyz[3];
         for (int k = 0; k < 3; ++k) {
-            if (!tokens.next(t))
-                fail_at(name, lines.line_number(), tokens.end_col(), "a vertex needs 3 coordinates");
+            if (!tokens.next(t)) fail_at(name, lines.line_number(), tokens.end_col(), "a vertex needs 3 coordinates");
             xyz[k] = parse_finite_double(name, t);
         }
         while (tokens.next(t)) parse_finite_double(name, t);
@@ -128,4 +127,4 @@ Mesh parse_off(std::string_view bytes, const std::string& name)
     return builder.finish();
 }
 
-} // namespace fixdec::oracle::mesh_io
+}  // namespace fixdec::oracle::mesh_io

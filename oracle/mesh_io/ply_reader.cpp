@@ -37,9 +37,13 @@ std::optional<Scalar> scalar_from_name(std::string_view s)
 std::size_t size_of(Scalar s)
 {
     switch (s) {
-    case Scalar::i8: case Scalar::u8: return 1;
-    case Scalar::i16: case Scalar::u16: return 2;
-    case Scalar::i32: case Scalar::u32: case Scalar::f32: return 4;
+    case Scalar::i8:
+    case Scalar::u8: return 1;
+    case Scalar::i16:
+    case Scalar::u16: return 2;
+    case Scalar::i32:
+    case Scalar::u32:
+    case Scalar::f32: return 4;
     case Scalar::f64: return 8;
     }
     return 8;
@@ -50,8 +54,8 @@ bool is_integer(Scalar s) { return s != Scalar::f32 && s != Scalar::f64; }
 struct Property {
     std::string name;
     bool list = false;
-    Scalar type = Scalar::f64;        // the value type (the item type of a list)
-    Scalar count_type = Scalar::u8;   // lists only
+    Scalar type = Scalar::f64;       // the value type (the item type of a list)
+    Scalar count_type = Scalar::u8;  // lists only
 };
 
 struct Element {
@@ -90,10 +94,14 @@ Header parse_header(std::string_view bytes, const std::string& name)
         }
         if (key.text == "format") {
             if (!tokens.next(t)) fail_at(name, key.line, tokens.end_col(), "missing the format name");
-            if (t.text == "ascii") h.encoding = Encoding::ascii;
-            else if (t.text == "binary_little_endian") h.encoding = Encoding::binary_le;
-            else if (t.text == "binary_big_endian") h.encoding = Encoding::binary_be;
-            else fail_at(name, t.line, t.col, "unknown PLY format '" + printable_token(t.text) + "'");
+            if (t.text == "ascii")
+                h.encoding = Encoding::ascii;
+            else if (t.text == "binary_little_endian")
+                h.encoding = Encoding::binary_le;
+            else if (t.text == "binary_big_endian")
+                h.encoding = Encoding::binary_be;
+            else
+                fail_at(name, t.line, t.col, "unknown PLY format '" + printable_token(t.text) + "'");
             if (!tokens.next(t) || t.text != "1.0")
                 fail_at(name, key.line, tokens.end_col(), "expected format version 1.0");
             have_format = true;
@@ -114,7 +122,8 @@ Header parse_header(std::string_view bytes, const std::string& name)
                 if (!tokens.next(t)) fail_at(name, key.line, tokens.end_col(), "missing the list count type");
                 const auto count_type = scalar_from_name(t.text);
                 if (!count_type || !is_integer(*count_type))
-                    fail_at(name, t.line, t.col, "list count type must be an integer type, found '" + printable_token(t.text) + "'");
+                    fail_at(name, t.line, t.col,
+                            "list count type must be an integer type, found '" + printable_token(t.text) + "'");
                 p.count_type = *count_type;
                 if (!tokens.next(t)) fail_at(name, key.line, tokens.end_col(), "missing the list item type");
             }
@@ -183,7 +192,8 @@ Layout find_layout(const Header& h, const std::string& name)
 class ByteReader {
 public:
     ByteReader(std::string_view bytes, std::size_t pos, bool big_endian, const std::string& name)
-        : m_bytes(bytes), m_pos(pos), m_big(big_endian), m_name(name) {}
+        : m_bytes(bytes), m_pos(pos), m_big(big_endian), m_name(name)
+    {}
 
     [[noreturn]] void fail(std::size_t at, const std::string& what) const
     {
@@ -195,8 +205,8 @@ public:
     void need(std::size_t n, const char* what) const
     {
         if (n > remaining())
-            fail(m_pos, std::string("truncated file: expected ") + what + " (" + std::to_string(n) +
-                            " bytes, " + std::to_string(remaining()) + " left)");
+            fail(m_pos, std::string("truncated file: expected ") + what + " (" + std::to_string(n) + " bytes, " +
+                            std::to_string(remaining()) + " left)");
     }
     void skip(std::size_t n, const char* what)
     {
@@ -289,7 +299,8 @@ Mesh parse_binary(std::string_view bytes, const std::string& name, const Header&
                     if (&e == L.vertex && (p == L.xyz[0] || p == L.xyz[1] || p == L.xyz[2])) {
                         const std::size_t at = in.pos();
                         const double v = in.read_real(prop.type, "a vertex coordinate");
-                        if (!std::isfinite(v)) in.fail(at, "vertex " + std::to_string(item) + " has a coordinate that is not finite");
+                        if (!std::isfinite(v))
+                            in.fail(at, "vertex " + std::to_string(item) + " has a coordinate that is not finite");
                         xyz[p == L.xyz[0] ? 0 : p == L.xyz[1] ? 1 : 2] = v;
                     } else {
                         in.skip(size_of(prop.type), "a property value");
@@ -304,7 +315,9 @@ Mesh parse_binary(std::string_view bytes, const std::string& name, const Header&
                     in.fail(at, "truncated file: list of " + std::to_string(count) + " values does not fit in the " +
                                     std::to_string(in.remaining()) + " bytes left");
                 if (&e == L.face && p == L.indices) {
-                    if (count < 3) in.fail(at, "face " + std::to_string(item) + " has " + std::to_string(count) + " vertices (at least 3 needed)");
+                    if (count < 3)
+                        in.fail(at, "face " + std::to_string(item) + " has " + std::to_string(count) +
+                                        " vertices (at least 3 needed)");
                     polygon.clear();
                     corner_at.clear();
                     for (std::int64_t c = 0; c < count; ++c) {
@@ -355,12 +368,14 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
             do {
                 if (!lines.next(line))
                     fail_at(name, lines.line_number() + 1, 1,
-                            "truncated file: expected " + printable_token(e.name) + " " + std::to_string(item) + " of " + std::to_string(e.count));
+                            "truncated file: expected " + printable_token(e.name) + " " + std::to_string(item) +
+                                " of " + std::to_string(e.count));
             } while (is_blank(line, '\0'));
             TokenScanner tokens(line, lines.line_number(), '\0');
             Token t;
             auto next = [&](const char* what) {
-                if (!tokens.next(t)) fail_at(name, lines.line_number(), tokens.end_col(), std::string("missing ") + what);
+                if (!tokens.next(t))
+                    fail_at(name, lines.line_number(), tokens.end_col(), std::string("missing ") + what);
                 return t;
             };
             double xyz[3] = {0, 0, 0};
@@ -374,7 +389,9 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
                 }
                 const std::uint64_t count = parse_count(name, next("a list count"));
                 if (&e == L.face && p == L.indices) {
-                    if (count < 3) fail_at(name, t.line, t.col, "a face needs at least 3 vertices, found " + std::to_string(count));
+                    if (count < 3)
+                        fail_at(name, t.line, t.col,
+                                "a face needs at least 3 vertices, found " + std::to_string(count));
                     polygon.clear();
                     corners.clear();
                     for (std::uint64_t c = 0; c < count; ++c) {
@@ -393,7 +410,8 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
                     for (std::uint64_t c = 0; c < count; ++c) next("a list value");
                 }
             }
-            if (tokens.next(t)) fail_at(name, t.line, t.col, "more values than the header declares for " + printable_token(e.name));
+            if (tokens.next(t))
+                fail_at(name, t.line, t.col, "more values than the header declares for " + printable_token(e.name));
             if (&e == L.vertex) builder.add_vertex(xyz[0], xyz[1], xyz[2]);
         }
     }
@@ -407,7 +425,7 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
     return builder.finish();
 }
 
-} // namespace
+}  // namespace
 
 Mesh parse_ply(std::string_view bytes, const std::string& name)
 {
@@ -416,4 +434,4 @@ Mesh parse_ply(std::string_view bytes, const std::string& name)
     return h.encoding == Encoding::ascii ? parse_ascii(bytes, name, h, L) : parse_binary(bytes, name, h, L);
 }
 
-} // namespace fixdec::oracle::mesh_io
+}  // namespace fixdec::oracle::mesh_io

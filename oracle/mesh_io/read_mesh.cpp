@@ -13,7 +13,8 @@ namespace fixdec::oracle {
 MeshFormat mesh_format_from_path(const std::filesystem::path& path)
 {
     std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (ext == ".obj") return MeshFormat::obj;
     if (ext == ".ply") return MeshFormat::ply;
     if (ext == ".off") return MeshFormat::off;
@@ -23,8 +24,7 @@ MeshFormat mesh_format_from_path(const std::filesystem::path& path)
 std::string read_file_bytes(const std::filesystem::path& path)
 {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw InputError(path.string() + ": cannot read: is a directory");
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": cannot read: is a directory");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path.string() + ": cannot read: " + std::strerror(errno));
     std::ostringstream content;
@@ -49,4 +49,4 @@ Mesh read_mesh(const std::filesystem::path& path)
     return parse_mesh(read_file_bytes(path), path.string(), format);
 }
 
-} // namespace fixdec::oracle
+}  // namespace fixdec::oracle

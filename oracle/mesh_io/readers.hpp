@@ -13,4 +13,4 @@ Mesh parse_obj(std::string_view bytes, const std::string& name);
 Mesh parse_off(std::string_view bytes, const std::string& name);
 Mesh parse_ply(std::string_view bytes, const std::string& name);
 
-} // namespace fixdec::oracle::mesh_io
+}  // namespace fixdec::oracle::mesh_io

@@ -48,7 +48,7 @@ bool LineScanner::next(std::string_view& line)
 
 namespace {
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-} // namespace
+}  // namespace
 
 TokenScanner::TokenScanner(std::string_view line, std::size_t line_number, char comment)
     : m_line(line), m_line_number(line_number)
@@ -83,7 +83,7 @@ std::string_view strip_plus(std::string_view s)
     if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
     return s;
 }
-} // namespace
+}  // namespace
 
 double parse_finite_double(const std::string& name, const Token& token)
 {
@@ -105,8 +105,7 @@ double parse_finite_double(const std::string& name, const Token& token)
             fail_at(name, token.line, token.col, "number '" + printable_token(copy) + "' overflows a double");
     }
     if (!std::isfinite(value))
-        fail_at(name, token.line, token.col,
-                "coordinate is not finite ('" + printable_token(token.text) + "')");
+        fail_at(name, token.line, token.col, "coordinate is not finite ('" + printable_token(token.text) + "')");
     return value;
 }
 
@@ -129,4 +128,4 @@ std::uint64_t parse_count(const std::string& name, const Token& token)
     return static_cast<std::uint64_t>(v);
 }
 
-} // namespace fixdec::oracle::mesh_io
+}  // namespace fixdec::oracle::mesh_io

@@ -22,14 +22,12 @@ struct Token {
 // the token's length given, so a megabyte without a blank gives a one-line message.
 std::string printable_token(std::string_view text);
 
-[[noreturn]] void fail_at(const std::string& name, std::size_t line, std::size_t col,
-                          const std::string& what);
+[[noreturn]] void fail_at(const std::string& name, std::size_t line, std::size_t col, const std::string& what);
 
 // Splits a buffer into lines ("\n" or "\r\n"); a final line without a newline is a line too.
 class LineScanner {
 public:
-    explicit LineScanner(std::string_view bytes, std::size_t first_line = 1)
-        : m_bytes(bytes), m_line(first_line - 1) {}
+    explicit LineScanner(std::string_view bytes, std::size_t first_line = 1) : m_bytes(bytes), m_line(first_line - 1) {}
 
     // False at the end of the buffer.
     bool next(std::string_view& line);
@@ -68,4 +66,4 @@ std::uint64_t parse_count(const std::string& name, const Token& token);
 // True for an empty line or one holding only whitespace and a comment.
 bool is_blank(std::string_view line, char comment = '#');
 
-} // namespace fixdec::oracle::mesh_io
+}  // namespace fixdec::oracle::mesh_io

@@ -10,10 +10,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <execinfo.h>
-#include <unistd.h>
 #include <cstdlib>
+#include <execinfo.h>
 #include <ostream>
+#include <unistd.h>
 
 extern "C" {
 void* __libc_malloc(std::size_t);
@@ -41,7 +41,7 @@ inline void count()
         t_in_trace = false;
     }
 }
-} // namespace
+}  // namespace
 
 extern "C" {
 void* malloc(std::size_t n)
@@ -99,20 +99,19 @@ TEST_P(PerFrameAllocation, NoAllocationAfterWarmUp)
     EXPECT_EQ(g_allocations.load(), 0) << GetParam().scene << " / " << GetParam().backend;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Engine, PerFrameAllocation,
-    // crumple-squeeze with fixdec: the squeeze tightens after warm-up, so the pair kernel's
-    // buffers must already be at their largest size (they once grew there).
-    ::testing::Values(Case{"hanging-1", "fixdec"}, Case{"accordion-fold", "fixdec"}, Case{"crumple-squeeze", "fixdec"},
-                      Case{"drop-on-sphere", "fixdec"}, Case{"accordion-fold", "grid"},
-                      Case{"accordion-fold", "spatial-hash"}, Case{"accordion-fold", "brute"},
-                      Case{"accordion-fold", "fixdec-seed"}),
-    [](const auto& info) {
-        std::string n = std::string(info.param.scene) + "_" + info.param.backend;
-        for (auto& ch : n)
-            if (ch == '-') ch = '_';
-        return n;
-    });
+INSTANTIATE_TEST_SUITE_P(Engine, PerFrameAllocation,
+                         // crumple-squeeze with fixdec: the squeeze tightens after warm-up, so the pair kernel's
+                         // buffers must already be at their largest size (they once grew there).
+                         ::testing::Values(Case{"hanging-1", "fixdec"}, Case{"accordion-fold", "fixdec"},
+                                           Case{"crumple-squeeze", "fixdec"}, Case{"drop-on-sphere", "fixdec"},
+                                           Case{"accordion-fold", "grid"}, Case{"accordion-fold", "spatial-hash"},
+                                           Case{"accordion-fold", "brute"}, Case{"accordion-fold", "fixdec-seed"}),
+                         [](const auto& info) {
+                             std::string n = std::string(info.param.scene) + "_" + info.param.backend;
+                             for (auto& ch : n)
+                                 if (ch == '-') ch = '_';
+                             return n;
+                         });
 
 // The sorted-cell grid under every cell-based backend: once built for a point count, a later
 // build with the same count allocates nothing, whether the points gather into one cell or spread
@@ -134,8 +133,8 @@ TEST(PerFrameAllocation, SortedCellGridReusesItsBuffersAtAnySpread)
     g_counting = true;
     build(2.0 * kCount + 4000.0);  // the dense (counting-sort) branch at its widest
     const std::uint32_t spread = grid.cell_count();
-    build(1.0e6);                  // the radix branch
-    build(0.0);                    // one cell
+    build(1.0e6);  // the radix branch
+    build(0.0);    // one cell
     g_counting = false;
     EXPECT_EQ(g_allocations.load(), 0);
     EXPECT_LT(gathered, spread);  // the builds did spread the points over more cells
@@ -154,5 +153,5 @@ TEST(PerFrameAllocation, CounterSeesAllocations)
     EXPECT_GE(g_allocations.load(), 2);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -14,15 +14,15 @@ using nlohmann::json;
 
 json base_summary()
 {
-    return json{{"frames", 10},
-                {"pair_reduction", 0.9},
-                {"self_collision", {{"pairs_contact", 1000}}},
-                {"penetrations", 100},
-                {"missed_contacts", 50},
-                {"crossings", 200},
-                {"wall_ms", 1000.0},
-                {"effects", json::array({{{"name", "springs"}, {"time_ms", 100.0}},
-                                         {{"name", "tiny"}, {"time_ms", 0.5}}})}};
+    return json{
+        {"frames", 10},
+        {"pair_reduction", 0.9},
+        {"self_collision", {{"pairs_contact", 1000}}},
+        {"penetrations", 100},
+        {"missed_contacts", 50},
+        {"crossings", 200},
+        {"wall_ms", 1000.0},
+        {"effects", json::array({{{"name", "springs"}, {"time_ms", 100.0}}, {{"name", "tiny"}, {"time_ms", 0.5}}})}};
 }
 
 std::vector<std::string> compare(const json& cur, const json& base = base_summary())
@@ -78,7 +78,7 @@ TEST_P(BaselineViolationCount, MayGrowByTwoPercent)
 {
     const std::string key = GetParam();
     json c = base_summary();
-    const int b = c[key].get<int>();   // 100, 50, 200: 2 % is a whole number
+    const int b = c[key].get<int>();  // 100, 50, 200: 2 % is a whole number
     c[key] = b + b / 50;
     EXPECT_TRUE(compare(c).empty());
     c[key] = b + b / 50 + 1;
@@ -92,7 +92,8 @@ TEST_P(BaselineViolationCount, MayGrowByTwoPercent)
     c[key] = 1;
     EXPECT_TRUE(mentions(compare(c, clean), key));
 }
-INSTANTIATE_TEST_SUITE_P(Counts, BaselineViolationCount, ::testing::Values("penetrations", "missed_contacts", "crossings"));
+INSTANTIATE_TEST_SUITE_P(Counts, BaselineViolationCount,
+                         ::testing::Values("penetrations", "missed_contacts", "crossings"));
 
 TEST(Baseline, WallTimeMayGrowByTheTimeTolerance)
 {
@@ -177,7 +178,7 @@ TEST(BaselineCommand, RunAgainstItsOwnSummaryAndAgainstAWorseOne)
     ASSERT_EQ(test::run_process(run + " --out " + (dir.path / "a").string()).exit_code, 0);
     const json summary = json::parse(test::read_text(dir.path / "a" / "summary.json"));
     ASSERT_TRUE(summary["self_collision"]["pairs_contact"].is_number());
-    ASSERT_TRUE(summary["crossings"].is_null());   // no continuous oracle in this run
+    ASSERT_TRUE(summary["crossings"].is_null());  // no continuous oracle in this run
     // The same scene again, timings free (a shared machine): no regression.
     auto r = test::run_process(run + " --time-tolerance 1000 --baseline " + (dir.path / "a" / "summary.json").string() +
                                " --out " + (dir.path / "b").string());
@@ -195,5 +196,5 @@ TEST(BaselineCommand, RunAgainstItsOwnSummaryAndAgainstAWorseOne)
     EXPECT_NE(r.output.find("crossings: in the baseline (0) but not measured"), std::string::npos) << r.output;
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

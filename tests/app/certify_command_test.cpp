@@ -14,7 +14,10 @@ using test::run_process;
 std::string bin() { return test::fixdec_binary().string(); }
 std::string data(const std::string& rel) { return (test::data_dir() / rel).string(); }
 
-nlohmann::json certificate(const test::TempDir& dir) { return nlohmann::json::parse(test::read_text(dir.path / "certificate.json")); }
+nlohmann::json certificate(const test::TempDir& dir)
+{
+    return nlohmann::json::parse(test::read_text(dir.path / "certificate.json"));
+}
 
 TEST(CertifyCommand, CleanMeshExitsZero)
 {
@@ -32,7 +35,8 @@ TEST(CertifyCommand, CleanMeshExitsZero)
     for (const char* key : {"file", "sha256", "triangles", "degenerate_triangles", "intersecting_pairs", "by_adjacency",
                             "proximity_pairs", "pairs"})
         EXPECT_TRUE(f.contains(key)) << key;
-    for (const char* key : {"disjoint", "shared_vertex", "shared_edge"}) EXPECT_TRUE(f["by_adjacency"].contains(key)) << key;
+    for (const char* key : {"disjoint", "shared_vertex", "shared_edge"})
+        EXPECT_TRUE(f["by_adjacency"].contains(key)) << key;
     EXPECT_EQ(f["sha256"].get<std::string>().size(), 64u);
     EXPECT_EQ(f["intersecting_pairs"], 0);
     EXPECT_NE(r.output.find("clean"), std::string::npos);
@@ -75,8 +79,8 @@ TEST(CertifyCommand, DegenerateTriangleIsReportedNotAViolation)
 {
     FIXDEC_REQUIRE_DATA();
     test::TempDir dir;
-    const auto r = run_process(bin() + " certify " + data("cgal_pmp_test_data/degtri_single.off") + " --thickness 0.1 --out " +
-                               dir.path.string());
+    const auto r = run_process(bin() + " certify " + data("cgal_pmp_test_data/degtri_single.off") +
+                               " --thickness 0.1 --out " + dir.path.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(certificate(dir)["frames"][0]["degenerate_triangles"], 1);
 }
@@ -86,14 +90,14 @@ TEST(CertifyCommand, BadInputExitsTwoAndWritesNothing)
     FIXDEC_REQUIRE_DATA();
     const std::string cube = data("ipc_toolkit_tests_data/cube.obj");
     const std::vector<std::string> bad{
-        "/nonexistent/mesh.obj --thickness 0.1",                                              // unreadable
+        "/nonexistent/mesh.obj --thickness 0.1",                                               // unreadable
         cube + " " + data("ipc_toolkit_tests_data/two-cubes-close.obj") + " --thickness 0.1",  // different topology
-        cube + " --thickness -1",                                                             // bad thickness
+        cube + " --thickness -1",                                                              // bad thickness
         cube + " --thickness nan",
         cube + " --thickness abc",
-        cube + " --thickness 0.1 --oracle nope",                                              // unknown oracle
-        cube,                                                                                 // missing --thickness
-        data("README.txt") + " --thickness 0.1",                                              // not a mesh format
+        cube + " --thickness 0.1 --oracle nope",  // unknown oracle
+        cube,                                     // missing --thickness
+        data("README.txt") + " --thickness 0.1",  // not a mesh format
     };
     for (const std::string& args : bad) {
         test::TempDir dir;
@@ -146,5 +150,5 @@ TEST(CertifyCommand, HelpDescribesEveryOption)
         EXPECT_NE(r.output.find(s), std::string::npos) << s;
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -110,5 +110,5 @@ TEST(FrameColumns, ARenamedColumnFailsTheReport)
     }
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -43,8 +43,8 @@ TEST(Fuzz, SameSeedSameCampaignAndShardsMergeToTheWhole)
     ASSERT_EQ(run_process(base + " --jobs 1 --out " + again.string()).exit_code, 0);
     ASSERT_EQ(run_process(base + " --shard 0/2 --out " + s0.string()).exit_code, 0);
     ASSERT_EQ(run_process(base + " --shard 1/2 --out " + s1.string()).exit_code, 0);
-    const auto m = run_process(bin() + " fuzz --merge " + s0.string() + " " + s1.string() + " --out " + merged.string() +
-                               " --fail-on none");
+    const auto m = run_process(bin() + " fuzz --merge " + s0.string() + " " + s1.string() + " --out " +
+                               merged.string() + " --fail-on none");
     ASSERT_EQ(m.exit_code, 0) << m.output;
     const auto a = fuzz_json(whole), b = fuzz_json(again), c = fuzz_json(merged);
     EXPECT_EQ(a["cases_run"], 24);
@@ -60,8 +60,8 @@ TEST(Fuzz, FailuresAreMinimisedReplayableAndReportedInJunit)
     test::TempDir dir;
     const auto out = dir.path / "f";
     const auto junit = dir.path / "fuzz.xml";
-    const auto r = run_process(bin() + " fuzz --seed 1 --cases 30 --jobs 2 --out " + out.string() + " --junit " +
-                               junit.string());
+    const auto r =
+        run_process(bin() + " fuzz --seed 1 --cases 30 --jobs 2 --out " + out.string() + " --junit " + junit.string());
     const auto j = fuzz_json(out);
     ASSERT_GT(j["failures"].get<int>(), 0) << "seed 1 is expected to find penetrations (particle-only responses)";
     EXPECT_EQ(r.exit_code, 1) << "a campaign that finds failures must exit non-zero";
@@ -120,8 +120,10 @@ TEST(Fuzz, BadOptionsExitTwo)
     test::TempDir dir;
     EXPECT_EQ(run_process(bin() + " fuzz --cases 3 --shard 2/2 --out " + dir.path.string()).exit_code, 2);
     EXPECT_EQ(run_process(bin() + " fuzz --cases 3 --shard x --out " + dir.path.string()).exit_code, 2);
-    EXPECT_EQ(run_process(bin() + " fuzz --merge " + (dir.path / "nope").string() + " --out " + dir.path.string()).exit_code, 2);
+    EXPECT_EQ(
+        run_process(bin() + " fuzz --merge " + (dir.path / "nope").string() + " --out " + dir.path.string()).exit_code,
+        2);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -92,7 +92,7 @@ TEST(GatePlan, CommandLineMaximumOverridesTheTable)
     EXPECT_EQ(q.metrics[0].source, "scene [gate]");
     oracle::FrameVerdict v;
     v.penetrations = 5;
-    EXPECT_TRUE(app::gate_failures(q, v).empty());   // at the maximum: passes
+    EXPECT_TRUE(app::gate_failures(q, v).empty());  // at the maximum: passes
     v.penetrations = 6;
     EXPECT_EQ(app::gate_failures(q, v), std::vector<std::string>{"6 penetrations (max 5, scene [gate])"});
 }
@@ -118,7 +118,8 @@ TEST(GatePlan, AGateWithNothingGatedIsAnError)
 {
     GateRequest r;
     r.gate_flag = true;
-    for (const MeasuredSet& m : {MeasuredSet{}, measured({Metric::oracle_disagreements}), measured({Metric::proximity_pairs})}) {
+    for (const MeasuredSet& m :
+         {MeasuredSet{}, measured({Metric::oracle_disagreements}), measured({Metric::proximity_pairs})}) {
         const std::string e = error_of(r, std::nullopt, m);
         EXPECT_NE(e.find("--gate"), std::string::npos) << e;
         EXPECT_NE(e.find("cgal"), std::string::npos) << e;
@@ -138,9 +139,9 @@ TEST(GateCommand, UnmeasuredGatesExitTwoBeforeSimulating)
         std::string args;
         const char* oracle_named;
     };
-    test::write_text(dir.path / "contacts-only.toml",
-                     "oracles = [\"contacts\"]\n" + test::read_text(case_file("drop-on-sphere.toml")) +
-                         "\n[gate]\nmax_penetrations = 0\n");
+    test::write_text(dir.path / "contacts-only.toml", "oracles = [\"contacts\"]\n" +
+                                                          test::read_text(case_file("drop-on-sphere.toml")) +
+                                                          "\n[gate]\nmax_penetrations = 0\n");
     const std::vector<Case> cases = {
         {case_file("drop-on-sphere.toml") + " --oracle fcl --gate", "cgal"},
         {case_file("drop-on-sphere.toml") + " --oracle none --gate", "cgal"},
@@ -161,8 +162,8 @@ TEST(GateCommand, UnmeasuredGatesExitTwoBeforeSimulating)
 TEST(GateCommand, ConsoleSaysWhetherTheRunWasGatedAndWhatWasNotMeasured)
 {
     test::TempDir dir;
-    const auto ungated = run_process(bin() + " run " + case_file("hanging-2.toml") + " --frames 2 --oracle cgal --out " +
-                                     (dir.path / "a").string());
+    const auto ungated = run_process(bin() + " run " + case_file("hanging-2.toml") +
+                                     " --frames 2 --oracle cgal --out " + (dir.path / "a").string());
     ASSERT_EQ(ungated.exit_code, 0) << ungated.output;
     EXPECT_NE(ungated.output.find("ungated: no --gate and no [gate] table"), std::string::npos) << ungated.output;
     EXPECT_NE(ungated.output.find("missed contacts not measured"), std::string::npos) << ungated.output;
@@ -170,7 +171,8 @@ TEST(GateCommand, ConsoleSaysWhetherTheRunWasGatedAndWhatWasNotMeasured)
     const auto gated = run_process(bin() + " run " + case_file("hanging-2.toml") + " --frames 2 --gate --out " +
                                    (dir.path / "b").string());
     ASSERT_EQ(gated.exit_code, 0) << gated.output;
-    EXPECT_NE(gated.output.find("gated: penetrations <= 0 (default), missed contacts <= 0 (default)"), std::string::npos)
+    EXPECT_NE(gated.output.find("gated: penetrations <= 0 (default), missed contacts <= 0 (default)"),
+              std::string::npos)
         << gated.output;
 }
 
@@ -187,5 +189,5 @@ TEST(FuzzFailOn, UnknownKindsExitTwoListingTheValidOnes)
     }
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -4,8 +4,8 @@
 // degenerate contacts.
 #include "app/run_job.hpp"
 #include "core/broadphase/broadphase.hpp"
-#include "core/engine/step_observer.hpp"
 #include "core/engine/engine.hpp"
+#include "core/engine/step_observer.hpp"
 #include "core/scene/scene.hpp"
 #include "oracle/oracle.hpp"
 #include "support/data_dir.hpp"
@@ -180,8 +180,8 @@ TEST(HardCases, PinPulledAwayReportsBoundViolationsAndExplainsEveryMiss)
                             std::back_inserter(lost));
         const auto violating = seed_violating_particles(seen.x[f], c.grid, sc->broadphase.k, c.max_spring_length());
         for (const ParticlePair& p : lost)
-            EXPECT_TRUE(violating[p.i] || violating[p.j])
-                << "frame " << f + 1 << ": contact (" << p.i << ", " << p.j << ") missed with neither particle violating";
+            EXPECT_TRUE(violating[p.i] || violating[p.j]) << "frame " << f + 1 << ": contact (" << p.i << ", " << p.j
+                                                          << ") missed with neither particle violating";
         missed += lost.size();
         frames_with_misses += !lost.empty();
     }
@@ -208,8 +208,8 @@ Verdicts judge(const Positions& x, const Cloth& c, const std::vector<ParticlePai
         oracle::FrameVerdict verdict;
         o->check(in, verdict);
         for (const auto& d : verdict.discrepancies) v.insert({std::string(oracle::to_string(d.kind)), d.ids});
-        v.insert({std::string(name) + "_counts", {static_cast<std::int64_t>(verdict.penetrations),
-                                                  static_cast<std::int64_t>(verdict.contacts)}});
+        v.insert({std::string(name) + "_counts",
+                  {static_cast<std::int64_t>(verdict.penetrations), static_cast<std::int64_t>(verdict.contacts)}});
     }
     return v;
 }
@@ -234,9 +234,12 @@ TEST(HardCases, VerdictsUnchangedUnderExactTranslation)
         const Verdicts b = judge(moved, c, nullptr);
         EXPECT_EQ(a, b) << "frame " << f + 1;
         for (const auto& [kind, ids] : a) {
-            if (kind == "cgal_counts") penetrations += static_cast<std::size_t>(ids[0]);
-            else if (kind == "contacts_counts") contacts += static_cast<std::size_t>(ids[1]);
-            else records += kind == "penetration";
+            if (kind == "cgal_counts")
+                penetrations += static_cast<std::size_t>(ids[0]);
+            else if (kind == "contacts_counts")
+                contacts += static_cast<std::size_t>(ids[1]);
+            else
+                records += kind == "penetration";
         }
         ++checked;
     }
@@ -282,10 +285,10 @@ TEST(HardCases, EdgesCrossingWithinOneUlp)
     const double z1 = 0.5;
     const Vec3 a(0, 0, 0), b(1, 0, 0), c(0.5, -1, 0);
     auto tri2 = [&](double h) { return std::vector<Vec3>{a, b, c, {0.5, -0.5, h}, {0.5, 0.5, h}, {0.5, 0.0, z1}}; };
-    EXPECT_EQ(cgal_count(tri2(0.0)), 1);                          // edges meet exactly
-    EXPECT_EQ(cgal_count(tri2(std::nextafter(0.0, 1.0))), 0);     // one ulp above: apart
-    EXPECT_EQ(cgal_count(tri2(-std::nextafter(0.0, 1.0))), 1);    // one ulp below: crosses
+    EXPECT_EQ(cgal_count(tri2(0.0)), 1);                        // edges meet exactly
+    EXPECT_EQ(cgal_count(tri2(std::nextafter(0.0, 1.0))), 0);   // one ulp above: apart
+    EXPECT_EQ(cgal_count(tri2(-std::nextafter(0.0, 1.0))), 1);  // one ulp below: crosses
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -4,8 +4,8 @@
 // discrepancies.jsonl (bounded per kind by max_records). A fake oracle stands in for `continuous`
 // and the contacts oracle's check_detection; the expected call counts come from an observer on a
 // separate engine of the same scene, not from the run.
-#include "app/run_job.hpp"
 #include "app/report/frames_csv.hpp"
+#include "app/run_job.hpp"
 #include "core/engine/engine.hpp"
 #include "core/scene/scene.hpp"
 #include "support/data_dir.hpp"
@@ -23,10 +23,10 @@ namespace {
 using oracle::Metric;
 
 struct Calls {
-    int checks = 0;                 // end-of-frame check()
-    int detections = 0;             // check_detection
-    int substeps = 0;               // check_substep
-    int bad_detection_input = 0;    // substep < 0, no contacts, or wrong triangles
+    int checks = 0;               // end-of-frame check()
+    int detections = 0;           // check_detection
+    int substeps = 0;             // check_substep
+    int bad_detection_input = 0;  // substep < 0, no contacts, or wrong triangles
     int bad_substep_input = 0;
     std::map<int, int> substeps_per_frame;
 };
@@ -35,7 +35,8 @@ struct Calls {
 class FakeJudge final : public oracle::Oracle {
 public:
     FakeJudge(Calls& calls, bool detections, bool substeps, int records_per_substep = 1)
-        : m_calls(calls), m_detections(detections), m_substeps(substeps), m_records(records_per_substep) {}
+        : m_calls(calls), m_detections(detections), m_substeps(substeps), m_records(records_per_substep)
+    {}
     std::string_view name() const override { return "fake"; }
     std::vector<Metric> measures() const override
     {
@@ -123,7 +124,7 @@ struct JudgedOutputs {
 };
 
 JudgedOutputs run(const Scene& s, Calls& calls, bool judge_detections, int records_per_substep = 1,
-        std::uint64_t max_records = app::kDefaultMaxRecords)
+                  std::uint64_t max_records = app::kDefaultMaxRecords)
 {
     test::TempDir dir;
     app::RunOptions opt;
@@ -226,7 +227,9 @@ TEST(JudgedRun, WithoutTheOptionOnlyTheEndOfFrameDetectionIsJudged)
     test::TempDir dir;
     app::RunOptions opt;
     opt.out_dir = dir.path;
-    opt.make_oracle = [&keyed_calls](const std::string&) { return std::make_unique<FakeJudge>(keyed_calls, true, true); };
+    opt.make_oracle = [&keyed_calls](const std::string&) {
+        return std::make_unique<FakeJudge>(keyed_calls, true, true);
+    };
     app::run_scene(keyed, opt);
     EXPECT_EQ(keyed_calls.detections, expected.detections_in_substeps);
 }
@@ -279,5 +282,5 @@ TEST(JudgedRun, NoOracleMeansNothingMeasured)
     EXPECT_THROW(frames.mean("penetrations"), InputError);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -22,7 +22,8 @@ struct CaseFrames {
     const char* name;
     int frames;
 };
-constexpr CaseFrames kCases[] = {{"hanging-1", 45}, {"crumple-squeeze", 90}, {"drop-on-sphere", 30}, {"accordion-fold", 10}};
+constexpr CaseFrames kCases[] = {
+    {"hanging-1", 45}, {"crumple-squeeze", 90}, {"drop-on-sphere", 30}, {"accordion-fold", 10}};
 
 class CaseByBackend : public ::testing::TestWithParam<std::string> {};
 
@@ -53,7 +54,8 @@ TEST_P(CaseByBackend, NoMissedContactWhileStrainLimitingHolds)
         std::uint64_t truth = 0, judged = 0;
         while (std::getline(csv, line)) {
             std::vector<double> row;
-            for (std::istringstream r(line); std::getline(r, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
+            for (std::istringstream r(line); std::getline(r, cell, ',');)
+                row.push_back(std::strtod(cell.c_str(), nullptr));
             if (row[bv] == 0) {
                 EXPECT_EQ(row[missed], 0) << name << " / " << GetParam() << " frame " << row[0];
                 truth += static_cast<std::uint64_t>(row[ct]);
@@ -74,5 +76,5 @@ INSTANTIATE_TEST_SUITE_P(Backends, CaseByBackend, ::testing::ValuesIn(broadphase
     return n;
 });
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -62,8 +62,8 @@ std::vector<std::string> scene_mutations()
     std::vector<std::string> out;
     const std::string base = kBase;
     // Replace the value of each `key = value` line with each bad literal.
-    const std::vector<std::string> bad_values{"nan", "inf", "-inf", "1e400", "-1", "-1e9", "\"text\"", "[1, 2]",
-                                              "{a = 1}", "1e-400x", "", "[nan, 0, 0]"};
+    const std::vector<std::string> bad_values{"nan",      "inf",    "-inf",    "1e400",   "-1", "-1e9",
+                                              "\"text\"", "[1, 2]", "{a = 1}", "1e-400x", "",   "[nan, 0, 0]"};
     std::size_t pos = 0;
     while ((pos = base.find(" = ", pos)) != std::string::npos) {
         const std::size_t line_start = base.rfind('\n', pos) + 1;
@@ -90,10 +90,10 @@ std::vector<std::string> scene_mutations()
     for (const char* s : {"[\n", "[[\n", "a.\n", "[cloth\n", "x = [1,\n"}) out.push_back(s);
     // Where toml++ 3.3.0 reached an unreachable point (libFuzzer): a non-ASCII letter then NULs.
     out.push_back(std::string("\xc8\xba\0\0", 4));
-    out.push_back(std::string("a = \"\xed\xa0\x80\"\n"));  // an encoded surrogate: not UTF-8
-    out.push_back(std::string("seed = 1\xc3\xa9\n"));        // U+00E9 outside a string (toml++ UB)
+    out.push_back(std::string("a = \"\xed\xa0\x80\"\n"));   // an encoded surrogate: not UTF-8
+    out.push_back(std::string("seed = 1\xc3\xa9\n"));       // U+00E9 outside a string (toml++ UB)
     out.push_back(std::string("seed = 1 \xef\xb0\x90\n"));  // U+FC10 outside a string
-    out.push_back("[cloth]\nnx = 100000\nny = 100000\n");  // 1e10 particles: over max_particles
+    out.push_back("[cloth]\nnx = 100000\nny = 100000\n");   // 1e10 particles: over max_particles
     out.push_back("[cloth]\nnx = 1000000000\nny = 1\n");
     out.push_back(std::string(kBase).replace(std::string(kBase).find("node = [0, 0]"), 13, "node = [99, 0]"));
     out.push_back(std::string(kBase).replace(std::string(kBase).find("node = [0, 0]"), 13, "node = [-1, 0]"));
@@ -139,13 +139,13 @@ using Vertices = std::vector<std::array<std::string, 3>>;
 using Faces = std::vector<std::vector<std::string>>;  // OFF / PLY: the count first, as written
 
 const Vertices kVertices = {{"0", "0", "0"}, {"1", "0", "0"}, {"1", "1", "0.5"}, {"0", "1", "0"}};
-const Faces kObjFaces = {{"1", "2", "3"}, {"1", "3", "4"}};              // 1-based, no count
-const Faces kFaces = {{"3", "0", "1", "2"}, {"3", "0", "2", "3"}};       // 0-based, with count
+const Faces kObjFaces = {{"1", "2", "3"}, {"1", "3", "4"}};         // 1-based, no count
+const Faces kFaces = {{"3", "0", "1", "2"}, {"3", "0", "2", "3"}};  // 0-based, with count
 
 struct MeshMutation {
-    std::string ext;    // obj, off, ply
+    std::string ext;  // obj, off, ply
     std::string bytes;
-    std::string what;   // shown when the binary accepts it
+    std::string what;  // shown when the binary accepts it
 };
 
 std::string obj_text(const Vertices& v, const Faces& f)
@@ -160,7 +160,8 @@ std::string obj_text(const Vertices& v, const Faces& f)
     return s;
 }
 
-std::string off_text(const Vertices& v, const Faces& f, const std::string& counts = "4 2 0", const std::string& keyword = "OFF")
+std::string off_text(const Vertices& v, const Faces& f, const std::string& counts = "4 2 0",
+                     const std::string& keyword = "OFF")
 {
     std::string s = keyword + "\n# a unit square\n" + counts + "\n";
     for (const auto& p : v) s += p[0] + " " + p[1] + " " + p[2] + "\n";
@@ -259,9 +260,9 @@ std::vector<MeshMutation> mesh_mutations()
 
     // Not numbers, or numbers that are not finite: each replaces one coordinate ("" drops it,
     // leaving a vertex of 2 coordinates).
-    const std::vector<std::string> bad_coordinates{"nan", "-nan", "NaN", "inf", "-inf", "Infinity", "1e400",
-                                                   "-1e400", "1e309", "1.0.0", "", "--1", "1e", "0x",
-                                                   std::string("0\x01", 2)};
+    const std::vector<std::string> bad_coordinates{"nan",      "-nan",  "NaN",    "inf",   "-inf",
+                                                   "Infinity", "1e400", "-1e400", "1e309", "1.0.0",
+                                                   "",         "--1",   "1e",     "0x",    std::string("0\x01", 2)};
     // Bad indices for OFF / PLY (0-based, 4 vertices): out of range, negative, overflowing, not
     // integers.
     const std::vector<std::string> bad_indices{"4", "-1", "1000000000", "99999999999999999999", "1.5", "x", "0x1"};
@@ -286,8 +287,8 @@ std::vector<MeshMutation> mesh_mutations()
             }
         // 1-based with relative indices: 0, beyond the 4 vertices, relative beyond the start,
         // overflowing, not integers, malformed corners.
-        for (const std::string i : {"0", "5", "-5", "1000000000", "99999999999999999999", "1.5", "x", "1/x", "1/2/3/4",
-                                    "/1", "a/1"})
+        for (const std::string i :
+             {"0", "5", "-5", "1000000000", "99999999999999999999", "1.5", "x", "1/x", "1/2/3/4", "/1", "a/1"})
             for (int slot : {0, 2}) {
                 Faces f = kObjFaces;
                 f[1][slot] = i;
@@ -342,9 +343,9 @@ std::vector<MeshMutation> mesh_mutations()
         for (const auto& r : repeated) add("off", off_text(kVertices, {kFaces[0], r}), "repeated vertex");
         // A face whose count does not match its indices (extra values after the indices would
         // be colours, so only counts larger than the indices given, or below 3).
-        for (const Faces& f : {Faces{{"4", "0", "2", "3"}}, Faces{{"2", "0", "2"}}, Faces{{"3", "0", "2"}},
-                               Faces{{"0"}}, Faces{{"5", "0", "1", "2", "3"}}, Faces{{"1000000000", "0", "1", "2"}},
-                               Faces{{"-3", "0", "1", "2"}}})
+        for (const Faces& f :
+             {Faces{{"4", "0", "2", "3"}}, Faces{{"2", "0", "2"}}, Faces{{"3", "0", "2"}}, Faces{{"0"}},
+              Faces{{"5", "0", "1", "2", "3"}}, Faces{{"1000000000", "0", "1", "2"}}, Faces{{"-3", "0", "1", "2"}}})
             add("off", off_text(kVertices, {kFaces[0], f[0]}), "face count mismatch");
         for (int k = 0; k < 8; ++k) add("off", garbage(rng), "garbage");
         for (int k = 0; k < 3; ++k) add("off", base + garbage(rng), "garbage after the faces");
@@ -416,8 +417,10 @@ std::vector<MeshMutation> mesh_mutations()
         const std::string base = ply_binary(kBinaryVertices, kBinaryFaces);
         // The data must be exactly what the header declares: every cut is short.
         const std::size_t header = base.find("end_header\n") + 11;
-        for (std::size_t k : cuts(0, header - 1, 7)) add("ply", base.substr(0, k), "binary cut at " + std::to_string(k));
-        for (std::size_t k : cuts(header, base.size() - 1, 2)) add("ply", base.substr(0, k), "binary cut at " + std::to_string(k));
+        for (std::size_t k : cuts(0, header - 1, 7))
+            add("ply", base.substr(0, k), "binary cut at " + std::to_string(k));
+        for (std::size_t k : cuts(header, base.size() - 1, 2))
+            add("ply", base.substr(0, k), "binary cut at " + std::to_string(k));
         const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
         for (float bad : {nan, -nan, inf, -inf, std::numeric_limits<float>::signaling_NaN()})
             for (const auto& [vi, ci] : {std::pair{0, 0}, std::pair{2, 2}}) {
@@ -428,8 +431,8 @@ std::vector<MeshMutation> mesh_mutations()
         std::string ff = base;
         std::fill(ff.begin() + static_cast<std::ptrdiff_t>(header), ff.end(), '\xff');  // NaN coordinates
         add("ply", ff, "binary data all 0xff");
-        for (std::int32_t i : {4, -1, 1000000000, std::numeric_limits<std::int32_t>::max(),
-                               std::numeric_limits<std::int32_t>::min()})
+        for (std::int32_t i :
+             {4, -1, 1000000000, std::numeric_limits<std::int32_t>::max(), std::numeric_limits<std::int32_t>::min()})
             for (int slot : {0, 2}) {
                 auto f = kBinaryFaces;
                 f[1].indices[slot] = i;
@@ -483,11 +486,10 @@ std::vector<MeshMutation> mesh_mutations()
 TEST(MutatedInput, BaseMeshesAreValid)
 {
     test::TempDir dir;
-    const std::vector<std::pair<std::string, std::string>> bases{
-        {"obj", obj_text(kVertices, kObjFaces)},
-        {"off", off_text(kVertices, kFaces)},
-        {"ply", ply_ascii(kVertices, kFaces)},
-        {"ply", ply_binary(kBinaryVertices, kBinaryFaces)}};
+    const std::vector<std::pair<std::string, std::string>> bases{{"obj", obj_text(kVertices, kObjFaces)},
+                                                                 {"off", off_text(kVertices, kFaces)},
+                                                                 {"ply", ply_ascii(kVertices, kFaces)},
+                                                                 {"ply", ply_binary(kBinaryVertices, kBinaryFaces)}};
     for (std::size_t k = 0; k < bases.size(); ++k) {
         const auto mesh = dir.path / ("base" + std::to_string(k) + "." + bases[k].first);
         const auto out = dir.path / ("out" + std::to_string(k));
@@ -517,8 +519,9 @@ TEST(MutatedInput, EveryMutatedMeshIsRejectedCleanly)
         test::write_text(mesh, m.bytes);
         const auto r = test::run_process("timeout 20 " + bin() + " certify " + mesh.string() +
                                          " --thickness 0.01 --out " + out.string());
-        ASSERT_EQ(r.exit_code, 2) << "mutation " << k << " (" << m.what << ", " << m.bytes.size()
-                                  << " bytes):\n" << m.bytes.substr(0, 400) << "\n--- output:\n" << r.output;
+        ASSERT_EQ(r.exit_code, 2) << "mutation " << k << " (" << m.what << ", " << m.bytes.size() << " bytes):\n"
+                                  << m.bytes.substr(0, 400) << "\n--- output:\n"
+                                  << r.output;
         EXPECT_NE(r.output.find(mesh.string()), std::string::npos) << "mutation " << k << ": " << r.output;
         EXPECT_NE(r.output.find("error"), std::string::npos) << "mutation " << k << ": " << r.output;
         EXPECT_FALSE(std::filesystem::exists(out / "certificate.json")) << "mutation " << k;
@@ -528,5 +531,5 @@ TEST(MutatedInput, EveryMutatedMeshIsRejectedCleanly)
     RecordProperty("milliseconds", static_cast<int>(seconds * 1000));
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -92,7 +92,8 @@ TEST(PathChecks, FolderWithOtherFilesIsRefusedUnlessForced)
     expect_refused(run_process(bin() + " run " + scene() + " --frames 2 --oracle none --out " + out.string()), "--out",
                    out, "holds 1 entry");
     test::write_text(out / "notes.txt", "keep me");
-    const auto forced = run_process(bin() + " run " + scene() + " --frames 2 --oracle none --force --out " + out.string());
+    const auto forced =
+        run_process(bin() + " run " + scene() + " --frames 2 --oracle none --force --out " + out.string());
     ASSERT_EQ(forced.exit_code, 0) << forced.output;
     EXPECT_EQ(test::read_text(out / "notes.txt"), "keep me");
     EXPECT_TRUE(std::filesystem::exists(out / "meshes" / "teapot.obj"));
@@ -106,11 +107,12 @@ TEST(PathChecks, FuzzOutJunitAndMergeAreCheckedFirst)
     test::write_text(file, "mine");
     expect_refused(run_process(bin() + " fuzz --cases 1 --out " + file.string()), "--out", file, "names a file");
     const auto junit = dir.path / "missing" / "f.xml";
-    expect_refused(run_process(bin() + " fuzz --cases 1 --out " + (dir.path / "f").string() + " --junit " + junit.string()),
-                   "--junit", junit, "the folder");
+    expect_refused(
+        run_process(bin() + " fuzz --cases 1 --out " + (dir.path / "f").string() + " --junit " + junit.string()),
+        "--junit", junit, "the folder");
     EXPECT_FALSE(std::filesystem::exists(dir.path / "f"));
-    expect_refused(run_process(bin() + " fuzz --merge " + file.string() + " --out " + (dir.path / "m").string()), "--merge",
-                   file, "names a file");
+    expect_refused(run_process(bin() + " fuzz --merge " + file.string() + " --out " + (dir.path / "m").string()),
+                   "--merge", file, "names a file");
     // A second campaign into the same folder replaces the first one's failures.
     const auto f = dir.path / "f";
     std::filesystem::create_directories(f / "failures" / "case-999");
@@ -126,8 +128,8 @@ TEST(PathChecks, CertifyQueriesAndReportCheckTheirPaths)
     test::write_text(file, "mine");
     const auto mesh = dir.path / "m.obj";
     test::write_text(mesh, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    expect_refused(run_process(bin() + " certify " + mesh.string() + " --thickness 0.01 --out " + file.string()), "--out",
-                   file, "names a file");
+    expect_refused(run_process(bin() + " certify " + mesh.string() + " --thickness 0.01 --out " + file.string()),
+                   "--out", file, "names a file");
     const auto json = dir.path / "missing" / "q.json";
     expect_refused(run_process(bin() + " queries " + dir.path.string() + " --json " + json.string()), "--json", json,
                    "the folder");
@@ -139,5 +141,5 @@ TEST(PathChecks, CertifyQueriesAndReportCheckTheirPaths)
                    "--cases", file, "names a file");
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

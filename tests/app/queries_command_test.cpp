@@ -49,8 +49,8 @@ TEST(QueriesCommand, SampleQueriesHaveNoFalseNegatives)
     FIXDEC_REQUIRE_DATA();
     test::TempDir tmp;
     const auto json = tmp.path / "q.json";
-    const auto r = run_process(bin() + " queries " + (test::data_dir() / "ccd_sample_queries").string() +
-                               " --json " + json.string());
+    const auto r = run_process(bin() + " queries " + (test::data_dir() / "ccd_sample_queries").string() + " --json " +
+                               json.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     // Totals quoted in shared/data/README.txt from the upstream README (EXTERNAL): 3324 queries,
     // 355 with gt = 1.
@@ -136,5 +136,5 @@ TEST(QueriesCommand, HelpDescribesTheCommand)
         EXPECT_NE(r.output.find(s), std::string::npos) << s;
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

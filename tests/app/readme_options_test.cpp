@@ -51,8 +51,8 @@ TEST_P(ReadmeOptions, EveryOptionOfTheCommandIsInTheReadme)
     ASSERT_FALSE(rows.empty()) << "README.md has no command-table row for fixdec " << GetParam();
     for (const auto& o : options) {
         if (o == "--help") continue;
-        EXPECT_TRUE(std::regex_search(rows, std::regex("\\[?" + o + "[\\] `]"))) << "README.md's row of fixdec "
-                                                                             << GetParam() << " does not name " << o;
+        EXPECT_TRUE(std::regex_search(rows, std::regex("\\[?" + o + "[\\] `]")))
+            << "README.md's row of fixdec " << GetParam() << " does not name " << o;
     }
 }
 
@@ -95,8 +95,9 @@ TEST(ReadmeOptions, HelpShowsDefaultsAndValidValues)
     };
     for (const auto& [command, option, text] : expected)
         EXPECT_NE(line_of(command, option).find(text), std::string::npos)
-            << command << " " << option << ": expected '" << text << "' in\n" << line_of(command, option);
+            << command << " " << option << ": expected '" << text << "' in\n"
+            << line_of(command, option);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

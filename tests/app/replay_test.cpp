@@ -52,8 +52,10 @@ TEST(RunReplay, ReplayLineReproducesTheDiscrepancy)
     const auto out = dir.path / "run";
     const auto junit = dir.path / "run.xml";
     // The crushed ball penetrates within 20 frames (particle responses cannot keep triangles apart).
-    const auto r = run_process(bin() + " run " + cases() + "/hard/crushed-ball.toml --frames 20 --gate --quiet --oracle "
-                               "cgal,contacts --out " + out.string() + " --junit " + junit.string());
+    const auto r = run_process(bin() + " run " + cases() +
+                               "/hard/crushed-ball.toml --frames 20 --gate --quiet --oracle "
+                               "cgal,contacts --out " +
+                               out.string() + " --junit " + junit.string());
     ASSERT_EQ(r.exit_code, 1) << r.output;
     const auto all = records(out / "discrepancies.jsonl");
     const nlohmann::json* pen = nullptr;
@@ -69,7 +71,8 @@ TEST(RunReplay, ReplayLineReproducesTheDiscrepancy)
     // As printed: the binary and the scene by absolute path, each option once, its own folder.
     EXPECT_EQ(line.rfind(std::filesystem::canonical(bin()).string() + " run ", 0), 0u) << line;
     EXPECT_NE(line.find(" " + (std::filesystem::path(cases()) / "hard" / "crushed-ball.toml").string() + " "),
-              std::string::npos) << line;
+              std::string::npos)
+        << line;
     EXPECT_EQ(count_of(line, "--frames"), 1) << line;
     EXPECT_NE(line.find("--frames " + std::to_string(frame) + " "), std::string::npos) << line;
     EXPECT_EQ(count_of(line, "--out"), 1) << line;
@@ -81,7 +84,9 @@ TEST(RunReplay, ReplayLineReproducesTheDiscrepancy)
     EXPECT_EQ(line.find("--baseline"), std::string::npos) << line;
     // Every record of the frame carries the same line.
     for (const auto& rec : all)
-        if (rec["frame"] == frame) { EXPECT_EQ(rec["replay"], line); }
+        if (rec["frame"] == frame) {
+            EXPECT_EQ(rec["replay"], line);
+        }
     // The JUnit body carries it too.
     const std::string xml = test::read_text(junit);
     EXPECT_NE(xml.find(line.substr(0, line.find(" --out"))), std::string::npos) << xml;
@@ -153,5 +158,5 @@ TEST(FuzzReplay, ReplayScriptRunsFromAnyFolderAndFails)
     EXPECT_GT(replayed, 0) << "seed 1 is expected to find penetrations in 12 cases";
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

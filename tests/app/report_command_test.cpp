@@ -69,8 +69,9 @@ void check_seed_tables(const std::filesystem::path& out)
 {
     const std::string md = test::read_text(out / "README.md");
     // Row names as printed in the seed's Tables I and II.
-    const std::vector<std::string> t1 = {"PCM (one hanging cloth)", "IM (one hanging cloth)", "PCM (two hanging cloth)",
-                                         "IM (two hanging cloth)", "PCM (three hanging cloth)", "IM (three hanging cloth)"};
+    const std::vector<std::string> t1 = {"PCM (one hanging cloth)",   "IM (one hanging cloth)",
+                                         "PCM (two hanging cloth)",   "IM (two hanging cloth)",
+                                         "PCM (three hanging cloth)", "IM (three hanging cloth)"};
     const auto rows1 = table_rows(md, "table-1");
     ASSERT_EQ(rows1.size(), 6u);
     for (std::size_t i = 0; i < t1.size(); ++i) {
@@ -94,7 +95,8 @@ void check_verdicts_and_machine(const std::filesystem::path& out)
     const std::string md = test::read_text(out / "README.md");
     const auto claims = table_rows(md, "claims");
     EXPECT_GE(claims.size(), 5u);
-    const std::set<std::string> verdicts = {"**agrees**", "**partly**", "**not confirmed**", "**disagrees**", "**not measured**"};
+    const std::set<std::string> verdicts = {"**agrees**", "**partly**", "**not confirmed**", "**disagrees**",
+                                            "**not measured**"};
     for (const auto& r : claims) {
         ASSERT_EQ(r.size(), 4u);
         EXPECT_TRUE(verdicts.count(r[3])) << r[3];
@@ -133,8 +135,10 @@ void check_sweep_table(const std::filesystem::path& out)
         EXPECT_EQ(c["particles"], grid * grid);
         EXPECT_TRUE(std::find(names.begin(), names.end(), c["backend"].get<std::string>()) != names.end()) << id;
         rungs.insert(c["response"].get<std::string>());
-        if (c["group"] == "seed") seed_pairs.insert(c["case"].get<std::string>() + "/" + c["response"].get<std::string>());
-        for (const auto& [oracle, spread] : c["ms_per_frame"]["oracles"].items()) EXPECT_GT(spread["median"].get<double>(), 0.0);
+        if (c["group"] == "seed")
+            seed_pairs.insert(c["case"].get<std::string>() + "/" + c["response"].get<std::string>());
+        for (const auto& [oracle, spread] : c["ms_per_frame"]["oracles"].items())
+            EXPECT_GT(spread["median"].get<double>(), 0.0);
     }
     EXPECT_EQ(rungs.size(), app::report::response_rungs().size());
     EXPECT_EQ(seed_pairs.size(), 3u * app::report::response_rungs().size());
@@ -147,8 +151,9 @@ void check_plots(const std::filesystem::path& out)
     std::set<std::string> files;
     for (auto it = std::sregex_iterator(md.begin(), md.end(), image); it != std::sregex_iterator(); ++it)
         files.insert((*it)[1].str());
-    for (const char* f : {"frontier.svg", "stage_shares.svg", "pair_reduction_hanging-1.svg", "time_vs_size_hanging-1.svg",
-                          "pair_reduction_crumple-squeeze.svg", "time_vs_size_crumple-twist.svg"})
+    for (const char* f :
+         {"frontier.svg", "stage_shares.svg", "pair_reduction_hanging-1.svg", "time_vs_size_hanging-1.svg",
+          "pair_reduction_crumple-squeeze.svg", "time_vs_size_crumple-twist.svg"})
         EXPECT_TRUE(files.count(f)) << f;
     for (const auto& f : files) {
         EXPECT_EQ(f.find('/'), std::string::npos) << "links must be relative to the report: " << f;
@@ -208,7 +213,8 @@ TEST(ReportCommand, QuickSweepWritesEveryTablePlotAndMeasurement)
     {
         SCOPED_TRACE("re-rendered from sweep.json");
         const auto again = dir.path / "again";
-        const auto rr = test::run_process(bin() + " report --from " + (out / "sweep.json").string() + " --out " + again.string());
+        const auto rr =
+            test::run_process(bin() + " report --from " + (out / "sweep.json").string() + " --out " + again.string());
         ASSERT_EQ(rr.exit_code, 0) << rr.output;
         const auto j1 = nlohmann::json::parse(test::read_text(out / "sweep.json"));
         const auto j2 = nlohmann::json::parse(test::read_text(again / "sweep.json"));
@@ -241,5 +247,5 @@ TEST(ReportCommandInput, MissingCasesFolderIsBadInput)
     EXPECT_EQ(both.exit_code, 2) << both.output;
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -57,7 +57,8 @@ TEST(RunCommand, GravityOnlySceneSpendsNoTimeElsewhere)
     test::TempDir dir;
     test::write_text(dir.path / "g.toml", "oracles = [\"none\"]\n[cloth]\nnx = 4\nny = 4\n[time]\nframes = 3\n"
                                           "[[effects]]\ntype = \"gravity\"\n");
-    const auto r = run_process(bin() + " run " + (dir.path / "g.toml").string() + " --out " + (dir.path / "o").string());
+    const auto r =
+        run_process(bin() + " run " + (dir.path / "g.toml").string() + " --out " + (dir.path / "o").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto summary = nlohmann::json::parse(test::read_text(dir.path / "o" / "summary.json"));
     ASSERT_EQ(summary["effects"].size(), 1u);
@@ -96,10 +97,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BadScene{"unknown_key", "[cloth]\nnx = 4\ncolour = 3\n", "3:1", "cloth.colour"},
                       BadScene{"wrong_type", "[cloth]\nnx = \"four\"\n", "2:6", "cloth.nx"},
                       BadScene{"out_of_range", "[cloth]\nwidth = -1.0\n", "2:9", "cloth.width"},
-                      BadScene{"bad_effect_key", "[[effects]]\ntype = \"gravity\"\nradius = 1.0\n", "3:1",
-                               "radius"},
+                      BadScene{"bad_effect_key", "[[effects]]\ntype = \"gravity\"\nradius = 1.0\n", "3:1", "radius"},
                       BadScene{"negative_gate", "[gate]\nmax_penetrations = -1\n", "2:20", "gate.max_penetrations"},
-                      BadScene{"float_gate", "[gate]\nmax_missed_contacts = 2.5\n", "2:23", "gate.max_missed_contacts"}),
+                      BadScene{"float_gate", "[gate]\nmax_missed_contacts = 2.5\n", "2:23",
+                               "gate.max_missed_contacts"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(RunCommand, UnreadableFileExitsTwo)
@@ -139,7 +140,8 @@ protected:
         ASSERT_EQ(m_scene.find("[gate]"), std::string::npos);
         const auto r = run("", "");
         ASSERT_EQ(r.exit_code, 0) << r.output;
-        const auto summary = nlohmann::json::parse(test::read_text(m_dir.path / ("o" + std::to_string(m_runs)) / "summary.json"));
+        const auto summary =
+            nlohmann::json::parse(test::read_text(m_dir.path / ("o" + std::to_string(m_runs)) / "summary.json"));
         m_penetrations = summary["penetrations"].get<long long>();
         m_missed = summary["missed_contacts"].get<long long>();
         ASSERT_GT(m_penetrations, 0) << "the crushed ball is expected to penetrate in " << kFrames;
@@ -151,8 +153,8 @@ protected:
         ++m_runs;
         const auto scene = m_dir.path / ("s" + std::to_string(m_runs) + ".toml");
         test::write_text(scene, m_scene + "\n" + gate);
-        return run_process(bin() + " run " + scene.string() + kFrames + " --oracle cgal,contacts --quiet " + flags + " --out " +
-                           (m_dir.path / ("o" + std::to_string(m_runs))).string());
+        return run_process(bin() + " run " + scene.string() + kFrames + " --oracle cgal,contacts --quiet " + flags +
+                           " --out " + (m_dir.path / ("o" + std::to_string(m_runs))).string());
     }
     std::string maxima(long long pen, long long missed) const
     {
@@ -175,8 +177,10 @@ TEST_F(RunCommandGate, SceneGateFailsWithoutGateFlag)
     EXPECT_EQ(r.exit_code, 1) << r.output;
     // An empty [gate] gates what its enabled oracles (here cgal, contacts) measure, at 0.
     EXPECT_NE(r.output.find("gate failed: " + std::to_string(m_penetrations) + " penetrations (max 0, default)"),
-              std::string::npos) << r.output;
-    EXPECT_EQ(run("[gate]\nmax_penetrations = 0\n", "").output.find("(max 0, scene [gate])") == std::string::npos, false);
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(run("[gate]\nmax_penetrations = 0\n", "").output.find("(max 0, scene [gate])") == std::string::npos,
+              false);
     // At the run's counts the gate passes; one penetration fewer allowed and it fails.
     EXPECT_EQ(run("[gate]\n" + maxima(m_penetrations, m_missed), "").exit_code, 0);
     EXPECT_EQ(run("[gate]\n" + maxima(m_penetrations - 1, m_missed), "").exit_code, 1);
@@ -190,9 +194,10 @@ TEST_F(RunCommandGate, CommandLineOverridesTheScene)
     EXPECT_EQ(run("[gate]\n" + maxima(m_penetrations, m_missed), "--max-penetrations 0").exit_code, 1);
     EXPECT_EQ(run("[gate]\n" + maxima(m_penetrations, m_missed), "--gate --max-penetrations 0").exit_code, 1);
     // One maximum from the command line, the other from the scene.
-    EXPECT_EQ(run("[gate]\n" + maxima(0, m_missed), "--max-penetrations " + std::to_string(m_penetrations)).exit_code, 0);
-    const auto mixed = run("[gate]\n" + maxima(m_penetrations, m_missed), "--max-penetrations " +
-                                                                            std::to_string(m_penetrations - 1));
+    EXPECT_EQ(run("[gate]\n" + maxima(0, m_missed), "--max-penetrations " + std::to_string(m_penetrations)).exit_code,
+              0);
+    const auto mixed =
+        run("[gate]\n" + maxima(m_penetrations, m_missed), "--max-penetrations " + std::to_string(m_penetrations - 1));
     EXPECT_EQ(mixed.exit_code, 1) << mixed.output;
     EXPECT_NE(mixed.output.find("(max " + std::to_string(m_penetrations - 1) + ", command line)"), std::string::npos)
         << mixed.output;
@@ -228,5 +233,5 @@ TEST(RunCommand, ExportsMeshesOnlyWhenAsked)
     EXPECT_TRUE(std::filesystem::exists(dir.path / "b" / "meshes" / "frame_00002.obj"));
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -67,8 +67,10 @@ TEST(RunConsole, PerKindFiguresMatchTheRecords)
     int written = 0;
     nlohmann::json summary_record;
     for (const auto& rec : records(dir.path / "b" / "discrepancies.jsonl")) {
-        if (rec.contains("omitted")) summary_record = rec;
-        else if (rec["kind"] == "penetration") ++written;
+        if (rec.contains("omitted"))
+            summary_record = rec;
+        else if (rec["kind"] == "penetration")
+            ++written;
     }
     EXPECT_EQ(written, 7);
     ASSERT_FALSE(summary_record.is_null());
@@ -77,12 +79,13 @@ TEST(RunConsole, PerKindFiguresMatchTheRecords)
     EXPECT_EQ(summary_record["last_frame"], per_frame.rbegin()->first);
     const auto sb = nlohmann::json::parse(test::read_text(dir.path / "b" / "summary.json"));
     EXPECT_EQ(sb["discrepancies_omitted"]["penetration"], count - 7);
-    EXPECT_EQ(sb["penetrations"], count);   // the count is whole; only the records are bounded
-    EXPECT_NE(b.output.find(std::to_string(count - 7) + " not written (--max-records 7)"), std::string::npos) << b.output;
+    EXPECT_EQ(sb["penetrations"], count);  // the count is whole; only the records are bounded
+    EXPECT_NE(b.output.find(std::to_string(count - 7) + " not written (--max-records 7)"), std::string::npos)
+        << b.output;
 
     EXPECT_EQ(test::run_process(run_cmd(dir.path / "c", " --max-records 0")).exit_code, 2);
     EXPECT_FALSE(std::filesystem::exists(dir.path / "c"));
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

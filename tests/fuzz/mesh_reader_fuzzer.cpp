@@ -14,7 +14,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const MeshFormat formats[] = {MeshFormat::obj, MeshFormat::off, MeshFormat::ply};
     try {
         (void)fixdec::oracle::parse_mesh(bytes, "fuzz.mesh", formats[data[0] % 3]);
-    } catch (const fixdec::InputError&) {
-    }
+    } catch (const fixdec::InputError&) {}
     return 0;
 }

@@ -9,7 +9,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 {
     try {
         (void)fixdec::parse_scene(std::string(reinterpret_cast<const char*>(data), size), "fuzz.toml");
-    } catch (const fixdec::InputError&) {
-    }
+    } catch (const fixdec::InputError&) {}
     return 0;
 }

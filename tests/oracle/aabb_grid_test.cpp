@@ -104,5 +104,5 @@ TEST(AabbGrid, InflatedContainsEveryPointWithinR)
     EXPECT_GE(b.hi[0], std::nextafter(x + r, 1.0));
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

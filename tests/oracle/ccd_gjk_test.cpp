@@ -167,5 +167,5 @@ TEST(CcdGjkData, ThickClothMissesAreLogged)
     EXPECT_EQ(records_of(v), expected);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

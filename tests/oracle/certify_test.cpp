@@ -17,7 +17,8 @@ TEST(Certify, ParseThickness)
     EXPECT_EQ(parse_thickness("0.01"), 0.01);
     EXPECT_EQ(parse_thickness("0"), 0.0);
     EXPECT_EQ(parse_thickness("1e-3"), 1e-3);
-    for (const char* bad : {"", "abc", "-1", "nan", "inf", "-inf", "0.1x", " 0.1"}) EXPECT_THROW(parse_thickness(bad), InputError) << bad;
+    for (const char* bad : {"", "abc", "-1", "nan", "inf", "-inf", "0.1x", " 0.1"})
+        EXPECT_THROW(parse_thickness(bad), InputError) << bad;
 }
 
 // Zero-area triangles with distinct indices (collinear, coincident points) are reported as
@@ -105,7 +106,8 @@ TEST(CertifyData, SequenceWithCrossings)
     // EXTERNAL (ipc-toolkit test_ccd.py): the step from two-cubes-close to two-cubes-intersecting
     // is not collision-free.
     CertifyOptions o;
-    o.meshes = {data("ipc_toolkit_tests_data/two-cubes-close.ply"), data("ipc_toolkit_tests_data/two-cubes-intersecting.ply")};
+    o.meshes = {data("ipc_toolkit_tests_data/two-cubes-close.ply"),
+                data("ipc_toolkit_tests_data/two-cubes-intersecting.ply")};
     o.thickness = 1e-3;
     const CertifyResult r = certify(o);
     EXPECT_TRUE(r.violations);
@@ -143,5 +145,5 @@ TEST(CertifyData, BadInputs)
     EXPECT_THROW(certify(o), InputError);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

@@ -174,7 +174,8 @@ TEST(CgalTriangleTriangle, AdjacencyRuleMatchesExactIntersectionConstruction)
         if (b[1] == 1) {
             // Shared edge 0-1: no more than the edge itself?
             if (const EK::Segment_3* s = boost::get<EK::Segment_3>(&*x))
-                beyond = !((s->source() == P(0) && s->target() == P(1)) || (s->source() == P(1) && s->target() == P(0)));
+                beyond =
+                    !((s->source() == P(0) && s->target() == P(1)) || (s->source() == P(1) && s->target() == P(0)));
         } else if (const EK::Point_3* p = boost::get<EK::Point_3>(&*x)) {
             // Shared vertex 0: no more than the vertex itself?
             beyond = !(*p == P(0));
@@ -218,7 +219,8 @@ TEST(CgalTriangleTriangle, DegenerateTrianglesAreCountedAndJudged)
     // one (3, 5, 5), both the vertical segment x = y = 0.2, z in [-1, 1], which pierces it; a
     // point-like one far away. The two segments share the edge (3, 5) and lie on one another,
     // reaching nowhere beyond it: not a pair.
-    const Positions V = cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, -1}, {0.2, 0.2, 0}, {0.2, 0.2, 1}, {3, 3, 3}});
+    const Positions V =
+        cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, -1}, {0.2, 0.2, 0}, {0.2, 0.2, 1}, {3, 3, 3}});
     const std::vector<Triangle> F{{0, 1, 2}, {3, 4, 5}, {3, 5, 5}, {6, 6, 6}};
     const TriTriResult r = find_intersecting_triangles(V, F);
     EXPECT_EQ(r.degenerate_triangles, 3u);
@@ -286,7 +288,8 @@ TEST(CgalTriangleTriangle, CollapsedTriangleSharingAVertexCountsOnlyBeyondIt)
     // Through the middle of the sheet with vertex 3 in the middle of the segment: beyond too.
     EXPECT_EQ(run({0.5, 0.5, 0}, {1.5, 1.5, 0}).pairs.size(), 2u);
     // Into the interior of (0, 1, 3) only, in its plane.
-    EXPECT_EQ(run({0.875, 0.5, 0}, {0.9375, 0.75, 0}).pairs, (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 2}}));
+    EXPECT_EQ(run({0.875, 0.5, 0}, {0.9375, 0.75, 0}).pairs,
+              (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 2}}));
 }
 
 TEST(CgalTriangleTriangle, CollapsedTrianglesSharingAnEdge)
@@ -454,7 +457,8 @@ TEST(CgalTriangleTriangleData, CodimFlatCloths)
 {
     FIXDEC_REQUIRE_DATA();
     // DERIVED: 0 pairs; every triangle of a flat sheet is coplanar with its neighbours.
-    for (const char* f : {"codim_ipc_cloth/square21.obj", "codim_ipc_cloth/card15x7.obj", "codim_ipc_cloth/skirt16x64.obj"}) {
+    for (const char* f :
+         {"codim_ipc_cloth/square21.obj", "codim_ipc_cloth/card15x7.obj", "codim_ipc_cloth/skirt16x64.obj"}) {
         const TriTriResult r = on_file(f);
         EXPECT_TRUE(r.pairs.empty()) << f;
         EXPECT_EQ(r.degenerate_triangles, 0u) << f;
@@ -462,5 +466,5 @@ TEST(CgalTriangleTriangleData, CodimFlatCloths)
     }
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

@@ -137,8 +137,9 @@ TEST(ContactGroundTruth, OracleReportsMissedAndExtraContacts)
         EXPECT_EQ(d.frame, 2);
         if (d.kind == DiscrepancyKind::missed_contact) {
             ++missed;
-            EXPECT_TRUE((ParticlePair{static_cast<std::uint32_t>(d.ids[0]), static_cast<std::uint32_t>(d.ids[1])} == truth[0] ||
-                         ParticlePair{static_cast<std::uint32_t>(d.ids[0]), static_cast<std::uint32_t>(d.ids[1])} == truth[1]));
+            EXPECT_TRUE(
+                (ParticlePair{static_cast<std::uint32_t>(d.ids[0]), static_cast<std::uint32_t>(d.ids[1])} == truth[0] ||
+                 ParticlePair{static_cast<std::uint32_t>(d.ids[0]), static_cast<std::uint32_t>(d.ids[1])} == truth[1]));
             EXPECT_LT(d.distance, c.thickness);
             EXPECT_EQ(d.coordinates.size(), 2u);
         } else if (d.kind == DiscrepancyKind::extra_contact) {
@@ -259,7 +260,9 @@ TEST(ContactDetection, ExtraPairsSayWhy)
     EXPECT_EQ(c.invalid, 2);
     // Each pair with its own reason.
     for (const Discrepancy& d : v.discrepancies) {
-        if (d.ids == std::vector<std::int64_t>{0, 2}) { EXPECT_NE(d.detail.find("neighbour"), std::string::npos); }
+        if (d.ids == std::vector<std::int64_t>{0, 2}) {
+            EXPECT_NE(d.detail.find("neighbour"), std::string::npos);
+        }
         if (d.ids == std::vector<std::int64_t>{0, 3}) {
             EXPECT_NE(d.detail.find("not closer"), std::string::npos);
             EXPECT_NEAR(d.distance, 0.3, 1e-15);
@@ -350,5 +353,5 @@ TEST(ContactGroundTruth, BadInput)
     EXPECT_THROW(ground_truth_contacts(in), InputError);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

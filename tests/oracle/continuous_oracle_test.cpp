@@ -250,5 +250,5 @@ TEST(ContinuousOracle, BadSubstepInputIsAnInputError)
     EXPECT_THROW(oracle->check_substep(s.in(), v), InputError);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

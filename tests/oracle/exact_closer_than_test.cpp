@@ -117,8 +117,10 @@ TEST(ExactCloserThan, AgreesWithEpeckOnRandomNearThresholdConfigurations)
     for (int i = 0; i < 800; ++i) {
         const Vec3 p = rv(), a = rv(), b = rv(), c = rv(), q = rv();
         // A radius at the approximate distance itself, so the exact comparison is delicate.
-        const double pt = std::sqrt(CGAL::to_double(CGAL::squared_distance(ep(p), EK::Triangle_3(ep(a), ep(b), ep(c)))));
-        const double ss = std::sqrt(CGAL::to_double(CGAL::squared_distance(EK::Segment_3(ep(p), ep(q)), EK::Segment_3(ep(a), ep(b)))));
+        const double pt =
+            std::sqrt(CGAL::to_double(CGAL::squared_distance(ep(p), EK::Triangle_3(ep(a), ep(b), ep(c)))));
+        const double ss = std::sqrt(
+            CGAL::to_double(CGAL::squared_distance(EK::Segment_3(ep(p), ep(q)), EK::Segment_3(ep(a), ep(b)))));
         for (double r : {pt, std::nextafter(pt, 1.0), std::nextafter(pt, 0.0), pt * below, pt * above, 0.004}) {
             const bool e = epeck_point_triangle(p, a, b, c, r);
             ASSERT_EQ(point_triangle_closer(p, a, b, c, r), e) << i;
@@ -158,7 +160,8 @@ TEST(ExactCloserThan, DegenerateTrianglesAndSegments)
             const Vec3 q = gv(), s = gv();
             ASSERT_EQ(segment_segment_closer(p, p, q, s, r), epeck_segment_segment(p, p, q, s, r)) << i;
             ASSERT_EQ(segment_segment_closer(a, b, c, p, r), epeck_segment_segment(a, b, c, p, r)) << i;
-            ASSERT_EQ(segment_segment_closer(a, b, c, c + (b - a), r), epeck_segment_segment(a, b, c, c + (b - a), r)) << i;
+            ASSERT_EQ(segment_segment_closer(a, b, c, c + (b - a), r), epeck_segment_segment(a, b, c, c + (b - a), r))
+                << i;
         }
     }
 }
@@ -169,10 +172,11 @@ TEST(ExactCloserThan, ApproximateDistancesAreFiniteAndClose)
     EXPECT_DOUBLE_EQ(approx_point_triangle_distance(Vec3(0.2, 0.2, 0.5), a, b, c), 0.5);
     EXPECT_DOUBLE_EQ(approx_point_triangle_distance(Vec3(2, 0, 0), a, b, c), 1.0);
     EXPECT_DOUBLE_EQ(approx_point_triangle_distance(Vec3(2, 0, 0), a, a, a), 2.0);
-    EXPECT_DOUBLE_EQ(approx_segment_segment_distance(Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, -1, 0.3), Vec3(0, 1, 0.3)), 0.3);
+    EXPECT_DOUBLE_EQ(approx_segment_segment_distance(Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, -1, 0.3), Vec3(0, 1, 0.3)),
+                     0.3);
     EXPECT_DOUBLE_EQ(approx_segment_segment_distance(a, b, Vec3(0, 0.5, 0), Vec3(1, 0.5, 0)), 0.5);
     EXPECT_TRUE(std::isfinite(approx_segment_segment_distance(a, a, a, a)));
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

@@ -50,7 +50,8 @@ TEST(FclDistance, DistanceOfSeparatedAndCrossingTriangles)
 TEST(FclDistanceData, AgreesOnTheIpcCubesAndCloth)
 {
     FIXDEC_REQUIRE_DATA();
-    for (const char* f : {"ipc_toolkit_tests_data/two-cubes-intersecting.ply", "ipc_toolkit_tests_data/thick-cloth/t1.ply"}) {
+    for (const char* f :
+         {"ipc_toolkit_tests_data/two-cubes-intersecting.ply", "ipc_toolkit_tests_data/thick-cloth/t1.ply"}) {
         const Mesh m = read_mesh(test::data_dir() / f);
         std::size_t positives = 0;
         for (const FclComparison& c : compare_fcl_with_cgal(m.V, m.F)) {
@@ -128,5 +129,5 @@ TEST(FclDistanceData, DisagreementsOnTouchingFacesAreLogged)
     EXPECT_EQ(make_fcl_oracle()->measures(), std::vector<Metric>{Metric::oracle_disagreements});
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

@@ -7,7 +7,8 @@ namespace {
 
 TEST(OracleRegistry, EveryNameMakesItsOracle)
 {
-    EXPECT_EQ(oracle_names(), (std::vector<std::string>{"cgal", "contacts", "proximity", "fcl", "libccd", "continuous"}));
+    EXPECT_EQ(oracle_names(),
+              (std::vector<std::string>{"cgal", "contacts", "proximity", "fcl", "libccd", "continuous"}));
     for (const std::string& n : oracle_names()) {
         auto o = make_oracle(n);
         ASSERT_TRUE(o);
@@ -58,5 +59,5 @@ TEST(OracleRegistry, EveryOracleHandlesADegenerateFrame)
     }
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

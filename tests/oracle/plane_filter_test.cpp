@@ -80,5 +80,5 @@ TEST(PlaneFilter, ExactlyCoplanarAndOutOfRangeAreUndecided)
     EXPECT_EQ(filtered(p, q, r, nan), 0);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

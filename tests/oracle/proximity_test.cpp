@@ -209,5 +209,5 @@ TEST(ProximityData, FlatClothsHaveNoPairsBelowHalfTheirSpacing)
     EXPECT_GT(find_proximity_pairs(m.V, m.F, 1.5 * shortest).total(), 0u);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

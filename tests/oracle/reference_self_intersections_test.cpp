@@ -16,7 +16,8 @@ std::vector<Triangle> grid_triangles(const GridTopology& g)
     std::vector<Triangle> F;
     for (int j = 0; j + 1 < g.ny; ++j)
         for (int i = 0; i + 1 < g.nx; ++i) {
-            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1), d = g.index(i, j + 1);
+            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1),
+                                d = g.index(i, j + 1);
             F.push_back({a, b, c});
             F.push_back({a, c, d});
         }
@@ -51,8 +52,8 @@ TEST(ReferenceSelfIntersections, CrumpledBallsGiveTheSamePairs)
     for (int n : {16, 24, 40})
         for (std::uint64_t seed : {1u, 2u, 7u}) {
             const SyntheticConfiguration c = crumpled_ball(n, seed);
-            total += expect_same(c.x, grid_triangles(c.grid), "crumpled_ball(" + std::to_string(n) + ", " +
-                                                                  std::to_string(seed) + ")");
+            total += expect_same(c.x, grid_triangles(c.grid),
+                                 "crumpled_ball(" + std::to_string(n) + ", " + std::to_string(seed) + ")");
         }
     EXPECT_GT(total, 100u);  // the crumpled cloth does intersect itself
 }
@@ -71,24 +72,26 @@ TEST(ReferenceSelfIntersections, HandMadeAdjacencyCases)
     for (const Vec3& d : {Vec3(-1, 0, 0), Vec3(2, 0, 0), Vec3(0.3, 0.3, 0.5)})
         expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, d}), {{0, 1, 2}, {0, 2, 3}}, "shared edge");
     // Shared vertex: flat fan, folded through, far edge touching an edge, coplanar sectors.
-    const std::vector<std::pair<Vec3, Vec3>> fans{{{-1, 0, 0}, {0, -1, 0}}, {{0.3, 0.3, -1}, {0.3, 0.3, 1}},
-                                                  {{1, 1, -1}, {0, 0, 1}}, {{1, 1, 0}, {2, 0.5, 0}}};
+    const std::vector<std::pair<Vec3, Vec3>> fans{
+        {{-1, 0, 0}, {0, -1, 0}}, {{0.3, 0.3, -1}, {0.3, 0.3, 1}}, {{1, 1, -1}, {0, 0, 1}}, {{1, 1, 0}, {2, 0.5, 0}}};
     std::size_t fan_pairs = 0;
     for (const auto& [p, q] : fans)
-        fan_pairs += expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, p, q}), {{0, 1, 2}, {0, 3, 4}}, "shared vertex");
+        fan_pairs +=
+            expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, p, q}), {{0, 1, 2}, {0, 3, 4}}, "shared vertex");
     EXPECT_EQ(fan_pairs, 3u);
     // Duplicated face, a vertex touching a face, degenerate triangles across a face.
     EXPECT_EQ(expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), {{0, 1, 2}, {2, 1, 0}}, "duplicate"), 1u);
     EXPECT_EQ(expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 0}, {0.2, 0.2, 1}, {1, 1, 1}}),
                           {{0, 1, 2}, {3, 4, 5}}, "touching"),
               1u);
-    EXPECT_EQ(expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, -1}, {0.2, 0.2, 0}, {0.2, 0.2, 1}, {3, 3, 3}}),
-                          {{0, 1, 2}, {3, 4, 5}, {3, 5, 5}, {6, 6, 6}}, "degenerate"),
-              2u);  // both collapsed triangles pierce (0, 1, 2)
+    EXPECT_EQ(
+        expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, -1}, {0.2, 0.2, 0}, {0.2, 0.2, 1}, {3, 3, 3}}),
+                    {{0, 1, 2}, {3, 4, 5}, {3, 5, 5}, {6, 6, 6}}, "degenerate"),
+        2u);  // both collapsed triangles pierce (0, 1, 2)
     // Just apart / just through by one tiny offset: the filter must not decide these wrongly.
     for (const double z : {1e-300, -1e-300, 1e-17, -1e-17, 0.0})
-        expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, z}, {0.2, 0.2, 1}, {1, 1, 1}}), {{0, 1, 2}, {3, 4, 5}},
-                    "offset " + std::to_string(z));
+        expect_same(cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, z}, {0.2, 0.2, 1}, {1, 1, 1}}),
+                    {{0, 1, 2}, {3, 4, 5}}, "offset " + std::to_string(z));
 }
 
 // Soups on a small integer lattice, with shared vertices: coplanar, collinear, touching and
@@ -104,11 +107,12 @@ TEST(ReferenceSelfIntersections, IntegerLatticeSoups)
         // Scaled so coordinates are not small integers (rounded differences).
         if (it % 2) V *= 0.1;
         std::vector<Triangle> F;
-        for (int t = 0; t < 40; ++t) F.push_back({std::uint32_t(vertex(rng)), std::uint32_t(vertex(rng)), std::uint32_t(vertex(rng))});
+        for (int t = 0; t < 40; ++t)
+            F.push_back({std::uint32_t(vertex(rng)), std::uint32_t(vertex(rng)), std::uint32_t(vertex(rng))});
         total += expect_same(V, F, "soup " + std::to_string(it));
     }
     EXPECT_GT(total, 100u);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

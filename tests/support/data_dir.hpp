@@ -14,19 +14,18 @@ namespace fixdec::test {
 
 inline std::filesystem::path data_dir()
 {
-    if (const char* env = std::getenv("FIXDEC_DATA_DIR"); env && *env)
-        return env;
+    if (const char* env = std::getenv("FIXDEC_DATA_DIR"); env && *env) return env;
     return FIXDEC_DEFAULT_DATA_DIR;
 }
 
 inline std::filesystem::path source_dir() { return FIXDEC_SOURCE_DIR; }
 inline std::filesystem::path fixdec_binary() { return FIXDEC_BINARY; }
 
-} // namespace fixdec::test
+}  // namespace fixdec::test
 
-#define FIXDEC_REQUIRE_DATA()                                                                    \
-    do {                                                                                         \
-        if (!std::filesystem::exists(::fixdec::test::data_dir() / "README.txt"))                 \
-            GTEST_FAIL() << "test data not found at " << ::fixdec::test::data_dir()              \
-                         << " (it ships in tests/data; FIXDEC_DATA_DIR overrides the folder)";  \
+#define FIXDEC_REQUIRE_DATA()                                                                                          \
+    do {                                                                                                               \
+        if (!std::filesystem::exists(::fixdec::test::data_dir() / "README.txt"))                                       \
+            GTEST_FAIL() << "test data not found at " << ::fixdec::test::data_dir()                                    \
+                         << " (it ships in tests/data; FIXDEC_DATA_DIR overrides the folder)";                         \
     } while (0)

@@ -61,4 +61,4 @@ struct TempDir {
     }
 };
 
-} // namespace fixdec::test
+}  // namespace fixdec::test

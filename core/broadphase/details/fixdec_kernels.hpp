@@ -30,4 +30,4 @@ using Kernels = Sse2Kernels;
 using Kernels = ScalarKernels;
 #endif
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details

@@ -40,7 +40,8 @@ struct ScalarKernels {
             for (unsigned lane = 0; lane < 4; lane += 2) {
                 const unsigned alive = (mask >> lane) & 0x3u;
                 if (alive != 0)
-                    out.push_duo(xs + lane, ys + lane, zs + lane, t.gi + u + lane, t.gj + u + lane, t.slot + u + lane, alive);
+                    out.push_duo(xs + lane, ys + lane, zs + lane, t.gi + u + lane, t.gj + u + lane, t.slot + u + lane,
+                                 alive);
             }
         }
     }
@@ -53,7 +54,8 @@ struct ScalarKernels {
         const std::uint32_t padded_duos = (duos + 3) / 4 * 4;
         for (std::uint32_t b = 0; b < padded_duos; b += 4) {
             const std::uint32_t e = 2 * b;  // entries e .. e + 7, live bytes e / 4 and e / 4 + 1
-            const unsigned live = e < inner.n ? (inner.live[e / 4] | (e + 4 < inner.n ? inner.live[e / 4 + 1] << 4 : 0u)) : 0u;
+            const unsigned live =
+                e < inner.n ? (inner.live[e / 4] | (e + 4 < inner.n ? inner.live[e / 4 + 1] << 4 : 0u)) : 0u;
             const std::array<const float*, 3> src = {inner.x.data() + e, inner.y.data() + e, inner.z.data() + e};
             for (std::uint32_t d = 0; d < 4; ++d) {
                 const bool even_live = (live >> (2 * d)) & 1u, odd_live = (live >> (2 * d + 1)) & 1u;
@@ -96,9 +98,10 @@ struct ScalarKernels {
                     const unsigned admitted = kDuoLanes[(near >> (2 * h)) & 0x3u];
                     if (admitted == 0) continue;
                     const std::uint32_t v = 2 * b4 + 4 * h;
-                    const unsigned valid = admitted & inner.live[v / 4] & (inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u);
-                    lane_tests(px, py, pz, outer.gi[u], outer.gj[u], &inner.x[v], &inner.y[v], &inner.z[v], &inner.gi[v],
-                               &inner.gj[v], valid, neighbours, limit, rings, candidates,
+                    const unsigned valid =
+                        admitted & inner.live[v / 4] & (inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u);
+                    lane_tests(px, py, pz, outer.gi[u], outer.gj[u], &inner.x[v], &inner.y[v], &inner.z[v],
+                               &inner.gi[v], &inner.gj[v], valid, neighbours, limit, rings, candidates,
                                [&](unsigned lane) { hit(outer.slot[u], inner.slot[v + lane]); });
                 }
             }
@@ -125,8 +128,8 @@ struct ScalarKernels {
                 unsigned near = 0;
                 for (std::uint32_t d = 0; d < 4; ++d) {
                     const std::uint32_t q = 2 * g + d;  // the four duos of groups g and g + 1
-                    if (pxu >= duo[q] && pxd <= duo[3 * stride + q] && pyu >= duo[stride + q] && pyd <= duo[4 * stride + q] &&
-                        pzu >= duo[2 * stride + q] && pzd <= duo[5 * stride + q])
+                    if (pxu >= duo[q] && pxd <= duo[3 * stride + q] && pyu >= duo[stride + q] &&
+                        pyd <= duo[4 * stride + q] && pzu >= duo[2 * stride + q] && pzd <= duo[5 * stride + q])
                         near |= 1u << d;
                 }
                 if (near == 0) continue;
@@ -134,8 +137,9 @@ struct ScalarKernels {
                     const unsigned valid = kDuoLanes[(near >> (2 * h)) & 0x3u] & (h == 0 ? live0 : live1);
                     if (valid == 0) continue;
                     const std::uint32_t v = 4 * (g + h);
-                    lane_tests(qx, qy, qz, 0.0f, 0.0f, tile.x + v, tile.y + v, tile.z + v, tile.gi + v, tile.gj + v, valid,
-                               false, limit, 0.0f, candidates, [&](unsigned lane) { hit(tile.slot + u, tile.slot + v + lane); });
+                    lane_tests(qx, qy, qz, 0.0f, 0.0f, tile.x + v, tile.y + v, tile.z + v, tile.gi + v, tile.gj + v,
+                               valid, false, limit, 0.0f, candidates,
+                               [&](unsigned lane) { hit(tile.slot + u, tile.slot + v + lane); });
                 }
             }
         }
@@ -149,9 +153,9 @@ private:
     // The lanes of `valid` of one group of four: counts the tested non-neighbour lanes and
     // reports the float hits (lane_hit(lane)) in lane order.
     template <class LaneHit>
-    static void lane_tests(float px, float py, float pz, float pgi, float pgj, const float* x, const float* y, const float* z,
-                           const float* gi, const float* gj, unsigned valid, bool neighbours, float limit, float rings,
-                           std::uint64_t& candidates, LaneHit&& lane_hit)
+    static void lane_tests(float px, float py, float pz, float pgi, float pgj, const float* x, const float* y,
+                           const float* z, const float* gi, const float* gj, unsigned valid, bool neighbours,
+                           float limit, float rings, std::uint64_t& candidates, LaneHit&& lane_hit)
     {
         for (unsigned lane = 0; lane < 4; ++lane) {
             if (!((valid >> lane) & 1u)) continue;
@@ -163,4 +167,4 @@ private:
     }
 };
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details

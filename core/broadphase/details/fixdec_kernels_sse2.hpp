@@ -50,7 +50,8 @@ struct Sse2Kernels {
             for (unsigned lane = 0; lane < 4; lane += 2) {
                 const unsigned alive = (mask >> lane) & 0x3u;
                 if (alive != 0)
-                    out.push_duo(xs + lane, ys + lane, zs + lane, t.gi + u + lane, t.gj + u + lane, t.slot + u + lane, alive);
+                    out.push_duo(xs + lane, ys + lane, zs + lane, t.gi + u + lane, t.gj + u + lane, t.slot + u + lane,
+                                 alive);
             }
         }
     }
@@ -71,7 +72,8 @@ struct Sse2Kernels {
         const __m128 far = _mm_set1_ps(kFar);
         for (std::uint32_t b = 0; b < padded_duos; b += 4) {
             const std::uint32_t e = 2 * b;  // entries e .. e + 7, live bytes e / 4 and e / 4 + 1
-            const unsigned live = e < inner.n ? (inner.live[e / 4] | (e + 4 < inner.n ? inner.live[e / 4 + 1] << 4 : 0u)) : 0u;
+            const unsigned live =
+                e < inner.n ? (inner.live[e / 4] | (e + 4 < inner.n ? inner.live[e / 4 + 1] << 4 : 0u)) : 0u;
             const __m128 even_live = lane_mask(live & 1u, (live >> 2) & 1u, (live >> 4) & 1u, (live >> 6) & 1u);
             const __m128 odd_live = lane_mask((live >> 1) & 1u, (live >> 3) & 1u, (live >> 5) & 1u, (live >> 7) & 1u);
             const __m128 any_live = _mm_or_ps(even_live, odd_live);
@@ -105,9 +107,12 @@ struct Sse2Kernels {
             const __m128 px = _mm_set1_ps(outer.x[u]), py = _mm_set1_ps(outer.y[u]), pz = _mm_set1_ps(outer.z[u]);
             const __m128 pgi = _mm_set1_ps(outer.gi[u]), pgj = _mm_set1_ps(outer.gj[u]);
             for (std::uint32_t b4 = 0; b4 < padded_duos; b4 += 4) {
-                __m128 in = _mm_and_ps(_mm_cmpge_ps(px, _mm_loadu_ps(&bb.lo[0][b4])), _mm_cmple_ps(px, _mm_loadu_ps(&bb.hi[0][b4])));
-                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(py, _mm_loadu_ps(&bb.lo[1][b4])), _mm_cmple_ps(py, _mm_loadu_ps(&bb.hi[1][b4]))));
-                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pz, _mm_loadu_ps(&bb.lo[2][b4])), _mm_cmple_ps(pz, _mm_loadu_ps(&bb.hi[2][b4]))));
+                __m128 in = _mm_and_ps(_mm_cmpge_ps(px, _mm_loadu_ps(&bb.lo[0][b4])),
+                                       _mm_cmple_ps(px, _mm_loadu_ps(&bb.hi[0][b4])));
+                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(py, _mm_loadu_ps(&bb.lo[1][b4])),
+                                               _mm_cmple_ps(py, _mm_loadu_ps(&bb.hi[1][b4]))));
+                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pz, _mm_loadu_ps(&bb.lo[2][b4])),
+                                               _mm_cmple_ps(pz, _mm_loadu_ps(&bb.hi[2][b4]))));
                 if (_mm_movemask_ps(in) == 0) continue;
                 const __m128 ex = _mm_sub_ps(px, _mm_loadu_ps(&bb.c[0][b4]));
                 const __m128 ey = _mm_sub_ps(py, _mm_loadu_ps(&bb.c[1][b4]));
@@ -121,11 +126,11 @@ struct Sse2Kernels {
                     const unsigned admitted = kDuoLanes[(near >> (2 * h)) & 0x3u];
                     if (admitted == 0) continue;
                     const std::uint32_t v = 2 * b4 + 4 * h;
-                    const unsigned valid = admitted & inner.live[v / 4] & (inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u);
+                    const unsigned valid =
+                        admitted & inner.live[v / 4] & (inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u);
                     lane_tests(px, py, pz, pgi, pgj, &inner.x[v], &inner.y[v], &inner.z[v], &inner.gi[v], &inner.gj[v],
-                               valid, neighbours, vlimit, vrings, candidates, [&](unsigned lane) {
-                                   hit(outer.slot[u], inner.slot[v + lane]);
-                               });
+                               valid, neighbours, vlimit, vrings, candidates,
+                               [&](unsigned lane) { hit(outer.slot[u], inner.slot[v + lane]); });
                 }
             }
         }
@@ -156,7 +161,8 @@ struct Sse2Kernels {
                 const unsigned live1 = g + 1 < groups ? row[g + 1] : 0u;
                 if ((live0 | live1) == 0) continue;
                 const std::uint32_t q = 2 * g;  // the four duos of groups g and g + 1
-                __m128 in = _mm_and_ps(_mm_cmpge_ps(pxu, _mm_loadu_ps(duo + q)), _mm_cmple_ps(pxd, _mm_loadu_ps(duo + 3 * stride + q)));
+                __m128 in = _mm_and_ps(_mm_cmpge_ps(pxu, _mm_loadu_ps(duo + q)),
+                                       _mm_cmple_ps(pxd, _mm_loadu_ps(duo + 3 * stride + q)));
                 in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pyu, _mm_loadu_ps(duo + stride + q)),
                                                _mm_cmple_ps(pyd, _mm_loadu_ps(duo + 4 * stride + q))));
                 in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pzu, _mm_loadu_ps(duo + 2 * stride + q)),
@@ -167,8 +173,9 @@ struct Sse2Kernels {
                     const unsigned valid = kDuoLanes[(near >> (2 * h)) & 0x3u] & (h == 0 ? live0 : live1);
                     if (valid == 0) continue;
                     const std::uint32_t v = 4 * (g + h);
-                    lane_tests(px, py, pz, zero, zero, ix + v, iy + v, iz + v, tile.gi + v, tile.gj + v, valid, false, vlimit,
-                               vrings, candidates, [&](unsigned lane) { hit(tile.slot + u, tile.slot + v + lane); });
+                    lane_tests(px, py, pz, zero, zero, ix + v, iy + v, iz + v, tile.gi + v, tile.gj + v, valid, false,
+                               vlimit, vrings, candidates,
+                               [&](unsigned lane) { hit(tile.slot + u, tile.slot + v + lane); });
                 }
             }
         }
@@ -178,7 +185,8 @@ private:
     // All-ones lanes where the flag is set.
     static __m128 lane_mask(unsigned l0, unsigned l1, unsigned l2, unsigned l3)
     {
-        return _mm_castsi128_ps(_mm_set_epi32(-static_cast<int>(l3), -static_cast<int>(l2), -static_cast<int>(l1), -static_cast<int>(l0)));
+        return _mm_castsi128_ps(
+            _mm_set_epi32(-static_cast<int>(l3), -static_cast<int>(l2), -static_cast<int>(l1), -static_cast<int>(l0)));
     }
 
     // One distance test of an outer point against a group of four inner lanes (coordinates from
@@ -186,8 +194,8 @@ private:
     // non-neighbour lanes and reports the float hits (lane_hit(lane)) in lane order.
     template <class LaneHit>
     static void lane_tests(__m128 px, __m128 py, __m128 pz, __m128 pgi, __m128 pgj, const float* x, const float* y,
-                           const float* z, const float* gi, const float* gj, unsigned valid, bool neighbours, __m128 vlimit,
-                           __m128 vrings, std::uint64_t& candidates, LaneHit&& lane_hit)
+                           const float* z, const float* gi, const float* gj, unsigned valid, bool neighbours,
+                           __m128 vlimit, __m128 vrings, std::uint64_t& candidates, LaneHit&& lane_hit)
     {
         const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
         const __m128 dx = _mm_sub_ps(px, _mm_loadu_ps(x));
@@ -213,6 +221,6 @@ private:
     }
 };
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details
 
 #endif

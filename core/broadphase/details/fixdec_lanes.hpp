@@ -20,7 +20,7 @@ struct TileLanes {
     const float* z = nullptr;
     const float* gi = nullptr;
     const float* gj = nullptr;
-    std::uint32_t slot = 0;   // the first member's slot
+    std::uint32_t slot = 0;  // the first member's slot
     std::uint32_t count = 0;
 };
 
@@ -92,4 +92,4 @@ struct TileDuos {
     std::uint32_t stride = 0;
 };
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details

@@ -78,4 +78,4 @@ void NearList::restore_stats(BroadphaseStats& stats) const
     stats.noise_points = m_noise;
 }
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details

@@ -103,4 +103,4 @@ private:
     std::uint64_t m_clusters = 0, m_border = 0, m_noise = 0;
 };
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details

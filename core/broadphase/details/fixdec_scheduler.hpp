@@ -54,8 +54,9 @@ public:
         }
         for (State& s : m_tls) reset(s);
         m_arena->execute([&] {
-            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
-                              [&](const tbb::blocked_range<std::size_t>& r) { body(m_tls.local(), r.begin(), r.end()); });
+            tbb::parallel_for(
+                tbb::blocked_range<std::size_t>(0, n, grain),
+                [&](const tbb::blocked_range<std::size_t>& r) { body(m_tls.local(), r.begin(), r.end()); });
         });
         for (State& s : m_tls) m_view.push_back(&s);
     }
@@ -71,4 +72,4 @@ private:
     std::vector<const State*> m_view;  // the states that worked in this call
 };
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details

@@ -1,7 +1,7 @@
 #include "core/broadphase/details/fixdec_tile_layout.hpp"
 
-#include "core/geometry/exact_distance.hpp"
 #include "core/broadphase/input_scan.hpp"
+#include "core/geometry/exact_distance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +32,8 @@ bool TileLayout::build(const GridTopology& g, int rings)
     m_duo_stride = (m_slot_stride / 2 + 3) / 4 * 4;
     m_duo.assign(m_tiles.size() * m_duo_stride * kDuoFields, kFar);
     for (std::size_t t = 0; t < m_tiles.size(); ++t)
-        std::fill_n(m_duo.begin() + static_cast<std::ptrdiff_t>((kDuoFields * t + 3) * m_duo_stride), 3 * m_duo_stride, -kFar);
+        std::fill_n(m_duo.begin() + static_cast<std::ptrdiff_t>((kDuoFields * t + 3) * m_duo_stride), 3 * m_duo_stride,
+                    -kFar);
     m_id.assign(slots, 0u);
     m_tile_violations.assign(m_tiles.size(), 0u);
     m_tile_bad.assign(m_tiles.size(), kNoParticle);
@@ -72,11 +73,13 @@ std::uint32_t TileLayout::shape_index(int width, int height)
     TileShape shape{width, height, rings, false, {}, {}};
     const auto morton = [](unsigned i, unsigned j) {
         unsigned key = 0;
-        for (unsigned bit = 0; bit < 8; ++bit) key |= ((i >> bit) & 1u) << (2 * bit) | ((j >> bit) & 1u) << (2 * bit + 1);
+        for (unsigned bit = 0; bit < 8; ++bit)
+            key |= ((i >> bit) & 1u) << (2 * bit) | ((j >> bit) & 1u) << (2 * bit + 1);
         return key;
     };
     for (int j = 0; j < height; ++j)
-        for (int i = 0; i < width; ++i) shape.order.push_back({static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(j)});
+        for (int i = 0; i < width; ++i)
+            shape.order.push_back({static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(j)});
     std::sort(shape.order.begin(), shape.order.end(),
               [&](const auto& p, const auto& q) { return morton(p[0], p[1]) < morton(q[0], q[1]); });
     const int n = width * height;
@@ -84,7 +87,8 @@ std::uint32_t TileLayout::shape_index(int width, int height)
     shape.lanes.assign(static_cast<std::size_t>(n) * groups, 0);
     for (int a = 0; a < n; ++a)
         for (int b = a + 1; b < n; ++b)
-            if (std::max(std::abs(shape.order[a][0] - shape.order[b][0]), std::abs(shape.order[a][1] - shape.order[b][1])) > rings) {
+            if (std::max(std::abs(shape.order[a][0] - shape.order[b][0]),
+                         std::abs(shape.order[a][1] - shape.order[b][1])) > rings) {
                 shape.lanes[static_cast<std::size_t>(a) * groups + b / 4] |= static_cast<std::uint8_t>(1u << (b % 4));
                 shape.has_pairs = true;
             }
@@ -181,7 +185,8 @@ void TileLayout::measure(std::size_t index, const Positions& x, const TileScale&
     const double r = scale.r;
     const double margin = r * (0.5 + (t.rn + 1.0) * 0x1p-20);
     for (int k = 0; k < 3; ++k) {
-        const double slack = margin + (std::fabs(t.c[k]) + r * std::max(std::fabs(box.lo[k]), std::fabs(box.hi[k]))) * 0x1p-50;
+        const double slack =
+            margin + (std::fabs(t.c[k]) + r * std::max(std::fabs(box.lo[k]), std::fabs(box.hi[k]))) * 0x1p-50;
         t.wlo[k] = t.c[k] + box.lo[k] * r - slack;
         t.whi[k] = t.c[k] + box.hi[k] * r + slack;
     }
@@ -230,4 +235,4 @@ std::uint64_t TileLayout::count_bound_violations(const Positions& x, double fixe
     return violations;
 }
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details

@@ -44,9 +44,9 @@ struct Tile {
     std::uint32_t count = 0;
     int i0 = 0, i1 = 0, j0 = 0, j1 = 0;  // inclusive grid ranges
     bool wide = false;
-    bool big = false;                    // radius above k * SL_max: tested against every tile
-    bool self_test = false;              // the tile may touch itself: its non-neighbour pairs are tested
-    std::uint32_t shape = 0;             // index of its TileShape
+    bool big = false;         // radius above k * SL_max: tested against every tile
+    bool self_test = false;   // the tile may touch itself: its non-neighbour pairs are tested
+    std::uint32_t shape = 0;  // index of its TileShape
 };
 
 // The slot order of a width x height tile's members and the lane masks of its member pairs
@@ -138,8 +138,9 @@ public:
     TileLanes lanes(const Tile& t) const
     {
         const float* f = fields(t);
-        return TileLanes{f, f + m_slot_stride, f + 2 * m_slot_stride, f + kGi * m_slot_stride, f + kGj * m_slot_stride,
-                         t.slot, t.count};
+        return TileLanes{
+            f,      f + m_slot_stride, f + 2 * m_slot_stride, f + kGi * m_slot_stride, f + kGj * m_slot_stride, t.slot,
+            t.count};
     }
     TileDuos duos(const Tile& t) const
     {
@@ -169,4 +170,4 @@ private:
     std::vector<std::uint32_t> m_tile_bad;  // per tile, its first particle with an invalid position
 };
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details

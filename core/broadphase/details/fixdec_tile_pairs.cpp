@@ -59,4 +59,4 @@ void TilePairSearch::find(const TileLayout& layout, double r)
         if (tiles[t].self_test && layout.shape(tiles[t]).has_pairs) m_pairs.push_back({t, t});
 }
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details

@@ -40,4 +40,4 @@ private:
     std::vector<ParticlePair> m_pairs;
 };
 
-} // namespace fixdec::broadphase_backends::fixdec_details
+}  // namespace fixdec::broadphase_backends::fixdec_details

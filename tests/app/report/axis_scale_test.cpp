@@ -49,7 +49,7 @@ TEST(AxisScale, LogAxisSpansWholeDecadesAndClampsNonPositiveValues)
     EXPECT_DOUBLE_EQ(a.hi, 3.0);
     EXPECT_EQ(tick_values(a), (std::vector<double>{0.01, 0.1, 1, 10, 100, 1000}));
     EXPECT_FALSE(a.representable(0.0));
-    EXPECT_DOUBLE_EQ(a.fraction(0.0), 0.0);   // drawn at the floor, never NaN
+    EXPECT_DOUBLE_EQ(a.fraction(0.0), 0.0);  // drawn at the floor, never NaN
     EXPECT_DOUBLE_EQ(a.fraction(-5.0), 0.0);
     EXPECT_NEAR(a.fraction(1.0), 0.4, 1e-12);  // log10(1) = 0 is 2 of 5 decades up
 }
@@ -90,5 +90,5 @@ TEST(AxisScale, TickLabels)
     EXPECT_EQ(tick_label(1e-4), "1e-04");
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

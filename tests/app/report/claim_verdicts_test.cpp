@@ -36,7 +36,8 @@ TEST(ClaimVerdicts, SeedLikeDataAgreesWithTheSeed)
     EXPECT_EQ(by_id(vs, "im-stops-penetration").verdict, Verdict::Agrees);
     EXPECT_EQ(by_id(vs, "fixdec-finds-every-contact").verdict, Verdict::Agrees);
     EXPECT_EQ(by_id(vs, "fixdec-faster").verdict, Verdict::Agrees);
-    EXPECT_NE(by_id(vs, "fixdec-faster").measured.find("10.0x"), std::string::npos) << by_id(vs, "fixdec-faster").measured;
+    EXPECT_NE(by_id(vs, "fixdec-faster").measured.find("10.0x"), std::string::npos)
+        << by_id(vs, "fixdec-faster").measured;
     EXPECT_EQ(by_id(vs, "fixdec-im-faster-than-pcm").verdict, Verdict::Disagrees);  // IM is slower here
     EXPECT_EQ(by_id(vs, "fixdec-fewer-tests").verdict, Verdict::Agrees);
 }
@@ -86,5 +87,5 @@ TEST(ClaimVerdicts, HarnessNoticesBackendsThatChangeTheResult)
     EXPECT_EQ(by_id(judge_harness(ms), "repeatable").verdict, Verdict::Disagrees);
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

@@ -88,5 +88,5 @@ TEST(ConfigRunner, KeptRunsHoldTheirSceneAndOutputs)
     EXPECT_EQ(back.find_effect(EffectType::self_collision)->broadphase.backend, "brute");
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

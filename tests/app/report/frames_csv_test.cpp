@@ -37,7 +37,7 @@ TEST(FramesCsv, EmptyCellIsNotMeasured)
     EXPECT_EQ(t.rows, 3);
     EXPECT_FALSE(t.mean_if_measured("crossings").has_value());
     EXPECT_THROW(t.mean("crossings"), InputError);
-    EXPECT_DOUBLE_EQ(t.mean("penetrations"), 6.0);   // over the two measured frames, not 12 / 3
+    EXPECT_DOUBLE_EQ(t.mean("penetrations"), 6.0);  // over the two measured frames, not 12 / 3
     EXPECT_DOUBLE_EQ(*t.mean_if_measured("frame"), 2.0);
 }
 
@@ -62,5 +62,5 @@ TEST(FramesCsv, MalformedInputThrowsNamingFileAndLine)
     EXPECT_THROW(parse_frames_csv("a,a\n1,2\n", "f.csv"), std::runtime_error);
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

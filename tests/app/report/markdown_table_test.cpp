@@ -14,7 +14,8 @@ TEST(MarkdownTable, RendersMarkerHeaderAlignmentAndRows)
     t.aligns = {Align::Left, Align::Right};
     t.add_row({"1|2", "3"});
     t.add_row({"line\nbreak"});
-    EXPECT_EQ(render_markdown_table(t), "<!-- table:x rows=2 -->\n| a | b |\n|---|---:|\n| 1\\|2 | 3 |\n| line break |  |\n");
+    EXPECT_EQ(render_markdown_table(t),
+              "<!-- table:x rows=2 -->\n| a | b |\n|---|---:|\n| 1\\|2 | 3 |\n| line break |  |\n");
 }
 
 TEST(MarkdownTable, ExtraCellsAreCutToTheHeader)
@@ -26,5 +27,5 @@ TEST(MarkdownTable, ExtraCellsAreCutToTheHeader)
     EXPECT_EQ(render_markdown_table(t), "<!-- table:y rows=1 -->\n| only |\n|---|\n| a |\n");
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

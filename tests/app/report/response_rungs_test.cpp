@@ -44,5 +44,5 @@ TEST(ResponseRungs, TheParserKnowsNoOtherRung)
     EXPECT_EQ(normalised, expected) << message;
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

@@ -78,5 +78,5 @@ TEST(ScatterPlot, LargerValuesAreDrawnHigher)
     EXPECT_GT(cy[0], cy[1]);  // SVG y grows downwards
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

@@ -46,5 +46,5 @@ TEST(SceneResize, InvalidResultsAreInputErrors)
     EXPECT_THROW(validated_scene(resize_scene(s, 2), "t"), InputError);
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

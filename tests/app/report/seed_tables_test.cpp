@@ -14,8 +14,8 @@ TEST(SeedTables, TableOneHasTheSeedsSixRowsWithOurTimes)
     ASSERT_EQ(t.rows.size(), 6u);
     EXPECT_EQ(t.rows[0][0], "PCM (one hanging cloth)");
     EXPECT_EQ(t.rows[0][2], "6");
-    EXPECT_EQ(t.rows[0][3], "9.90 / 10.00 / 10.10");     // brute, PCM
-    EXPECT_EQ(t.rows[1][3], "14.85 / 15.00 / 15.15");    // brute, IM = 1.5 x
+    EXPECT_EQ(t.rows[0][3], "9.90 / 10.00 / 10.10");   // brute, PCM
+    EXPECT_EQ(t.rows[1][3], "14.85 / 15.00 / 15.15");  // brute, IM = 1.5 x
     EXPECT_EQ(t.rows[5][2], "18");
 }
 
@@ -48,5 +48,5 @@ TEST(SeedTables, MissingRunsSayNotMeasured)
     EXPECT_EQ(t2.rows[0][3], "not measured");
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

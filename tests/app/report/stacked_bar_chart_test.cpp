@@ -72,5 +72,5 @@ TEST(StackedBarChart, AllZeroBarHasEmptySegments)
     EXPECT_EQ(n, 1);
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

@@ -53,5 +53,5 @@ TEST(Statistics, PowerLawExponentRecoversTheExponent)
     EXPECT_FALSE(power_law_exponent({10, 20}, {0, 0}));
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

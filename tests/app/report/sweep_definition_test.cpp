@@ -11,8 +11,11 @@ namespace {
 
 std::vector<CaseDefaults> cases()
 {
-    return {{"hanging-1", 33, 4, 2, 500}, {"hanging-2", 33, 4, 2, 500}, {"hanging-3", 33, 4, 2, 500},
-            {"crumple-twist", 32, 4, 2, 240}, {"crumple-squeeze", 32, 4, 2, 240}};
+    return {{"hanging-1", 33, 4, 2, 500},
+            {"hanging-2", 33, 4, 2, 500},
+            {"hanging-3", 33, 4, 2, 500},
+            {"crumple-twist", 32, 4, 2, 240},
+            {"crumple-squeeze", 32, 4, 2, 240}};
 }
 
 TEST(SweepDefinition, FullSweepCoversEveryBackendAndRung)
@@ -40,7 +43,8 @@ TEST(SweepDefinition, FullSweepCoversEveryBackendAndRung)
             for (const char* backend : {"brute", "fixdec"}) {
                 int n = 0;
                 for (const auto& c : configs)
-                    n += c.group == "seed" && c.case_name == scene && c.response == rung && c.backend == backend && c.frames == 500;
+                    n += c.group == "seed" && c.case_name == scene && c.response == rung && c.backend == backend &&
+                         c.frames == 500;
                 EXPECT_EQ(n, 1) << scene << " " << rung << " " << backend;
             }
 }
@@ -97,5 +101,5 @@ TEST(SweepDefinition, UnknownCaseIsAnInputError)
     EXPECT_THROW(build_sweep(p, cases()), InputError);
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

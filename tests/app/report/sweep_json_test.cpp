@@ -142,5 +142,5 @@ TEST(SweepJson, AMissingKeyIsAnInputErrorNamingTheFile)
     expect_error(j, "machine");
 }
 
-} // namespace
-} // namespace fixdec::app::report
+}  // namespace
+}  // namespace fixdec::app::report

@@ -10,9 +10,10 @@
 namespace fixdec::test {
 
 // One measurement whose repeats' self-collision times are `ms` (and frame time 10 x that).
-inline app::report::Measurement synthetic(const std::string& group, const std::string& scene, const std::string& backend,
-                                          const std::string& response, std::vector<double> ms,
-                                          std::uint64_t penetrations = 0, std::uint64_t missed = 0)
+inline app::report::Measurement synthetic(const std::string& group, const std::string& scene,
+                                          const std::string& backend, const std::string& response,
+                                          std::vector<double> ms, std::uint64_t penetrations = 0,
+                                          std::uint64_t missed = 0)
 {
     app::report::Measurement m;
     m.config = {group, scene, 33, backend, response, 4, 2, 100};
@@ -46,11 +47,13 @@ inline std::vector<app::report::Measurement> seed_group(double brute_ms, double 
             for (const char* backend : {"brute", "fixdec"}) {
                 const double base = std::string(backend) == "brute" ? brute_ms : fixdec_ms;
                 const double t = std::string(rung) == "im" ? base * im_factor : base;
-                const std::uint64_t pen = std::string(rung) == "im" ? im_penetrations : std::string(rung) == "pcm" ? 50 : 100;
+                const std::uint64_t pen = std::string(rung) == "im"    ? im_penetrations
+                                          : std::string(rung) == "pcm" ? 50
+                                                                       : 100;
                 out.push_back(synthetic("seed", scene, backend, rung, {0.99 * t, t, 1.01 * t}, pen,
                                         std::string(backend) == "fixdec" ? fixdec_missed : 0));
             }
     return out;
 }
 
-} // namespace fixdec::test
+}  // namespace fixdec::test

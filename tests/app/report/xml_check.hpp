@@ -38,7 +38,7 @@ struct XmlElement {
 };
 
 struct XmlCheck {
-    std::string error;   // empty: well-formed
+    std::string error;  // empty: well-formed
     std::vector<XmlElement> elements;
     bool ok() const { return error.empty(); }
 };
@@ -69,7 +69,8 @@ inline bool entities_valid(const std::string& s, std::string& why)
             good = true;
             const bool hex = e[1] == 'x';
             for (std::size_t k = hex ? 2 : 1; k < e.size(); ++k)
-                if (!(hex ? std::isxdigit(static_cast<unsigned char>(e[k])) : std::isdigit(static_cast<unsigned char>(e[k]))))
+                if (!(hex ? std::isxdigit(static_cast<unsigned char>(e[k]))
+                          : std::isdigit(static_cast<unsigned char>(e[k]))))
                     good = false;
             if (e.size() == (hex ? 2u : 1u)) good = false;
         }
@@ -81,7 +82,7 @@ inline bool entities_valid(const std::string& s, std::string& why)
     }
     return true;
 }
-} // namespace xml_detail
+}  // namespace xml_detail
 
 inline XmlCheck check_xml(const std::string& s)
 {
@@ -181,4 +182,4 @@ inline XmlCheck check_xml(const std::string& s)
     return r;
 }
 
-} // namespace fixdec::test
+}  // namespace fixdec::test

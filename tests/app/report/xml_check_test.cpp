@@ -30,5 +30,5 @@ TEST(XmlCheck, RejectsMalformedDocuments)
         EXPECT_FALSE(check_xml(bad).ok()) << bad;
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -14,7 +14,7 @@ namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
 
-} // namespace
+}  // namespace
 
 void* operator new(std::size_t size)
 {
@@ -115,5 +115,5 @@ TEST(BroadphaseAllocation, FixdecTileSizeSwitchAfterWarmUp)
     }
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -52,8 +52,8 @@ protected:
             test::RunResult r;
             reusing->find_contacts(in, r.contacts, r.stats);
             expect_well_formed(r, in, what);
-            EXPECT_TRUE(r.contacts == want.contacts)
-                << what << " (default configuration, call " << call << "): " << first_difference(r.contacts, want.contacts);
+            EXPECT_TRUE(r.contacts == want.contacts) << what << " (default configuration, call " << call
+                                                     << "): " << first_difference(r.contacts, want.contacts);
         }
         return got;
     }
@@ -113,7 +113,8 @@ TEST_P(BroadphaseComparison, CrumpledBalls)
     for (int n : {16, 24, 32, 48})
         for (std::uint64_t seed : {1u, 2u, 3u}) {
             const SyntheticConfiguration c = crumpled_ball(n, seed);
-            const auto got = compare_with_brute(input_of(c), "crumpled n=" + std::to_string(n) + " seed=" + std::to_string(seed));
+            const auto got =
+                compare_with_brute(input_of(c), "crumpled n=" + std::to_string(n) + " seed=" + std::to_string(seed));
             EXPECT_FALSE(got.contacts.empty());
         }
 }
@@ -270,5 +271,5 @@ INSTANTIATE_TEST_SUITE_P(AllBackends, BroadphaseComparison, ::testing::ValuesIn(
                              return name;
                          });
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

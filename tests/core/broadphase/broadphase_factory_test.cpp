@@ -36,9 +36,7 @@ TEST(BroadphaseFactory, UnknownBackendNamesTheValidOnes)
 
 TEST(BroadphaseFactory, BadBackendOptionsThrowInputError)
 {
-    auto rejected = [](BroadphaseConfig c) {
-        EXPECT_THROW(make_broadphase(c), InputError) << c.backend;
-    };
+    auto rejected = [](BroadphaseConfig c) { EXPECT_THROW(make_broadphase(c), InputError) << c.backend; };
     BroadphaseConfig c;
     c.backend = "fixdec";
     c.k = 0;
@@ -91,5 +89,5 @@ TEST(BroadphaseFactory, CountNonNeighbourPairsMatchesDirectCount)
     EXPECT_EQ(count_non_neighbour_pairs(GridTopology{256, 256}, 2), n * (n - 1) / 2 - ordered / 2);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -71,4 +71,4 @@ inline std::string first_difference(const std::vector<ParticlePair>& got, const 
            "; first difference at " + std::to_string(k) + ": got " + show(got, k) + ", brute " + show(want, k);
 }
 
-} // namespace fixdec::test
+}  // namespace fixdec::test

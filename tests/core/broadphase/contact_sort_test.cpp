@@ -51,5 +51,5 @@ TEST(ContactSort, SortedAndEmptyInputs)
     EXPECT_TRUE(copy == sorted);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -136,10 +136,12 @@ TEST(FixdecKernels, ScalarTwinsMatchSse2OnRandomLanes)
     std::uint64_t hits = 0, survivors = 0;
     for (int trial = 0; trial < 400; ++trial) {
         const std::string what = "trial " + std::to_string(trial);
-        const auto count_a = static_cast<std::uint32_t>(1 + rnd.below(81)), count_b = static_cast<std::uint32_t>(1 + rnd.below(81));
+        const auto count_a = static_cast<std::uint32_t>(1 + rnd.below(81)),
+                   count_b = static_cast<std::uint32_t>(1 + rnd.below(81));
         const float spread = static_cast<float>(0.5 + 3.0 * rnd.uniform());
         const RandomTile a(rnd, count_a, {0.0f, 0.0f, 0.0f}, spread, 100);
-        const std::array<float, 3> offset = {static_cast<float>(rnd.uniform() * 2.0 * spread), static_cast<float>(rnd.uniform()), 0.0f};
+        const std::array<float, 3> offset = {static_cast<float>(rnd.uniform() * 2.0 * spread),
+                                             static_cast<float>(rnd.uniform()), 0.0f};
         const RandomTile b(rnd, count_b, offset, spread, 1000);
         const PairSetup setup = random_setup(rnd);
         const bool neighbours = rnd.uniform() < 0.5;
@@ -244,10 +246,12 @@ TEST(FixdecKernels, TileTestsOfFoldedTilesAgreeAndFindEveryPair)
             const TileLanes m = layout.lanes(t);
             for (std::uint32_t u = 0; u < t.count; ++u)
                 for (std::uint32_t v = u + 1; v < t.count; ++v) {
-                    if (c.grid.chebyshev(layout.particle(t.slot + u), layout.particle(t.slot + v)) <= c.neighbour_rings) continue;
+                    if (c.grid.chebyshev(layout.particle(t.slot + u), layout.particle(t.slot + v)) <= c.neighbour_rings)
+                        continue;
                     if (float_d2(m.x[u], m.y[u], m.z[u], m.x[v], m.y[v], m.z[v]) >= 1.0f) continue;
                     ++close;
-                    EXPECT_TRUE(found.count({t.slot + u, t.slot + v})) << c.name << ": slots " << t.slot + u << ", " << t.slot + v;
+                    EXPECT_TRUE(found.count({t.slot + u, t.slot + v}))
+                        << c.name << ": slots " << t.slot + u << ", " << t.slot + v;
                 }
         }
     }
@@ -255,5 +259,5 @@ TEST(FixdecKernels, TileTestsOfFoldedTilesAgreeAndFindEveryPair)
     EXPECT_GT(close, 200u);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -67,8 +67,9 @@ TEST(FixdecNearList, NoListIsBuiltWhileParticlesWouldOutrunItWithinTwoCalls)
 {
     // The first call knows no motion (step 0) and builds; later steps above half the skin make
     // plain passes, however long, until the motion slows down.
-    const std::vector<Call> calls = {{false, false, 0.0}, {true, false, 3.0}, {false, false, 0.51}, {false, false, 0.51},
-                                     {false, false, 0.5}, {true, true, 0.1}, {true, true, 0.1}};
+    const std::vector<Call> calls = {{false, false, 0.0},  {true, false, 3.0},  {false, false, 0.51},
+                                     {false, false, 0.51}, {false, false, 0.5}, {true, true, 0.1},
+                                     {true, true, 0.1}};
     // The list broken at call 1 served no call: one plain pass of back-off, then the fast calls.
     EXPECT_EQ(show(run_rule(calls)), "BPPPBRR");
 }
@@ -158,5 +159,5 @@ TEST(FixdecNearList, AnInvalidPositionIsRejectedWhileAListIsKept)
     }
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -55,10 +55,11 @@ TEST(FixdecScheduler, ForStatesSplitsTheWorkAndResetsEveryStateEachCall)
                     ASSERT_LT(k, n) << "threads " << threads << ": work of an earlier call left in a state";
                     ++seen[k];
                 }
-            for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(seen[k], 1) << "threads " << threads << " n " << n << " index " << k;
+            for (std::size_t k = 0; k < n; ++k)
+                ASSERT_EQ(seen[k], 1) << "threads " << threads << " n " << n << " index " << k;
         }
     }
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -67,7 +67,8 @@ TEST(FixdecSeed, StrideAboveTwoKPlusOneIsRefused)
             make_broadphase(config);
             ADD_FAILURE() << "stride " << config.centroid_stride << " accepted with k = " << k;
         } catch (const InputError& e) {
-            EXPECT_NE(std::string(e.what()).find("2k + 1 = " + std::to_string(2 * k + 1)), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("2k + 1 = " + std::to_string(2 * k + 1)), std::string::npos)
+                << e.what();
         }
         config.centroid_stride = 2 * k + 1;
         const auto got = run_backend(config, input_of(c));
@@ -102,5 +103,5 @@ TEST(FixdecSeed, SphereReachIsRoundedOutward)
     EXPECT_EQ(got.stats.bound_violations, 0u);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

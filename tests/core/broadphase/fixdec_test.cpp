@@ -37,7 +37,8 @@ SyntheticConfiguration stretched(SyntheticConfiguration c, std::uint32_t p, std:
 
 TEST(Fixdec, EveryTileSizeAndRadiusModeMatchesBruteForce)
 {
-    for (const SyntheticConfiguration& c : {crumpled_ball(40, 21), accordion_fold(40, 8, 0.6), accordion_fold(37, 5, 0.6)}) {
+    for (const SyntheticConfiguration& c :
+         {crumpled_ball(40, 21), accordion_fold(40, 8, 0.6), accordion_fold(37, 5, 0.6)}) {
         const BroadphaseInput in = input_of(c);
         const auto want = run_backend("brute", in);
         for (int k : {1, 2, 3, 4})
@@ -45,10 +46,12 @@ TEST(Fixdec, EveryTileSizeAndRadiusModeMatchesBruteForce)
                 const auto got = run_backend(fixdec_config(k, mode), in);
                 const std::string what = c.name + " k=" + std::to_string(k) + " " + mode;
                 expect_well_formed(got, in, what);
-                EXPECT_TRUE(got.contacts == want.contacts) << what << ": " << first_difference(got.contacts, want.contacts);
+                EXPECT_TRUE(got.contacts == want.contacts)
+                    << what << ": " << first_difference(got.contacts, want.contacts);
                 EXPECT_EQ(got.stats.bound_violations, 0u) << what;
                 const int w = 2 * k + 1;
-                EXPECT_EQ(got.stats.clusters, static_cast<std::uint64_t>(((c.grid.nx + w - 1) / w) * ((c.grid.ny + w - 1) / w)));
+                EXPECT_EQ(got.stats.clusters,
+                          static_cast<std::uint64_t>(((c.grid.nx + w - 1) / w) * ((c.grid.ny + w - 1) / w)));
                 EXPECT_LE(got.stats.border_clusters, got.stats.clusters);
             }
     }
@@ -89,7 +92,8 @@ TEST(Fixdec, TileFoldedOntoItselfFindsItsOwnContacts)
     for (int k : {1, 2, 3})
         for (const char* mode : {"tight", "fixed"}) {
             const auto got = run_backend(fixdec_config(k, mode), in);
-            EXPECT_TRUE(got.contacts == want.contacts) << "k=" << k << " " << mode << ": " << first_difference(got.contacts, want.contacts);
+            EXPECT_TRUE(got.contacts == want.contacts)
+                << "k=" << k << " " << mode << ": " << first_difference(got.contacts, want.contacts);
         }
 }
 
@@ -116,7 +120,8 @@ TEST(Fixdec, BoundViolationIsReportedAndBothModesStayExact)
         for (int k : {1, 2}) {
             const auto got = run_backend(fixdec_config(k, mode), in);
             EXPECT_GT(got.stats.bound_violations, 0u) << mode << " k=" << k;
-            EXPECT_TRUE(got.contacts == want.contacts) << mode << " k=" << k << ": " << first_difference(got.contacts, want.contacts);
+            EXPECT_TRUE(got.contacts == want.contacts)
+                << mode << " k=" << k << ": " << first_difference(got.contacts, want.contacts);
         }
     // Unstretched, no violation is reported.
     EXPECT_EQ(run_backend(fixdec_config(2, "fixed"), input_of(base)).stats.bound_violations, 0u);
@@ -189,7 +194,8 @@ TEST(Fixdec, DenseClothSwitchesToLargerTilesAndBack)
             bool dense;
             int k;  // the tile size this call must use
         };
-        const Call calls[] = {{false, 2}, {true, 2}, {true, 4}, {true, 4}, {false, 4}, {false, 2}, {false, 2}, {true, 2}, {true, 4}};
+        const Call calls[] = {{false, 2}, {true, 2},  {true, 4}, {true, 4}, {false, 4},
+                              {false, 2}, {false, 2}, {true, 2}, {true, 4}};
         int n = 0;
         for (const Call& call : calls) {
             test::RunResult got;
@@ -226,7 +232,8 @@ TEST(Fixdec, DenseClothSwitchesToLargerTilesAndBack)
             test::RunResult got;
             backend->find_contacts(*in, got.contacts, got.stats);
             const auto& want = in == &in_dense ? want_dense : in == &in_dilute ? want_dilute : want_between;
-            EXPECT_TRUE(got.contacts == want.contacts) << "call " << n << ": " << first_difference(got.contacts, want.contacts);
+            EXPECT_TRUE(got.contacts == want.contacts)
+                << "call " << n << ": " << first_difference(got.contacts, want.contacts);
             EXPECT_EQ(got.stats.clusters, tiles_of(dense, k)) << "call " << n;
             ++n;
         }
@@ -310,8 +317,7 @@ TEST(Fixdec, NearListReuseIsExactUnderMotion)
         int reused = 0, rebuilt = 0;
         for (std::size_t s = 0; s < std::size(steps); ++s) {
             const double step = steps[s] * r * skin / std::sqrt(3.0);
-            for (Eigen::Index p = 0; p < c.x.cols(); ++p)
-                c.x.col(p) += Vec3(uniform(), uniform(), uniform()) * step;
+            for (Eigen::Index p = 0; p < c.x.cols(); ++p) c.x.col(p) += Vec3(uniform(), uniform(), uniform()) * step;
             const BroadphaseInput in = input_of(c);
             const auto want = run_backend("brute", in);
             test::RunResult got, full;
@@ -322,8 +328,10 @@ TEST(Fixdec, NearListReuseIsExactUnderMotion)
                 << "threads " << threads << " step " << s << ": " << first_difference(got.contacts, want.contacts);
             EXPECT_EQ(got.stats.bound_violations, full.stats.bound_violations) << "step " << s;
             // A reuse call tests the kept pairs only; a rebuild runs a wider tile pass.
-            if (got.stats.candidates < full.stats.candidates) ++reused;
-            else ++rebuilt;
+            if (got.stats.candidates < full.stats.candidates)
+                ++reused;
+            else
+                ++rebuilt;
         }
         EXPECT_GE(reused, 5) << "threads " << threads;
         EXPECT_GE(rebuilt, 3) << "threads " << threads;
@@ -381,5 +389,5 @@ TEST(Fixdec, SkinOutsideItsRangeIsRejected)
     }
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -50,7 +50,9 @@ TEST(FixdecTileLayout, TilesCoverEveryParticleOnceWithItsGridCoordinates)
                     ++seen[p];
                     EXPECT_EQ(lanes.gi[u], static_cast<float>(grid.col(p))) << what;
                     EXPECT_EQ(lanes.gj[u], static_cast<float>(grid.row(p))) << what;
-                    EXPECT_TRUE(grid.col(p) >= t.i0 && grid.col(p) <= t.i1 && grid.row(p) >= t.j0 && grid.row(p) <= t.j1) << what;
+                    EXPECT_TRUE(grid.col(p) >= t.i0 && grid.col(p) <= t.i1 && grid.row(p) >= t.j0 &&
+                                grid.row(p) <= t.j1)
+                        << what;
                 }
                 // Padding slots up to a multiple of four fail every float test.
                 for (std::uint32_t u = t.count; u < (t.count + 3) / 4 * 4; ++u) {
@@ -90,12 +92,14 @@ TEST(FixdecTileLayout, EachRadiusBoundsItsTileAndTheBoxesHoldTheMembers)
                             EXPECT_EQ(local[a], static_cast<float>((xp[a] - t.c[a]) / c.thickness)) << what;
                             EXPECT_GE(local[a], t.lo[a]) << what;
                             EXPECT_LE(local[a], t.hi[a]) << what;
-                            EXPECT_GT(xp[a], t.wlo[a] + 0.49 * c.thickness) << what << ": world box not inflated by r / 2";
+                            EXPECT_GT(xp[a], t.wlo[a] + 0.49 * c.thickness)
+                                << what << ": world box not inflated by r / 2";
                             EXPECT_LT(xp[a], t.whi[a] - 0.49 * c.thickness) << what;
                         }
                     }
                     if (tight) {
-                        EXPECT_NEAR(t.radius, farthest, farthest * 1e-9) << what << ": tight radius is the farthest member";
+                        EXPECT_NEAR(t.radius, farthest, farthest * 1e-9)
+                            << what << ": tight radius is the farthest member";
                     } else {
                         // k * SL_max, raised by the rounding allowance only.
                         EXPECT_GE(t.radius, k * c.max_spring_length) << what;
@@ -170,8 +174,9 @@ TEST(FixdecTileLayout, SelfPairLanesAreTheLaterNonNeighbourSlots)
                 for (std::uint32_t u = 0; u < t.count; ++u)
                     for (std::uint32_t v = 0; v < 4 * groups; ++v) {
                         const bool bit = (shape.lanes[u * groups + v / 4] >> (v % 4)) & 1u;
-                        const bool want = v > u && v < t.count &&
-                                          grid.chebyshev(layout.particle(t.slot + u), layout.particle(t.slot + v)) > rings;
+                        const bool want =
+                            v > u && v < t.count &&
+                            grid.chebyshev(layout.particle(t.slot + u), layout.particle(t.slot + v)) > rings;
                         EXPECT_EQ(bit, want) << "rings " << rings << " slots " << u << ", " << v;
                         any = any || want;
                     }
@@ -180,5 +185,5 @@ TEST(FixdecTileLayout, SelfPairLanesAreTheLaterNonNeighbourSlots)
         }
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -49,8 +49,13 @@ std::vector<Case> cases()
     SyntheticConfiguration stretched = crumpled_ball(40, 9);
     stretched.x.col(3 * 40 + 4) = stretched.x.col(35 * 40 + 30) + Vec3(0.1 * stretched.thickness, 0.0, 0.0);
     stretched.name = "stretched";
-    return {{crumpled_ball(48, 2), 2, true}, {crumpled_ball(40, 5), 1, false}, {accordion_fold(48), 3, true},
-            {accordion_fold(37, 5, 0.6), 4, false}, {flat_sheet(30), 2, true}, {stretched, 2, false}, {stretched, 2, true}};
+    return {{crumpled_ball(48, 2), 2, true},
+            {crumpled_ball(40, 5), 1, false},
+            {accordion_fold(48), 3, true},
+            {accordion_fold(37, 5, 0.6), 4, false},
+            {flat_sheet(30), 2, true},
+            {stretched, 2, false},
+            {stretched, 2, true}};
 }
 
 TEST(FixdecTilePairs, SearchFindsExactlyTheOverlapsOfAllPairs)
@@ -98,17 +103,18 @@ TEST(FixdecTilePairs, TheTilesOfEveryContactArePaired)
         const std::set<ParticlePair> pairs(search.pairs().begin(), search.pairs().end());
         std::vector<std::uint32_t> tile_of(c.grid.size());
         for (std::uint32_t t = 0; t < layout.size(); ++t)
-            for (std::uint32_t u = 0; u < layout.tile(t).count; ++u) tile_of[layout.particle(layout.tile(t).slot + u)] = t;
+            for (std::uint32_t u = 0; u < layout.tile(t).count; ++u)
+                tile_of[layout.particle(layout.tile(t).slot + u)] = t;
         const auto contacts = test::run_backend("brute", test::input_of(c)).contacts;
         checked += contacts.size();
         for (const ParticlePair& p : contacts) {
             const ParticlePair tiles = make_pair_canonical(tile_of[p.i], tile_of[p.j]);
-            EXPECT_TRUE(pairs.count(tiles)) << what << ": contact (" << p.i << ", " << p.j << ") in unpaired tiles "
-                                            << tiles.i << ", " << tiles.j;
+            EXPECT_TRUE(pairs.count(tiles))
+                << what << ": contact (" << p.i << ", " << p.j << ") in unpaired tiles " << tiles.i << ", " << tiles.j;
         }
     }
     EXPECT_GT(checked, 1000u);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

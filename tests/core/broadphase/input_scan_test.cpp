@@ -57,5 +57,5 @@ TEST(InputScan, RejectionsNameTheBackendAndTheParticle)
     EXPECT_THROW(scan_input(in, "grid"), InputError);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

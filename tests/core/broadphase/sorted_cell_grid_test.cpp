@@ -62,9 +62,10 @@ TEST(SortedCellGrid, ClampsHugeExtentsWithoutLosingPairs)
 {
     // 2^40 cells along x would overflow the key: the clamp lumps the far points together, and
     // close pairs are still visited.
-    std::vector<Vec3> points{Vec3(0, 0, 0), Vec3(0.5, 0, 0), Vec3(0x1p+40, 0, 0), Vec3(0x1p+40 + 0.5, 0, 0), Vec3(0x1p+39, 0, 0)};
+    std::vector<Vec3> points{Vec3(0, 0, 0), Vec3(0.5, 0, 0), Vec3(0x1p+40, 0, 0), Vec3(0x1p+40 + 0.5, 0, 0),
+                             Vec3(0x1p+39, 0, 0)};
     check_neighbour_pairs(points, 1.0, "clamped");
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

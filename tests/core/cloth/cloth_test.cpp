@@ -46,5 +46,5 @@ TEST(Cloth, MaxStrainIsItsDefinitionToTheLastBit)
     EXPECT_EQ(max_strain(c), reference_max_strain(c));
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

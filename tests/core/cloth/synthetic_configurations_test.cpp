@@ -68,8 +68,8 @@ TEST(SyntheticConfigurations, CrumpledBallHasAboutTwoContactsPerParticle)
         expect_spring_bound_holds(c);
         const auto contacts = brute_contacts(c);
         const double per_particle = static_cast<double>(contacts.size()) / c.x.cols();
-        std::printf("[ report   ] crumpled_ball(%d): %zu true contact pairs, %.2f per particle\n", n,
-                    contacts.size(), per_particle);
+        std::printf("[ report   ] crumpled_ball(%d): %zu true contact pairs, %.2f per particle\n", n, contacts.size(),
+                    per_particle);
         ::testing::Test::RecordProperty("contacts_per_particle_n" + std::to_string(n), std::to_string(per_particle));
         // The boundary has fewer contacts; the interior density is reached from n = 48 on.
         if (n >= 48) {
@@ -123,5 +123,5 @@ TEST(SyntheticConfigurations, RejectsBadParameters)
     EXPECT_THROW(flat_sheet(0), InputError);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -97,13 +97,12 @@ TEST_P(EveryBackend, BitIdenticalTrajectoryOnCrumpleCase)
     EXPECT_TRUE((x.array() == x_brute.array()).all()) << "trajectory differs from brute force";
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::ValuesIn(broadphase_names()),
-                         [](const auto& info) {
-                             std::string n = info.param;
-                             for (auto& ch : n)
-                                 if (ch == '-') ch = '_';
-                             return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::ValuesIn(broadphase_names()), [](const auto& info) {
+    std::string n = info.param;
+    for (auto& ch : n)
+        if (ch == '-') ch = '_';
+    return n;
+});
 
 // IM on the accordion (layers start 0.6 r apart): after its iterations (before any other
 // position effect moves the particles) no contact pair is closer than r (1 - tolerance), with
@@ -169,5 +168,5 @@ TEST(SelfCollision, NoBoundViolationWhileStrainLimitingHolds)
     }
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -92,7 +92,7 @@ void expect_lanes_match_scalar_sweep(bool avx)
     for (std::size_t s = 0; s < k.size(); ++s) k[s] = 50.0 + static_cast<double>(s % 7) * 300.0;
     c0.inv_mass[0] = 0.0;
     c0.inv_mass[5] = 0.0;
-    c0.inv_mass[6] = 0.0;  // springs 5-6 join two driven particles: they never move
+    c0.inv_mass[6] = 0.0;         // springs 5-6 join two driven particles: they never move
     c0.x.col(40) = c0.x.col(41);  // a coincident pair of neighbours: the spring between is skipped
     const double h = 1.0 / 240.0;
     Cloth c = c0, ref = c0;
@@ -103,7 +103,8 @@ void expect_lanes_match_scalar_sweep(bool avx)
     reference_sweep(ref, ref.stretch, k, springs.sweep_order(), 5, h);
     ASSERT_TRUE(c.x.allFinite());
     for (int p = 0; p < static_cast<int>(c.size()); ++p)
-        for (int a = 0; a < 3; ++a) ASSERT_EQ(c.x(a, p), ref.x(a, p)) << "avx " << avx << " particle " << p << " axis " << a;
+        for (int a = 0; a < 3; ++a)
+            ASSERT_EQ(c.x(a, p), ref.x(a, p)) << "avx " << avx << " particle " << p << " axis " << a;
     for (int p : {0, 5, 6}) EXPECT_EQ(c.x.col(p), c0.x.col(p)) << "driven particle " << p;
 }
 
@@ -165,5 +166,5 @@ TEST(XpbdSprings, CoincidentParticlesStayFinite)
     for (int p = 0; p < static_cast<int>(c.size()); ++p) EXPECT_EQ(c.x.col(p), Vec3(0.25, -0.5, 1.0));
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

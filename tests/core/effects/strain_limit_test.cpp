@@ -145,8 +145,7 @@ void reference_tethers(Cloth& c)
             const int di = std::abs(c.grid.col(p) - c.grid.col(a));
             const int dj = std::abs(c.grid.row(p) - c.grid.row(a));
             const int m = std::min(di, dj);
-            const double limit =
-                (1.0 + c.strain_limit) * (m * diag + (di - m) * c.spacing_u + (dj - m) * c.spacing_v);
+            const double limit = (1.0 + c.strain_limit) * (m * diag + (di - m) * c.spacing_u + (dj - m) * c.spacing_v);
             const Vec3 d = c.x.col(p) - c.x.col(a);
             const double len = d.norm();
             if (len > limit) c.x.col(p) = c.x.col(a) + (limit / len) * d;
@@ -226,5 +225,5 @@ TEST(StrainLimit, MarkedSpringPassesEqualCheckingEverySpring)
     EXPECT_GE(most_passes, 10);  // the comparison covered long runs of passes
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -173,16 +173,15 @@ TEST_P(EveryCase, StrainBoundHoldsAfterEveryStep)
     Engine e(s);
     for (int f = 0; f < frames; ++f) {
         e.step_frame();
-        ASSERT_LE(e.last_frame().max_strain, s.cloth.strain_limit * (1.0 + 1e-9))
-            << GetParam() << " frame " << f + 1;
+        ASSERT_LE(e.last_frame().max_strain, s.cloth.strain_limit * (1.0 + 1e-9)) << GetParam() << " frame " << f + 1;
         ASSERT_TRUE(e.cloth().x.allFinite());
         ASSERT_TRUE(e.cloth().v.allFinite());
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, EveryCase,
-                         ::testing::Values("hanging-1", "hanging-2", "hanging-3", "crumple-twist",
-                                           "crumple-squeeze", "drop-on-sphere", "accordion-fold"));
+                         ::testing::Values("hanging-1", "hanging-2", "hanging-3", "crumple-twist", "crumple-squeeze",
+                                           "drop-on-sphere", "accordion-fold"));
 
 class RestoreCase : public ::testing::TestWithParam<std::string> {};
 
@@ -265,5 +264,5 @@ TEST_P(HangingCase, KineticEnergyStaysBoundedOver500Frames)
 
 INSTANTIATE_TEST_SUITE_P(Hanging, HangingCase, ::testing::Values("hanging-1", "hanging-2", "hanging-3"));
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -315,5 +315,5 @@ TEST(ExactDistance, DistanceHelperNeverOverflowsOrReturnsNaN)
     EXPECT_EQ(distance(Vec3(1, 2, 3), Vec3(1, 2, 3)), 0.0);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

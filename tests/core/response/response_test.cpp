@@ -15,10 +15,7 @@ struct Two {
     Positions rest = Positions::Zero(3, 2);
     Positions v = Positions::Zero(3, 2);
     Eigen::VectorXd w = Eigen::VectorXd::Ones(2);
-    Two()
-    {
-        rest.col(1) = Vec3(1.0, 0.0, 0.0);
-    }
+    Two() { rest.col(1) = Vec3(1.0, 0.0, 0.0); }
 };
 
 TEST(Im, SeparatesPairToThickness)
@@ -106,8 +103,8 @@ TEST(Pcm, ReflectsApproachingNormalVelocityAndConservesMomentum)
     PcmParams p{1.0, 0.5, 0.0};
     pcm_pair(s.x, s.rest, s.v, s.w, 0, 1, p);
     const Vec3 vrel = s.v.col(1) - s.v.col(0);
-    EXPECT_NEAR(vrel.x(), 0.5 * 2.0, 1e-15);       // -e * (-2)
-    EXPECT_NEAR(vrel.y(), -0.5, 1e-15);            // no friction: tangential kept
+    EXPECT_NEAR(vrel.x(), 0.5 * 2.0, 1e-15);  // -e * (-2)
+    EXPECT_NEAR(vrel.y(), -0.5, 1e-15);       // no friction: tangential kept
     EXPECT_NEAR((s.v.col(0) + s.v.col(1) - momentum).norm(), 0.0, 1e-15);
     // Positions untouched: PCM has no position correction.
     EXPECT_EQ(Vec3(s.x.col(1)), Vec3(0.5, 0.0, 0.0));
@@ -136,5 +133,5 @@ TEST(Pcm, CoincidentParticlesGiveFiniteVelocities)
     EXPECT_TRUE(s.v.allFinite());
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

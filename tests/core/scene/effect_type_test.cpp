@@ -85,7 +85,9 @@ TEST(EffectTypeTable, EveryTypeAcceptsTypeAndOnlySelfCollisionIsASingleton)
         EXPECT_EQ(keys.size(), info.keys.size()) << "a key listed twice";
         // A type has iterations exactly when it has a default for them.
         EXPECT_EQ(keys.count("iterations") == 1, info.default_iterations > 0);
-        if (info.default_iterations > 0) { EXPECT_GE(info.max_iterations, info.default_iterations); }
+        if (info.default_iterations > 0) {
+            EXPECT_GE(info.max_iterations, info.default_iterations);
+        }
         EXPECT_EQ(info.singleton, t == EffectType::self_collision);
     }
     EXPECT_EQ(effect_info(EffectType::springs).default_iterations, 4);
@@ -123,9 +125,9 @@ TEST(EffectTypeTable, WriterWritesEveryKeyOfEveryType)
         EffectSpec e;
         e.type = t;
         e.iterations = info.default_iterations > 0 ? info.default_iterations + 1 : 0;
-        e.radius = 0.25;                         // sphere, push: required, > 0
-        e.edges = {"left", "right"};             // squeeze: required
-        e.method = StrainLimitMethod::pbd;       // not the defaults, so a lost value shows
+        e.radius = 0.25;                    // sphere, push: required, > 0
+        e.edges = {"left", "right"};        // squeeze: required
+        e.method = StrainLimitMethod::pbd;  // not the defaults, so a lost value shows
         e.response = Response::pcm;
         e.broadphase.radius_mode = RadiusMode::fixed;
         s.effects.push_back(e);
@@ -137,7 +139,9 @@ TEST(EffectTypeTable, WriterWritesEveryKeyOfEveryType)
         EXPECT_EQ(back.effects[0].type, t);
         EXPECT_EQ(back.effects[0].iterations, e.iterations);
         EXPECT_EQ(scene_to_toml(back), text);
-        if (t == EffectType::strain_limit) { EXPECT_EQ(back.effects[0].method, StrainLimitMethod::pbd); }
+        if (t == EffectType::strain_limit) {
+            EXPECT_EQ(back.effects[0].method, StrainLimitMethod::pbd);
+        }
         if (t == EffectType::self_collision) {
             EXPECT_EQ(back.effects[0].response, Response::pcm);
             EXPECT_EQ(back.effects[0].broadphase.radius_mode, RadiusMode::fixed);
@@ -145,5 +149,5 @@ TEST(EffectTypeTable, WriterWritesEveryKeyOfEveryType)
     }
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -218,8 +218,8 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_TRUE(s.pins[1].path.empty());
 
     ASSERT_EQ(s.effects.size(), 12u);
-    const std::vector<std::string> order = {"gravity", "damping", "springs", "bending", "wind", "strain_limit",
-                                            "sphere", "plane", "push", "twist", "squeeze", "self_collision"};
+    const std::vector<std::string> order = {"gravity", "damping", "springs", "bending", "wind",    "strain_limit",
+                                            "sphere",  "plane",   "push",    "twist",   "squeeze", "self_collision"};
     for (std::size_t k = 0; k < order.size(); ++k) EXPECT_EQ(name_of(s.effects[k].type), order[k]);
     const auto& e = s.effects;
     expect_vec(e[0].g, 0.0, 0.0, -1.62);
@@ -396,7 +396,8 @@ type = "self_collision"
 [[effects]]
 type = "sphere"
 radius = 1
-)", "a.toml");
+)",
+                                "a.toml");
     ASSERT_EQ(s.effects.size(), 5u);
     EXPECT_EQ(s.effects[0].iterations, 4);
     EXPECT_EQ(s.effects[1].iterations, 1);
@@ -422,7 +423,8 @@ TEST(SceneParser, NumbersAndOracleLists)
     EXPECT_EQ(parse_scene("oracles = [\"libccd\"]\n", "a.toml").oracles, std::vector<std::string>{"libccd"});
     // Tiny values are fine where nothing divides by them (a computed cos(pi / 2) axis component).
     const Scene tiny = parse_scene("[cloth]\naxis_v = [6.123233995736766e-17, -1, 0]\njitter = 1e-20\n"
-                                   "k_bend = 0\n", "a.toml");
+                                   "k_bend = 0\n",
+                                   "a.toml");
     EXPECT_EQ(tiny.cloth.axis_v.x(), 6.123233995736766e-17);
     EXPECT_EQ(tiny.cloth.jitter, 1e-20);
     EXPECT_EQ(tiny.cloth.k_bend, 0.0);
@@ -489,8 +491,8 @@ TEST(SceneParserErrors, UnknownKeys)
         {"[time]\nfps = 60\n", "fps", "time.fps", "valid keys: dt, substeps, frames"},
         {"[limits]\nmax_pairs = 60\n", "max_pairs", "limits.max_pairs", "valid keys: max_particles"},
         {"[[pins]]\ncorner = \"top-left\"\nspeed = 1\n", "speed", "pins[0].speed", "valid keys: node, corner, path"},
-        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 0, offset = [0, 0, 0], v = 1}]\n", "v = 1",
-         "pins[0].path[0].v", "valid keys: t, offset"},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 0, offset = [0, 0, 0], v = 1}]\n", "v = 1", "pins[0].path[0].v",
+         "valid keys: t, offset"},
         {"[sim]\nx = 1\n", "sim", "sim", "unknown key"},
         // the first unknown key in file order is the one reported
         {"[cloth]\nzeta = 1\nalpha = 2\n", "zeta", "cloth.zeta", "unknown key"},
@@ -599,7 +601,8 @@ TEST(SceneParserErrors, NonFiniteLiterals)
         {"[cloth]\norigin = [0, nan, 0]\n", "nan", "cloth.origin[1]", "expected a finite number, got nan"},
         {"[[effects]]\ntype = \"gravity\"\ng = [0, -inf, 0]\n", "-inf", "effects[0].g[1]", "expected a finite number"},
         {"[[effects]]\ntype = \"twist\"\nrate = inf\n", "inf", "effects[0].rate", "expected a finite number, got inf"},
-        {"[[effects]]\ntype = \"push\"\nradius = 1\nstop = inf\n", "inf", "effects[0].stop", "expected a finite number"},
+        {"[[effects]]\ntype = \"push\"\nradius = 1\nstop = inf\n", "inf", "effects[0].stop",
+         "expected a finite number"},
         {"[[pins]]\ncorner = \"top-left\"\npath = [{t = nan, offset = [0, 0, 0]}]\n", "nan", "pins[0].path[0].t",
          "expected a finite number"},
     });
@@ -608,7 +611,8 @@ TEST(SceneParserErrors, NonFiniteLiterals)
 TEST(SceneParserErrors, ArrayLengthsAndVectors)
 {
     expect_errors({
-        {"[cloth]\norigin = [1, 2]\n", "[1, 2]", "cloth.origin", "expected an array of 3 numbers, got an array of 2 elements"},
+        {"[cloth]\norigin = [1, 2]\n", "[1, 2]", "cloth.origin",
+         "expected an array of 3 numbers, got an array of 2 elements"},
         {"[cloth]\naxis_u = [1, 0, 0, 0]\n", "[1, 0, 0, 0]", "cloth.axis_u", "got an array of 4 elements"},
         {"[cloth]\naxis_u = [0, 0, 0]\n", "[0, 0, 0]", "cloth.axis_u", "expected a non-zero vector"},
         {"[cloth]\naxis_u = [1, 0, 0]\naxis_v = [-2, 0, 0]\n", "[-2, 0, 0]", "cloth.axis_v", "not parallel"},
@@ -633,11 +637,13 @@ TEST(SceneParserErrors, NamesAndChoices)
          "squeeze, self_collision, got \"magnet\""},
         {e + "type = \"self_collision\"\nbroadphase = \"octree\"\n", "\"octree\"", "effects[0].broadphase",
          "expected one of brute, fixdec-seed, fixdec, dbscan, spatial-hash, grid, fcl, kdtree, got \"octree\""},
-        {e + "type = \"self_collision\"\nresponse = \"xyz\"\n", "\"xyz\"", "effects[0].response", "one of none, pcm, im"},
+        {e + "type = \"self_collision\"\nresponse = \"xyz\"\n", "\"xyz\"", "effects[0].response",
+         "one of none, pcm, im"},
         {e + "type = \"self_collision\"\nradius_mode = \"loose\"\n", "\"loose\"", "effects[0].radius_mode",
          "one of fixed, tight"},
         {e + "type = \"strain_limit\"\nmethod = \"jacobi\"\n", "\"jacobi\"", "effects[0].method", "one of provot, pbd"},
-        {e + "type = \"twist\"\nedge = \"middle\"\n", "\"middle\"", "effects[0].edge", "one of top, bottom, left, right"},
+        {e + "type = \"twist\"\nedge = \"middle\"\n", "\"middle\"", "effects[0].edge",
+         "one of top, bottom, left, right"},
         {e + "type = \"squeeze\"\nedges = [\"top\", \"left\"]\n", "[\"top\"", "effects[0].edges",
          "expected two opposite edges"},
         {e + "type = \"squeeze\"\nedges = [\"top\", \"up\"]\n", "\"up\"", "effects[0].edges[1]", "one of top, bottom"},
@@ -670,7 +676,8 @@ TEST(SceneParserErrors, EffectsStructure)
          "missing required key (sphere needs radius > 0)"},
         {"[[effects]]\ntype = \"squeeze\"\n", "[[effects]]", "effects[0].edges", "missing required key"},
         {"[[effects]]\ntype = \"self_collision\"\n[[effects]]\ntype = \"self_collision\"\n", "\"self_collision\"",
-         "effects[1].type", "expected at most one self_collision effect, got a second one (the first is effects[0])", 2},
+         "effects[1].type", "expected at most one self_collision effect, got a second one (the first is effects[0])",
+         2},
     });
     // Every other type may repeat, in declared order (strain limiting before and after the cull).
     const Scene s = parse_scene("[[effects]]\ntype = \"strain_limit\"\niterations = 7\n[[effects]]\n"
@@ -686,18 +693,20 @@ TEST(SceneParserErrors, Pins)
 {
     const std::string grid = "[cloth]\nnx = 5\nny = 4\n";
     expect_errors({
-        {"[[pins]]\nnode = [32, 0]\n", "32", "pins[0].node[0]", "expected an integer in [0, 31] (i < cloth.nx = 32), got 32"},
+        {"[[pins]]\nnode = [32, 0]\n", "32", "pins[0].node[0]",
+         "expected an integer in [0, 31] (i < cloth.nx = 32), got 32"},
         {grid + "[[pins]]\nnode = [0, 4]\n", "4]", "pins[0].node[1]", "in [0, 3] (j < cloth.ny = 4), got 4"},
         {grid + "[[pins]]\nnode = [-1, 0]\n", "-1", "pins[0].node[0]", "in [0, 4]"},
         {"[[pins]]\nnode = [3, 0]\ncorner = \"top-left\"\n", "\"top-left\"", "pins[0].corner",
          "expected exactly one of node and corner, got both"},
-        {"[[pins]]\npath = []\n", "[[pins]]", "pins[0].node", "missing required key (a pin needs node = [i, j] or corner"},
+        {"[[pins]]\npath = []\n", "[[pins]]", "pins[0].node",
+         "missing required key (a pin needs node = [i, j] or corner"},
         {"[[pins]]\nnode = [0, 0]\n[[pins]]\ncorner = \"top-left\"\n", "\"top-left\"", "pins[1].corner",
          "expected a node not pinned yet, got (0, 0), already pinned by pins[0]"},
         {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 1, offset = [0, 0, 0]}, {t = 0.5, offset = [0, 0, 0]}]\n",
          "0.5", "pins[0].path[1].t", "expected a number > 1 (times must increase strictly along the path), got 0.5"},
-        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 1, offset = [0, 0, 0]}, {t = 1, offset = [0, 0, 0]}]\n",
-         "1,", "pins[0].path[1].t", "expected a number > 1", 2},
+        {"[[pins]]\ncorner = \"top-left\"\npath = [{t = 1, offset = [0, 0, 0]}, {t = 1, offset = [0, 0, 0]}]\n", "1,",
+         "pins[0].path[1].t", "expected a number > 1", 2},
         {"[[pins]]\ncorner = \"top-left\"\npath = [{t = -1, offset = [0, 0, 0]}]\n", "-1", "pins[0].path[0].t",
          "expected a number >= 0, got -1"},
         {"[[pins]]\ncorner = \"top-left\"\npath = [{offset = [0, 0, 0]}]\n", "{offset", "pins[0].path[0].t",
@@ -750,9 +759,12 @@ TEST(SceneParserErrors, LimitsAgainstParticlesAndTime)
          "expected an integer >= cloth.nx * cloth.ny (default grid 32 * 32 = 1024), got 100"},
         {"[limits]\nmax_substeps = 20\n[time]\nsubsteps = 30\n", "30", "time.substeps",
          "expected an integer in [1, 20] (limits.max_substeps), got 30"},
-        {"[limits]\nmax_frames = 1000\n[time]\nframes = 2000\n", "2000", "time.frames", "in [1, 1000] (limits.max_frames)"},
-        {"[limits]\nmax_substeps = 2\n", "2", "limits.max_substeps", "expected an integer >= time.substeps (default 4), got 2"},
-        {"[limits]\nmax_frames = 50\n", "50", "limits.max_frames", "expected an integer >= time.frames (default 100), got 50"},
+        {"[limits]\nmax_frames = 1000\n[time]\nframes = 2000\n", "2000", "time.frames",
+         "in [1, 1000] (limits.max_frames)"},
+        {"[limits]\nmax_substeps = 2\n", "2", "limits.max_substeps",
+         "expected an integer >= time.substeps (default 4), got 2"},
+        {"[limits]\nmax_frames = 50\n", "50", "limits.max_frames",
+         "expected an integer >= time.frames (default 100), got 50"},
     });
 }
 
@@ -762,12 +774,12 @@ TEST(SceneParserErrors, TomlSyntaxErrorsCarryLineAndColumn)
     const std::vector<std::pair<std::string, int>> docs = {
         {"[cloth]\nnx = 3\nny 4\n", 3},
         {"[cloth\nnx = 3\n", 1},
-        {"name = \"a\"\nname = \"b\"\n", 2},                  // duplicate key
-        {"[cloth]\nnx = 3\n[cloth]\nny = 4\n", 3},            // duplicate table
+        {"name = \"a\"\nname = \"b\"\n", 2},        // duplicate key
+        {"[cloth]\nnx = 3\n[cloth]\nny = 4\n", 3},  // duplicate table
         {"seed = 1e999\n", 1},
         {"seed = 99999999999999999999\n", 1},
         {"description = \"unterminated\n", 1},
-        {"[cloth]\n\nnx = [1, 2 3]\n", 3},                    // missing comma
+        {"[cloth]\n\nnx = [1, 2 3]\n", 3},  // missing comma
     };
     const std::regex shape(R"(^case\.toml:(\d+):(\d+): \S.*)");
     for (const auto& [doc, line] : docs) {
@@ -801,9 +813,8 @@ TEST(SceneParserErrors, DeepDottedKeysAreRejectedNotCrashed)
     // Dots inside strings and comments do not count; ordinary dotted keys are fine.
     const std::string many(500, '.');
     const std::string name = "x" + many.substr(0, 150);
-    const Scene s = parse_scene("# " + many + "\ndescription = \"" + many + "\"\nname = '''" + name +
-                                    "'''\ncloth.nx = 4\n",
-                                "a.toml");
+    const Scene s = parse_scene(
+        "# " + many + "\ndescription = \"" + many + "\"\nname = '''" + name + "'''\ncloth.nx = 4\n", "a.toml");
     EXPECT_EQ(s.description, many);
     EXPECT_EQ(s.name, name);
     EXPECT_EQ(s.cloth.nx, 4);
@@ -833,8 +844,7 @@ class SceneFiles : public ::testing::Test {
 protected:
     void SetUp() override
     {
-        m_dir = std::filesystem::temp_directory_path() /
-                ("fixdec_scene_parser_test_" + std::to_string(::getpid()));
+        m_dir = std::filesystem::temp_directory_path() / ("fixdec_scene_parser_test_" + std::to_string(::getpid()));
         std::filesystem::create_directories(m_dir);
     }
     void TearDown() override
@@ -935,14 +945,14 @@ void expect_valid_scene(const Scene& s, const std::string& variant)
             }
         }
     }
-    const std::set<std::string> types = {"gravity", "damping", "springs", "bending", "wind", "strain_limit",
-                                         "sphere", "plane", "push", "twist", "squeeze", "self_collision"};
+    const std::set<std::string> types = {"gravity", "damping", "springs", "bending", "wind",    "strain_limit",
+                                         "sphere",  "plane",   "push",    "twist",   "squeeze", "self_collision"};
     for (const EffectSpec& e : s.effects) {
         EXPECT_TRUE(types.count(std::string(name_of(e.type)))) << name_of(e.type);
         for (const Vec3& v : {e.g, e.direction, e.center, e.normal, e.point, e.velocity}) EXPECT_TRUE(finite(v));
-        for (const double x : {e.coefficient, e.strength, e.turbulence, e.frequency, e.radius, e.friction, e.start,
-                               e.stop, e.rate, e.speed, e.min_gap, e.restitution, e.pcm_friction,
-                               e.broadphase.dbscan_eps})
+        for (const double x :
+             {e.coefficient, e.strength, e.turbulence, e.frequency, e.radius, e.friction, e.start, e.stop, e.rate,
+              e.speed, e.min_gap, e.restitution, e.pcm_friction, e.broadphase.dbscan_eps})
             EXPECT_TRUE(std::isfinite(x));
         EXPECT_LT(e.start, e.stop);
         EXPECT_TRUE(e.friction >= 0.0 && e.friction <= 1.0);
@@ -964,7 +974,8 @@ std::vector<std::pair<std::size_t, std::size_t>> number_spans(const std::string&
     std::vector<std::pair<std::size_t, std::size_t>> spans;
     const auto word = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'; };
     for (std::size_t k = 0; k < doc.size(); ++k) {
-        const bool signed_start = (doc[k] == '-' || doc[k] == '+') && k + 1 < doc.size() && std::isdigit(static_cast<unsigned char>(doc[k + 1]));
+        const bool signed_start = (doc[k] == '-' || doc[k] == '+') && k + 1 < doc.size() &&
+                                  std::isdigit(static_cast<unsigned char>(doc[k + 1]));
         if (!signed_start && !std::isdigit(static_cast<unsigned char>(doc[k]))) continue;
         if (k > 0 && word(doc[k - 1])) continue;
         std::size_t end = k + 1;
@@ -987,10 +998,26 @@ std::string mutate(const std::string& base, int kind, std::mt19937_64& rng)
         for (std::size_t n = 1 + pick(8); n > 0; --n) doc[pick(doc.size())] = static_cast<char>(pick(256));
         break;
     case 2: {  // a number replaced by an extreme or invalid literal
-        static const std::vector<std::string> tokens = {
-            "nan", "inf", "-inf", "+nan", "-1", "0", "-0.0", "1e308", "-1e308", "1e-320", "1e999",
-            "99999999999999999999", "9223372036854775807", "-9223372036854775808", "2147483648", "0x7fffffff",
-            "1.5", "1e12", "1e-12", "3"};
+        static const std::vector<std::string> tokens = {"nan",
+                                                        "inf",
+                                                        "-inf",
+                                                        "+nan",
+                                                        "-1",
+                                                        "0",
+                                                        "-0.0",
+                                                        "1e308",
+                                                        "-1e308",
+                                                        "1e-320",
+                                                        "1e999",
+                                                        "99999999999999999999",
+                                                        "9223372036854775807",
+                                                        "-9223372036854775808",
+                                                        "2147483648",
+                                                        "0x7fffffff",
+                                                        "1.5",
+                                                        "1e12",
+                                                        "1e-12",
+                                                        "3"};
         for (std::size_t n = 1 + pick(3); n > 0; --n) {
             const auto spans_now = number_spans(doc);
             const auto [at, len] = spans_now[pick(spans_now.size())];
@@ -1058,5 +1085,5 @@ TEST(SceneParserFuzz, MutatedScenesParseOrThrowInputError)
     RecordProperty("milliseconds", static_cast<int>(seconds * 1000));
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

@@ -91,5 +91,5 @@ TEST(SceneWriter, GateTableRoundTrips)
     EXPECT_TRUE(b.judge_detections);
 }
 
-} // namespace
-} // namespace fixdec
+}  // namespace
+}  // namespace fixdec

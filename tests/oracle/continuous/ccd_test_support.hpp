@@ -40,10 +40,7 @@ inline RationalPoint cross3(const RationalPoint& a, const RationalPoint& b)
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-inline Rational dot3(const RationalPoint& a, const RationalPoint& b)
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
+inline Rational dot3(const RationalPoint& a, const RationalPoint& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // Coordinates in {-range, ..., range} / den: small grids make exact degeneracies frequent.
 inline RationalPoint random_point(std::mt19937& rng, int range, int den = 1)
@@ -53,19 +50,14 @@ inline RationalPoint random_point(std::mt19937& rng, int range, int den = 1)
 }
 
 // The query with time reversed (t -> 1 - t): the t0 and t1 rows swap.
-inline Query reversed(const Query& q)
-{
-    return {q[4], q[5], q[6], q[7], q[0], q[1], q[2], q[3]};
-}
+inline Query reversed(const Query& q) { return {q[4], q[5], q[6], q[7], q[0], q[1], q[2], q[3]}; }
 
 // An exact invertible affine map x -> M x + b applied to every point.
-inline Query mapped(const Query& q, const std::array<std::array<Rational, 3>, 3>& m,
-                    const RationalPoint& b)
+inline Query mapped(const Query& q, const std::array<std::array<Rational, 3>, 3>& m, const RationalPoint& b)
 {
     Query r;
     for (int i = 0; i < 8; ++i)
-        for (int k = 0; k < 3; ++k)
-            r[i][k] = m[k][0] * q[i][0] + m[k][1] * q[i][1] + m[k][2] * q[i][2] + b[k];
+        for (int k = 0; k < 3; ++k) r[i][k] = m[k][0] * q[i][0] + m[k][1] * q[i][1] + m[k][2] * q[i][2] + b[k];
     return r;
 }
 
@@ -89,22 +81,21 @@ enum class Static { hit, miss, skipped };
 
 // Point in a NON-degenerate triangle (static): coplanarity, then signs in the 2D projection
 // along the dominant normal axis. Degenerate triangles are skipped.
-inline Static static_point_triangle(const RationalPoint& p, const RationalPoint& a,
-                                    const RationalPoint& b, const RationalPoint& c)
+inline Static static_point_triangle(const RationalPoint& p, const RationalPoint& a, const RationalPoint& b,
+                                    const RationalPoint& c)
 {
     const RationalPoint n = cross3(sub(b, a), sub(c, a));
     if (sgn(dot3(n, n)) == 0) return Static::skipped;
     if (sgn(dot3(n, sub(p, a))) != 0) return Static::miss;
     const int ax = dominant_axis(n);
     const int s = orient2(a, b, c, ax);
-    const bool in = orient2(a, b, p, ax) * s >= 0 && orient2(b, c, p, ax) * s >= 0 &&
-                    orient2(c, a, p, ax) * s >= 0;
+    const bool in = orient2(a, b, p, ax) * s >= 0 && orient2(b, c, p, ax) * s >= 0 && orient2(c, a, p, ax) * s >= 0;
     return in ? Static::hit : Static::miss;
 }
 
 // Two segments with non-parallel, non-zero directions (static); others are skipped.
-inline Static static_segment_segment(const RationalPoint& a0, const RationalPoint& a1,
-                                     const RationalPoint& b0, const RationalPoint& b1)
+inline Static static_segment_segment(const RationalPoint& a0, const RationalPoint& a1, const RationalPoint& b0,
+                                     const RationalPoint& b1)
 {
     const RationalPoint m = cross3(sub(a1, a0), sub(b1, b0));
     if (sgn(dot3(m, m)) == 0) return Static::skipped;
@@ -136,12 +127,11 @@ inline bool exactly_doubles(const Query& q)
 
 // One kind of continuous check as the shared tests see it.
 struct CcdUnderTest {
-    std::function<std::optional<double>(const Query&)> first;  // exact earliest contact
-    std::function<bool(const Query&)> hit;                     // exact decision
+    std::function<std::optional<double>(const Query&)> first;     // exact earliest contact
+    std::function<bool(const Query&)> hit;                        // exact decision
     std::function<bool(const std::array<Vec3, 8>&)> hit_doubles;  // the filtered double entry point
     // Contact at one instant, from the independent static test above.
-    std::function<Static(const RationalPoint&, const RationalPoint&, const RationalPoint&,
-                         const RationalPoint&)>
+    std::function<Static(const RationalPoint&, const RationalPoint&, const RationalPoint&, const RationalPoint&)>
         static_contact;
     // Argument orders that describe the same geometry (the answer and the time may not change).
     std::function<std::vector<Query>(const Query&)> reorderings;
@@ -185,8 +175,8 @@ inline void expect_random_degenerate_queries_consistent(const CcdUnderTest& c, u
         EXPECT_EQ(c.hit(mapped(q, m, shift)), t.has_value()) << "affine map, query " << k;
         for (int s = 0; s <= 8; ++s) {
             const Rational ts(s, 8);
-            const Static st = c.static_contact(lerp(q[0], q[4], ts), lerp(q[1], q[5], ts),
-                                               lerp(q[2], q[6], ts), lerp(q[3], q[7], ts));
+            const Static st = c.static_contact(lerp(q[0], q[4], ts), lerp(q[1], q[5], ts), lerp(q[2], q[6], ts),
+                                               lerp(q[3], q[7], ts));
             if (st != Static::hit) continue;
             ++sampled_hits;
             ASSERT_TRUE(t.has_value()) << "missed contact at t = " << s << "/8, query " << k;
@@ -200,4 +190,4 @@ inline void expect_random_degenerate_queries_consistent(const CcdUnderTest& c, u
     EXPECT_GT(sampled_hits, 10);
 }
 
-} // namespace fixdec::oracle::test_support
+}  // namespace fixdec::oracle::test_support

@@ -132,8 +132,8 @@ TEST(CertifiedFilter, SampleQueriesDecisionsAreRightAndFrequent)
                                   : edge_edge_first_contact(p[4], p[5], p[6], p[7], p[0], p[1], p[2], p[3]);
             if ((t0 && *t0 == 0.0) || (t1 && *t1 == 0.0)) {
                 ++touching;
-                EXPECT_EQ(v, FilterVerdict::undecided) << "touching at an end: " << entry.path().string() << ":"
-                                                       << q.line;
+                EXPECT_EQ(v, FilterVerdict::undecided)
+                    << "touching at an end: " << entry.path().string() << ":" << q.line;
             }
         }
     }
@@ -147,5 +147,5 @@ TEST(CertifiedFilter, SampleQueriesDecisionsAreRightAndFrequent)
     EXPECT_GT(collides, 0u);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

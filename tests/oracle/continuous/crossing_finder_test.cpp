@@ -110,5 +110,5 @@ TEST(CrossingFinder, BadInputIsRejectedLikeFindCrossings)
     EXPECT_THROW(finder.find(x0, x0, past, out), InputError);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

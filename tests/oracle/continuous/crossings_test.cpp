@@ -155,8 +155,8 @@ TEST(FindCrossings, BroadPhaseMatchesBruteForce)
     for (std::uint32_t v = 0; v < m.x.cols(); ++v)
         for (const auto& t : m.F) {
             if (v == t[0] || v == t[1] || v == t[2]) continue;
-            if (vertex_face_ccd(m.x.col(v), m.x.col(t[0]), m.x.col(t[1]), m.x.col(t[2]), x1.col(v),
-                                x1.col(t[0]), x1.col(t[1]), x1.col(t[2])))
+            if (vertex_face_ccd(m.x.col(v), m.x.col(t[0]), m.x.col(t[1]), m.x.col(t[2]), x1.col(v), x1.col(t[0]),
+                                x1.col(t[1]), x1.col(t[2])))
                 expected.insert({"vertex_face", {v, t[0], t[1], t[2]}});
         }
     const auto edges = edge_set(m.F);
@@ -165,8 +165,8 @@ TEST(FindCrossings, BroadPhaseMatchesBruteForce)
             const auto [a0, a1] = *p;
             const auto [b0, b1] = *q;
             if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) continue;
-            if (edge_edge_ccd(m.x.col(a0), m.x.col(a1), m.x.col(b0), m.x.col(b1), x1.col(a0),
-                              x1.col(a1), x1.col(b0), x1.col(b1)))
+            if (edge_edge_ccd(m.x.col(a0), m.x.col(a1), m.x.col(b0), m.x.col(b1), x1.col(a0), x1.col(a1), x1.col(b0),
+                              x1.col(b1)))
                 expected.insert({"edge_edge", {a0, a1, b0, b1}});
         }
     ASSERT_GT(expected.size(), 10u);
@@ -231,5 +231,5 @@ TEST(FindCrossings, BadInputIsRejected)
     EXPECT_TRUE(find_crossings(Positions(3, 0), Positions(3, 0), {}).empty());
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

@@ -41,8 +41,7 @@ const CcdUnderTest edge_edge{
 void expect_same_under_reordering(const Query& q) { test_support::expect_same_under_reordering(edge_edge, q); }
 
 // Edge a fixed on the x axis from -1 to 1; edge b moves from (b0, b1) to (c0, c1).
-Query fixed_a(const RationalPoint& b0, const RationalPoint& b1, const RationalPoint& c0,
-              const RationalPoint& c1)
+Query fixed_a(const RationalPoint& b0, const RationalPoint& b1, const RationalPoint& c0, const RationalPoint& c1)
 {
     const RationalPoint a0 = pt(-1, 0, 0), a1 = pt(1, 0, 0);
     return {a0, a1, b0, b1, a0, a1, c0, c1};
@@ -74,9 +73,14 @@ TEST(EdgeEdgeCcd, ParallelEdgesInParallelPlanesMiss)
     expect_same_under_reordering(q);
     // Skew edges moving together (translation) never meet.
     const RationalPoint d = pt(Rational(3, 7), -2, 5);
-    const Query skew{pt(-1, 0, 0), pt(1, 0, 0), pt(0, -1, 1), pt(0, 1, 1),
-                     pt(-1 + d[0], d[1], d[2]), pt(1 + d[0], d[1], d[2]),
-                     pt(d[0], -1 + d[1], 1 + d[2]), pt(d[0], 1 + d[1], 1 + d[2])};
+    const Query skew{pt(-1, 0, 0),
+                     pt(1, 0, 0),
+                     pt(0, -1, 1),
+                     pt(0, 1, 1),
+                     pt(-1 + d[0], d[1], d[2]),
+                     pt(1 + d[0], d[1], d[2]),
+                     pt(d[0], -1 + d[1], 1 + d[2]),
+                     pt(d[0], 1 + d[1], 1 + d[2])};
     EXPECT_FALSE(hit(skew));
 }
 
@@ -121,8 +125,8 @@ TEST(EdgeEdgeCcd, CoplanarCrossingAtTheStartIsContact)
 TEST(EdgeEdgeCcd, DegenerateEdges)
 {
     // b is a single point moving through a's interior, or beside it.
-    const Query point_through = fixed_a(pt(Rational(1, 2), 0, 1), pt(Rational(1, 2), 0, 1),
-                                        pt(Rational(1, 2), 0, -1), pt(Rational(1, 2), 0, -1));
+    const Query point_through = fixed_a(pt(Rational(1, 2), 0, 1), pt(Rational(1, 2), 0, 1), pt(Rational(1, 2), 0, -1),
+                                        pt(Rational(1, 2), 0, -1));
     ASSERT_TRUE(first(point_through).has_value());
     EXPECT_DOUBLE_EQ(*first(point_through), 0.5);
     expect_same_under_reordering(point_through);
@@ -135,8 +139,8 @@ TEST(EdgeEdgeCcd, DegenerateEdges)
                             pt(2, 2, 2), pt(2, 2, 2), pt(0, 0, 0), pt(0, 0, 0)};
     ASSERT_TRUE(first(points_meet).has_value());
     EXPECT_DOUBLE_EQ(*first(points_meet), 0.5);
-    EXPECT_FALSE(hit({pt(0, 0, 0), pt(0, 0, 0), pt(2, 2, 2), pt(2, 2, 2),
-                      pt(2, 2, 2), pt(2, 2, 2), pt(0, 0, tiny), pt(0, 0, tiny)}));
+    EXPECT_FALSE(hit({pt(0, 0, 0), pt(0, 0, 0), pt(2, 2, 2), pt(2, 2, 2), pt(2, 2, 2), pt(2, 2, 2), pt(0, 0, tiny),
+                      pt(0, 0, tiny)}));
     // An edge that collapses to a point exactly when it reaches the other edge.
     const Query collapsing{pt(-1, 0, 0), pt(1, 0, 0), pt(0, -1, 1), pt(0, 1, 1),
                            pt(-1, 0, 0), pt(1, 0, 0), pt(0, 1, -1), pt(0, -1, -1)};
@@ -200,5 +204,5 @@ TEST(EdgeEdgeCcd, ConstructedContactsAreAlwaysFound)
     }
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

@@ -60,5 +60,5 @@ TEST(Polynomial, VectorTrajectories)
     EXPECT_TRUE(is_zero(x - x));
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

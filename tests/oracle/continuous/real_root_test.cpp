@@ -49,8 +49,8 @@ TEST(RealRoot, EndPointsMultipleRootsAndClusters)
     const Polynomial between = root_factor(Rational(1, 3) + eps / 2);
     EXPECT_EQ(pair[0].sign_of(between), -1);
     EXPECT_EQ(pair[1].sign_of(between), 1);
-    EXPECT_TRUE(roots_in_unit_interval(Polynomial({1, 0, 1})).empty());   // t^2 + 1
-    EXPECT_TRUE(roots_in_unit_interval(root_factor(2)).empty());          // outside [0, 1]
+    EXPECT_TRUE(roots_in_unit_interval(Polynomial({1, 0, 1})).empty());  // t^2 + 1
+    EXPECT_TRUE(roots_in_unit_interval(root_factor(2)).empty());         // outside [0, 1]
     EXPECT_TRUE(roots_in_unit_interval(Polynomial::constant(5)).empty());
     EXPECT_THROW(roots_in_unit_interval(Polynomial()), std::invalid_argument);
 }
@@ -67,5 +67,5 @@ TEST(RealRoot, SignsOfNearlyVanishingPolynomials)
     EXPECT_LE(roots[0].upper() - roots[0].lower(), Rational(1, 1u << 20));
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

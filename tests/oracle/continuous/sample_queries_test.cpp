@@ -32,8 +32,7 @@ std::vector<QueryFile> query_files()
         if (dir == "vertex-face") files.push_back({entry.path(), QueryKind::vertex_face});
         if (dir == "edge-edge") files.push_back({entry.path(), QueryKind::edge_edge});
     }
-    std::sort(files.begin(), files.end(),
-              [](const QueryFile& a, const QueryFile& b) { return a.path < b.path; });
+    std::sort(files.begin(), files.end(), [](const QueryFile& a, const QueryFile& b) { return a.path < b.path; });
     return files;
 }
 
@@ -58,8 +57,7 @@ std::string rows(int n, const std::string& row = "1,2,-3,4,5,1,0")
 TEST(SampleQueries, ParsesRationalsAndGroupsRowsByEight)
 {
     std::string text = "1,2,-3,4,5,1,1\r\n" + rows(7, "0,1,0,7,0,3,1");
-    text += "123456789012345678901234567890,81129638414606681695789005144064,+2,-4,0,9,0\n" +
-            rows(7, "0,1,0,1,0,1,0");
+    text += "123456789012345678901234567890,81129638414606681695789005144064,+2,-4,0,9,0\n" + rows(7, "0,1,0,1,0,1,0");
     const auto q = parse_sample_queries(text, "q.csv");
     ASSERT_EQ(q.size(), 2u);
     EXPECT_TRUE(q[0].expected);
@@ -69,8 +67,7 @@ TEST(SampleQueries, ParsesRationalsAndGroupsRowsByEight)
     EXPECT_EQ(q[0].points[0][0], Rational(1, 2));
     EXPECT_EQ(q[0].points[0][1], Rational(-3, 4));
     EXPECT_EQ(q[0].points[0][2], Rational(5));
-    Rational big(mpz_class("123456789012345678901234567890"),
-                 mpz_class("81129638414606681695789005144064"));
+    Rational big(mpz_class("123456789012345678901234567890"), mpz_class("81129638414606681695789005144064"));
     big.canonicalize();
     EXPECT_EQ(q[1].points[0][0], big);
     EXPECT_EQ(q[1].points[0][1], Rational(-1, 2));
@@ -78,16 +75,16 @@ TEST(SampleQueries, ParsesRationalsAndGroupsRowsByEight)
 
 TEST(SampleQueries, MalformedRowsReportFileLineColumn)
 {
-    expect_error_at(rows(3) + "1,2,3,4,5,6\n" + rows(4), "4:12");         // 6 columns
-    expect_error_at(rows(3) + "1,2,3,4,5,6,0,0\n" + rows(4), "4:15");     // 8 columns
-    expect_error_at(rows(1) + "1,2,3,0,5,6,0\n" + rows(6), "2:7");         // zero denominator
-    expect_error_at(rows(1) + "1,2,3.5,1,5,6,0\n" + rows(6), "2:5");       // not an integer
-    expect_error_at(rows(1) + "1,2,,1,5,6,0\n" + rows(6), "2:5");          // empty field
-    expect_error_at(rows(1) + "1,2,3,1,5,6,2\n" + rows(6), "2:13");        // gt not 0/1
-    expect_error_at(rows(1) + "1,2,3,1,5,6,1\n" + rows(6), "2:13");        // gt differs in a query
-    expect_error_at(rows(12), "12:1");                                     // 12 rows
-    expect_error_at(rows(2) + "\n" + rows(5), "3:1");                      // empty row
-    expect_error_at("", "1:1");                                            // no rows
+    expect_error_at(rows(3) + "1,2,3,4,5,6\n" + rows(4), "4:12");      // 6 columns
+    expect_error_at(rows(3) + "1,2,3,4,5,6,0,0\n" + rows(4), "4:15");  // 8 columns
+    expect_error_at(rows(1) + "1,2,3,0,5,6,0\n" + rows(6), "2:7");     // zero denominator
+    expect_error_at(rows(1) + "1,2,3.5,1,5,6,0\n" + rows(6), "2:5");   // not an integer
+    expect_error_at(rows(1) + "1,2,,1,5,6,0\n" + rows(6), "2:5");      // empty field
+    expect_error_at(rows(1) + "1,2,3,1,5,6,2\n" + rows(6), "2:13");    // gt not 0/1
+    expect_error_at(rows(1) + "1,2,3,1,5,6,1\n" + rows(6), "2:13");    // gt differs in a query
+    expect_error_at(rows(12), "12:1");                                 // 12 rows
+    expect_error_at(rows(2) + "\n" + rows(5), "3:1");                  // empty row
+    expect_error_at("", "1:1");                                        // no rows
     EXPECT_THROW(read_sample_queries(test::source_dir() / "no-such-file.csv"), InputError);
 }
 
@@ -125,11 +122,11 @@ TEST(SampleQueries, ExactChecksAgreeWithEveryGroundTruthLabel)
         fp += file_fp;
         fn += file_fn;
         std::printf("  %-60s %4zu queries  FP %zu  FN %zu  %8.1f us/query\n",
-                    fs::relative(file.path, test::data_dir()).string().c_str(), queries.size(),
-                    file_fp, file_fn, 1e6 * s / double(queries.size()));
+                    fs::relative(file.path, test::data_dir()).string().c_str(), queries.size(), file_fp, file_fn,
+                    1e6 * s / double(queries.size()));
     }
-    std::printf("  total %zu queries, %zu positives (gt %zu), FP %zu, FN %zu, %.1f us/query\n",
-                total, positives, expected_positives, fp, fn, 1e6 * seconds / double(total));
+    std::printf("  total %zu queries, %zu positives (gt %zu), FP %zu, FN %zu, %.1f us/query\n", total, positives,
+                expected_positives, fp, fn, 1e6 * seconds / double(total));
     // The upstream README's totals (EXTERNAL, quoted in shared/data/README.txt).
     EXPECT_EQ(total, 3324u);
     EXPECT_EQ(expected_positives, 355u);
@@ -137,5 +134,5 @@ TEST(SampleQueries, ExactChecksAgreeWithEveryGroundTruthLabel)
     EXPECT_EQ(fp, 0u);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

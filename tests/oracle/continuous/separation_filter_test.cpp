@@ -24,8 +24,7 @@ Q random_query(std::mt19937& rng, int k)
     std::uniform_real_distribution<double> real(-1.0, 1.0);
     Q q;
     const double scale = k % 3 == 0 ? 1e-7 : (k % 3 == 1 ? 1.0 : 1e6);
-    for (auto& p : q)
-        p = k % 2 ? Vec3(grid(rng), grid(rng), grid(rng)) : Vec3(real(rng), real(rng), real(rng)) * scale;
+    for (auto& p : q) p = k % 2 ? Vec3(grid(rng), grid(rng), grid(rng)) : Vec3(real(rng), real(rng), real(rng)) * scale;
     if (k % 4 == 0) q[4] = (q[5] + q[6] + q[7]) / 3.0;
     return q;
 }
@@ -52,8 +51,8 @@ TEST(SeparationFilter, NeverRejectsAContact)
     EXPECT_GT(ee_contacts, 25);
     EXPECT_GT(vf_rejected, 150);
     EXPECT_GT(ee_rejected, 150);
-    std::printf("  contacts vf %d ee %d, certified separations vf %d ee %d\n", vf_contacts,
-                ee_contacts, vf_rejected, ee_rejected);
+    std::printf("  contacts vf %d ee %d, certified separations vf %d ee %d\n", vf_contacts, ee_contacts, vf_rejected,
+                ee_rejected);
 }
 
 TEST(SeparationFilter, CertifiesClearSeparationOnlyWithMargin)
@@ -71,9 +70,10 @@ TEST(SeparationFilter, CertifiesClearSeparationOnlyWithMargin)
     const Vec3 big(1e308, 1e308, 1e308);
     EXPECT_FALSE(certainly_separated_vertex_face(big, a, b, c, -big, a, b, c));
     EXPECT_TRUE(certainly_separated_edge_edge(a, b, Vec3(0, 0, 1), Vec3(0, 1, 1), a, b, Vec3(0, 0, 2), Vec3(0, 1, 2)));
-    EXPECT_FALSE(certainly_separated_edge_edge(a, b, Vec3(0, -1, 1), Vec3(0, 1, 1), a, b, Vec3(0, -1, -1), Vec3(0, 1, -1)));
+    EXPECT_FALSE(
+        certainly_separated_edge_edge(a, b, Vec3(0, -1, 1), Vec3(0, 1, 1), a, b, Vec3(0, -1, -1), Vec3(0, 1, -1)));
     EXPECT_FALSE(certainly_separated_edge_edge(a, b, big, -big, a, b, big, -big));
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

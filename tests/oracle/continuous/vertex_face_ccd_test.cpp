@@ -31,8 +31,7 @@ std::vector<Query> face_permutations(const Query& q)
     std::vector<Query> out;
     std::array<int, 3> perm{1, 2, 3};
     do {
-        out.push_back({q[0], q[perm[0]], q[perm[1]], q[perm[2]], q[4], q[perm[0] + 4], q[perm[1] + 4],
-                       q[perm[2] + 4]});
+        out.push_back({q[0], q[perm[0]], q[perm[1]], q[perm[2]], q[4], q[perm[0] + 4], q[perm[1] + 4], q[perm[2] + 4]});
     } while (std::next_permutation(perm.begin(), perm.end()));
     return out;
 }
@@ -62,7 +61,8 @@ TEST(VertexFaceCcd, PointThroughCentreHitsAtHalfTime)
 
 TEST(VertexFaceCcd, ParallelMotionAboveMisses)
 {
-    const Query q = static_triangle(pt(Rational(1, 5), Rational(1, 5), tiny), pt(Rational(9, 10), Rational(1, 10), tiny));
+    const Query q =
+        static_triangle(pt(Rational(1, 5), Rational(1, 5), tiny), pt(Rational(9, 10), Rational(1, 10), tiny));
     EXPECT_FALSE(hit(q));
     expect_same_under_face_permutations(q);
     // Triangle and point translating together in the plane's directions, the point a hair
@@ -78,7 +78,8 @@ TEST(VertexFaceCcd, TouchingExactlyAtTheEndHitsAndStoppingShortMisses)
     ASSERT_TRUE(first(touch).has_value());
     EXPECT_DOUBLE_EQ(*first(touch), 1.0);
     expect_same_under_face_permutations(touch);
-    const Query short_of = static_triangle(pt(Rational(1, 4), Rational(1, 4), 1), pt(Rational(1, 4), Rational(1, 4), tiny));
+    const Query short_of =
+        static_triangle(pt(Rational(1, 4), Rational(1, 4), 1), pt(Rational(1, 4), Rational(1, 4), tiny));
     EXPECT_FALSE(hit(short_of));
     // Touching at the start.
     const Query start = static_triangle(pt(Rational(1, 4), Rational(1, 4), 0), pt(Rational(1, 4), Rational(1, 4), 1));
@@ -176,7 +177,8 @@ TEST(VertexFaceCcd, DegenerateTrianglesAreTheirEdges)
     ASSERT_TRUE(first(through).has_value());
     EXPECT_DOUBLE_EQ(*first(through), 0.5);
     expect_same_under_face_permutations(through);
-    const Query beside{pt(Rational(3, 2), Rational(1, 10), 1), a, b, c, pt(Rational(3, 2), Rational(1, 10), -1), a, b, c};
+    const Query beside{pt(Rational(3, 2), Rational(1, 10), 1),  a, b, c,
+                       pt(Rational(3, 2), Rational(1, 10), -1), a, b, c};
     EXPECT_FALSE(hit(beside));
     expect_same_under_face_permutations(beside);
     const Query beyond{pt(3, 0, 1), a, b, c, pt(3, 0, -1), a, b, c};
@@ -245,8 +247,9 @@ TEST(VertexFaceCcd, ConstructedContactsAreAlwaysFound)
         const Rational sum = wt[0] + wt[1] + wt[2];
         RationalPoint target;
         for (int i = 0; i < 3; ++i)
-            target[i] = (wt[0] * lerp(q[1], q[5], ts)[i] + wt[1] * lerp(q[2], q[6], ts)[i] +
-                         wt[2] * lerp(q[3], q[7], ts)[i]) / sum;
+            target[i] =
+                (wt[0] * lerp(q[1], q[5], ts)[i] + wt[1] * lerp(q[2], q[6], ts)[i] + wt[2] * lerp(q[3], q[7], ts)[i]) /
+                sum;
         if (sgn(ts) == 0) {
             q[0] = target;
         } else {
@@ -261,5 +264,5 @@ TEST(VertexFaceCcd, ConstructedContactsAreAlwaysFound)
     }
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

@@ -22,12 +22,12 @@ inline std::string parse_error(const std::string& content, const std::string& na
 
 inline bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
-} // namespace fixdec::oracle::test
+}  // namespace fixdec::oracle::test
 
 // The parse fails with a message that starts with `prefix` ("name:line:col:").
-#define EXPECT_PARSE_ERROR(content, name, format, prefix)                                        \
-    do {                                                                                         \
-        const std::string msg_ = ::fixdec::oracle::test::parse_error(content, name, format);     \
-        EXPECT_TRUE(::fixdec::oracle::test::starts_with(msg_, prefix))                           \
-            << "expected an error starting with '" << (prefix) << "', got '" << msg_ << "'";     \
+#define EXPECT_PARSE_ERROR(content, name, format, prefix)                                                              \
+    do {                                                                                                               \
+        const std::string msg_ = ::fixdec::oracle::test::parse_error(content, name, format);                           \
+        EXPECT_TRUE(::fixdec::oracle::test::starts_with(msg_, prefix))                                                 \
+            << "expected an error starting with '" << (prefix) << "', got '" << msg_ << "'";                           \
     } while (0)

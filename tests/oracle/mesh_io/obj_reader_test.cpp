@@ -1,5 +1,5 @@
-#include "oracle/mesh_io/mesh.hpp"
 #include "mesh_io_test_util.hpp"
+#include "oracle/mesh_io/mesh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -69,7 +69,8 @@ TEST(ObjReader, FacesWithRepeatedVerticesAreRejected)
     const std::string v3 = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
     EXPECT_PARSE_ERROR(v3 + "f 1 1 2\nf 1 2 3\n", "t.obj", F::obj,
                        "t.obj:4:5: face 0 names vertex 1 twice (corners 0 and 1, counting from 0)");
-    EXPECT_PARSE_ERROR(v3 + "f 1 2 3\nf 2 3 2\n", "t.obj", F::obj, "t.obj:5:7: face 1 names vertex 2 twice (corners 0 and 2");
+    EXPECT_PARSE_ERROR(v3 + "f 1 2 3\nf 2 3 2\n", "t.obj", F::obj,
+                       "t.obj:5:7: face 1 names vertex 2 twice (corners 0 and 2");
     // A relative index naming the same vertex as an absolute one.
     EXPECT_PARSE_ERROR(v3 + "f 3 -1 2\n", "t.obj", F::obj, "t.obj:4:5: face 0 names vertex 3 twice (corners 0 and 1");
     EXPECT_PARSE_ERROR(v3 + "f 1/1 2/1 1/1\n", "t.obj", F::obj, "t.obj:4:11: face 0 names vertex 1 twice");
@@ -77,8 +78,10 @@ TEST(ObjReader, FacesWithRepeatedVerticesAreRejected)
     // triangles would all have distinct indices (1 2 3 2 fans into (1 2 3), (1 3 2)).
     const std::string v5 = v3 + "v 1 1 0\nv -1 0 0\n";
     EXPECT_PARSE_ERROR(v5 + "f 1 2 3 2\n", "t.obj", F::obj, "t.obj:6:9: face 0 names vertex 2 twice (corners 1 and 3");
-    EXPECT_PARSE_ERROR(v5 + "f 4 5 1 2 5 4\n", "t.obj", F::obj, "t.obj:6:11: face 0 names vertex 5 twice (corners 1 and 4");
-    EXPECT_PARSE_ERROR(v5 + "f 1 2 3 4 5 1\n", "t.obj", F::obj, "t.obj:6:13: face 0 names vertex 1 twice (corners 0 and 5");
+    EXPECT_PARSE_ERROR(v5 + "f 4 5 1 2 5 4\n", "t.obj", F::obj,
+                       "t.obj:6:11: face 0 names vertex 5 twice (corners 1 and 4");
+    EXPECT_PARSE_ERROR(v5 + "f 1 2 3 4 5 1\n", "t.obj", F::obj,
+                       "t.obj:6:13: face 0 names vertex 1 twice (corners 0 and 5");
 }
 
 TEST(ObjReader, ZeroAreaFacesWithDistinctVerticesAreKept)
@@ -98,7 +101,8 @@ TEST(ObjReader, ForwardReferencesResolveAtTheEnd)
 
 TEST(ObjReader, Errors)
 {
-    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "t.obj", F::obj, "t.obj:4:7: vertex index 4 is out of range");
+    EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "t.obj", F::obj,
+                       "t.obj:4:7: vertex index 4 is out of range");
     EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "t.obj", F::obj, "t.obj:4:7: relative vertex index -4");
     EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "t.obj", F::obj, "t.obj:4:3: vertex index 0 is invalid");
     EXPECT_PARSE_ERROR("v 0 0 0\nv 1 nan 0\n", "t.obj", F::obj, "t.obj:2:5: coordinate is not finite");
@@ -113,7 +117,8 @@ TEST(ObjReader, Errors)
     EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\n", "t.obj", F::obj, "t.obj:3:1: no faces found");
     EXPECT_PARSE_ERROR("", "t.obj", F::obj, "t.obj:1:1: no faces found");
     // A forward reference past the end is reported where it was written.
-    EXPECT_PARSE_ERROR("f 1 2 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\n", "t.obj", F::obj, "t.obj:1:7: vertex index 9 is out of range");
+    EXPECT_PARSE_ERROR("f 1 2 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\n", "t.obj", F::obj,
+                       "t.obj:1:7: vertex index 9 is out of range");
     // A truncated last line (no newline, half a number) is still located.
     EXPECT_PARSE_ERROR("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nv 1 1e", "t.obj", F::obj, "t.obj:5:5: expected a number");
 }
@@ -129,11 +134,14 @@ TEST(ObjReader, BinaryGarbageGivesAShortPrintableMessage)
     EXPECT_TRUE(test::starts_with(msg, "t.obj:1:7: expected a number, found '\\x80\\xa5")) << msg.substr(0, 200);
     EXPECT_NE(msg.find("... (1048576 bytes)"), std::string::npos) << msg.substr(0, 200);
     EXPECT_LT(msg.size(), 250u);
-    for (const char c : msg) EXPECT_TRUE(c >= 0x20 && c < 0x7F) << "byte " << static_cast<int>(static_cast<unsigned char>(c));
+    for (const char c : msg)
+        EXPECT_TRUE(c >= 0x20 && c < 0x7F) << "byte " << static_cast<int>(static_cast<unsigned char>(c));
     // Control characters and the backslash itself are escaped too; short tokens are shown whole.
-    EXPECT_PARSE_ERROR(std::string("v 0 0 a\x01\\b\n"), "t.obj", F::obj, "t.obj:1:7: expected a number, found 'a\\x01\\x5cb'");
-    EXPECT_PARSE_ERROR(std::string("v 0 0 0\n\x7f\xff 1\n"), "t.obj", F::obj, "t.obj:2:1: unsupported OBJ statement '\\x7f\\xff'");
+    EXPECT_PARSE_ERROR(std::string("v 0 0 a\x01\\b\n"), "t.obj", F::obj,
+                       "t.obj:1:7: expected a number, found 'a\\x01\\x5cb'");
+    EXPECT_PARSE_ERROR(std::string("v 0 0 0\n\x7f\xff 1\n"), "t.obj", F::obj,
+                       "t.obj:2:1: unsupported OBJ statement '\\x7f\\xff'");
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

@@ -1,5 +1,5 @@
-#include "oracle/mesh_io/mesh.hpp"
 #include "mesh_io_test_util.hpp"
+#include "oracle/mesh_io/mesh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,14 +32,17 @@ std::string square_binary(bool big, bool doubles)
 {
     std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
                     " 1.0\ncomment test\nelement vertex 4\nproperty " + (doubles ? "double" : "float") +
-                    " x\nproperty " + (doubles ? "double" : "float") + " y\nproperty " + (doubles ? "double" : "float") +
+                    " x\nproperty " + (doubles ? "double" : "float") + " y\nproperty " +
+                    (doubles ? "double" : "float") +
                     " z\nproperty uchar red\nelement face 2\nproperty list uchar int vertex_indices\n"
                     "property float quality\nend_header\n";
     const double xyz[4][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0.25}, {0, 1, 0}};
     for (const auto& v : xyz) {
         for (double c : v) {
-            if (doubles) put<double>(s, c, big);
-            else put<float>(s, static_cast<float>(c), big);
+            if (doubles)
+                put<double>(s, c, big);
+            else
+                put<float>(s, static_cast<float>(c), big);
         }
         put<std::uint8_t>(s, 200, big);
     }
@@ -117,17 +120,20 @@ TEST(PlyReader, FacesWithRepeatedVerticesAreRejected)
     // 3 vertices of 3 int16, face 0 (2 + 3 bytes), face 1's count (2 bytes), its corner 0 (1 byte).
     const std::size_t corner1 = data + 9 * 2 + 5 + 2 + 1;
     EXPECT_PARSE_ERROR(s, "t.ply", F::ply,
-                       "t.ply:byte " + std::to_string(corner1) + ": face 1 names vertex 0 twice (corners 0 and 1, counting from 0)");
+                       "t.ply:byte " + std::to_string(corner1) +
+                           ": face 1 names vertex 0 twice (corners 0 and 1, counting from 0)");
 
     std::string square = square_binary(true, false);
     const std::size_t header = square.find("end_header\n") + 11;
     const std::size_t slot = header + 4 * (3 * 4 + 1) + (1 + 3 * 4 + 4) + 1 + 2 * 4;  // face 1, corner 2
     const char two_be[4] = {0, 0, 0, 2};
     std::memcpy(square.data() + slot, two_be, 4);  // face 1 = (0, 2, 2)
-    EXPECT_PARSE_ERROR(square, "t.ply", F::ply, "t.ply:byte " + std::to_string(slot) + ": face 1 names vertex 2 twice (corners 1 and 2");
+    EXPECT_PARSE_ERROR(square, "t.ply", F::ply,
+                       "t.ply:byte " + std::to_string(slot) + ": face 1 names vertex 2 twice (corners 1 and 2");
 
-    const std::string h = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n";
+    const std::string h =
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n";
     EXPECT_PARSE_ERROR(h + "3 0 2 2\n", "t.ply", F::ply, "t.ply:14:7: face 0 names vertex 2 twice (corners 1 and 2");
     EXPECT_PARSE_ERROR(h + "4 3 1 2 3\n", "t.ply", F::ply, "t.ply:14:9: face 0 names vertex 3 twice (corners 0 and 3");
     // Distinct indices on collinear points: zero area, accepted.
@@ -143,7 +149,8 @@ TEST(PlyReader, HeaderErrors)
     EXPECT_PARSE_ERROR("plx\n", "t.ply", F::ply, "t.ply:1:1: not a PLY file");
     EXPECT_PARSE_ERROR("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n", "t.ply", F::ply,
                        "t.ply:5:1: truncated header");
-    EXPECT_PARSE_ERROR("ply\nformat binary_middle_endian 1.0\nend_header\n", "t.ply", F::ply, "t.ply:2:8: unknown PLY format");
+    EXPECT_PARSE_ERROR("ply\nformat binary_middle_endian 1.0\nend_header\n", "t.ply", F::ply,
+                       "t.ply:2:8: unknown PLY format");
     EXPECT_PARSE_ERROR("ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\nend_header\n", "t.ply", F::ply,
                        "t.ply:4:10: unknown property type");
     EXPECT_PARSE_ERROR("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nelement face 1\n"
@@ -161,16 +168,23 @@ TEST(PlyReader, HeaderErrors)
 
 TEST(PlyReader, AsciiDataErrors)
 {
-    const std::string h = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
-    EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "t.ply", F::ply, "t.ply:13:7: vertex index 3 is out of range");
-    EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "t.ply", F::ply, "t.ply:13:5: vertex index -1 is out of range");
+    const std::string h =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "t.ply", F::ply,
+                       "t.ply:13:7: vertex index 3 is out of range");
+    EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "t.ply", F::ply,
+                       "t.ply:13:5: vertex index -1 is out of range");
     EXPECT_PARSE_ERROR(h + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "t.ply", F::ply, "t.ply:11:3: coordinate is not finite");
-    EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1 0\n", "t.ply", F::ply, "t.ply:13:1: truncated file: expected face 0 of 1");
+    EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1 0\n", "t.ply", F::ply,
+                       "t.ply:13:1: truncated file: expected face 0 of 1");
     EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1\n3 0 1 2\n", "t.ply", F::ply, "t.ply:12:4: missing a property value");
-    EXPECT_PARSE_ERROR(h + "0 0 0 7\n1 0 0\n0 1 0\n3 0 1 2\n", "t.ply", F::ply, "t.ply:10:7: more values than the header");
-    EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "t.ply", F::ply, "t.ply:13:1: a face needs at least 3 vertices");
-    EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n9 9 9\n", "t.ply", F::ply, "t.ply:14:1: unexpected data after");
+    EXPECT_PARSE_ERROR(h + "0 0 0 7\n1 0 0\n0 1 0\n3 0 1 2\n", "t.ply", F::ply,
+                       "t.ply:10:7: more values than the header");
+    EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "t.ply", F::ply,
+                       "t.ply:13:1: a face needs at least 3 vertices");
+    EXPECT_PARSE_ERROR(h + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n9 9 9\n", "t.ply", F::ply,
+                       "t.ply:14:1: unexpected data after");
 }
 
 TEST(PlyReader, HugeDeclaredCountsAreRejectedBeforeAllocating)
@@ -179,9 +193,10 @@ TEST(PlyReader, HugeDeclaredCountsAreRejectedBeforeAllocating)
                        "property double y\nproperty double z\nelement face 1\nproperty list uchar int vertex_indices\n"
                        "end_header\n\x01\x02",
                        "t.ply", F::ply, "t.ply:3:16: declares 4000000000 vertex elements");
-    EXPECT_PARSE_ERROR("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                       "element face 900000000000\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n",
-                       "t.ply", F::ply, "t.ply:7:14: declares 900000000000 face elements");
+    EXPECT_PARSE_ERROR(
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 900000000000\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n",
+        "t.ply", F::ply, "t.ply:7:14: declares 900000000000 face elements");
 }
 
 TEST(PlyReader, BinaryDataErrorsGiveTheByteOffset)
@@ -201,14 +216,16 @@ TEST(PlyReader, BinaryDataErrorsGiveTheByteOffset)
     const std::size_t slot = header + 4 * vertex_size + 1 + 4;
     const std::int32_t seven = 7;
     std::memcpy(bad_index.data() + slot, &seven, 4);
-    EXPECT_PARSE_ERROR(bad_index, "t.ply", F::ply, "t.ply:byte " + std::to_string(slot) + ": vertex index 7 is out of range");
+    EXPECT_PARSE_ERROR(bad_index, "t.ply", F::ply,
+                       "t.ply:byte " + std::to_string(slot) + ": vertex index 7 is out of range");
 
     // A NaN coordinate (vertex 1, y).
     std::string nan_coord = good;
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const std::size_t at = header + vertex_size + 4;
     std::memcpy(nan_coord.data() + at, &nan, 4);
-    EXPECT_PARSE_ERROR(nan_coord, "t.ply", F::ply, "t.ply:byte " + std::to_string(at) + ": vertex 1 has a coordinate that is not finite");
+    EXPECT_PARSE_ERROR(nan_coord, "t.ply", F::ply,
+                       "t.ply:byte " + std::to_string(at) + ": vertex 1 has a coordinate that is not finite");
 
     // A face with 2 vertices.
     std::string two = good;
@@ -222,8 +239,9 @@ TEST(PlyReader, BinaryDataErrorsGiveTheByteOffset)
     EXPECT_PARSE_ERROR(huge, "t.ply", F::ply,
                        "t.ply:byte " + std::to_string(header + 4 * vertex_size) + ": truncated file: list of 250");
 
-    EXPECT_PARSE_ERROR(good + "xx", "t.ply", F::ply, "t.ply:byte " + std::to_string(good.size()) + ": 2 unexpected bytes");
+    EXPECT_PARSE_ERROR(good + "xx", "t.ply", F::ply,
+                       "t.ply:byte " + std::to_string(good.size()) + ": 2 unexpected bytes");
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle

@@ -67,5 +67,5 @@ TEST(ReadMesh, ExternalFilesInEveryFormat)
     EXPECT_EQ(skirt.F.size(), 1920u);
 }
 
-} // namespace
-} // namespace fixdec::oracle
+}  // namespace
+}  // namespace fixdec::oracle
