@@ -90,7 +90,7 @@ void print_counts(const Scene& scene, const RunTotals& t)
     }
     std::printf("  oracles %s: %s\n", oracles.empty() ? "none" : oracles.c_str(), line.c_str());
     if (t.detections_measured)
-        std::printf("  detections judged: %llu (%s)\n", static_cast<unsigned long long>(t.detections_judged),
+        std::printf("  detections judged: %llu (%s)\n", static_cast<unsigned long long>(t.sum.detections_judged),
                     t.judged_every_detection ? "every broad-phase call of every substep, and the end of each frame"
                     : t.judge_detections_requested
                         ? "the end-of-frame detection only: judging every detection was "

@@ -69,7 +69,7 @@ private:
 void write_counts(nlohmann::json& s, const RunTotals& t)
 {
     metrics_to_json(s, measured_counts(t.counts(), t.measured));
-    s["detections_judged"] = t.detections_measured ? nlohmann::json(t.detections_judged) : nlohmann::json(nullptr);
+    s["detections_judged"] = t.detections_measured ? nlohmann::json(t.sum.detections_judged) : nlohmann::json(nullptr);
     s["judge_detections"] = t.judged_every_detection;
     nlohmann::json kinds = nlohmann::json::object(), omitted = nlohmann::json::object();
     for (std::size_t k = 0; k < t.kinds.size(); ++k) {
@@ -87,21 +87,6 @@ void write_counts(nlohmann::json& s, const RunTotals& t)
     s["discrepancies_omitted"] = omitted;
 }
 }  // namespace
-
-oracle::FrameVerdict RunTotals::counts() const
-{
-    oracle::FrameVerdict v;
-    v.penetrations = penetrations;
-    v.contacts = contacts_truth;
-    v.missed_contacts = missed_contacts;
-    v.extra_contacts = extra_contacts;
-    v.duplicate_contacts = duplicate_contacts;
-    v.detections_judged = detections_judged;
-    v.proximity_pairs = proximity_pairs;
-    v.crossings = crossings;
-    v.oracle_disagreements = oracle_disagreements;
-    return v;
-}
 
 std::optional<std::uint64_t> RunTotals::measured_total(oracle::Metric m) const
 {
@@ -147,7 +132,8 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
     write_header(csv.get(), columns);
     DiscrepancyLog log(opt.write_outputs ? jsonl.get() : nullptr, opt.max_records);
 
-    oracle::FrameVerdict verdict, total;
+    oracle::FrameVerdict& total = tot.sum;
+    oracle::FrameVerdict verdict;
     ProgressBar bar(opt.progress, scene.time.frames);
     const auto wall0 = Clock::now();
     double sum_step_ms = 0.0;
@@ -253,15 +239,6 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
     tot.wall_ms = ms_between(wall0, Clock::now());
     log.finish();
     tot.kinds = log.kinds();
-    tot.penetrations = total.penetrations;
-    tot.contacts_truth = total.contacts;
-    tot.missed_contacts = total.missed_contacts;
-    tot.extra_contacts = total.extra_contacts;
-    tot.duplicate_contacts = total.duplicate_contacts;
-    tot.detections_judged = total.detections_judged;
-    tot.proximity_pairs = total.proximity_pairs;
-    tot.crossings = total.crossings;
-    tot.oracle_disagreements = total.oracle_disagreements;
     csv.commit();
     jsonl.commit();
     if (!opt.write_outputs) return tot;

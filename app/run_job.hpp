@@ -35,16 +35,10 @@ struct RunOptions {
 // Totals of a run. A count is meaningful only when measured: see `measured` and measured_total().
 struct RunTotals {
     int frames = 0;
-    std::uint64_t penetrations = 0;
-    std::uint64_t missed_contacts = 0;
+    // The oracles' counts over all frames (the one set of counters, oracle/oracle.hpp; no
+    // discrepancies: those are in `kinds` and discrepancies.jsonl).
+    oracle::FrameVerdict sum;
     std::uint64_t bound_violations = 0;
-    std::uint64_t oracle_disagreements = 0;
-    std::uint64_t proximity_pairs = 0;
-    std::uint64_t contacts_truth = 0;
-    std::uint64_t extra_contacts = 0;
-    std::uint64_t duplicate_contacts = 0;
-    std::uint64_t detections_judged = 0;
-    std::uint64_t crossings = 0;
     MeasuredSet measured;                     // what the enabled oracles measure
     bool detections_measured = false;         // detections_judged counts (an oracle compares detections)
     bool judge_detections_requested = false;  // --judge-detections or the scene's judge_detections
@@ -61,7 +55,7 @@ struct RunTotals {
     std::string first_discrepancy;  // JSON line of the first discrepancy of that frame
 
     // The counts as a verdict (no discrepancies), for gates and console lines.
-    oracle::FrameVerdict counts() const;
+    const oracle::FrameVerdict& counts() const { return sum; }
     // nullopt: metric not measured.
     std::optional<std::uint64_t> measured_total(oracle::Metric m) const;
 };

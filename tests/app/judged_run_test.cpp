@@ -163,10 +163,10 @@ TEST(JudgedRun, EverySubstepAndEverySubstepDetectionIsJudged)
     for (int f = 1; f <= s.time.frames; ++f) EXPECT_EQ(calls.substeps_per_frame[f], s.time.substeps) << f;
 
     // The counts reach the totals, summary.json and frames.csv.
-    EXPECT_EQ(r.totals.crossings, static_cast<std::uint64_t>(expected.substeps));
-    EXPECT_EQ(r.totals.extra_contacts, static_cast<std::uint64_t>(expected.detections_in_substeps));
+    EXPECT_EQ(r.totals.sum.crossings, static_cast<std::uint64_t>(expected.substeps));
+    EXPECT_EQ(r.totals.sum.extra_contacts, static_cast<std::uint64_t>(expected.detections_in_substeps));
     // Judged: every substep detection plus the end-of-frame one.
-    EXPECT_EQ(r.totals.detections_judged,
+    EXPECT_EQ(r.totals.sum.detections_judged,
               static_cast<std::uint64_t>(expected.detections_in_substeps + expected.end_of_frame));
     EXPECT_EQ(r.summary["crossings"], expected.substeps);
     EXPECT_EQ(r.summary["extra_contacts"], expected.detections_in_substeps);
@@ -216,8 +216,8 @@ TEST(JudgedRun, WithoutTheOptionOnlyTheEndOfFrameDetectionIsJudged)
     EXPECT_EQ(calls.detections, 0);
     EXPECT_EQ(calls.substeps, expected.substeps);  // substep judges run either way
     EXPECT_EQ(calls.checks, s.time.frames);
-    EXPECT_EQ(r.totals.extra_contacts, 0u);
-    EXPECT_EQ(r.totals.detections_judged, static_cast<std::uint64_t>(s.time.frames));
+    EXPECT_EQ(r.totals.sum.extra_contacts, 0u);
+    EXPECT_EQ(r.totals.sum.detections_judged, static_cast<std::uint64_t>(s.time.frames));
     EXPECT_EQ(r.summary["judge_detections"], false);
 
     // The scene key turns it on as the option does.
@@ -244,7 +244,7 @@ TEST(JudgedRun, RecordsAreBoundedPerKindWithASummaryRecord)
     const JudgedOutputs r = run(s, calls, false, kPerSubstep, kMax);
     const std::uint64_t crossings = static_cast<std::uint64_t>(expected.substeps) * kPerSubstep;
     ASSERT_GT(crossings, kMax);
-    EXPECT_EQ(r.totals.crossings, crossings);  // counted in full
+    EXPECT_EQ(r.totals.sum.crossings, crossings);  // counted in full
     std::uint64_t written = 0;
     int summaries = 0;
     for (const auto& rec : r.records) {

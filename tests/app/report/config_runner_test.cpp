@@ -57,7 +57,7 @@ TEST(ConfigRunner, RepeatsMatchADirectRunAndTheScratchFolderGoes)
     // Every metric, measured or not, is the direct run's.
     for (const MetricInfo& k : kMetrics) EXPECT_EQ(m.counts[k.metric], t.measured_total(k.metric)) << k.name;
     EXPECT_TRUE(m.counts[oracle::Metric::penetrations].has_value());
-    EXPECT_EQ(m.counts[oracle::Metric::penetrations], t.penetrations);
+    EXPECT_EQ(m.counts[oracle::Metric::penetrations], t.sum.penetrations);
     EXPECT_EQ(m.counts.bound_violations, t.bound_violations);
     EXPECT_EQ(m.counts.pairs_candidate, t.pairs_candidate);
     EXPECT_EQ(m.counts.pairs_brute_force, t.pairs_brute_force);
