@@ -32,14 +32,12 @@ void DetectionJudge::on_detection(const DetectionEvent& e)
     in.grid = m_cloth.grid;
     in.neighbour_rings = m_cloth.neighbour_rings;
     in.engine_contacts = e.contacts;
-    // One detection judged by however many oracles: counted once, here unless an oracle counts it.
-    const std::uint64_t judged_before = m_verdict->detections_judged;
+    // The oracle that compares the detection counts it (detections_judged).
     for (std::size_t o : m_detection_judges) {
         const auto t0 = Clock::now();
         m_oracles[o]->check_detection(in, *m_verdict);
         m_ms[o] += ms_since(t0);
     }
-    if (m_verdict->detections_judged == judged_before) ++m_verdict->detections_judged;
 }
 
 void DetectionJudge::on_substep(const SubstepEvent& e)

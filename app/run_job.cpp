@@ -161,14 +161,11 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
             in.grid = c.grid;
             in.neighbour_rings = c.neighbour_rings;
             in.engine_contacts = sc ? &sc->frame_contacts() : nullptr;
-            const std::uint64_t judged_before = verdict.detections_judged;
             for (std::size_t o = 0; o < oracles.size(); ++o) {
                 const auto t0 = Clock::now();
                 oracles[o]->check(in, verdict);
                 oracle_ms[o] += ms_between(t0, Clock::now());
             }
-            // The end-of-frame detection: one more judged (unless an oracle counted it).
-            if (tot.detections_measured && verdict.detections_judged == judged_before) ++verdict.detections_judged;
             add_counts(total, verdict);
         }
         for (std::size_t o = 0; o < oracles.size(); ++o) oracle_total_ms[o] += oracle_ms[o];

@@ -216,7 +216,9 @@ public:
         m_work.rule.prepare(in);
         contacts_with(in, m_work.rule, m_work, m_work.truth);
         verdict.contacts += m_work.truth.size();
-        if (in.engine_contacts) compare_with_engine(in, m_work, verdict);
+        if (!in.engine_contacts) return;
+        ++verdict.detections_judged;
+        compare_with_engine(in, m_work, verdict);
     }
     bool judges_detections() const override { return true; }
     void check_detection(const FrameInput& in, FrameVerdict& verdict) override

@@ -19,8 +19,8 @@ namespace fixdec::oracle {
 std::vector<ParticlePair> ground_truth_contacts(const FrameInput& in);
 
 // Oracle "contacts". check() (the end-of-frame configuration, substep -1): contacts += ground-truth
-// pairs. check_detection() judges one broad-phase call inside a substep (in.substep >= 0) and adds
-// detections_judged += 1, never contacts. Both compare the engine's pairs when given, as returned
+// pairs, and detections_judged += 1 when the engine's pairs are given. check_detection() judges one
+// broad-phase call inside a substep (in.substep >= 0) and adds detections_judged += 1, never contacts. Both compare the engine's pairs when given, as returned
 // (any order, (i, j) or (j, i), copies): every ground-truth pair the engine lacks is a
 // "missed_contact" (ids {i, j}, both positions, distance; missed_contacts += 1); every engine pair
 // that is not a ground-truth contact an "extra_contact" (detail says why: neighbours, not closer

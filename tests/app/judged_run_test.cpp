@@ -42,15 +42,17 @@ public:
     {
         return {Metric::missed_contacts, Metric::extra_contacts, Metric::crossings};
     }
-    void check(const oracle::FrameInput& in, oracle::FrameVerdict&) override
+    void check(const oracle::FrameInput& in, oracle::FrameVerdict& v) override
     {
         ++m_calls.checks;
         if (in.substep != -1) ++m_calls.bad_detection_input;
+        if (in.engine_contacts) ++v.detections_judged;  // as the contacts oracle counts a compared detection
     }
     bool judges_detections() const override { return m_detections; }
     void check_detection(const oracle::FrameInput& in, oracle::FrameVerdict& v) override
     {
         ++m_calls.detections;
+        ++v.detections_judged;
         if (in.substep < 0 || !in.engine_contacts || !in.x || !in.triangles || in.thickness <= 0.0)
             ++m_calls.bad_detection_input;
         ++v.extra_contacts;

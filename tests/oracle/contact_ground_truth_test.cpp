@@ -279,7 +279,12 @@ TEST(ContactDetection, EndOfFrameCheckCountsExtraAndDuplicates)
     FrameVerdict v;
     make_oracle("contacts")->check(s.in, v);
     EXPECT_EQ(v.contacts, 2u);
-    EXPECT_EQ(v.detections_judged, 0u);
+    EXPECT_EQ(v.detections_judged, 1u);  // the end-of-frame detection was compared
+    FrameVerdict alone;
+    s.in.engine_contacts = nullptr;
+    make_oracle("contacts")->check(s.in, alone);
+    EXPECT_EQ(alone.detections_judged, 0u);  // nothing to compare
+    s.in.engine_contacts = &engine;
     EXPECT_EQ(v.missed_contacts, 0u);
     EXPECT_EQ(v.extra_contacts, 1u);
     EXPECT_EQ(v.duplicate_contacts, 1u);
