@@ -10,9 +10,9 @@
 // (find_proximity_pairs at the given thickness, here the configuration's), timed on its own; it is
 // not part of the comparison above.
 #include "bench/crumpled_frame.hpp"
-#include "oracle/cgal_triangle_triangle.hpp"
 #include "oracle/proximity.hpp"
 #include "oracle/reference_self_intersections.hpp"
+#include "oracle/triangle_intersections.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -9,7 +9,7 @@
 // engine's self-collision time per frame the oracles are compared with.
 #include "bench/crumpled_engine.hpp"
 #include "bench/crumpled_frame.hpp"
-#include "oracle/cgal_triangle_triangle.hpp"
+#include "oracle/exact_triangle_test.hpp"
 #include "oracle/oracle.hpp"
 
 #include <CGAL/Bbox_3.h>

@@ -1,11 +1,11 @@
 #include "oracle/certify.hpp"
 
-#include "oracle/cgal_triangle_triangle.hpp"
 #include "oracle/continuous/crossings.hpp"
 #include "oracle/mesh_io/mesh.hpp"
 #include "oracle/oracle.hpp"
 #include "oracle/proximity.hpp"
 #include "oracle/sha256.hpp"
+#include "oracle/triangle_intersections.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -1,6 +1,6 @@
 // `fixdec certify`: judges one mesh, or a sequence of meshes (frames of one moving mesh), with
 // the exact oracles and produces the certificate (JSON). Per frame: the SHA-256 of the file, the
-// intersecting triangle pairs under the adjacency rule (cgal_triangle_triangle.hpp) with their
+// intersecting triangle pairs under the adjacency rule (exact_triangle_test.hpp) with their
 // adjacency classes, the zero-area triangles, and the exact proximity pairs closer than the
 // thickness (proximity.hpp). For a sequence, also the continuous crossings between consecutive
 // frames (oracle/continuous/crossings.hpp), which need one topology throughout.

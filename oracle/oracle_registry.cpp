@@ -3,7 +3,7 @@
 #include "oracle/oracle.hpp"
 
 #include "oracle/ccd_gjk.hpp"
-#include "oracle/cgal_triangle_triangle.hpp"
+#include "oracle/cgal_oracle.hpp"
 #include "oracle/contact_ground_truth.hpp"
 #include "oracle/continuous_oracle.hpp"
 #include "oracle/fcl_distance.hpp"

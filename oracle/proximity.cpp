@@ -1,8 +1,8 @@
 #include "oracle/proximity.hpp"
 
 #include "oracle/aabb_grid.hpp"
-#include "oracle/cgal_triangle_triangle.hpp"
 #include "oracle/exact_closer_than.hpp"
+#include "oracle/mesh_validation.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "oracle/reference_self_intersections.hpp"
 
-#include "oracle/adjacency_rule.hpp"
-#include "oracle/cgal_triangle_triangle.hpp"
+#include "oracle/details/adjacency_rule.hpp"
+#include "oracle/mesh_validation.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>

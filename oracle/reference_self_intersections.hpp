@@ -2,7 +2,7 @@
 // cgal oracle (find_intersecting_triangles) is tested and benchmarked against: the triangles in
 // CGAL's Exact_predicates_exact_constructions_kernel, CGAL::box_self_intersection_d with its
 // default settings over their bounding boxes, and per box pair the same adjacency rule
-// (adjacency_rule.hpp) with that kernel, zero-area triangles included as the segments or points
+// (details/adjacency_rule.hpp) with that kernel, zero-area triangles included as the segments or points
 // they are, as the oracle does.
 #pragma once
 

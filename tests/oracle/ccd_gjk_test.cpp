@@ -1,6 +1,6 @@
 #include "oracle/ccd_gjk.hpp"
 
-#include "oracle/cgal_triangle_triangle.hpp"
+#include "oracle/exact_triangle_test.hpp"
 #include "oracle/mesh_io/mesh.hpp"
 #include "support/data_dir.hpp"
 

@@ -1,6 +1,6 @@
 #include "oracle/fcl_distance.hpp"
 
-#include "oracle/cgal_triangle_triangle.hpp"
+#include "oracle/exact_triangle_test.hpp"
 #include "oracle/fp_traps_suspended.hpp"
 #include "oracle/mesh_io/mesh.hpp"
 #include "support/data_dir.hpp"
@@ -29,14 +29,14 @@ TEST(FclDistance, DistanceOfSeparatedAndCrossingTriangles)
     auto r = compare_fcl_with_cgal(V, F);
     ASSERT_EQ(r.size(), 1u);
     EXPECT_FALSE(r[0].cgal_intersect);
-    EXPECT_NEAR(r[0].fcl_distance, 0.1 * std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(r[0].distance, 0.1 * std::sqrt(2.0), 1e-12);
     V.col(3) = Vec3(0.2, 0.2, -0.5);
     V.col(4) = Vec3(0.3, 0.2, 1);
     V.col(5) = Vec3(0.2, 0.3, 1);
     r = compare_fcl_with_cgal(V, F);
     ASSERT_EQ(r.size(), 1u);
     EXPECT_TRUE(r[0].cgal_intersect);
-    EXPECT_EQ(r[0].fcl_distance, 0.0);
+    EXPECT_EQ(r[0].distance, 0.0);
 
     FrameInput in;
     in.x = &V;
@@ -54,8 +54,8 @@ TEST(FclDistanceData, AgreesOnTheIpcCubesAndCloth)
          {"ipc_toolkit_tests_data/two-cubes-intersecting.ply", "ipc_toolkit_tests_data/thick-cloth/t1.ply"}) {
         const Mesh m = read_mesh(test::data_dir() / f);
         std::size_t positives = 0;
-        for (const FclComparison& c : compare_fcl_with_cgal(m.V, m.F)) {
-            EXPECT_EQ(c.fcl_distance <= 0.0, c.cgal_intersect) << f << " " << c.a << " " << c.b;
+        for (const CrossCheckComparison& c : compare_fcl_with_cgal(m.V, m.F)) {
+            EXPECT_EQ(c.distance <= 0.0, c.cgal_intersect) << f << " " << c.a << " " << c.b;
             positives += c.cgal_intersect;
         }
         EXPECT_GT(positives, 0u) << f;

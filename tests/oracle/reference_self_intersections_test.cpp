@@ -1,7 +1,7 @@
 #include "oracle/reference_self_intersections.hpp"
 
 #include "core/cloth/synthetic_configurations.hpp"
-#include "oracle/cgal_triangle_triangle.hpp"
+#include "oracle/triangle_intersections.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The adjacency rule of cgal_triangle_triangle.hpp as kernel templates, so the cgal oracle
+// The adjacency rule of exact_triangle_test.hpp as kernel templates, so the cgal oracle
 // (Exact_predicates_inexact_constructions_kernel) and the reference pipeline
 // (reference_self_intersections.hpp, Exact_predicates_exact_constructions_kernel) decide every
 // pair with the same formulation. triangles_intersect takes two non-degenerate triangles;

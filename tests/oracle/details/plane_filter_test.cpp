@@ -1,4 +1,4 @@
-#include "oracle/plane_filter.hpp"
+#include "oracle/details/plane_filter.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 

@@ -1,4 +1,7 @@
-#include "oracle/cgal_triangle_triangle.hpp"
+#include "oracle/triangle_intersections.hpp"
+
+#include "oracle/adjacency.hpp"
+#include "oracle/exact_triangle_test.hpp"
 
 #include "oracle/mesh_io/mesh.hpp"
 #include "support/data_dir.hpp"
@@ -40,7 +43,7 @@ bool intersect_all_orders(const Positions& V, const Triangle& a, const Triangle&
     return first;
 }
 
-TEST(CgalTriangleTriangle, SharedEdgeCountsOnlyWhenCoplanarAndOverlapping)
+TEST(TriangleIntersections, SharedEdgeCountsOnlyWhenCoplanarAndOverlapping)
 {
     // libigl's find_self_intersections "shared-edge" test (EXTERNAL): the fourth vertex at
     // (-1,0,0) gives a flat sheet (no intersection), at (2,0,0) an overlap (one pair).
@@ -58,14 +61,14 @@ TEST(CgalTriangleTriangle, SharedEdgeCountsOnlyWhenCoplanarAndOverlapping)
     EXPECT_TRUE(triangle_is_degenerate(V, b));
 }
 
-TEST(CgalTriangleTriangle, DuplicatedFaceIntersects)
+TEST(TriangleIntersections, DuplicatedFaceIntersects)
 {
     const Positions V = cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     EXPECT_TRUE(intersect_all_orders(V, {0, 1, 2}, {2, 1, 0}));
     EXPECT_EQ(adjacency_of({0, 1, 2}, {2, 1, 0}), Adjacency::shared_edge);
 }
 
-TEST(CgalTriangleTriangle, SharedVertexCountsOnlyBeyondTheVertex)
+TEST(TriangleIntersections, SharedVertexCountsOnlyBeyondTheVertex)
 {
     // A flat fan around vertex 0: only the shared vertex is common.
     Positions V = cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}});
@@ -86,7 +89,7 @@ TEST(CgalTriangleTriangle, SharedVertexCountsOnlyBeyondTheVertex)
     EXPECT_TRUE(intersect_all_orders(V, {0, 1, 2}, {0, 3, 4}));
 }
 
-TEST(CgalTriangleTriangle, DisjointPairsTouchingCounts)
+TEST(TriangleIntersections, DisjointPairsTouchingCounts)
 {
     Positions V = cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 0}, {0.2, 0.2, 1}, {1, 1, 1}});
     // Vertex 3 lies on the first triangle: touching is intersecting.
@@ -102,7 +105,7 @@ TEST(CgalTriangleTriangle, DisjointPairsTouchingCounts)
 // libigl's find_self_intersections "rose" test (EXTERNAL): a fan of nine triangles around the
 // apex at the origin whose outer vertices go around the unit circle twice; exactly these nine
 // pairs intersect, every one of them sharing the apex.
-TEST(CgalTriangleTriangle, LibiglRoseFanGivesExactlyItsNinePairs)
+TEST(TriangleIntersections, LibiglRoseFanGivesExactlyItsNinePairs)
 {
     Positions V(3, 10);
     std::vector<Triangle> F;
@@ -121,7 +124,7 @@ TEST(CgalTriangleTriangle, LibiglRoseFanGivesExactlyItsNinePairs)
 }
 
 // libigl's "extract", "coplanar" and "non-intersecting" tests (EXTERNAL answers).
-TEST(CgalTriangleTriangle, LibiglSmallCases)
+TEST(TriangleIntersections, LibiglSmallCases)
 {
     {
         const Positions V = cols({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {1, 0, 1}, {0, 1, 1}, {0.5, 0.5, -1}});
@@ -153,7 +156,7 @@ TEST(CgalTriangleTriangle, LibiglSmallCases)
 // The adjacency rule against an independent exact computation: CGAL's exact intersection
 // construction (Epeck). A shared-vertex pair counts iff the intersection is more than that
 // vertex; a shared-edge pair iff it is more than that edge.
-TEST(CgalTriangleTriangle, AdjacencyRuleMatchesExactIntersectionConstruction)
+TEST(TriangleIntersections, AdjacencyRuleMatchesExactIntersectionConstruction)
 {
     using EK = CGAL::Exact_predicates_exact_constructions_kernel;
     std::mt19937 rng(99);
@@ -190,7 +193,7 @@ TEST(CgalTriangleTriangle, AdjacencyRuleMatchesExactIntersectionConstruction)
     EXPECT_GT(positives, 100);
 }
 
-TEST(CgalTriangleTriangle, BroadPhaseLosesNoPairAgainstAllPairs)
+TEST(TriangleIntersections, BroadPhaseLosesNoPairAgainstAllPairs)
 {
     std::mt19937 rng(4);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -213,7 +216,7 @@ TEST(CgalTriangleTriangle, BroadPhaseLosesNoPairAgainstAllPairs)
     EXPECT_EQ(r.pairs.size(), r.by_adjacency.disjoint + r.by_adjacency.shared_vertex + r.by_adjacency.shared_edge);
 }
 
-TEST(CgalTriangleTriangle, DegenerateTrianglesAreCountedAndJudged)
+TEST(TriangleIntersections, DegenerateTrianglesAreCountedAndJudged)
 {
     // Across the triangle (0, 1, 2) in z = 0: a collinear triangle (3, 4, 5) and a repeated-index
     // one (3, 5, 5), both the vertical segment x = y = 0.2, z in [-1, 1], which pierces it; a
@@ -237,7 +240,7 @@ TriTriResult sheet_and_collapsed(const Vec3& p4, const Vec3& p5, const Vec3& p6)
     return find_intersecting_triangles(V, {{0, 1, 3}, {0, 3, 2}, {4, 5, 6}});
 }
 
-TEST(CgalTriangleTriangle, CollinearTrianglePiercingASheetIsAPenetration)
+TEST(TriangleIntersections, CollinearTrianglePiercingASheetIsAPenetration)
 {
     // All three on the vertical line through (0.7, 0.2), the middle one in the sheet's plane.
     const TriTriResult r = sheet_and_collapsed({0.7, 0.2, -0.5}, {0.7, 0.2, 0.1}, {0.7, 0.2, 0.5});
@@ -250,7 +253,7 @@ TEST(CgalTriangleTriangle, CollinearTrianglePiercingASheetIsAPenetration)
     EXPECT_EQ(sheet_and_collapsed({0.1, 0.2, 0}, {0.5, 0.2, 0}, {0.9, 0.2, 0}).pairs.size(), 2u);
 }
 
-TEST(CgalTriangleTriangle, CollinearTriangleBesideASheetIsNone)
+TEST(TriangleIntersections, CollinearTriangleBesideASheetIsNone)
 {
     // Vertical, beside the sheet (x = 1 + 2^-40), and above it (z >= 2^-40).
     EXPECT_TRUE(sheet_and_collapsed({1 + std::ldexp(1.0, -40), 0.2, -0.5}, {1 + std::ldexp(1.0, -40), 0.2, 0.1},
@@ -263,7 +266,7 @@ TEST(CgalTriangleTriangle, CollinearTriangleBesideASheetIsNone)
     EXPECT_EQ(sheet_and_collapsed({1, 0.2, 0}, {1.5, 0.2, 0}, {2, 0.2, 0}).pairs.size(), 1u);
 }
 
-TEST(CgalTriangleTriangle, PointTriangleInsideAnotherTriangleIsAPenetration)
+TEST(TriangleIntersections, PointTriangleInsideAnotherTriangleIsAPenetration)
 {
     // All three vertices at one point inside (0, 1, 3); then just beside it, off the plane.
     const TriTriResult in = sheet_and_collapsed({0.7, 0.2, 0}, {0.7, 0.2, 0}, {0.7, 0.2, 0});
@@ -272,7 +275,7 @@ TEST(CgalTriangleTriangle, PointTriangleInsideAnotherTriangleIsAPenetration)
     EXPECT_TRUE(sheet_and_collapsed({0.7, 0.2, 1e-300}, {0.7, 0.2, 1e-300}, {0.7, 0.2, 1e-300}).pairs.empty());
 }
 
-TEST(CgalTriangleTriangle, CollapsedTriangleSharingAVertexCountsOnlyBeyondIt)
+TEST(TriangleIntersections, CollapsedTriangleSharingAVertexCountsOnlyBeyondIt)
 {
     // A collapsed triangle (3, 4, 5) sharing vertex 3 with (0, 1, 3) and (0, 3, 2), pointing
     // straight up from the sheet's corner: it meets the sheet only in vertex 3.
@@ -292,7 +295,7 @@ TEST(CgalTriangleTriangle, CollapsedTriangleSharingAVertexCountsOnlyBeyondIt)
               (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 2}}));
 }
 
-TEST(CgalTriangleTriangle, CollapsedTrianglesSharingAnEdge)
+TEST(TriangleIntersections, CollapsedTrianglesSharingAnEdge)
 {
     // (0, 1, 2) collapsed on the x axis, (0, 1, 3) too; u = 0 at x = 0, v = 1 at x = 1.
     const auto run = [](double a, double b) {
@@ -307,33 +310,10 @@ TEST(CgalTriangleTriangle, CollapsedTrianglesSharingAnEdge)
     EXPECT_TRUE(find_intersecting_triangles(V, {{0, 1, 2}, {0, 1, 3}}).pairs.empty());
 }
 
-TEST(CgalTriangleTriangle, BadIndexIsAnInputError)
+TEST(TriangleIntersections, BadIndexIsAnInputError)
 {
     const Positions V = cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     EXPECT_THROW(find_intersecting_triangles(V, {{0, 1, 3}}), InputError);
-}
-
-TEST(CgalTriangleTriangle, OracleReportsPenetrationsWithCoordinates)
-{
-    const Positions V = cols({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, -1}, {0.3, 0.2, 1}, {0.2, 0.3, 1}});
-    const std::vector<Triangle> F{{0, 1, 2}, {3, 4, 5}};
-    FrameInput in;
-    in.frame = 4;
-    in.x = &V;
-    in.triangles = &F;
-    FrameVerdict v;
-    auto oracle = make_oracle("cgal");
-    EXPECT_EQ(oracle->name(), "cgal");
-    oracle->check(in, v);
-    EXPECT_EQ(v.penetrations, 1u);
-    ASSERT_EQ(v.discrepancies.size(), 1u);
-    const Discrepancy& d = v.discrepancies[0];
-    EXPECT_EQ(d.kind, DiscrepancyKind::penetration);
-    EXPECT_EQ(d.frame, 4);
-    EXPECT_EQ(d.ids, (std::vector<std::int64_t>{0, 1}));
-    ASSERT_EQ(d.coordinates.size(), 6u);
-    EXPECT_EQ(d.coordinates[3], Vec3(0.2, 0.2, -1));
-    EXPECT_EQ(d.detail, "intersecting triangles; adjacency: no shared vertex");
 }
 
 // --- External answers (shared/data/README.txt) ------------------------------------------------
@@ -344,7 +324,7 @@ TriTriResult on_file(const std::string& rel)
     return find_intersecting_triangles(m.V, m.F);
 }
 
-TEST(CgalTriangleTriangleData, IpcToolkitTwoCubes)
+TEST(TriangleIntersectionsData, IpcToolkitTwoCubes)
 {
     FIXDEC_REQUIRE_DATA();
     // EXTERNAL: has_intersections == false / true (ipc-toolkit test_ccd.py).
@@ -359,7 +339,7 @@ TEST(CgalTriangleTriangleData, IpcToolkitTwoCubes)
     EXPECT_TRUE(on_file("ipc_toolkit_tests_data/cube.ply").pairs.empty());           // DERIVED
 }
 
-TEST(CgalTriangleTriangleData, IpcToolkitThickCloth)
+TEST(TriangleIntersectionsData, IpcToolkitThickCloth)
 {
     FIXDEC_REQUIRE_DATA();
     // DERIVED regression baselines: t0 clean, t1 (the penetrating target of the step) 46 pairs.
@@ -367,7 +347,7 @@ TEST(CgalTriangleTriangleData, IpcToolkitThickCloth)
     EXPECT_EQ(on_file("ipc_toolkit_tests_data/thick-cloth/t1.ply").pairs.size(), 46u);
 }
 
-TEST(CgalTriangleTriangleData, LibiglCubeAndCubePlusMidHeightTriangle)
+TEST(TriangleIntersectionsData, LibiglCubeAndCubePlusMidHeightTriangle)
 {
     FIXDEC_REQUIRE_DATA();
     const Mesh cube = read_mesh(test::data_dir() / "libigl_tests_data/cube.obj");
@@ -399,7 +379,7 @@ TEST(CgalTriangleTriangleData, LibiglCubeAndCubePlusMidHeightTriangle)
     EXPECT_EQ(r.pairs.size(), 8u);
 }
 
-TEST(CgalTriangleTriangleData, LibiglKnightAlsoAfterUpsampling)
+TEST(TriangleIntersectionsData, LibiglKnightAlsoAfterUpsampling)
 {
     FIXDEC_REQUIRE_DATA();
     Mesh m = read_mesh(test::data_dir() / "libigl_tests_data/decimated-knight.obj");
@@ -429,7 +409,7 @@ TEST(CgalTriangleTriangleData, LibiglKnightAlsoAfterUpsampling)
     EXPECT_TRUE(find_intersecting_triangles(V, F).pairs.empty());
 }
 
-TEST(CgalTriangleTriangleData, LibiglDerivedBaselines)
+TEST(TriangleIntersectionsData, LibiglDerivedBaselines)
 {
     FIXDEC_REQUIRE_DATA();
     // DERIVED regression baselines.
@@ -438,7 +418,7 @@ TEST(CgalTriangleTriangleData, LibiglDerivedBaselines)
     EXPECT_TRUE(on_file("libigl_tests_data/TinyTorus.obj").pairs.empty());
 }
 
-TEST(CgalTriangleTriangleData, CgalOverlappingAndDegenerate)
+TEST(TriangleIntersectionsData, CgalOverlappingAndDegenerate)
 {
     FIXDEC_REQUIRE_DATA();
     // EXTERNAL: does_self_intersect == true; the one pair shares edge 0-2 and is coplanar.
@@ -453,7 +433,7 @@ TEST(CgalTriangleTriangleData, CgalOverlappingAndDegenerate)
     EXPECT_TRUE(deg.pairs.empty());
 }
 
-TEST(CgalTriangleTriangleData, CodimFlatCloths)
+TEST(TriangleIntersectionsData, CodimFlatCloths)
 {
     FIXDEC_REQUIRE_DATA();
     // DERIVED: 0 pairs; every triangle of a flat sheet is coplanar with its neighbours.

@@ -1,0 +1,100 @@
+#include "oracle/triangle_intersections.hpp"
+
+#include "oracle/exact_triangle_test.hpp"
+#include "oracle/mesh_validation.hpp"
+
+#include <algorithm>
+
+namespace fixdec::oracle {
+
+namespace {
+
+// The filter in front of the rule: true only when the pair certainly does not count, decided
+// by the semi-static orientation filter (details/plane_filter.hpp) with the same early outs the
+// rule takes exactly (a triangle strictly on one side of the other's plane; for a shared edge,
+// the four vertices not coplanar). Anything it cannot certify goes to the rule, so every verdict
+// is the rule's. The orientation of a cyclic rotation of a triangle is the orientation of the
+// triangle, so the plane prepared from (t0, t1, t2) serves every rotation the rule uses.
+bool certainly_apart(const Positions& V, const Triangle& a, const Triangle& b, const FilteredPlane& pa,
+                     const FilteredPlane& pb)
+{
+    auto side = [&](const FilteredPlane& plane, std::uint32_t i) {
+        return filtered_orientation(plane, V(0, i), V(1, i), V(2, i));
+    };
+    int in_b[3];
+    int shared = 0;
+    for (int i = 0; i < 3; ++i) {
+        in_b[i] = a[i] == b[0] ? 0 : a[i] == b[1] ? 1 : a[i] == b[2] ? 2 : -1;
+        if (in_b[i] >= 0) ++shared;
+    }
+    if (shared == 0) {
+        const int s0 = side(pa, b[0]);
+        if (s0 != 0 && side(pa, b[1]) == s0 && side(pa, b[2]) == s0) return true;
+        const int t0 = side(pb, a[0]);
+        return t0 != 0 && side(pb, a[1]) == t0 && side(pb, a[2]) == t0;
+    }
+    if (shared == 1) {
+        const int ia = in_b[0] >= 0 ? 0 : in_b[1] >= 0 ? 1 : 2;
+        const int ib = in_b[ia];
+        const int s1 = side(pa, b[(ib + 1) % 3]);
+        if (s1 != 0 && side(pa, b[(ib + 2) % 3]) == s1) return true;
+        const int t1 = side(pb, a[(ia + 1) % 3]);
+        return t1 != 0 && side(pb, a[(ia + 2) % 3]) == t1;
+    }
+    if (shared == 2) {
+        const int ia = in_b[0] < 0 ? 0 : in_b[1] < 0 ? 1 : 2;
+        const int ib = 3 - in_b[(ia + 1) % 3] - in_b[(ia + 2) % 3];
+        return side(pa, b[ib]) != 0 || side(pb, a[ia]) != 0;
+    }
+    return false;
+}
+
+FilteredPlane plane_of(const Positions& V, const Triangle& t)
+{
+    return filtered_plane(V(0, t[0]), V(1, t[0]), V(2, t[0]), V(0, t[1]), V(1, t[1]), V(2, t[1]), V(0, t[2]),
+                          V(1, t[2]), V(2, t[2]));
+}
+
+}  // namespace
+
+TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F)
+{
+    TriTriWorkspace work;
+    return find_intersecting_triangles(V, F, work);
+}
+
+TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F, TriTriWorkspace& work)
+{
+    validate_mesh(V, F);
+    TriangleCandidates& c = work.candidates;
+    work.broad_phase.find(V, F, c);
+    TriTriResult r;
+    r.degenerate = c.degenerate;
+    r.degenerate_triangles = r.degenerate.size();
+    r.candidate_pairs = c.size();
+
+    work.planes.resize(F.size());
+    for (std::uint32_t t = 0; t < F.size(); ++t)
+        if (!c.is_degenerate[t]) work.planes[t] = plane_of(V, F[t]);
+    for (const auto& [a, b] : c.regular) {
+        if (certainly_apart(V, F[a], F[b], work.planes[a], work.planes[b])) continue;
+        if (triangles_intersect(V, F[a], F[b])) r.pairs.emplace_back(a, b);
+    }
+    // Zero-area triangles, as the segments or points they are, against every triangle whose box
+    // overlaps theirs.
+    for (const auto& [a, b] : c.collapsed)
+        if (collapsed_pair_intersects(V, F[a], c.is_degenerate[a] != 0, F[b], c.is_degenerate[b] != 0))
+            r.pairs.emplace_back(a, b);
+    std::sort(r.pairs.begin(), r.pairs.end());
+    r.adjacency.reserve(r.pairs.size());
+    for (const auto& [a, b] : r.pairs) {
+        const Adjacency adj = adjacency_of(F[a], F[b]);
+        r.adjacency.push_back(adj);
+        (adj == Adjacency::disjoint        ? r.by_adjacency.disjoint
+         : adj == Adjacency::shared_vertex ? r.by_adjacency.shared_vertex
+                                           : r.by_adjacency.shared_edge)++;
+    }
+    return r;
+}
+
+}  // namespace fixdec::oracle
