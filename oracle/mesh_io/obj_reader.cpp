@@ -119,8 +119,7 @@ Mesh parse_obj(std::string_view bytes, const std::string& name)
     }
     if (max_forward > static_cast<std::int64_t>(builder.vertex_count()))
         fail_at(name, max_forward_at.line, max_forward_at.col,
-                "vertex index " + std::to_string(max_forward) + " is out of range (the file has " +
-                    std::to_string(builder.vertex_count()) + " vertices)");
+                vertex_out_of_range(max_forward, builder.vertex_count()));
     if (builder.triangle_count() == 0) fail_at(name, lines.line_number() + 1, 1, "no faces found");
     return builder.finish();
 }

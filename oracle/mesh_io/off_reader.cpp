@@ -105,12 +105,7 @@ Mesh parse_off(std::string_view bytes, const std::string& name)
             if (!tokens.next(t))
                 fail_at(name, lines.line_number(), tokens.end_col(),
                         "face declares " + std::to_string(k) + " vertices, found " + std::to_string(c));
-            const std::int64_t index = parse_int64(name, t);
-            if (index < 0 || static_cast<std::uint64_t>(index) >= nv)
-                fail_at(name, t.line, t.col,
-                        "vertex index " + std::to_string(index) + " is out of range (the file has " +
-                            std::to_string(nv) + " vertices)");
-            polygon.push_back(static_cast<std::uint32_t>(index));
+            polygon.push_back(parse_vertex_index(name, t, nv));
             corners.push_back(t);
         }
         while (tokens.next(t)) parse_finite_double(name, t);

@@ -324,8 +324,7 @@ Mesh parse_binary(std::string_view bytes, const std::string& name, const Header&
                         const std::size_t iat = in.pos();
                         const std::int64_t index = in.read_int(prop.type, "a vertex index");
                         if (index < 0 || static_cast<std::uint64_t>(index) >= nv)
-                            in.fail(iat, "vertex index " + std::to_string(index) + " is out of range (the file has " +
-                                             std::to_string(nv) + " vertices)");
+                            in.fail(iat, vertex_out_of_range(index, nv));
                         polygon.push_back(static_cast<std::uint32_t>(index));
                         corner_at.push_back(iat);
                     }
@@ -395,12 +394,7 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, const Header& 
                     polygon.clear();
                     corners.clear();
                     for (std::uint64_t c = 0; c < count; ++c) {
-                        const std::int64_t index = parse_int64(name, next("a vertex index"));
-                        if (index < 0 || static_cast<std::uint64_t>(index) >= nv)
-                            fail_at(name, t.line, t.col,
-                                    "vertex index " + std::to_string(index) + " is out of range (the file has " +
-                                        std::to_string(nv) + " vertices)");
-                        polygon.push_back(static_cast<std::uint32_t>(index));
+                        polygon.push_back(parse_vertex_index(name, next("a vertex index"), nv));
                         corners.push_back(t);
                     }
                     if (const auto r = builder.add_polygon(polygon))

@@ -121,6 +121,20 @@ std::int64_t parse_int64(const std::string& name, const Token& token)
     return value;
 }
 
+std::string vertex_out_of_range(std::int64_t index, std::uint64_t vertices)
+{
+    return "vertex index " + std::to_string(index) + " is out of range (the file has " + std::to_string(vertices) +
+           " vertices)";
+}
+
+std::uint32_t parse_vertex_index(const std::string& name, const Token& token, std::uint64_t vertices)
+{
+    const std::int64_t index = parse_int64(name, token);
+    if (index < 0 || static_cast<std::uint64_t>(index) >= vertices)
+        fail_at(name, token.line, token.col, vertex_out_of_range(index, vertices));
+    return static_cast<std::uint32_t>(index);
+}
+
 std::uint64_t parse_count(const std::string& name, const Token& token)
 {
     const std::int64_t v = parse_int64(name, token);

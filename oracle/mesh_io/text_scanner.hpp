@@ -63,6 +63,13 @@ double parse_finite_double(const std::string& name, const Token& token);
 std::int64_t parse_int64(const std::string& name, const Token& token);
 std::uint64_t parse_count(const std::string& name, const Token& token);
 
+// "vertex index I is out of range (the file has N vertices)": every reader's message for a face
+// corner that names no vertex (I as the file numbers vertices).
+std::string vertex_out_of_range(std::int64_t index, std::uint64_t vertices);
+// A 0-based vertex index (OFF, ASCII PLY): an integer in [0, vertices), else the error at the
+// token.
+std::uint32_t parse_vertex_index(const std::string& name, const Token& token, std::uint64_t vertices);
+
 // True for an empty line or one holding only whitespace and a comment.
 bool is_blank(std::string_view line, char comment = '#');
 
