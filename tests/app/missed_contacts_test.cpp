@@ -1,5 +1,6 @@
 // The exact contact oracle against every broad phase on every case: zero missed contacts in
 // every frame where strain limiting held (bound_violations == 0).
+#include "app/report/scene_resize.hpp"
 #include "app/run_job.hpp"
 #include "core/broadphase/broadphase.hpp"
 #include "core/scene/scene.hpp"
@@ -13,24 +14,36 @@
 namespace fixdec {
 namespace {
 
-// Each case at its own grid, run until it has ground-truth contacts (the first contact frame
-// with the default broad phase: hanging-1 38, crumple-squeeze 83, drop-on-sphere 24,
-// accordion-fold 1). hanging-2, hanging-3 and crumple-twist are not here: at their own size they
-// have no contact before frames 297, none in 500 and 162, and none at 20 x 20 in 200 frames even
-// with a contact distance of 1.8 spacings; a run that long per backend is not a unit test.
-struct CaseFrames {
+// Each case runs until it has ground-truth contacts in frames where strain limiting held (the
+// test asserts it has, then that none was missed). First contact frame with the default broad
+// phase at their own grids: hanging-1 38, crumple-squeeze 83, drop-on-sphere 24,
+// accordion-fold 1. At their own grids hanging-2, hanging-3 and crumple-twist have none before
+// frames 297, 2,500 and 162, so they run resized (app/report/scene_resize.hpp: pins, thickness
+// and fold gap follow the grid) to the smallest grid found with contacts:
+//  - hanging-2 26 x 26: first contact 289, 3 by frame 292 (none at 12, 16, 20, 24 in 1,500
+//    frames, nor at 25 in 500);
+//  - crumple-twist 10 x 10: first contact 135, 7 by frame 150 (none at 8, 9, 11, 14, 16 in 240);
+//  - hanging-3 64 x 12: first contact 274, 10 by frame 279. No square grid up to 56 x 56 has a
+//    contact in 500 frames (60 x 60 from frame 379, 64 x 64 from 261, 57 s for one run with
+//    brute); of the wide grids tried, 32 and 56 x 12 have none in 500, 40 and 48 x 12 from 442.
+// Every broad phase returns the same contacts, so every backend runs the same simulation.
+struct CaseRun {
     const char* name;
+    int nx, ny;  // 0: the case's own grid
     int frames;
 };
-constexpr CaseFrames kCases[] = {
-    {"hanging-1", 45}, {"crumple-squeeze", 90}, {"drop-on-sphere", 30}, {"accordion-fold", 10}};
+constexpr CaseRun kCases[] = {{"hanging-1", 0, 0, 45},       {"crumple-squeeze", 0, 0, 90},
+                              {"drop-on-sphere", 0, 0, 30},  {"accordion-fold", 0, 0, 10},
+                              {"hanging-2", 26, 26, 292},    {"hanging-3", 64, 12, 279},
+                              {"crumple-twist", 10, 10, 150}};
 
 class CaseByBackend : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CaseByBackend, NoMissedContactWhileStrainLimitingHolds)
 {
-    for (const auto& [name, frames] : kCases) {
+    for (const auto& [name, nx, ny, frames] : kCases) {
         Scene s = load_scene((test::source_dir() / "cases" / (std::string(name) + ".toml")).string());
+        if (nx > 0) s = app::report::validated_scene(app::report::resize_scene(s, nx, ny), name);
         for (auto& e : s.effects)
             if (e.type == EffectType::self_collision) e.broadphase.backend = GetParam();
         s.oracles = {"contacts"};
