@@ -95,9 +95,20 @@ void bm_continuous(benchmark::State& state, int n, int frames)
         state.counters["crossings"] = static_cast<double>(observer.crossings());
         state.counters["substeps"] = static_cast<double>(observer.finder_stats().calls);
         state.counters["rebuilds"] = static_cast<double>(observer.finder_stats().rebuilds);
-        state.counters["exact_per_substep"] =
-            static_cast<double>(observer.finder_stats().exact_checks) / observer.finder_stats().calls;
-        state.counters["touching_at_start"] = static_cast<double>(observer.finder_stats().touching_at_start);
+        const oracle::CrossingFinderStats& st = observer.finder_stats();
+        const double substeps = static_cast<double>(st.calls);
+        // Per substep: candidates scanned, pairs whose swept boxes overlap, and the step that
+        // decided each of those (oracle/continuous/pair_contact.hpp); ms per frame per stage.
+        state.counters["scanned_per_substep"] = static_cast<double>(st.scanned) / substeps;
+        state.counters["box_overlaps_per_substep"] = static_cast<double>(st.box_overlaps) / substeps;
+        state.counters["never_coplanar_per_substep"] = static_cast<double>(st.never_coplanar) / substeps;
+        state.counters["touching_at_start_per_substep"] = static_cast<double>(st.touching_at_start) / substeps;
+        state.counters["filter_apart_per_substep"] = static_cast<double>(st.filter_apart) / substeps;
+        state.counters["contact_at_end_per_substep"] = static_cast<double>(st.contact_at_end) / substeps;
+        state.counters["exact_per_substep"] = static_cast<double>(st.exact_checks) / substeps;
+        state.counters["rebuild_ms_per_frame"] = st.rebuild_ms / frames;
+        state.counters["scan_ms_per_frame"] = (st.scan_ms - st.rebuild_ms) / frames;
+        state.counters["decide_ms_per_frame"] = st.decide_ms / frames;
     }
 }
 

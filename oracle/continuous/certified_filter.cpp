@@ -168,19 +168,48 @@ constexpr int kDepth = 6;
 
 // The polynomials of one query on one subinterval (poly[0] the coplanarity cubic, the others
 // projected orientations); decide() says what they prove there.
+// at_end: the subinterval ends at t = 1.
 template <int N, class Decide>
-FilterVerdict subdivide(const Bernstein (&poly)[N], const Decide& decide, int depth)
+FilterVerdict subdivide(const Bernstein (&poly)[N], const Decide& decide, int depth, bool at_end)
 {
-    const FilterVerdict v = decide(poly);
+    const FilterVerdict v = decide(poly, at_end);
     if (v != FilterVerdict::undecided || depth == kDepth) return v;
     Bernstein left[N], right[N];
     for (int i = 0; i < N; ++i) poly[i].split(left[i], right[i]);
-    const FilterVerdict l = subdivide(left, decide, depth + 1);
+    const FilterVerdict l = subdivide(left, decide, depth + 1, false);
     if (l == FilterVerdict::collides) return l;
-    const FilterVerdict r = subdivide(right, decide, depth + 1);
+    const FilterVerdict r = subdivide(right, decide, depth + 1, at_end);
     if (r == FilterVerdict::collides) return r;
     // Apart over the whole interval only when apart over both halves.
     return l == FilterVerdict::apart && r == FilterVerdict::apart ? FilterVerdict::apart : FilterVerdict::undecided;
+}
+
+// Which question the filter answers: contact on the closed [0, 1], or on [0, 1) given that the
+// four points are exactly coplanar at t = 1 (the caller's precondition). In the second, a
+// subinterval [a, 1] is apart when the coplanarity cubic's coefficients other than the last (its
+// value at 1, zero by the precondition) share one strict sign: f(t) = sum c_k B_k(t) then keeps
+// that sign on [a, 1), every B_k being positive inside and B_0 = 1 at a. "Collides" is not
+// reported there (a contact before t = 1 is left to the exact check).
+enum class Span { closed, open_end };
+
+bool nonzero_before_end(const Bernstein& f)
+{
+    const int s = f.c[0].sign();
+    if (s == 0) return false;
+    for (int k = 1; k < f.degree; ++k)
+        if (f.c[k].sign() != s) return false;
+    return true;
+}
+
+template <class Decide>
+auto in_span(const Decide& decide, Span span)
+{
+    return [&decide, span](const Bernstein(&q)[5], bool at_end) {
+        if (span == Span::closed) return decide(q);
+        if (at_end && nonzero_before_end(q[0])) return FilterVerdict::apart;
+        const FilterVerdict v = decide(q);
+        return v == FilterVerdict::collides ? FilterVerdict::undecided : v;
+    };
 }
 
 bool all_in_range(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e, const Vec3& f,
@@ -190,10 +219,8 @@ bool all_in_range(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, co
            in_range(h);
 }
 
-}  // namespace
-
-FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
-                                 const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
+FilterVerdict vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0, const Vec3& v_t1,
+                          const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1, Span span)
 {
     if (!all_in_range(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1)) return FilterVerdict::undecided;
     const Vec3 e1[2] = {f1_t0 - f0_t0, f1_t1 - f0_t1};
@@ -201,6 +228,7 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
     const Vec3 e3[2] = {v_t0 - f0_t0, v_t1 - f0_t1};
     const Bernstein f = coplanarity(e1, e2, e3);
     if (f.sign_throughout() != 0) return FilterVerdict::apart;  // the common case, before more work
+    if (span == Span::open_end && nonzero_before_end(f)) return FilterVerdict::apart;
 
     const Vec3 p[2] = {v_t0, v_t1}, a[2] = {f0_t0, f0_t1}, b[2] = {f1_t0, f1_t1}, c[2] = {f2_t0, f2_t1};
     const auto decide = [](const Bernstein(&q)[5]) {
@@ -222,13 +250,13 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
         const Projection proj((first + k) % 3);
         const Bernstein poly[5] = {f, proj.orientation(a, b, p), proj.orientation(b, c, p), proj.orientation(c, a, p),
                                    proj.orientation(a, b, c)};
-        v = subdivide(poly, decide, 0);
+        v = subdivide(poly, in_span(decide, span), 0, true);
     }
     return v;
 }
 
-FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
-                               const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
+FilterVerdict edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                        const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1, Span span)
 {
     if (!all_in_range(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1)) return FilterVerdict::undecided;
     const Vec3 da[2] = {ea1_t0 - ea0_t0, ea1_t1 - ea0_t1};
@@ -236,6 +264,7 @@ FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec
     const Vec3 e[2] = {eb0_t0 - ea0_t0, eb0_t1 - ea0_t1};
     const Bernstein f = coplanarity(da, db, e);
     if (f.sign_throughout() != 0) return FilterVerdict::apart;
+    if (span == Span::open_end && nonzero_before_end(f)) return FilterVerdict::apart;
 
     const Vec3 a0[2] = {ea0_t0, ea0_t1}, a1[2] = {ea1_t0, ea1_t1};
     const Vec3 b0[2] = {eb0_t0, eb0_t1}, b1[2] = {eb1_t0, eb1_t1};
@@ -256,9 +285,56 @@ FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec
         const Projection proj((first + k) % 3);
         const Bernstein poly[5] = {f, proj.orientation(b0, b1, a0), proj.orientation(b0, b1, a1),
                                    proj.orientation(a0, a1, b0), proj.orientation(a0, a1, b1)};
-        v = subdivide(poly, decide, 0);
+        v = subdivide(poly, in_span(decide, span), 0, true);
     }
     return v;
+}
+
+}  // namespace
+
+FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                 const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
+{
+    return vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1, Span::closed);
+}
+
+FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                               const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
+{
+    return edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, Span::closed);
+}
+
+bool never_coplanar_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
+{
+    if (!all_in_range(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1)) return false;
+    const Vec3 e1[2] = {f1_t0 - f0_t0, f1_t1 - f0_t1};
+    const Vec3 e2[2] = {f2_t0 - f0_t0, f2_t1 - f0_t1};
+    const Vec3 e3[2] = {v_t0 - f0_t0, v_t1 - f0_t1};
+    return coplanarity(e1, e2, e3).sign_throughout() != 0;
+}
+
+bool never_coplanar_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                              const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
+{
+    if (!all_in_range(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1)) return false;
+    const Vec3 da[2] = {ea1_t0 - ea0_t0, ea1_t1 - ea0_t1};
+    const Vec3 db[2] = {eb1_t0 - eb0_t0, eb1_t1 - eb0_t1};
+    const Vec3 e[2] = {eb0_t0 - ea0_t0, eb0_t1 - ea0_t1};
+    return coplanarity(da, db, e).sign_throughout() != 0;
+}
+
+bool apart_before_end_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                  const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
+{
+    return vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1, Span::open_end) == FilterVerdict::apart;
+}
+
+bool apart_before_end_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                                const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
+{
+    return edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, Span::open_end) ==
+           FilterVerdict::apart;
 }
 
 }  // namespace fixdec::oracle

@@ -57,4 +57,22 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
 FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
                                const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
 
+// The filter's first and cheapest test alone: true only if the coplanarity cubic certainly keeps
+// one strict sign on [0, 1], so the primitives never meet. What filter_* says "apart" to first.
+bool never_coplanar_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1);
+bool never_coplanar_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                              const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
+
+// Contact that can only begin at t = 1 (a vertex landing exactly on a face lying in the floor
+// plane: the common "crossing" of a cloth pressed flat). PRECONDITION: the four points are
+// exactly coplanar at t = 1 (the caller decides it with an exact predicate). True only if the
+// primitives provably do not meet for any t in [0, 1); then they meet on [0, 1] iff they touch at
+// t = 1, and t = 1 is their first contact. The same tests as filter_*, except that the
+// subintervals ending at 1 are judged on [a, 1) (see certified_filter.cpp, Span).
+bool apart_before_end_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                  const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1);
+bool apart_before_end_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                                const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
+
 }  // namespace fixdec::oracle

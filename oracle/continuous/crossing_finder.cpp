@@ -1,18 +1,14 @@
 #include "oracle/continuous/crossing_finder.hpp"
 
-#include "oracle/continuous/edge_edge_ccd.hpp"
-#include "oracle/continuous/separation_filter.hpp"
-#include "oracle/continuous/vertex_face_ccd.hpp"
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Intersections_3/Point_3_Triangle_3.h>
-#include <CGAL/Intersections_3/Segment_3_Segment_3.h>
+#include "oracle/continuous/pair_contact.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <tuple>
 
@@ -54,33 +50,39 @@ void primitive_boxes(const std::vector<Aabb>& vertex, const std::vector<Triangle
 
 Vec3 col(const Positions& x, std::uint32_t i) { return x.col(i); }
 
-// Resting contact, the common case of a cloth pressed flat: primitives that already touch at
-// t = 0 have their first contact at t = 0 exactly. Decided by CGAL's filtered exact predicates,
-// far cheaper than the rational trajectory test; false for a zero-area triangle or a zero-length
-// edge (left to the exact test, whose degenerate cases these predicates do not take).
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-K::Point_3 point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+// Float bounds that never cut into the double box: the nearest float at or below (above) x.
+// |x| <= 1e150 (check_crossing_input), so x beyond the float range maps to -inf (+inf) or to
+// the largest float, without an overflowing conversion.
+constexpr float kFloatMax = std::numeric_limits<float>::max();
+constexpr float kInf = std::numeric_limits<float>::infinity();
 
-bool vertex_face_touch_at_start(const Vec3& v, const Vec3& a, const Vec3& b, const Vec3& c)
+float float_below(double x)
 {
-    const K::Point_3 pa = point(a), pb = point(b), pc = point(c);
-    if (CGAL::collinear(pa, pb, pc)) return false;
-    return CGAL::do_intersect(point(v), K::Triangle_3(pa, pb, pc));
+    if (x < -double(kFloatMax)) return -kInf;
+    if (x > double(kFloatMax)) return kFloatMax;
+    const float f = static_cast<float>(x);
+    return double(f) > x ? std::nextafter(f, -kInf) : f;
 }
 
-bool edge_edge_touch_at_start(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1)
+float float_above(double x)
 {
-    if (p0 == p1 || q0 == q1) return false;
-    return CGAL::do_intersect(K::Segment_3(point(p0), point(p1)), K::Segment_3(point(q0), point(q1)));
+    if (x > double(kFloatMax)) return kInf;
+    if (x < -double(kFloatMax)) return -kFloatMax;
+    const float f = static_cast<float>(x);
+    return double(f) < x ? std::nextafter(f, kInf) : f;
 }
 
-// A pair's result slot: a contact time in [0, 1], or one of these.
-constexpr double kNotChecked = -1.0;       // its swept boxes do not overlap, or the filter separated it
-constexpr double kNoContact = -2.0;        // decided exactly: no contact
-constexpr double kTouchingAtStart = -3.0;  // touching at t = 0: first contact t = 0
+// No contact, in a result slot.
+constexpr double kNoContact = -1.0;
 
 // Pairs per parallel task: enough work to amortize the scheduling.
-constexpr std::size_t kGrain = 256;
+constexpr std::size_t kGrain = 64;
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
 
 }  // namespace
 
@@ -156,6 +158,32 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
     m_cache_valid = true;
 }
 
+void CrossingFinder::FloatBoxes::resize(std::size_t n)
+{
+    for (int k = 0; k < 3; ++k) {
+        lo[k].resize(n);
+        hi[k].resize(n);
+    }
+}
+
+// The indices of the pairs (i into a, j into b) whose boxes overlap (closed boxes), in order.
+// Branch-free: every pair is written, and the count advances only past the overlapping ones.
+template <class Pairs>
+void CrossingFinder::keep_overlapping(const Pairs& pairs, const FloatBoxes& a, const FloatBoxes& b,
+                                      std::vector<std::uint32_t>& kept)
+{
+    kept.resize(pairs.size());
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const std::uint32_t i = pairs[k].first, j = pairs[k].second;
+        bool overlap = true;
+        for (int d = 0; d < 3; ++d) overlap &= (a.lo[d][i] <= b.hi[d][j]) & (b.lo[d][j] <= a.hi[d][i]);
+        kept[count] = static_cast<std::uint32_t>(k);
+        count += overlap ? 1 : 0;
+    }
+    kept.resize(count);
+}
+
 void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F,
                           std::vector<Crossing>& out)
 {
@@ -165,89 +193,104 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     const std::size_t n = static_cast<std::size_t>(x_t0.cols());
     if (n == 0 || F.empty()) return;
     set_mesh(n, F);
-    if (!cache_holds(x_t0, x_t1)) rebuild(x_t0, x_t1, F);
+    const Clock::time_point scan_start = Clock::now();
+    if (!cache_holds(x_t0, x_t1)) {
+        const Clock::time_point rebuild_start = Clock::now();
+        rebuild(x_t0, x_t1, F);
+        m_stats.rebuild_ms += ms_since(rebuild_start);
+    }
 
-    // This call's swept boxes: a linear trajectory stays inside the box of its end points.
+    // This call's swept boxes (a linear trajectory stays inside the box of its end points), and
+    // the triangles' and edges' as unions of their vertices' (min and max are exact in floats).
     m_vertex_box.resize(n);
     for (std::size_t v = 0; v < n; ++v)
-        m_vertex_box[v] = aabb_of(x_t0.col(static_cast<Eigen::Index>(v)), x_t1.col(static_cast<Eigen::Index>(v)));
-    primitive_boxes(m_vertex_box, F, m_edges, m_face_box, m_edge_box);
-
-    // Results land by index, so the output does not depend on scheduling.
-    m_vf_hit.assign(m_vf.size(), kNotChecked);
-    m_ee_hit.assign(m_ee.size(), kNotChecked);
-    std::uint64_t exact = 0, touching = 0;
-    auto for_range = [&](std::size_t n, auto&& body) {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), body);
-    };
-    for_range(m_vf.size(), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t k = r.begin(); k < r.end(); ++k) {
-            const auto [v, f] = m_vf[k];
-            if (!m_vertex_box[v].overlaps(m_face_box[f])) continue;
+        for (int k = 0; k < 3; ++k) {
+            const double p = x_t0(k, static_cast<Eigen::Index>(v)), q = x_t1(k, static_cast<Eigen::Index>(v));
+            m_vertex_box.lo[k][v] = float_below(std::min(p, q));
+            m_vertex_box.hi[k][v] = float_above(std::max(p, q));
+        }
+    m_face_box.resize(F.size());
+    for (std::size_t f = 0; f < F.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const auto& lo = m_vertex_box.lo[k];
+            const auto& hi = m_vertex_box.hi[k];
             const Triangle& t = F[f];
-            const Vec3 v0 = col(x_t0, v), a0 = col(x_t0, t[0]), b0 = col(x_t0, t[1]), c0 = col(x_t0, t[2]);
-            const Vec3 v1 = col(x_t1, v), a1 = col(x_t1, t[0]), b1 = col(x_t1, t[1]), c1 = col(x_t1, t[2]);
-            if (certainly_separated_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1)) continue;
-            if (vertex_face_touch_at_start(v0, a0, b0, c0)) {
-                m_vf_hit[k] = kTouchingAtStart;
-                continue;
-            }
-            if (const auto hit = vertex_face_first_contact(v0, a0, b0, c0, v1, a1, b1, c1))
-                m_vf_hit[k] = *hit;
-            else
-                m_vf_hit[k] = kNoContact;
+            m_face_box.lo[k][f] = std::min({lo[t[0]], lo[t[1]], lo[t[2]]});
+            m_face_box.hi[k][f] = std::max({hi[t[0]], hi[t[1]], hi[t[2]]});
         }
-    });
-    for_range(m_ee.size(), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t k = r.begin(); k < r.end(); ++k) {
-            const auto [e, g] = m_ee[k];
-            if (!m_edge_box[e].overlaps(m_edge_box[g])) continue;
-            const Edge& p = m_edges[e];
-            const Edge& q = m_edges[g];
-            const Vec3 p0 = col(x_t0, p[0]), p1 = col(x_t0, p[1]), q0 = col(x_t0, q[0]), q1 = col(x_t0, q[1]);
-            const Vec3 r0 = col(x_t1, p[0]), r1 = col(x_t1, p[1]), s0 = col(x_t1, q[0]), s1 = col(x_t1, q[1]);
-            if (certainly_separated_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1)) continue;
-            if (edge_edge_touch_at_start(p0, p1, q0, q1)) {
-                m_ee_hit[k] = kTouchingAtStart;
-                continue;
-            }
-            if (const auto hit = edge_edge_first_contact(p0, p1, q0, q1, r0, r1, s0, s1))
-                m_ee_hit[k] = *hit;
-            else
-                m_ee_hit[k] = kNoContact;
+    m_edge_box.resize(m_edges.size());
+    for (std::size_t e = 0; e < m_edges.size(); ++e)
+        for (int k = 0; k < 3; ++k) {
+            const auto& lo = m_vertex_box.lo[k];
+            const auto& hi = m_vertex_box.hi[k];
+            m_edge_box.lo[k][e] = std::min(lo[m_edges[e][0]], lo[m_edges[e][1]]);
+            m_edge_box.hi[k][e] = std::max(hi[m_edges[e][0]], hi[m_edges[e][1]]);
         }
-    });
+    keep_overlapping(m_vf, m_vertex_box, m_face_box, m_vf_kept);
+    keep_overlapping(m_ee, m_edge_box, m_edge_box, m_ee_kept);
+    m_stats.scanned += m_vf.size() + m_ee.size();
+    m_stats.box_overlaps += m_vf_kept.size() + m_ee_kept.size();
+    m_stats.scan_ms += ms_since(scan_start);
 
-    // The first contact time of a pair, or nullopt; counts the pairs the filter left.
-    auto first_contact = [&](double hit) -> std::optional<double> {
-        if (hit == kNotChecked) return std::nullopt;
-        ++exact;
-        if (hit == kTouchingAtStart) {
-            ++touching;
-            return 0.0;
-        }
-        if (hit == kNoContact) return std::nullopt;
-        return hit;
+    // The kept pairs' decisions; results land by index, so the output does not depend on
+    // scheduling.
+    const Clock::time_point decide_start = Clock::now();
+    m_vf_hit.resize(m_vf_kept.size());
+    m_vf_path.resize(m_vf_kept.size());
+    m_ee_hit.resize(m_ee_kept.size());
+    m_ee_path.resize(m_ee_kept.size());
+    auto record = [](const PairContact& c, double& hit, std::uint8_t& path) {
+        hit = c.t ? *c.t : kNoContact;
+        path = static_cast<std::uint8_t>(c.path);
     };
-    for (std::size_t k = 0; k < m_ee.size(); ++k) {
-        const auto t = first_contact(m_ee_hit[k]);
-        if (!t) continue;
-        const Edge& p = m_edges[m_ee[k].first];
-        const Edge& q = m_edges[m_ee[k].second];
-        out.push_back({"edge_edge", {p[0], p[1], q[0], q[1]}, *t});
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, m_vf_kept.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t k = r.begin(); k < r.end(); ++k) {
+                const auto [v, f] = m_vf[m_vf_kept[k]];
+                const Triangle& t = F[f];
+                record(vertex_face_contact(col(x_t0, v), col(x_t0, t[0]), col(x_t0, t[1]), col(x_t0, t[2]),
+                                           col(x_t1, v), col(x_t1, t[0]), col(x_t1, t[1]), col(x_t1, t[2])),
+                       m_vf_hit[k], m_vf_path[k]);
+            }
+        });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, m_ee_kept.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t k = r.begin(); k < r.end(); ++k) {
+                const auto [e, g] = m_ee[m_ee_kept[k]];
+                const Edge& p = m_edges[e];
+                const Edge& q = m_edges[g];
+                record(edge_edge_contact(col(x_t0, p[0]), col(x_t0, p[1]), col(x_t0, q[0]), col(x_t0, q[1]),
+                                         col(x_t1, p[0]), col(x_t1, p[1]), col(x_t1, q[0]), col(x_t1, q[1])),
+                       m_ee_hit[k], m_ee_path[k]);
+            }
+        });
+    std::uint64_t paths[5] = {0, 0, 0, 0, 0};
+    for (const std::uint8_t p : m_vf_path) ++paths[p];
+    for (const std::uint8_t p : m_ee_path) ++paths[p];
+    m_stats.never_coplanar += paths[static_cast<int>(ContactPath::never_coplanar)];
+    m_stats.touching_at_start += paths[static_cast<int>(ContactPath::touching_at_start)];
+    m_stats.filter_apart += paths[static_cast<int>(ContactPath::filter_apart)];
+    m_stats.contact_at_end += paths[static_cast<int>(ContactPath::contact_at_end)];
+    m_stats.exact_checks += paths[static_cast<int>(ContactPath::exact)];
+
+    for (std::size_t k = 0; k < m_ee_kept.size(); ++k) {
+        if (m_ee_hit[k] == kNoContact) continue;
+        const auto [e, g] = m_ee[m_ee_kept[k]];
+        const Edge& p = m_edges[e];
+        const Edge& q = m_edges[g];
+        out.push_back({"edge_edge", {p[0], p[1], q[0], q[1]}, m_ee_hit[k]});
     }
-    for (std::size_t k = 0; k < m_vf.size(); ++k) {
-        const auto t = first_contact(m_vf_hit[k]);
-        if (!t) continue;
-        const Triangle& f = F[m_vf[k].second];
-        out.push_back({"vertex_face", {m_vf[k].first, f[0], f[1], f[2]}, *t});
+    for (std::size_t k = 0; k < m_vf_kept.size(); ++k) {
+        if (m_vf_hit[k] == kNoContact) continue;
+        const auto [v, f] = m_vf[m_vf_kept[k]];
+        const Triangle& t = F[f];
+        out.push_back({"vertex_face", {v, t[0], t[1], t[2]}, m_vf_hit[k]});
     }
-    m_stats.exact_checks += exact;
-    m_stats.touching_at_start += touching;
     // find_crossings' order: (kind, ids); the lists are nearly in that order already.
     std::stable_sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) {
         return std::tie(a.kind, a.ids) < std::tie(b.kind, b.ids);
     });
+    m_stats.decide_ms += ms_since(decide_start);
 }
 
 }  // namespace fixdec::oracle

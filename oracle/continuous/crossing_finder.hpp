@@ -5,13 +5,16 @@
 //
 // Candidates (a Verlet list): at a rebuild every vertex gets a cached box, its swept box of that
 // call grown by a margin, and a triangle's or an edge's cached box is the union of its vertices'.
-// The pairs whose cached boxes overlap (OverlapFinder, exact comparisons) are kept. A later call
-// reuses them while every vertex's start and end position lie in its cached box (exact
-// comparisons): then every swept box lies in its cached box, so no pair whose swept boxes overlap
-// is missing from the list. Otherwise the list is rebuilt. Each kept pair then passes its swept
-// boxes' overlap test, the certified separation filter (separation_filter.hpp), an exact
-// predicate test of touching at t = 0 (then t = 0 is the first contact: the resting contact of
-// a cloth pressed flat, cheap to decide) and, if still undecided, the exact rational check.
+// The pairs whose cached boxes overlap (OverlapFinder, exact comparisons), less the pairs that
+// share a vertex, are kept. A later call reuses them while every vertex's start and end position
+// lie in its cached box (exact comparisons): then every swept box lies in its cached box, so no
+// pair whose swept boxes overlap is missing from the list. Otherwise the list is rebuilt.
+//
+// Each call: the swept boxes in floats, rounded outward (lower bounds down, upper bounds up, so a
+// float box holds its double box and the float test never drops an overlapping pair), stored
+// axis by axis; one branch-free pass over the list keeps the pairs whose float boxes overlap; each
+// of those is decided by pair_contact.hpp (certified tests first, the exact check last), in
+// parallel over the kept pairs.
 #pragma once
 
 #include "core/types.hpp"
@@ -29,8 +32,18 @@ struct CrossingFinderStats {
     std::uint64_t rebuilds = 0;                // calls that rebuilt the candidate list
     std::uint64_t vertex_face_candidates = 0;  // in the current list
     std::uint64_t edge_edge_candidates = 0;
-    std::uint64_t exact_checks = 0;       // pairs the filter left undecided, all calls
-    std::uint64_t touching_at_start = 0;  // of those, decided by touching at t = 0
+    // All calls: the candidate pairs scanned, those whose swept boxes overlap, and the step of
+    // pair_contact.hpp that decided each of those (the last five add up to box_overlaps).
+    std::uint64_t scanned = 0;
+    std::uint64_t box_overlaps = 0;
+    std::uint64_t never_coplanar = 0;
+    std::uint64_t touching_at_start = 0;
+    std::uint64_t filter_apart = 0;
+    std::uint64_t contact_at_end = 0;
+    std::uint64_t exact_checks = 0;  // left to the exact rational check
+    // Wall time of all calls, ms: candidate rebuilds; cache check, swept boxes and box tests;
+    // the pair decisions.
+    double rebuild_ms = 0.0, scan_ms = 0.0, decide_ms = 0.0;
 };
 
 class CrossingFinder {
@@ -49,6 +62,14 @@ public:
 
 private:
     using Edge = std::array<std::uint32_t, 2>;
+    // Float boxes axis by axis (lo[k][i], hi[k][i]), rounded outward from the double ones.
+    struct FloatBoxes {
+        std::vector<float> lo[3], hi[3];
+        void resize(std::size_t n);
+    };
+    template <class Pairs>
+    void keep_overlapping(const Pairs& pairs, const FloatBoxes& a, const FloatBoxes& b,
+                          std::vector<std::uint32_t>& kept);
     void set_mesh(std::size_t n, const std::vector<Triangle>& F);
     bool cache_holds(const Positions& x_t0, const Positions& x_t1) const;
     void rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
@@ -65,9 +86,12 @@ private:
     std::vector<Aabb> m_cached_vertex, m_cached_face, m_cached_edge;
     std::vector<IndexPair> m_vf, m_ee;
     OverlapFinder m_finder;
-    // This call's swept boxes and per-pair results (-1: no contact).
-    std::vector<Aabb> m_vertex_box, m_face_box, m_edge_box;
+    // This call's swept boxes, the candidates (indices into m_vf, m_ee) whose boxes overlap, and
+    // their results (-1: no contact) and deciding steps (ContactPath).
+    FloatBoxes m_vertex_box, m_face_box, m_edge_box;
+    std::vector<std::uint32_t> m_vf_kept, m_ee_kept;
     std::vector<double> m_vf_hit, m_ee_hit;
+    std::vector<std::uint8_t> m_vf_path, m_ee_path;
 };
 
 }  // namespace fixdec::oracle

@@ -1,0 +1,76 @@
+#include "oracle/continuous/pair_contact.hpp"
+
+#include "oracle/continuous/certified_filter.hpp"
+#include "oracle/continuous/edge_edge_ccd.hpp"
+#include "oracle/continuous/rational_point.hpp"
+#include "oracle/continuous/vertex_face_ccd.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Intersections_3/Point_3_Triangle_3.h>
+#include <CGAL/Intersections_3/Segment_3_Segment_3.h>
+
+namespace fixdec::oracle {
+namespace {
+
+// CGAL's filtered exact predicates on the doubles as given.
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+K::Point_3 point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+// Static contact, exactly; `degenerate` for a zero-area triangle or a zero-length edge, which
+// these predicates do not take (left to the exact check).
+enum class Touch { yes, no, degenerate };
+
+Touch vertex_face_touch(const Vec3& v, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    const K::Point_3 pa = point(a), pb = point(b), pc = point(c);
+    if (CGAL::collinear(pa, pb, pc)) return Touch::degenerate;
+    return CGAL::do_intersect(point(v), K::Triangle_3(pa, pb, pc)) ? Touch::yes : Touch::no;
+}
+
+Touch edge_edge_touch(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1)
+{
+    if (p0 == p1 || q0 == q1) return Touch::degenerate;
+    return CGAL::do_intersect(K::Segment_3(point(p0), point(p1)), K::Segment_3(point(q0), point(q1))) ? Touch::yes
+                                                                                                      : Touch::no;
+}
+
+bool coplanar(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+    return CGAL::orientation(point(a), point(b), point(c), point(d)) == CGAL::COPLANAR;
+}
+
+}  // namespace
+
+PairContact vertex_face_contact(const Vec3& v0, const Vec3& a0, const Vec3& b0, const Vec3& c0, const Vec3& v1,
+                                const Vec3& a1, const Vec3& b1, const Vec3& c1)
+{
+    if (never_coplanar_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1)) return {std::nullopt, ContactPath::never_coplanar};
+    if (vertex_face_touch(v0, a0, b0, c0) == Touch::yes) return {0.0, ContactPath::touching_at_start};
+    if (filter_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1) == FilterVerdict::apart)
+        return {std::nullopt, ContactPath::filter_apart};
+    if (coplanar(a1, b1, c1, v1) && apart_before_end_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1)) {
+        const Touch end = vertex_face_touch(v1, a1, b1, c1);
+        if (end != Touch::degenerate)
+            return {end == Touch::yes ? std::optional<double>(1.0) : std::nullopt, ContactPath::contact_at_end};
+    }
+    const RationalQuery q = to_rational_query(v0, a0, b0, c0, v1, a1, b1, c1);
+    return {vertex_face_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]), ContactPath::exact};
+}
+
+PairContact edge_edge_contact(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, const Vec3& r0,
+                              const Vec3& r1, const Vec3& s0, const Vec3& s1)
+{
+    if (never_coplanar_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1)) return {std::nullopt, ContactPath::never_coplanar};
+    if (edge_edge_touch(p0, p1, q0, q1) == Touch::yes) return {0.0, ContactPath::touching_at_start};
+    if (filter_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1) == FilterVerdict::apart)
+        return {std::nullopt, ContactPath::filter_apart};
+    if (coplanar(r0, r1, s0, s1) && apart_before_end_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1)) {
+        const Touch end = edge_edge_touch(r0, r1, s0, s1);
+        if (end != Touch::degenerate)
+            return {end == Touch::yes ? std::optional<double>(1.0) : std::nullopt, ContactPath::contact_at_end};
+    }
+    const RationalQuery q = to_rational_query(p0, p1, q0, q1, r0, r1, s0, s1);
+    return {edge_edge_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]), ContactPath::exact};
+}
+
+}  // namespace fixdec::oracle
