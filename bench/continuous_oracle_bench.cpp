@@ -13,6 +13,9 @@
 #include "oracle/oracle.hpp"
 
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <ctime>
 
 #include <algorithm>
 #include <chrono>
@@ -48,6 +51,7 @@ public:
     void on_substep(const SubstepEvent& e) override
     {
         const auto t0 = std::chrono::steady_clock::now();
+        const double cpu0 = thread_cpu_ms();
         oracle::SubstepInput in;
         in.frame = e.frame;
         in.substep = e.substep;
@@ -58,7 +62,16 @@ public:
         m_verdict.discrepancies.clear();
         m_oracle->check_substep(in, m_verdict);
         m_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        m_cpu_ms += thread_cpu_ms() - cpu0;
     }
+    // The calling thread's CPU time: the oracle's whole cost when it runs on one thread.
+    static double thread_cpu_ms()
+    {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+    }
+    double cpu_ms() const { return m_cpu_ms; }
     double ms() const { return m_ms; }
     std::uint64_t crossings() const { return m_verdict.crossings; }
     const oracle::CrossingFinderStats& finder_stats() const { return *oracle::continuous_oracle_stats(*m_oracle); }
@@ -69,10 +82,16 @@ private:
     double m_thickness;
     oracle::FrameVerdict m_verdict;
     double m_ms = 0.0;
+    double m_cpu_ms = 0.0;
 };
 
-void bm_continuous(benchmark::State& state, int n, int frames)
+// threads 0: TBB's default (both cores); 1: the oracle on the calling thread alone, as the
+// engine's self-collision step runs (its broad phase's threads = 1 by default).
+void bm_continuous(benchmark::State& state, int n, int frames, int threads)
 {
+    std::unique_ptr<tbb::global_control> limit;
+    if (threads > 0)
+        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
     if (!std::filesystem::exists(crumple_squeeze())) {
         state.SkipWithError(("case file missing: " + crumple_squeeze().string()).c_str());
         return;
@@ -90,6 +109,7 @@ void bm_continuous(benchmark::State& state, int n, int frames)
         state.SetIterationTime(observer.ms() / 1000.0);
         state.counters["frames"] = frames;
         state.counters["oracle_ms_per_frame"] = observer.ms() / frames;
+        state.counters["oracle_thread_cpu_ms_per_frame"] = observer.cpu_ms() / frames;
         state.counters["self_collision_ms_per_frame"] = self_collision_ms / frames;
         state.counters["ratio"] = observer.ms() / self_collision_ms;
         state.counters["crossings"] = static_cast<double>(observer.crossings());
@@ -102,6 +122,7 @@ void bm_continuous(benchmark::State& state, int n, int frames)
         state.counters["scanned_per_substep"] = static_cast<double>(st.scanned) / substeps;
         state.counters["box_overlaps_per_substep"] = static_cast<double>(st.box_overlaps) / substeps;
         state.counters["never_coplanar_per_substep"] = static_cast<double>(st.never_coplanar) / substeps;
+        state.counters["separating_axis_per_substep"] = static_cast<double>(st.separating_axis) / substeps;
         state.counters["touching_at_start_per_substep"] = static_cast<double>(st.touching_at_start) / substeps;
         state.counters["filter_apart_per_substep"] = static_cast<double>(st.filter_apart) / substeps;
         state.counters["contact_at_end_per_substep"] = static_cast<double>(st.contact_at_end) / substeps;
@@ -113,12 +134,16 @@ void bm_continuous(benchmark::State& state, int n, int frames)
 }
 
 const bool registered = [] {
-    for (int n : {32, 64, 128})
-        benchmark::RegisterBenchmark(("BM_continuous_oracle/crumple-squeeze/" + std::to_string(n)).c_str(),
-                                     [n](benchmark::State& s) { bm_continuous(s, n, n <= 64 ? 240 : 120); })
-            ->Unit(benchmark::kMillisecond)
-            ->UseManualTime()
-            ->Iterations(1);
+    for (int threads : {0, 1})
+        for (int n : {32, 64, 128}) {
+            const std::string name = "BM_continuous_oracle/crumple-squeeze/" + std::to_string(n) +
+                                     (threads > 0 ? "/threads:" + std::to_string(threads) : "");
+            benchmark::RegisterBenchmark(
+                name.c_str(), [n, threads](benchmark::State& s) { bm_continuous(s, n, n <= 64 ? 240 : 120, threads); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseManualTime()
+                ->Iterations(1);
+        }
     return true;
 }();
 

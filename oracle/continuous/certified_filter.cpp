@@ -212,6 +212,8 @@ auto in_span(const Decide& decide, Span span)
     };
 }
 
+CoplanarityBound bound_of(const Bernstein& f) { return {f.sign_throughout() != 0, f.c[0].sign() == 0}; }
+
 bool all_in_range(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e, const Vec3& f,
                   const Vec3& g, const Vec3& h)
 {
@@ -304,24 +306,26 @@ FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec
     return edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, Span::closed);
 }
 
-bool never_coplanar_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
-                                const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
+CoplanarityBound coplanarity_bound_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                               const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                               const Vec3& f1_t1, const Vec3& f2_t1)
 {
-    if (!all_in_range(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1)) return false;
+    if (!all_in_range(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1)) return {};
     const Vec3 e1[2] = {f1_t0 - f0_t0, f1_t1 - f0_t1};
     const Vec3 e2[2] = {f2_t0 - f0_t0, f2_t1 - f0_t1};
     const Vec3 e3[2] = {v_t0 - f0_t0, v_t1 - f0_t1};
-    return coplanarity(e1, e2, e3).sign_throughout() != 0;
+    return bound_of(coplanarity(e1, e2, e3));
 }
 
-bool never_coplanar_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
-                              const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
+CoplanarityBound coplanarity_bound_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                             const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                             const Vec3& eb0_t1, const Vec3& eb1_t1)
 {
-    if (!all_in_range(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1)) return false;
+    if (!all_in_range(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1)) return {};
     const Vec3 da[2] = {ea1_t0 - ea0_t0, ea1_t1 - ea0_t1};
     const Vec3 db[2] = {eb1_t0 - eb0_t0, eb1_t1 - eb0_t1};
     const Vec3 e[2] = {eb0_t0 - ea0_t0, eb0_t1 - ea0_t1};
-    return coplanarity(da, db, e).sign_throughout() != 0;
+    return bound_of(coplanarity(da, db, e));
 }
 
 bool apart_before_end_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,

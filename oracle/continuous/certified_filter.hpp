@@ -57,12 +57,20 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
 FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
                                const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
 
-// The filter's first and cheapest test alone: true only if the coplanarity cubic certainly keeps
-// one strict sign on [0, 1], so the primitives never meet. What filter_* says "apart" to first.
-bool never_coplanar_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
-                                const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1);
-bool never_coplanar_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
-                              const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
+// The filter's first and cheapest test alone, the enclosure of the coplanarity cubic on [0, 1]:
+// never_zero only if it certainly keeps one strict sign (the primitives never meet: what filter_*
+// says "apart" to first); zero_possible_at_start false only if it is certainly non-zero at t = 0
+// (so the primitives do not touch at t = 0). Inputs out of range: {false, true}.
+struct CoplanarityBound {
+    bool never_zero = false;
+    bool zero_possible_at_start = true;
+};
+CoplanarityBound coplanarity_bound_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                               const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                               const Vec3& f1_t1, const Vec3& f2_t1);
+CoplanarityBound coplanarity_bound_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                             const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                             const Vec3& eb0_t1, const Vec3& eb1_t1);
 
 // Contact that can only begin at t = 1 (a vertex landing exactly on a face lying in the floor
 // plane: the common "crossing" of a cloth pressed flat). PRECONDITION: the four points are

@@ -4,6 +4,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <chrono>
@@ -132,27 +133,31 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
     }
     primitive_boxes(m_cached_vertex, F, m_edges, m_cached_face, m_cached_edge);
 
-    // Vertex-face: the vertex is no corner of the face.
-    m_finder.pairs(m_cached_vertex, m_cached_face, m_vf);
-    m_vf.erase(std::remove_if(m_vf.begin(), m_vf.end(),
-                              [&](const IndexPair& p) {
-                                  const Triangle& t = F[p.second];
-                                  return p.first == t[0] || p.first == t[1] || p.first == t[2];
-                              }),
-               m_vf.end());
-    std::sort(m_vf.begin(), m_vf.end());
-    // Edge-edge: no shared vertex, each unordered pair once as (low, high).
-    m_finder.self_pairs(m_cached_edge, m_ee);
-    m_ee.erase(std::remove_if(m_ee.begin(), m_ee.end(),
-                              [&](const IndexPair& p) {
-                                  const Edge& a = m_edges[p.first];
-                                  const Edge& b = m_edges[p.second];
-                                  return a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1];
-                              }),
-               m_ee.end());
-    for (IndexPair& p : m_ee)
-        if (p.first > p.second) std::swap(p.first, p.second);
-    std::sort(m_ee.begin(), m_ee.end());
+    // Vertex-face (the vertex is no corner of the face) and edge-edge (no shared vertex, each
+    // unordered pair once as (low, high)), side by side.
+    tbb::parallel_invoke(
+        [&] {
+            m_vf_finder.pairs(m_cached_vertex, m_cached_face, m_vf);
+            m_vf.erase(std::remove_if(m_vf.begin(), m_vf.end(),
+                                      [&](const IndexPair& p) {
+                                          const Triangle& t = F[p.second];
+                                          return p.first == t[0] || p.first == t[1] || p.first == t[2];
+                                      }),
+                       m_vf.end());
+        },
+        [&] {
+            m_ee_finder.self_pairs(m_cached_edge, m_ee);
+            m_ee.erase(std::remove_if(m_ee.begin(), m_ee.end(),
+                                      [&](const IndexPair& p) {
+                                          const Edge& a = m_edges[p.first];
+                                          const Edge& b = m_edges[p.second];
+                                          return a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1];
+                                      }),
+                       m_ee.end());
+            for (IndexPair& p : m_ee)
+                if (p.first > p.second) std::swap(p.first, p.second);
+        });
+    // Not sorted: find() orders its (few) crossings itself.
     m_stats.vertex_face_candidates = m_vf.size();
     m_stats.edge_edge_candidates = m_ee.size();
     m_cache_valid = true;
@@ -226,8 +231,8 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
             m_edge_box.lo[k][e] = std::min(lo[m_edges[e][0]], lo[m_edges[e][1]]);
             m_edge_box.hi[k][e] = std::max(hi[m_edges[e][0]], hi[m_edges[e][1]]);
         }
-    keep_overlapping(m_vf, m_vertex_box, m_face_box, m_vf_kept);
-    keep_overlapping(m_ee, m_edge_box, m_edge_box, m_ee_kept);
+    tbb::parallel_invoke([&] { keep_overlapping(m_vf, m_vertex_box, m_face_box, m_vf_kept); },
+                         [&] { keep_overlapping(m_ee, m_edge_box, m_edge_box, m_ee_kept); });
     m_stats.scanned += m_vf.size() + m_ee.size();
     m_stats.box_overlaps += m_vf_kept.size() + m_ee_kept.size();
     m_stats.scan_ms += ms_since(scan_start);
@@ -264,27 +269,34 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                        m_ee_hit[k], m_ee_path[k]);
             }
         });
-    std::uint64_t paths[5] = {0, 0, 0, 0, 0};
+    std::uint64_t paths[6] = {0, 0, 0, 0, 0, 0};
     for (const std::uint8_t p : m_vf_path) ++paths[p];
     for (const std::uint8_t p : m_ee_path) ++paths[p];
     m_stats.never_coplanar += paths[static_cast<int>(ContactPath::never_coplanar)];
+    m_stats.separating_axis += paths[static_cast<int>(ContactPath::separating_axis)];
     m_stats.touching_at_start += paths[static_cast<int>(ContactPath::touching_at_start)];
     m_stats.filter_apart += paths[static_cast<int>(ContactPath::filter_apart)];
     m_stats.contact_at_end += paths[static_cast<int>(ContactPath::contact_at_end)];
     m_stats.exact_checks += paths[static_cast<int>(ContactPath::exact)];
 
-    for (std::size_t k = 0; k < m_ee_kept.size(); ++k) {
-        if (m_ee_hit[k] == kNoContact) continue;
-        const auto [e, g] = m_ee[m_ee_kept[k]];
-        const Edge& p = m_edges[e];
-        const Edge& q = m_edges[g];
-        out.push_back({"edge_edge", {p[0], p[1], q[0], q[1]}, m_ee_hit[k]});
+    // The candidates come in the grid's order: the crossings are put in (pair) order first, so
+    // that triangles with the same corners keep find_crossings' order (by index) after the sort.
+    m_hits.clear();
+    for (std::size_t k = 0; k < m_ee_kept.size(); ++k)
+        if (m_ee_hit[k] != kNoContact) m_hits.push_back({m_ee[m_ee_kept[k]], m_ee_hit[k]});
+    std::sort(m_hits.begin(), m_hits.end());
+    for (const auto& [pair, t] : m_hits) {
+        const Edge& p = m_edges[pair.first];
+        const Edge& q = m_edges[pair.second];
+        out.push_back({"edge_edge", {p[0], p[1], q[0], q[1]}, t});
     }
-    for (std::size_t k = 0; k < m_vf_kept.size(); ++k) {
-        if (m_vf_hit[k] == kNoContact) continue;
-        const auto [v, f] = m_vf[m_vf_kept[k]];
-        const Triangle& t = F[f];
-        out.push_back({"vertex_face", {v, t[0], t[1], t[2]}, m_vf_hit[k]});
+    m_hits.clear();
+    for (std::size_t k = 0; k < m_vf_kept.size(); ++k)
+        if (m_vf_hit[k] != kNoContact) m_hits.push_back({m_vf[m_vf_kept[k]], m_vf_hit[k]});
+    std::sort(m_hits.begin(), m_hits.end());
+    for (const auto& [pair, t] : m_hits) {
+        const Triangle& f = F[pair.second];
+        out.push_back({"vertex_face", {pair.first, f[0], f[1], f[2]}, t});
     }
     // find_crossings' order: (kind, ids); the lists are nearly in that order already.
     std::stable_sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) {

@@ -33,10 +33,11 @@ struct CrossingFinderStats {
     std::uint64_t vertex_face_candidates = 0;  // in the current list
     std::uint64_t edge_edge_candidates = 0;
     // All calls: the candidate pairs scanned, those whose swept boxes overlap, and the step of
-    // pair_contact.hpp that decided each of those (the last five add up to box_overlaps).
+    // pair_contact.hpp that decided each of those (the last six add up to box_overlaps).
     std::uint64_t scanned = 0;
     std::uint64_t box_overlaps = 0;
     std::uint64_t never_coplanar = 0;
+    std::uint64_t separating_axis = 0;
     std::uint64_t touching_at_start = 0;
     std::uint64_t filter_apart = 0;
     std::uint64_t contact_at_end = 0;
@@ -82,16 +83,17 @@ private:
     std::vector<Edge> m_edges;  // each mesh edge once, (low, high), sorted
     double m_mean_edge = 0.0;   // at the last rebuild
     bool m_cache_valid = false;
-    // Cached boxes (vertices, triangles, edges) and the candidate pairs they give, sorted.
+    // Cached boxes (vertices, triangles, edges) and the candidate pairs they give.
     std::vector<Aabb> m_cached_vertex, m_cached_face, m_cached_edge;
-    std::vector<IndexPair> m_vf, m_ee;
-    OverlapFinder m_finder;
+    std::vector<IndexPair> m_vf, m_ee;  // (vertex, face), (edge, edge) with first < second
+    OverlapFinder m_vf_finder, m_ee_finder;
     // This call's swept boxes, the candidates (indices into m_vf, m_ee) whose boxes overlap, and
     // their results (-1: no contact) and deciding steps (ContactPath).
     FloatBoxes m_vertex_box, m_face_box, m_edge_box;
     std::vector<std::uint32_t> m_vf_kept, m_ee_kept;
     std::vector<double> m_vf_hit, m_ee_hit;
     std::vector<std::uint8_t> m_vf_path, m_ee_path;
+    std::vector<std::pair<IndexPair, double>> m_hits;  // one kind's crossings: (pair, time)
 };
 
 }  // namespace fixdec::oracle

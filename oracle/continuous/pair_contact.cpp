@@ -3,6 +3,7 @@
 #include "oracle/continuous/certified_filter.hpp"
 #include "oracle/continuous/edge_edge_ccd.hpp"
 #include "oracle/continuous/rational_point.hpp"
+#include "oracle/continuous/separation_filter.hpp"
 #include "oracle/continuous/vertex_face_ccd.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -44,8 +45,12 @@ bool coplanar(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 PairContact vertex_face_contact(const Vec3& v0, const Vec3& a0, const Vec3& b0, const Vec3& c0, const Vec3& v1,
                                 const Vec3& a1, const Vec3& b1, const Vec3& c1)
 {
-    if (never_coplanar_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1)) return {std::nullopt, ContactPath::never_coplanar};
-    if (vertex_face_touch(v0, a0, b0, c0) == Touch::yes) return {0.0, ContactPath::touching_at_start};
+    const CoplanarityBound f = coplanarity_bound_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1);
+    if (f.never_zero) return {std::nullopt, ContactPath::never_coplanar};
+    if (certainly_separated_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1))
+        return {std::nullopt, ContactPath::separating_axis};
+    if (f.zero_possible_at_start && vertex_face_touch(v0, a0, b0, c0) == Touch::yes)
+        return {0.0, ContactPath::touching_at_start};
     if (filter_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1) == FilterVerdict::apart)
         return {std::nullopt, ContactPath::filter_apart};
     if (coplanar(a1, b1, c1, v1) && apart_before_end_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1)) {
@@ -60,8 +65,12 @@ PairContact vertex_face_contact(const Vec3& v0, const Vec3& a0, const Vec3& b0, 
 PairContact edge_edge_contact(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, const Vec3& r0,
                               const Vec3& r1, const Vec3& s0, const Vec3& s1)
 {
-    if (never_coplanar_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1)) return {std::nullopt, ContactPath::never_coplanar};
-    if (edge_edge_touch(p0, p1, q0, q1) == Touch::yes) return {0.0, ContactPath::touching_at_start};
+    const CoplanarityBound f = coplanarity_bound_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1);
+    if (f.never_zero) return {std::nullopt, ContactPath::never_coplanar};
+    if (certainly_separated_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1))
+        return {std::nullopt, ContactPath::separating_axis};
+    if (f.zero_possible_at_start && edge_edge_touch(p0, p1, q0, q1) == Touch::yes)
+        return {0.0, ContactPath::touching_at_start};
     if (filter_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1) == FilterVerdict::apart)
         return {std::nullopt, ContactPath::filter_apart};
     if (coplanar(r0, r1, s0, s1) && apart_before_end_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1)) {

@@ -2,16 +2,21 @@
 // with the exact rational check last: the narrow phase of CrossingFinder. Its answer is the exact
 // check's (vertex_face_first_contact / edge_edge_first_contact on the doubles converted exactly),
 // bit for bit, time of impact included; only the path to it differs. In order:
-//  1. never_coplanar: the coplanarity cubic certainly keeps one sign on [0, 1] (certified
-//     filter's first test, ~8 determinants): no contact. Most pairs whose swept boxes overlap.
-//  2. touching at t = 0 (CGAL's filtered exact predicates): first contact t = 0 exactly. The
-//     resting contact of a cloth pressed flat.
-//  3. the whole certified filter: "apart" decides; "collides" and "undecided" go on.
-//  4. contact at the end only: exactly coplanar at t = 1 (exact orientation predicate) and
+//  1. the coplanarity cubic's enclosure (certified_filter.hpp, coplanarity_bound_*, ~8
+//     determinants): certainly never zero on [0, 1], no contact. Most pairs whose swept boxes
+//     overlap.
+//  2. a separating axis (separation_filter.hpp: one fixed direction along which every point of
+//     one primitive stays strictly on one side of the other's, at t = 0 and t = 1): no contact.
+//     Cheap for the pairs of a sheet lying flat (coplanar neighbours), where step 1 cannot help.
+//  3. touching at t = 0 (CGAL's filtered exact predicates; only when the cubic's enclosure
+//     allows a zero at t = 0): first contact t = 0 exactly. The resting contact of a cloth
+//     pressed flat.
+//  4. the whole certified filter: "apart" decides; "collides" and "undecided" go on.
+//  5. contact at the end only: exactly coplanar at t = 1 (exact orientation predicate) and
 //     certainly apart on [0, 1) (apart_before_end_*): contact iff the primitives touch at t = 1
 //     (exact predicate), at t = 1 exactly. A vertex landing on a face in the floor plane.
-//  5. the exact rational check (real_root.hpp), for the time of impact of every other contact.
-// Steps 2 and 4 leave degenerate primitives (a zero-area triangle, a zero-length edge) to step 5.
+//  6. the exact rational check (real_root.hpp), for the time of impact of every other contact.
+// Steps 3 and 5 leave degenerate primitives (a zero-area triangle, a zero-length edge) to step 5.
 #pragma once
 
 #include "core/types.hpp"
@@ -21,7 +26,14 @@
 namespace fixdec::oracle {
 
 // Which step decided a pair (for counters).
-enum class ContactPath { never_coplanar, touching_at_start, filter_apart, contact_at_end, exact };
+enum class ContactPath {
+    never_coplanar,
+    separating_axis,
+    touching_at_start,
+    filter_apart,
+    contact_at_end,
+    exact,
+};
 
 struct PairContact {
     std::optional<double> t;  // first contact time in [0, 1]; nullopt: never meet
