@@ -2,7 +2,6 @@
 
 #include "oracle/continuous/crossing_finder.hpp"
 
-#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -57,7 +56,7 @@ public:
     const CrossingFinderStats& stats() const { return m_finder.stats(); }
 
 private:
-    CrossingFinder m_finder{std::getenv("CCD_MARGIN") ? std::atof(std::getenv("CCD_MARGIN")) : 0.15};
+    CrossingFinder m_finder;
     std::vector<Crossing> m_crossings;
     bool m_judged_any = false;  // a substep was judged before (t = 0 contacts were reported then)
 };
