@@ -18,7 +18,7 @@ nlohmann::json discrepancy_json(const oracle::Discrepancy& d, const std::string&
     nlohmann::json j;
     j["frame"] = d.frame;
     j["substep"] = d.substep;
-    j["kind"] = std::string(oracle::to_string(d.kind));
+    j["kind"] = std::string(name_of(d.kind));
     j["oracle"] = d.oracle;
     j["ids"] = d.ids;
     nlohmann::json coords = nlohmann::json::array();
@@ -69,7 +69,7 @@ void DiscrepancyLog::finish()
         const KindStats& s = m_kinds[k];
         if (s.omitted == 0) continue;
         nlohmann::json j;
-        j["kind"] = std::string(oracle::kDiscrepancyKinds[k].name);
+        j["kind"] = std::string(name_of(static_cast<oracle::DiscrepancyKind>(k)));
         j["omitted"] = s.omitted;
         j["first_frame"] = s.omitted_first_frame;
         j["last_frame"] = s.omitted_last_frame;

@@ -35,15 +35,8 @@ struct KindStats {
     int omitted_last_frame = 0;
 };
 
-using KindTable = std::array<KindStats, oracle::kDiscrepancyKinds.size()>;
-
-constexpr bool kinds_in_enum_order()
-{
-    for (std::size_t k = 0; k < oracle::kDiscrepancyKinds.size(); ++k)
-        if (static_cast<std::size_t>(oracle::kDiscrepancyKinds[k].kind) != k) return false;
-    return true;
-}
-static_assert(kinds_in_enum_order(), "kDiscrepancyKinds must list DiscrepancyKind in enum order");
+// Indexed by the kind's value.
+using KindTable = std::array<KindStats, oracle::kDiscrepancyKindCount>;
 
 class DiscrepancyLog {
 public:
@@ -59,7 +52,7 @@ private:
     std::FILE* m_out;
     std::uint64_t m_max;
     KindTable m_kinds{};
-    std::array<std::uint64_t, oracle::kDiscrepancyKinds.size()> m_frame_counts{};
+    std::array<std::uint64_t, oracle::kDiscrepancyKindCount> m_frame_counts{};
 };
 
 }  // namespace fixdec::app

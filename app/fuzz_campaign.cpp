@@ -157,7 +157,8 @@ Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
     }
     s.effects.push_back(effect(EffectType::strain_limit));
     auto sc = effect(EffectType::self_collision);
-    sc.broadphase.backend = rng.pick(broadphase_names());
+    const auto backends = enum_values<BroadphaseBackend>();
+    sc.broadphase.backend = rng.pick(std::vector<BroadphaseBackend>(backends.begin(), backends.end()));
     const std::vector<Response> responses{Response::im, Response::im, Response::pcm, Response::none};
     sc.response = rng.pick(responses);
     sc.iterations = rng.integer(1, 8);
@@ -186,7 +187,7 @@ Trial judge(const Scene& s)
     const RunTotals t = run_scene(s, opt);
     Trial r;
     r.failed = t.first_violation_frame > 0;
-    r.kind = t.first_violation_kind;
+    if (t.first_violation_kind) r.kind = name_of(*t.first_violation_kind);
     r.discrepancy = t.first_discrepancy;
     r.frame = t.first_violation_frame;
     r.bound_violations = t.bound_violations;

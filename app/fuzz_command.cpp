@@ -31,7 +31,7 @@ struct FuzzArgs {
 std::vector<std::string> fail_on_kinds()
 {
     std::vector<std::string> v;
-    for (const auto& info : oracle::kDiscrepancyKinds) v.emplace_back(info.name);
+    for (const std::string_view name : enum_names<oracle::DiscrepancyKind>()) v.emplace_back(name);
     v.emplace_back("internal_error");
     return v;
 }

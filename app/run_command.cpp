@@ -110,8 +110,9 @@ void print_kinds(const RunTotals& t, std::uint64_t max_records)
         if (!any) std::printf("  discrepancies (discrepancies.jsonl):\n");
         any = true;
         std::printf("    %s: %llu in %d frames, first at frame %d, worst frame %d (%llu records)",
-                    std::string(oracle::kDiscrepancyKinds[k].name).c_str(), static_cast<unsigned long long>(s.count),
-                    s.frames, s.first_frame, s.worst_frame, static_cast<unsigned long long>(s.worst_records));
+                    std::string(name_of(static_cast<oracle::DiscrepancyKind>(k))).c_str(),
+                    static_cast<unsigned long long>(s.count), s.frames, s.first_frame, s.worst_frame,
+                    static_cast<unsigned long long>(s.worst_records));
         if (s.omitted)
             std::printf("; %llu not written (--max-records %llu), frames %d-%d",
                         static_cast<unsigned long long>(s.omitted), static_cast<unsigned long long>(max_records),
@@ -132,10 +133,11 @@ int run(const RunArgs& a, const CLI::App& cmd)
             throw InputError(a.scene + ": --broadphase/--response/--threads given but the scene declares no "
                                        "self_collision effect");
         if (!a.broadphase.empty()) {
-            const auto& names = broadphase_names();
-            if (std::find(names.begin(), names.end(), a.broadphase) == names.end())
-                throw InputError("--broadphase: unknown backend '" + a.broadphase + "'");
-            sc->broadphase.backend = a.broadphase;
+            const auto backend = enum_from_name<BroadphaseBackend>(a.broadphase);
+            if (!backend)
+                throw InputError("--broadphase: expected " + enum_names_text<BroadphaseBackend>() + ", got '" +
+                                 a.broadphase + "'");
+            sc->broadphase.backend = *backend;
         }
         if (!a.response.empty()) {
             const auto response = enum_from_name<Response>(a.response);
@@ -191,8 +193,8 @@ int run(const RunArgs& a, const CLI::App& cmd)
         if (sc)
             std::printf("  self-collision %s/%s: %llu contacts, %llu candidate tests of %llu (pair reduction %.6f), "
                         "%llu bound violations\n",
-                        sc->broadphase.backend.c_str(), std::string(name_of(sc->response)).c_str(),
-                        static_cast<unsigned long long>(t.pairs_contact),
+                        std::string(name_of(sc->broadphase.backend)).c_str(),
+                        std::string(name_of(sc->response)).c_str(), static_cast<unsigned long long>(t.pairs_contact),
                         static_cast<unsigned long long>(t.pairs_candidate),
                         static_cast<unsigned long long>(t.pairs_brute_force),
                         t.pairs_brute_force ? 1.0 - double(t.pairs_candidate) / double(t.pairs_brute_force) : 0.0,

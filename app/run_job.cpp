@@ -74,7 +74,7 @@ void write_counts(nlohmann::json& s, const RunTotals& t)
     nlohmann::json kinds = nlohmann::json::object(), omitted = nlohmann::json::object();
     for (std::size_t k = 0; k < t.kinds.size(); ++k) {
         const KindStats& ks = t.kinds[k];
-        const std::string name(oracle::kDiscrepancyKinds[k].name);
+        const std::string name(name_of(static_cast<oracle::DiscrepancyKind>(k)));
         omitted[name] = ks.omitted;
         if (ks.count == 0) continue;
         kinds[name] = {{"count", ks.count},
@@ -209,14 +209,14 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
             !finite || (judged && (verdict.penetrations > 0 || verdict.missed_contacts > 0 || verdict.crossings > 0));
         if (violation && tot.first_violation_frame == 0) {
             tot.first_violation_frame = fs.frame;
-            tot.first_violation_kind = !finite                       ? "non_finite"
-                                       : verdict.missed_contacts > 0 ? "missed_contact"
-                                       : verdict.penetrations > 0    ? "penetration"
-                                                                     : "crossing";
+            using K = oracle::DiscrepancyKind;
+            tot.first_violation_kind = !finite                       ? K::non_finite
+                                       : verdict.missed_contacts > 0 ? K::missed_contact
+                                       : verdict.penetrations > 0    ? K::penetration
+                                                                     : K::crossing;
             const oracle::Discrepancy* first = nullptr;
             for (const auto& d : verdict.discrepancies)
-                if (!first || (oracle::to_string(d.kind) == tot.first_violation_kind &&
-                               oracle::to_string(first->kind) != tot.first_violation_kind))
+                if (!first || (d.kind == tot.first_violation_kind && first->kind != tot.first_violation_kind))
                     first = &d;
             if (first)
                 tot.first_discrepancy =

@@ -49,10 +49,10 @@ struct RunTotals {
     std::uint64_t pairs_contact = 0;
     double max_strain = 0.0;
     double wall_ms = 0.0;
-    bool non_finite = false;        // a NaN or Inf appeared in the state
-    int first_violation_frame = 0;  // 0: none (penetration, missed contact or NaN/Inf)
-    std::string first_violation_kind;
-    std::string first_discrepancy;  // JSON line of the first discrepancy of that frame
+    bool non_finite = false;                                      // a NaN or Inf appeared in the state
+    int first_violation_frame = 0;                                // 0: none (penetration, missed contact or NaN/Inf)
+    std::optional<oracle::DiscrepancyKind> first_violation_kind;  // set with first_violation_frame
+    std::string first_discrepancy;                                // JSON line of the first discrepancy of that frame
 
     // The counts as a verdict (no discrepancies), for gates and console lines.
     const oracle::FrameVerdict& counts() const { return sum; }

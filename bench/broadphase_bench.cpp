@@ -53,7 +53,7 @@ void run(benchmark::State& state, BroadphaseConfig config, const std::string& co
     state.counters["candidates"] = static_cast<double>(stats.candidates);
     state.counters["contacts"] = static_cast<double>(contacts.size());
     state.counters["particles"] = static_cast<double>(c.x.cols());
-    if (config.backend == "fixdec" || config.backend == "fixdec-seed")
+    if (is_fixdec_family(config.backend))
         state.counters["bound_violations"] = static_cast<double>(stats.bound_violations);
 }
 
@@ -69,23 +69,23 @@ void register_one(const std::string& family, const std::string& label, const Bro
 const bool registered = [] {
     for (const std::string& config_name : {std::string("crumpled"), std::string("accordion")})
         for (int n : {32, 64, 128, 256}) {
-            for (const std::string& backend : broadphase_names()) {
-                if ((backend == "brute" || backend == "dbscan") && n > 128) continue;
+            for (const BroadphaseBackend backend : enum_values<BroadphaseBackend>()) {
+                if ((backend == BroadphaseBackend::brute || backend == BroadphaseBackend::dbscan) && n > 128) continue;
                 BroadphaseConfig config;
                 config.backend = backend;
                 config.skin = 0.0;  // every call a full pass (the positions never move here)
-                register_one("BM_broadphase", backend, config, config_name, n);
+                register_one("BM_broadphase", std::string(name_of(backend)), config, config_name, n);
             }
             for (int k : {1, 3}) {
                 BroadphaseConfig config;
-                config.backend = "fixdec";
+                config.backend = BroadphaseBackend::fixdec;
                 config.k = k;
                 config.dense_k = 0;  // this k in every call
                 config.skin = 0.0;
                 register_one("BM_broadphase", "fixdec-k" + std::to_string(k), config, config_name, n);
             }
             BroadphaseConfig mt;
-            mt.backend = "fixdec";
+            mt.backend = BroadphaseBackend::fixdec;
             mt.threads = 2;
             mt.skin = 0.0;
             register_one("BM_broadphase_mt", "fixdec", mt, config_name, n);

@@ -36,7 +36,7 @@ std::filesystem::path case_file(const std::string& name)
     return std::filesystem::path(FIXDEC_SOURCE_DIR) / "cases" / (name + ".toml");
 }
 
-Scene scaled_case(const std::string& name, int n, const std::string& backend)
+Scene scaled_case(const std::string& name, int n, fixdec::BroadphaseBackend backend)
 {
     Scene s = fixdec::load_scene(case_file(name).string());
     s.oracles.clear();
@@ -62,7 +62,7 @@ const CaseFrame& case_frame(const std::string& name, int n, int frame)
     const std::string key = name + "/" + std::to_string(n) + "/" + std::to_string(frame);
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
-    Engine e(scaled_case(name, n, "fixdec"));
+    Engine e(scaled_case(name, n, fixdec::BroadphaseBackend::fixdec));
     for (int f = 2; f < frame; ++f) e.step_frame();
     CaseFrame c{e.state(), {}};
     e.step_frame();
@@ -71,7 +71,8 @@ const CaseFrame& case_frame(const std::string& name, int n, int frame)
     return cache.emplace(key, std::move(c)).first->second;
 }
 
-void time_case_frame(benchmark::State& state, const std::string& name, int n, int frame, const std::string& backend)
+void time_case_frame(benchmark::State& state, const std::string& name, int n, int frame,
+                     fixdec::BroadphaseBackend backend)
 {
     if (!std::filesystem::exists(case_file(name))) {
         state.SkipWithError(("case file missing: " + case_file(name).string()).c_str());
@@ -90,7 +91,8 @@ void time_case_frame(benchmark::State& state, const std::string& name, int n, in
     lead_in(e);
     e.step_frame();  // warm-up: buffers reach their working size
     if (e.self_collision()->frame_contacts() != c.contacts) {
-        state.SkipWithError((backend + ": contacts differ from fixdec's on the same frame").c_str());
+        state.SkipWithError(
+            (std::string(name_of(backend)) + ": contacts differ from fixdec's on the same frame").c_str());
         return;
     }
     fixdec::bench::time_frames(state, e, lead_in);
@@ -102,10 +104,11 @@ const bool registered = [] {
         int frame;
     };
     for (const Case c : {Case{"crumple-squeeze", 160}, Case{"drop-on-sphere", 100}})
-        for (const std::string backend : {"fixdec", "grid", "brute"}) {
+        for (const auto backend :
+             {fixdec::BroadphaseBackend::fixdec, fixdec::BroadphaseBackend::grid, fixdec::BroadphaseBackend::brute}) {
             const int n = 128;
-            const std::string bench_name =
-                "BM_frame/" + backend + "/im/" + c.name + "-f" + std::to_string(c.frame) + "/" + std::to_string(n);
+            const std::string bench_name = "BM_frame/" + std::string(name_of(backend)) + "/im/" + c.name + "-f" +
+                                           std::to_string(c.frame) + "/" + std::to_string(n);
             benchmark::RegisterBenchmark(bench_name.c_str(), [c, n, backend](benchmark::State& s) {
                 time_case_frame(s, c.name, n, c.frame, backend);
             })->Unit(benchmark::kMillisecond);

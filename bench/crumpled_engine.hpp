@@ -20,7 +20,7 @@ namespace fixdec::bench {
 inline const SyntheticConfiguration& crumpled_configuration(int n) { return crumpled_frame(n).config; }
 
 // k: FixDeC's tile half-width (0: the default, 2).
-inline Scene crumpled_scene(int n, const std::string& broadphase, Response response, int k = 0)
+inline Scene crumpled_scene(int n, BroadphaseBackend broadphase, Response response, int k = 0)
 {
     const SyntheticConfiguration& c = crumpled_configuration(n);
     Scene s;
@@ -62,7 +62,7 @@ inline void reset_to_crumpled(Engine& e, int n)
 }
 
 // Times one frame from the crumpled state per iteration (bench/frame_timing.hpp for the counters).
-inline void time_crumpled_frames(benchmark::State& state, int n, const std::string& broadphase, Response response,
+inline void time_crumpled_frames(benchmark::State& state, int n, BroadphaseBackend broadphase, Response response,
                                  int k = 0)
 {
     Engine e(crumpled_scene(n, broadphase, response, k));

@@ -74,7 +74,7 @@ namespace {
 void effect_springs(benchmark::State& state, int n)
 {
     using namespace fixdec;
-    Engine e(bench::crumpled_scene(n, "fixdec", fixdec::Response::im));
+    Engine e(bench::crumpled_scene(n, fixdec::BroadphaseBackend::fixdec, fixdec::Response::im));
     bench::reset_to_crumpled(e, n);
     Cloth& c = e.cloth_mutable();
     XpbdSprings springs("springs", c.stretch, std::vector<double>(c.stretch.size(), 1e4), 4);
@@ -90,7 +90,7 @@ void effect_springs(benchmark::State& state, int n)
 void effect_strain_limit(benchmark::State& state, int n)
 {
     using namespace fixdec;
-    Engine e(bench::crumpled_scene(n, "fixdec", fixdec::Response::im));
+    Engine e(bench::crumpled_scene(n, fixdec::BroadphaseBackend::fixdec, fixdec::Response::im));
     Cloth& c = e.cloth_mutable();
     EffectSpec spec;
     spec.type = EffectType::strain_limit;

@@ -11,11 +11,13 @@ namespace {
 
 const bool registered = [] {
     for (int n : {64, 128}) {
-        for (const std::string backend : {"fixdec", "grid", "brute"})
-            benchmark::RegisterBenchmark(("BM_frame/" + backend + "/im/crumpled/" + std::to_string(n)).c_str(),
-                                         [n, backend](benchmark::State& s) {
-                                             fixdec::bench::time_crumpled_frames(s, n, backend, fixdec::Response::im);
-                                         })
+        for (const auto backend :
+             {fixdec::BroadphaseBackend::fixdec, fixdec::BroadphaseBackend::grid, fixdec::BroadphaseBackend::brute})
+            benchmark::RegisterBenchmark(
+                ("BM_frame/" + std::string(name_of(backend)) + "/im/crumpled/" + std::to_string(n)).c_str(),
+                [n, backend](benchmark::State& s) {
+                    fixdec::bench::time_crumpled_frames(s, n, backend, fixdec::Response::im);
+                })
                 ->Unit(benchmark::kMillisecond);
         // FixDeC with larger tiles: in this frame the cloth is near its rest lengths (looser
         // than the compressed configuration BM_broadphase measures), where larger tiles pay.
@@ -23,7 +25,8 @@ const bool registered = [] {
             benchmark::RegisterBenchmark(
                 ("BM_frame/fixdec-k" + std::to_string(k) + "/im/crumpled/" + std::to_string(n)).c_str(),
                 [n, k](benchmark::State& s) {
-                    fixdec::bench::time_crumpled_frames(s, n, "fixdec", fixdec::Response::im, k);
+                    fixdec::bench::time_crumpled_frames(s, n, fixdec::BroadphaseBackend::fixdec, fixdec::Response::im,
+                                                        k);
                 })
                 ->Unit(benchmark::kMillisecond);
     }

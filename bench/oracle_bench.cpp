@@ -82,9 +82,11 @@ void bm_box_self_intersection_d(benchmark::State& state, int n)
 
 const bool registered = [] {
     for (int n : {32, 64, 128}) {
-        benchmark::RegisterBenchmark(
-            ("BM_oracle/engine_step/crumpled/" + std::to_string(n)).c_str(),
-            [n](benchmark::State& s) { fixdec::bench::time_crumpled_frames(s, n, "fixdec", fixdec::Response::im); })
+        benchmark::RegisterBenchmark(("BM_oracle/engine_step/crumpled/" + std::to_string(n)).c_str(),
+                                     [n](benchmark::State& s) {
+                                         fixdec::bench::time_crumpled_frames(s, n, fixdec::BroadphaseBackend::fixdec,
+                                                                             fixdec::Response::im);
+                                     })
             ->Unit(benchmark::kMillisecond);
         for (const std::string& name : oracle::oracle_names())
             benchmark::RegisterBenchmark(("BM_oracle/" + name + "/crumpled/" + std::to_string(n)).c_str(),

@@ -1,13 +1,14 @@
-// The kinds of discrepancy the harness logs: one registration each (name, what it means, whether
-// it is a violation of the cloth's invariants). Parsed once at the boundary (--fail-on, a stored
-// record); everywhere else a kind is this enum, so a misspelt kind is a compile error or exit 2.
+// The kinds of discrepancy the harness logs: one registration each, an enumerator and its row
+// (name, what it means) in discrepancy_kind_info. Parsed once at the boundary (`fuzz --fail-on`,
+// with enum_from_name); everywhere else a kind is this enum, so a misspelt kind is a compile
+// error or exit 2.
 #pragma once
 
+#include "core/enum_names.hpp"
 #include "core/types.hpp"
 
-#include <array>
+#include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,37 +29,37 @@ enum class DiscrepancyKind : std::uint8_t {
 };
 
 struct DiscrepancyKindInfo {
-    DiscrepancyKind kind;
-    std::string_view name;
+    std::string_view name;  // in discrepancies.jsonl, summary.json and `fuzz --fail-on`
     std::string_view meaning;
 };
 
-inline constexpr std::array<DiscrepancyKindInfo, 10> kDiscrepancyKinds{{
-    {DiscrepancyKind::penetration, "penetration", "two non-adjacent triangles intersect"},
-    {DiscrepancyKind::degenerate_triangle, "degenerate_triangle", "a zero-area triangle"},
-    {DiscrepancyKind::missed_contact, "missed_contact", "a ground-truth contact absent from the engine's pairs"},
-    {DiscrepancyKind::extra_contact, "extra_contact", "an engine pair that is not a ground-truth contact"},
-    {DiscrepancyKind::duplicate_contact, "duplicate_contact", "a pair the engine returned more than once"},
-    {DiscrepancyKind::proximity, "proximity", "a vertex-triangle or edge-edge pair closer than the thickness"},
-    {DiscrepancyKind::crossing, "crossing", "a vertex or edge passes through the cloth within a substep"},
-    {DiscrepancyKind::oracle_disagreement, "oracle_disagreement", "an inexact oracle disagrees with the exact answer"},
-    {DiscrepancyKind::bound_violation, "bound_violation", "a particle outside its cluster's fixed sphere"},
-    {DiscrepancyKind::non_finite, "non_finite", "NaN or Inf in the simulation state"},
-}};
-
-constexpr std::string_view to_string(DiscrepancyKind k)
+// The one table of kinds (a switch without default: core/enum_names.hpp). Values outside the
+// enumerators give an empty name, which enum_values uses to count them.
+constexpr DiscrepancyKindInfo discrepancy_kind_info(DiscrepancyKind k)
 {
-    for (const auto& info : kDiscrepancyKinds)
-        if (info.kind == k) return info.name;
-    return "unknown";
+    switch (k) {
+    case DiscrepancyKind::penetration: return {"penetration", "two non-adjacent triangles intersect"};
+    case DiscrepancyKind::degenerate_triangle: return {"degenerate_triangle", "a zero-area triangle"};
+    case DiscrepancyKind::missed_contact:
+        return {"missed_contact", "a ground-truth contact absent from the engine's pairs"};
+    case DiscrepancyKind::extra_contact: return {"extra_contact", "an engine pair that is not a ground-truth contact"};
+    case DiscrepancyKind::duplicate_contact: return {"duplicate_contact", "a pair the engine returned more than once"};
+    case DiscrepancyKind::proximity:
+        return {"proximity", "a vertex-triangle or edge-edge pair closer than the thickness"};
+    case DiscrepancyKind::crossing: return {"crossing", "a vertex or edge passes through the cloth within a substep"};
+    case DiscrepancyKind::oracle_disagreement:
+        return {"oracle_disagreement", "an inexact oracle disagrees with the exact answer"};
+    case DiscrepancyKind::bound_violation: return {"bound_violation", "a particle outside its cluster's fixed sphere"};
+    case DiscrepancyKind::non_finite: return {"non_finite", "NaN or Inf in the simulation state"};
+    }
+    return {};
 }
 
-inline std::optional<DiscrepancyKind> parse_discrepancy_kind(std::string_view name)
-{
-    for (const auto& info : kDiscrepancyKinds)
-        if (info.name == name) return info.kind;
-    return std::nullopt;
-}
+constexpr std::string_view name_of(DiscrepancyKind k) { return discrepancy_kind_info(k).name; }
+
+// How many kinds there are: the size of a per-kind table, indexed by the enumerator's value
+// (enum_values checks at compile time that the enumerators are 0, 1, ..., n - 1).
+inline constexpr std::size_t kDiscrepancyKindCount = enum_values<DiscrepancyKind>().size();
 
 // One reproducible record, written as a JSON line to discrepancies.jsonl.
 struct Discrepancy {

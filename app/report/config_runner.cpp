@@ -22,7 +22,11 @@ Scene configured_scene(const Scene& base, const SweepConfig& c)
     for (auto& e : s.effects)
         if (e.type == EffectType::self_collision) sc = &e;
     if (!sc) throw InputError(base.source_path + ": the report needs a self_collision effect in every case");
-    sc->broadphase.backend = c.backend;
+    const auto backend = enum_from_name<BroadphaseBackend>(c.backend);
+    if (!backend)
+        throw InputError(base.source_path + " [" + c.id() + "]: backend '" + c.backend + "': expected " +
+                         enum_names_text<BroadphaseBackend>());
+    sc->broadphase.backend = *backend;
     sc->broadphase.k = c.k;
     const auto response = enum_from_name<Response>(c.response);
     if (!response)

@@ -65,9 +65,13 @@ struct SweepPlan {
     bool quick = false;
 };
 
-// The backends that implement the seed's FixDeC cull (and take k): every registered backend whose
-// name starts with "fixdec".
-inline bool is_fixdec_backend(const std::string& backend) { return backend.rfind("fixdec", 0) == 0; }
+// The backends that implement the seed's FixDeC cull (and take k): is_fixdec_family
+// (core/broadphase/broadphase.hpp). An unknown name is none of them.
+inline bool is_fixdec_backend(const std::string& backend)
+{
+    const auto b = enum_from_name<BroadphaseBackend>(backend);
+    return b && is_fixdec_family(*b);
+}
 
 inline SweepPlan full_plan() { return SweepPlan{}; }
 

@@ -29,9 +29,56 @@ constexpr std::string_view name_of(RadiusMode m)
     return {};
 }
 
+// The backends. Adding one is one registration the compiler checks: an enumerator here, its name
+// in name_of below and its constructor in make_broadphase (broadphase_factory.cpp); both are
+// switches without a default, so -Werror=switch names each one a new enumerator is missing from.
+// The order is the order of every list of backends (--help, error messages, the fuzzer's pick).
+enum class BroadphaseBackend : std::uint8_t {
+    brute,         // every non-neighbour pair
+    fixdec_seed,   // the seed's fixed spherical clusters (seed Fig. 6)
+    fixdec,        // the project's FixDeC: tiles, near list, SSE2 kernels
+    dbscan,        // DBSCAN clusters as the cull
+    spatial_hash,  // Teschner et al.'s hashed grid
+    grid,          // uniform grid of cell size r
+    fcl,           // FCL's dynamic AABB tree
+    kdtree,        // nanoflann radius search
+};
+
+// The name in a scene file (`broadphase = "..."`), on the command line and in outputs.
+constexpr std::string_view name_of(BroadphaseBackend b)
+{
+    switch (b) {
+    case BroadphaseBackend::brute: return "brute";
+    case BroadphaseBackend::fixdec_seed: return "fixdec-seed";
+    case BroadphaseBackend::fixdec: return "fixdec";
+    case BroadphaseBackend::dbscan: return "dbscan";
+    case BroadphaseBackend::spatial_hash: return "spatial-hash";
+    case BroadphaseBackend::grid: return "grid";
+    case BroadphaseBackend::fcl: return "fcl";
+    case BroadphaseBackend::kdtree: return "kdtree";
+    }
+    return {};
+}
+
+// The backends that implement the seed's FixDeC cull (they take k and report clusters).
+constexpr bool is_fixdec_family(BroadphaseBackend b)
+{
+    switch (b) {
+    case BroadphaseBackend::fixdec_seed:
+    case BroadphaseBackend::fixdec: return true;
+    case BroadphaseBackend::brute:
+    case BroadphaseBackend::dbscan:
+    case BroadphaseBackend::spatial_hash:
+    case BroadphaseBackend::grid:
+    case BroadphaseBackend::fcl:
+    case BroadphaseBackend::kdtree: return false;
+    }
+    return false;
+}
+
 struct BroadphaseConfig {
-    std::string backend = "fixdec";  // brute | fixdec-seed | fixdec | dbscan | spatial-hash | grid | fcl | kdtree
-    int k = 2;                       // FixDeC: R = k * SL_max (seed Fig. 6); tile = (2k+1) x (2k+1)
+    BroadphaseBackend backend = BroadphaseBackend::fixdec;
+    int k = 2;  // FixDeC: R = k * SL_max (seed Fig. 6); tile = (2k+1) x (2k+1)
     // fixdec: the k used while the cloth is dense (the previous call found more than 1.2
     // contacts per particle, until a call finds fewer than 0.95; fixdec.cpp). 0: always k.
     int dense_k = 4;
@@ -79,8 +126,14 @@ public:
                                BroadphaseStats& stats) = 0;
 };
 
-// Throws InputError naming the valid backends when `config.backend` is unknown.
+// Throws InputError on invalid options of the backend (k < 1, threads < 1, ...).
 std::unique_ptr<Broadphase> make_broadphase(const BroadphaseConfig& config);
+
+// The command-line boundary: the backend named `name` (exact names only), or InputError
+// "unknown broadphase backend 'NAME' (valid: brute, fixdec-seed, ...)". The scene parser reads
+// the key with read_enum (core/scene/effect_parser.hpp), which gives FILE:LINE:COL.
+BroadphaseBackend parse_broadphase_backend(std::string_view name);
+// The names in enumerator order, as strings (CLI11's IsMember, the report's sweep).
 const std::vector<std::string>& broadphase_names();
 
 // Number of non-neighbour pairs of a grid: what brute force tests (pairs_brute_force).

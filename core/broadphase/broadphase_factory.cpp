@@ -2,49 +2,44 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <functional>
-#include <utility>
+#include <stdexcept>
+#include <string>
 
 namespace fixdec {
 
-namespace {
-
-using Maker = std::unique_ptr<Broadphase> (*)(const BroadphaseConfig&);
-
-const std::vector<std::pair<std::string, Maker>>& registry()
+std::unique_ptr<Broadphase> make_broadphase(const BroadphaseConfig& config)
 {
-    static const std::vector<std::pair<std::string, Maker>> r = {
-        {"brute", &broadphase_backends::make_brute},
-        {"fixdec-seed", &broadphase_backends::make_fixdec_seed},
-        {"fixdec", &broadphase_backends::make_fixdec},
-        {"dbscan", &broadphase_backends::make_dbscan},
-        {"spatial-hash", &broadphase_backends::make_spatial_hash},
-        {"grid", &broadphase_backends::make_uniform_grid},
-        {"fcl", &broadphase_backends::make_fcl_tree},
-        {"kdtree", &broadphase_backends::make_kdtree},
-    };
-    return r;
+    using namespace broadphase_backends;
+    switch (config.backend) {
+    case BroadphaseBackend::brute: return make_brute(config);
+    case BroadphaseBackend::fixdec_seed: return make_fixdec_seed(config);
+    case BroadphaseBackend::fixdec: return make_fixdec(config);
+    case BroadphaseBackend::dbscan: return make_dbscan(config);
+    case BroadphaseBackend::spatial_hash: return make_spatial_hash(config);
+    case BroadphaseBackend::grid: return make_uniform_grid(config);
+    case BroadphaseBackend::fcl: return make_fcl_tree(config);
+    case BroadphaseBackend::kdtree: return make_kdtree(config);
+    }
+    // Only a cast can get here: every parse of a name returns an enumerator.
+    throw std::logic_error("make_broadphase: " + std::to_string(static_cast<int>(config.backend)) +
+                           " is no BroadphaseBackend");
 }
 
-}  // namespace
+BroadphaseBackend parse_broadphase_backend(std::string_view name)
+{
+    if (const auto b = enum_from_name<BroadphaseBackend>(name)) return *b;
+    throw InputError("unknown broadphase backend '" + std::string(name) +
+                     "' (valid: " + enum_names_text<BroadphaseBackend>(", ") + ")");
+}
 
 const std::vector<std::string>& broadphase_names()
 {
     static const std::vector<std::string> names = [] {
         std::vector<std::string> n;
-        for (const auto& entry : registry()) n.push_back(entry.first);
+        for (const std::string_view name : enum_names<BroadphaseBackend>()) n.emplace_back(name);
         return n;
     }();
     return names;
-}
-
-std::unique_ptr<Broadphase> make_broadphase(const BroadphaseConfig& config)
-{
-    for (const auto& [name, maker] : registry())
-        if (name == config.backend) return maker(config);
-    std::string valid;
-    for (const auto& name : broadphase_names()) valid += (valid.empty() ? "" : ", ") + name;
-    throw InputError("unknown broadphase backend '" + config.backend + "' (valid: " + valid + ")");
 }
 
 std::uint64_t count_non_neighbour_pairs(const GridTopology& grid, int neighbour_rings)

@@ -39,7 +39,9 @@ Cloth build_cloth(const ClothSpec& spec, std::uint64_t seed)
         }
     // Springs take their rest lengths from the flat grid, before any folding.
     c.x_rest = c.x;
-    if (spec.shape == "accordion") {
+    switch (spec.shape) {
+    case ClothShape::flat: break;
+    case ClothShape::accordion: {
         // Columns zigzag back and forth along u, one layer of `width` columns after another,
         // each layer `gap` above the last: consecutive columns stay at most one spacing apart.
         const int layers = std::max(1, std::min(spec.fold_layers, spec.nx));
@@ -52,6 +54,8 @@ Cloth build_cloth(const ClothSpec& spec, std::uint64_t seed)
                 c.x.col(c.grid.index(i, j)) =
                     spec.origin + (along * c.spacing_u) * u + (j * c.spacing_v) * v + (layer * gap) * normal;
             }
+        break;
+    }
     }
     c.x_start = c.x;
     c.v = Positions::Zero(3, n);

@@ -12,8 +12,6 @@ namespace {
 constexpr double kStopMaxMagnitude = 1e300;
 
 const std::vector<std::string_view> kEdges = {"top", "bottom", "left", "right"};
-const std::vector<std::string_view> kBroadphases = {"brute",        "fixdec-seed", "fixdec", "dbscan",
-                                                    "spatial-hash", "grid",        "fcl",    "kdtree"};
 
 void read_interval(const TableReader& r, EffectSpec& e)
 {
@@ -62,7 +60,7 @@ void read_squeeze_edges(const TableReader& r, EffectSpec& e)
 void read_self_collision(const TableReader& r, EffectSpec& e)
 {
     BroadphaseConfig& b = e.broadphase;
-    if (const auto v = r.choice("broadphase", kBroadphases)) b.backend = *v;
+    if (const auto v = read_enum<BroadphaseBackend>(r, "broadphase")) b.backend = *v;
     if (const auto v = read_enum<Response>(r, "response")) e.response = *v;
     if (const auto v = r.integer32("k", int_between(1, 64))) b.k = *v;
     if (const auto v = r.integer32("dense_k", int_between(0, 16))) b.dense_k = *v;

@@ -9,9 +9,26 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fixdec {
+
+// A cloth's initial shape (ClothSpec::shape); its positions are built in build_cloth
+// (core/cloth/cloth.cpp), whose switch, like the writer's, names a new enumerator's omissions.
+enum class ClothShape : std::uint8_t {
+    flat,       // the grid plane
+    accordion,  // folded along axis_u into fold_layers layers stacked along the normal
+};
+
+constexpr std::string_view name_of(ClothShape s)
+{
+    switch (s) {
+    case ClothShape::flat: return "flat";
+    case ClothShape::accordion: return "accordion";
+    }
+    return {};
+}
 
 struct ClothSpec {
     int nx = 32, ny = 32;                // particles along the two grid axes (>= 2 each)
@@ -27,10 +44,10 @@ struct ClothSpec {
     double strain_limit = 0.1;  // s: SL_max = (1 + s) * rest length
     int neighbour_rings = 2;    // pairs within this Chebyshev grid distance never collide
     double jitter = 0.0;        // seeded random offset of the rest state (m), off the plane
-    // Initial shape. "flat": the grid plane. "accordion": folded along axis_u into fold_layers
+    // Initial shape. flat: the grid plane. accordion: folded along axis_u into fold_layers
     // layers stacked along the normal, fold_gap apart (0: 0.6 x thickness), so layers start
     // closer than the thickness. Rest lengths are those of the flat grid either way.
-    std::string shape = "flat";
+    ClothShape shape = ClothShape::flat;
     int fold_layers = 8;
     double fold_gap = 0.0;
 };

@@ -39,7 +39,6 @@ const std::vector<std::string_view> kClothKeys = {"nx",     "ny",          "widt
                                                   "origin", "axis_u",      "axis_v",       "k_structural",    "k_shear",
                                                   "k_bend", "thickness",   "strain_limit", "neighbour_rings", "jitter",
                                                   "shape",  "fold_layers", "fold_gap"};
-const std::vector<std::string_view> kShapes = {"flat", "accordion"};
 const std::vector<std::string_view> kTimeKeys = {"dt", "substeps", "frames"};
 const std::vector<std::string_view> kLimitKeys = {"max_particles", "max_frames", "max_substeps"};
 const std::vector<std::string_view> kGateKeys = {"enabled", "max_penetrations", "max_missed_contacts", "max_crossings"};
@@ -269,7 +268,7 @@ void read_cloth(const TableReader& top, Scene& s)
         // Resolved here so every consumer sees the contact distance r > 0 and the actual fold
         // gap. The spacings are >= 1e-12 / 5e7, so both are positive normal numbers.
         if (c.thickness == 0.0) c.thickness = 0.5 * std::min(c.width / (c.nx - 1), c.height / (c.ny - 1));
-        if (c.shape == "accordion" && c.fold_gap == 0.0) c.fold_gap = 0.6 * c.thickness;
+        if (c.shape == ClothShape::accordion && c.fold_gap == 0.0) c.fold_gap = 0.6 * c.thickness;
     };
     if (!r) {
         resolve_distances();
@@ -299,14 +298,14 @@ void read_cloth(const TableReader& top, Scene& s)
     if (const auto v = r->integer32("neighbour_rings", int_between(1, 8))) c.neighbour_rings = *v;
     if (const auto v = r->real("jitter", real_non_negative())) c.jitter = *v;
 
-    if (const auto v = r->choice("shape", kShapes)) c.shape = *v;
+    if (const auto v = read_enum<ClothShape>(*r, "shape")) c.shape = *v;
     // Fold settings without a fold would be silently ignored: most likely a forgotten shape.
     for (const char* key : {"fold_layers", "fold_gap"})
-        if (c.shape != "accordion" && r->has(key))
-            r->fail_at(key,
-                       "expected only with cloth.shape = \"accordion\", got cloth.shape = " + quote_string(c.shape));
+        if (c.shape != ClothShape::accordion && r->has(key))
+            r->fail_at(key, "expected only with cloth.shape = \"accordion\", got cloth.shape = " +
+                                quote_string(name_of(c.shape)));
     if (const auto v = r->integer32("fold_layers", int_between(1, c.nx, "(cloth.nx)"))) c.fold_layers = *v;
-    if (c.shape == "accordion" && c.fold_layers > c.nx)
+    if (c.shape == ClothShape::accordion && c.fold_layers > c.nx)
         r->fail_at("shape", "expected cloth.fold_layers <= cloth.nx (" + std::to_string(c.nx) + "), got the default " +
                                 std::to_string(c.fold_layers) + " layers");
     if (const auto v = r->real("fold_gap", real_non_negative())) c.fold_gap = *v;

@@ -91,8 +91,8 @@ void write_effect(std::ostringstream& o, const EffectSpec& e)
         break;
     case EffectType::self_collision: {
         const auto& b = e.broadphase;
-        o << "broadphase = " << str(b.backend) << "\nresponse = " << str(name_of(e.response)) << "\nk = " << b.k
-          << "\ndense_k = " << b.dense_k << "\ncentroid_stride = " << b.centroid_stride
+        o << "broadphase = " << str(name_of(b.backend)) << "\nresponse = " << str(name_of(e.response))
+          << "\nk = " << b.k << "\ndense_k = " << b.dense_k << "\ncentroid_stride = " << b.centroid_stride
           << "\nradius_mode = " << str(name_of(b.radius_mode)) << "\nthreads = " << b.threads
           << "\nskin = " << num(b.skin) << "\ndbscan_eps = " << num(b.dbscan_eps)
           << "\ndbscan_min_points = " << b.dbscan_min_points << "\nrestitution = " << num(e.restitution)
@@ -120,8 +120,13 @@ std::string scene_to_toml(const Scene& s)
       << "\naxis_u = " << vec(c.axis_u) << "\naxis_v = " << vec(c.axis_v) << "\nk_structural = " << num(c.k_structural)
       << "\nk_shear = " << num(c.k_shear) << "\nk_bend = " << num(c.k_bend) << "\nthickness = " << num(c.thickness)
       << "\nstrain_limit = " << num(c.strain_limit) << "\nneighbour_rings = " << c.neighbour_rings
-      << "\njitter = " << num(c.jitter) << "\nshape = " << str(c.shape) << "\n";
-    if (c.shape == "accordion") o << "fold_layers = " << c.fold_layers << "\nfold_gap = " << num(c.fold_gap) << "\n";
+      << "\njitter = " << num(c.jitter) << "\nshape = " << str(name_of(c.shape)) << "\n";
+    switch (c.shape) {
+    case ClothShape::flat: break;
+    case ClothShape::accordion:
+        o << "fold_layers = " << c.fold_layers << "\nfold_gap = " << num(c.fold_gap) << "\n";
+        break;
+    }
     o << "\n[time]\ndt = " << num(s.time.dt) << "\nsubsteps = " << s.time.substeps << "\nframes = " << s.time.frames
       << "\n";
     o << "\n[limits]\nmax_particles = " << s.limits.max_particles << "\nmax_frames = " << s.limits.max_frames

@@ -77,8 +77,8 @@ namespace {
 
 struct Case {
     const char* scene;
-    const char* backend;
-    friend void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << "/" << c.backend; }
+    BroadphaseBackend backend;
+    friend void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << "/" << name_of(c.backend); }
 };
 
 class PerFrameAllocation : public ::testing::TestWithParam<Case> {};
@@ -96,18 +96,23 @@ TEST_P(PerFrameAllocation, NoAllocationAfterWarmUp)
     g_counting = true;
     for (int f = 0; f < 10; ++f) e.step_frame();
     g_counting = false;
-    EXPECT_EQ(g_allocations.load(), 0) << GetParam().scene << " / " << GetParam().backend;
+    EXPECT_EQ(g_allocations.load(), 0) << GetParam().scene << " / " << name_of(GetParam().backend);
 }
 
 INSTANTIATE_TEST_SUITE_P(Engine, PerFrameAllocation,
                          // crumple-squeeze with fixdec: the squeeze tightens after warm-up, so the pair kernel's
                          // buffers must already be at their largest size (they once grew there).
-                         ::testing::Values(Case{"hanging-1", "fixdec"}, Case{"accordion-fold", "fixdec"},
-                                           Case{"crumple-squeeze", "fixdec"}, Case{"drop-on-sphere", "fixdec"},
-                                           Case{"accordion-fold", "grid"}, Case{"accordion-fold", "spatial-hash"},
-                                           Case{"accordion-fold", "brute"}, Case{"accordion-fold", "fixdec-seed"}),
+                         ::testing::Values(Case{"hanging-1", BroadphaseBackend::fixdec},
+                                           Case{"accordion-fold", BroadphaseBackend::fixdec},
+                                           Case{"crumple-squeeze", BroadphaseBackend::fixdec},
+                                           Case{"drop-on-sphere", BroadphaseBackend::fixdec},
+                                           Case{"accordion-fold", BroadphaseBackend::grid},
+                                           Case{"accordion-fold", BroadphaseBackend::spatial_hash},
+                                           Case{"accordion-fold", BroadphaseBackend::brute},
+                                           Case{"accordion-fold", BroadphaseBackend::fixdec_seed}),
                          [](const auto& info) {
-                             std::string n = std::string(info.param.scene) + "_" + info.param.backend;
+                             std::string n =
+                                 std::string(info.param.scene) + "_" + std::string(name_of(info.param.backend));
                              for (auto& ch : n)
                                  if (ch == '-') ch = '_';
                              return n;

@@ -94,7 +94,7 @@ TEST(Fuzz, GridShrinkScalesTheFoldGap)
     s.cloth.ny = 18;
     s.cloth.width = 0.5;  // the u spacing is the smaller one, so shrinking nx changes the spacing
     s.cloth.height = 1.0;
-    s.cloth.shape = "accordion";
+    s.cloth.shape = ClothShape::accordion;
     s.cloth.fold_layers = 4;
     s.cloth.thickness = 0.01;
     s.cloth.fold_gap = 0.006;

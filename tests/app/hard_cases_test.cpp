@@ -145,7 +145,7 @@ TEST(HardCases, PinPulledAwayReportsBoundViolationsAndExplainsEveryMiss)
     const Scene s = load_scene(hard("pin-pulled-away").string());
     const EffectSpec* sc = s.find_effect(EffectType::self_collision);
     ASSERT_NE(sc, nullptr);
-    ASSERT_EQ(sc->broadphase.backend, "fixdec-seed");
+    ASSERT_EQ(sc->broadphase.backend, BroadphaseBackend::fixdec_seed);
     Engine e(s);
     EndOfFrameDetections seen;
     e.set_observer(&seen);
@@ -170,7 +170,7 @@ TEST(HardCases, PinPulledAwayReportsBoundViolationsAndExplainsEveryMiss)
         in.neighbour_rings = c.neighbour_rings;
         in.max_spring_length = c.max_spring_length();
         BroadphaseConfig brute;
-        brute.backend = "brute";
+        brute.backend = BroadphaseBackend::brute;
         std::vector<ParticlePair> truth;
         BroadphaseStats stats;
         make_broadphase(brute)->find_contacts(in, truth, stats);
@@ -207,7 +207,7 @@ Verdicts judge(const Positions& x, const Cloth& c, const std::vector<ParticlePai
         in.engine_contacts = engine;
         oracle::FrameVerdict verdict;
         o->check(in, verdict);
-        for (const auto& d : verdict.discrepancies) v.insert({std::string(oracle::to_string(d.kind)), d.ids});
+        for (const auto& d : verdict.discrepancies) v.insert({std::string(name_of(d.kind)), d.ids});
         v.insert({std::string(name) + "_counts",
                   {static_cast<std::int64_t>(verdict.penetrations), static_cast<std::int64_t>(verdict.contacts)}});
     }

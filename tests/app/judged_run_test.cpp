@@ -184,7 +184,7 @@ TEST(JudgedRun, EverySubstepAndEverySubstepDetectionIsJudged)
 
     // A crossing found in a substep is a violation: the first one stops nothing here but is named.
     EXPECT_EQ(r.totals.first_violation_frame, 1);
-    EXPECT_EQ(r.totals.first_violation_kind, "crossing");
+    EXPECT_EQ(r.totals.first_violation_kind, oracle::DiscrepancyKind::crossing);
 
     // Every record carries its substep; crossings their time of impact.
     int crossing_records = 0, extra_records = 0;

@@ -32,7 +32,7 @@ TEST_P(CaseByBackend, NoMissedContactWhileStrainLimitingHolds)
     for (const auto& [name, frames] : kCases) {
         Scene s = load_scene((test::source_dir() / "cases" / (std::string(name) + ".toml")).string());
         for (auto& e : s.effects)
-            if (e.type == EffectType::self_collision) e.broadphase.backend = GetParam();
+            if (e.type == EffectType::self_collision) e.broadphase.backend = parse_broadphase_backend(GetParam());
         s.oracles = {"contacts"};
         s.time.frames = frames;
         test::TempDir dir;

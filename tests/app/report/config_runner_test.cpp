@@ -22,7 +22,7 @@ TEST(ConfigRunner, ConfiguredSceneSetsEveryDial)
     EXPECT_EQ(s.time.frames, 9);
     const EffectSpec* sc = s.find_effect(EffectType::self_collision);
     ASSERT_NE(sc, nullptr);
-    EXPECT_EQ(sc->broadphase.backend, "grid");
+    EXPECT_EQ(sc->broadphase.backend, BroadphaseBackend::grid);
     EXPECT_EQ(sc->broadphase.k, 4);
     EXPECT_EQ(sc->response, Response::pcm);
     EXPECT_EQ(s.oracles, hanging1().oracles);
@@ -85,7 +85,7 @@ TEST(ConfigRunner, KeptRunsHoldTheirSceneAndOutputs)
     // The kept scene reproduces the configuration.
     const Scene back = load_scene((dir.path / "run" / "repeat-1" / "scene.toml").string());
     EXPECT_EQ(back.cloth.nx, 8);
-    EXPECT_EQ(back.find_effect(EffectType::self_collision)->broadphase.backend, "brute");
+    EXPECT_EQ(back.find_effect(EffectType::self_collision)->broadphase.backend, BroadphaseBackend::brute);
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ TEST(BroadphaseAllocation, NoAllocationAfterWarmUp)
     // to this.
     const SyntheticConfiguration c = crumpled_ball(48, 3);
     const BroadphaseInput in = test::input_of(c);
-    for (const std::string& name : broadphase_names()) {
+    for (const BroadphaseBackend name : enum_values<BroadphaseBackend>()) {
         BroadphaseConfig config;
         config.backend = name;
         auto backend = make_broadphase(config);
@@ -66,7 +66,7 @@ TEST(BroadphaseAllocation, NoAllocationAfterWarmUp)
         BroadphaseStats stats;
         backend->find_contacts(in, contacts, stats);  // warm-up
         const long allocations = allocations_of_one_call(*backend, in, contacts);
-        if (name != "kdtree" && name != "fcl") {
+        if (name != BroadphaseBackend::kdtree && name != BroadphaseBackend::fcl) {
             EXPECT_EQ(allocations, 0) << name;
         }
         EXPECT_FALSE(contacts.empty()) << name;
@@ -82,7 +82,7 @@ TEST(BroadphaseAllocation, FixdecEveryModeAndTileSizeAfterWarmUp)
     for (const char* mode : {"tight", "fixed"})
         for (int k : {1, 2, 3}) {
             BroadphaseConfig config;
-            config.backend = "fixdec";
+            config.backend = BroadphaseBackend::fixdec;
             config.radius_mode = *enum_from_name<RadiusMode>(mode);
             config.k = k;
             auto backend = make_broadphase(config);
@@ -101,7 +101,7 @@ TEST(BroadphaseAllocation, FixdecTileSizeSwitchAfterWarmUp)
     const BroadphaseInput in = test::input_of(c);
     for (double skin : {0.0, 0.25}) {
         BroadphaseConfig config;
-        config.backend = "fixdec";
+        config.backend = BroadphaseBackend::fixdec;
         config.skin = skin;
         auto backend = make_broadphase(config);
         std::vector<ParticlePair> contacts;

@@ -17,7 +17,7 @@ using test::first_difference;
 using test::input_of;
 using test::run_backend;
 
-class BroadphaseComparison : public ::testing::TestWithParam<std::string> {
+class BroadphaseComparison : public ::testing::TestWithParam<BroadphaseBackend> {
 protected:
     // Runs the backend under test three times on the same broad phase object (the later calls
     // reuse every buffer) and brute force once; all must agree pair for pair. The first object
@@ -26,7 +26,7 @@ protected:
     // answers from the near list) must give the same pairs on both calls too.
     test::RunResult compare_with_brute(const BroadphaseInput& in, const std::string& what)
     {
-        const test::RunResult want = run_backend("brute", in);
+        const test::RunResult want = run_backend(BroadphaseBackend::brute, in);
         BroadphaseConfig config;
         config.backend = GetParam();
         config.skin = 0.0;
@@ -255,21 +255,16 @@ TEST_P(BroadphaseComparison, CandidatesCountPairTests)
     const BroadphaseInput in = input_of(c);
     const auto got = run_backend(GetParam(), in);
     EXPECT_GE(got.stats.candidates, got.contacts.size());
-    if (GetParam() == "brute") {
+    if (GetParam() == BroadphaseBackend::brute) {
         EXPECT_EQ(got.stats.candidates, count_non_neighbour_pairs(c.grid, c.neighbour_rings));
-    } else if (GetParam() != "dbscan" && GetParam() != "fixdec-seed") {
+    } else if (GetParam() != BroadphaseBackend::dbscan && GetParam() != BroadphaseBackend::fixdec_seed) {
         // A spatial cull tests far fewer pairs than brute force on a spread-out sheet.
         EXPECT_LT(got.stats.candidates, count_non_neighbour_pairs(c.grid, c.neighbour_rings) / 4);
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllBackends, BroadphaseComparison, ::testing::ValuesIn(broadphase_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                             std::string name = info.param;
-                             for (char& ch : name)
-                                 if (ch == '-') ch = '_';
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(AllBackends, BroadphaseComparison, ::testing::ValuesIn(test::every_backend()),
+                         test::backend_param_name);
 
 }  // namespace
 }  // namespace fixdec

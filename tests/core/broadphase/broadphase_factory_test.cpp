@@ -1,9 +1,12 @@
 #include "core/broadphase/broadphase.hpp"
+#include "support/backend_params.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 namespace fixdec {
 namespace {
@@ -11,48 +14,60 @@ namespace {
 TEST(BroadphaseFactory, EveryNamedBackendIsConstructedUnderItsName)
 {
     const auto& names = broadphase_names();
-    for (const char* expected : {"brute", "fixdec-seed", "fixdec", "dbscan", "spatial-hash", "grid", "fcl", "kdtree"})
-        EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
-    for (const std::string& name : names) {
+    const std::vector<std::string> expected = {"brute",        "fixdec-seed", "fixdec", "dbscan",
+                                               "spatial-hash", "grid",        "fcl",    "kdtree"};
+    // The order is part of the interface: --help, error messages and the fuzzer's pick use it.
+    EXPECT_EQ(names, expected);
+    for (const BroadphaseBackend b : enum_values<BroadphaseBackend>()) {
         BroadphaseConfig config;
-        config.backend = name;
-        EXPECT_EQ(make_broadphase(config)->name(), name);
+        config.backend = b;
+        EXPECT_EQ(make_broadphase(config)->name(), name_of(b));
+        EXPECT_EQ(parse_broadphase_backend(name_of(b)), b);
     }
 }
 
 TEST(BroadphaseFactory, UnknownBackendNamesTheValidOnes)
 {
-    BroadphaseConfig config;
-    config.backend = "octree";
-    try {
-        make_broadphase(config);
-        FAIL() << "no exception";
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find("octree"), std::string::npos);
-        for (const std::string& name : broadphase_names()) EXPECT_NE(what.find(name), std::string::npos) << name;
+    // Exact names only: a near miss is as unknown as a made-up name.
+    for (const char* bad : {"octree", "", "Fixdec", "fixdec_seed", "grid "}) {
+        try {
+            parse_broadphase_backend(bad);
+            ADD_FAILURE() << "no exception for '" << bad << "'";
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("unknown broadphase backend '" + std::string(bad) + "'"), std::string::npos) << what;
+            EXPECT_NE(what.find("(valid: brute, fixdec-seed, fixdec, dbscan, spatial-hash, grid, fcl, kdtree)"),
+                      std::string::npos)
+                << what;
+        }
     }
+}
+
+TEST(BroadphaseFactory, FixdecFamilyIsTheTwoFixdecBackends)
+{
+    for (const BroadphaseBackend b : enum_values<BroadphaseBackend>())
+        EXPECT_EQ(is_fixdec_family(b), b == BroadphaseBackend::fixdec || b == BroadphaseBackend::fixdec_seed) << b;
 }
 
 TEST(BroadphaseFactory, BadBackendOptionsThrowInputError)
 {
     auto rejected = [](BroadphaseConfig c) { EXPECT_THROW(make_broadphase(c), InputError) << c.backend; };
     BroadphaseConfig c;
-    c.backend = "fixdec";
+    c.backend = BroadphaseBackend::fixdec;
     c.k = 0;
     rejected(c);
     c.k = 2;
     c.threads = 0;
     rejected(c);
     c = BroadphaseConfig{};
-    c.backend = "fixdec-seed";
+    c.backend = BroadphaseBackend::fixdec_seed;
     c.k = 0;
     rejected(c);
     c.k = 2;
     c.centroid_stride = -1;
     rejected(c);
     c = BroadphaseConfig{};
-    c.backend = "dbscan";
+    c.backend = BroadphaseBackend::dbscan;
     c.dbscan_eps = -1.0;
     rejected(c);
     c.dbscan_eps = 0.0;

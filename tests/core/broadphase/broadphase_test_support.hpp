@@ -4,6 +4,7 @@
 
 #include "core/broadphase/broadphase.hpp"
 #include "core/cloth/synthetic_configurations.hpp"
+#include "support/backend_params.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,7 +36,7 @@ inline RunResult run_backend(const BroadphaseConfig& config, const BroadphaseInp
     return result;
 }
 
-inline RunResult run_backend(const std::string& backend, const BroadphaseInput& in)
+inline RunResult run_backend(BroadphaseBackend backend, const BroadphaseInput& in)
 {
     BroadphaseConfig config;
     config.backend = backend;

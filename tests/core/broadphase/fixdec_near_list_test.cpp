@@ -93,7 +93,7 @@ TEST(FixdecNearList, HoldsWhileEveryParticleStaysWithinTheSkinOfItsPass)
     EXPECT_DOUBLE_EQ(r_near, r * 1.5);
     BroadphaseInput wide = first;
     wide.thickness = r_near;
-    list.pairs() = test::run_backend("brute", wide).contacts;
+    list.pairs() = test::run_backend(BroadphaseBackend::brute, wide).contacts;
     BroadphaseStats pass{};
     pass.clusters = 11;
     pass.border_clusters = 7;
@@ -114,7 +114,7 @@ TEST(FixdecNearList, HoldsWhileEveryParticleStaysWithinTheSkinOfItsPass)
     EXPECT_EQ(stats.border_clusters, 7u);
     EXPECT_EQ(stats.noise_points, 5u);
     list.filter(moved, contacts, stats);
-    EXPECT_EQ(contacts, test::run_backend("brute", moved).contacts);
+    EXPECT_EQ(contacts, test::run_backend(BroadphaseBackend::brute, moved).contacts);
     EXPECT_EQ(stats.candidates, list.pairs().size());
     ASSERT_EQ(list.decide(moved, "fixdec"), R);  // second reuse: the list paid
 

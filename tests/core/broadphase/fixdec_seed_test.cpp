@@ -29,12 +29,13 @@ TEST(FixdecSeed, BoundViolationIsReportedAndCanHideAContact)
     const SyntheticConfiguration c = stretched(base, p, q);
     const BroadphaseInput in = input_of(c);
     BroadphaseConfig config;
-    config.backend = "fixdec-seed";
+    config.backend = BroadphaseBackend::fixdec_seed;
     const auto got = run_backend(config, in);
     EXPECT_GT(got.stats.bound_violations, 0u);
     EXPECT_FALSE(std::binary_search(got.contacts.begin(), got.contacts.end(), make_pair_canonical(p, q)));
     EXPECT_EQ(run_backend(config, input_of(base)).stats.bound_violations, 0u);
-    EXPECT_TRUE(run_backend(config, input_of(base)).contacts == run_backend("brute", input_of(base)).contacts);
+    EXPECT_TRUE(run_backend(config, input_of(base)).contacts ==
+                run_backend(BroadphaseBackend::brute, input_of(base)).contacts);
 }
 
 TEST(FixdecSeed, StatisticsDescribeTheClusters)
@@ -42,14 +43,14 @@ TEST(FixdecSeed, StatisticsDescribeTheClusters)
     const SyntheticConfiguration c = accordion_fold(30, 8, 0.6);
     for (int k : {1, 2, 3}) {
         BroadphaseConfig config;
-        config.backend = "fixdec-seed";
+        config.backend = BroadphaseBackend::fixdec_seed;
         config.k = k;
         const auto got = run_backend(config, input_of(c));
         const int w = 2 * k + 1;
         EXPECT_EQ(got.stats.clusters, static_cast<std::uint64_t>(((30 + w - 1) / w) * ((30 + w - 1) / w)));
         EXPECT_EQ(got.stats.border_clusters, got.stats.clusters);  // a folded sheet: every sphere meets another
         EXPECT_EQ(got.stats.noise_points, 0u);
-        EXPECT_TRUE(got.contacts == run_backend("brute", input_of(c)).contacts) << "k = " << k;
+        EXPECT_TRUE(got.contacts == run_backend(BroadphaseBackend::brute, input_of(c)).contacts) << "k = " << k;
     }
 }
 
@@ -60,7 +61,7 @@ TEST(FixdecSeed, StrideAboveTwoKPlusOneIsRefused)
     const SyntheticConfiguration c = accordion_fold(30, 8, 0.6);
     for (int k : {1, 2, 3}) {
         BroadphaseConfig config;
-        config.backend = "fixdec-seed";
+        config.backend = BroadphaseBackend::fixdec_seed;
         config.k = k;
         config.centroid_stride = 2 * k + 2;
         try {
@@ -73,7 +74,7 @@ TEST(FixdecSeed, StrideAboveTwoKPlusOneIsRefused)
         config.centroid_stride = 2 * k + 1;
         const auto got = run_backend(config, input_of(c));
         EXPECT_EQ(got.stats.noise_points, 0u);
-        EXPECT_TRUE(got.contacts == run_backend("brute", input_of(c)).contacts) << "k = " << k;
+        EXPECT_TRUE(got.contacts == run_backend(BroadphaseBackend::brute, input_of(c)).contacts) << "k = " << k;
     }
 }
 
@@ -95,7 +96,7 @@ TEST(FixdecSeed, SphereReachIsRoundedOutward)
     in.max_spring_length = 1.0;  // R = k * SL_max = 1
     ASSERT_EQ(2.0 * 1.0 + in.thickness, 2.0) << "2R + r must round down for this test";
     BroadphaseConfig config;
-    config.backend = "fixdec-seed";
+    config.backend = BroadphaseBackend::fixdec_seed;
     config.k = 1;
     const auto got = run_backend(config, in);
     EXPECT_EQ(got.stats.clusters, 2u);

@@ -19,7 +19,7 @@ using test::run_backend;
 BroadphaseConfig fixdec_config(int k, const char* mode, int threads = 1, double skin = 0.0)
 {
     BroadphaseConfig c;
-    c.backend = "fixdec";
+    c.backend = BroadphaseBackend::fixdec;
     c.k = k;
     c.radius_mode = *enum_from_name<RadiusMode>(mode);
     c.threads = threads;
@@ -40,7 +40,7 @@ TEST(Fixdec, EveryTileSizeAndRadiusModeMatchesBruteForce)
     for (const SyntheticConfiguration& c :
          {crumpled_ball(40, 21), accordion_fold(40, 8, 0.6), accordion_fold(37, 5, 0.6)}) {
         const BroadphaseInput in = input_of(c);
-        const auto want = run_backend("brute", in);
+        const auto want = run_backend(BroadphaseBackend::brute, in);
         for (int k : {1, 2, 3, 4})
             for (const char* mode : {"tight", "fixed"}) {
                 const auto got = run_backend(fixdec_config(k, mode), in);
@@ -86,7 +86,7 @@ TEST(Fixdec, TileFoldedOntoItselfFindsItsOwnContacts)
             c.x.col(c.grid.index(i, j)) = Vec3((i <= 2 ? i : 5 - i) * c.h, j * c.h, i <= 2 ? 0.0 : 0.3 * c.h);
     c.max_spring_length = std::max(c.max_spring_length, max_structural_shear_spring(c.x, c.grid));
     const BroadphaseInput in = input_of(c);
-    const auto want = run_backend("brute", in);
+    const auto want = run_backend(BroadphaseBackend::brute, in);
     ASSERT_TRUE(std::binary_search(want.contacts.begin(), want.contacts.end(),
                                    make_pair_canonical(c.grid.index(1, 7), c.grid.index(4, 7))));
     for (int k : {1, 2, 3})
@@ -113,7 +113,7 @@ TEST(Fixdec, BoundViolationIsReportedAndBothModesStayExact)
     const SyntheticConfiguration c = stretched(base, base.grid.index(5, 1), base.grid.index(26, 30));
     ASSERT_GT(max_structural_shear_spring(c.x, c.grid), c.max_spring_length);
     const BroadphaseInput in = input_of(c);
-    const auto want = run_backend("brute", in);
+    const auto want = run_backend(BroadphaseBackend::brute, in);
     ASSERT_TRUE(std::binary_search(want.contacts.begin(), want.contacts.end(),
                                    make_pair_canonical(base.grid.index(5, 1), base.grid.index(26, 30))));
     for (const char* mode : {"tight", "fixed"})
@@ -135,7 +135,7 @@ TEST(Fixdec, TightModeIsExactWithoutAnySpringBound)
     const BroadphaseInput in = input_of(c);
     const auto got = run_backend(fixdec_config(2, "tight"), in);
     EXPECT_GT(got.stats.bound_violations, 0u);
-    EXPECT_TRUE(got.contacts == run_backend("brute", in).contacts);
+    EXPECT_TRUE(got.contacts == run_backend(BroadphaseBackend::brute, in).contacts);
 }
 
 TEST(Fixdec, RejectsInvalidSpringBound)
@@ -143,8 +143,8 @@ TEST(Fixdec, RejectsInvalidSpringBound)
     SyntheticConfiguration c = flat_sheet(8);
     for (double bad : {-1.0, std::nan(""), static_cast<double>(INFINITY)}) {
         c.max_spring_length = bad;
-        EXPECT_THROW(run_backend("fixdec", input_of(c)), InputError) << bad;
-        EXPECT_THROW(run_backend("fixdec-seed", input_of(c)), InputError) << bad;
+        EXPECT_THROW(run_backend(BroadphaseBackend::fixdec, input_of(c)), InputError) << bad;
+        EXPECT_THROW(run_backend(BroadphaseBackend::fixdec_seed, input_of(c)), InputError) << bad;
     }
 }
 
@@ -184,7 +184,8 @@ TEST(Fixdec, DenseClothSwitchesToLargerTilesAndBack)
 {
     const SyntheticConfiguration dense = crumpled_ball(64, 2), dilute = accordion_fold(64);
     const BroadphaseInput in_dense = input_of(dense), in_dilute = input_of(dilute);
-    const auto want_dense = run_backend("brute", in_dense), want_dilute = run_backend("brute", in_dilute);
+    const auto want_dense = run_backend(BroadphaseBackend::brute, in_dense),
+               want_dilute = run_backend(BroadphaseBackend::brute, in_dilute);
     ASSERT_GT(want_dense.contacts.size(), 1.2 * dense.x.cols());
     ASSERT_LT(want_dilute.contacts.size(), 0.95 * dilute.x.cols());
     ASSERT_EQ(tiles_of(dense, 2), tiles_of(dilute, 2));
@@ -217,7 +218,7 @@ TEST(Fixdec, DenseClothSwitchesToLargerTilesAndBack)
             between.x.col(p) = flat.x.col(p) + Vec3(0.0, 0.0, 10.0);
         }
     const BroadphaseInput in_between = input_of(between);
-    const auto want_between = run_backend("brute", in_between);
+    const auto want_between = run_backend(BroadphaseBackend::brute, in_between);
     ASSERT_GT(want_between.contacts.size(), 0.95 * between.x.cols());
     ASSERT_LT(want_between.contacts.size(), 1.2 * between.x.cols());
     {
@@ -273,7 +274,7 @@ TEST(Fixdec, OneObjectServesInputsOfChangingSize)
         const SyntheticConfiguration c = crumpled_ball(n, 4);
         test::RunResult got;
         backend->find_contacts(input_of(c), got.contacts, got.stats);
-        EXPECT_TRUE(got.contacts == run_backend("brute", input_of(c)).contacts) << "n = " << n;
+        EXPECT_TRUE(got.contacts == run_backend(BroadphaseBackend::brute, input_of(c)).contacts) << "n = " << n;
     }
 }
 
@@ -286,7 +287,7 @@ TEST(Fixdec, WideTilesFallBackToDoublePrecision)
     c.x.col(101) = c.x.col(100);  // a neighbour follows, so it is no contact with it...
     c.x.col(400) = c.x.col(100);  // ...but a far particle is
     const BroadphaseInput in = input_of(c);
-    const auto want = run_backend("brute", in);
+    const auto want = run_backend(BroadphaseBackend::brute, in);
     ASSERT_TRUE(std::binary_search(want.contacts.begin(), want.contacts.end(), ParticlePair{100, 400}));
     for (const char* mode : {"tight", "fixed"}) {
         const auto got = run_backend(fixdec_config(2, mode), in);
@@ -319,7 +320,7 @@ TEST(Fixdec, NearListReuseIsExactUnderMotion)
             const double step = steps[s] * r * skin / std::sqrt(3.0);
             for (Eigen::Index p = 0; p < c.x.cols(); ++p) c.x.col(p) += Vec3(uniform(), uniform(), uniform()) * step;
             const BroadphaseInput in = input_of(c);
-            const auto want = run_backend("brute", in);
+            const auto want = run_backend(BroadphaseBackend::brute, in);
             test::RunResult got, full;
             reusing->find_contacts(in, got.contacts, got.stats);
             plain->find_contacts(in, full.contacts, full.stats);
@@ -356,7 +357,7 @@ TEST(Fixdec, FastMotionBuildsNoNearList)
         test::RunResult got, full;
         reusing->find_contacts(in, got.contacts, got.stats);
         plain->find_contacts(in, full.contacts, full.stats);
-        ASSERT_TRUE(got.contacts == run_backend("brute", in).contacts) << "call " << call;
+        ASSERT_TRUE(got.contacts == run_backend(BroadphaseBackend::brute, in).contacts) << "call " << call;
         if (call == 0)
             EXPECT_GT(got.stats.candidates, full.stats.candidates);  // the wider pass of a new list
         else
@@ -375,7 +376,7 @@ TEST(Fixdec, NearListRebuildsWhenAParticleJumps)
     const SyntheticConfiguration moved = stretched(c, 5, 700);
     test::RunResult got;
     reusing->find_contacts(input_of(moved), got.contacts, got.stats);
-    const auto want = run_backend("brute", input_of(moved));
+    const auto want = run_backend(BroadphaseBackend::brute, input_of(moved));
     EXPECT_TRUE(got.contacts == want.contacts) << first_difference(got.contacts, want.contacts);
     EXPECT_GT(got.stats.bound_violations, 0u);
     EXPECT_NE(std::find(got.contacts.begin(), got.contacts.end(), ParticlePair{5, 700}), got.contacts.end());

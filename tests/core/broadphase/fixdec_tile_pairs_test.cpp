@@ -105,7 +105,7 @@ TEST(FixdecTilePairs, TheTilesOfEveryContactArePaired)
         for (std::uint32_t t = 0; t < layout.size(); ++t)
             for (std::uint32_t u = 0; u < layout.tile(t).count; ++u)
                 tile_of[layout.particle(layout.tile(t).slot + u)] = t;
-        const auto contacts = test::run_backend("brute", test::input_of(c)).contacts;
+        const auto contacts = test::run_backend(BroadphaseBackend::brute, test::input_of(c)).contacts;
         checked += contacts.size();
         for (const ParticlePair& p : contacts) {
             const ParticlePair tiles = make_pair_canonical(tile_of[p.i], tile_of[p.j]);

@@ -20,7 +20,7 @@ std::vector<ParticlePair> brute_contacts(const SyntheticConfiguration& c)
     in.neighbour_rings = c.neighbour_rings;
     in.max_spring_length = c.max_spring_length;
     BroadphaseConfig config;
-    config.backend = "brute";
+    config.backend = BroadphaseBackend::brute;
     std::vector<ParticlePair> contacts;
     BroadphaseStats stats;
     make_broadphase(config)->find_contacts(in, contacts, stats);

@@ -5,6 +5,7 @@
 #include "core/broadphase/broadphase.hpp"
 #include "core/engine/engine.hpp"
 #include "core/scene/scene.hpp"
+#include "support/backend_params.hpp"
 #include "support/data_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -39,7 +40,7 @@ BroadphaseInput input_of(const Cloth& c)
     return in;
 }
 
-class EveryBackend : public ::testing::TestWithParam<std::string> {};
+class EveryBackend : public ::testing::TestWithParam<BroadphaseBackend> {};
 
 // Along a simulated trajectory, the backend returns exactly brute force's pairs, frame by frame.
 TEST_P(EveryBackend, SameContactSetAsBruteForceAlongCaseTrajectories)
@@ -48,7 +49,7 @@ TEST_P(EveryBackend, SameContactSetAsBruteForceAlongCaseTrajectories)
     cfg.backend = GetParam();
     auto backend = make_broadphase(cfg);
     BroadphaseConfig brute_cfg;
-    brute_cfg.backend = "brute";
+    brute_cfg.backend = BroadphaseBackend::brute;
     auto brute = make_broadphase(brute_cfg);
     std::uint64_t total_contacts = 0;
     for (const char* name : {"crumple-squeeze", "accordion-fold", "drop-on-sphere"})
@@ -78,7 +79,7 @@ TEST_P(EveryBackend, SameContactSetAsBruteForceAlongCaseTrajectories)
 // trajectory bit-identical to brute force's.
 TEST_P(EveryBackend, BitIdenticalTrajectoryOnCrumpleCase)
 {
-    auto run = [](const std::string& backend) {
+    auto run = [](BroadphaseBackend backend) {
         Scene s = load_case("crumple-squeeze");
         s.cloth.nx = s.cloth.ny = 16;
         self_collision_of(s).broadphase.backend = backend;
@@ -90,19 +91,14 @@ TEST_P(EveryBackend, BitIdenticalTrajectoryOnCrumpleCase)
         }
         return std::make_pair(Positions(e.cloth().x), contacts);
     };
-    const auto [x_brute, c_brute] = run("brute");
+    const auto [x_brute, c_brute] = run(BroadphaseBackend::brute);
     const auto [x, c] = run(GetParam());
     EXPECT_GT(c_brute, 0u);
     EXPECT_EQ(c, c_brute);
     EXPECT_TRUE((x.array() == x_brute.array()).all()) << "trajectory differs from brute force";
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::ValuesIn(broadphase_names()), [](const auto& info) {
-    std::string n = info.param;
-    for (auto& ch : n)
-        if (ch == '-') ch = '_';
-    return n;
-});
+INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::ValuesIn(test::every_backend()), test::backend_param_name);
 
 // IM on the accordion (layers start 0.6 r apart): after its iterations (before any other
 // position effect moves the particles) no contact pair is closer than r (1 - tolerance), with
@@ -133,7 +129,7 @@ TEST(SelfCollision, ImSeparatesAccordionLayersToTheThickness)
 // Without strain limiting, springs stretch past SL_max and the FixDeC bound check fires.
 TEST(SelfCollision, FixdecBoundCheckFiresWithoutStrainLimiting)
 {
-    for (const char* backend : {"fixdec", "fixdec-seed"}) {
+    for (const BroadphaseBackend backend : {BroadphaseBackend::fixdec, BroadphaseBackend::fixdec_seed}) {
         Scene s = load_case("hanging-1");
         s.cloth.nx = s.cloth.ny = 17;
         s.cloth.k_structural = s.cloth.k_shear = 50.0;  // soft: the cloth sags well past 10 %
@@ -158,7 +154,7 @@ TEST(SelfCollision, NoBoundViolationWhileStrainLimitingHolds)
 {
     for (const char* name : {"hanging-1", "crumple-squeeze", "accordion-fold"}) {
         Scene s = load_case(name);
-        self_collision_of(s).broadphase.backend = "fixdec";
+        self_collision_of(s).broadphase.backend = BroadphaseBackend::fixdec;
         Engine e(s);
         for (int f = 0; f < 60; ++f) {
             e.step_frame();

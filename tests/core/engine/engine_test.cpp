@@ -197,7 +197,7 @@ TEST_P(RestoreCase, RestoredStateContinuesBitIdentically)
     for (int f = 0; f < 12; ++f) a.step_frame();
     const EngineState saved = a.state();
     for (EffectSpec& e : s.effects)
-        if (e.type == EffectType::self_collision) e.broadphase.backend = "brute";
+        if (e.type == EffectType::self_collision) e.broadphase.backend = BroadphaseBackend::brute;
     Engine b(s);
     b.restore(saved);
     EXPECT_EQ(b.frames_done(), 12);

@@ -190,7 +190,7 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_DOUBLE_EQ(c.strain_limit, 0.25);
     EXPECT_EQ(c.neighbour_rings, 3);
     EXPECT_DOUBLE_EQ(c.jitter, 0.001);
-    EXPECT_EQ(c.shape, "accordion");
+    EXPECT_EQ(c.shape, ClothShape::accordion);
     EXPECT_EQ(c.fold_layers, 3);
     EXPECT_DOUBLE_EQ(c.fold_gap, 0.005);
 
@@ -254,7 +254,7 @@ TEST(SceneParser, FullSceneRoundTripsEveryKey)
     EXPECT_DOUBLE_EQ(e[10].start, 1.0);
     EXPECT_DOUBLE_EQ(e[10].stop, 4.0);
     const EffectSpec& sc = e[11];
-    EXPECT_EQ(sc.broadphase.backend, "dbscan");
+    EXPECT_EQ(sc.broadphase.backend, BroadphaseBackend::dbscan);
     EXPECT_EQ(sc.response, Response::pcm);
     EXPECT_EQ(sc.iterations, 9);
     EXPECT_EQ(sc.broadphase.k, 3);
@@ -298,7 +298,7 @@ TEST(SceneParser, EmptyDocumentIsTheDefaultScene)
         EXPECT_EQ(s.cloth.strain_limit, d.cloth.strain_limit);
         EXPECT_EQ(s.cloth.neighbour_rings, d.cloth.neighbour_rings);
         EXPECT_EQ(s.cloth.jitter, d.cloth.jitter);
-        EXPECT_EQ(s.cloth.shape, "flat");
+        EXPECT_EQ(s.cloth.shape, ClothShape::flat);
         EXPECT_EQ(s.cloth.fold_gap, d.cloth.fold_gap);
         EXPECT_EQ(s.time.dt, d.time.dt);
         EXPECT_EQ(s.time.substeps, d.time.substeps);
@@ -405,7 +405,7 @@ radius = 1
     EXPECT_EQ(s.effects[2].method, StrainLimitMethod::provot);
     EXPECT_EQ(s.effects[3].iterations, 4);
     EXPECT_EQ(s.effects[3].response, Response::im);
-    EXPECT_EQ(s.effects[3].broadphase.backend, "fixdec");
+    EXPECT_EQ(s.effects[3].broadphase.backend, BroadphaseBackend::fixdec);
     EXPECT_EQ(s.effects[4].stop, 1e300);
 }
 
