@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace fixdec {
 namespace {
 
@@ -89,6 +91,36 @@ TEST(SceneWriter, GateTableRoundTrips)
     EXPECT_EQ(b.gate->max_missed_contacts, 6);
     EXPECT_EQ(b.gate->max_crossings, 7);
     EXPECT_TRUE(b.judge_detections);
+}
+
+// Every backend and every shape is written under its name and read back as itself.
+TEST(SceneWriter, EveryBackendAndShapeRoundTrips)
+{
+    for (const BroadphaseBackend backend : enum_values<BroadphaseBackend>()) {
+        Scene s;
+        s.name = "backend";
+        EffectSpec e;
+        e.type = EffectType::self_collision;
+        e.iterations = 4;
+        e.broadphase.backend = backend;
+        s.effects.push_back(e);
+        const std::string text = scene_to_toml(s);
+        EXPECT_NE(text.find("broadphase = \"" + std::string(name_of(backend)) + "\"\n"), std::string::npos) << text;
+        const Scene b = parse_scene(text, "written.toml");
+        ASSERT_EQ(b.effects.size(), 1u);
+        EXPECT_EQ(b.effects[0].broadphase.backend, backend) << name_of(backend);
+    }
+    for (const ClothShape shape : enum_values<ClothShape>()) {
+        Scene s;
+        s.name = "shape";
+        s.cloth.thickness = 0.01;
+        s.cloth.shape = shape;
+        const std::string text = scene_to_toml(s);
+        EXPECT_NE(text.find("shape = \"" + std::string(name_of(shape)) + "\"\n"), std::string::npos) << text;
+        // The fold keys are written only for the fold (the parser refuses them on a flat cloth).
+        EXPECT_EQ(text.find("fold_layers") != std::string::npos, shape == ClothShape::accordion) << text;
+        EXPECT_EQ(parse_scene(text, "written.toml").cloth.shape, shape) << name_of(shape);
+    }
 }
 
 }  // namespace
