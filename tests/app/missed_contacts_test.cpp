@@ -45,7 +45,7 @@ TEST_P(CaseByBackend, NoMissedContactWhileStrainLimitingHolds)
         Scene s = load_scene((test::source_dir() / "cases" / (std::string(name) + ".toml")).string());
         if (nx > 0) s = app::report::validated_scene(app::report::resize_scene(s, nx, ny), name);
         for (auto& e : s.effects)
-            if (e.type == EffectType::self_collision) e.broadphase.backend = GetParam();
+            if (e.type == EffectType::self_collision) e.broadphase.backend = parse_broadphase_backend(GetParam());
         s.oracles = {"contacts"};
         s.time.frames = frames;
         test::TempDir dir;
