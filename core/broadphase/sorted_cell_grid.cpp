@@ -1,71 +1,90 @@
 #include "core/broadphase/sorted_cell_grid.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace fixdec {
 
-void SortedCellGrid::sort_keys()
+template <class Key>
+void SortedCellGrid::sort_keys(std::vector<Key>& key, std::vector<Key>& key_tmp)
 {
-    const std::size_t count = m_key.size();
-    std::uint64_t max_key = 0;
-    for (std::uint64_t k : m_key) max_key = std::max(max_key, k);
-    m_key_tmp.resize(count);
+    const std::size_t count = key.size();
+    Key max_key = 0;
+    for (Key k : key) max_key = std::max(max_key, k);
+    key_tmp.resize(count);
     m_id_tmp.resize(count);
     // Every buffer is reserved at its largest size for this point count (the counting sort's
     // buckets at the bound of the dense-key test below), so a configuration that spreads out
     // or gathers later does not allocate inside a frame.
-    m_bucket.reserve(2 * count + 4098);
-    m_cell_key.reserve(count);
-    m_cell_begin.reserve(count + 1);
+    const std::uint64_t dense_bound = 4 * static_cast<std::uint64_t>(count) + 4096;
+    m_bucket.reserve(dense_bound + 2);
+    m_cell_key.reserve(count + 1);
+    m_cell_begin.reserve(count + 2);
+    m_order.reserve(count);  // swapped with m_id in finish()
 
-    if (max_key < 2 * static_cast<std::uint64_t>(count) + 4096) {
+    if (max_key < dense_bound) {
         // Dense keys: one counting sort.
         const std::size_t buckets = static_cast<std::size_t>(max_key) + 2;
         m_bucket.assign(buckets, 0u);
-        for (std::uint64_t k : m_key) ++m_bucket[k + 1];
+        for (Key k : key) ++m_bucket[k + 1];
         for (std::size_t b = 1; b < buckets; ++b) m_bucket[b] += m_bucket[b - 1];
         for (std::size_t i = 0; i < count; ++i) {
-            const std::uint32_t dst = m_bucket[m_key[i]]++;
-            m_key_tmp[dst] = m_key[i];
+            const std::uint32_t dst = m_bucket[key[i]]++;
+            key_tmp[dst] = key[i];
             m_id_tmp[dst] = m_id[i];
         }
-        m_key.swap(m_key_tmp);
+        key.swap(key_tmp);
         m_id.swap(m_id_tmp);
-    } else {
-        // LSD radix sort, 11-bit digits, only as many passes as the largest key needs.
-        constexpr int kBits = 11;
-        constexpr std::size_t kBuckets = std::size_t{1} << kBits;
-        int bits = 0;
-        while (bits < 64 && (max_key >> bits) != 0) ++bits;
-        m_bucket.resize(kBuckets);
-        for (int shift = 0; shift < bits; shift += kBits) {
-            std::fill(m_bucket.begin(), m_bucket.end(), 0u);
-            for (std::uint64_t k : m_key) ++m_bucket[(k >> shift) & (kBuckets - 1)];
-            std::uint32_t sum = 0;
-            for (std::uint32_t& b : m_bucket) {
-                const std::uint32_t c = b;
-                b = sum;
-                sum += c;
-            }
-            for (std::size_t i = 0; i < count; ++i) {
-                const std::uint32_t dst = m_bucket[(m_key[i] >> shift) & (kBuckets - 1)]++;
-                m_key_tmp[dst] = m_key[i];
-                m_id_tmp[dst] = m_id[i];
-            }
-            m_key.swap(m_key_tmp);
-            m_id.swap(m_id_tmp);
-        }
+        return;
     }
+    // LSD radix sort: as many passes as the largest key needs with digits of at most 11 bits,
+    // all of one width (the smallest histogram for that many passes).
+    int bits = 0;
+    while (bits < 64 && (static_cast<std::uint64_t>(max_key) >> bits) != 0) ++bits;
+    const int passes = (bits + 10) / 11;
+    const int width = (bits + passes - 1) / passes;
+    const std::size_t buckets = std::size_t{1} << width;
+    const Key mask = static_cast<Key>(buckets - 1);
+    m_bucket.resize(buckets);
+    for (int shift = 0; shift < passes * width; shift += width) {
+        std::fill(m_bucket.begin(), m_bucket.end(), 0u);
+        for (Key k : key) ++m_bucket[(k >> shift) & mask];
+        std::uint32_t sum = 0;
+        for (std::uint32_t& b : m_bucket) {
+            const std::uint32_t c = b;
+            b = sum;
+            sum += c;
+        }
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::uint32_t dst = m_bucket[(key[i] >> shift) & mask]++;
+            key_tmp[dst] = key[i];
+            m_id_tmp[dst] = m_id[i];
+        }
+        key.swap(key_tmp);
+        m_id.swap(m_id_tmp);
+    }
+}
 
-    m_order.assign(m_id.begin(), m_id.end());
+template <class Key>
+void SortedCellGrid::finish(const std::vector<Key>& key)
+{
+    const std::size_t count = key.size();
+    m_order.swap(m_id);  // m_id is refilled by the next build
     m_cell_key.clear();
     m_cell_begin.clear();
     for (std::size_t i = 0; i < count; ++i)
-        if (i == 0 || m_key[i] != m_key[i - 1]) {
-            m_cell_key.push_back(m_key[i]);
+        if (i == 0 || key[i] != key[i - 1]) {
+            m_cell_key.push_back(key[i]);
             m_cell_begin.push_back(static_cast<std::uint32_t>(i));
         }
+    m_cell_key.push_back(std::numeric_limits<std::uint64_t>::max());
+    m_cell_begin.push_back(static_cast<std::uint32_t>(count));
     m_cell_begin.push_back(static_cast<std::uint32_t>(count));
 }
+
+template void SortedCellGrid::sort_keys(std::vector<std::uint32_t>&, std::vector<std::uint32_t>&);
+template void SortedCellGrid::sort_keys(std::vector<std::uint64_t>&, std::vector<std::uint64_t>&);
+template void SortedCellGrid::finish(const std::vector<std::uint32_t>&);
+template void SortedCellGrid::finish(const std::vector<std::uint64_t>&);
 
 }  // namespace fixdec

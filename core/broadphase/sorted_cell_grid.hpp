@@ -26,8 +26,12 @@ public:
     // it: the cell index is computed with relative error below 2^-50 of at most 2^21 cells.
     template <class PointFn>
     void build(std::uint32_t count, const Vec3& origin, double cell, PointFn point);
+    // The same with the points' upper corner known (every point <= upper componentwise), which
+    // saves the pass that finds it.
+    template <class PointFn>
+    void build(std::uint32_t count, const Vec3& origin, const Vec3& upper, double cell, PointFn point);
 
-    std::uint32_t cell_count() const { return static_cast<std::uint32_t>(m_cell_key.size()); }
+    std::uint32_t cell_count() const { return static_cast<std::uint32_t>(m_cell_key.size()) - 1; }
     // Point ids of cell c: order()[begin(c) .. begin(c + 1)).
     std::uint32_t begin(std::uint32_t c) const { return m_cell_begin[c]; }
     std::uint32_t end(std::uint32_t c) const { return m_cell_begin[c + 1]; }
@@ -39,49 +43,92 @@ public:
     template <class F>
     void for_each_forward_cell_pair(F&& f) const;
 
+    // The same neighbourhoods as runs of contiguous slots (indices into order()): for each cell a,
+    // f(a, runs) with run 0 = cell a followed by its +z neighbour, runs 1-4 = the rows of three
+    // cells (z - 1 .. z + 1) at (dx, dy) = (0, 1), (1, -1), (1, 0), (1, 1). A slot s of cell a
+    // paired with the slots after s in run 0 and with every slot of runs 1-4 gives exactly the
+    // pairs of for_each_forward_cell_pair, each once, with five loops per point instead of one per
+    // occupied neighbour cell.
+    struct ForwardRuns {
+        std::array<std::uint32_t, 5> begin, end;
+    };
+    template <class F>
+    void for_each_cell_forward_runs(F&& f) const;
+
 private:
-    void sort_keys();
+    template <class Key>
+    void sort_keys(std::vector<Key>& key, std::vector<Key>& key_tmp);
+    template <class Key>
+    void finish(const std::vector<Key>& key);
 
     std::array<std::int64_t, 3> m_dims{};  // cells per axis including one padding cell each side
     double m_inv_cell = 0.0;
-    std::vector<std::uint64_t> m_key;  // per point, then reused as scratch
+    // Per point, then reused as scratch: 32-bit keys when every key of the padded box fits.
+    std::vector<std::uint64_t> m_key;
+    std::vector<std::uint32_t> m_key32;
     std::vector<std::uint32_t> m_id;
     std::vector<std::uint64_t> m_key_tmp;
+    std::vector<std::uint32_t> m_key32_tmp;
     std::vector<std::uint32_t> m_id_tmp;
     std::vector<std::uint32_t> m_bucket;
     std::vector<std::uint32_t> m_order;
-    std::vector<std::uint64_t> m_cell_key;
-    std::vector<std::uint32_t> m_cell_begin;
+    std::vector<std::uint64_t> m_cell_key;    // occupied cells, then a sentinel above every key
+    std::vector<std::uint32_t> m_cell_begin;  // per cell, then count twice (the sentinel's run)
     mutable std::array<std::uint32_t, 13> m_sweep{};
 };
 
 template <class PointFn>
 void SortedCellGrid::build(std::uint32_t count, const Vec3& origin, double cell, PointFn point)
 {
+    Vec3 upper = origin;
+    for (std::uint32_t k = 0; k < count; ++k) upper = upper.cwiseMax(point(k));
+    build(count, origin, upper, cell, point);
+}
+
+template <class PointFn>
+void SortedCellGrid::build(std::uint32_t count, const Vec3& origin, const Vec3& upper, double cell, PointFn point)
+{
     m_inv_cell = 1.0 / cell;
-    Vec3 extent = Vec3::Zero();
-    for (std::uint32_t k = 0; k < count; ++k) extent = extent.cwiseMax(point(k) - origin);
+    const Vec3 extent = (upper - origin).cwiseMax(Vec3::Zero());
     std::array<std::int64_t, 3> occupied{};
     for (int a = 0; a < 3; ++a) {
         const double n = std::floor(extent[a] * m_inv_cell) + 1.0;
         occupied[a] = n < static_cast<double>(kMaxCellsPerAxis) ? static_cast<std::int64_t>(n) : kMaxCellsPerAxis;
         m_dims[a] = occupied[a] + 2;
     }
-    m_key.resize(count);
-    m_id.resize(count);
-    for (std::uint32_t k = 0; k < count; ++k) {
+    const std::array<double, 3> top = {static_cast<double>(occupied[0] - 1), static_cast<double>(occupied[1] - 1),
+                                       static_cast<double>(occupied[2] - 1)};
+    // Cell coordinates of point k, clamped in double before converting: no out-of-range
+    // conversion is possible.
+    const auto key_of = [&](std::uint32_t k) {
         const Vec3 t = (point(k) - origin) * m_inv_cell;
         std::array<std::int64_t, 3> c{};
         for (int a = 0; a < 3; ++a) {
-            // Clamp in double before converting: no out-of-range conversion is possible.
             const double f = std::floor(t[a]);
-            const double top = static_cast<double>(occupied[a] - 1);
-            c[a] = 1 + static_cast<std::int64_t>(f < top ? (f > 0.0 ? f : 0.0) : top);
+            c[a] = 1 + static_cast<std::int64_t>(f < top[a] ? (f > 0.0 ? f : 0.0) : top[a]);
         }
-        m_key[k] = static_cast<std::uint64_t>((c[0] * m_dims[1] + c[1]) * m_dims[2] + c[2]);
-        m_id[k] = k;
+        return static_cast<std::uint64_t>((c[0] * m_dims[1] + c[1]) * m_dims[2] + c[2]);
+    };
+    m_id.resize(count);
+    // The sentinel key (2^64 - 1, or 2^32 - 1 for 32-bit keys) must lie above every key.
+    if (static_cast<double>(m_dims[0]) * static_cast<double>(m_dims[1]) * static_cast<double>(m_dims[2]) <
+        4294967295.0) {
+        m_key32.resize(count);
+        for (std::uint32_t k = 0; k < count; ++k) {
+            m_key32[k] = static_cast<std::uint32_t>(key_of(k));
+            m_id[k] = k;
+        }
+        sort_keys(m_key32, m_key32_tmp);
+        finish(m_key32);
+    } else {
+        m_key.resize(count);
+        for (std::uint32_t k = 0; k < count; ++k) {
+            m_key[k] = key_of(k);
+            m_id[k] = k;
+        }
+        sort_keys(m_key, m_key_tmp);
+        finish(m_key);
     }
-    sort_keys();
 }
 
 template <class F>
@@ -100,15 +147,49 @@ void SortedCellGrid::for_each_forward_cell_pair(F&& f) const
             }
     const std::uint32_t cells = cell_count();
     m_sweep.fill(0);
+    // The sentinel key ends every sweep.
     for (std::uint32_t a = 0; a < cells; ++a) {
         f(a, a);
         const std::uint64_t key = m_cell_key[a];
         for (int o = 0; o < 13; ++o) {
             const std::uint64_t target = key + static_cast<std::uint64_t>(offset[o]);
             std::uint32_t& s = m_sweep[o];
-            while (s < cells && m_cell_key[s] < target) ++s;
-            if (s < cells && m_cell_key[s] == target) f(a, s);
+            while (m_cell_key[s] < target) ++s;
+            if (m_cell_key[s] == target) f(a, s);
         }
+    }
+}
+
+template <class F>
+void SortedCellGrid::for_each_cell_forward_runs(F&& f) const
+{
+    // Key offsets of the rows' middle cells; a row is the keys [middle - 1, middle + 1], which are
+    // its three cells (the padding keeps z - 1 and z + 1 on the same row). The sweeps over the
+    // sorted keys are monotone, and the sentinel ends them.
+    const auto dz = static_cast<std::uint64_t>(m_dims[2]);
+    const auto dyz = static_cast<std::uint64_t>(m_dims[1]) * dz;
+    const std::array<std::uint64_t, 4> row = {dz, dyz - dz, dyz, dyz + dz};
+    std::array<std::uint32_t, 4> lo{}, hi{};
+    const std::uint64_t* key = m_cell_key.data();
+    const std::uint32_t* begin = m_cell_begin.data();
+    const std::uint32_t cells = cell_count();
+    ForwardRuns runs{};
+    for (std::uint32_t a = 0; a < cells; ++a) {
+        const std::uint64_t k = key[a];
+        runs.begin[0] = begin[a];
+        runs.end[0] = key[a + 1] == k + 1 ? begin[a + 2] : begin[a + 1];
+        for (int o = 0; o < 4; ++o) {
+            const std::uint64_t first = k + row[o] - 1, last = k + row[o] + 1;
+            std::uint32_t l = lo[o], h = hi[o];
+            while (key[l] < first) ++l;
+            if (h < l) h = l;
+            while (key[h] <= last) ++h;
+            lo[o] = l;
+            hi[o] = h;
+            runs.begin[o + 1] = begin[l];
+            runs.end[o + 1] = begin[h];
+        }
+        f(a, runs);
     }
 }
 

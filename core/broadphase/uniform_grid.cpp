@@ -1,7 +1,12 @@
-// Uniform grid with cell edge r: particles sorted by cell key, every pair in the same or one of
-// the 13 forward neighbouring cells tested (the fastest off-the-shelf design measured; see
-// design/measurements.md). Cells are r (1 + 2^-20) wide so that rounding in the cell index can
-// never put a contact pair two cells apart (sorted_cell_grid.hpp).
+// Uniform grid with cell edge r: particles sorted by cell key (counting or radix sort,
+// sorted_cell_grid.hpp), their positions and grid coordinates gathered in cell order so that each
+// cell is a contiguous run, and every pair in the same or one of the 13 forward neighbouring cells
+// tested: per particle five runs of slots (its own cell with the next one in z, and four rows of
+// three cells; SortedCellGrid::for_each_cell_forward_runs). The pair loop is branch-free: each
+// pair's slot is written and kept when it is a non-neighbour pair inside the narrow test's filter
+// bound, and only the kept ones go to the exact test. Cells are r (1 + 2^-20) wide so that
+// rounding in the cell index can never put a contact pair two cells apart (sorted_cell_grid.hpp).
+// Measured against the tuned reference grid of bench/tuned_grid.hpp (BM_tuned_grid).
 #include "core/broadphase/backends.hpp"
 #include "core/broadphase/contact_sort.hpp"
 #include "core/broadphase/input_scan.hpp"
@@ -24,46 +29,78 @@ protected:
     {
         const Positions& x = *in.x;
         const double r = in.thickness;
-        m_grid.build(scan.count, scan.lo, r * (1.0 + 0x1p-20), [&](std::uint32_t k) { return Vec3(x.col(k)); });
+        const std::uint32_t n = scan.count;
+        if (in.grid.nx != m_topology.nx || in.grid.ny != m_topology.ny) {
+            // Grid coordinates per particle: fixed for a grid, so computed once (no division in
+            // the per-call path).
+            m_topology = in.grid;
+            m_col_of.resize(n);
+            m_row_of.resize(n);
+            for (std::uint32_t p = 0; p < n; ++p) {
+                m_col_of[p] = in.grid.col(p);
+                m_row_of[p] = in.grid.row(p);
+            }
+        }
+        m_grid.build(n, scan.lo, scan.hi, r * (1.0 + 0x1p-20), [&](std::uint32_t k) { return Vec3(x.col(k)); });
 
         // Positions and grid coordinates gathered in cell order: the pair loops read memory
         // sequentially.
-        const auto& order = m_grid.order();
-        m_pos.resize(scan.count);
-        m_col.resize(scan.count);
-        m_row.resize(scan.count);
-        for (std::uint32_t s = 0; s < scan.count; ++s) {
+        const std::uint32_t* order = m_grid.order().data();
+        m_px.resize(n);
+        m_py.resize(n);
+        m_pz.resize(n);
+        m_pc.resize(n);
+        m_pr.resize(n);
+        m_kept.resize(n);
+        const double* xd = x.data();
+        for (std::uint32_t s = 0; s < n; ++s) {
             const std::uint32_t p = order[s];
-            m_pos[s] = x.col(p);
-            m_col[s] = in.grid.col(p);
-            m_row[s] = in.grid.row(p);
+            m_px[s] = xd[3 * static_cast<std::size_t>(p)];
+            m_py[s] = xd[3 * static_cast<std::size_t>(p) + 1];
+            m_pz[s] = xd[3 * static_cast<std::size_t>(p) + 2];
+            m_pc[s] = m_col_of[p];
+            m_pr[s] = m_row_of[p];
         }
+        const double *px = m_px.data(), *py = m_py.data(), *pz = m_pz.data();
+        const int *pc = m_pc.data(), *pr = m_pr.data();
+        std::uint32_t* kept = m_kept.data();
         const int rings = in.neighbour_rings;
-        auto test = [&](std::uint32_t sa, std::uint32_t sb) {
-            if (std::abs(m_col[sa] - m_col[sb]) <= rings && std::abs(m_row[sa] - m_row[sb]) <= rings) return;
-            ++stats.candidates;
-            if (closer_than_in_range(m_pos[sa], m_pos[sb], r))
-                contacts.push_back(make_pair_canonical(order[sa], order[sb]));
-        };
-        m_grid.for_each_forward_cell_pair([&](std::uint32_t ca, std::uint32_t cb) {
-            const std::uint32_t a0 = m_grid.begin(ca), a1 = m_grid.end(ca);
-            if (ca == cb) {
-                for (std::uint32_t sa = a0; sa < a1; ++sa)
-                    for (std::uint32_t sb = sa + 1; sb < a1; ++sb) test(sa, sb);
-                return;
+        // The filter's upper bound (compare_distance_in_range): beyond it a pair is never closer
+        // than r; the kept pairs are decided by the exact test.
+        const double upper = r * r * detail::kFilterUpper;
+        std::uint64_t candidates = 0;
+        m_grid.for_each_cell_forward_runs([&](std::uint32_t a, const SortedCellGrid::ForwardRuns& runs) {
+            for (std::uint32_t s = m_grid.begin(a); s < m_grid.end(a); ++s) {
+                const double xs = px[s], ys = py[s], zs = pz[s];
+                const int cs = pc[s], rs = pr[s];
+                std::uint32_t count = 0;
+                for (int o = 0; o < 5; ++o)
+                    for (std::uint32_t t = o == 0 ? s + 1 : runs.begin[o]; t < runs.end[o]; ++t) {
+                        const double dx = xs - px[t], dy = ys - py[t], dz = zs - pz[t];
+                        const bool near = dx * dx + dy * dy + dz * dz <= upper;
+                        const bool apart = (std::abs(cs - pc[t]) > rings) | (std::abs(rs - pr[t]) > rings);
+                        candidates += static_cast<std::uint64_t>(apart);
+                        kept[count] = t;
+                        count += static_cast<std::uint32_t>(near & apart);
+                    }
+                for (std::uint32_t h = 0; h < count; ++h) {
+                    const std::uint32_t t = kept[h];
+                    if (closer_than_in_range(Vec3(xs, ys, zs), Vec3(px[t], py[t], pz[t]), r))
+                        contacts.push_back(make_pair_canonical(order[s], order[t]));
+                }
             }
-            const std::uint32_t b0 = m_grid.begin(cb), b1 = m_grid.end(cb);
-            for (std::uint32_t sa = a0; sa < a1; ++sa)
-                for (std::uint32_t sb = b0; sb < b1; ++sb) test(sa, sb);
         });
-        m_sorter.sort(contacts, scan.count);
+        stats.candidates = candidates;
+        m_sorter.sort(contacts, n);
     }
 
 private:
+    GridTopology m_topology{-1, -1};
+    std::vector<int> m_col_of, m_row_of;  // per particle id
     SortedCellGrid m_grid;
-    std::vector<Vec3> m_pos;
-    std::vector<int> m_col;
-    std::vector<int> m_row;
+    std::vector<double> m_px, m_py, m_pz;  // in cell order
+    std::vector<int> m_pc, m_pr;
+    std::vector<std::uint32_t> m_kept;  // one particle's partners inside the filter bound
     ContactSorter m_sorter;
 };
 
