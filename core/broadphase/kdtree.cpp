@@ -1,4 +1,5 @@
-// nanoflann KD-tree (1.4 API), rebuilt every call, one radius search per particle. nanoflann's
+// nanoflann KD-tree (1.4 API), rebuilt every call, one radius search per particle (in the tree's
+// point order, into one reused result set that applies the narrow test directly). nanoflann's
 // own distance arithmetic rounds, so the search radius is inflated by a relative 2^-30 (far above
 // its rounding error) and every reported neighbour goes through the exact narrow test.
 //
@@ -91,6 +92,32 @@ struct CountingL2 {
 
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<CountingL2, PositionsAdaptor, 3, std::size_t>;
 
+// nanoflann result set (the RadiusResultSet interface) that decides each reported neighbour on
+// the spot, instead of collecting the neighbours into a vector first: a pair is kept from its
+// smaller index only, when it is no neighbour and the exact narrow test accepts it.
+struct ContactCollector {
+    const std::vector<PackedPoint>* points = nullptr;
+    int rings = 0;
+    double r = 0.0;
+    double radius_sq = 0.0;  // r^2 inflated (nanoflann's distances round)
+    std::vector<ParticlePair>* contacts = nullptr;
+    std::uint32_t query = 0;
+
+    double worstDist() const { return radius_sq; }
+    bool full() const { return true; }
+    bool addPoint(double /*dist*/, std::size_t index)
+    {
+        const auto q = static_cast<std::uint32_t>(index);
+        if (q <= query) return true;
+        const PackedPoint& a = (*points)[query];
+        const PackedPoint& b = (*points)[q];
+        if (std::abs(a.col - b.col) <= rings && std::abs(a.row - b.row) <= rings) return true;
+        if (closer_than_in_range(Vec3(a.x[0], a.x[1], a.x[2]), Vec3(b.x[0], b.x[1], b.x[2]), r))
+            contacts->push_back({query, q});
+        return true;
+    }
+};
+
 class KdTreeBroadphase final : public ScanningBroadphase {
 public:
     std::string_view name() const override { return "kdtree"; }
@@ -100,9 +127,19 @@ protected:
               BroadphaseStats& stats) override
     {
         const Positions& x = *in.x;
+        if (in.grid.nx != m_topology.nx || in.grid.ny != m_topology.ny) {
+            // Grid coordinates per particle: fixed for a grid, so computed once.
+            m_topology = in.grid;
+            m_col_of.resize(scan.count);
+            m_row_of.resize(scan.count);
+            for (std::uint32_t p = 0; p < scan.count; ++p) {
+                m_col_of[p] = in.grid.col(p);
+                m_row_of[p] = in.grid.row(p);
+            }
+        }
         m_points.resize(scan.count);
         for (std::uint32_t p = 0; p < scan.count; ++p)
-            m_points[p] = PackedPoint{{x(0, p), x(1, p), x(2, p)}, in.grid.col(p), in.grid.row(p)};
+            m_points[p] = PackedPoint{{x(0, p), x(1, p), x(2, p)}, m_col_of[p], m_row_of[p]};
         m_adaptor.points = &m_points;
         m_adaptor.rings = in.neighbour_rings;
         m_adaptor.pair_tests.fill(0);
@@ -112,32 +149,28 @@ protected:
             m_index->buildIndex();
 
         const double r = in.thickness;
-        const double search_radius_sq = r * r * (1.0 + 0x1p-30);
+        ContactCollector collector{&m_points, in.neighbour_rings, r, r * r * (1.0 + 0x1p-30), &contacts};
         const nanoflann::SearchParams params(32, 0.0f, false);
-        const int rings = in.neighbour_rings;
-        for (std::uint32_t p = 0; p < scan.count; ++p) {
-            const double query[3] = {x(0, p), x(1, p), x(2, p)};
-            m_adaptor.query_col = m_points[p].col;
-            m_adaptor.query_row = m_points[p].row;
-            m_found.clear();
-            m_index->radiusSearch(query, search_radius_sq, m_found, params);
-            const int pc = in.grid.col(p), pr = in.grid.row(p);
-            for (const auto& [q_index, d2] : m_found) {
-                const auto q = static_cast<std::uint32_t>(q_index);
-                if (q <= p) continue;  // each pair once, from its smaller index
-                if (std::abs(in.grid.col(q) - pc) <= rings && std::abs(in.grid.row(q) - pr) <= rings) continue;
-                if (closer_than_in_range(x.col(p), x.col(q), r)) contacts.push_back({p, q});
-            }
+        // Queries in the tree's own point order: consecutive queries are close in space, so they
+        // walk the same nodes and leaves while those are in cache.
+        for (const std::size_t index : m_index->vAcc) {
+            const auto p = static_cast<std::uint32_t>(index);
+            const PackedPoint& q = m_points[p];
+            m_adaptor.query_col = q.col;
+            m_adaptor.query_row = q.row;
+            collector.query = p;
+            m_index->findNeighbors(collector, q.x, params);
         }
         stats.candidates = m_adaptor.total();
         m_sorter.sort(contacts, scan.count);
     }
 
 private:
+    GridTopology m_topology{-1, -1};
+    std::vector<std::int32_t> m_col_of, m_row_of;  // per particle id
     PositionsAdaptor m_adaptor;
     std::vector<PackedPoint> m_points;
     std::unique_ptr<KdTree> m_index;
-    std::vector<std::pair<std::size_t, double>> m_found;
     ContactSorter m_sorter;
 };
 

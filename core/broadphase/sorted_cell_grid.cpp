@@ -6,11 +6,9 @@
 namespace fixdec {
 
 template <class Key>
-void SortedCellGrid::sort_keys(std::vector<Key>& key, std::vector<Key>& key_tmp)
+void SortedCellGrid::sort_keys(std::vector<Key>& key, std::vector<Key>& key_tmp, Key max_key)
 {
     const std::size_t count = key.size();
-    Key max_key = 0;
-    for (Key k : key) max_key = std::max(max_key, k);
     key_tmp.resize(count);
     m_id_tmp.resize(count);
     // Every buffer is reserved at its largest size for this point count (the counting sort's
@@ -82,8 +80,8 @@ void SortedCellGrid::finish(const std::vector<Key>& key)
     m_cell_begin.push_back(static_cast<std::uint32_t>(count));
 }
 
-template void SortedCellGrid::sort_keys(std::vector<std::uint32_t>&, std::vector<std::uint32_t>&);
-template void SortedCellGrid::sort_keys(std::vector<std::uint64_t>&, std::vector<std::uint64_t>&);
+template void SortedCellGrid::sort_keys(std::vector<std::uint32_t>&, std::vector<std::uint32_t>&, std::uint32_t);
+template void SortedCellGrid::sort_keys(std::vector<std::uint64_t>&, std::vector<std::uint64_t>&, std::uint64_t);
 template void SortedCellGrid::finish(const std::vector<std::uint32_t>&);
 template void SortedCellGrid::finish(const std::vector<std::uint64_t>&);
 

@@ -7,6 +7,7 @@
 
 #include "core/types.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -56,8 +57,9 @@ public:
     void for_each_cell_forward_runs(F&& f) const;
 
 private:
+    // Sorts the keys (and m_id with them); max_key is the largest key.
     template <class Key>
-    void sort_keys(std::vector<Key>& key, std::vector<Key>& key_tmp);
+    void sort_keys(std::vector<Key>& key, std::vector<Key>& key_tmp, Key max_key);
     template <class Key>
     void finish(const std::vector<Key>& key);
 
@@ -114,19 +116,25 @@ void SortedCellGrid::build(std::uint32_t count, const Vec3& origin, const Vec3& 
     if (static_cast<double>(m_dims[0]) * static_cast<double>(m_dims[1]) * static_cast<double>(m_dims[2]) <
         4294967295.0) {
         m_key32.resize(count);
+        std::uint32_t max_key = 0;
         for (std::uint32_t k = 0; k < count; ++k) {
-            m_key32[k] = static_cast<std::uint32_t>(key_of(k));
+            const auto key = static_cast<std::uint32_t>(key_of(k));
+            m_key32[k] = key;
             m_id[k] = k;
+            max_key = std::max(max_key, key);
         }
-        sort_keys(m_key32, m_key32_tmp);
+        sort_keys(m_key32, m_key32_tmp, max_key);
         finish(m_key32);
     } else {
         m_key.resize(count);
+        std::uint64_t max_key = 0;
         for (std::uint32_t k = 0; k < count; ++k) {
-            m_key[k] = key_of(k);
+            const std::uint64_t key = key_of(k);
+            m_key[k] = key;
             m_id[k] = k;
+            max_key = std::max(max_key, key);
         }
-        sort_keys(m_key, m_key_tmp);
+        sort_keys(m_key, m_key_tmp, max_key);
         finish(m_key);
     }
 }

@@ -1,8 +1,15 @@
 // Optimized spatial hashing (Teschner et al. 2003): cells of edge r hashed with the primes
-// 73856093, 19349663, 83492791 into a table of about 2N buckets. Each particle queries its own
-// cell and the 13 forward neighbouring cells; a bucket may hold particles of other cells (hash
+// 73856093, 19349663, 83492791 into a table of 2N + 1 buckets. Each particle queries its own cell
+// and the 13 forward neighbouring cells; a bucket may hold particles of other cells (hash
 // collisions), so every entry's cell is compared first: collisions neither add pair tests nor
 // report a pair twice.
+//
+// The care a grid gets (uniform_grid.cpp): the table is one counting sort of the particles by
+// bucket, with each entry's packed cell key, position and grid coordinates stored in bucket order
+// (a bucket is one contiguous run); the queries run in entry order; the reduction modulo the table
+// size is Lemire's fastmod (a multiplication, not a division); the pair loop is branch-free (each
+// entry kept when it is in the target cell, no neighbour and inside the narrow test's filter bound,
+// and only the kept ones go to the exact test); grid coordinates are cached per grid.
 #include "core/broadphase/backends.hpp"
 #include "core/broadphase/contact_sort.hpp"
 #include "core/broadphase/input_scan.hpp"
@@ -17,10 +24,15 @@ namespace fixdec::broadphase_backends {
 
 namespace {
 
-struct Cell {
-    std::int64_t x, y, z;
-    friend bool operator==(const Cell&, const Cell&) = default;
-};
+__extension__ typedef unsigned __int128 Uint128;
+
+// Cell coordinates packed 21 bits each (x high, z low), each biased by one so that a neighbour's
+// coordinates (-1 .. +1 away) stay inside their field: a neighbour's key is the key plus the
+// packed offset.
+constexpr int kFieldBits = 21;
+constexpr std::int64_t kFieldMask = (std::int64_t{1} << kFieldBits) - 1;
+// Cells per axis: the grid's limit less one, so that a biased neighbour coordinate fits its field.
+constexpr double kTopCell = static_cast<double>(SortedCellGrid::kMaxCellsPerAxis - 1);
 
 class SpatialHashBroadphase final : public ScanningBroadphase {
 public:
@@ -32,60 +44,116 @@ protected:
     {
         const Positions& x = *in.x;
         const std::uint32_t n = scan.count;
-        // Same cell edge and clamping as the uniform grid (see sorted_cell_grid.hpp).
+        // The table size 2n + 1 and fastmod's divisor must fit in 32 bits.
+        if (n > (std::uint32_t{1} << 31) - 1)
+            throw InputError("broadphase 'spatial-hash': more than 2^31 - 1 particles are not supported");
+        if (in.grid.nx != m_topology.nx || in.grid.ny != m_topology.ny) {
+            m_topology = in.grid;
+            m_col_of.resize(n);
+            m_row_of.resize(n);
+            for (std::uint32_t p = 0; p < n; ++p) {
+                m_col_of[p] = in.grid.col(p);
+                m_row_of[p] = in.grid.row(p);
+            }
+        }
+        // Same cell edge as the uniform grid (see sorted_cell_grid.hpp).
         const double inv_cell = 1.0 / (in.thickness * (1.0 + 0x1p-20));
-        const double top = static_cast<double>(SortedCellGrid::kMaxCellsPerAxis);
-        m_table_size = 2 * static_cast<std::uint64_t>(n) + 1;
+        m_table_size = 2 * n + 1;
+        m_fastmod = ~std::uint64_t{0} / m_table_size + 1;
 
-        m_cell.resize(n);
+        m_key.resize(n);
         m_bucket_of.resize(n);
-        m_bucket_begin.assign(m_table_size + 1, 0u);
+        m_bucket_begin.assign(static_cast<std::size_t>(m_table_size) + 1, 0u);
+        const double* xd = x.data();
         for (std::uint32_t p = 0; p < n; ++p) {
-            const Vec3 t = (x.col(p) - scan.lo) * inv_cell;
             std::array<std::int64_t, 3> c{};
             for (int a = 0; a < 3; ++a) {
-                const double f = std::floor(t[a]);
-                c[a] = static_cast<std::int64_t>(f < top ? f : top);
+                const double f = std::floor((xd[3 * static_cast<std::size_t>(p) + a] - scan.lo[a]) * inv_cell);
+                c[a] = static_cast<std::int64_t>(f < kTopCell ? f : kTopCell);
             }
-            m_cell[p] = {c[0], c[1], c[2]};
-            m_bucket_of[p] = hash(m_cell[p]);
+            m_key[p] = pack(c[0] + 1, c[1] + 1, c[2] + 1);
+            m_bucket_of[p] = hash(c[0], c[1], c[2]);
             ++m_bucket_begin[m_bucket_of[p] + 1];
         }
-        for (std::uint64_t b = 0; b < m_table_size; ++b) m_bucket_begin[b + 1] += m_bucket_begin[b];
-        // Each bucket's entries hold their cell, so scanning a bucket reads one contiguous run.
-        m_entries.resize(n);
+        for (std::uint32_t b = 0; b < m_table_size; ++b) m_bucket_begin[b + 1] += m_bucket_begin[b];
+        // Entries in bucket order (particles of one bucket in ascending id), structure of arrays.
+        for (auto* v : {&m_ex, &m_ey, &m_ez}) v->resize(n);
+        for (auto* v : {&m_ecol, &m_erow}) v->resize(n);
+        m_ekey.resize(n);
+        m_eid.resize(n);
+        m_kept.resize(n);
         m_fill.assign(m_bucket_begin.begin(), m_bucket_begin.end() - 1);
-        for (std::uint32_t p = 0; p < n; ++p) m_entries[m_fill[m_bucket_of[p]]++] = {m_cell[p], p};
+        for (std::uint32_t p = 0; p < n; ++p) {
+            const std::uint32_t e = m_fill[m_bucket_of[p]]++;
+            m_ekey[e] = m_key[p];
+            m_ex[e] = xd[3 * static_cast<std::size_t>(p)];
+            m_ey[e] = xd[3 * static_cast<std::size_t>(p) + 1];
+            m_ez[e] = xd[3 * static_cast<std::size_t>(p) + 2];
+            m_ecol[e] = m_col_of[p];
+            m_erow[e] = m_row_of[p];
+            m_eid[e] = p;
+        }
 
         const int rings = in.neighbour_rings;
         const double r = in.thickness;
-        for (std::uint32_t p = 0; p < n; ++p) {
-            const Cell cp = m_cell[p];
-            const Vec3 xp = x.col(p);
-            const int pc = in.grid.col(p), pr = in.grid.row(p);
+        const double upper = r * r * detail::kFilterUpper;
+        const double *ex = m_ex.data(), *ey = m_ey.data(), *ez = m_ez.data();
+        const int *ecol = m_ecol.data(), *erow = m_erow.data();
+        const std::uint64_t* ekey = m_ekey.data();
+        const std::uint32_t* begin = m_bucket_begin.data();
+        std::uint32_t* kept = m_kept.data();
+        std::uint64_t candidates = 0;
+        for (std::uint32_t e = 0; e < n; ++e) {
+            const std::uint64_t key = ekey[e];
+            const std::int64_t cx = static_cast<std::int64_t>(key >> (2 * kFieldBits)) - 1;
+            const std::int64_t cy = static_cast<std::int64_t>((key >> kFieldBits) & kFieldMask) - 1;
+            const std::int64_t cz = static_cast<std::int64_t>(key & kFieldMask) - 1;
+            const double xs = ex[e], ys = ey[e], zs = ez[e];
+            const int cs = ecol[e], rs = erow[e];
+            std::uint32_t count = 0;
             for (int o = 0; o < 14; ++o) {
-                const Cell target{cp.x + kOffsets[o][0], cp.y + kOffsets[o][1], cp.z + kOffsets[o][2]};
-                const std::uint64_t b = hash(target);
-                for (std::uint32_t e = m_bucket_begin[b]; e < m_bucket_begin[b + 1]; ++e) {
-                    if (!(m_entries[e].cell == target)) continue;
-                    const std::uint32_t q = m_entries[e].particle;
-                    if (o == 0 && q <= p) continue;  // own cell: each pair once
-                    if (std::abs(in.grid.col(q) - pc) <= rings && std::abs(in.grid.row(q) - pr) <= rings) continue;
-                    ++stats.candidates;
-                    if (closer_than_in_range(xp, x.col(q), r)) contacts.push_back(make_pair_canonical(p, q));
+                const std::int64_t dx = kOffsets[o][0], dy = kOffsets[o][1], dz = kOffsets[o][2];
+                const std::uint64_t target = key + static_cast<std::uint64_t>(pack(dx, dy, dz));
+                const std::uint32_t b = hash(cx + dx, cy + dy, cz + dz);
+                // Own cell: the entries after this one (the cell's entries share its bucket).
+                for (std::uint32_t f = o == 0 ? e + 1 : begin[b]; f < begin[b + 1]; ++f) {
+                    const double ddx = xs - ex[f], ddy = ys - ey[f], ddz = zs - ez[f];
+                    const bool near = ddx * ddx + ddy * ddy + ddz * ddz <= upper;
+                    const bool apart = (std::abs(cs - ecol[f]) > rings) | (std::abs(rs - erow[f]) > rings);
+                    const bool same_cell = ekey[f] == target;
+                    candidates += static_cast<std::uint64_t>(same_cell & apart);
+                    kept[count] = f;
+                    count += static_cast<std::uint32_t>(same_cell & apart & near);
                 }
             }
+            for (std::uint32_t h = 0; h < count; ++h) {
+                const std::uint32_t f = kept[h];
+                if (closer_than_in_range(Vec3(xs, ys, zs), Vec3(ex[f], ey[f], ez[f]), r))
+                    contacts.push_back(make_pair_canonical(m_eid[e], m_eid[f]));
+            }
         }
+        stats.candidates = candidates;
         m_sorter.sort(contacts, n);
     }
 
 private:
-    std::uint64_t hash(const Cell& c) const
+    // Offsets may be negative: two's complement addition of the packed offset moves each field by
+    // its own offset, as no field leaves [0, 2^21).
+    static std::int64_t pack(std::int64_t x, std::int64_t y, std::int64_t z)
     {
-        const std::uint64_t h = (static_cast<std::uint64_t>(c.x) * 73856093u) ^
-                                (static_cast<std::uint64_t>(c.y) * 19349663u) ^
-                                (static_cast<std::uint64_t>(c.z) * 83492791u);
-        return h % m_table_size;
+        return x * (std::int64_t{1} << (2 * kFieldBits)) + y * (std::int64_t{1} << kFieldBits) + z;
+    }
+
+    // Teschner et al.'s hash of a cell, reduced modulo the table size by Lemire's fastmod on the
+    // hash folded to 32 bits.
+    std::uint32_t hash(std::int64_t x, std::int64_t y, std::int64_t z) const
+    {
+        const std::uint64_t h = (static_cast<std::uint64_t>(x) * 73856093u) ^
+                                (static_cast<std::uint64_t>(y) * 19349663u) ^
+                                (static_cast<std::uint64_t>(z) * 83492791u);
+        const auto h32 = static_cast<std::uint32_t>(h ^ (h >> 32));
+        const std::uint64_t low = m_fastmod * h32;
+        return static_cast<std::uint32_t>((static_cast<Uint128>(low) * m_table_size) >> 64);
     }
 
     // Own cell first, then the 13 forward neighbours: each unordered neighbouring cell pair once.
@@ -106,16 +174,20 @@ private:
         {1, 1, 1},
     }};
 
-    std::uint64_t m_table_size = 1;
-    std::vector<Cell> m_cell;
-    std::vector<std::uint64_t> m_bucket_of;
+    std::uint32_t m_table_size = 1;
+    std::uint64_t m_fastmod = 0;  // ceil(2^64 / table size)
+    GridTopology m_topology{-1, -1};
+    std::vector<int> m_col_of, m_row_of;  // per particle id
+    std::vector<std::uint64_t> m_key;     // per particle: packed cell key
+    std::vector<std::uint32_t> m_bucket_of;
     std::vector<std::uint32_t> m_bucket_begin;
     std::vector<std::uint32_t> m_fill;
-    struct Entry {
-        Cell cell;
-        std::uint32_t particle;
-    };
-    std::vector<Entry> m_entries;
+    // Entries in bucket order.
+    std::vector<std::uint64_t> m_ekey;
+    std::vector<double> m_ex, m_ey, m_ez;
+    std::vector<int> m_ecol, m_erow;
+    std::vector<std::uint32_t> m_eid;
+    std::vector<std::uint32_t> m_kept;  // one entry's partners inside the filter bound
     ContactSorter m_sorter;
 };
 

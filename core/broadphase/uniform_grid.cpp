@@ -13,6 +13,7 @@
 #include "core/broadphase/sorted_cell_grid.hpp"
 #include "core/geometry/exact_distance.hpp"
 
+#include <array>
 #include <cstdlib>
 
 namespace fixdec::broadphase_backends {
@@ -61,40 +62,52 @@ protected:
             m_pc[s] = m_col_of[p];
             m_pr[s] = m_row_of[p];
         }
-        const double *px = m_px.data(), *py = m_py.data(), *pz = m_pz.data();
-        const int *pc = m_pc.data(), *pr = m_pr.data();
-        std::uint32_t* kept = m_kept.data();
-        const int rings = in.neighbour_rings;
-        // The filter's upper bound (compare_distance_in_range): beyond it a pair is never closer
-        // than r; the kept pairs are decided by the exact test.
-        const double upper = r * r * detail::kFilterUpper;
         std::uint64_t candidates = 0;
         m_grid.for_each_cell_forward_runs([&](std::uint32_t a, const SortedCellGrid::ForwardRuns& runs) {
-            for (std::uint32_t s = m_grid.begin(a); s < m_grid.end(a); ++s) {
-                const double xs = px[s], ys = py[s], zs = pz[s];
-                const int cs = pc[s], rs = pr[s];
-                std::uint32_t count = 0;
-                for (int o = 0; o < 5; ++o)
-                    for (std::uint32_t t = o == 0 ? s + 1 : runs.begin[o]; t < runs.end[o]; ++t) {
-                        const double dx = xs - px[t], dy = ys - py[t], dz = zs - pz[t];
-                        const bool near = dx * dx + dy * dy + dz * dz <= upper;
-                        const bool apart = (std::abs(cs - pc[t]) > rings) | (std::abs(rs - pr[t]) > rings);
-                        candidates += static_cast<std::uint64_t>(apart);
-                        kept[count] = t;
-                        count += static_cast<std::uint32_t>(near & apart);
-                    }
-                for (std::uint32_t h = 0; h < count; ++h) {
-                    const std::uint32_t t = kept[h];
-                    if (closer_than_in_range(Vec3(xs, ys, zs), Vec3(px[t], py[t], pz[t]), r))
-                        contacts.push_back(make_pair_canonical(order[s], order[t]));
-                }
-            }
+            candidates += cell_pairs(m_grid.begin(a), m_grid.end(a), runs, in.neighbour_rings, in.thickness, contacts);
         });
         stats.candidates = candidates;
         m_sorter.sort(contacts, n);
     }
 
 private:
+    // The pairs of cell slots [s0, s1) with its forward runs: appends the contacts, returns the
+    // number of non-neighbour pairs tested. Everything the loop reads is local, so nothing it
+    // stores can alias it.
+    std::uint64_t cell_pairs(std::uint32_t s0, std::uint32_t s1, const SortedCellGrid::ForwardRuns& runs,
+                             const int rings, const double r, std::vector<ParticlePair>& contacts)
+    {
+        const double *px = m_px.data(), *py = m_py.data(), *pz = m_pz.data();
+        const int *pc = m_pc.data(), *pr = m_pr.data();
+        const std::uint32_t* order = m_grid.order().data();
+        std::uint32_t* kept = m_kept.data();
+        const std::array<std::uint32_t, 5> begin = runs.begin, end = runs.end;
+        // The filter's upper bound (compare_distance_in_range): beyond it a pair is never closer
+        // than r; the kept pairs are decided by the exact test.
+        const double upper = r * r * detail::kFilterUpper;
+        std::uint64_t candidates = 0;
+        for (std::uint32_t s = s0; s < s1; ++s) {
+            const double xs = px[s], ys = py[s], zs = pz[s];
+            const int cs = pc[s], rs = pr[s];
+            std::uint32_t count = 0;
+            for (int o = 0; o < 5; ++o)
+                for (std::uint32_t t = o == 0 ? s + 1 : begin[o]; t < end[o]; ++t) {
+                    const double dx = xs - px[t], dy = ys - py[t], dz = zs - pz[t];
+                    const bool near = dx * dx + dy * dy + dz * dz <= upper;
+                    const bool apart = (std::abs(cs - pc[t]) > rings) | (std::abs(rs - pr[t]) > rings);
+                    candidates += static_cast<std::uint64_t>(apart);
+                    kept[count] = t;
+                    count += static_cast<std::uint32_t>(near & apart);
+                }
+            for (std::uint32_t h = 0; h < count; ++h) {
+                const std::uint32_t t = kept[h];
+                if (closer_than_in_range(Vec3(xs, ys, zs), Vec3(px[t], py[t], pz[t]), r))
+                    contacts.push_back(make_pair_canonical(order[s], order[t]));
+            }
+        }
+        return candidates;
+    }
+
     GridTopology m_topology{-1, -1};
     std::vector<int> m_col_of, m_row_of;  // per particle id
     SortedCellGrid m_grid;
