@@ -13,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -37,10 +38,16 @@ std::vector<ParticlePair> all_pairs(const SyntheticConfiguration& c)
 {
     std::vector<ParticlePair> pairs;
     const auto n = static_cast<std::uint32_t>(c.x.cols());
+    std::vector<int> col(n), row(n);
+    for (std::uint32_t p = 0; p < n; ++p) {
+        col[p] = c.grid.col(p);
+        row[p] = c.grid.row(p);
+    }
+    const int rings = c.neighbour_rings;
     for (std::uint32_t i = 0; i < n; ++i) {
         const Vec3 xi = c.x.col(i);
         for (std::uint32_t j = i + 1; j < n; ++j) {
-            if (c.grid.are_neighbours(i, j, c.neighbour_rings)) continue;
+            if (std::abs(col[i] - col[j]) <= rings && std::abs(row[i] - row[j]) <= rings) continue;
             if (closer_than(xi, c.x.col(j), c.thickness)) pairs.push_back({i, j});
         }
     }
