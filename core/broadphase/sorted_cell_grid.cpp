@@ -68,13 +68,21 @@ void SortedCellGrid::finish(const std::vector<Key>& key)
 {
     const std::size_t count = key.size();
     m_order.swap(m_id);  // m_id is refilled by the next build
-    m_cell_key.clear();
-    m_cell_begin.clear();
-    for (std::size_t i = 0; i < count; ++i)
-        if (i == 0 || key[i] != key[i - 1]) {
-            m_cell_key.push_back(key[i]);
-            m_cell_begin.push_back(static_cast<std::uint32_t>(i));
-        }
+    // Branch-free (a new cell starts at an unpredictable share of the points): every point's key
+    // and slot are written, and kept when the key differs from the previous one.
+    m_cell_key.resize(count + 1);
+    m_cell_begin.resize(count + 2);
+    std::size_t cells = 0;
+    Key previous = count > 0 ? static_cast<Key>(key[0] + 1) : Key{0};  // differs from key[0]
+    for (std::size_t i = 0; i < count; ++i) {
+        const Key k = key[i];
+        m_cell_key[cells] = k;
+        m_cell_begin[cells] = static_cast<std::uint32_t>(i);
+        cells += static_cast<std::size_t>(k != previous);
+        previous = k;
+    }
+    m_cell_key.resize(cells);
+    m_cell_begin.resize(cells);
     m_cell_key.push_back(std::numeric_limits<std::uint64_t>::max());
     m_cell_begin.push_back(static_cast<std::uint32_t>(count));
     m_cell_begin.push_back(static_cast<std::uint32_t>(count));

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace fixdec {
@@ -101,42 +102,33 @@ void SortedCellGrid::build(std::uint32_t count, const Vec3& origin, const Vec3& 
     const std::array<double, 3> top = {static_cast<double>(occupied[0] - 1), static_cast<double>(occupied[1] - 1),
                                        static_cast<double>(occupied[2] - 1)};
     // Cell coordinates of point k, clamped in double before converting: no out-of-range
-    // conversion is possible.
-    const auto key_of = [&](std::uint32_t k) {
-        const Vec3 t = (point(k) - origin) * m_inv_cell;
-        std::array<std::int64_t, 3> c{};
-        for (int a = 0; a < 3; ++a) {
-            const double f = std::floor(t[a]);
-            c[a] = 1 + static_cast<std::int64_t>(f < top[a] ? (f > 0.0 ? f : 0.0) : top[a]);
+    // conversion is possible. The key in the arithmetic of its own width.
+    const auto bin = [&](auto& key, auto& key_tmp) {
+        using Key = typename std::remove_reference_t<decltype(key)>::value_type;
+        const Key d1 = static_cast<Key>(m_dims[1]), d2 = static_cast<Key>(m_dims[2]);
+        key.resize(count);
+        Key max_key = 0;
+        for (std::uint32_t k = 0; k < count; ++k) {
+            const Vec3 t = (point(k) - origin) * m_inv_cell;
+            std::array<Key, 3> c{};
+            for (int a = 0; a < 3; ++a) {
+                const double f = std::floor(t[a]);
+                c[a] = 1 + static_cast<Key>(f < top[a] ? (f > 0.0 ? f : 0.0) : top[a]);
+            }
+            const Key kk = (c[0] * d1 + c[1]) * d2 + c[2];
+            key[k] = kk;
+            m_id[k] = k;
+            max_key = std::max(max_key, kk);
         }
-        return static_cast<std::uint64_t>((c[0] * m_dims[1] + c[1]) * m_dims[2] + c[2]);
+        sort_keys(key, key_tmp, max_key);
+        finish(key);
     };
     m_id.resize(count);
     // The sentinel key (2^64 - 1, or 2^32 - 1 for 32-bit keys) must lie above every key.
-    if (static_cast<double>(m_dims[0]) * static_cast<double>(m_dims[1]) * static_cast<double>(m_dims[2]) <
-        4294967295.0) {
-        m_key32.resize(count);
-        std::uint32_t max_key = 0;
-        for (std::uint32_t k = 0; k < count; ++k) {
-            const auto key = static_cast<std::uint32_t>(key_of(k));
-            m_key32[k] = key;
-            m_id[k] = k;
-            max_key = std::max(max_key, key);
-        }
-        sort_keys(m_key32, m_key32_tmp, max_key);
-        finish(m_key32);
-    } else {
-        m_key.resize(count);
-        std::uint64_t max_key = 0;
-        for (std::uint32_t k = 0; k < count; ++k) {
-            const std::uint64_t key = key_of(k);
-            m_key[k] = key;
-            m_id[k] = k;
-            max_key = std::max(max_key, key);
-        }
-        sort_keys(m_key, m_key_tmp, max_key);
-        finish(m_key);
-    }
+    if (static_cast<double>(m_dims[0]) * static_cast<double>(m_dims[1]) * static_cast<double>(m_dims[2]) < 4294967295.0)
+        bin(m_key32, m_key32_tmp);
+    else
+        bin(m_key, m_key_tmp);
 }
 
 template <class F>

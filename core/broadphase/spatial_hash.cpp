@@ -6,7 +6,7 @@
 //
 // The care a grid gets (uniform_grid.cpp): the table is one counting sort of the particles by
 // bucket, with each entry's packed cell key, position and grid coordinates stored in bucket order
-// (a bucket is one contiguous run); the queries run in entry order; the reduction modulo the table
+// (a bucket is one contiguous run); the queries run in particle order; the reduction modulo the table
 // size is Lemire's fastmod (a multiplication, not a division); the pair loop is branch-free (each
 // entry kept when it is in the target cell, no neighbour and inside the narrow test's filter bound,
 // and only the kept ones go to the exact test); grid coordinates are cached per grid.
@@ -81,6 +81,7 @@ protected:
         for (auto* v : {&m_ecol, &m_erow}) v->resize(n);
         m_ekey.resize(n);
         m_eid.resize(n);
+        m_entry_of.resize(n);
         m_kept.resize(n);
         m_fill.assign(m_bucket_begin.begin(), m_bucket_begin.end() - 1);
         for (std::uint32_t p = 0; p < n; ++p) {
@@ -92,6 +93,7 @@ protected:
             m_ecol[e] = m_col_of[p];
             m_erow[e] = m_row_of[p];
             m_eid[e] = p;
+            m_entry_of[p] = e;
         }
 
         const int rings = in.neighbour_rings;
@@ -103,7 +105,10 @@ protected:
         const std::uint32_t* begin = m_bucket_begin.data();
         std::uint32_t* kept = m_kept.data();
         std::uint64_t candidates = 0;
-        for (std::uint32_t e = 0; e < n; ++e) {
+        // Queries in particle order: consecutive particles are close on the cloth, hence mostly
+        // in space, so their target buckets are still in cache (bucket order is random in space).
+        for (std::uint32_t p = 0; p < n; ++p) {
+            const std::uint32_t e = m_entry_of[p];
             const std::uint64_t key = ekey[e];
             const std::int64_t cx = static_cast<std::int64_t>(key >> (2 * kFieldBits)) - 1;
             const std::int64_t cy = static_cast<std::int64_t>((key >> kFieldBits) & kFieldMask) - 1;
@@ -129,7 +134,7 @@ protected:
             for (std::uint32_t h = 0; h < count; ++h) {
                 const std::uint32_t f = kept[h];
                 if (closer_than_in_range(Vec3(xs, ys, zs), Vec3(ex[f], ey[f], ez[f]), r))
-                    contacts.push_back(make_pair_canonical(m_eid[e], m_eid[f]));
+                    contacts.push_back(make_pair_canonical(p, m_eid[f]));
             }
         }
         stats.candidates = candidates;
@@ -187,7 +192,8 @@ private:
     std::vector<double> m_ex, m_ey, m_ez;
     std::vector<int> m_ecol, m_erow;
     std::vector<std::uint32_t> m_eid;
-    std::vector<std::uint32_t> m_kept;  // one entry's partners inside the filter bound
+    std::vector<std::uint32_t> m_entry_of;  // per particle: its entry
+    std::vector<std::uint32_t> m_kept;      // one entry's partners inside the filter bound
     ContactSorter m_sorter;
 };
 
