@@ -5,11 +5,12 @@
 // report a pair twice.
 //
 // The care a grid gets (uniform_grid.cpp): the table is one counting sort of the particles by
-// bucket, with each entry's packed cell key, position and grid coordinates stored in bucket order
-// (a bucket is one contiguous run); the queries run in particle order; the reduction modulo the table
-// size is Lemire's fastmod (a multiplication, not a division); the pair loop is branch-free (each
-// entry kept when it is in the target cell, no neighbour and inside the narrow test's filter bound,
-// and only the kept ones go to the exact test); grid coordinates are cached per grid.
+// bucket, each entry one record (packed cell key, position, grid coordinates) in bucket order, so
+// a bucket is one contiguous run; the queries run in particle order; the reduction modulo the
+// table size is Lemire's fastmod (a multiplication, not a division); entries of other cells are
+// skipped first, and the rest of the pair loop is branch-free (an entry is kept when it is no
+// neighbour and inside the narrow test's filter bound, and only the kept ones go to the exact
+// test); grid coordinates are cached.
 #include "core/broadphase/backends.hpp"
 #include "core/broadphase/contact_sort.hpp"
 #include "core/broadphase/input_scan.hpp"
@@ -77,31 +78,25 @@ protected:
         }
         for (std::uint32_t b = 0; b < m_table_size; ++b) m_bucket_begin[b + 1] += m_bucket_begin[b];
         // Entries in bucket order (particles of one bucket in ascending id), structure of arrays.
-        for (auto* v : {&m_ex, &m_ey, &m_ez}) v->resize(n);
-        for (auto* v : {&m_ecol, &m_erow}) v->resize(n);
-        m_ekey.resize(n);
-        m_eid.resize(n);
+        m_entries.resize(n);
         m_entry_of.resize(n);
         m_kept.resize(n);
         m_fill.assign(m_bucket_begin.begin(), m_bucket_begin.end() - 1);
         for (std::uint32_t p = 0; p < n; ++p) {
             const std::uint32_t e = m_fill[m_bucket_of[p]]++;
-            m_ekey[e] = m_key[p];
-            m_ex[e] = xd[3 * static_cast<std::size_t>(p)];
-            m_ey[e] = xd[3 * static_cast<std::size_t>(p) + 1];
-            m_ez[e] = xd[3 * static_cast<std::size_t>(p) + 2];
-            m_ecol[e] = m_col_of[p];
-            m_erow[e] = m_row_of[p];
-            m_eid[e] = p;
+            m_entries[e] = Entry{m_key[p],
+                                 {xd[3 * static_cast<std::size_t>(p)], xd[3 * static_cast<std::size_t>(p) + 1],
+                                  xd[3 * static_cast<std::size_t>(p) + 2]},
+                                 m_col_of[p],
+                                 m_row_of[p],
+                                 p};
             m_entry_of[p] = e;
         }
 
         const int rings = in.neighbour_rings;
         const double r = in.thickness;
         const double upper = r * r * detail::kFilterUpper;
-        const double *ex = m_ex.data(), *ey = m_ey.data(), *ez = m_ez.data();
-        const int *ecol = m_ecol.data(), *erow = m_erow.data();
-        const std::uint64_t* ekey = m_ekey.data();
+        const Entry* entries = m_entries.data();
         const std::uint32_t* begin = m_bucket_begin.data();
         std::uint32_t* kept = m_kept.data();
         std::uint64_t candidates = 0;
@@ -109,12 +104,13 @@ protected:
         // in space, so their target buckets are still in cache (bucket order is random in space).
         for (std::uint32_t p = 0; p < n; ++p) {
             const std::uint32_t e = m_entry_of[p];
-            const std::uint64_t key = ekey[e];
+            const Entry& query = entries[e];
+            const std::uint64_t key = query.key;
             const std::int64_t cx = static_cast<std::int64_t>(key >> (2 * kFieldBits)) - 1;
             const std::int64_t cy = static_cast<std::int64_t>((key >> kFieldBits) & kFieldMask) - 1;
             const std::int64_t cz = static_cast<std::int64_t>(key & kFieldMask) - 1;
-            const double xs = ex[e], ys = ey[e], zs = ez[e];
-            const int cs = ecol[e], rs = erow[e];
+            const double xs = query.x[0], ys = query.x[1], zs = query.x[2];
+            const int cs = query.col, rs = query.row;
             std::uint32_t count = 0;
             for (int o = 0; o < 14; ++o) {
                 const std::int64_t dx = kOffsets[o][0], dy = kOffsets[o][1], dz = kOffsets[o][2];
@@ -122,19 +118,22 @@ protected:
                 const std::uint32_t b = hash(cx + dx, cy + dy, cz + dz);
                 // Own cell: the entries after this one (the cell's entries share its bucket).
                 for (std::uint32_t f = o == 0 ? e + 1 : begin[b]; f < begin[b + 1]; ++f) {
-                    const double ddx = xs - ex[f], ddy = ys - ey[f], ddz = zs - ez[f];
+                    const Entry& other = entries[f];
+                    // Entries of other cells (collisions) are skipped before any arithmetic.
+                    if (other.key != target) continue;
+                    const double ddx = xs - other.x[0], ddy = ys - other.x[1], ddz = zs - other.x[2];
                     const bool near = ddx * ddx + ddy * ddy + ddz * ddz <= upper;
-                    const bool apart = (std::abs(cs - ecol[f]) > rings) | (std::abs(rs - erow[f]) > rings);
-                    const bool same_cell = ekey[f] == target;
-                    candidates += static_cast<std::uint64_t>(same_cell & apart);
+                    const bool apart = (std::abs(cs - other.col) > rings) | (std::abs(rs - other.row) > rings);
+                    candidates += static_cast<std::uint64_t>(apart);
                     kept[count] = f;
-                    count += static_cast<std::uint32_t>(same_cell & apart & near);
+                    count += static_cast<std::uint32_t>(apart & near);
                 }
             }
             for (std::uint32_t h = 0; h < count; ++h) {
                 const std::uint32_t f = kept[h];
-                if (closer_than_in_range(Vec3(xs, ys, zs), Vec3(ex[f], ey[f], ez[f]), r))
-                    contacts.push_back(make_pair_canonical(p, m_eid[f]));
+                const Entry& other = entries[f];
+                if (closer_than_in_range(Vec3(xs, ys, zs), Vec3(other.x[0], other.x[1], other.x[2]), r))
+                    contacts.push_back(make_pair_canonical(p, other.particle));
             }
         }
         stats.candidates = candidates;
@@ -188,10 +187,15 @@ private:
     std::vector<std::uint32_t> m_bucket_begin;
     std::vector<std::uint32_t> m_fill;
     // Entries in bucket order.
-    std::vector<std::uint64_t> m_ekey;
-    std::vector<double> m_ex, m_ey, m_ez;
-    std::vector<int> m_ecol, m_erow;
-    std::vector<std::uint32_t> m_eid;
+    // An entry holds all a pair test reads, in one 48-byte record: a bucket's run of entries
+    // touches as few cache lines as it can (bucket order is random in space).
+    struct Entry {
+        std::uint64_t key;
+        double x[3];
+        int col, row;
+        std::uint32_t particle;
+    };
+    std::vector<Entry> m_entries;
     std::vector<std::uint32_t> m_entry_of;  // per particle: its entry
     std::vector<std::uint32_t> m_kept;      // one entry's partners inside the filter bound
     ContactSorter m_sorter;

@@ -29,6 +29,20 @@ void check_neighbour_pairs(const std::vector<Vec3>& points, double cell, const c
                 visited.insert({std::min(p, q), std::max(p, q)});
             }
     });
+    // The runs give the same pairs, each once: slot s of cell a with the later slots of run 0
+    // and every slot of runs 1-4 (what the uniform grid tests).
+    std::multiset<std::pair<std::uint32_t, std::uint32_t>> by_runs;
+    grid.for_each_cell_forward_runs([&](std::uint32_t a, const SortedCellGrid::ForwardRuns& runs) {
+        ASSERT_EQ(runs.begin[0], grid.begin(a)) << what;
+        for (std::uint32_t s = grid.begin(a); s < grid.end(a); ++s)
+            for (int o = 0; o < 5; ++o)
+                for (std::uint32_t t = o == 0 ? s + 1 : runs.begin[o]; t < runs.end[o]; ++t) {
+                    const std::uint32_t p = grid.order()[s], q = grid.order()[t];
+                    by_runs.insert({std::min(p, q), std::max(p, q)});
+                }
+    });
+    ASSERT_TRUE(by_runs == visited) << what << ": the runs visit " << by_runs.size() << " pairs, the cell pairs "
+                                    << visited.size();
     for (std::uint32_t p = 0; p < points.size(); ++p)
         for (std::uint32_t q = p + 1; q < points.size(); ++q) {
             const Vec3 d = (points[p] - points[q]).cwiseAbs();
@@ -47,7 +61,8 @@ TEST(SortedCellGrid, VisitsEveryClosePairExactlyOnce)
     std::vector<Vec3> cloud;
     for (int k = 0; k < 600; ++k) cloud.emplace_back(u(rng), u(rng), 0.1 * u(rng));
     check_neighbour_pairs(cloud, 0.15, "cloud");
-    // Dense keys (counting sort) and sparse keys (radix sort): a tight cluster plus far outliers.
+    // Dense keys (counting sort, 32-bit) and sparse keys (radix sort, 64-bit keys: about 10^5
+    // cells per axis): a tight cluster plus far outliers.
     std::vector<Vec3> sparse = cloud;
     for (int k = 0; k < 20; ++k) sparse.emplace_back(1e4 * u(rng), 1e4 * u(rng), 1e4 * u(rng));
     check_neighbour_pairs(sparse, 0.15, "sparse");
