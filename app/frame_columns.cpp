@@ -38,6 +38,13 @@ std::vector<FrameColumn> frame_columns(const Engine& engine, const std::vector<s
         c.push_back({"broadphase_ms", [](const FrameRow& r) { return Cell::ms(r.self_collision->broadphase_ms); }});
         c.push_back({"response_ms", [](const FrameRow& r) { return Cell::ms(r.self_collision->response_ms); }});
         c.push_back({"detect_ms", [](const FrameRow& r) { return Cell::ms(r.self_collision->detect_ms); }});
+        if (engine.self_collision()->response() == Response::ccd) {
+            counter("ccd_colliding_pairs", [](const S& s) { return s.ccd.colliding_pairs; });
+            counter("impulse_iterations", [](const S& s) { return s.ccd.impulse_iterations; });
+            counter("impact_zones", [](const S& s) { return s.ccd.impact_zones; });
+            counter("impact_zones_frozen", [](const S& s) { return s.ccd.impact_zones_frozen; });
+            counter("impact_zone_max_particles", [](const S& s) { return s.ccd.impact_zone_max_particles; });
+        }
     }
     // Every count column is always there; its cells are empty where it was not measured.
     for (const MetricInfo& m : kMetrics) {

@@ -44,7 +44,8 @@ struct FrameColumn {
 
 // The columns of a run: frame, time, step_ms, integrate_ms, <effect>_ms, max_strain,
 // kinetic_energy, <effect>_passes, the self-collision counters (with a self_collision effect),
-// every oracle count (empty when not measured) and oracle_<name>_ms per enabled oracle.
+// the ccd response's counters (ccd_colliding_pairs, impulse_iterations, impact_zones,
+// impact_zones_frozen, impact_zone_max_particles; with response = "ccd"), every oracle count (empty when not measured) and oracle_<name>_ms per enabled oracle.
 // `detections_measured`: detections_judged is measured (an oracle compares detections).
 std::vector<FrameColumn> frame_columns(const Engine& engine, const std::vector<std::string>& oracle_names,
                                        const MeasuredSet& measured, bool detections_measured);

@@ -8,7 +8,8 @@
 //   2. integrate:  v += h a; x = x_start + h v   (symplectic Euler prediction)
 //   3. kinematics: driven particles (pins, twist, squeeze) are placed at their targets at t + h
 //   4. positions:  position projections in declared order (springs, bending, obstacles, IM,
-//                  strain limiting)
+//                  strain limiting); self-collision with the ccd response runs last, after
+//                  every other one, whatever the declared order
 //   5. velocities: v = (x - x_start) / h, then velocity effects in declared order (PCM)
 #pragma once
 

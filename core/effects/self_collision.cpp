@@ -28,6 +28,9 @@ SelfCollision::SelfCollision(const EffectSpec& spec, const Cloth& cloth)
     // have to grow while a crumple tightens, so frames after the first allocate nothing.
     m_contacts.reserve(8 * static_cast<std::size_t>(cloth.size()));
     m_frame_contacts.reserve(8 * static_cast<std::size_t>(cloth.size()));
+    if (m_response == Response::ccd)
+        m_ccd = std::make_unique<CcdResponse>(cloth.triangles, cloth.size(),
+                                              CcdParams{kCcdSeparation * cloth.thickness, m_iterations});
 }
 
 unsigned SelfCollision::phases() const
@@ -36,6 +39,7 @@ unsigned SelfCollision::phases() const
     case Response::none: return kEndFrame;
     case Response::pcm: return kEndFrame | kVelocities;
     case Response::im: return kEndFrame | kPositions;
+    case Response::ccd: return kEndFrame | kPositions;
     }
     return kEndFrame;
 }
@@ -59,6 +63,12 @@ void SelfCollision::detect(const StepContext& ctx, bool end_of_frame, std::vecto
 
 void SelfCollision::positions(StepContext& ctx)
 {
+    if (m_ccd) {
+        const auto t0 = std::chrono::steady_clock::now();
+        m_ccd->apply(ctx.cloth.x_start, ctx.cloth.x, ctx.cloth.mass, ctx.cloth.inv_mass, m_stats.ccd);
+        m_stats.response_ms += ms_since(t0);
+        return;
+    }
     auto t0 = std::chrono::steady_clock::now();
     BroadphaseStats s;
     detect(ctx, false, m_contacts, s);

@@ -2,6 +2,7 @@
 #include "core/broadphase/broadphase.hpp"
 #include "core/effects/effect.hpp"
 #include "core/engine/step_observer.hpp"
+#include "core/response/ccd.hpp"
 #include "core/response/pcm.hpp"
 #include "core/scene/scene.hpp"
 
@@ -22,12 +23,14 @@ struct SelfCollisionStats {
     double broadphase_ms = 0.0;           // detections inside substeps
     double response_ms = 0.0;
     double detect_ms = 0.0;  // end-of-frame detection
+    CcdStats ccd;            // the ccd response, summed over the frame's substeps
 };
 
 // Self-collision: a broad phase (one backend of core/broadphase) finds the contact pairs and a
 // response (none | pcm | im) handles them in canonical (sorted) order, so every backend gives a
 // bit-identical trajectory. IM runs in the positions phase on the predicted positions; PCM in
-// the velocities phase. At the end of each frame one more detection runs on the final
+// the velocities phase; ccd in the positions phase, after every other position effect (the
+// engine runs it last: it checks the whole motion from the substep's start). At the end of each frame one more detection runs on the final
 // positions: its contacts are what the oracles compare against.
 class SelfCollision final : public Effect {
 public:
@@ -51,6 +54,7 @@ private:
     Response m_response;
     int m_iterations;
     PcmParams m_pcm;
+    std::unique_ptr<CcdResponse> m_ccd;
     BroadphaseInput m_input;
     std::vector<ParticlePair> m_contacts;
     std::vector<ParticlePair> m_frame_contacts;

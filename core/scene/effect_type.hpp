@@ -83,8 +83,9 @@ constexpr EffectTypeInfo effect_info(EffectType t)
 constexpr std::string_view name_of(EffectType t) { return effect_info(t).name; }
 
 // Self-collision response (seed Fig. 3 and Fig. 5): none, PCM in the velocities phase, IM in
-// the positions phase.
-enum class Response : std::uint8_t { none, pcm, im };
+// the positions phase; ccd: continuous collision with impulses and rigid impact zones, the last
+// position change of every substep (core/response/ccd.hpp).
+enum class Response : std::uint8_t { none, pcm, im, ccd };
 
 constexpr std::string_view name_of(Response r)
 {
@@ -92,6 +93,7 @@ constexpr std::string_view name_of(Response r)
     case Response::none: return "none";
     case Response::pcm: return "pcm";
     case Response::im: return "im";
+    case Response::ccd: return "ccd";
     }
     return {};
 }

@@ -1,0 +1,63 @@
+// The candidate pairs of the ccd response: vertex-face and edge-edge pairs whose swept boxes
+// overlap. A vertex's swept box is the box of its positions at the substep's start (x0) and end
+// (x1), grown by a margin (the minimum separation); an edge's or a triangle's is the union of its
+// vertices'. Every pair whose swept primitives come within the margin of each other has
+// overlapping boxes, so no such pair is missed. Boxes are compared by sort-and-sweep along the
+// axis of widest spread (exact comparisons of doubles). Vertex-face pairs whose vertex is a
+// corner of the face and edge-edge pairs sharing a vertex are left out (the continuous oracle's
+// rule). Output is sorted (canonical order). Buffers are kept: after warm-up a call allocates
+// nothing unless the candidates outgrow every earlier call.
+#pragma once
+
+#include "core/types.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace fixdec {
+
+struct Edge {
+    std::uint32_t a = 0, b = 0;  // a < b
+    friend auto operator<=>(const Edge&, const Edge&) = default;
+};
+
+// The unique edges of a triangle list, sorted; a triangle's repeated vertex gives no edge.
+std::vector<Edge> mesh_edges(const std::vector<Triangle>& triangles);
+
+struct VertexFaceCandidate {
+    std::uint32_t v = 0, f = 0;  // vertex id, triangle index
+    friend auto operator<=>(const VertexFaceCandidate&, const VertexFaceCandidate&) = default;
+};
+struct EdgeEdgeCandidate {
+    std::uint32_t e0 = 0, e1 = 0;  // edge indices, e0 < e1
+    friend auto operator<=>(const EdgeEdgeCandidate&, const EdgeEdgeCandidate&) = default;
+};
+
+class PrimitiveBroadphase {
+public:
+    PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices);
+    void find(const Positions& x0, const Positions& x1, double margin);
+    const std::vector<VertexFaceCandidate>& vertex_face() const { return m_vf; }
+    const std::vector<EdgeEdgeCandidate>& edge_edge() const { return m_ee; }
+    const std::vector<Edge>& edges() const { return m_edges; }
+    const std::vector<Triangle>& triangles() const { return m_tris; }
+
+private:
+    struct Box {
+        Vec3 lo, hi;
+    };
+    template <class Emit>
+    void sweep(const std::vector<Box>& a, const std::vector<Box>& b, bool same, Emit&& emit);
+
+    std::vector<Triangle> m_tris;
+    std::vector<Edge> m_edges;
+    std::vector<Box> m_vbox, m_ebox, m_tbox;
+    std::vector<std::uint64_t> m_events;  // (set << 32 | index), sorted by box minimum on the axis
+    std::vector<std::uint32_t> m_active_a, m_active_b;
+    std::vector<VertexFaceCandidate> m_vf;
+    std::vector<EdgeEdgeCandidate> m_ee;
+    int m_axis = 0;
+};
+
+}  // namespace fixdec

@@ -1,0 +1,205 @@
+#include "core/collision/swept_ccd.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fixdec {
+
+namespace {
+
+// NaN goes to 0, so weights stay finite whatever the input.
+double clamp01(double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
+
+// Closest point of segment ab to p: parameter along ab.
+double segment_param(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+    const Vec3 ab = b - a;
+    const double l2 = ab.squaredNorm();
+    if (!(l2 > 0.0)) return 0.0;
+    return clamp01((p - a).dot(ab) / l2);
+}
+
+// Barycentric weights (alpha, beta, gamma) of the point of triangle abc closest to p (Ericson,
+// Real-Time Collision Detection 5.1.5); a triangle whose face region cannot be computed (zero
+// area) is reduced to its closest edge.
+std::array<double, 3> triangle_weights(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    const Vec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0.0 && d2 <= 0.0) return {1.0, 0.0, 0.0};
+    const Vec3 bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0.0 && d4 <= d3) return {0.0, 1.0, 0.0};
+    const Vec3 cp = p - c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0.0 && d5 <= d6) return {0.0, 0.0, 1.0};
+    const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+    const double sum = va + vb + vc;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 && d1 - d3 > 0.0) {
+        const double v = clamp01(d1 / (d1 - d3));
+        return {1.0 - v, v, 0.0};
+    }
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 && d2 - d6 > 0.0) {
+        const double w = clamp01(d2 / (d2 - d6));
+        return {1.0 - w, 0.0, w};
+    }
+    if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 && (d4 - d3) + (d5 - d6) > 0.0) {
+        const double w = clamp01((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+        return {0.0, 1.0 - w, w};
+    }
+    if (sum > 0.0 && va >= 0.0 && vb >= 0.0 && vc >= 0.0) {
+        const double v = vb / sum, w = vc / sum;
+        if (std::isfinite(v) && std::isfinite(w)) return {1.0 - v - w, v, w};
+    }
+    // Degenerate (or a rounding corner case): the closest of the three edges.
+    std::array<double, 3> best{1.0, 0.0, 0.0};
+    double best_d = (p - a).squaredNorm();
+    const auto edge = [&](int i, int j, const Vec3& u, const Vec3& v) {
+        const double s = segment_param(p, u, v);
+        const double d = (p - (u + s * (v - u))).squaredNorm();
+        if (d < best_d) {
+            best_d = d;
+            best = {0.0, 0.0, 0.0};
+            best[static_cast<std::size_t>(i)] = 1.0 - s;
+            best[static_cast<std::size_t>(j)] = s;
+        }
+    };
+    edge(0, 1, a, b);
+    edge(0, 2, a, c);
+    edge(1, 2, b, c);
+    return best;
+}
+
+// Parameters (s, t) of the closest points of segments p1q1 and p2q2 (Ericson 5.1.9), with
+// zero-length and parallel segments handled.
+std::array<double, 2> segment_params(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2)
+{
+    const Vec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+    const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+    if (!(a > 0.0) && !(e > 0.0)) return {0.0, 0.0};
+    if (!(a > 0.0)) return {0.0, clamp01(f / e)};
+    const double c = d1.dot(r);
+    if (!(e > 0.0)) return {clamp01(-c / a), 0.0};
+    const double b = d1.dot(d2);
+    const double denom = a * e - b * b;
+    double s = denom > 0.0 ? clamp01((b * f - c * e) / denom) : 0.0;
+    double t = (b * s + f) / e;
+    if (!(t >= 0.0)) {
+        t = 0.0;
+        s = clamp01(-c / a);
+    } else if (t > 1.0) {
+        t = 1.0;
+        s = clamp01((b - c) / a);
+    }
+    return {s, clamp01(t)};
+}
+
+constexpr double kU = 0x1p-53;
+
+struct Node {
+    double ta, tb;
+    int depth;
+};
+
+}  // namespace
+
+ClosestPoints closest_points(PrimitivePair kind, const PairCorners& x)
+{
+    ClosestPoints r;
+    if (kind == PrimitivePair::vertex_face) {
+        const auto b = triangle_weights(x[0], x[1], x[2], x[3]);
+        r.w = {1.0, -b[0], -b[1], -b[2]};
+    } else {
+        const auto st = segment_params(x[0], x[1], x[2], x[3]);
+        r.w = {1.0 - st[0], st[0], -(1.0 - st[1]), -st[1]};
+    }
+    for (int k = 0; k < 4; ++k) r.d += r.w[static_cast<std::size_t>(k)] * x[static_cast<std::size_t>(k)];
+    r.dist = r.d.norm();
+    if (!std::isfinite(r.dist)) {
+        r.d.setZero();
+        r.dist = 0.0;
+    }
+    return r;
+}
+
+SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorners& x1, double sep)
+{
+    SweptCheck out;
+    out.close = true;
+    // Translate by the first corner (error of each difference <= u of its magnitude).
+    for (std::size_t k = 0; k < 4; ++k)
+        if (!x0[k].allFinite() || !x1[k].allFinite()) return out;  // NaN or Inf: "close"
+    PairCorners a, b;
+    double m = 0.0;
+    for (std::size_t k = 0; k < 4; ++k) {
+        a[k] = x0[k] - x0[0];
+        b[k] = x1[k] - x0[0];
+        m = std::max({m, a[k].cwiseAbs().maxCoeff(), b[k].cwiseAbs().maxCoeff()});
+    }
+    if (!(m <= 1e150) || !(sep >= 0.0) || !std::isfinite(sep)) return out;  // huge: "close"
+    const double dist0 = closest_points(kind, a).dist;
+    const double s = std::min(sep, 0.5 * dist0);
+    const std::size_t na = kind == PrimitivePair::vertex_face ? 1 : 2;  // corners of the first primitive
+
+    Node stack[2 * kSweptMaxDepth + 2];
+    int top = 0;
+    stack[top++] = {0.0, 1.0, 0};
+    PairCorners pa, pb, pm;
+    while (top > 0) {
+        const Node nd = stack[--top];
+        if (++out.nodes > kSweptNodeBudget) {
+            out.t = nd.ta;
+            return out;
+        }
+        const double tm = 0.5 * (nd.ta + nd.tb);
+        for (std::size_t k = 0; k < 4; ++k) {
+            const Vec3 dk = b[k] - a[k];
+            pa[k] = a[k] + nd.ta * dk;
+            pb[k] = a[k] + nd.tb * dk;
+            pm[k] = a[k] + tm * dk;
+        }
+        // Candidate axes, oriented from the second primitive towards the first.
+        Vec3 axes[2];
+        int n_axes = 0;
+        const ClosestPoints cp = closest_points(kind, pm);
+        if (cp.dist > 0.0) axes[n_axes++] = cp.d;
+        Vec3 nrm = kind == PrimitivePair::vertex_face ? Vec3((pm[2] - pm[1]).cross(pm[3] - pm[1]))
+                                                      : Vec3((pm[1] - pm[0]).cross(pm[3] - pm[2]));
+        if (nrm.allFinite() && nrm.squaredNorm() > 0.0) {
+            if (nrm.dot(cp.d) < 0.0) nrm = -nrm;
+            axes[n_axes++] = nrm;
+        }
+        bool apart = false;
+        for (int q = 0; q < n_axes && !apart; ++q) {
+            const double scale = axes[q].cwiseAbs().maxCoeff();
+            if (!(scale > 0.0) || !std::isfinite(scale)) continue;
+            const Vec3 n = axes[q] / scale;  // |n|_inf = 1 up to rounding
+            double min_a = 1e300, max_b = -1e300;
+            for (std::size_t k = 0; k < 4; ++k) {
+                const double ea = n.dot(pa[k]), eb = n.dot(pb[k]);
+                if (k < na) {
+                    min_a = std::min({min_a, ea, eb});
+                } else {
+                    max_b = std::max({max_b, ea, eb});
+                }
+            }
+            const double gap = min_a - max_b;
+            const double n1 = n.cwiseAbs().sum();
+            const double err = 40.0 * kU * m * n1 * (1.0 + 1e-12) + 1e-300;
+            const double need = s * n.norm() * (1.0 + 1e-14);
+            apart = gap - err > need;
+        }
+        if (apart) continue;
+        if (nd.depth >= kSweptMaxDepth) {
+            out.t = nd.ta;
+            return out;
+        }
+        // Earliest half on top of the stack.
+        stack[top++] = {tm, nd.tb, nd.depth + 1};
+        stack[top++] = {nd.ta, tm, nd.depth + 1};
+    }
+    out.close = false;
+    return out;
+}
+
+}  // namespace fixdec

@@ -1,0 +1,161 @@
+#include "core/response/ccd.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fixdec {
+
+CcdResponse::CcdResponse(const std::vector<Triangle>& triangles, std::uint32_t particles, const CcdParams& params)
+    : m_params(params), m_broadphase(triangles, particles)
+{
+    m_hits.reserve(4 * static_cast<std::size_t>(particles));
+    m_frozen.assign(particles, 0);
+    m_in_zone.assign(particles, 0);
+    m_by_zone.reserve(particles);
+    m_members.reserve(particles);
+    m_zones.reset(particles);
+}
+
+const std::vector<CcdResponse::Hit>& CcdResponse::detect(const Positions& x0, const Positions& x1, bool skip_still)
+{
+    const double sep = m_params.separation;
+    m_broadphase.find(x0, x1, sep);
+    m_hits.clear();
+    PairCorners c0, c1;
+    const auto test = [&](PrimitivePair kind, const std::array<std::uint32_t, 4>& ids) {
+        bool still = skip_still;
+        for (std::size_t k = 0; k < 4; ++k) {
+            c0[k] = x0.col(ids[k]);
+            c1[k] = x1.col(ids[k]);
+            still = still && c0[k] == c1[k];
+        }
+        if (still) return;
+        const SweptCheck r = swept_check(kind, c0, c1, sep);
+        if (r.close) m_hits.push_back({kind, ids, r.t});
+    };
+    const auto& tris = m_broadphase.triangles();
+    for (const auto& vf : m_broadphase.vertex_face()) {
+        const Triangle& t = tris[vf.f];
+        test(PrimitivePair::vertex_face, {vf.v, t[0], t[1], t[2]});
+    }
+    const auto& edges = m_broadphase.edges();
+    for (const auto& ee : m_broadphase.edge_edge()) {
+        const Edge& p = edges[ee.e0];
+        const Edge& q = edges[ee.e1];
+        test(PrimitivePair::edge_edge, {p.a, p.b, q.a, q.b});
+    }
+    return m_hits;
+}
+
+void CcdResponse::impulse(const Hit& h, const Positions& x0, Positions& x1, const Eigen::VectorXd& inv_mass) const
+{
+    const double sep = m_params.separation;
+    PairCorners at_t, at_0;
+    for (std::size_t k = 0; k < 4; ++k) {
+        at_0[k] = x0.col(h.ids[k]);
+        at_t[k] = at_0[k] + h.t * (x1.col(h.ids[k]) - at_0[k]);
+    }
+    const ClosestPoints cp = closest_points(h.kind, at_t);
+    Vec3 n = cp.d;
+    if (!(cp.dist > 1e-3 * sep)) {
+        // Touching (or nearly) at the reported time: the side they came from at t = 0.
+        const ClosestPoints c0 = closest_points(h.kind, at_0);
+        n = c0.d;
+    }
+    const double len = n.norm();
+    if (!(len > 0.0) || !std::isfinite(len)) return;  // no direction: left to the fail-safe
+    n /= len;
+    double rel1 = 0.0, denom = 0.0;
+    for (std::size_t k = 0; k < 4; ++k) {
+        rel1 += cp.w[k] * n.dot(x1.col(h.ids[k]));
+        denom += cp.w[k] * cp.w[k] * inv_mass[h.ids[k]];
+    }
+    const double target = 2.0 * sep;
+    if (!(rel1 < target) || !(denom > 0.0)) return;
+    const double j = (target - rel1) / denom;
+    if (!std::isfinite(j)) return;
+    for (std::size_t k = 0; k < 4; ++k) x1.col(h.ids[k]) += (j * cp.w[k] * inv_mass[h.ids[k]]) * n;
+}
+
+void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorXd& mass,
+                        const Eigen::VectorXd& inv_mass, CcdStats& stats)
+{
+    const auto n = static_cast<std::uint32_t>(x0.cols());
+    detect(x0, x1, false);
+    stats.colliding_pairs += m_hits.size();
+    int it = 0;
+    while (!m_hits.empty() && it < m_params.iterations) {
+        for (const Hit& h : m_hits) impulse(h, x0, x1, inv_mass);
+        ++it;
+        detect(x0, x1, false);
+    }
+    stats.impulse_iterations += static_cast<std::uint64_t>(it);
+    if (m_hits.empty()) return;
+
+    // Fail-safe: rigid impact zones.
+    m_zones.reset(n);
+    std::fill(m_frozen.begin(), m_frozen.end(), std::uint8_t{0});
+    std::fill(m_in_zone.begin(), m_in_zone.end(), std::uint8_t{0});
+    const std::uint64_t round_cap = 4 * static_cast<std::uint64_t>(n) + 8;  // the proof bounds it by 2n
+    std::uint64_t rounds = 0;
+    while (!m_hits.empty()) {
+        if (++rounds > round_cap) {  // unreachable by the argument in ccd.hpp; still x0 is safe
+            x1 = x0;
+            break;
+        }
+        // A pair left inside a zone that moved rigidly (as the zones were before this round's
+        // merges): freeze the zone. Decided for every pair before any merge of this round.
+        for (const Hit& h : m_hits) {
+            const std::uint32_t r0 = m_zones.find(h.ids[0]);
+            bool inside = m_in_zone[h.ids[0]] != 0;
+            for (std::size_t k = 1; k < 4; ++k) inside = inside && m_zones.find(h.ids[k]) == r0;
+            if (inside) m_frozen[h.ids[0]] = 1;
+        }
+        for (const Hit& h : m_hits)
+            for (std::size_t k = 0; k < 4; ++k) {
+                m_in_zone[h.ids[k]] = 1;
+                if (k > 0) m_zones.unite(h.ids[0], h.ids[k]);
+            }
+        m_by_zone.clear();
+        for (std::uint32_t p = 0; p < n; ++p)
+            if (m_in_zone[p]) m_by_zone.push_back((std::uint64_t{m_zones.find(p)} << 32) | p);
+        std::sort(m_by_zone.begin(), m_by_zone.end());
+        for (std::size_t b = 0; b < m_by_zone.size();) {
+            std::size_t e = b;
+            m_members.clear();
+            bool frozen = false;
+            while (e < m_by_zone.size() && (m_by_zone[e] >> 32) == (m_by_zone[b] >> 32)) {
+                const auto p = static_cast<std::uint32_t>(m_by_zone[e]);
+                m_members.push_back(p);
+                frozen = frozen || m_frozen[p] != 0 || !(inv_mass[p] > 0.0);
+                ++e;
+            }
+            if (frozen) {
+                for (const std::uint32_t p : m_members) {
+                    x1.col(p) = x0.col(p);
+                    m_frozen[p] = 1;
+                }
+            } else {
+                rigidify_zone(x0, x1, mass, m_members);
+            }
+            b = e;
+        }
+        detect(x0, x1, true);
+    }
+    stats.failsafe_rounds += rounds;
+    // The zones formed: groups of members, their sizes and how many were frozen.
+    m_by_zone.clear();
+    for (std::uint32_t p = 0; p < n; ++p)
+        if (m_in_zone[p]) m_by_zone.push_back((std::uint64_t{m_zones.find(p)} << 32) | p);
+    std::sort(m_by_zone.begin(), m_by_zone.end());
+    for (std::size_t b = 0; b < m_by_zone.size();) {
+        std::size_t e = b;
+        while (e < m_by_zone.size() && (m_by_zone[e] >> 32) == (m_by_zone[b] >> 32)) ++e;
+        stats.impact_zones += 1;
+        stats.impact_zones_frozen += m_frozen[static_cast<std::uint32_t>(m_by_zone[b])];
+        stats.impact_zone_max_particles = std::max<std::uint64_t>(stats.impact_zone_max_particles, e - b);
+        b = e;
+    }
+}
+
+}  // namespace fixdec

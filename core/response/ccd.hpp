@@ -1,0 +1,81 @@
+// The ccd response: continuous collision handling of one substep's motion from x0 (the substep's
+// start positions, assumed touch-free) to x1 (the predicted positions after every other position
+// effect), in the order of Bridson, Fedkiw and Anderson 2002:
+//   1. up to `iterations` passes of detection + inelastic impulses: every vertex-face and
+//      edge-edge pair that the conservative swept check (collision/swept_ccd.hpp) finds closer
+//      than the separation gets its end positions moved apart along the contact normal until
+//      its normal distance at t = 1 is twice the separation, shared by inverse mass and the
+//      barycentric weights of the closest points at the first unproven time;
+//   2. the fail-safe, rigid impact zones: the particles of every remaining pair are merged into
+//      zones, each zone moves rigidly with its linear and angular momentum (collision/
+//      impact_zones.hpp), then detection runs again, and so on. A zone with a kinematic
+//      (pinned or driven) particle cannot move rigidly and is frozen (x1 = x0 for all its
+//      particles, the kinematic ones included: they catch up with their targets next substep);
+//      so is a zone with a pair left inside it after a rigid motion (a false positive of the
+//      check, or rounding), and a zone merged with a frozen one.
+// Termination and the guarantee: a detection in the fail-safe skips only pairs whose four
+// particles do not move at all (x1 == x0 exactly), which keep their touch-free start distance.
+// Every other pair found either joins two zones (fewer zones) or freezes a zone (fewer moving
+// zones at the same number of zones), so the loop ends, at the latest with one frozen zone of
+// every particle; when it ends the check proved every moving pair apart. So the substep's motion
+// is touch-free whenever x0 is.
+#pragma once
+
+#include "core/collision/impact_zones.hpp"
+#include "core/collision/primitive_broadphase.hpp"
+#include "core/collision/swept_ccd.hpp"
+#include "core/types.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace fixdec {
+
+struct CcdStats {
+    std::uint64_t impulse_iterations = 0;         // detection + impulse passes run
+    std::uint64_t colliding_pairs = 0;            // pairs found by the first detection
+    std::uint64_t impact_zones = 0;               // zones formed by the fail-safe
+    std::uint64_t impact_zones_frozen = 0;        // of which frozen (x1 = x0)
+    std::uint64_t impact_zone_max_particles = 0;  // the largest zone
+    std::uint64_t failsafe_rounds = 0;
+};
+
+// The minimum separation of the ccd response as a fraction of the cloth's thickness.
+inline constexpr double kCcdSeparation = 0.1;
+
+struct CcdParams {
+    double separation = 0.0;  // minimum separation (m), > 0
+    int iterations = 4;       // impulse passes before the fail-safe
+};
+
+class CcdResponse {
+public:
+    CcdResponse(const std::vector<Triangle>& triangles, std::uint32_t particles, const CcdParams& params);
+    // x1 is changed in place; stats are added to (counts summed, the largest zone maximised).
+    void apply(const Positions& x0, Positions& x1, const Eigen::VectorXd& mass, const Eigen::VectorXd& inv_mass,
+               CcdStats& stats);
+
+    struct Hit {
+        PrimitivePair kind = PrimitivePair::vertex_face;
+        std::array<std::uint32_t, 4> ids{};
+        double t = 0.0;
+    };
+    // Every candidate pair the swept check does not prove apart, in canonical order. With
+    // `skip_still`, pairs whose four particles have x1 == x0 are left out.
+    const std::vector<Hit>& detect(const Positions& x0, const Positions& x1, bool skip_still);
+
+private:
+    void impulse(const Hit& h, const Positions& x0, Positions& x1, const Eigen::VectorXd& inv_mass) const;
+
+    CcdParams m_params;
+    PrimitiveBroadphase m_broadphase;
+    ZoneSets m_zones;
+    std::vector<Hit> m_hits;
+    std::vector<std::uint8_t> m_frozen;       // per particle: its zone is frozen
+    std::vector<std::uint8_t> m_in_zone;      // per particle: member of a zone of two or more
+    std::vector<std::uint64_t> m_by_zone;     // (root << 32 | particle) of zone members
+    std::vector<std::uint32_t> m_members;     // one zone's members
+    std::vector<std::uint8_t> m_zone_frozen;  // per root, scratch
+};
+
+}  // namespace fixdec
