@@ -1,0 +1,108 @@
+// The intersection-free rung, judged by the oracles through the app's run code: from an
+// intersection-free start, `response = "ccd"` leaves 0 penetrating triangle pairs (cgal) and 0
+// crossings (continuous: a vertex-face or edge-edge pair touching during a substep's motion) in
+// every frame, while IM on the same scene leaves some (so the rung is what makes the difference).
+// Scenes: cases/accordion-fold.toml (eight layers in contact from the start) and a small, fast
+// crumple-squeeze (16 x 16, edges pushed at 0.6 m/s, folds stacking on each other).
+#include "app/run_job.hpp"
+#include "core/scene/scene.hpp"
+#include "support/data_dir.hpp"
+#include "support/run_process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+namespace fixdec {
+namespace {
+
+struct FrameCounts {
+    std::vector<std::uint64_t> penetrations, crossings, zone_max;
+};
+
+FrameCounts read_counts(const std::filesystem::path& csv)
+{
+    std::istringstream in(test::read_text(csv));
+    std::string line, cell;
+    std::getline(in, line);
+    std::vector<std::string> header;
+    std::istringstream h(line);
+    while (std::getline(h, cell, ',')) header.push_back(cell);
+    const auto col = [&](const std::string& name) {
+        for (std::size_t k = 0; k < header.size(); ++k)
+            if (header[k] == name) return static_cast<int>(k);
+        return -1;
+    };
+    const int pen = col("penetrations"), cross = col("crossings"), zone = col("impact_zone_max_particles");
+    EXPECT_GE(pen, 0);
+    EXPECT_GE(cross, 0);
+    FrameCounts c;
+    while (std::getline(in, line)) {
+        std::vector<std::string> row;
+        std::istringstream r(line);
+        while (std::getline(r, cell, ',')) row.push_back(cell);
+        row.resize(header.size());
+        const auto at = [&](int k) { return k >= 0 && !row[k].empty() ? std::stoull(row[k]) : 0ull; };
+        c.penetrations.push_back(at(pen));
+        c.crossings.push_back(at(cross));
+        c.zone_max.push_back(at(zone));
+    }
+    return c;
+}
+
+FrameCounts run_with(Scene s, Response response, int frames)
+{
+    for (auto& e : s.effects)
+        if (e.type == EffectType::self_collision) e.response = response;
+    s.oracles = {"cgal", "continuous"};
+    test::TempDir dir;
+    app::RunOptions opt;
+    opt.out_dir = dir.path;
+    opt.frames = frames;
+    const app::RunTotals t = app::run_scene(s, opt);
+    EXPECT_FALSE(t.non_finite);
+    EXPECT_EQ(t.frames, frames);
+    FrameCounts c = read_counts(dir.path / "frames.csv");
+    EXPECT_EQ(c.penetrations.size(), static_cast<std::size_t>(frames));
+    return c;
+}
+
+std::uint64_t sum(const std::vector<std::uint64_t>& v)
+{
+    std::uint64_t s = 0;
+    for (const auto x : v) s += x;
+    return s;
+}
+
+void expect_rung_matters(const Scene& scene, int frames)
+{
+    const FrameCounts ccd = run_with(scene, Response::ccd, frames);
+    for (std::size_t f = 0; f < ccd.penetrations.size(); ++f) {
+        EXPECT_EQ(ccd.penetrations[f], 0u) << scene.name << " frame " << f + 1;
+        EXPECT_EQ(ccd.crossings[f], 0u) << scene.name << " frame " << f + 1;
+        // Zones never swallow the cloth (a tenth of the particles at most).
+        EXPECT_LE(ccd.zone_max[f] * 10, static_cast<std::uint64_t>(scene.cloth.nx * scene.cloth.ny))
+            << scene.name << " frame " << f + 1;
+    }
+    const FrameCounts im = run_with(scene, Response::im, frames);
+    EXPECT_GT(sum(im.penetrations), 0u) << scene.name;
+    EXPECT_GT(sum(im.crossings), 0u) << scene.name;
+}
+
+TEST(CcdRung, AccordionFoldStaysIntersectionFreeWhereImPenetrates)
+{
+    expect_rung_matters(load_scene((test::source_dir() / "cases" / "accordion-fold.toml").string()), 8);
+}
+
+TEST(CcdRung, FastSmallCrumpleSqueezeStaysIntersectionFreeWhereImPenetrates)
+{
+    Scene s = load_scene((test::source_dir() / "cases" / "crumple-squeeze.toml").string());
+    s.cloth.nx = 16;
+    s.cloth.ny = 16;
+    for (auto& e : s.effects)
+        if (e.type == EffectType::squeeze) e.speed = 0.6;
+    expect_rung_matters(s, 50);
+}
+
+}  // namespace
+}  // namespace fixdec
