@@ -78,7 +78,8 @@ namespace {
 struct Case {
     const char* scene;
     const char* backend;
-    friend void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << "/" << c.backend; }
+    const char* response = "";  // "": the scene's
+    friend void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << "/" << c.backend << "/" << c.response; }
 };
 
 class PerFrameAllocation : public ::testing::TestWithParam<Case> {};
@@ -88,7 +89,10 @@ TEST_P(PerFrameAllocation, NoAllocationAfterWarmUp)
     Scene s = load_scene((test::source_dir() / "cases" / (std::string(GetParam().scene) + ".toml")).string());
     s.oracles.clear();
     for (auto& e : s.effects)
-        if (e.type == EffectType::self_collision) e.broadphase.backend = GetParam().backend;
+        if (e.type == EffectType::self_collision) {
+            e.broadphase.backend = GetParam().backend;
+            if (*GetParam().response) e.response = *enum_from_name<Response>(GetParam().response);
+        }
     Engine e(s);
     // Warm-up: buffers grow to the working size of this trajectory.
     for (int f = 0; f < 40; ++f) e.step_frame();
@@ -105,9 +109,12 @@ INSTANTIATE_TEST_SUITE_P(Engine, PerFrameAllocation,
                          ::testing::Values(Case{"hanging-1", "fixdec"}, Case{"accordion-fold", "fixdec"},
                                            Case{"crumple-squeeze", "fixdec"}, Case{"drop-on-sphere", "fixdec"},
                                            Case{"accordion-fold", "grid"}, Case{"accordion-fold", "spatial-hash"},
-                                           Case{"accordion-fold", "brute"}, Case{"accordion-fold", "fixdec-seed"}),
+                                           Case{"accordion-fold", "brute"}, Case{"accordion-fold", "fixdec-seed"},
+                                           Case{"accordion-fold", "fixdec", "ccd"},
+                                           Case{"crumple-squeeze", "fixdec", "ccd"}),
                          [](const auto& info) {
                              std::string n = std::string(info.param.scene) + "_" + info.param.backend;
+                             if (*info.param.response) n += std::string("_") + info.param.response;
                              for (auto& ch : n)
                                  if (ch == '-') ch = '_';
                              return n;
