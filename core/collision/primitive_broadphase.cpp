@@ -1,6 +1,7 @@
 #include "core/collision/primitive_broadphase.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace fixdec {
 
@@ -24,73 +25,103 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
     m_vbox.resize(vertices);
     m_ebox.resize(m_edges.size());
     m_tbox.resize(m_tris.size());
-    m_events.reserve(m_vbox.size() + m_tbox.size() + m_ebox.size());
-    m_active_a.reserve(1024);
-    m_active_b.reserve(1024);
+    m_entries.reserve(8 * (m_vbox.size() + m_tbox.size() + m_ebox.size()));
     m_vf.reserve(8 * static_cast<std::size_t>(vertices));
     m_ee.reserve(8 * static_cast<std::size_t>(vertices));
 }
 
-template <class Emit>
-void PrimitiveBroadphase::sweep(const std::vector<Box>& a, const std::vector<Box>& b, bool same, Emit&& emit)
+std::array<std::int64_t, 3> PrimitiveBroadphase::cell_of(const Vec3& p) const
 {
-    const int ax = m_axis;
-    m_events.clear();
-    for (std::uint32_t i = 0; i < a.size(); ++i) m_events.push_back(i);
-    if (!same)
-        for (std::uint32_t i = 0; i < b.size(); ++i) m_events.push_back((std::uint64_t{1} << 32) | i);
-    const auto box_of = [&](std::uint64_t ev) -> const Box& {
-        return (ev >> 32) ? b[static_cast<std::uint32_t>(ev)] : a[static_cast<std::uint32_t>(ev)];
+    constexpr double kMax = static_cast<double>((std::int64_t{1} << 20) - 1);
+    std::array<std::int64_t, 3> c{};
+    for (int k = 0; k < 3; ++k) {
+        const double v = std::floor((p[k] - m_origin[k]) * m_inv_cell);
+        c[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(v > 0.0 ? (v < kMax ? v : kMax) : 0.0);
+    }
+    return c;
+}
+
+template <class Emit>
+void PrimitiveBroadphase::grid_pairs(const std::vector<Box>& a, const std::vector<Box>& b, bool same, Emit&& emit)
+{
+    constexpr std::uint32_t kSecond = 1u << 31;
+    constexpr std::int64_t kMaxCells = 64;
+    const auto key_of = [](const std::array<std::int64_t, 3>& c) {
+        return (static_cast<std::uint64_t>(c[0]) << 40) | (static_cast<std::uint64_t>(c[1]) << 20) |
+               static_cast<std::uint64_t>(c[2]);
     };
-    std::sort(m_events.begin(), m_events.end(), [&](std::uint64_t l, std::uint64_t r) {
-        const double bl = box_of(l).lo[ax], br = box_of(r).lo[ax];
-        return bl < br || (bl == br && l < r);
-    });
-    m_active_a.clear();
-    m_active_b.clear();
+    m_entries.clear();
+    m_big_a.clear();
+    m_big_b.clear();
+    m_is_big_a.assign(a.size(), 0);
+    m_is_big_b.assign(same ? 0 : b.size(), 0);
+    const auto insert = [&](const Box& box, std::uint32_t id, bool second) {
+        const auto lo = cell_of(box.lo), hi = cell_of(box.hi);
+        const std::int64_t cells = (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
+        if (cells > kMaxCells) {
+            (second ? m_big_b : m_big_a).push_back(id);
+            (second ? m_is_big_b : m_is_big_a)[id] = 1;
+            return;
+        }
+        for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+            for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+                for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+                    m_entries.push_back({key_of({x, y, z}), second ? (id | kSecond) : id});
+    };
+    for (std::uint32_t i = 0; i < a.size(); ++i) insert(a[i], i, false);
+    if (!same)
+        for (std::uint32_t i = 0; i < b.size(); ++i) insert(b[i], i, true);
+    std::sort(m_entries.begin(), m_entries.end());
     const auto overlap = [](const Box& p, const Box& q) {
         return p.lo.x() <= q.hi.x() && q.lo.x() <= p.hi.x() && p.lo.y() <= q.hi.y() && q.lo.y() <= p.hi.y() &&
                p.lo.z() <= q.hi.z() && q.lo.z() <= p.hi.z();
     };
-    for (const std::uint64_t ev : m_events) {
-        const bool in_b = (ev >> 32) != 0;
-        const auto id = static_cast<std::uint32_t>(ev);
-        const Box& box = in_b ? b[id] : a[id];
-        auto& other = (same || in_b) ? m_active_a : m_active_b;
-        const auto& other_boxes = (same || in_b) ? a : b;
-        for (std::size_t k = 0; k < other.size();) {
-            const Box& ob = other_boxes[other[k]];
-            if (ob.hi[ax] < box.lo[ax]) {
-                other[k] = other.back();
-                other.pop_back();
-                continue;
-            }
-            if (overlap(box, ob)) {
-                if (in_b) {
-                    emit(other[k], id);
-                } else {
-                    emit(id, other[k]);
+    for (std::size_t g = 0; g < m_entries.size();) {
+        std::size_t e = g;
+        while (e < m_entries.size() && m_entries[e].key == m_entries[g].key) ++e;
+        const std::uint64_t cell = m_entries[g].key;
+        for (std::size_t i = g; i < e; ++i)
+            for (std::size_t j = i + 1; j < e; ++j) {
+                std::uint32_t p = m_entries[i].id, q = m_entries[j].id;
+                if (!same) {
+                    if (((p ^ q) & kSecond) == 0) continue;  // both of one set
+                    if (p & kSecond) std::swap(p, q);
+                    q &= ~kSecond;
                 }
+                const Box& bp = a[p];
+                const Box& bq = same ? a[q] : b[q];
+                if (!overlap(bp, bq)) continue;
+                if (key_of(cell_of(bp.lo.cwiseMax(bq.lo))) != cell) continue;  // reported in another cell
+                emit(p, q);
             }
-            ++k;
-        }
-        (in_b ? m_active_b : m_active_a).push_back(id);
+        g = e;
+    }
+    // Boxes too large for the grid against every box of the other kind.
+    if (same) {
+        for (const std::uint32_t i : m_big_a)
+            for (std::uint32_t j = 0; j < a.size(); ++j)
+                if (j != i && (!m_is_big_a[j] || j > i) && overlap(a[i], a[j])) emit(i, j);
+    } else {
+        for (const std::uint32_t i : m_big_a)
+            for (std::uint32_t j = 0; j < b.size(); ++j)
+                if (overlap(a[i], b[j])) emit(i, j);
+        for (const std::uint32_t j : m_big_b)
+            for (std::uint32_t i = 0; i < a.size(); ++i)
+                if (!m_is_big_a[i] && overlap(a[i], b[j])) emit(i, j);
     }
 }
 
 void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double margin)
 {
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
-    Vec3 lo_c = Vec3::Constant(1e300), hi_c = Vec3::Constant(-1e300);
+    Vec3 lo_c = Vec3::Constant(1e300);
     for (std::uint32_t p = 0; p < n; ++p) {
         const Vec3 a = x0.col(p), b = x1.col(p);
         m_vbox[p].lo = a.cwiseMin(b) - Vec3::Constant(margin);
         m_vbox[p].hi = a.cwiseMax(b) + Vec3::Constant(margin);
-        lo_c = lo_c.cwiseMin(a);
-        hi_c = hi_c.cwiseMax(a);
+        lo_c = lo_c.cwiseMin(m_vbox[p].lo);
     }
-    const Vec3 spread = hi_c - lo_c;
-    m_axis = spread.x() >= spread.y() ? (spread.x() >= spread.z() ? 0 : 2) : (spread.y() >= spread.z() ? 1 : 2);
+    m_origin = lo_c;
     for (std::size_t e = 0; e < m_edges.size(); ++e) {
         const Box& p = m_vbox[m_edges[e].a];
         const Box& q = m_vbox[m_edges[e].b];
@@ -102,19 +133,23 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
         const Box& r = m_vbox[m_tris[t][2]];
         m_tbox[t] = {p.lo.cwiseMin(q.lo).cwiseMin(r.lo), p.hi.cwiseMax(q.hi).cwiseMax(r.hi)};
     }
+    // Cell edge: the mean largest extent of an edge's box (at least one box per cell side).
+    double extent = 0.0;
+    for (const Box& b : m_ebox) extent += (b.hi - b.lo).maxCoeff();
+    extent = m_ebox.empty() ? 1.0 : extent / static_cast<double>(m_ebox.size());
+    m_inv_cell = extent > 0.0 && std::isfinite(extent) ? 1.0 / extent : 1.0;
+    if (!std::isfinite(m_inv_cell)) m_inv_cell = 1.0;
     m_vf.clear();
     m_ee.clear();
-    sweep(m_vbox, m_tbox, false, [&](std::uint32_t v, std::uint32_t f) {
+    grid_pairs(m_vbox, m_tbox, false, [&](std::uint32_t v, std::uint32_t f) {
         const Triangle& t = m_tris[f];
         if (t[0] != v && t[1] != v && t[2] != v) m_vf.push_back({v, f});
     });
-    sweep(m_ebox, m_ebox, true, [&](std::uint32_t i, std::uint32_t j) {
+    grid_pairs(m_ebox, m_ebox, true, [&](std::uint32_t i, std::uint32_t j) {
         const Edge& p = m_edges[i];
         const Edge& q = m_edges[j];
         if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b) m_ee.push_back({std::min(i, j), std::max(i, j)});
     });
-    std::sort(m_vf.begin(), m_vf.end());
-    std::sort(m_ee.begin(), m_ee.end());
 }
 
 }  // namespace fixdec

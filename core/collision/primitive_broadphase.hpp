@@ -2,11 +2,16 @@
 // overlap. A vertex's swept box is the box of its positions at the substep's start (x0) and end
 // (x1), grown by a margin (the minimum separation); an edge's or a triangle's is the union of its
 // vertices'. Every pair whose swept primitives come within the margin of each other has
-// overlapping boxes, so no such pair is missed. Boxes are compared by sort-and-sweep along the
-// axis of widest spread (exact comparisons of doubles). Vertex-face pairs whose vertex is a
-// corner of the face and edge-edge pairs sharing a vertex are left out (the continuous oracle's
-// rule). Output is sorted (canonical order). Buffers are kept: after warm-up a call allocates
-// nothing unless the candidates outgrow every earlier call.
+// overlapping boxes, so no such pair is missed. Boxes go into a uniform grid (cell edge: the mean
+// edge box extent), stored as (cell key, primitive) entries sorted by key; two boxes are compared
+// in the cells they share and reported once, in the cell holding the low corner of their
+// intersection (the same floor() decides both, so that cell lies in both boxes' ranges). A box
+// that spans more than 64 cells (a particle moving far in one substep) is compared with every
+// box of the other kind instead. Overlap is decided by exact comparisons of doubles. Vertex-face
+// pairs whose vertex is a corner of the face and edge-edge pairs sharing a vertex are left out
+// (the continuous oracle's rule). The order of the output is deterministic (the same input gives
+// the same order). Buffers are kept: after warm-up a call allocates nothing unless the
+// candidates or the grid entries outgrow every earlier call.
 #pragma once
 
 #include "core/types.hpp"
@@ -47,17 +52,28 @@ private:
     struct Box {
         Vec3 lo, hi;
     };
+    struct Entry {
+        std::uint64_t key;
+        std::uint32_t id;  // bit 31: the box is of the second set
+        friend bool operator<(const Entry& l, const Entry& r)
+        {
+            return l.key < r.key || (l.key == r.key && l.id < r.id);
+        }
+    };
     template <class Emit>
-    void sweep(const std::vector<Box>& a, const std::vector<Box>& b, bool same, Emit&& emit);
+    void grid_pairs(const std::vector<Box>& a, const std::vector<Box>& b, bool same, Emit&& emit);
+    std::array<std::int64_t, 3> cell_of(const Vec3& p) const;
 
     std::vector<Triangle> m_tris;
     std::vector<Edge> m_edges;
     std::vector<Box> m_vbox, m_ebox, m_tbox;
-    std::vector<std::uint64_t> m_events;  // (set << 32 | index), sorted by box minimum on the axis
-    std::vector<std::uint32_t> m_active_a, m_active_b;
+    std::vector<Entry> m_entries;
+    std::vector<std::uint32_t> m_big_a, m_big_b;
+    std::vector<std::uint8_t> m_is_big_a, m_is_big_b;
     std::vector<VertexFaceCandidate> m_vf;
     std::vector<EdgeEdgeCandidate> m_ee;
-    int m_axis = 0;
+    Vec3 m_origin = Vec3::Zero();
+    double m_inv_cell = 1.0;
 };
 
 }  // namespace fixdec

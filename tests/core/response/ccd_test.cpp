@@ -364,3 +364,70 @@ TEST(CcdResponse, DegenerateMeshesStayFinite)
 
 }  // namespace
 }  // namespace fixdec
+
+namespace fixdec {
+namespace {
+
+// The primitive broad phase against brute force: every vertex-face and edge-edge pair whose swept
+// boxes (grown by the margin) overlap is a candidate, exactly once, on a crumpled random grid
+// with one particle flung far (its boxes span more than the grid's 64-cell limit).
+TEST(PrimitiveBroadphase, FindsEveryOverlappingPairOnceAsBruteForce)
+{
+    std::mt19937_64 g(5);
+    const int nx = 9, ny = 7;
+    std::vector<Triangle> tris;
+    for (int j = 0; j + 1 < ny; ++j)
+        for (int i = 0; i + 1 < nx; ++i) {
+            const auto a = static_cast<std::uint32_t>(j * nx + i);
+            tris.push_back({a, a + 1, a + nx});
+            tris.push_back({a + 1, a + nx + 1, a + nx});
+        }
+    for (int trial = 0; trial < 20; ++trial) {
+        Positions x0(3, nx * ny), x1(3, nx * ny);
+        for (int p = 0; p < nx * ny; ++p) {
+            x0.col(p) = Vec3(0.1 * (p % nx), 0.1 * (p / nx), 0.0) + rnd(g, 0.08);
+            x1.col(p) = x0.col(p) + rnd(g, 0.05);
+        }
+        if (trial % 2) x1.col(trial) += Vec3(3.0, -2.0, 1.0);
+        const double margin = 0.01;
+        PrimitiveBroadphase bp(tris, nx * ny);
+        bp.find(x0, x1, margin);
+        const auto box = [&](std::initializer_list<std::uint32_t> ids) {
+            Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+            for (const auto i : ids) {
+                lo = lo.cwiseMin(x0.col(i).cwiseMin(x1.col(i)) - Vec3::Constant(margin));
+                hi = hi.cwiseMax(x0.col(i).cwiseMax(x1.col(i)) + Vec3::Constant(margin));
+            }
+            return std::pair{lo, hi};
+        };
+        const auto overlap = [](const std::pair<Vec3, Vec3>& p, const std::pair<Vec3, Vec3>& q) {
+            return (p.first.array() <= q.second.array()).all() && (q.first.array() <= p.second.array()).all();
+        };
+        std::vector<VertexFaceCandidate> vf;
+        for (std::uint32_t v = 0; v < x0.cols(); ++v)
+            for (std::uint32_t f = 0; f < tris.size(); ++f) {
+                const Triangle& t = tris[f];
+                if (t[0] != v && t[1] != v && t[2] != v && overlap(box({v}), box({t[0], t[1], t[2]})))
+                    vf.push_back({v, f});
+            }
+        const auto& edges = bp.edges();
+        std::vector<EdgeEdgeCandidate> ee;
+        for (std::uint32_t i = 0; i < edges.size(); ++i)
+            for (std::uint32_t j = i + 1; j < edges.size(); ++j) {
+                const Edge p = edges[i], q = edges[j];
+                if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b && overlap(box({p.a, p.b}), box({q.a, q.b})))
+                    ee.push_back({i, j});
+            }
+        auto got_vf = bp.vertex_face();
+        auto got_ee = bp.edge_edge();
+        std::sort(got_vf.begin(), got_vf.end());
+        std::sort(got_ee.begin(), got_ee.end());
+        EXPECT_EQ(got_vf, vf) << trial;
+        EXPECT_EQ(got_ee, ee) << trial;
+        EXPECT_GT(vf.size(), 0u);
+        EXPECT_GT(ee.size(), 0u);
+    }
+}
+
+}  // namespace
+}  // namespace fixdec
