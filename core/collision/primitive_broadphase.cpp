@@ -26,8 +26,11 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
     m_ebox.resize(m_edges.size());
     m_tbox.resize(m_tris.size());
     m_entries.reserve(8 * (m_vbox.size() + m_tbox.size() + m_ebox.size()));
+    m_cbox.resize(vertices);
     m_vf.reserve(8 * static_cast<std::size_t>(vertices));
     m_ee.reserve(8 * static_cast<std::size_t>(vertices));
+    m_cvf.reserve(16 * static_cast<std::size_t>(vertices));
+    m_cee.reserve(32 * static_cast<std::size_t>(vertices));
 }
 
 std::array<std::int64_t, 3> PrimitiveBroadphase::cell_of(const Vec3& p) const
@@ -111,44 +114,87 @@ void PrimitiveBroadphase::grid_pairs(const std::vector<Box>& a, const std::vecto
     }
 }
 
-void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double margin)
+void PrimitiveBroadphase::box_unions(const std::vector<Box>& vbox)
 {
-    const auto n = static_cast<std::uint32_t>(m_vbox.size());
-    Vec3 lo_c = Vec3::Constant(1e300);
-    for (std::uint32_t p = 0; p < n; ++p) {
-        const Vec3 a = x0.col(p), b = x1.col(p);
-        m_vbox[p].lo = a.cwiseMin(b) - Vec3::Constant(margin);
-        m_vbox[p].hi = a.cwiseMax(b) + Vec3::Constant(margin);
-        lo_c = lo_c.cwiseMin(m_vbox[p].lo);
-    }
-    m_origin = lo_c;
     for (std::size_t e = 0; e < m_edges.size(); ++e) {
-        const Box& p = m_vbox[m_edges[e].a];
-        const Box& q = m_vbox[m_edges[e].b];
+        const Box& p = vbox[m_edges[e].a];
+        const Box& q = vbox[m_edges[e].b];
         m_ebox[e] = {p.lo.cwiseMin(q.lo), p.hi.cwiseMax(q.hi)};
     }
     for (std::size_t t = 0; t < m_tris.size(); ++t) {
-        const Box& p = m_vbox[m_tris[t][0]];
-        const Box& q = m_vbox[m_tris[t][1]];
-        const Box& r = m_vbox[m_tris[t][2]];
+        const Box& p = vbox[m_tris[t][0]];
+        const Box& q = vbox[m_tris[t][1]];
+        const Box& r = vbox[m_tris[t][2]];
         m_tbox[t] = {p.lo.cwiseMin(q.lo).cwiseMin(r.lo), p.hi.cwiseMax(q.hi).cwiseMax(r.hi)};
     }
+}
+
+void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double margin)
+{
+    const auto n = static_cast<std::uint32_t>(m_vbox.size());
+    // Swept boxes grown by the margin plus two units in the last place of each coordinate, so
+    // the rounded box holds the exact one.
+    bool reuse = m_cached && margin == m_cached_margin;
+    for (std::uint32_t p = 0; p < n; ++p) {
+        const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
+        m_vbox[p].lo = lo.array() - margin - 4e-16 * lo.array().abs();
+        m_vbox[p].hi = hi.array() + margin + 4e-16 * hi.array().abs();
+        reuse = reuse && (m_vbox[p].lo.array() >= m_cbox[p].lo.array()).all() &&
+                (m_vbox[p].hi.array() <= m_cbox[p].hi.array()).all();
+    }
+    if (!reuse) rebuild(margin);
+    // The cached pairs whose swept boxes overlap now (every such pair is cached: each swept box
+    // lies in its cached box).
+    box_unions(m_vbox);
+    const auto overlap = [](const Box& p, const Box& q) {
+        return (p.lo.array() <= q.hi.array()).all() && (q.lo.array() <= p.hi.array()).all();
+    };
+    m_vf.clear();
+    m_ee.clear();
+    for (const auto& c : m_cvf)
+        if (overlap(m_vbox[c.v], m_tbox[c.f])) m_vf.push_back(c);
+    for (const auto& c : m_cee)
+        if (overlap(m_ebox[c.e0], m_ebox[c.e1])) m_ee.push_back(c);
+}
+
+void PrimitiveBroadphase::rebuild(double margin)
+{
+    const auto n = static_cast<std::uint32_t>(m_vbox.size());
+    if (m_skin == 0.0) {  // a quarter of the mean edge box extent of the first call
+        box_unions(m_vbox);
+        double extent = 0.0;
+        for (const Box& b : m_ebox) extent += (b.hi - b.lo).maxCoeff();
+        extent = m_ebox.empty() ? 0.0 : extent / static_cast<double>(m_ebox.size());
+        m_skin = std::isfinite(extent) ? std::max(0.25 * extent, margin) : margin;
+        if (!(m_skin > 0.0)) m_skin = 1e-300;
+    }
+    Vec3 lo_c = Vec3::Constant(1e300);
+    for (std::uint32_t p = 0; p < n; ++p) {
+        m_cbox[p].lo = m_vbox[p].lo.array() - m_skin;
+        m_cbox[p].hi = m_vbox[p].hi.array() + m_skin;
+        lo_c = lo_c.cwiseMin(m_cbox[p].lo);
+    }
+    m_origin = lo_c;
+    box_unions(m_cbox);
+    ++m_rebuilds;
+    m_cached = true;
+    m_cached_margin = margin;
     // Cell edge: the mean largest extent of an edge's box (at least one box per cell side).
     double extent = 0.0;
     for (const Box& b : m_ebox) extent += (b.hi - b.lo).maxCoeff();
     extent = m_ebox.empty() ? 1.0 : extent / static_cast<double>(m_ebox.size());
     m_inv_cell = extent > 0.0 && std::isfinite(extent) ? 1.0 / extent : 1.0;
     if (!std::isfinite(m_inv_cell)) m_inv_cell = 1.0;
-    m_vf.clear();
-    m_ee.clear();
-    grid_pairs(m_vbox, m_tbox, false, [&](std::uint32_t v, std::uint32_t f) {
+    m_cvf.clear();
+    m_cee.clear();
+    grid_pairs(m_cbox, m_tbox, false, [&](std::uint32_t v, std::uint32_t f) {
         const Triangle& t = m_tris[f];
-        if (t[0] != v && t[1] != v && t[2] != v) m_vf.push_back({v, f});
+        if (t[0] != v && t[1] != v && t[2] != v) m_cvf.push_back({v, f});
     });
     grid_pairs(m_ebox, m_ebox, true, [&](std::uint32_t i, std::uint32_t j) {
         const Edge& p = m_edges[i];
         const Edge& q = m_edges[j];
-        if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b) m_ee.push_back({std::min(i, j), std::max(i, j)});
+        if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b) m_cee.push_back({std::min(i, j), std::max(i, j)});
     });
 }
 

@@ -10,8 +10,12 @@
 // box of the other kind instead. Overlap is decided by exact comparisons of doubles. Vertex-face
 // pairs whose vertex is a corner of the face and edge-edge pairs sharing a vertex are left out
 // (the continuous oracle's rule). The order of the output is deterministic (the same input gives
-// the same order). Buffers are kept: after warm-up a call allocates nothing unless the
-// candidates or the grid entries outgrow every earlier call.
+// the same order). Candidates are kept from one call to the next (a Verlet list): a rebuild
+// grows every vertex's swept box by a skin (a quarter of the mean edge box extent of the first
+// call) and keeps the pairs of the grown boxes; a later call reuses them while every vertex's
+// swept box lies in its grown box (exact comparisons), filtered by the overlap of the current
+// swept boxes. Buffers are kept: after warm-up a call allocates nothing unless the candidates
+// or the grid entries outgrow every earlier call.
 #pragma once
 
 #include "core/types.hpp"
@@ -47,6 +51,7 @@ public:
     const std::vector<EdgeEdgeCandidate>& edge_edge() const { return m_ee; }
     const std::vector<Edge>& edges() const { return m_edges; }
     const std::vector<Triangle>& triangles() const { return m_tris; }
+    std::uint64_t rebuilds() const { return m_rebuilds; }
 
 private:
     struct Box {
@@ -63,6 +68,8 @@ private:
     template <class Emit>
     void grid_pairs(const std::vector<Box>& a, const std::vector<Box>& b, bool same, Emit&& emit);
     std::array<std::int64_t, 3> cell_of(const Vec3& p) const;
+    void box_unions(const std::vector<Box>& vbox);
+    void rebuild(double margin);
 
     std::vector<Triangle> m_tris;
     std::vector<Edge> m_edges;
@@ -70,8 +77,12 @@ private:
     std::vector<Entry> m_entries;
     std::vector<std::uint32_t> m_big_a, m_big_b;
     std::vector<std::uint8_t> m_is_big_a, m_is_big_b;
-    std::vector<VertexFaceCandidate> m_vf;
-    std::vector<EdgeEdgeCandidate> m_ee;
+    std::vector<VertexFaceCandidate> m_vf, m_cvf;  // m_c*: the cached pairs
+    std::vector<EdgeEdgeCandidate> m_ee, m_cee;
+    std::vector<Box> m_cbox;  // cached vertex boxes: a rebuild's swept boxes grown by the skin
+    bool m_cached = false;
+    double m_cached_margin = 0.0, m_skin = 0.0;
+    std::uint64_t m_rebuilds = 0;
     Vec3 m_origin = Vec3::Zero();
     double m_inv_cell = 1.0;
 };

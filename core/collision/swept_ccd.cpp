@@ -137,8 +137,11 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
         m = std::max({m, a[k].cwiseAbs().maxCoeff(), b[k].cwiseAbs().maxCoeff()});
     }
     if (!(m <= 1e150) || !(sep >= 0.0) || !std::isfinite(sep)) return out;  // huge: "close"
-    const double dist0 = closest_points(kind, a).dist;
-    const double s = std::min(sep, 0.5 * dist0);
+    // The separation min(sep, dist0 / 2) is computed only when a first interval is not proven
+    // farther than sep apart (most pairs are proven at once; an interval proven with the larger
+    // value is proven with the smaller one).
+    double s = sep;
+    bool s_final = false;
     const std::size_t na = kind == PrimitivePair::vertex_face ? 1 : 2;  // corners of the first primitive
 
     Node stack[2 * kSweptMaxDepth + 2];
@@ -190,6 +193,14 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
             apart = gap - err > need;
         }
         if (apart) continue;
+        if (!s_final) {
+            s_final = true;
+            s = std::min(sep, 0.5 * closest_points(kind, a).dist);
+            if (s < sep) {
+                stack[top++] = nd;  // the same interval again, with the smaller separation
+                continue;
+            }
+        }
         if (nd.depth >= kSweptMaxDepth) {
             out.t = nd.ta;
             return out;

@@ -391,41 +391,55 @@ TEST(PrimitiveBroadphase, FindsEveryOverlappingPairOnceAsBruteForce)
         if (trial % 2) x1.col(trial) += Vec3(3.0, -2.0, 1.0);
         const double margin = 0.01;
         PrimitiveBroadphase bp(tris, nx * ny);
-        bp.find(x0, x1, margin);
-        const auto box = [&](std::initializer_list<std::uint32_t> ids) {
-            Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-            for (const auto i : ids) {
-                lo = lo.cwiseMin(x0.col(i).cwiseMin(x1.col(i)) - Vec3::Constant(margin));
-                hi = hi.cwiseMax(x0.col(i).cwiseMax(x1.col(i)) + Vec3::Constant(margin));
-            }
-            return std::pair{lo, hi};
+        const auto compare = [&](int call) {
+            bp.find(x0, x1, margin);
+            const auto box = [&](std::initializer_list<std::uint32_t> ids) {
+                Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+                for (const auto i : ids) {
+                    lo = lo.cwiseMin(x0.col(i).cwiseMin(x1.col(i)) - Vec3::Constant(margin));
+                    hi = hi.cwiseMax(x0.col(i).cwiseMax(x1.col(i)) + Vec3::Constant(margin));
+                }
+                return std::pair{lo, hi};
+            };
+            const auto overlap = [](const std::pair<Vec3, Vec3>& p, const std::pair<Vec3, Vec3>& q) {
+                return (p.first.array() <= q.second.array()).all() && (q.first.array() <= p.second.array()).all();
+            };
+            std::vector<VertexFaceCandidate> vf;
+            for (std::uint32_t v = 0; v < x0.cols(); ++v)
+                for (std::uint32_t f = 0; f < tris.size(); ++f) {
+                    const Triangle& t = tris[f];
+                    if (t[0] != v && t[1] != v && t[2] != v && overlap(box({v}), box({t[0], t[1], t[2]})))
+                        vf.push_back({v, f});
+                }
+            const auto& edges = bp.edges();
+            std::vector<EdgeEdgeCandidate> ee;
+            for (std::uint32_t i = 0; i < edges.size(); ++i)
+                for (std::uint32_t j = i + 1; j < edges.size(); ++j) {
+                    const Edge p = edges[i], q = edges[j];
+                    if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b &&
+                        overlap(box({p.a, p.b}), box({q.a, q.b})))
+                        ee.push_back({i, j});
+                }
+            auto got_vf = bp.vertex_face();
+            auto got_ee = bp.edge_edge();
+            std::sort(got_vf.begin(), got_vf.end());
+            std::sort(got_ee.begin(), got_ee.end());
+            EXPECT_EQ(got_vf, vf) << trial << " call " << call;
+            EXPECT_EQ(got_ee, ee) << trial << " call " << call;
+            EXPECT_GT(vf.size(), 0u);
+            EXPECT_GT(ee.size(), 0u);
         };
-        const auto overlap = [](const std::pair<Vec3, Vec3>& p, const std::pair<Vec3, Vec3>& q) {
-            return (p.first.array() <= q.second.array()).all() && (q.first.array() <= p.second.array()).all();
-        };
-        std::vector<VertexFaceCandidate> vf;
-        for (std::uint32_t v = 0; v < x0.cols(); ++v)
-            for (std::uint32_t f = 0; f < tris.size(); ++f) {
-                const Triangle& t = tris[f];
-                if (t[0] != v && t[1] != v && t[2] != v && overlap(box({v}), box({t[0], t[1], t[2]})))
-                    vf.push_back({v, f});
-            }
-        const auto& edges = bp.edges();
-        std::vector<EdgeEdgeCandidate> ee;
-        for (std::uint32_t i = 0; i < edges.size(); ++i)
-            for (std::uint32_t j = i + 1; j < edges.size(); ++j) {
-                const Edge p = edges[i], q = edges[j];
-                if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b && overlap(box({p.a, p.b}), box({q.a, q.b})))
-                    ee.push_back({i, j});
-            }
-        auto got_vf = bp.vertex_face();
-        auto got_ee = bp.edge_edge();
-        std::sort(got_vf.begin(), got_vf.end());
-        std::sort(got_ee.begin(), got_ee.end());
-        EXPECT_EQ(got_vf, vf) << trial;
-        EXPECT_EQ(got_ee, ee) << trial;
-        EXPECT_GT(vf.size(), 0u);
-        EXPECT_GT(ee.size(), 0u);
+        compare(0);
+        // Small moves reuse the kept candidates (no rebuild) and must still give every pair.
+        for (int k = 0; k < 3; ++k) {
+            for (int p = 0; p < nx * ny; ++p) x1.col(p) += rnd(g, 0.002);
+            compare(k + 1);
+        }
+        EXPECT_EQ(bp.rebuilds(), 1u) << trial;
+        // A large move rebuilds.
+        x1.col(0) += Vec3(0.5, 0.5, 0.5);
+        compare(4);
+        EXPECT_EQ(bp.rebuilds(), 2u) << trial;
     }
 }
 
