@@ -38,7 +38,10 @@ std::vector<FrameColumn> frame_columns(const Engine& engine, const std::vector<s
         c.push_back({"broadphase_ms", [](const FrameRow& r) { return Cell::ms(r.self_collision->broadphase_ms); }});
         c.push_back({"response_ms", [](const FrameRow& r) { return Cell::ms(r.self_collision->response_ms); }});
         c.push_back({"detect_ms", [](const FrameRow& r) { return Cell::ms(r.self_collision->detect_ms); }});
-        if (engine.self_collision()->response() == Response::ccd) {
+        const Response resp = engine.self_collision()->response();
+        if (resp == Response::proximity)
+            counter("proximity_pairs_repelled", [](const S& s) { return s.proximity.pairs; });
+        if (resp == Response::ccd || resp == Response::proximity) {
             counter("ccd_colliding_pairs", [](const S& s) { return s.ccd.colliding_pairs; });
             counter("impulse_iterations", [](const S& s) { return s.ccd.impulse_iterations; });
             counter("impact_zones", [](const S& s) { return s.ccd.impact_zones; });

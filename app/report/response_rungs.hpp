@@ -25,6 +25,7 @@ constexpr std::string_view rung_label(Response r)
     case Response::pcm: return "PCM (seed Fig. 3)";
     case Response::im: return "IM (seed Fig. 5)";
     case Response::ccd: return "CCD + rigid impact zones";
+    case Response::proximity: return "proximity repulsion, then CCD";
     }
     return {};
 }

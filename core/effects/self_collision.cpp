@@ -28,7 +28,9 @@ SelfCollision::SelfCollision(const EffectSpec& spec, const Cloth& cloth)
     // have to grow while a crumple tightens, so frames after the first allocate nothing.
     m_contacts.reserve(8 * static_cast<std::size_t>(cloth.size()));
     m_frame_contacts.reserve(8 * static_cast<std::size_t>(cloth.size()));
-    if (m_response == Response::ccd)
+    if (m_response == Response::proximity)
+        m_proximity = std::make_unique<ProximityResponse>(cloth.triangles, cloth.size(), cloth.thickness);
+    if (m_response == Response::ccd || m_response == Response::proximity)
         m_ccd = std::make_unique<CcdResponse>(cloth.triangles, cloth.size(),
                                               CcdParams{kCcdSeparation * cloth.thickness, m_iterations});
 }
@@ -39,7 +41,8 @@ unsigned SelfCollision::phases() const
     case Response::none: return kEndFrame;
     case Response::pcm: return kEndFrame | kVelocities;
     case Response::im: return kEndFrame | kPositions;
-    case Response::ccd: return kEndFrame | kPositions;
+    case Response::ccd:
+    case Response::proximity: return kEndFrame | kPositions;
     }
     return kEndFrame;
 }
@@ -65,6 +68,7 @@ void SelfCollision::positions(StepContext& ctx)
 {
     if (m_ccd) {
         const auto t0 = std::chrono::steady_clock::now();
+        if (m_proximity) m_proximity->apply(ctx.cloth.x_start, ctx.cloth.x, ctx.cloth.inv_mass, m_stats.proximity);
         m_ccd->apply(ctx.cloth.x_start, ctx.cloth.x, ctx.cloth.mass, ctx.cloth.inv_mass, m_stats.ccd);
         m_stats.response_ms += ms_since(t0);
         return;

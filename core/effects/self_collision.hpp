@@ -4,6 +4,7 @@
 #include "core/engine/step_observer.hpp"
 #include "core/response/ccd.hpp"
 #include "core/response/pcm.hpp"
+#include "core/response/proximity.hpp"
 #include "core/scene/scene.hpp"
 
 #include <memory>
@@ -22,14 +23,15 @@ struct SelfCollisionStats {
     std::uint64_t bound_violations = 0;   // maximum over the frame's detections
     double broadphase_ms = 0.0;           // detections inside substeps
     double response_ms = 0.0;
-    double detect_ms = 0.0;  // end-of-frame detection
-    CcdStats ccd;            // the ccd response, summed over the frame's substeps
+    double detect_ms = 0.0;    // end-of-frame detection
+    CcdStats ccd;              // the ccd (and proximity) response, summed over the frame's substeps
+    ProximityStats proximity;  // the proximity response's repulsion stage
 };
 
 // Self-collision: a broad phase (one backend of core/broadphase) finds the contact pairs and a
 // response (none | pcm | im) handles them in canonical (sorted) order, so every backend gives a
 // bit-identical trajectory. IM runs in the positions phase on the predicted positions; PCM in
-// the velocities phase; ccd in the positions phase, after every other position effect (the
+// the velocities phase; ccd (and proximity, which runs ccd after its repulsion) in the positions phase, after every other position effect (the
 // engine runs it last: it checks the whole motion from the substep's start). At the end of each frame one more detection runs on the final
 // positions: its contacts are what the oracles compare against.
 class SelfCollision final : public Effect {
@@ -54,7 +56,8 @@ private:
     Response m_response;
     int m_iterations;
     PcmParams m_pcm;
-    std::unique_ptr<CcdResponse> m_ccd;
+    std::unique_ptr<CcdResponse> m_ccd;              // ccd and proximity
+    std::unique_ptr<ProximityResponse> m_proximity;  // proximity
     BroadphaseInput m_input;
     std::vector<ParticlePair> m_contacts;
     std::vector<ParticlePair> m_frame_contacts;

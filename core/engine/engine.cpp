@@ -83,7 +83,8 @@ Engine::Engine(const Scene& scene) : m_scene(scene), m_cloth(build_cloth(scene.c
     // The ccd response must be the last position change of a substep (it checks the motion from
     // the substep's start to its end): it runs after every other position effect, whatever the
     // declared order (a strain limiting declared after it runs before it).
-    if (m_self_collision && m_self_collision->response() == Response::ccd) {
+    if (m_self_collision &&
+        (m_self_collision->response() == Response::ccd || m_self_collision->response() == Response::proximity)) {
         const auto it = std::find_if(m_positions.begin(), m_positions.end(),
                                      [&](std::size_t e) { return m_effects[e].get() == m_self_collision; });
         if (it != m_positions.end()) std::rotate(it, it + 1, m_positions.end());

@@ -84,8 +84,9 @@ constexpr std::string_view name_of(EffectType t) { return effect_info(t).name; }
 
 // Self-collision response (seed Fig. 3 and Fig. 5): none, PCM in the velocities phase, IM in
 // the positions phase; ccd: continuous collision with impulses and rigid impact zones, the last
-// position change of every substep (core/response/ccd.hpp).
-enum class Response : std::uint8_t { none, pcm, im, ccd };
+// position change of every substep (core/response/ccd.hpp); proximity: a repulsion of pairs
+// closer than the thickness, then ccd (core/response/proximity.hpp).
+enum class Response : std::uint8_t { none, pcm, im, ccd, proximity };
 
 constexpr std::string_view name_of(Response r)
 {
@@ -94,6 +95,7 @@ constexpr std::string_view name_of(Response r)
     case Response::pcm: return "pcm";
     case Response::im: return "im";
     case Response::ccd: return "ccd";
+    case Response::proximity: return "proximity";
     }
     return {};
 }

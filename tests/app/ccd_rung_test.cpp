@@ -17,7 +17,7 @@ namespace fixdec {
 namespace {
 
 struct FrameCounts {
-    std::vector<std::uint64_t> penetrations, crossings, zone_max;
+    std::vector<std::uint64_t> penetrations, crossings, zone_max, ccd_pairs;
 };
 
 FrameCounts read_counts(const std::filesystem::path& csv)
@@ -34,6 +34,7 @@ FrameCounts read_counts(const std::filesystem::path& csv)
         return -1;
     };
     const int pen = col("penetrations"), cross = col("crossings"), zone = col("impact_zone_max_particles");
+    const int ccd_pairs = col("ccd_colliding_pairs");
     EXPECT_GE(pen, 0);
     EXPECT_GE(cross, 0);
     FrameCounts c;
@@ -46,6 +47,7 @@ FrameCounts read_counts(const std::filesystem::path& csv)
         c.penetrations.push_back(at(pen));
         c.crossings.push_back(at(cross));
         c.zone_max.push_back(at(zone));
+        c.ccd_pairs.push_back(at(ccd_pairs));
     }
     return c;
 }
@@ -74,9 +76,9 @@ std::uint64_t sum(const std::vector<std::uint64_t>& v)
     return s;
 }
 
-void expect_rung_matters(const Scene& scene, int frames)
+FrameCounts expect_intersection_free(const Scene& scene, Response rung, int frames)
 {
-    const FrameCounts ccd = run_with(scene, Response::ccd, frames);
+    const FrameCounts ccd = run_with(scene, rung, frames);
     for (std::size_t f = 0; f < ccd.penetrations.size(); ++f) {
         EXPECT_EQ(ccd.penetrations[f], 0u) << scene.name << " frame " << f + 1;
         EXPECT_EQ(ccd.crossings[f], 0u) << scene.name << " frame " << f + 1;
@@ -84,6 +86,12 @@ void expect_rung_matters(const Scene& scene, int frames)
         EXPECT_LE(ccd.zone_max[f] * 10, static_cast<std::uint64_t>(scene.cloth.nx * scene.cloth.ny))
             << scene.name << " frame " << f + 1;
     }
+    return ccd;
+}
+
+void expect_rung_matters(const Scene& scene, int frames)
+{
+    expect_intersection_free(scene, Response::ccd, frames);
     const FrameCounts im = run_with(scene, Response::im, frames);
     EXPECT_GT(sum(im.penetrations), 0u) << scene.name;
     EXPECT_GT(sum(im.crossings), 0u) << scene.name;
@@ -102,6 +110,18 @@ TEST(CcdRung, FastSmallCrumpleSqueezeStaysIntersectionFreeWhereImPenetrates)
     for (auto& e : s.effects)
         if (e.type == EffectType::squeeze) e.speed = 0.6;
     expect_rung_matters(s, 50);
+}
+
+// proximity: the repulsion, then ccd. Still 0 and 0 in every frame, and the repulsion takes most
+// of the work away from the continuous stage (measured on 20 frames: 122 colliding pairs against
+// 88,829 with ccd alone).
+TEST(CcdRung, ProximityKeepsTheGuaranteeAndLeavesCcdLessToDo)
+{
+    const Scene s = load_scene((test::source_dir() / "cases" / "accordion-fold.toml").string());
+    const FrameCounts prox = expect_intersection_free(s, Response::proximity, 8);
+    const FrameCounts ccd = run_with(s, Response::ccd, 8);
+    EXPECT_LT(sum(prox.ccd_pairs) * 10, sum(ccd.ccd_pairs));
+    EXPECT_GT(sum(ccd.ccd_pairs), 0u);
 }
 
 }  // namespace

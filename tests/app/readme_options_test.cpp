@@ -78,7 +78,7 @@ TEST(ReadmeOptions, HelpShowsDefaultsAndValidValues)
     };
     const std::vector<std::tuple<std::string, std::string, std::string>> expected{
         {"run", "--time-tolerance", "=0.5"},
-        {"run", "--response", ":{none,pcm,im,ccd}"},
+        {"run", "--response", ":{none,pcm,im,ccd,proximity}"},
         {"run", "--broadphase", ":{brute,fixdec-seed,fixdec,dbscan,spatial-hash,grid,fcl,kdtree}"},
         {"run", "--frames", "(default: the scene's time.frames)"},
         {"run", "--oracle", "{cgal,contacts,proximity,"},

@@ -6,6 +6,7 @@
 #include "core/collision/primitive_broadphase.hpp"
 #include "core/collision/swept_ccd.hpp"
 #include "core/response/ccd.hpp"
+#include "core/response/proximity.hpp"
 
 #include <gtest/gtest.h>
 
@@ -441,6 +442,42 @@ TEST(PrimitiveBroadphase, FindsEveryOverlappingPairOnceAsBruteForce)
         compare(4);
         EXPECT_EQ(bp.rebuilds(), 2u) << trial;
     }
+}
+
+}  // namespace
+}  // namespace fixdec
+
+namespace fixdec {
+namespace {
+
+// The proximity stage: a vertex approaching a triangle within the thickness loses its approach
+// and is pushed out (it ends farther than it started), linear momentum kept; a pair beyond the
+// thickness is left alone.
+TEST(ProximityResponse, RemovesTheApproachAndPushesOutWithinTheThickness)
+{
+    std::vector<Triangle> tris{{1, 2, 3}};
+    Positions x0(3, 4), x1(3, 4);
+    x0 << 0.2, 0, 1, 0, 0.2, 0, 0, 1, 0.05, 0, 0, 0;  // vertex 0.05 above the triangle
+    x1 = x0;
+    x1.col(0) += Vec3(0.01, 0, -0.03);  // approaching: 0.02 above at the end
+    const Eigen::VectorXd w = Eigen::VectorXd::Ones(4);
+    const Vec3 p_before = momentum(x0, x1, w);
+    ProximityResponse pr(tris, 4, 0.1);
+    ProximityStats st;
+    pr.apply(x0, x1, w, st);
+    EXPECT_EQ(st.pairs, 1u);
+    // Normal distance with the closest point's weights (0.6, 0.2, 0.2): 0.02 at the end before,
+    // plus the approach 0.03, plus the push min((0.1 - 0.02) / 4, 0.1 h) = 0.01.
+    const double gap1 = x1(2, 0) - (0.6 * x1(2, 1) + 0.2 * x1(2, 2) + 0.2 * x1(2, 3));
+    EXPECT_NEAR(gap1, 0.06, 1e-12);
+    EXPECT_LT((momentum(x0, x1, w) - p_before).norm(), 1e-12);
+    // Beyond the thickness: untouched.
+    Positions y0 = x0, y1 = x0;
+    y0(2, 0) = y1(2, 0) = 0.5;
+    ProximityStats st2;
+    pr.apply(y0, y1, w, st2);
+    EXPECT_EQ(st2.pairs, 0u);
+    EXPECT_EQ(y1, y0);
 }
 
 }  // namespace

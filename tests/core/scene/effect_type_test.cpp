@@ -44,7 +44,7 @@ TEST(EffectTypeTable, NamesAreTheDocumentedOnesInOrder)
     EXPECT_EQ(names_of<EffectType>(),
               (std::vector<std::string>{"gravity", "damping", "springs", "bending", "wind", "strain_limit", "sphere",
                                         "plane", "push", "twist", "squeeze", "self_collision"}));
-    EXPECT_EQ(names_of<Response>(), (std::vector<std::string>{"none", "pcm", "im", "ccd"}));
+    EXPECT_EQ(names_of<Response>(), (std::vector<std::string>{"none", "pcm", "im", "ccd", "proximity"}));
     EXPECT_EQ(names_of<RadiusMode>(), (std::vector<std::string>{"fixed", "tight"}));
     EXPECT_EQ(names_of<StrainLimitMethod>(), (std::vector<std::string>{"provot", "pbd"}));
 }
@@ -69,8 +69,8 @@ TEST(EffectTypeTable, ValuesOutsideTheEnumeratorsHaveNoName)
 
 TEST(EffectTypeTable, ValidValueTextListsTheTable)
 {
-    EXPECT_EQ(enum_names_text<Response>(), "none, pcm, im or ccd");
-    EXPECT_EQ(enum_names_text<Response>(", "), "none, pcm, im, ccd");
+    EXPECT_EQ(enum_names_text<Response>(), "none, pcm, im, ccd or proximity");
+    EXPECT_EQ(enum_names_text<Response>(", "), "none, pcm, im, ccd, proximity");
     EXPECT_EQ(enum_names_text<RadiusMode>(), "fixed or tight");
 }
 

@@ -1,0 +1,37 @@
+// The proximity stage of the proximity rung (Bridson, Fedkiw and Anderson 2002, section 7.1, in
+// this position-based engine): before the continuous check, every vertex-face and edge-edge pair
+// (the same candidates and exclusions as ccd, core/collision/primitive_broadphase.hpp) whose
+// predicted positions x1 are closer than the thickness h gets
+//   - an inelastic impulse: the approach along the contact normal n over the substep
+//     (n . (d(x1) - d(x0)) < 0, d the closest-point difference with x1's weights) is removed;
+//   - a spring-like push within the thickness: a further (h - dist) / 4, at most 0.1 h a call,
+//     so the repulsion cannot throw a pair apart faster than a fraction of the overlap a substep;
+// shared by inverse mass and barycentric weights (linear momentum kept). n is the closest-point
+// direction at x1, or at x0 when the pair (nearly) touches at x1. One Gauss-Seidel pass in
+// candidate order. It proves nothing: response = "proximity" runs ccd (core/response/ccd.hpp)
+// right after it, which keeps the guarantee; the stage keeps most pairs from colliding at all.
+#pragma once
+
+#include "core/collision/primitive_broadphase.hpp"
+#include "core/types.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace fixdec {
+
+struct ProximityStats {
+    std::uint64_t pairs = 0;  // pairs closer than the thickness, over the frame's substeps
+};
+
+class ProximityResponse {
+public:
+    ProximityResponse(const std::vector<Triangle>& triangles, std::uint32_t particles, double thickness);
+    void apply(const Positions& x0, Positions& x1, const Eigen::VectorXd& inv_mass, ProximityStats& stats);
+
+private:
+    double m_thickness;
+    PrimitiveBroadphase m_broadphase;
+};
+
+}  // namespace fixdec
