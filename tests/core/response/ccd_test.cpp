@@ -466,9 +466,9 @@ TEST(ProximityResponse, RemovesTheApproachAndPushesOutWithinTheThickness)
     ProximityStats st;
     pr.apply(x0, x1, w, st);
     EXPECT_EQ(st.pairs, 1u);
-    // Normal distance with the closest point's weights (0.6, 0.2, 0.2): 0.02 at the end before,
+    // Normal distance with the closest point's weights at x1 (0.59, 0.21, 0.2): 0.02 before,
     // plus the approach 0.03, plus the push min((0.1 - 0.02) / 4, 0.1 h) = 0.01.
-    const double gap1 = x1(2, 0) - (0.6 * x1(2, 1) + 0.2 * x1(2, 2) + 0.2 * x1(2, 3));
+    const double gap1 = x1(2, 0) - (0.59 * x1(2, 1) + 0.21 * x1(2, 2) + 0.2 * x1(2, 3));
     EXPECT_NEAR(gap1, 0.06, 1e-12);
     EXPECT_LT((momentum(x0, x1, w) - p_before).norm(), 1e-12);
     // Beyond the thickness: untouched.
