@@ -78,7 +78,11 @@ namespace {
 struct Case {
     const char* scene;
     BroadphaseBackend backend;
-    friend void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << "/" << name_of(c.backend); }
+    const char* response = "";  // "": the scene's
+    friend void PrintTo(const Case& c, std::ostream* os)
+    {
+        *os << c.scene << "/" << name_of(c.backend) << "/" << c.response;
+    }
 };
 
 class PerFrameAllocation : public ::testing::TestWithParam<Case> {};
@@ -88,7 +92,10 @@ TEST_P(PerFrameAllocation, NoAllocationAfterWarmUp)
     Scene s = load_scene((test::source_dir() / "cases" / (std::string(GetParam().scene) + ".toml")).string());
     s.oracles.clear();
     for (auto& e : s.effects)
-        if (e.type == EffectType::self_collision) e.broadphase.backend = GetParam().backend;
+        if (e.type == EffectType::self_collision) {
+            e.broadphase.backend = GetParam().backend;
+            if (*GetParam().response) e.response = *enum_from_name<Response>(GetParam().response);
+        }
     Engine e(s);
     // Warm-up: buffers grow to the working size of this trajectory.
     for (int f = 0; f < 40; ++f) e.step_frame();
@@ -109,10 +116,13 @@ INSTANTIATE_TEST_SUITE_P(Engine, PerFrameAllocation,
                                            Case{"accordion-fold", BroadphaseBackend::grid},
                                            Case{"accordion-fold", BroadphaseBackend::spatial_hash},
                                            Case{"accordion-fold", BroadphaseBackend::brute},
-                                           Case{"accordion-fold", BroadphaseBackend::fixdec_seed}),
+                                           Case{"accordion-fold", BroadphaseBackend::fixdec_seed},
+                                           Case{"accordion-fold", BroadphaseBackend::fixdec, "ccd"},
+                                           Case{"crumple-squeeze", BroadphaseBackend::fixdec, "ccd"}),
                          [](const auto& info) {
                              std::string n =
                                  std::string(info.param.scene) + "_" + std::string(name_of(info.param.backend));
+                             if (*info.param.response) n += std::string("_") + info.param.response;
                              for (auto& ch : n)
                                  if (ch == '-') ch = '_';
                              return n;

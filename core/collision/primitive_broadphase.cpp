@@ -1,0 +1,201 @@
+#include "core/collision/primitive_broadphase.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fixdec {
+
+std::vector<Edge> mesh_edges(const std::vector<Triangle>& triangles)
+{
+    std::vector<Edge> e;
+    e.reserve(3 * triangles.size());
+    for (const auto& t : triangles)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t u = t[static_cast<std::size_t>(k)], v = t[static_cast<std::size_t>((k + 1) % 3)];
+            if (u != v) e.push_back({std::min(u, v), std::max(u, v)});
+        }
+    std::sort(e.begin(), e.end());
+    e.erase(std::unique(e.begin(), e.end()), e.end());
+    return e;
+}
+
+PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices)
+    : m_tris(triangles), m_edges(mesh_edges(triangles))
+{
+    m_vbox.resize(vertices);
+    m_ebox.resize(m_edges.size());
+    m_tbox.resize(m_tris.size());
+    m_entries.reserve(8 * (m_vbox.size() + m_tbox.size() + m_ebox.size()));
+    m_cbox.resize(vertices);
+    m_vf.reserve(8 * static_cast<std::size_t>(vertices));
+    m_ee.reserve(8 * static_cast<std::size_t>(vertices));
+    m_cvf.reserve(16 * static_cast<std::size_t>(vertices));
+    m_cee.reserve(32 * static_cast<std::size_t>(vertices));
+}
+
+std::array<std::int64_t, 3> PrimitiveBroadphase::cell_of(const Vec3& p) const
+{
+    constexpr double kMax = static_cast<double>((std::int64_t{1} << 20) - 1);
+    std::array<std::int64_t, 3> c{};
+    for (int k = 0; k < 3; ++k) {
+        const double v = std::floor((p[k] - m_origin[k]) * m_inv_cell);
+        c[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(v > 0.0 ? (v < kMax ? v : kMax) : 0.0);
+    }
+    return c;
+}
+
+template <class Emit>
+void PrimitiveBroadphase::grid_pairs(const std::vector<Box>& a, const std::vector<Box>& b, bool same, Emit&& emit)
+{
+    constexpr std::uint32_t kSecond = 1u << 31;
+    constexpr std::int64_t kMaxCells = 64;
+    const auto key_of = [](const std::array<std::int64_t, 3>& c) {
+        return (static_cast<std::uint64_t>(c[0]) << 40) | (static_cast<std::uint64_t>(c[1]) << 20) |
+               static_cast<std::uint64_t>(c[2]);
+    };
+    m_entries.clear();
+    m_big_a.clear();
+    m_big_b.clear();
+    m_is_big_a.assign(a.size(), 0);
+    m_is_big_b.assign(same ? 0 : b.size(), 0);
+    const auto insert = [&](const Box& box, std::uint32_t id, bool second) {
+        const auto lo = cell_of(box.lo), hi = cell_of(box.hi);
+        const std::int64_t cells = (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
+        if (cells > kMaxCells) {
+            (second ? m_big_b : m_big_a).push_back(id);
+            (second ? m_is_big_b : m_is_big_a)[id] = 1;
+            return;
+        }
+        for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+            for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+                for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+                    m_entries.push_back({key_of({x, y, z}), second ? (id | kSecond) : id});
+    };
+    for (std::uint32_t i = 0; i < a.size(); ++i) insert(a[i], i, false);
+    if (!same)
+        for (std::uint32_t i = 0; i < b.size(); ++i) insert(b[i], i, true);
+    std::sort(m_entries.begin(), m_entries.end());
+    const auto overlap = [](const Box& p, const Box& q) {
+        return p.lo.x() <= q.hi.x() && q.lo.x() <= p.hi.x() && p.lo.y() <= q.hi.y() && q.lo.y() <= p.hi.y() &&
+               p.lo.z() <= q.hi.z() && q.lo.z() <= p.hi.z();
+    };
+    for (std::size_t g = 0; g < m_entries.size();) {
+        std::size_t e = g;
+        while (e < m_entries.size() && m_entries[e].key == m_entries[g].key) ++e;
+        const std::uint64_t cell = m_entries[g].key;
+        for (std::size_t i = g; i < e; ++i)
+            for (std::size_t j = i + 1; j < e; ++j) {
+                std::uint32_t p = m_entries[i].id, q = m_entries[j].id;
+                if (!same) {
+                    if (((p ^ q) & kSecond) == 0) continue;  // both of one set
+                    if (p & kSecond) std::swap(p, q);
+                    q &= ~kSecond;
+                }
+                const Box& bp = a[p];
+                const Box& bq = same ? a[q] : b[q];
+                if (!overlap(bp, bq)) continue;
+                if (key_of(cell_of(bp.lo.cwiseMax(bq.lo))) != cell) continue;  // reported in another cell
+                emit(p, q);
+            }
+        g = e;
+    }
+    // Boxes too large for the grid against every box of the other kind.
+    if (same) {
+        for (const std::uint32_t i : m_big_a)
+            for (std::uint32_t j = 0; j < a.size(); ++j)
+                if (j != i && (!m_is_big_a[j] || j > i) && overlap(a[i], a[j])) emit(i, j);
+    } else {
+        for (const std::uint32_t i : m_big_a)
+            for (std::uint32_t j = 0; j < b.size(); ++j)
+                if (overlap(a[i], b[j])) emit(i, j);
+        for (const std::uint32_t j : m_big_b)
+            for (std::uint32_t i = 0; i < a.size(); ++i)
+                if (!m_is_big_a[i] && overlap(a[i], b[j])) emit(i, j);
+    }
+}
+
+void PrimitiveBroadphase::box_unions(const std::vector<Box>& vbox)
+{
+    for (std::size_t e = 0; e < m_edges.size(); ++e) {
+        const Box& p = vbox[m_edges[e].a];
+        const Box& q = vbox[m_edges[e].b];
+        m_ebox[e] = {p.lo.cwiseMin(q.lo), p.hi.cwiseMax(q.hi)};
+    }
+    for (std::size_t t = 0; t < m_tris.size(); ++t) {
+        const Box& p = vbox[m_tris[t][0]];
+        const Box& q = vbox[m_tris[t][1]];
+        const Box& r = vbox[m_tris[t][2]];
+        m_tbox[t] = {p.lo.cwiseMin(q.lo).cwiseMin(r.lo), p.hi.cwiseMax(q.hi).cwiseMax(r.hi)};
+    }
+}
+
+void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double margin)
+{
+    const auto n = static_cast<std::uint32_t>(m_vbox.size());
+    // Swept boxes grown by the margin plus two units in the last place of each coordinate, so
+    // the rounded box holds the exact one.
+    bool reuse = m_cached && margin == m_cached_margin;
+    for (std::uint32_t p = 0; p < n; ++p) {
+        const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
+        m_vbox[p].lo = lo.array() - margin - 4e-16 * lo.array().abs();
+        m_vbox[p].hi = hi.array() + margin + 4e-16 * hi.array().abs();
+        reuse = reuse && (m_vbox[p].lo.array() >= m_cbox[p].lo.array()).all() &&
+                (m_vbox[p].hi.array() <= m_cbox[p].hi.array()).all();
+    }
+    if (!reuse) rebuild(margin);
+    // The cached pairs whose swept boxes overlap now (every such pair is cached: each swept box
+    // lies in its cached box).
+    box_unions(m_vbox);
+    const auto overlap = [](const Box& p, const Box& q) {
+        return (p.lo.array() <= q.hi.array()).all() && (q.lo.array() <= p.hi.array()).all();
+    };
+    m_vf.clear();
+    m_ee.clear();
+    for (const auto& c : m_cvf)
+        if (overlap(m_vbox[c.v], m_tbox[c.f])) m_vf.push_back(c);
+    for (const auto& c : m_cee)
+        if (overlap(m_ebox[c.e0], m_ebox[c.e1])) m_ee.push_back(c);
+}
+
+void PrimitiveBroadphase::rebuild(double margin)
+{
+    const auto n = static_cast<std::uint32_t>(m_vbox.size());
+    if (m_skin == 0.0) {  // a quarter of the mean edge box extent of the first call
+        box_unions(m_vbox);
+        double extent = 0.0;
+        for (const Box& b : m_ebox) extent += (b.hi - b.lo).maxCoeff();
+        extent = m_ebox.empty() ? 0.0 : extent / static_cast<double>(m_ebox.size());
+        m_skin = std::isfinite(extent) ? std::max(0.25 * extent, margin) : margin;
+        if (!(m_skin > 0.0)) m_skin = 1e-300;
+    }
+    Vec3 lo_c = Vec3::Constant(1e300);
+    for (std::uint32_t p = 0; p < n; ++p) {
+        m_cbox[p].lo = m_vbox[p].lo.array() - m_skin;
+        m_cbox[p].hi = m_vbox[p].hi.array() + m_skin;
+        lo_c = lo_c.cwiseMin(m_cbox[p].lo);
+    }
+    m_origin = lo_c;
+    box_unions(m_cbox);
+    ++m_rebuilds;
+    m_cached = true;
+    m_cached_margin = margin;
+    // Cell edge: the mean largest extent of an edge's box (at least one box per cell side).
+    double extent = 0.0;
+    for (const Box& b : m_ebox) extent += (b.hi - b.lo).maxCoeff();
+    extent = m_ebox.empty() ? 1.0 : extent / static_cast<double>(m_ebox.size());
+    m_inv_cell = extent > 0.0 && std::isfinite(extent) ? 1.0 / extent : 1.0;
+    if (!std::isfinite(m_inv_cell)) m_inv_cell = 1.0;
+    m_cvf.clear();
+    m_cee.clear();
+    grid_pairs(m_cbox, m_tbox, false, [&](std::uint32_t v, std::uint32_t f) {
+        const Triangle& t = m_tris[f];
+        if (t[0] != v && t[1] != v && t[2] != v) m_cvf.push_back({v, f});
+    });
+    grid_pairs(m_ebox, m_ebox, true, [&](std::uint32_t i, std::uint32_t j) {
+        const Edge& p = m_edges[i];
+        const Edge& q = m_edges[j];
+        if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b) m_cee.push_back({std::min(i, j), std::max(i, j)});
+    });
+}
+
+}  // namespace fixdec

@@ -1,0 +1,90 @@
+// The candidate pairs of the ccd response: vertex-face and edge-edge pairs whose swept boxes
+// overlap. A vertex's swept box is the box of its positions at the substep's start (x0) and end
+// (x1), grown by a margin (the minimum separation); an edge's or a triangle's is the union of its
+// vertices'. Every pair whose swept primitives come within the margin of each other has
+// overlapping boxes, so no such pair is missed. Boxes go into a uniform grid (cell edge: the mean
+// edge box extent), stored as (cell key, primitive) entries sorted by key; two boxes are compared
+// in the cells they share and reported once, in the cell holding the low corner of their
+// intersection (the same floor() decides both, so that cell lies in both boxes' ranges). A box
+// that spans more than 64 cells (a particle moving far in one substep) is compared with every
+// box of the other kind instead. Overlap is decided by exact comparisons of doubles. Vertex-face
+// pairs whose vertex is a corner of the face and edge-edge pairs sharing a vertex are left out
+// (the continuous oracle's rule). The order of the output is deterministic (the same input gives
+// the same order). Candidates are kept from one call to the next (a Verlet list): a rebuild
+// grows every vertex's swept box by a skin (a quarter of the mean edge box extent of the first
+// call) and keeps the pairs of the grown boxes; a later call reuses them while every vertex's
+// swept box lies in its grown box (exact comparisons), filtered by the overlap of the current
+// swept boxes. Buffers are kept: after warm-up a call allocates nothing unless the candidates
+// or the grid entries outgrow every earlier call.
+#pragma once
+
+#include "core/types.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace fixdec {
+
+struct Edge {
+    std::uint32_t a = 0, b = 0;  // a < b
+    friend auto operator<=>(const Edge&, const Edge&) = default;
+};
+
+// The unique edges of a triangle list, sorted; a triangle's repeated vertex gives no edge.
+std::vector<Edge> mesh_edges(const std::vector<Triangle>& triangles);
+
+struct VertexFaceCandidate {
+    std::uint32_t v = 0, f = 0;  // vertex id, triangle index
+    friend auto operator<=>(const VertexFaceCandidate&, const VertexFaceCandidate&) = default;
+};
+struct EdgeEdgeCandidate {
+    std::uint32_t e0 = 0, e1 = 0;  // edge indices, e0 < e1
+    friend auto operator<=>(const EdgeEdgeCandidate&, const EdgeEdgeCandidate&) = default;
+};
+
+class PrimitiveBroadphase {
+public:
+    PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices);
+    void find(const Positions& x0, const Positions& x1, double margin);
+    const std::vector<VertexFaceCandidate>& vertex_face() const { return m_vf; }
+    const std::vector<EdgeEdgeCandidate>& edge_edge() const { return m_ee; }
+    const std::vector<Edge>& edges() const { return m_edges; }
+    const std::vector<Triangle>& triangles() const { return m_tris; }
+    std::uint64_t rebuilds() const { return m_rebuilds; }
+
+private:
+    struct Box {
+        Vec3 lo, hi;
+    };
+    struct Entry {
+        std::uint64_t key;
+        std::uint32_t id;  // bit 31: the box is of the second set
+        friend bool operator<(const Entry& l, const Entry& r)
+        {
+            return l.key < r.key || (l.key == r.key && l.id < r.id);
+        }
+    };
+    template <class Emit>
+    void grid_pairs(const std::vector<Box>& a, const std::vector<Box>& b, bool same, Emit&& emit);
+    std::array<std::int64_t, 3> cell_of(const Vec3& p) const;
+    void box_unions(const std::vector<Box>& vbox);
+    void rebuild(double margin);
+
+    std::vector<Triangle> m_tris;
+    std::vector<Edge> m_edges;
+    std::vector<Box> m_vbox, m_ebox, m_tbox;
+    std::vector<Entry> m_entries;
+    std::vector<std::uint32_t> m_big_a, m_big_b;
+    std::vector<std::uint8_t> m_is_big_a, m_is_big_b;
+    std::vector<VertexFaceCandidate> m_vf, m_cvf;  // m_c*: the cached pairs
+    std::vector<EdgeEdgeCandidate> m_ee, m_cee;
+    std::vector<Box> m_cbox;  // cached vertex boxes: a rebuild's swept boxes grown by the skin
+    bool m_cached = false;
+    double m_cached_margin = 0.0, m_skin = 0.0;
+    std::uint64_t m_rebuilds = 0;
+    Vec3 m_origin = Vec3::Zero();
+    double m_inv_cell = 1.0;
+};
+
+}  // namespace fixdec
