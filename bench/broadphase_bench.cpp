@@ -9,7 +9,7 @@
 // a whole tile pass. BM_frame (frame_bench.cpp) times the broad phase inside a simulated frame
 // (its crumpling frame moves faster than the skin allows, so there too every call is a tile pass).
 #include "core/broadphase/broadphase.hpp"
-#include "core/cloth/synthetic_configurations.hpp"
+#include "synthetic_inputs.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -22,19 +22,9 @@ namespace {
 
 using namespace fixdec;
 
-// Configurations are generated once per (config, n) and shared by every benchmark.
-const SyntheticConfiguration& configuration(const std::string& name, int n)
-{
-    static std::map<std::pair<std::string, int>, std::unique_ptr<SyntheticConfiguration>> cache;
-    auto& slot = cache[{name, n}];
-    if (!slot)
-        slot = std::make_unique<SyntheticConfiguration>(name == "crumpled" ? crumpled_ball(n, 1) : accordion_fold(n));
-    return *slot;
-}
-
 void run(benchmark::State& state, BroadphaseConfig config, const std::string& config_name, int n)
 {
-    const SyntheticConfiguration& c = configuration(config_name, n);
+    const SyntheticConfiguration& c = bench::synthetic_configuration(config_name, n);
     BroadphaseInput in;
     in.x = &c.x;
     in.grid = c.grid;

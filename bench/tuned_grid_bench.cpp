@@ -5,6 +5,7 @@
 // so the check depends on no backend); a difference fails the benchmark (SkipWithError names the
 // first differing pair; the console shows ERROR OCCURRED and no time). Compare it with BM_broadphase/grid/<config>/<n>
 // in one process, interleaved: --benchmark_enable_random_interleaving=true.
+#include "synthetic_inputs.hpp"
 #include "tuned_grid.hpp"
 
 #include "core/cloth/synthetic_configurations.hpp"
@@ -23,15 +24,6 @@
 namespace {
 
 using namespace fixdec;
-
-const SyntheticConfiguration& configuration(const std::string& name, int n)
-{
-    static std::map<std::pair<std::string, int>, std::unique_ptr<SyntheticConfiguration>> cache;
-    auto& slot = cache[{name, n}];
-    if (!slot)
-        slot = std::make_unique<SyntheticConfiguration>(name == "crumpled" ? crumpled_ball(n, 1) : accordion_fold(n));
-    return *slot;
-}
 
 // Every non-neighbour pair tested, in (i, j) order: brute force's pair vector.
 std::vector<ParticlePair> all_pairs(const SyntheticConfiguration& c)
@@ -60,7 +52,7 @@ const std::string& check_against_brute_force(const std::string& name, int n)
     static std::map<std::pair<std::string, int>, std::string> verdicts;
     const auto key = std::make_pair(name, n);
     if (auto it = verdicts.find(key); it != verdicts.end()) return it->second;
-    const SyntheticConfiguration& c = configuration(name, n);
+    const SyntheticConfiguration& c = bench::synthetic_configuration(name, n);
     const std::vector<ParticlePair> want = all_pairs(c);
     std::vector<ParticlePair> got;
     bench::TunedGrid grid;
@@ -84,7 +76,7 @@ void run(benchmark::State& state, const std::string& config_name, int n)
         state.SkipWithError(verdict.c_str());
         return;
     }
-    const SyntheticConfiguration& c = configuration(config_name, n);
+    const SyntheticConfiguration& c = bench::synthetic_configuration(config_name, n);
     bench::TunedGrid grid;
     std::vector<ParticlePair> contacts;
     grid.find(c.x, c.grid, c.neighbour_rings, c.thickness, contacts);  // warm-up: buffers grow

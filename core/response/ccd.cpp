@@ -77,6 +77,14 @@ void CcdResponse::impulse(const Hit& h, const Positions& x0, Positions& x1, cons
     for (std::size_t k = 0; k < 4; ++k) x1.col(h.ids[k]) += (j * cp.w[k] * inv_mass[h.ids[k]]) * n;
 }
 
+void CcdResponse::group_by_zone(std::uint32_t n)
+{
+    m_by_zone.clear();
+    for (std::uint32_t p = 0; p < n; ++p)
+        if (m_in_zone[p]) m_by_zone.push_back((std::uint64_t{m_zones.find(p)} << 32) | p);
+    std::sort(m_by_zone.begin(), m_by_zone.end());
+}
+
 void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorXd& mass,
                         const Eigen::VectorXd& inv_mass, CcdStats& stats)
 {
@@ -116,10 +124,7 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
                 m_in_zone[h.ids[k]] = 1;
                 if (k > 0) m_zones.unite(h.ids[0], h.ids[k]);
             }
-        m_by_zone.clear();
-        for (std::uint32_t p = 0; p < n; ++p)
-            if (m_in_zone[p]) m_by_zone.push_back((std::uint64_t{m_zones.find(p)} << 32) | p);
-        std::sort(m_by_zone.begin(), m_by_zone.end());
+        group_by_zone(n);
         for (std::size_t b = 0; b < m_by_zone.size();) {
             std::size_t e = b;
             m_members.clear();
@@ -144,10 +149,7 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
     }
     stats.failsafe_rounds += rounds;
     // The zones formed: groups of members, their sizes and how many were frozen.
-    m_by_zone.clear();
-    for (std::uint32_t p = 0; p < n; ++p)
-        if (m_in_zone[p]) m_by_zone.push_back((std::uint64_t{m_zones.find(p)} << 32) | p);
-    std::sort(m_by_zone.begin(), m_by_zone.end());
+    group_by_zone(n);
     for (std::size_t b = 0; b < m_by_zone.size();) {
         std::size_t e = b;
         while (e < m_by_zone.size() && (m_by_zone[e] >> 32) == (m_by_zone[b] >> 32)) ++e;

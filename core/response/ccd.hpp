@@ -66,6 +66,9 @@ public:
 
 private:
     void impulse(const Hit& h, const Positions& x0, Positions& x1, const Eigen::VectorXd& inv_mass) const;
+    // Fills m_by_zone with (root << 32 | particle) of every particle in a zone, sorted: each zone's
+    // members contiguous.
+    void group_by_zone(std::uint32_t n);
 
     CcdParams m_params;
     PrimitiveBroadphase m_broadphase;
