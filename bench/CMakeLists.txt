@@ -5,4 +5,4 @@ target_link_libraries(fixdec_bench PRIVATE fixdec::core fixdec::oracle benchmark
 target_compile_definitions(fixdec_bench PRIVATE FIXDEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # primitive_broadphase_bench.cpp (and oracle_bench.cpp, certify_bench.cpp) compile CGAL code:
 # CGAL::CGAL carries the -frounding-math CGAL requires wherever it is compiled.
-target_link_libraries(fixdec_bench PRIVATE CGAL::CGAL)
+target_link_libraries(fixdec_bench PRIVATE CGAL::CGAL fcl)

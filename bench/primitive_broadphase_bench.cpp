@@ -1,25 +1,26 @@
-// BM_primitive_broadphase/<impl>/<input>: the ccd rung's candidate search
-// (core/collision/primitive_broadphase.hpp) against an off-the-shelf peer on the same primitives,
-// CGAL's box_intersection_d (issue 16 item 1). Inputs, all 64 x 64: a real substep (x_start ->
-// x_end, taken with an Engine observer) of cases/crumple-squeeze.toml and cases/accordion-fold.toml
-// run with response = "ccd" for kCaseFrames frames, and crumpled_ball(64, 1) moved by a small
+// BM_primitive_broadphase/<impl>/<input>/64: the ccd rung's candidate search
+// (core/collision/primitive_broadphase.hpp) against two off-the-shelf peers on the same
+// primitives, CGAL's box_intersection_d and FCL's DynamicAABBTreeCollisionManager (issue 16
+// item 1). Inputs, all 64 x 64: a real substep (x_start -> x_end of the last substep of frame
+// kCaseFrames, taken with an Engine observer) of cases/crumple-squeeze.toml and
+// cases/accordion-fold.toml run with response = "ccd", and crumpled_ball(64, 1) moved by a small
 // seeded random motion (each coordinate +-0.1 h). The margin is the rung's separation,
 // kCcdSeparation x thickness.
 //
-// The peer gets the same boxes: each vertex's box of x0 and x1 grown by the margin plus the
-// 4e-16 |x| the header's rounding allowance adds (the same expression, fp-contract off), edges'
-// and triangles' boxes the unions of their vertices'. Vertex-face pairs go through
-// box_intersection_d (vertex boxes against triangle boxes), edge-edge pairs through
-// box_self_intersection_d (closed boxes, CGAL's default), both with the rung's exclusions
-// (a vertex in its own face, edges sharing a vertex). Before timing, the two pair sets are compared
-// (sorted); any difference fails the benchmark.
+// The peers get the same boxes: each vertex's box of x0 and x1 grown by the margin plus the
+// 4e-16 |x| rounding allowance of primitive_broadphase.cpp (the same expression, fp-contract
+// off), edges' and triangles' boxes the unions of their vertices'; vertex boxes are intersected
+// with triangle boxes, edge boxes with each other (closed boxes), with the rung's exclusions (a
+// vertex in its own face, edges sharing a vertex). Before timing, each peer's pair set is
+// compared with PrimitiveBroadphase's (sorted); any difference fails the benchmark.
 //
-// <impl>: `fixdec` is one call on a fresh PrimitiveBroadphase (a whole rebuild: grid of the
+// <impl>: `fixdec` is one call on a fresh PrimitiveBroadphase (a whole rebuild: the grid of the
 // skin-grown boxes, then the filter by the current boxes; construction untimed); `fixdec-reuse`
 // is a call whose Verlet list is reused (the same substep a second time: only the filter, the
-// engine's common case); `cgal` is the peer's whole search including building its boxes (its box
-// and pair buffers are kept from one call to the next). Compare ratios from one run with
-// --benchmark_enable_random_interleaving=true --benchmark_repetitions=5 (median CPU time).
+// engine's common case while particles stay within the skin); `cgal` is CGAL's whole search
+// including building its boxes (box and pair buffers kept between calls); `fcl` sets the boxes of
+// persistent FCL objects, update()s the three managers and collides them. Compare ratios from one
+// run with --benchmark_enable_random_interleaving=true --benchmark_repetitions=5 (median CPU).
 #include "bench/crumpled_frame.hpp"
 #include "core/collision/primitive_broadphase.hpp"
 #include "core/engine/engine.hpp"
@@ -29,6 +30,9 @@
 
 #include <CGAL/box_intersection_d.h>
 #include <benchmark/benchmark.h>
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision_object.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -185,6 +189,103 @@ private:
     std::vector<EdgeEdgeCandidate> m_ee;
 };
 
+// The second peer: FCL's DynamicAABBTreeCollisionManager, one manager of vertex boxes, one of
+// triangle boxes (their trees collided against each other) and one of edge boxes (self-collided),
+// kept from one call to the next as FCL is used in a simulation: a call sets every object's box
+// and update()s the managers (refit, then FCL's rebalancing). The objects' world boxes are set to
+// the exact boxes (FCL would compute a box from a shape and a transform, rounded differently).
+class FclPeer {
+public:
+    FclPeer(const std::vector<Triangle>& triangles, std::uint32_t vertices)
+        : m_tris(triangles), m_edges(mesh_edges(triangles)), m_vlo(vertices), m_vhi(vertices)
+    {
+        const auto shape = std::make_shared<fcl::Sphered>(1.0);
+        const auto make = [&](std::vector<std::unique_ptr<Object>>& objects, std::size_t count, int kind) {
+            for (std::size_t i = 0; i < count; ++i)
+                objects.push_back(std::make_unique<Object>(shape, kind, static_cast<std::uint32_t>(i)));
+        };
+        make(m_vobj, vertices, 0);
+        make(m_tobj, m_tris.size(), 1);
+        make(m_eobj, m_edges.size(), 2);
+        for (auto& o : m_vobj) m_vman.registerObject(o.get());
+        for (auto& o : m_tobj) m_tman.registerObject(o.get());
+        for (auto& o : m_eobj) m_eman.registerObject(o.get());
+        m_vman.setup();
+        m_tman.setup();
+        m_eman.setup();
+    }
+
+    void find(const Positions& x0, const Positions& x1, double margin)
+    {
+        const auto n = static_cast<std::uint32_t>(m_vlo.size());
+        for (std::uint32_t p = 0; p < n; ++p) {
+            const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
+            m_vlo[p] = lo.array() - margin - 4e-16 * lo.array().abs();
+            m_vhi[p] = hi.array() + margin + 4e-16 * hi.array().abs();
+            m_vobj[p]->set(m_vlo[p], m_vhi[p]);
+        }
+        for (std::size_t t = 0; t < m_tris.size(); ++t) {
+            const Triangle& tri = m_tris[t];
+            m_tobj[t]->set(m_vlo[tri[0]].cwiseMin(m_vlo[tri[1]]).cwiseMin(m_vlo[tri[2]]),
+                           m_vhi[tri[0]].cwiseMax(m_vhi[tri[1]]).cwiseMax(m_vhi[tri[2]]));
+        }
+        for (std::size_t e = 0; e < m_edges.size(); ++e) {
+            const Edge& ed = m_edges[e];
+            m_eobj[e]->set(m_vlo[ed.a].cwiseMin(m_vlo[ed.b]), m_vhi[ed.a].cwiseMax(m_vhi[ed.b]));
+        }
+        m_vman.update();
+        m_tman.update();
+        m_eman.update();
+        m_vf.clear();
+        m_ee.clear();
+        m_vman.collide(&m_tman, this, &FclPeer::on_pair);
+        m_eman.collide(this, &FclPeer::on_pair);
+    }
+    const std::vector<VertexFaceCandidate>& vertex_face() const { return m_vf; }
+    const std::vector<EdgeEdgeCandidate>& edge_edge() const { return m_ee; }
+
+private:
+    class Object : public fcl::CollisionObjectd {
+    public:
+        Object(const std::shared_ptr<fcl::CollisionGeometryd>& shape, int kind, std::uint32_t id)
+            : fcl::CollisionObjectd(shape), kind(kind), id(id)
+        {}
+        void set(const Vec3& lo, const Vec3& hi)
+        {
+            aabb.min_ = lo;
+            aabb.max_ = hi;
+        }
+        int kind;  // 0 vertex, 1 triangle, 2 edge
+        std::uint32_t id;
+    };
+
+    static bool on_pair(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* self)
+    {
+        auto& peer = *static_cast<FclPeer*>(self);
+        const auto* p = static_cast<const Object*>(a);
+        const auto* q = static_cast<const Object*>(b);
+        if (p->kind == 2) {
+            const Edge& x = peer.m_edges[p->id];
+            const Edge& y = peer.m_edges[q->id];
+            if (x.a != y.a && x.a != y.b && x.b != y.a && x.b != y.b)
+                peer.m_ee.push_back({std::min(p->id, q->id), std::max(p->id, q->id)});
+            return false;
+        }
+        if (p->kind == 1) std::swap(p, q);
+        const Triangle& t = peer.m_tris[q->id];
+        if (t[0] != p->id && t[1] != p->id && t[2] != p->id) peer.m_vf.push_back({p->id, q->id});
+        return false;  // go on
+    }
+
+    std::vector<Triangle> m_tris;
+    std::vector<Edge> m_edges;
+    std::vector<Vec3> m_vlo, m_vhi;
+    std::vector<std::unique_ptr<Object>> m_vobj, m_tobj, m_eobj;
+    fcl::DynamicAABBTreeCollisionManagerd m_vman, m_tman, m_eman;
+    std::vector<VertexFaceCandidate> m_vf;
+    std::vector<EdgeEdgeCandidate> m_ee;
+};
+
 template <class T>
 std::vector<T> sorted(std::vector<T> v)
 {
@@ -198,19 +299,25 @@ std::string compare(const Substep& s)
     const auto n = static_cast<std::uint32_t>(s.x0.cols());
     PrimitiveBroadphase ours(s.triangles, n);
     ours.find(s.x0, s.x1, s.margin);
-    CgalPeer peer(s.triangles, n);
-    peer.find(s.x0, s.x1, s.margin);
-    const auto vf = sorted(ours.vertex_face()), pvf = sorted(peer.vertex_face());
-    const auto ee = sorted(ours.edge_edge()), pee = sorted(peer.edge_edge());
+    CgalPeer cgal(s.triangles, n);
+    cgal.find(s.x0, s.x1, s.margin);
+    FclPeer fcl(s.triangles, n);
+    fcl.find(s.x0, s.x1, s.margin);
+    const auto vf = sorted(ours.vertex_face());
+    const auto ee = sorted(ours.edge_edge());
     std::string out;
     if (std::adjacent_find(vf.begin(), vf.end()) != vf.end() || std::adjacent_find(ee.begin(), ee.end()) != ee.end())
         out += "PrimitiveBroadphase reports a pair twice; ";
-    if (vf != pvf)
-        out +=
-            "vertex-face pairs differ (" + std::to_string(vf.size()) + " vs CGAL " + std::to_string(pvf.size()) + "); ";
-    if (ee != pee)
-        out +=
-            "edge-edge pairs differ (" + std::to_string(ee.size()) + " vs CGAL " + std::to_string(pee.size()) + "); ";
+    const auto check = [&](const std::string& peer, const auto& pvf, const auto& pee) {
+        if (vf != pvf)
+            out += "vertex-face pairs differ (" + std::to_string(vf.size()) + " vs " + peer + " " +
+                   std::to_string(pvf.size()) + "); ";
+        if (ee != pee)
+            out += "edge-edge pairs differ (" + std::to_string(ee.size()) + " vs " + peer + " " +
+                   std::to_string(pee.size()) + "); ";
+    };
+    check("CGAL", sorted(cgal.vertex_face()), sorted(cgal.edge_edge()));
+    check("FCL", sorted(fcl.vertex_face()), sorted(fcl.edge_edge()));
     return out;
 }
 
@@ -223,7 +330,20 @@ const std::string& checked(const std::string& name)
     return cache.emplace(name, s.error.empty() ? compare(s) : s.error).first->second;
 }
 
-enum class Impl { fixdec, fixdec_reuse, cgal };
+enum class Impl { fixdec, fixdec_reuse, cgal, fcl };
+
+template <class Peer>
+void time_peer(benchmark::State& state, const Substep& s, std::size_t& vf, std::size_t& ee)
+{
+    Peer peer(s.triangles, static_cast<std::uint32_t>(s.x0.cols()));
+    peer.find(s.x0, s.x1, s.margin);  // warm-up: buffers sized
+    for (auto _ : state) {
+        peer.find(s.x0, s.x1, s.margin);
+        benchmark::DoNotOptimize(peer.vertex_face().data());
+    }
+    vf = peer.vertex_face().size();
+    ee = peer.edge_edge().size();
+}
 
 void BM_primitive_broadphase(benchmark::State& state, Impl impl, const std::string& name)
 {
@@ -235,14 +355,9 @@ void BM_primitive_broadphase(benchmark::State& state, Impl impl, const std::stri
     const auto n = static_cast<std::uint32_t>(s.x0.cols());
     std::size_t vf = 0, ee = 0;
     if (impl == Impl::cgal) {
-        CgalPeer peer(s.triangles, n);
-        peer.find(s.x0, s.x1, s.margin);  // warm-up: buffers sized
-        for (auto _ : state) {
-            peer.find(s.x0, s.x1, s.margin);
-            benchmark::DoNotOptimize(peer.vertex_face().data());
-        }
-        vf = peer.vertex_face().size();
-        ee = peer.edge_edge().size();
+        time_peer<CgalPeer>(state, s, vf, ee);
+    } else if (impl == Impl::fcl) {
+        time_peer<FclPeer>(state, s, vf, ee);
     } else if (impl == Impl::fixdec_reuse) {
         PrimitiveBroadphase ours(s.triangles, n);
         ours.find(s.x0, s.x1, s.margin);  // the rebuild whose list the timed calls reuse
@@ -277,7 +392,7 @@ void BM_primitive_broadphase(benchmark::State& state, Impl impl, const std::stri
 
 const bool kRegistered = [] {
     const std::pair<Impl, const char*> impls[] = {
-        {Impl::fixdec, "fixdec"}, {Impl::fixdec_reuse, "fixdec-reuse"}, {Impl::cgal, "cgal"}};
+        {Impl::fixdec, "fixdec"}, {Impl::fixdec_reuse, "fixdec-reuse"}, {Impl::cgal, "cgal"}, {Impl::fcl, "fcl"}};
     for (const char* name : {"crumple-squeeze", "accordion-fold", "crumpled"})
         for (const auto& [impl, label] : impls)
             benchmark::RegisterBenchmark(
