@@ -12,7 +12,8 @@
 // off), edges' and triangles' boxes the unions of their vertices'; vertex boxes are intersected
 // with triangle boxes, edge boxes with each other (closed boxes), with the rung's exclusions (a
 // vertex in its own face, edges sharing a vertex). Before timing, each peer's pair set is
-// compared with PrimitiveBroadphase's (sorted); any difference fails the benchmark.
+// compared with PrimitiveBroadphase's (sorted), and so is a second call of PrimitiveBroadphase
+// that reuses its list; any difference fails the benchmark.
 //
 // <impl>: `fixdec` is one call on a fresh PrimitiveBroadphase (a whole rebuild: the grid of the
 // skin-grown boxes, then the filter by the current boxes; construction untimed); `fixdec-reuse`
@@ -318,6 +319,10 @@ std::string compare(const Substep& s)
     };
     check("CGAL", sorted(cgal.vertex_face()), sorted(cgal.edge_edge()));
     check("FCL", sorted(fcl.vertex_face()), sorted(fcl.edge_edge()));
+    // The path `fixdec-reuse` times: a second call reusing the list finds the same pairs.
+    ours.find(s.x0, s.x1, s.margin);
+    if (ours.rebuilds() != 1) out += "the second call rebuilt its list; ";
+    check("PrimitiveBroadphase's reused list", sorted(ours.vertex_face()), sorted(ours.edge_edge()));
     return out;
 }
 
