@@ -3,6 +3,8 @@ add_executable(fixdec_bench ${FIXDEC_BENCH_SOURCES})
 target_link_libraries(fixdec_bench PRIVATE fixdec::core fixdec::oracle benchmark::benchmark fixdec::warnings)
 # case_frame_bench.cpp reads the cases/ of this checkout.
 target_compile_definitions(fixdec_bench PRIVATE FIXDEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# primitive_broadphase_bench.cpp (and oracle_bench.cpp, certify_bench.cpp) compile CGAL code:
-# CGAL::CGAL carries the -frounding-math CGAL requires wherever it is compiled.
-target_link_libraries(fixdec_bench PRIVATE CGAL::CGAL fcl)
+# primitive_broadphase_bench.cpp runs CGAL's box intersection and FCL's broad phase. CGAL requires
+# -frounding-math wherever it is compiled: given to that file alone (CGAL::CGAL would give it to
+# every bench file, tuned_grid.cpp's timed reference code among them).
+target_link_libraries(fixdec_bench PRIVATE fcl)
+set_source_files_properties(primitive_broadphase_bench.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
