@@ -12,6 +12,7 @@
 // include it.
 #include "core/broadphase/backends.hpp"
 #include "core/broadphase/contact_sort.hpp"
+#include "core/broadphase/grid_coordinates.hpp"
 #include "core/broadphase/input_scan.hpp"
 #include "core/geometry/exact_distance.hpp"
 
@@ -127,19 +128,10 @@ protected:
               BroadphaseStats& stats) override
     {
         const Positions& x = *in.x;
-        if (in.grid.nx != m_topology.nx || in.grid.ny != m_topology.ny) {
-            // Grid coordinates per particle: fixed for a grid, so computed once.
-            m_topology = in.grid;
-            m_col_of.resize(scan.count);
-            m_row_of.resize(scan.count);
-            for (std::uint32_t p = 0; p < scan.count; ++p) {
-                m_col_of[p] = in.grid.col(p);
-                m_row_of[p] = in.grid.row(p);
-            }
-        }
+        m_coords.update(in.grid, scan.count);
         m_points.resize(scan.count);
         for (std::uint32_t p = 0; p < scan.count; ++p)
-            m_points[p] = PackedPoint{{x(0, p), x(1, p), x(2, p)}, m_col_of[p], m_row_of[p]};
+            m_points[p] = PackedPoint{{x(0, p), x(1, p), x(2, p)}, m_coords.col(p), m_coords.row(p)};
         m_adaptor.points = &m_points;
         m_adaptor.rings = in.neighbour_rings;
         m_adaptor.pair_tests.fill(0);
@@ -166,8 +158,7 @@ protected:
     }
 
 private:
-    GridTopology m_topology{-1, -1};
-    std::vector<std::int32_t> m_col_of, m_row_of;  // per particle id
+    GridCoordinates m_coords;
     PositionsAdaptor m_adaptor;
     std::vector<PackedPoint> m_points;
     std::unique_ptr<KdTree> m_index;

@@ -13,6 +13,7 @@
 // test); grid coordinates are cached.
 #include "core/broadphase/backends.hpp"
 #include "core/broadphase/contact_sort.hpp"
+#include "core/broadphase/grid_coordinates.hpp"
 #include "core/broadphase/input_scan.hpp"
 #include "core/broadphase/sorted_cell_grid.hpp"
 #include "core/geometry/exact_distance.hpp"
@@ -48,15 +49,7 @@ protected:
         // The table size 2n + 1 and fastmod's divisor must fit in 32 bits.
         if (n > (std::uint32_t{1} << 31) - 1)
             throw InputError("broadphase 'spatial-hash': more than 2^31 - 1 particles are not supported");
-        if (in.grid.nx != m_topology.nx || in.grid.ny != m_topology.ny) {
-            m_topology = in.grid;
-            m_col_of.resize(n);
-            m_row_of.resize(n);
-            for (std::uint32_t p = 0; p < n; ++p) {
-                m_col_of[p] = in.grid.col(p);
-                m_row_of[p] = in.grid.row(p);
-            }
-        }
+        m_coords.update(in.grid, n);
         // Same cell edge as the uniform grid (see sorted_cell_grid.hpp).
         const double inv_cell = 1.0 / (in.thickness * (1.0 + 0x1p-20));
         m_table_size = 2 * n + 1;
@@ -87,8 +80,8 @@ protected:
             m_entries[e] = Entry{m_key[p],
                                  {xd[3 * static_cast<std::size_t>(p)], xd[3 * static_cast<std::size_t>(p) + 1],
                                   xd[3 * static_cast<std::size_t>(p) + 2]},
-                                 m_col_of[p],
-                                 m_row_of[p],
+                                 m_coords.col(p),
+                                 m_coords.row(p),
                                  p};
             m_entry_of[p] = e;
         }
@@ -180,9 +173,8 @@ private:
 
     std::uint32_t m_table_size = 1;
     std::uint64_t m_fastmod = 0;  // ceil(2^64 / table size)
-    GridTopology m_topology{-1, -1};
-    std::vector<int> m_col_of, m_row_of;  // per particle id
-    std::vector<std::uint64_t> m_key;     // per particle: packed cell key
+    GridCoordinates m_coords;
+    std::vector<std::uint64_t> m_key;  // per particle: packed cell key
     std::vector<std::uint32_t> m_bucket_of;
     std::vector<std::uint32_t> m_bucket_begin;
     std::vector<std::uint32_t> m_fill;

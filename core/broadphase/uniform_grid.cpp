@@ -9,6 +9,7 @@
 // Measured against the tuned reference grid of bench/tuned_grid.hpp (BM_tuned_grid).
 #include "core/broadphase/backends.hpp"
 #include "core/broadphase/contact_sort.hpp"
+#include "core/broadphase/grid_coordinates.hpp"
 #include "core/broadphase/input_scan.hpp"
 #include "core/broadphase/sorted_cell_grid.hpp"
 #include "core/geometry/exact_distance.hpp"
@@ -31,17 +32,7 @@ protected:
         const Positions& x = *in.x;
         const double r = in.thickness;
         const std::uint32_t n = scan.count;
-        if (in.grid.nx != m_topology.nx || in.grid.ny != m_topology.ny) {
-            // Grid coordinates per particle: fixed for a grid, so computed once (no division in
-            // the per-call path).
-            m_topology = in.grid;
-            m_col_of.resize(n);
-            m_row_of.resize(n);
-            for (std::uint32_t p = 0; p < n; ++p) {
-                m_col_of[p] = in.grid.col(p);
-                m_row_of[p] = in.grid.row(p);
-            }
-        }
+        m_coords.update(in.grid, n);
         m_grid.build(n, scan.lo, scan.hi, r * (1.0 + 0x1p-20), [&](std::uint32_t k) { return Vec3(x.col(k)); });
 
         // Positions and grid coordinates gathered in cell order: the pair loops read memory
@@ -59,8 +50,8 @@ protected:
             m_px[s] = xd[3 * static_cast<std::size_t>(p)];
             m_py[s] = xd[3 * static_cast<std::size_t>(p) + 1];
             m_pz[s] = xd[3 * static_cast<std::size_t>(p) + 2];
-            m_pc[s] = m_col_of[p];
-            m_pr[s] = m_row_of[p];
+            m_pc[s] = m_coords.col(p);
+            m_pr[s] = m_coords.row(p);
         }
         std::uint64_t candidates = 0;
         m_grid.for_each_cell_forward_runs([&](std::uint32_t a, const SortedCellGrid::ForwardRuns& runs) {
@@ -108,8 +99,7 @@ private:
         return candidates;
     }
 
-    GridTopology m_topology{-1, -1};
-    std::vector<int> m_col_of, m_row_of;  // per particle id
+    GridCoordinates m_coords;
     SortedCellGrid m_grid;
     std::vector<double> m_px, m_py, m_pz;  // in cell order
     std::vector<int> m_pc, m_pr;
