@@ -122,6 +122,13 @@ ClosestPoints closest_points(PrimitivePair kind, const PairCorners& x)
     return r;
 }
 
+double swept_separation(PrimitivePair kind, const PairCorners& x0, double sep)
+{
+    PairCorners a;
+    for (std::size_t k = 0; k < 4; ++k) a[k] = x0[k] - x0[0];
+    return std::min(sep, 0.5 * closest_points(kind, a).dist);
+}
+
 SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorners& x1, double sep)
 {
     SweptCheck out;
@@ -195,7 +202,7 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
         if (apart) continue;
         if (!s_final) {
             s_final = true;
-            s = std::min(sep, 0.5 * closest_points(kind, a).dist);
+            s = swept_separation(kind, a, sep);
             if (s < sep) {
                 stack[top++] = nd;  // the same interval again, with the smaller separation
                 continue;

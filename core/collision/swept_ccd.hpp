@@ -59,4 +59,8 @@ inline constexpr int kSweptNodeBudget = 256;
 
 SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorners& x1, double sep);
 
+// The separation swept_check proves: min(sep, dist0 / 2), dist0 the pair's distance at t = 0
+// computed on the corners translated by x0[0] (the same numbers swept_check uses).
+double swept_separation(PrimitivePair kind, const PairCorners& x0, double sep);
+
 }  // namespace fixdec

@@ -4,6 +4,8 @@
 #include "oracle/continuous/vertex_face_ccd.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -32,6 +34,27 @@ mpz_class to_integer(std::string_view s)
 }
 
 }  // namespace
+
+double nearest_double(const Rational& q)
+{
+    // mpq_get_d truncates towards zero (and gives an infinity past the double range); the
+    // nearest double is it or its neighbour away from zero, whichever is nearer (ties to even).
+    const double d = q.get_d();
+    if (!std::isfinite(d) || Rational(d) == q) return d;
+    const double away = std::nextafter(d, sgn(q) > 0 ? HUGE_VAL : -HUGE_VAL);
+    Rational mid;
+    if (std::isfinite(away)) {
+        mid = (Rational(d) + Rational(away)) / 2;
+    } else {  // d = +-DBL_MAX: half an ulp beyond it rounds to infinity
+        mid = Rational(d) + Rational(std::copysign(std::ldexp(1.0, 970), d));
+    }
+    const int c = cmp(abs(q), abs(mid));
+    if (c < 0) return d;
+    if (c > 0) return away;
+    std::int64_t bits = 0;
+    std::memcpy(&bits, &d, sizeof bits);
+    return (bits & 1) == 0 ? d : away;
+}
 
 std::vector<SampleQuery> parse_sample_queries(std::string_view text, const std::string& name)
 {
@@ -96,8 +119,7 @@ std::vector<SampleQuery> parse_sample_queries(std::string_view text, const std::
         q.exact_doubles = true;
         for (std::size_t i = 0; i < 8; ++i)
             for (int axis = 0; axis < 3; ++axis) {
-                // mpq_get_d truncates; the conversion is kept only when it is exact.
-                const double d = q.points[i][axis].get_d();
+                const double d = nearest_double(q.points[i][axis]);
                 q.doubles[i][axis] = d;
                 if (!std::isfinite(d) || Rational(d) != q.points[i][axis]) q.exact_doubles = false;
             }

@@ -24,14 +24,19 @@ enum class QueryKind { vertex_face, edge_edge };
 
 struct SampleQuery {
     std::array<RationalPoint, 8> points;  // the 8 rows in file order
-    // The same points as doubles, set when every coordinate is exactly a double (true of every
-    // upstream file: they were written from doubles). The check then runs on the doubles, as an
-    // engine would call it: the certified filter first, the exact check when it cannot decide.
+    // The same points as the nearest doubles (nearest_double); exact_doubles when every
+    // coordinate is exactly a double (true of every upstream file: they were written from
+    // doubles). The exact check then runs on the doubles, as an engine would call it: the
+    // certified filter first, the exact check when it cannot decide. A floating-point check (the
+    // engine's) can only ever see the doubles.
     std::array<Vec3, 8> doubles;
     bool exact_doubles = false;
     bool expected = false;  // gt
     std::size_t line = 0;   // 1-based line of the query's first row
 };
+
+// The double nearest to q (ties to even), an infinity beyond the double range.
+double nearest_double(const Rational& q);
 
 // Throws InputError "FILE:LINE:COL: reason" for a malformed file: a row without exactly 7
 // columns, a field that is not an integer, a zero denominator, gt not 0/1 or not the same on all

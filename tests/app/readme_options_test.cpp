@@ -90,6 +90,8 @@ TEST(ReadmeOptions, HelpShowsDefaultsAndValidValues)
         {"fuzz", "--max-shrink-trials", "=24"},
         {"fuzz", "--fail-on", "=penetration,missed_contact,crossing,non_finite,internal_error"},
         {"queries", "--kind", ":{vertex-face,edge-edge,all}=all"},
+        {"queries", "--check", ":{exact,engine,all}=exact"},
+        {"queries", "--separation", "default 0"},
         {"report", "--cases", "=cases"},
         {"report", "--repeats", "default 3, --quick 2"},
     };
