@@ -37,7 +37,8 @@ struct QueriesArgs {
     std::string dir;
     std::string kind = "all";
     std::string check = "exact";
-    std::string separation;  // empty: not given (0)
+    std::string separation;  // parsed by parse_separation when given
+    bool separation_given = false;
     std::string json;
 };
 
@@ -273,7 +274,6 @@ CheckReport run_check(QueryCheck check, const fs::path& dir, const std::vector<Q
 
 double parse_separation(const std::string& text)
 {
-    if (text.empty()) return 0.0;
     std::size_t used = 0;
     double d = 0.0;
     try {
@@ -281,7 +281,7 @@ double parse_separation(const std::string& text)
     } catch (const std::exception&) {
         used = 0;
     }
-    if (used != text.size() || !std::isfinite(d) || d < 0.0)
+    if (text.empty() || used != text.size() || !std::isfinite(d) || d < 0.0)
         throw InputError("--separation: expected a finite number >= 0, got '" + text + "'");
     return d;
 }
@@ -290,8 +290,8 @@ int run(const QueriesArgs& a)
 {
     const fs::path dir(a.dir);
     const QueryCheck check = *enum_from_name<QueryCheck>(a.check);  // CLI11 checked the name
-    const double separation = parse_separation(a.separation);
-    if (!a.separation.empty() && !runs_engine(check))
+    const double separation = a.separation_given ? parse_separation(a.separation) : 0.0;
+    if (a.separation_given && !runs_engine(check))
         throw InputError("--separation: applies to the engine's check (--check engine or all), not to --check " +
                          a.check);
     if (!a.json.empty()) check_output_file("--json", a.json);
@@ -374,13 +374,17 @@ void register_queries(CLI::App& root, CommandAction& action)
                     "that order)")
         ->check(CLI::IsMember(checks))
         ->capture_default_str();
-    cmd->add_option("--separation", args->separation,
-                    "The engine check's minimum separation D, in the queries' units (a number >= 0, default 0:\n"
-                    "gt asks for contact, distance 0, and the queries carry no thickness; only with --check\n"
-                    "engine or all)");
+    auto* separation =
+        cmd->add_option("--separation", args->separation,
+                        "The engine check's minimum separation D, in the queries' units (a number >= 0, default 0:\n"
+                        "gt asks for contact, distance 0, and the queries carry no thickness; only with --check\n"
+                        "engine or all)");
     cmd->add_option("--json", args->json,
                     "Also write the per-file and total counts as JSON to FILE (its folder must exist)");
-    cmd->callback([args, &action] { action = [args] { return run(*args); }; });
+    cmd->callback([args, separation, &action] {
+        args->separation_given = separation->count() > 0;
+        action = [args] { return run(*args); };
+    });
 }
 
 }  // namespace fixdec::app

@@ -39,7 +39,7 @@ struct Interval {
     bool operator<(const Interval& o) const { return lower > o.lower; }  // smallest bound first
 };
 
-constexpr int kMaxIntervals = 100000;
+constexpr int kMaxIntervals = 10000;
 constexpr double kMinWidth = 0x1p-40;
 
 }  // namespace

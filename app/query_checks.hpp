@@ -48,7 +48,7 @@ bool rounded_truth(oracle::QueryKind kind, const oracle::SampleQuery& q);
 // relative speed of two corners of different primitives) and a rounding margin of 1e-12 times the
 // pair's extent (a floating-point estimate, not an exact verdict). `within`: a time found where
 // the distance is at most s - margin; `farther`: every time proven farther than s + margin;
-// `undetermined`: neither within 2^-40 of the step or 100,000 intervals (the minimum is within
+// `undetermined`: neither within 2^-40 of the step or 10,000 intervals (the minimum is within
 // the margin of s, or the bound is too loose).
 enum class MinDistance : std::uint8_t { within, farther, undetermined };
 

@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -86,6 +88,42 @@ TEST(SampleQueries, MalformedRowsReportFileLineColumn)
     expect_error_at(rows(2) + "\n" + rows(5), "3:1");                  // empty row
     expect_error_at("", "1:1");                                        // no rows
     EXPECT_THROW(read_sample_queries(test::source_dir() / "no-such-file.csv"), InputError);
+}
+
+// The engine's check sees the nearest doubles of a file's rationals; mpq_get_d alone truncates.
+TEST(SampleQueries, NearestDoubleRoundsToNearestTiesToEven)
+{
+    // C++ literals and correctly rounded divisions are nearest doubles.
+    EXPECT_EQ(nearest_double(Rational(1, 10)), 0.1);  // truncation would give the double below
+    EXPECT_EQ(nearest_double(Rational(9, 10)), 0.9);
+    EXPECT_EQ(nearest_double(Rational(-9, 10)), -0.9);
+    EXPECT_EQ(nearest_double(Rational(1, 3)), 1.0 / 3.0);
+    EXPECT_EQ(nearest_double(Rational(-2, 3)), -2.0 / 3.0);
+    EXPECT_EQ(nearest_double(Rational(7, 4)), 1.75);  // exact
+    const auto pow2 = [](int e) {
+        mpz_class z = 1;
+        mpq_class q;
+        if (e >= 0) {
+            mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), static_cast<unsigned long>(e));
+            q = Rational(z);
+        } else {
+            mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), static_cast<unsigned long>(-e));
+            q = Rational(mpz_class(1), z);
+        }
+        return q;
+    };
+    // Halfway cases go to the even neighbour.
+    EXPECT_EQ(nearest_double(1 + pow2(-53)), 1.0);
+    EXPECT_EQ(nearest_double(1 + 3 * pow2(-53)), 1.0 + 0x1p-51);
+    EXPECT_EQ(nearest_double(1 + pow2(-53) + pow2(-100)), 1.0 + 0x1p-52);  // just above half: up
+    EXPECT_EQ(nearest_double(-(1 + pow2(-53) + pow2(-100))), -(1.0 + 0x1p-52));
+    // The ends of the range: below half the least subnormal goes to 0, past DBL_MAX + half an ulp
+    // to infinity (DBL_MAX is odd, so the tie goes up).
+    EXPECT_EQ(nearest_double(pow2(-1080)), 0.0);
+    EXPECT_EQ(nearest_double(3 * pow2(-1076)), 0x1p-1074);
+    EXPECT_EQ(nearest_double(Rational(DBL_MAX) + pow2(969)), DBL_MAX);
+    EXPECT_EQ(nearest_double(Rational(DBL_MAX) + pow2(970)), HUGE_VAL);
+    EXPECT_EQ(nearest_double(-pow2(1100)), -HUGE_VAL);
 }
 
 // Every Sample-Queries file: zero false negatives (the requirement). The checks are exact (the
