@@ -52,16 +52,6 @@ bool rounded_truth(oracle::QueryKind kind, const oracle::SampleQuery& q);
 // the margin of s, or the bound is too loose).
 enum class MinDistance : std::uint8_t { within, farther, undetermined };
 
-constexpr const char* name_of(MinDistance m)
-{
-    switch (m) {
-    case MinDistance::within: return "within";
-    case MinDistance::farther: return "farther";
-    case MinDistance::undetermined: return "undetermined";
-    }
-    return "";
-}
-
 MinDistance classify_min_distance(const EngineInput& in, double s);
 
 }  // namespace fixdec::app
