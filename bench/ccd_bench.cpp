@@ -13,7 +13,8 @@
 // and each benchmark reports its check's counters: median, p99 (nearest rank) and mean
 // microseconds per query, false positives and false negatives against gt; exact also how many the
 // filter decided, tight-inclusion how many stopped at the iteration cap and took over 10 ms, and
-// engine its ratios to the others (engine / other). The benchmarks' own times mean nothing.
+// engine its ratios to the others (engine / other). The benchmarks' own times mean nothing. A
+// false negative of any check, or a false positive of an exact one, fails its benchmark.
 #include "oracle/continuous/edge_edge_ccd.hpp"
 #include "oracle/continuous/sample_queries.hpp"
 #include "oracle/continuous/vertex_face_ccd.hpp"
@@ -163,6 +164,13 @@ void run(benchmark::State& state, Checker c)
     static const Measurement m = [] { return measure(); }();
     for (auto _ : state) benchmark::DoNotOptimize(m.queries);
     const CheckerResult& r = m.r[c];
+    // A missed collision is a defect in any of the four (each is meant to be conservative), and a
+    // false positive one in the exact checks: the benchmark fails instead of printing a figure.
+    const bool exact = c == kExact || c == kExactRational;
+    if (r.fn > 0 || (exact && r.fp > 0))
+        state.SkipWithError((std::string(kNames[c]) + ": wrong answers against gt (" + std::to_string(r.fn) +
+                             " false negatives, " + std::to_string(r.fp) + " false positives)")
+                                .c_str());
     state.counters["queries"] = double(m.queries);
     state.counters["passes"] = kPasses;
     state.counters["median_us"] = r.time.median;
