@@ -10,6 +10,7 @@
 
 #include <emmintrin.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstddef>
@@ -43,15 +44,32 @@ struct Sse2Kernels {
             const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ex, ex), _mm_mul_ps(ey, ey)), _mm_mul_ps(ez, ez));
             const auto mask = static_cast<unsigned>(_mm_movemask_ps(_mm_and_ps(in, _mm_cmplt_ps(d2, vr))));
             if (mask == 0) continue;
-            alignas(16) float xs[4], ys[4], zs[4];
-            _mm_store_ps(xs, x);
-            _mm_store_ps(ys, y);
-            _mm_store_ps(zs, z);
+            // Both duos of the group written at the end of the list without a branch; the end
+            // advances past a duo only when one of its members survived.
+            const __m128 gi = _mm_loadu_ps(t.gi + u), gj = _mm_loadu_ps(t.gj + u);
+            const __m128i slots =
+                _mm_add_epi32(_mm_set1_epi32(static_cast<int>(t.slot + u)), _mm_set_epi32(3, 2, 1, 0));
             for (unsigned lane = 0; lane < 4; lane += 2) {
                 const unsigned alive = (mask >> lane) & 0x3u;
-                if (alive != 0)
-                    out.push_duo(xs + lane, ys + lane, zs + lane, t.gi + u + lane, t.gj + u + lane, t.slot + u + lane,
-                                 alive);
+                const std::uint32_t n = out.n;
+                const auto bits = static_cast<std::uint8_t>(alive << (n % 4));
+                out.live[n / 4] = static_cast<std::uint8_t>((n % 4 == 0 ? 0u : out.live[n / 4]) | bits);
+                if (lane == 0) {
+                    _mm_storel_pi(reinterpret_cast<__m64*>(&out.x[n]), x);
+                    _mm_storel_pi(reinterpret_cast<__m64*>(&out.y[n]), y);
+                    _mm_storel_pi(reinterpret_cast<__m64*>(&out.z[n]), z);
+                    _mm_storel_pi(reinterpret_cast<__m64*>(&out.gi[n]), gi);
+                    _mm_storel_pi(reinterpret_cast<__m64*>(&out.gj[n]), gj);
+                    _mm_storel_epi64(reinterpret_cast<__m128i*>(&out.slot[n]), slots);
+                } else {
+                    _mm_storeh_pi(reinterpret_cast<__m64*>(&out.x[n]), x);
+                    _mm_storeh_pi(reinterpret_cast<__m64*>(&out.y[n]), y);
+                    _mm_storeh_pi(reinterpret_cast<__m64*>(&out.z[n]), z);
+                    _mm_storeh_pi(reinterpret_cast<__m64*>(&out.gi[n]), gi);
+                    _mm_storeh_pi(reinterpret_cast<__m64*>(&out.gj[n]), gj);
+                    _mm_storel_epi64(reinterpret_cast<__m128i*>(&out.slot[n]), _mm_unpackhi_epi64(slots, slots));
+                }
+                out.n = n + (alive != 0 ? 2u : 0u);
             }
         }
     }
@@ -102,35 +120,50 @@ struct Sse2Kernels {
         }
         const __m128 vlimit = _mm_set1_ps(limit);
         const __m128 vrings = _mm_set1_ps(rings);
+        // Long inner lists (dense cloth) have the box and sphere tests of all their duo groups
+        // done without a branch and the admitted duos' bits gathered, since there the box test
+        // passes too often to be predicted; short ones (layered cloth) branch on each group,
+        // which skips most sphere tests (measured: 0.84-0.87x the time on the crumpled ball,
+        // 1.07x on the accordion if it were used there). The hits and their order are the same.
+        const bool gather = padded_duos >= 16;
         for (std::uint32_t u = 0; u < outer.n; ++u) {
             if (!((outer.live[u / 4] >> (u % 4)) & 1u)) continue;
             const __m128 px = _mm_set1_ps(outer.x[u]), py = _mm_set1_ps(outer.y[u]), pz = _mm_set1_ps(outer.z[u]);
             const __m128 pgi = _mm_set1_ps(outer.gi[u]), pgj = _mm_set1_ps(outer.gj[u]);
-            for (std::uint32_t b4 = 0; b4 < padded_duos; b4 += 4) {
-                __m128 in = _mm_and_ps(_mm_cmpge_ps(px, _mm_loadu_ps(&bb.lo[0][b4])),
-                                       _mm_cmple_ps(px, _mm_loadu_ps(&bb.hi[0][b4])));
-                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(py, _mm_loadu_ps(&bb.lo[1][b4])),
-                                               _mm_cmple_ps(py, _mm_loadu_ps(&bb.hi[1][b4]))));
-                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pz, _mm_loadu_ps(&bb.lo[2][b4])),
-                                               _mm_cmple_ps(pz, _mm_loadu_ps(&bb.hi[2][b4]))));
-                if (_mm_movemask_ps(in) == 0) continue;
-                const __m128 ex = _mm_sub_ps(px, _mm_loadu_ps(&bb.c[0][b4]));
-                const __m128 ey = _mm_sub_ps(py, _mm_loadu_ps(&bb.c[1][b4]));
-                const __m128 ez = _mm_sub_ps(pz, _mm_loadu_ps(&bb.c[2][b4]));
-                const __m128 e2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ex, ex), _mm_mul_ps(ey, ey)), _mm_mul_ps(ez, ez));
-                in = _mm_and_ps(in, _mm_cmplt_ps(e2, _mm_loadu_ps(&bb.reach_sq[b4])));
-                const auto near = static_cast<unsigned>(_mm_movemask_ps(in));
-                if (near == 0) continue;
-                // Duos b4 .. b4 + 3 are the groups of four lanes from 2 b4 and 2 b4 + 4.
-                for (unsigned h = 0; h < 2; ++h) {
-                    const unsigned admitted = kDuoLanes[(near >> (2 * h)) & 0x3u];
-                    if (admitted == 0) continue;
-                    const std::uint32_t v = 2 * b4 + 4 * h;
-                    const unsigned valid =
-                        admitted & inner.live[v / 4] & (inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u);
-                    lane_tests(px, py, pz, pgi, pgj, &inner.x[v], &inner.y[v], &inner.z[v], &inner.gi[v], &inner.gj[v],
-                               valid, neighbours, vlimit, vrings, candidates,
-                               [&](unsigned lane) { hit(outer.slot[u], inner.slot[v + lane]); });
+            // The lanes of group v (duos v / 2 and v / 2 + 1) admitted by the two bits `two`.
+            const auto group = [&](std::uint32_t v, unsigned two) {
+                const unsigned admitted = kDuoLanes[two];
+                const unsigned valid =
+                    admitted & inner.live[v / 4] & (inner.n - v >= 4 ? 0xFu : (1u << (inner.n - v)) - 1u);
+                lane_tests(px, py, pz, pgi, pgj, &inner.x[v], &inner.y[v], &inner.z[v], &inner.gi[v], &inner.gj[v],
+                           valid, neighbours, vlimit, vrings, candidates,
+                           [&](unsigned lane) { hit(outer.slot[u], inner.slot[v + lane]); });
+            };
+            if (!gather) {
+                for (std::uint32_t b4 = 0; b4 < padded_duos; b4 += 4) {
+                    __m128 in = box_test(px, py, pz, bb, b4);
+                    if (_mm_movemask_ps(in) == 0) continue;
+                    in = _mm_and_ps(in, sphere_test(px, py, pz, bb, b4));
+                    const auto near = static_cast<unsigned>(_mm_movemask_ps(in));
+                    // Duos b4 .. b4 + 3 are the groups of four lanes from 2 b4 and 2 b4 + 4.
+                    for (unsigned h = 0; h < 2; ++h)
+                        if (((near >> (2 * h)) & 0x3u) != 0) group(2 * b4 + 4 * h, (near >> (2 * h)) & 0x3u);
+                }
+                continue;
+            }
+            for (std::uint32_t chunk = 0; chunk < padded_duos; chunk += 64) {  // 64 duos a chunk
+                const std::uint32_t chunk_end = std::min(padded_duos, chunk + 64);
+                std::uint64_t near = 0;
+                for (std::uint32_t b4 = chunk; b4 < chunk_end; b4 += 4) {
+                    const __m128 in = _mm_and_ps(box_test(px, py, pz, bb, b4), sphere_test(px, py, pz, bb, b4));
+                    near |= static_cast<std::uint64_t>(_mm_movemask_ps(in)) << (b4 - chunk);
+                }
+                // Duos 2h and 2h + 1 of the chunk are the group of four lanes from 2 (chunk + 2h).
+                while (near != 0) {
+                    const unsigned first = static_cast<unsigned>(std::countr_zero(near)) & ~1u;
+                    const auto two = static_cast<unsigned>((near >> first) & 0x3u);
+                    near &= ~(std::uint64_t{3} << first);
+                    group(2 * (chunk + first), two);
                 }
             }
         }
@@ -149,6 +182,7 @@ struct Sse2Kernels {
         const __m128 vlimit = _mm_set1_ps(limit);
         const __m128 vrings = _mm_set1_ps(0.0f);  // unused: no neighbour lanes are tested
         const __m128 zero = _mm_setzero_ps();
+        const std::uint32_t duo_end = (groups + 1) / 2 * 4;  // whole groups of four duos
         for (std::uint32_t u = 0; u < tile.count; ++u) {
             const std::uint8_t* row = lanes + static_cast<std::size_t>(u) * groups;
             const float qx = ix[u], qy = iy[u], qz = iz[u];
@@ -156,23 +190,27 @@ struct Sse2Kernels {
             // p in [lo - reach, hi + reach] as p + reach >= lo and p - reach <= hi.
             const __m128 pxu = _mm_set1_ps(qx + reach), pyu = _mm_set1_ps(qy + reach), pzu = _mm_set1_ps(qz + reach);
             const __m128 pxd = _mm_set1_ps(qx - reach), pyd = _mm_set1_ps(qy - reach), pzd = _mm_set1_ps(qz - reach);
-            for (std::uint32_t g = 0; g < groups; g += 2) {
-                const unsigned live0 = row[g];
-                const unsigned live1 = g + 1 < groups ? row[g + 1] : 0u;
-                if ((live0 | live1) == 0) continue;
-                const std::uint32_t q = 2 * g;  // the four duos of groups g and g + 1
-                __m128 in = _mm_and_ps(_mm_cmpge_ps(pxu, _mm_loadu_ps(duo + q)),
-                                       _mm_cmple_ps(pxd, _mm_loadu_ps(duo + 3 * stride + q)));
-                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pyu, _mm_loadu_ps(duo + stride + q)),
-                                               _mm_cmple_ps(pyd, _mm_loadu_ps(duo + 4 * stride + q))));
-                in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pzu, _mm_loadu_ps(duo + 2 * stride + q)),
-                                               _mm_cmple_ps(pzd, _mm_loadu_ps(duo + 5 * stride + q))));
-                const auto near = static_cast<unsigned>(_mm_movemask_ps(in));
-                if (near == 0) continue;
-                for (unsigned h = 0; h < 2; ++h) {
-                    const unsigned valid = kDuoLanes[(near >> (2 * h)) & 0x3u] & (h == 0 ? live0 : live1);
+            // u's row admits only slots after u: the groups before u's own hold no lane. Up to 64
+            // duos at a time, the box tests without a branch, then only the admitted duos' lanes.
+            for (std::uint32_t chunk = (u / 8) * 4; chunk < duo_end; chunk += 64) {
+                const std::uint32_t chunk_end = std::min(duo_end, chunk + 64);
+                std::uint64_t near = 0;
+                for (std::uint32_t q = chunk; q < chunk_end; q += 4) {  // the four duos of groups q / 2, q / 2 + 1
+                    __m128 in = _mm_and_ps(_mm_cmpge_ps(pxu, _mm_loadu_ps(duo + q)),
+                                           _mm_cmple_ps(pxd, _mm_loadu_ps(duo + 3 * stride + q)));
+                    in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pyu, _mm_loadu_ps(duo + stride + q)),
+                                                   _mm_cmple_ps(pyd, _mm_loadu_ps(duo + 4 * stride + q))));
+                    in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pzu, _mm_loadu_ps(duo + 2 * stride + q)),
+                                                   _mm_cmple_ps(pzd, _mm_loadu_ps(duo + 5 * stride + q))));
+                    near |= static_cast<std::uint64_t>(_mm_movemask_ps(in)) << (q - chunk);
+                }
+                while (near != 0) {
+                    const unsigned first = static_cast<unsigned>(std::countr_zero(near)) & ~1u;
+                    const std::uint32_t g = (chunk + first) / 2;
+                    const unsigned valid = kDuoLanes[(near >> first) & 0x3u] & row[g];
+                    near &= ~(std::uint64_t{3} << first);
                     if (valid == 0) continue;
-                    const std::uint32_t v = 4 * (g + h);
+                    const std::uint32_t v = 4 * g;
                     lane_tests(px, py, pz, zero, zero, ix + v, iy + v, iz + v, tile.gi + v, tile.gj + v, valid, false,
                                vlimit, vrings, candidates,
                                [&](unsigned lane) { hit(tile.slot + u, tile.slot + v + lane); });
@@ -182,6 +220,26 @@ struct Sse2Kernels {
     }
 
 private:
+    // Point p inside the boxes of duos b4 .. b4 + 3 (inflated by the reach), and inside their
+    // spheres (the same), as lane masks.
+    static __m128 box_test(__m128 px, __m128 py, __m128 pz, const DuoBoxes& bb, std::uint32_t b4)
+    {
+        __m128 in =
+            _mm_and_ps(_mm_cmpge_ps(px, _mm_loadu_ps(&bb.lo[0][b4])), _mm_cmple_ps(px, _mm_loadu_ps(&bb.hi[0][b4])));
+        in = _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(py, _mm_loadu_ps(&bb.lo[1][b4])),
+                                       _mm_cmple_ps(py, _mm_loadu_ps(&bb.hi[1][b4]))));
+        return _mm_and_ps(in, _mm_and_ps(_mm_cmpge_ps(pz, _mm_loadu_ps(&bb.lo[2][b4])),
+                                         _mm_cmple_ps(pz, _mm_loadu_ps(&bb.hi[2][b4]))));
+    }
+    static __m128 sphere_test(__m128 px, __m128 py, __m128 pz, const DuoBoxes& bb, std::uint32_t b4)
+    {
+        const __m128 ex = _mm_sub_ps(px, _mm_loadu_ps(&bb.c[0][b4]));
+        const __m128 ey = _mm_sub_ps(py, _mm_loadu_ps(&bb.c[1][b4]));
+        const __m128 ez = _mm_sub_ps(pz, _mm_loadu_ps(&bb.c[2][b4]));
+        const __m128 e2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ex, ex), _mm_mul_ps(ey, ey)), _mm_mul_ps(ez, ez));
+        return _mm_cmplt_ps(e2, _mm_loadu_ps(&bb.reach_sq[b4]));
+    }
+
     // All-ones lanes where the flag is set.
     static __m128 lane_mask(unsigned l0, unsigned l1, unsigned l2, unsigned l3)
     {

@@ -80,11 +80,11 @@ struct KernelRun {
     DuoBoxes duos;
     Hits hits;
     std::uint64_t candidates = 0;
-    KernelRun()
+    explicit KernelRun(std::size_t capacity = 256)
     {
-        fa.reserve(256);
-        fb.reserve(256);
-        duos.reserve(128);
+        fa.reserve(capacity);
+        fb.reserve(capacity);
+        duos.reserve(capacity / 2);
     }
 };
 
@@ -159,6 +159,37 @@ TEST(FixdecKernels, ScalarTwinsMatchSse2OnRandomLanes)
     EXPECT_GT(survivors, 4000u);
     EXPECT_GT(hits, 2000u);
 }
+
+// Inner lists of more than 64 duos (tiles of k >= 6): survivor_tests gathers the admitted duos
+// of each point 64 at a time; the twins still agree.
+TEST(FixdecKernels, ScalarTwinsMatchSse2OnListsLongerThanOneChunk)
+{
+    Random rnd(99);
+    std::uint64_t long_lists = 0, hits = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        const std::string what = "trial " + std::to_string(trial);
+        const auto count_a = static_cast<std::uint32_t>(130 + rnd.below(400)),
+                   count_b = static_cast<std::uint32_t>(130 + rnd.below(400));
+        const RandomTile a(rnd, count_a, {0.0f, 0.0f, 0.0f}, 4.0f, 100);
+        const RandomTile b(rnd, count_b, {static_cast<float>(rnd.uniform()), 0.5f, 0.0f}, 4.0f, 5000);
+        PairSetup setup = random_setup(rnd);
+        setup.lo = {-kFar, -kFar, -kFar};  // every member of b survives: long lists on both sides
+        setup.hi = {kFar, kFar, kFar};
+        setup.radius_sq = kFar;
+        const bool neighbours = trial % 2 == 0;
+        KernelRun sse(1088), scalar(1088);
+        run_pair<Sse2Kernels>(sse, a, b, setup, neighbours);
+        run_pair<ScalarKernels>(scalar, a, b, setup, neighbours);
+        expect_same(sse.fa, scalar.fa, what + " fa");
+        expect_same(sse.fb, scalar.fb, what + " fb");
+        EXPECT_EQ(sse.hits, scalar.hits) << what;
+        EXPECT_EQ(sse.candidates, scalar.candidates) << what;
+        long_lists += std::max(sse.fa.n, sse.fb.n) > 2 * 64 ? 1 : 0;
+        hits += sse.hits.size();
+    }
+    EXPECT_EQ(long_lists, 60u);
+    EXPECT_GT(hits, 2000u);
+}
 #endif
 
 // Every live non-neighbour pair closer than r (1 in local units) of the survivor lists is a hit,
@@ -221,40 +252,44 @@ TEST(FixdecKernels, SurvivorTestsFindEveryPairCloserThanR)
 TEST(FixdecKernels, TileTestsOfFoldedTilesAgreeAndFindEveryPair)
 {
     std::uint64_t close = 0, tiles = 0;
-    for (const SyntheticConfiguration& c : {crumpled_ball(45, 8), accordion_fold(45, 12, 0.4)}) {
-        TileLayout layout(4);
-        layout.build(c.grid, c.neighbour_rings);
-        const TileScale scale{c.thickness, 1.0 / c.thickness, 4 * c.max_spring_length, true};
-        for (std::size_t t = 0; t < layout.size(); ++t) layout.measure(t, c.x, scale);
-        for (const Tile& t : layout.tiles()) {
-            if (!t.self_test) continue;
-            ++tiles;
-            const float delta = static_cast<float>((2.0 * t.rn + 1.0) * 0x1p-16);
-            const float limit = round_up_float((1.0 + delta) * (1.0 + delta));
-            const std::uint8_t* lanes = layout.shape(t).lanes.data();
-            Hits scalar_hits, sse_hits;
-            std::uint64_t scalar_candidates = 0, sse_candidates = 0;
-            ScalarKernels::tile_tests(layout.lanes(t), layout.duos(t), limit, 1.0f + delta, lanes, scalar_candidates,
-                                      [&](std::uint32_t s, std::uint32_t q) { scalar_hits.emplace_back(s, q); });
+    // k = 12: tiles of 625 members, 313 duos, several chunks of 64 in the SSE2 kernel.
+    for (const int k : {4, 12})
+        for (const SyntheticConfiguration& c : {crumpled_ball(45, 8), accordion_fold(45, 12, 0.4)}) {
+            TileLayout layout(k);
+            layout.build(c.grid, c.neighbour_rings);
+            const TileScale scale{c.thickness, 1.0 / c.thickness, k * c.max_spring_length, true};
+            for (std::size_t t = 0; t < layout.size(); ++t) layout.measure(t, c.x, scale);
+            for (const Tile& t : layout.tiles()) {
+                if (!t.self_test) continue;
+                ++tiles;
+                const float delta = static_cast<float>((2.0 * t.rn + 1.0) * 0x1p-16);
+                const float limit = round_up_float((1.0 + delta) * (1.0 + delta));
+                const std::uint8_t* lanes = layout.shape(t).lanes.data();
+                Hits scalar_hits, sse_hits;
+                std::uint64_t scalar_candidates = 0, sse_candidates = 0;
+                ScalarKernels::tile_tests(layout.lanes(t), layout.duos(t), limit, 1.0f + delta, lanes,
+                                          scalar_candidates,
+                                          [&](std::uint32_t s, std::uint32_t q) { scalar_hits.emplace_back(s, q); });
 #if defined(__SSE2__)
-            Sse2Kernels::tile_tests(layout.lanes(t), layout.duos(t), limit, 1.0f + delta, lanes, sse_candidates,
-                                    [&](std::uint32_t s, std::uint32_t q) { sse_hits.emplace_back(s, q); });
-            EXPECT_EQ(sse_hits, scalar_hits) << c.name << " tile at slot " << t.slot;
-            EXPECT_EQ(sse_candidates, scalar_candidates) << c.name << " tile at slot " << t.slot;
+                Sse2Kernels::tile_tests(layout.lanes(t), layout.duos(t), limit, 1.0f + delta, lanes, sse_candidates,
+                                        [&](std::uint32_t s, std::uint32_t q) { sse_hits.emplace_back(s, q); });
+                EXPECT_EQ(sse_hits, scalar_hits) << c.name << " tile at slot " << t.slot;
+                EXPECT_EQ(sse_candidates, scalar_candidates) << c.name << " tile at slot " << t.slot;
 #endif
-            const std::set<std::pair<std::uint32_t, std::uint32_t>> found(scalar_hits.begin(), scalar_hits.end());
-            const TileLanes m = layout.lanes(t);
-            for (std::uint32_t u = 0; u < t.count; ++u)
-                for (std::uint32_t v = u + 1; v < t.count; ++v) {
-                    if (c.grid.chebyshev(layout.particle(t.slot + u), layout.particle(t.slot + v)) <= c.neighbour_rings)
-                        continue;
-                    if (float_d2(m.x[u], m.y[u], m.z[u], m.x[v], m.y[v], m.z[v]) >= 1.0f) continue;
-                    ++close;
-                    EXPECT_TRUE(found.count({t.slot + u, t.slot + v}))
-                        << c.name << ": slots " << t.slot + u << ", " << t.slot + v;
-                }
+                const std::set<std::pair<std::uint32_t, std::uint32_t>> found(scalar_hits.begin(), scalar_hits.end());
+                const TileLanes m = layout.lanes(t);
+                for (std::uint32_t u = 0; u < t.count; ++u)
+                    for (std::uint32_t v = u + 1; v < t.count; ++v) {
+                        if (c.grid.chebyshev(layout.particle(t.slot + u), layout.particle(t.slot + v)) <=
+                            c.neighbour_rings)
+                            continue;
+                        if (float_d2(m.x[u], m.y[u], m.z[u], m.x[v], m.y[v], m.z[v]) >= 1.0f) continue;
+                        ++close;
+                        EXPECT_TRUE(found.count({t.slot + u, t.slot + v}))
+                            << c.name << ": slots " << t.slot + u << ", " << t.slot + v;
+                    }
+            }
         }
-    }
     EXPECT_GT(tiles, 20u);
     EXPECT_GT(close, 200u);
 }
