@@ -106,20 +106,31 @@ void TileLayout::measure(std::size_t index, const Positions& x, const TileScale&
     m_tile_violations[index] = 0;
     m_tile_bad[index] = kNoParticle;
 
-    // Pass 1: validity, squared distances to the centre and the bound check. An invalid
-    // position is reported (find_contacts throws) before any arithmetic on it, so no NaN is
-    // ever compared and no floating-point exception is raised.
-    for (std::uint32_t u = 0; u < t.count; ++u)
-        if (!position_in_range(x.col(ids[u]))) m_tile_bad[index] = std::min(m_tile_bad[index], ids[u]);
-    if (m_tile_bad[index] != kNoParticle) return;
+    // Pass 1: validity, squared distances to the centre and the bound check, one member at a
+    // time. An invalid position is reported (find_contacts throws) and takes part in no
+    // arithmetic, and none is done with the centre until it is known valid, so no NaN is ever
+    // compared and no floating-point exception is raised.
+    if (!position_in_range(t.c)) {
+        m_tile_bad[index] = centre_particle(t);
+        for (std::uint32_t u = 0; u < t.count; ++u)
+            if (!position_in_range(x.col(ids[u]))) m_tile_bad[index] = std::min(m_tile_bad[index], ids[u]);
+        return;
+    }
     double max_sq = 0.0;
     std::uint32_t violations = 0;
+    std::uint32_t bad = kNoParticle;
     for (std::uint32_t u = 0; u < t.count; ++u) {
         const Vec3 xp = x.col(ids[u]);
+        if (!position_in_range(xp)) {
+            bad = std::min(bad, ids[u]);
+            continue;
+        }
         const double sq = (xp - t.c).squaredNorm();
         max_sq = std::max(max_sq, sq);
         if (violates_bound(xp, t.c, sq, fixed_radius)) ++violations;
     }
+    m_tile_bad[index] = bad;
+    if (bad != kNoParticle) return;
     // sqrt(fl(|d|^2)) underestimates |d| by at most a few ulps; 2^-40 covers it.
     const double measured = std::sqrt(max_sq) * kRadiusInflation;
     const double fixed = fixed_radius * kRadiusInflation;

@@ -143,7 +143,15 @@ TEST(FixdecTileLayout, InvalidPositionsAreReportedLowestFirst)
     TileLayout layout(2);
     layout.build(c.grid, c.neighbour_rings);
     measure_all(layout, c.x, scale_of(c, 2, true));
-    EXPECT_EQ(layout.first_bad_particle(), 57u);
+    EXPECT_EQ(layout.first_bad_particle(), 57u);  // the centre of its tile (17, 2)
+    // A member that is not a centre, alone; then a bad centre with a lower bad member in its tile.
+    SyntheticConfiguration member_only = flat_sheet(20);
+    member_only.x.col(211).x() = std::numeric_limits<double>::quiet_NaN();
+    measure_all(layout, member_only.x, scale_of(member_only, 2, true));
+    EXPECT_EQ(layout.first_bad_particle(), 211u);
+    c.x.col(15).z() = -std::numeric_limits<double>::infinity();  // (15, 0), in the tile of 57
+    measure_all(layout, c.x, scale_of(c, 2, true));
+    EXPECT_EQ(layout.first_bad_particle(), 15u);
 }
 
 TEST(FixdecTileLayout, TilesFarLargerThanTheContactDistanceAreWide)
