@@ -14,6 +14,9 @@
 //   lanes are distance-tested only when the point lies in both. With `neighbours`, lanes whose
 //   grid coordinates are within `rings` are skipped. candidates counts the distance-tested
 //   non-neighbour lanes; the box and sphere tests are not pair tests.
+//   (The SSE2 kernel tests a point against every group of four duos without a branch and gathers
+//   the admitted ones in a 64-bit mask when the inner list has 16 duos or more, as tile_tests always
+//   does; the lanes tested, the hits and their order do not depend on it.)
 // tile_tests(tile, duos, limit, reach, lanes, candidates, hit): a tile against itself: member u
 //   against the tile's own duo boxes inflated by the reach, only the lanes of u's row of `lanes`
 //   (TileShape::lanes: the later slots farther apart than the rings).
