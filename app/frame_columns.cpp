@@ -23,6 +23,14 @@ std::vector<FrameColumn> frame_columns(const Engine& engine, const std::vector<s
                              const int p = (*r.timings)[k].passes;
                              return p >= 0 ? Cell::count(static_cast<std::uint64_t>(p)) : Cell::none();
                          }});
+    // Calls of the frame that stopped at their pass cap without a clean pass (the limit is not
+    // proven for them); 0 in a frame where every call proved it.
+    for (std::size_t k = 0; k < timings.size(); ++k)
+        if (timings[k].capped >= 0)
+            c.push_back({timings[k].name + "_capped", [k](const FrameRow& r) {
+                             const int n = (*r.timings)[k].capped;
+                             return n >= 0 ? Cell::count(static_cast<std::uint64_t>(n)) : Cell::none();
+                         }});
     if (engine.self_collision()) {
         using S = SelfCollisionStats;
         const auto counter = [&c](const char* name, std::uint64_t (*get)(const S&)) {

@@ -184,6 +184,14 @@ int run(const RunArgs& a, const CLI::App& cmd)
                           a.junit.empty() ? std::vector<std::filesystem::path>{}
                                           : std::vector<std::filesystem::path>{a.junit});
     const RunTotals t = run_scene(scene, opt);
+    // Once per run, whatever --quiet says: a frame whose strain limiting stopped at its pass cap
+    // has no proof that the limit held (frames.csv: <effect>_capped).
+    if (t.capped_frames > 0)
+        std::fprintf(stderr,
+                     "fixdec: warning: strain limiting stopped at its pass cap in %d of %d frames (first at frame "
+                     "%d): the limit is not proven there; raise `iterations` or `substeps` (frames.csv: "
+                     "strain_limit*_capped)\n",
+                     t.capped_frames, t.frames, t.first_capped_frame);
     const std::vector<std::string> gate_failed = gate_failures(gate, t.counts());
 
     if (!a.quiet) {

@@ -149,6 +149,10 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
         const FrameStats& fs = engine.last_frame();
         sum_step_ms += fs.step_ms;
         tot.max_strain = std::max(tot.max_strain, fs.max_strain);
+        if (std::any_of(engine.timings().begin(), engine.timings().end(),
+                        [](const EffectTiming& t) { return t.capped > 0; })) {
+            if (tot.capped_frames++ == 0) tot.first_capped_frame = fs.frame;
+        }
         const bool finite = c.x.allFinite() && c.v.allFinite();
 
         const bool judged = finite && !oracles.empty();
@@ -257,6 +261,7 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
     s["wall_ms"] = tot.wall_ms;
     s["step_ms_mean"] = tot.frames ? sum_step_ms / tot.frames : 0.0;
     s["max_strain"] = tot.max_strain;
+    s["strain_capped_frames"] = tot.capped_frames;
     s["strain_limit"] = scene.cloth.strain_limit;
     s["non_finite"] = tot.non_finite;
     if (sc) {

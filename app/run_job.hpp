@@ -48,6 +48,10 @@ struct RunTotals {
     std::uint64_t pairs_brute_force = 0;
     std::uint64_t pairs_contact = 0;
     double max_strain = 0.0;
+    // Frames in which an iterative effect (strain limiting) stopped at its pass cap in some call,
+    // and the first of them (0: none).
+    int capped_frames = 0;
+    int first_capped_frame = 0;
     double wall_ms = 0.0;
     bool non_finite = false;                                      // a NaN or Inf appeared in the state
     int first_violation_frame = 0;                                // 0: none (penetration, missed contact or NaN/Inf)

@@ -51,6 +51,9 @@ public:
     // took since the last take_max_passes(), which resets it (0 before any call). -1: the effect
     // does not iterate.
     virtual int take_max_passes() { return -1; }
+    // The same effects: how many calls since the last take_capped_calls() (which resets it)
+    // stopped at their pass cap without a pass that proves the criterion. -1: does not iterate.
+    virtual int take_capped_calls() { return -1; }
 };
 
 }  // namespace fixdec

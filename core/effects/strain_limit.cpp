@@ -17,8 +17,11 @@ namespace {
 constexpr double kInside = 1.0 - 1e-3;
 // Over-relaxation of the Gauss-Seidel corrections (SOR): a violated spring is shortened by
 // kOmega times its excess, which carries a load hanging from one pin through the grid several
-// times faster than plain projection; it only ever shortens a spring that was too long.
-constexpr double kOmega = 1.9;
+// times faster than plain projection; it only ever shortens a spring that was too long. SOR's
+// best factor approaches 2 as the grid grows: at 128 x 128 (drop-on-sphere, frames 96-101)
+// 1.97 takes 73-91 passes and 0.47 M corrections a frame where 1.9 took 160-196 and 0.70 M;
+// on the shipped 32-33 particle cases the pass counts are within a few percent of 1.9's.
+constexpr double kOmega = 1.97;
 
 // A squared length at or below this is certainly not over `limit`: limit^2 rounded down by 1e-12
 // relative, far more than the rounding of the square and of the root. Only where the square is
@@ -253,15 +256,22 @@ void StrainLimit::positions(StepContext& ctx)
     if (!m_jacobi) mark_unclear_springs(c);
     int pass = 0;
     // A pass that finds nothing over the limit ends the loop: that pass is the proof that every
-    // stretch spring is at or below SL_max.
+    // stretch spring is at or below SL_max. Without it (every pass found a spring over the
+    // limit, the last one included) the call stopped at its cap: reported, never hidden.
+    bool capped = m_iterations > 0;
     while (pass < m_iterations) {
         ++pass;
         // Alternating sweep directions carry corrections both ways along the grid, which
         // converges much faster than one direction when the load hangs from a single pin.
-        if (!(m_jacobi ? jacobi_pass(ctx.cloth) : gauss_seidel_pass(ctx.cloth, pass % 2 == 0))) break;
+        if (!(m_jacobi ? jacobi_pass(ctx.cloth) : gauss_seidel_pass(ctx.cloth, pass % 2 == 0))) {
+            capped = false;
+            break;
+        }
     }
     m_last_passes = pass;
+    m_last_capped = capped;
     m_max_passes = std::max(m_max_passes, pass);
+    m_capped_calls += capped ? 1 : 0;
 }
 
 }  // namespace fixdec

@@ -29,7 +29,11 @@ public:
     unsigned phases() const override { return kPositions; }
     void positions(StepContext& ctx) override;
     int last_passes() const { return m_last_passes; }
+    // The last call stopped at its pass cap: every pass, the last included, found a spring over
+    // the limit, so nothing proves the limit holds.
+    bool last_capped() const { return m_last_capped; }
     int take_max_passes() override { return std::exchange(m_max_passes, 0); }
+    int take_capped_calls() override { return std::exchange(m_capped_calls, 0); }
 
 private:
     bool gauss_seidel_pass(Cloth& c, bool backward);
@@ -62,7 +66,9 @@ private:
     Positions m_delta;
     Eigen::VectorXi m_count;
     int m_last_passes = 0;
-    int m_max_passes = 0;  // since the last take_max_passes()
+    int m_max_passes = 0;    // since the last take_max_passes()
+    int m_capped_calls = 0;  // since the last take_capped_calls()
+    bool m_last_capped = false;
     bool m_tethers_built = false;
 };
 

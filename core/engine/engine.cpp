@@ -78,7 +78,7 @@ Engine::Engine(const Scene& scene) : m_scene(scene), m_cloth(build_cloth(scene.c
         for (const auto& t : m_timings)
             if (t.name == name || t.name.rfind(name + "_", 0) == 0) ++same;
         if (same > 0) name += "_" + std::to_string(same + 1);
-        m_timings.push_back({name, 0.0, 0.0, m_effects[e]->take_max_passes()});
+        m_timings.push_back({name, 0.0, 0.0, m_effects[e]->take_max_passes(), m_effects[e]->take_capped_calls()});
     }
     // The ccd response must be the last position change of a substep (it checks the motion from
     // the substep's start to its end): it runs after every other position effect, whatever the
@@ -169,7 +169,10 @@ void Engine::step_frame()
 
     for (auto& t : m_timings) t.total_ms += t.frame_ms;
     for (std::size_t e = 0; e < m_effects.size(); ++e)
-        if (m_timings[e].passes >= 0) m_timings[e].passes = m_effects[e]->take_max_passes();
+        if (m_timings[e].passes >= 0) {
+            m_timings[e].passes = m_effects[e]->take_max_passes();
+            m_timings[e].capped = m_effects[e]->take_capped_calls();
+        }
     m_frame.frame += 1;
     m_frame.time = m_time;
     m_frame.integrate_ms = integrate_ms;

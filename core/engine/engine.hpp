@@ -24,6 +24,7 @@ struct EffectTiming {
     double frame_ms = 0.0;  // time spent in the last frame
     double total_ms = 0.0;  // over the whole run
     int passes = -1;        // iterative effects: the most passes one call took in the last frame; else -1
+    int capped = -1;        // iterative effects: calls in the last frame that stopped at the pass cap; else -1
 };
 
 struct FrameStats {

@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace fixdec {
 namespace {
@@ -67,6 +71,57 @@ TEST(RunCommand, GravityOnlySceneSpendsNoTimeElsewhere)
     const std::string header = test::read_text(dir.path / "o" / "frames.csv").substr(0, 200);
     EXPECT_EQ(header.find("springs"), std::string::npos);
     EXPECT_EQ(header.find("self_collision"), std::string::npos);
+}
+
+// Strain limiting that stops at its pass cap is never silent: frames.csv counts the capped calls
+// of each frame (strain_limit_capped) and the console warns once, with the number of such frames
+// and the first; a run whose every call proved the limit has zeros and no warning.
+TEST(RunCommand, StrainLimitAtItsPassCapWarnsOnceAndIsInFramesCsv)
+{
+    test::TempDir dir;
+    for (const int iterations : {1, 1000}) {
+        const std::string name = "cap" + std::to_string(iterations);
+        test::write_text(dir.path / (name + ".toml"),
+                         "oracles = [\"none\"]\n[cloth]\nnx = 6\nny = 6\n[time]\nframes = 4\nsubsteps = 1\n"
+                         "[[pins]]\ncorner = \"top-left\"\n[[effects]]\ntype = \"gravity\"\ng = [0.0, -200.0, 0.0]\n"
+                         "[[effects]]\ntype = \"strain_limit\"\niterations = " +
+                             std::to_string(iterations) + "\n");
+        const auto out = dir.path / name;
+        const auto r = run_process(bin() + " run " + (dir.path / (name + ".toml")).string() + " --out " + out.string());
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        std::istringstream lines(test::read_text(out / "frames.csv"));
+        std::string header, row;
+        std::getline(lines, header);
+        std::vector<std::string> cols;
+        for (std::istringstream h(header); std::getline(h, row, ',');) cols.push_back(row);
+        const auto at = std::find(cols.begin(), cols.end(), "strain_limit_capped");
+        ASSERT_NE(at, cols.end()) << header;
+        const auto column = static_cast<std::size_t>(at - cols.begin());
+        int capped_frames = 0, first = 0, frame = 0;
+        while (std::getline(lines, row)) {
+            ++frame;
+            std::vector<std::string> cells;
+            for (std::istringstream rs(row); std::getline(rs, header, ',');) cells.push_back(header);
+            ASSERT_GT(cells.size(), column) << row;
+            if (std::stoi(cells[column]) > 0 && capped_frames++ == 0) first = frame;
+        }
+        EXPECT_EQ(frame, 4);
+        const auto summary = nlohmann::json::parse(test::read_text(out / "summary.json"));
+        EXPECT_EQ(summary["strain_capped_frames"], capped_frames);
+        const std::string warning = "strain limiting stopped at its pass cap";
+        if (iterations == 1) {
+            // One pass cannot both correct a cloth pulled by its pin and prove it (the first
+            // frame's fall is still within the limit after the tethers).
+            EXPECT_GE(capped_frames, 2);
+            const std::string want = warning + " in " + std::to_string(capped_frames) +
+                                     " of 4 frames (first at frame " + std::to_string(first) + ")";
+            EXPECT_NE(r.output.find(want), std::string::npos) << r.output;
+            EXPECT_EQ(r.output.find(warning), r.output.rfind(warning)) << "warned more than once: " << r.output;
+        } else {
+            EXPECT_EQ(capped_frames, 0);
+            EXPECT_EQ(r.output.find(warning), std::string::npos) << r.output;
+        }
+    }
 }
 
 struct BadScene {

@@ -98,7 +98,7 @@ TEST(StrainLimit, ATetherAtItsLengthHoldsAndOneUlpLongerPulls)
     }
 }
 
-// The reference: Gauss-Seidel passes over every spring, alternating directions, SOR 1.9, projected
+// The reference: Gauss-Seidel passes over every spring, alternating directions, SOR 1.97, projected
 // to 0.999 SL_max, until a pass finds none (the algorithm as documented in the header).
 int reference_passes(Cloth& c, int iterations)
 {
@@ -116,7 +116,7 @@ int reference_passes(Cloth& c, int iterations)
             const double wa = c.inv_mass[sp.a], wb = c.inv_mass[sp.b];
             if (wa + wb == 0.0) continue;
             const Vec3 d = c.x.col(sp.b) - c.x.col(sp.a);
-            const Vec3 corr = (1.9 * (len - limit * (1.0 - 1e-3)) / (len * (wa + wb))) * d;
+            const Vec3 corr = (1.97 * (len - limit * (1.0 - 1e-3)) / (len * (wa + wb))) * d;
             c.x.col(sp.a) += wa * corr;
             c.x.col(sp.b) -= wb * corr;
         }
@@ -223,6 +223,87 @@ TEST(StrainLimit, MarkedSpringPassesEqualCheckingEverySpring)
         }
     }
     EXPECT_GE(most_passes, 10);  // the comparison covered long runs of passes
+}
+
+}  // namespace
+}  // namespace fixdec
+
+namespace fixdec {
+namespace {
+
+// The contract the engine and FixDeC rely on: a call ends either with a pass that found every
+// stretch spring within SL_max (then max_strain is at most the limit) or at its pass cap, and
+// then says so (last_capped, take_capped_calls). A call that needs exactly `cap` passes ends with
+// the proof on its last pass and is not capped; one pass fewer is.
+TEST(StrainLimit, EndsWithinTheLimitOrReportsTheCap)
+{
+    ClothSpec spec;
+    spec.nx = 21;
+    spec.ny = 13;
+    const Cloth c0 = build_cloth(spec, 3);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-0.01, 0.01);
+    EffectSpec e;
+    e.type = EffectType::strain_limit;
+    int checked = 0;
+    for (int trial = 0; trial < 4; ++trial) {
+        Cloth c = c0;
+        c.inv_mass.setOnes();
+        if (trial % 2 == 1) c.inv_mass[0] = 0.0;
+        const double stretch = 1.15 + 0.1 * trial;  // every spring well over the 10% limit
+        for (int p = 0; p < static_cast<int>(c.size()); ++p)
+            c.x.col(p) = stretch * c.x_rest.col(p) + Vec3(u(rng), u(rng), u(rng));
+        // The passes this configuration needs (the reference run proves it on its last pass).
+        Cloth ref = c;
+        reference_tethers(ref);
+        const int needed = reference_passes(ref, 10000);
+        ASSERT_LE(max_strain(ref), ref.strain_limit);
+        ASSERT_GE(needed, 3);
+        for (const int cap : {needed, needed - 1, 1}) {
+            Cloth x = c;
+            e.iterations = cap;
+            StrainLimit sl(e, x);
+            limit_strain(sl, x);
+            EXPECT_EQ(sl.last_passes(), cap);
+            const bool capped = cap < needed;
+            EXPECT_EQ(sl.last_capped(), capped) << "trial " << trial << " cap " << cap;
+            EXPECT_EQ(sl.take_capped_calls(), capped ? 1 : 0);
+            EXPECT_EQ(sl.take_capped_calls(), 0);  // taken: reset
+            if (!capped) {
+                EXPECT_LE(max_strain(x), x.strain_limit);
+            }
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 12);
+}
+
+// A spring between two driven particles pulled past its limit can never be fixed: every call
+// runs to its cap and each one is counted.
+TEST(StrainLimit, AnUnsatisfiableLimitIsCappedEveryCall)
+{
+    ClothSpec spec;
+    spec.nx = 3;
+    spec.ny = 2;
+    Cloth c = build_cloth(spec, 1);
+    ASSERT_EQ(c.stretch[0].a, 0u);
+    ASSERT_EQ(c.stretch[0].b, 1u);
+    c.inv_mass.setOnes();
+    c.inv_mass[0] = c.inv_mass[1] = 0.0;  // spring 0-1: both ends driven
+    EffectSpec e;
+    e.type = EffectType::strain_limit;
+    e.iterations = 7;
+    StrainLimit sl(e, c);
+    for (int call = 0; call < 3; ++call) {
+        c.x = c.x_rest;
+        c.x(0, 1) += 0.5 * c.stretch[0].rest;  // 50% strain on a spring nothing may move
+        limit_strain(sl, c);
+        EXPECT_EQ(sl.last_passes(), 7);
+        EXPECT_TRUE(sl.last_capped());
+    }
+    EXPECT_EQ(sl.take_max_passes(), 7);
+    EXPECT_EQ(sl.take_capped_calls(), 3);
+    EXPECT_GT(max_strain(c), c.strain_limit);
 }
 
 }  // namespace
