@@ -17,11 +17,12 @@ namespace {
 constexpr double kInside = 1.0 - 1e-3;
 // Over-relaxation of the Gauss-Seidel corrections (SOR): a violated spring is shortened by
 // kOmega times its excess, which carries a load hanging from one pin through the grid several
-// times faster than plain projection; it only ever shortens a spring that was too long. SOR's
-// best factor approaches 2 as the grid grows: at 128 x 128 (drop-on-sphere, frames 96-101)
-// 1.97 takes 73-91 passes and 0.47 M corrections a frame where 1.9 took 160-196 and 0.70 M;
-// on the shipped 32-33 particle cases the pass counts are within a few percent of 1.9's.
-constexpr double kOmega = 1.97;
+// times faster than plain projection; it only ever shortens a spring that was too long. Measured
+// and not adopted: 1.97 (SOR's best factor nears 2 as the grid grows) takes 73-91 passes a call
+// at 128 x 128 (drop-on-sphere, frames 96-101; 0.47 M corrections a frame) where 1.9 takes
+// 160-196 (0.70 M), but it changes the motion so that cases/hard/pin-pulled-away no longer makes
+// the seed's spheres miss a contact, which tests/app/hard_cases_test.cpp needs to exercise.
+constexpr double kOmega = 1.9;
 
 // A squared length at or below this is certainly not over `limit`: limit^2 rounded down by 1e-12
 // relative, far more than the rounding of the square and of the root. Only where the square is

@@ -98,7 +98,7 @@ TEST(StrainLimit, ATetherAtItsLengthHoldsAndOneUlpLongerPulls)
     }
 }
 
-// The reference: Gauss-Seidel passes over every spring, alternating directions, SOR 1.97, projected
+// The reference: Gauss-Seidel passes over every spring, alternating directions, SOR 1.9, projected
 // to 0.999 SL_max, until a pass finds none (the algorithm as documented in the header).
 int reference_passes(Cloth& c, int iterations)
 {
@@ -116,7 +116,7 @@ int reference_passes(Cloth& c, int iterations)
             const double wa = c.inv_mass[sp.a], wb = c.inv_mass[sp.b];
             if (wa + wb == 0.0) continue;
             const Vec3 d = c.x.col(sp.b) - c.x.col(sp.a);
-            const Vec3 corr = (1.97 * (len - limit * (1.0 - 1e-3)) / (len * (wa + wb))) * d;
+            const Vec3 corr = (1.9 * (len - limit * (1.0 - 1e-3)) / (len * (wa + wb))) * d;
             c.x.col(sp.a) += wa * corr;
             c.x.col(sp.b) -= wb * corr;
         }
