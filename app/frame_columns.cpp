@@ -2,7 +2,44 @@
 
 #include "core/effects/self_collision.hpp"
 
+#include <cmath>
+#include <memory>
+
 namespace fixdec::app {
+
+namespace {
+// The cloth's centre of mass (mass-weighted; the plain mean when no particle has mass), computed
+// once per frame: com_x computes it, com_y and com_z read the same frame's value. Allocates
+// nothing after the cache is made.
+struct CentreOfMass {
+    const Cloth* cloth = nullptr;
+    int frame = -1;
+    double c[3] = {0.0, 0.0, 0.0};
+    bool finite = true;
+
+    const CentreOfMass& at(int f)
+    {
+        if (f == frame) return *this;
+        frame = f;
+        double m_sum = 0.0, w[3] = {0.0, 0.0, 0.0}, u[3] = {0.0, 0.0, 0.0};
+        const std::uint32_t n = cloth->size();
+        for (std::uint32_t p = 0; p < n; ++p) {
+            const double m = cloth->mass[p];
+            for (int a = 0; a < 3; ++a) {
+                w[a] += m * cloth->x(a, p);
+                u[a] += cloth->x(a, p);
+            }
+            m_sum += m;
+        }
+        finite = n > 0;
+        for (int a = 0; a < 3; ++a) {
+            c[a] = m_sum > 0.0 ? w[a] / m_sum : (n > 0 ? u[a] / n : 0.0);
+            finite = finite && std::isfinite(c[a]);
+        }
+        return *this;
+    }
+};
+}  // namespace
 
 std::vector<FrameColumn> frame_columns(const Engine& engine, const std::vector<std::string>& oracle_names,
                                        const MeasuredSet& measured, bool detections_measured)
@@ -16,7 +53,18 @@ std::vector<FrameColumn> frame_columns(const Engine& engine, const std::vector<s
     for (std::size_t k = 0; k < timings.size(); ++k)
         c.push_back({timings[k].name + "_ms", [k](const FrameRow& r) { return Cell::ms((*r.timings)[k].frame_ms); }});
     c.push_back({"max_strain", [](const FrameRow& r) { return Cell::real9(r.frame->max_strain); }});
-    c.push_back({"kinetic_energy", [](const FrameRow& r) { return Cell::real9(r.frame->kinetic_energy); }});
+    // A non-finite state has no centre of mass or energy: the cells are empty, never "nan".
+    auto com = std::make_shared<CentreOfMass>();
+    com->cloth = &engine.cloth();
+    for (int axis = 0; axis < 3; ++axis)
+        c.push_back({std::string("com_") + "xyz"[axis], [com, axis](const FrameRow& r) {
+                         const CentreOfMass& m = com->at(r.frame->frame);
+                         return m.finite ? Cell::real9(m.c[axis]) : Cell::none();
+                     }});
+    c.push_back({"kinetic_energy", [](const FrameRow& r) {
+                     const double e = r.frame->kinetic_energy;
+                     return std::isfinite(e) ? Cell::real9(e) : Cell::none();
+                 }});
     for (std::size_t k = 0; k < timings.size(); ++k)
         if (timings[k].passes >= 0)
             c.push_back({timings[k].name + "_passes", [k](const FrameRow& r) {

@@ -54,11 +54,8 @@ std::map<std::string, Scene> load_cases(const fs::path& dir, const report::Sweep
 {
     if (!fs::is_directory(dir))
         throw InputError("--cases: '" + dir.string() + "' is not a directory (pass --cases <source>/cases)");
-    std::set<std::string> names;
-    for (const auto* list : {&plan.seed_cases, &plan.size_cases, &plan.knob_cases})
-        names.insert(list->begin(), list->end());
     std::map<std::string, Scene> out;
-    for (const auto& n : names) {
+    for (const auto& n : report::plan_cases(plan)) {
         const fs::path p = dir / (n + ".toml");
         if (!fs::is_regular_file(p))
             throw InputError("--cases: '" + p.string() + "' not found (the report needs " + n + ")");
@@ -96,20 +93,26 @@ report::StoredSweep run_sweep(const ReportArgs& a, const CLI::App& cmd, const fs
     ctx.load_before = read_load_average();
     ctx.plan = plan;
     ctx.configurations = static_cast<int>(configs.size());
-    ctx.runs = ctx.configurations * plan.repeats;
-    std::printf("fixdec report: %zu configurations x %d repeats%s\n", configs.size(), plan.repeats,
+    ctx.runs = 0;
+    for (const auto& c : configs) ctx.runs += c.repeats;
+    std::printf("fixdec report: %zu configurations, %d runs%s\n", configs.size(), ctx.runs,
                 plan.quick ? " (quick)" : "");
     std::fflush(stdout);
 
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < configs.size(); ++i) {
         const fs::path scratch = out / "runs" / std::to_string(i + 1);
-        sweep.measurements.push_back(run_configuration(configs[i], scenes[i], plan.repeats, scratch, a.keep_runs));
+        sweep.measurements.push_back(run_configuration(configs[i], scenes[i], configs[i].repeats, scratch, a.keep_runs));
         const auto& m = sweep.measurements.back();
-        std::printf("[%zu/%zu] %s: frame %s ms, self-collision %s ms, %s penetrations + %s missed per frame\n", i + 1,
-                    configs.size(), configs[i].id().c_str(), fixed(m.frame().median).c_str(),
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::printf("[%zu/%zu %.0f s] %s: frame %s ms, self-collision %s ms, %s penetrations + %s crossings + %s "
+                    "missed per frame\n",
+                    i + 1, configs.size(), elapsed, configs[i].id().c_str(), fixed(m.frame().median).c_str(),
                     fixed(m.collision().median).c_str(), sig3(m.penetrations_per_frame()).c_str(),
-                    sig3(m.missed_per_frame()).c_str());
+                    sig3(m.crossings_per_frame()).c_str(), sig3(m.missed_per_frame()).c_str());
+        for (const auto& h : m.pass_caps)
+            std::printf("  warning: %s ran its cap of %d passes in %d of %d frames (first: frame %d)\n",
+                        h.stage.c_str(), h.cap, h.frames, m.frames_run, h.first_frame);
         std::fflush(stdout);
     }
     ctx.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -169,10 +172,10 @@ void register_report(CLI::App& root, CommandAction& action)
     auto* cases = cmd->add_option("--cases", a->cases, "Folder with the case files")->capture_default_str();
     auto* quick = cmd->add_flag("--quick", a->quick,
                                 "A small sweep (under a minute): few frames, 16x16..24x24 grids, three backends");
-    auto* repeats = cmd->add_option("--repeats", a->repeats, "Runs per configuration (default 3, --quick 2)")
+    auto* repeats = cmd->add_option("--repeats", a->repeats, "Runs per configuration of the cheap rungs (default 3, --quick 2; proximity and ccd: 1)")
                         ->check(CLI::Range(1, 100));
     auto* frames = cmd->add_option("--frames", a->frames,
-                                   "Frames of every run (default: 500 for the seed's scenes, 100 otherwise)")
+                                   "Frames of every run (default: per case, up to where it has crumpled; see reports/README.md)")
                        ->check(CLI::Range(1, 100000));
     auto* keep = cmd->add_flag("--keep-runs", a->keep_runs, "Keep every run's outputs under DIR/runs/");
     cmd->add_option("--from", a->from, "Render the report from a stored sweep.json instead of running the sweep")

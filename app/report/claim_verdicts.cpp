@@ -1,5 +1,7 @@
 #include "app/report/claim_verdicts.hpp"
 
+#include "app/report/rung_costs.hpp"
+
 #include <map>
 #include <set>
 #include <tuple>
@@ -13,9 +15,12 @@ std::string verdict_name(Verdict v)
     case Verdict::Partly: return "partly";
     case Verdict::Unconfirmed: return "not confirmed";
     case Verdict::Disagrees: return "disagrees";
+    case Verdict::NotTested: return "not tested";
     default: return "not measured";
     }
 }
+
+Verdict unless_untouched(Verdict v, bool touched) { return v == Verdict::Agrees && !touched ? Verdict::NotTested : v; }
 
 Order compare_spreads(const Spread& a, const Spread& b)
 {
@@ -26,9 +31,10 @@ Order compare_spreads(const Spread& a, const Spread& b)
 
 std::string order_words(Order o)
 {
-    return o == Order::Slower   ? "slower beyond the repeat spread"
-           : o == Order::Faster ? "faster beyond the repeat spread"
-                                : "within the repeat spread";
+    return o == Order::Slower       ? "slower beyond the repeat spread"
+           : o == Order::Faster     ? "faster beyond the repeat spread"
+           : o == Order::Negligible ? "no measurable difference: both responses are under 1% of the frame"
+                                    : "within the repeat spread";
 }
 
 Verdict tally(int expected, int contrary, int total)
@@ -56,7 +62,9 @@ ClaimVerdict compare_rungs(const std::vector<Measurement>& all, const std::strin
         const Measurement* ma = find_one(all, {"seed", c, backend, a});
         const Measurement* mb = find_one(all, {"seed", c, backend, b});
         if (!ma || !mb) continue;
-        const Order o = compare_spreads(ma->collision(), mb->collision());
+        const Order o = response_negligible(*ma) && response_negligible(*mb)
+                            ? Order::Negligible
+                            : compare_spreads(ma->collision(), mb->collision());
         ++total;
         if (o == expect) ++expected;
         if (o == opposite(expect)) ++contrary;
@@ -92,7 +100,7 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
             std::vector<double> rates;
             for (const auto& c : seed_cases())
                 if (const Measurement* m = find_one(all, {"seed", c, primary, rung.name}))
-                    if (const auto r = m->penetrations_per_frame()) rates.push_back(*r);
+                    if (const auto r = judged_run(all, *m).penetrations_per_frame()) rates.push_back(*r);
             if (rates.empty()) continue;
             const double r = mean_of(rates);
             if (rung.name == "im") im_rate = r;
@@ -101,7 +109,8 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
         }
         // Configurations whose oracles do not count penetrations can neither support nor refute it.
         std::uint64_t im_runs = 0, im_penetrating = 0;
-        for (const auto* m : select(all, {"", "", "", "im"})) {
+        const auto im_all = select(all, {"", "", "", "im"});
+        for (const auto* m : im_all) {
             const auto pen = m->counts[oracle::Metric::penetrations];
             if (!pen) continue;
             ++im_runs;
@@ -116,9 +125,10 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
                 v.measured += "; IM has " + percent(im_rate / pcm_rate, 0) + " of PCM's penetration rate";
             // "Solves" is absolute: any penetrating IM configuration contradicts it; the rates
             // above say how much IM helps all the same.
-            v.verdict = im_runs == 0          ? Verdict::NotMeasured
-                        : im_penetrating == 0 ? Verdict::Agrees
-                                              : Verdict::Disagrees;
+            v.verdict = unless_untouched(im_runs == 0          ? Verdict::NotMeasured
+                                         : im_penetrating == 0 ? Verdict::Agrees
+                                                               : Verdict::Disagrees,
+                                         any_contact(im_all));
         }
         out.push_back(v);
     }
@@ -154,10 +164,14 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
             if (missed > 0) (b == primary ? primary_clean : others_clean) = false;
             measured_any = measured_any || runs > 0;
         }
-        v.verdict = !measured_any    ? Verdict::NotMeasured
-                    : !primary_clean ? Verdict::Disagrees
-                    : !others_clean  ? Verdict::Partly
-                                     : Verdict::Agrees;
+        std::vector<const Measurement*> fixdec_runs;
+        for (const auto& b : all_fixdec)
+            for (const auto* m : select(all, {"", "", b, ""})) fixdec_runs.push_back(m);
+        v.verdict = unless_untouched(!measured_any    ? Verdict::NotMeasured
+                                     : !primary_clean ? Verdict::Disagrees
+                                     : !others_clean  ? Verdict::Partly
+                                                      : Verdict::Agrees,
+                                     any_contact(fixdec_runs));
         out.push_back(v);
     }
 
@@ -205,10 +219,12 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
                        "The FixDeC technique can guarantee penetration among cloth surfaces would not occur",
                        "Abstract, Conclusion", "", Verdict::NotMeasured};
         std::uint64_t runs = 0, penetrating = 0, total = 0;
+        std::vector<const Measurement*> judged;
         for (const auto* m : select(all, {})) {
             if (!is_fixdec_backend(m->config.backend) || m->config.response == "none") continue;
             const auto pen = m->counts[oracle::Metric::penetrations];
             if (!pen) continue;
+            judged.push_back(m);
             ++runs;
             total += *pen;
             if (*pen > 0) ++penetrating;
@@ -217,7 +233,7 @@ std::vector<ClaimVerdict> judge_seed_claims(const std::vector<Measurement>& all)
             v.measured = std::to_string(penetrating) + " of " + std::to_string(runs) +
                          " configurations with a FixDeC backend and a response have penetrating triangle pairs (" +
                          count(total) + " triangle-pair-frames in all)";
-            v.verdict = penetrating == 0 ? Verdict::Agrees : Verdict::Disagrees;
+            v.verdict = unless_untouched(penetrating == 0 ? Verdict::Agrees : Verdict::Disagrees, any_contact(judged));
         }
         out.push_back(v);
     }
@@ -247,12 +263,13 @@ std::vector<ClaimVerdict> judge_harness(const std::vector<Measurement>& all)
 {
     std::vector<ClaimVerdict> out;
     {
-        // Configurations that differ only in backend or k must give the same simulation.
-        using Key = std::tuple<std::string, std::string, int, std::string, int, int>;
+        // Configurations that differ only in backend, k or group (the oracles they run) must give
+        // the same simulation: the same contacts, the same motion digest, and the same
+        // penetrations where both measured them.
+        using Key = std::tuple<std::string, int, std::string, int, int>;
         std::map<Key, std::vector<const Measurement*>> groups;
         for (const auto& m : all)
-            groups[{m.config.group, m.config.case_name, m.config.grid, m.config.response, m.config.substeps,
-                    m.config.frames}]
+            groups[{m.config.case_name, m.config.grid, m.config.response, m.config.substeps, m.config.frames}]
                 .push_back(&m);
         int checked = 0, differing = 0;
         std::string first_difference;
@@ -260,18 +277,20 @@ std::vector<ClaimVerdict> judge_harness(const std::vector<Measurement>& all)
             if (ms.size() < 2) continue;
             ++checked;
             const auto& ref = ms.front()->counts;
-            for (const auto* m : ms)
-                if (m->counts.pairs_contact != ref.pairs_contact ||
-                    m->counts[oracle::Metric::penetrations] != ref[oracle::Metric::penetrations] ||
-                    m->frames_run != ms.front()->frames_run) {
+            const auto ref_pen = ref[oracle::Metric::penetrations];
+            for (const auto* m : ms) {
+                const auto pen = m->counts[oracle::Metric::penetrations];
+                if (m->counts.pairs_contact != ref.pairs_contact || (pen && ref_pen && *pen != *ref_pen) ||
+                    m->trajectory != ms.front()->trajectory || m->frames_run != ms.front()->frames_run) {
                     ++differing;
                     if (first_difference.empty())
                         first_difference = " (first: " + m->config.id() + " against " + ms.front()->config.id() + ")";
                     break;
                 }
+            }
         }
         out.push_back({"backend-invariance",
-                       "Every backend and every k gives the same contacts and the same trajectory",
+                       "Every backend and every k gives the same contacts and the same trajectory (centre of mass and kinetic energy in every frame)",
                        "README, Self-collision",
                        std::to_string(differing) + " of " + std::to_string(checked) +
                            " groups of configurations differing only in backend or k disagree" + first_difference,

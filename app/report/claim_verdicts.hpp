@@ -15,8 +15,12 @@
 namespace fixdec::app::report {
 
 // Unconfirmed: the seed claims a difference and the measurements show none beyond the spread of
-// the repeats, either way.
-enum class Verdict { Agrees, Partly, Unconfirmed, Disagrees, NotMeasured };
+// the repeats, either way. NotTested: measured, but the cloth never touched itself in the runs
+// behind the claim, so nothing could have contradicted it (a --quick sweep, say).
+enum class Verdict { Agrees, Partly, Unconfirmed, Disagrees, NotTested, NotMeasured };
+
+// An "agrees" that no contact stood behind is "not tested"; any other verdict stays.
+Verdict unless_untouched(Verdict v, bool touched);
 
 std::string verdict_name(Verdict v);
 
@@ -30,7 +34,9 @@ struct ClaimVerdict {
 
 // How two timings compare given their repeats: a is "slower" only when its fastest repeat is
 // slower than b's slowest, "faster" the other way round, otherwise the spreads overlap.
-enum class Order { Slower, Faster, Overlap };
+// Negligible: the responses compared take under 1% of both frames (rung_costs.hpp), so what
+// differs is not the response.
+enum class Order { Slower, Faster, Overlap, Negligible };
 
 Order compare_spreads(const Spread& a, const Spread& b);
 

@@ -1,6 +1,7 @@
 #include "app/report/frames_csv.hpp"
 
 #include "core/types.hpp"
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -26,6 +27,26 @@ double FramesTable::mean(const std::string& column) const
     if (m) return *m;
     if (rows == 0) return 0.0;
     throw InputError(name + ": column '" + column + "' is not measured in any row");
+}
+
+std::vector<std::optional<double>> FramesTable::column(const std::string& name) const
+{
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it == columns.end())
+        throw InputError(this->name + ": no column '" + name + "' (frames.csv written by another fixdec version?)");
+    const auto k = static_cast<std::size_t>(it - columns.begin());
+    std::vector<std::optional<double>> out;
+    out.reserve(cells.size());
+    for (const auto& row : cells) out.push_back(row[k]);
+    return out;
+}
+
+std::optional<double> FramesTable::max_of(const std::string& name) const
+{
+    std::optional<double> m;
+    for (const auto& v : column(name))
+        if (v && (!m || *v > *m)) m = v;
+    return m;
 }
 
 namespace {
@@ -61,6 +82,7 @@ FramesTable parse_frames_csv(const std::string& text, const std::string& name)
         if (cells.size() != t.columns.size())
             throw std::runtime_error(name + ":" + std::to_string(line_no) + ": expected " +
                                      std::to_string(t.columns.size()) + " cells, got " + std::to_string(cells.size()));
+        auto& row = t.cells.emplace_back(cells.size());
         for (std::size_t c = 0; c < cells.size(); ++c) {
             if (cells[c].empty()) continue;  // not measured in this frame
             errno = 0;
@@ -69,6 +91,7 @@ FramesTable parse_frames_csv(const std::string& text, const std::string& name)
             if (*end != '\0' || errno == ERANGE || !std::isfinite(v))
                 throw std::runtime_error(name + ":" + std::to_string(line_no) + ": column '" + t.columns[c] +
                                          "': not a finite number: '" + cells[c] + "'");
+            row[c] = v;
             t.sums[t.columns[c]] += v;
             ++t.measured[t.columns[c]];
         }

@@ -6,8 +6,6 @@
 
 #include "core/types.hpp"
 
-#include "core/types.hpp"
-
 #include <map>
 #include <optional>
 #include <string>
@@ -21,6 +19,8 @@ struct FramesTable {
     std::map<std::string, double> sums;   // column -> sum over its measured (non-empty) cells
     std::map<std::string, int> measured;  // column -> number of non-empty cells
     int rows = 0;
+    // Every cell by row, in column order; nullopt where not measured.
+    std::vector<std::vector<std::optional<double>>> cells;
 
     bool has(const std::string& column) const { return sums.count(column) > 0; }
     // Mean over the measured cells; nullopt when no cell is measured. InputError for a column the
@@ -29,6 +29,10 @@ struct FramesTable {
     // Mean over the measured cells; 0 for a table without rows. InputError for a missing column
     // and for a column whose every cell is "not measured".
     double mean(const std::string& column) const;
+    // One column's cells, frame by frame. InputError for a column the file does not have.
+    std::vector<std::optional<double>> column(const std::string& name) const;
+    // The largest measured cell of a column; nullopt when none is measured.
+    std::optional<double> max_of(const std::string& name) const;
 };
 
 // Throws std::runtime_error naming the file and line when a row has the wrong number of cells

@@ -32,4 +32,20 @@ std::optional<double> Measurement::errors_per_frame() const
     return per_frame(*pen + *missed);
 }
 
+double Measurement::counter(const std::string& name) const
+{
+    for (const auto& [n, v] : counters)
+        if (n == name) return v;
+    return 0.0;
+}
+
+Spread Measurement::stage(const std::string& name) const
+{
+    return spread([&](const RepeatTiming& r) {
+        for (const auto& [n, ms] : r.stage_ms)
+            if (n == name) return ms;
+        return 0.0;
+    });
+}
+
 }  // namespace fixdec::app::report

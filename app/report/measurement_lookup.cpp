@@ -26,6 +26,28 @@ const Measurement* find_one(const std::vector<Measurement>& all, const Measureme
     return nullptr;
 }
 
+const Measurement& judged_run(const std::vector<Measurement>& all, const Measurement& m)
+{
+    if (m.counts[oracle::Metric::penetrations]) return m;
+    for (const auto& o : all) {
+        const auto &a = o.config, &c = m.config;
+        if (o.counts[oracle::Metric::penetrations] && a.case_name == c.case_name && a.grid == c.grid &&
+            a.response == c.response && a.substeps == c.substeps && a.frames == c.frames && !m.trajectory.empty() &&
+            o.trajectory == m.trajectory)
+            return o;
+    }
+    return m;
+}
+
+bool any_contact(const std::vector<const Measurement*>& ms)
+{
+    for (const auto* m : ms) {
+        const auto truth = m->counts[oracle::Metric::contacts];
+        if (m->counts.pairs_contact > 0 || (truth && *truth > 0)) return true;
+    }
+    return false;
+}
+
 std::vector<std::string> backends_in(const std::vector<const Measurement*>& ms)
 {
     std::vector<std::string> out;

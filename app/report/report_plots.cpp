@@ -1,5 +1,6 @@
 #include "app/report/report_plots.hpp"
 
+#include "app/report/ladder_plots.hpp"
 #include "app/report/measurement_lookup.hpp"
 #include "app/report/number_format.hpp"
 #include "app/report/response_rungs.hpp"
@@ -21,49 +22,11 @@ std::vector<std::pair<double, double>> pareto_front(std::vector<std::pair<double
     return front;
 }
 
-PlotFile frontier_plot(const std::vector<Measurement>& all)
-{
-    ScatterPlot p;
-    p.title = "Accuracy against time: one point per configuration";
-    p.x_label = "penetrations + missed contacts per frame (log(1 + v) scale)";
-    p.y_label = "engine time per frame (ms, log scale, median of repeats)";
-    p.x_scale = Scale::Log1p;
-    p.y_scale = Scale::Log;
-    std::vector<std::pair<double, double>> pts;
-    int unmeasured = 0;  // configurations without both penetrations and missed contacts measured
-    for (const auto& rung : response_rungs()) {
-        PlotSeries s;
-        s.name = rung.name;
-        s.legend = rung.label;
-        for (const auto* m : select(all, {"", "", "", rung.name})) {
-            const auto errors = m->errors_per_frame();
-            if (!errors) {
-                ++unmeasured;
-                continue;
-            }
-            s.points.push_back({*errors, m->frame().median, m->config.id()});
-            pts.emplace_back(*errors, m->frame().median);
-        }
-        if (!s.points.empty()) p.series.push_back(std::move(s));
-    }
-    p.overlays.push_back({"Pareto front", pareto_front(pts)});
-    p.notes.push_back("Pareto front: the configurations no other one beats on both time and errors.");
-    p.notes.push_back("Every group of the sweep is shown: cloth sizes differ, so time also reflects size.");
-    if (unmeasured > 0)
-        p.notes.push_back("Not shown: " + std::to_string(unmeasured) +
-                          " configurations whose oracles did not measure both penetrations and missed contacts.");
-    return {"frontier.svg", p.title,
-            "Each point is one configuration (case, grid, backend, response, substeps, k); errors are what the oracles "
-            "found (triangle-triangle penetrations plus contacts the engine missed), time is the engine's frame "
-            "without the oracles.",
-            render_scatter_svg(p)};
-}
-
 std::vector<std::string> size_cases_in(const std::vector<Measurement>& all)
 {
     std::vector<std::string> out;
     for (const auto& m : all)
-        if (m.config.group == "size" && std::find(out.begin(), out.end(), m.config.case_name) == out.end())
+        if (m.config.group == "backends" && std::find(out.begin(), out.end(), m.config.case_name) == out.end())
             out.push_back(m.config.case_name);
     return out;
 }
@@ -89,13 +52,13 @@ PlotFile size_group_plot(const std::vector<Measurement>& all, const std::string&
     p.y_label = spec.y_label;
     p.x_scale = Scale::Log;
     p.y_scale = Scale::Log;
-    const auto ms = select(all, {"size", case_name, "", ""});
+    const auto ms = select(all, {"backends", case_name, "", ""});
     for (const auto& b : backends_in(ms)) {
         PlotSeries s;
         s.name = b;
         if (spec.legend) s.legend = spec.legend(b);
         s.connect = true;
-        for (const auto* m : select(all, {"size", case_name, b, ""}))
+        for (const auto* m : select(all, {"backends", case_name, b, ""}))
             s.points.push_back({static_cast<double>(m->particles), spec.y(*m), m->config.id()});
         p.series.push_back(std::move(s));
     }
@@ -122,7 +85,7 @@ std::optional<double> size_exponent(const std::vector<Measurement>& all, const s
                                     const std::string& backend, bool broadphase_only)
 {
     std::vector<double> x, y;
-    for (const auto* m : select(all, {"size", case_name, backend, ""})) {
+    for (const auto* m : select(all, {"backends", case_name, backend, ""})) {
         x.push_back(m->particles);
         y.push_back(broadphase_only ? m->broadphase().median : m->frame().median);
     }
@@ -148,48 +111,19 @@ PlotFile time_vs_size_plot(const std::vector<Measurement>& all, const std::strin
     return size_group_plot(all, case_name, spec);
 }
 
-PlotFile stage_share_plot(const std::vector<Measurement>& all)
-{
-    StackedBarChart c;
-    c.title = "Share of frame time per stage (the seed's scenes)";
-    c.x_label = "share of the frame's time, engine and oracles (%)";
-    const auto ms = select(all, {"seed", "", "", ""});
-    std::vector<std::string> oracles;
-    for (const auto* m : ms)
-        for (const auto& o : m->oracle_names())
-            if (std::find(oracles.begin(), oracles.end(), o) == oracles.end()) oracles.push_back(o);
-    c.stacks = {"effects and integration", "broad phase", "response"};
-    for (const auto& o : oracles) c.stacks.push_back("oracle " + o);
-    for (const auto* m : ms) {
-        StackedBar b;
-        b.label = m->config.case_name + " " + m->config.backend + " " + m->config.response;
-        b.values = {m->effects().median, m->broadphase().median, m->response().median};
-        double total = m->frame().median;
-        for (const auto& o : oracles) {
-            b.values.push_back(m->oracle(o).median);
-            total += m->oracle(o).median;
-        }
-        b.annotation = fixed(total) + " ms";
-        c.bars.push_back(std::move(b));
-    }
-    c.notes.push_back(
-        "Medians of the repeats, per frame; the number after each bar is the frame's total (engine + oracles).");
-    c.notes.push_back(
-        "Effects and integration: the engine step minus broad phase and response (springs, strain limiting, wind, ...).");
-    return {"stage_shares.svg", c.title,
-            "Where a frame's time goes, from frames.csv: effects, broad phase, response, and each oracle.",
-            render_stacked_bars_svg(c)};
-}
-
 std::vector<PlotFile> report_plots(const std::vector<Measurement>& all)
 {
     std::vector<PlotFile> out;
-    out.push_back(frontier_plot(all));
+    for (int grid : frontier_grids(all)) out.push_back(frontier_plot_for_grid(all, grid));
+    out.push_back(ladder_stage_plot(all));
+    for (const auto& c : motion_cases(all)) {
+        out.push_back(motion_plot(all, c));
+        out.push_back(energy_plot(all, c));
+    }
     for (const auto& c : size_cases_in(all)) {
         out.push_back(pair_reduction_plot(all, c));
         out.push_back(time_vs_size_plot(all, c));
     }
-    out.push_back(stage_share_plot(all));
     return out;
 }
 

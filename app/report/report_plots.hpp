@@ -1,6 +1,6 @@
-// The report's figures, built from the measurements: the accuracy/time frontier, pair-count
-// reduction and broad-phase time against cloth size per backend, and the share of frame time
-// per stage.
+// The report's figures, built from the measurements: the accuracy/time frontier per cloth size,
+// the share of frame time per stage, each case's motion per rung (ladder_plots.hpp), and pair-count
+// reduction and broad-phase time against cloth size per backend.
 #pragma once
 
 #include "app/report/measurement.hpp"
@@ -22,10 +22,7 @@ struct PlotFile {
 // Points no other point beats on both axes (fewer or equal errors and less time), by errors.
 std::vector<std::pair<double, double>> pareto_front(std::vector<std::pair<double, double>> pts);
 
-// Errors per frame against engine time per frame, one point per configuration, with the Pareto front.
-PlotFile frontier_plot(const std::vector<Measurement>& all);
-
-// The cases of the size group, in first-seen order.
+// The cases of the backends group, in first-seen order.
 std::vector<std::string> size_cases_in(const std::vector<Measurement>& all);
 
 // 1 - pair_reduction against particles, per backend of the size group's case.
@@ -40,9 +37,6 @@ std::string exponent_text(std::optional<double> e);
 
 // Broad-phase time against particles, per backend of the size group's case, with fitted exponents.
 PlotFile time_vs_size_plot(const std::vector<Measurement>& all, const std::string& case_name);
-
-// The share of the frame's time per stage for the seed group's configurations.
-PlotFile stage_share_plot(const std::vector<Measurement>& all);
 
 // Every figure of the report, in the order it shows them.
 std::vector<PlotFile> report_plots(const std::vector<Measurement>& all);

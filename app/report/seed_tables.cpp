@@ -46,7 +46,7 @@ MarkdownTable seed_table_1_reproduced(const std::vector<Measurement>& all)
             continue;
         }
         t.add_row({r.label, case_with_grid(*m) + ", " + r.backend, fixed(r.seed_ms, 0), min_median_max(m->collision()),
-                   fixed(m->frame().median), sig3(m->penetrations_per_frame()), sig3(m->missed_per_frame())});
+                   fixed(m->frame().median), sig3(judged_run(all, *m).penetrations_per_frame()), sig3(m->missed_per_frame())});
     }
     return t;
 }
@@ -95,7 +95,7 @@ MarkdownTable seed_table_2_reproduced(const std::vector<Measurement>& all)
             if (const Measurement* m = find_one(all, {"seed", r.case_name, primary, r.response})) {
                 const auto mc = m->counts[oracle::Metric::missed_contacts];
                 missed = missed && mc ? std::optional<std::uint64_t>(*missed + *mc) : std::nullopt;
-                const auto p = m->penetrations_per_frame();
+                const auto p = judged_run(all, *m).penetrations_per_frame();
                 if (p) pen.push_back(*p);
                 pen_measured = pen_measured && p;
             }
@@ -130,7 +130,7 @@ MarkdownTable seed_table_2_reproduced(const std::vector<Measurement>& all)
                                    ? sig3(brute->collision().median / m->collision().median) + "x"
                                    : "n/a",
                                m ? count(m->counts[oracle::Metric::missed_contacts]) : "",
-                               m ? sig3(m->penetrations_per_frame()) : ""});
+                               m ? sig3(judged_run(all, *m).penetrations_per_frame()) : ""});
         t.add_row(row);
     }
     return t;
