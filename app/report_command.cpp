@@ -102,7 +102,8 @@ report::StoredSweep run_sweep(const ReportArgs& a, const CLI::App& cmd, const fs
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < configs.size(); ++i) {
         const fs::path scratch = out / "runs" / std::to_string(i + 1);
-        sweep.measurements.push_back(run_configuration(configs[i], scenes[i], configs[i].repeats, scratch, a.keep_runs));
+        sweep.measurements.push_back(
+            run_configuration(configs[i], scenes[i], configs[i].repeats, scratch, a.keep_runs));
         const auto& m = sweep.measurements.back();
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::printf("[%zu/%zu %.0f s] %s: frame %s ms, self-collision %s ms, %s penetrations + %s crossings + %s "
@@ -172,11 +173,14 @@ void register_report(CLI::App& root, CommandAction& action)
     auto* cases = cmd->add_option("--cases", a->cases, "Folder with the case files")->capture_default_str();
     auto* quick = cmd->add_flag("--quick", a->quick,
                                 "A small sweep (under a minute): few frames, 16x16..24x24 grids, three backends");
-    auto* repeats = cmd->add_option("--repeats", a->repeats, "Runs per configuration of the cheap rungs (default 3, --quick 2; proximity and ccd: 1)")
-                        ->check(CLI::Range(1, 100));
-    auto* frames = cmd->add_option("--frames", a->frames,
-                                   "Frames of every run (default: per case, up to where it has crumpled; see reports/README.md)")
-                       ->check(CLI::Range(1, 100000));
+    auto* repeats =
+        cmd->add_option("--repeats", a->repeats,
+                        "Runs per configuration of the cheap rungs (default 3, --quick 2; proximity and ccd: 1)")
+            ->check(CLI::Range(1, 100));
+    auto* frames =
+        cmd->add_option("--frames", a->frames,
+                        "Frames of every run (default: per case, up to where it has crumpled; see reports/README.md)")
+            ->check(CLI::Range(1, 100000));
     auto* keep = cmd->add_flag("--keep-runs", a->keep_runs, "Keep every run's outputs under DIR/runs/");
     cmd->add_option("--from", a->from, "Render the report from a stored sweep.json instead of running the sweep")
         ->excludes(quick)

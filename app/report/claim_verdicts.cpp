@@ -289,14 +289,15 @@ std::vector<ClaimVerdict> judge_harness(const std::vector<Measurement>& all)
                 }
             }
         }
-        out.push_back({"backend-invariance",
-                       "Every backend and every k gives the same contacts and the same trajectory (centre of mass and kinetic energy in every frame)",
-                       "README, Self-collision",
-                       std::to_string(differing) + " of " + std::to_string(checked) +
-                           " groups of configurations differing only in backend or k disagree" + first_difference,
-                       checked == 0     ? Verdict::NotMeasured
-                       : differing == 0 ? Verdict::Agrees
-                                        : Verdict::Disagrees});
+        out.push_back(
+            {"backend-invariance",
+             "Every backend and every k gives the same contacts and the same trajectory (centre of mass and kinetic energy in every frame)",
+             "README, Self-collision",
+             std::to_string(differing) + " of " + std::to_string(checked) +
+                 " groups of configurations differing only in backend or k disagree" + first_difference,
+             checked == 0     ? Verdict::NotMeasured
+             : differing == 0 ? Verdict::Agrees
+                              : Verdict::Disagrees});
     }
     {
         int unrepeatable = 0, non_finite = 0;

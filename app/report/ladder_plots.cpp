@@ -19,8 +19,7 @@ std::vector<int> frontier_grids(const std::vector<Measurement>& all)
 {
     std::vector<int> out;
     for (const auto& m : all)
-        if (on_ladder(m) && std::find(out.begin(), out.end(), m.config.grid) == out.end())
-            out.push_back(m.config.grid);
+        if (on_ladder(m) && std::find(out.begin(), out.end(), m.config.grid) == out.end()) out.push_back(m.config.grid);
     std::sort(out.begin(), out.end());
     return out;
 }

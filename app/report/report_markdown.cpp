@@ -2,8 +2,8 @@
 
 #include "app/report/ladder_plots.hpp"
 #include "app/report/measurement_lookup.hpp"
-#include "app/report/rung_costs.hpp"
 #include "app/report/number_format.hpp"
+#include "app/report/rung_costs.hpp"
 #include "app/report/seed_figures.hpp"
 #include "app/report/seed_tables.hpp"
 
@@ -40,12 +40,12 @@ MarkdownTable machine_table(const ReportContext& ctx)
     t.add_row({"started (UTC)", ctx.started_utc});
     std::string costly;
     for (const auto& r : ctx.plan.costly_rungs) costly += (costly.empty() ? "" : " and ") + r;
-    t.add_row({"sweep", std::to_string(ctx.configurations) + " configurations, " + std::to_string(ctx.runs) +
-                            " runs: " + std::to_string(ctx.plan.repeats) + " repeats per configuration (" + costly +
-                            ": 1; the backends group: " +
-                            std::to_string(std::min(ctx.plan.repeats, ctx.plan.backend_repeats)) +
-                            "); the first repeat runs under the oracles, the others time the engine alone" +
-                            (ctx.plan.quick ? " (--quick)" : "")});
+    t.add_row({"sweep",
+               std::to_string(ctx.configurations) + " configurations, " + std::to_string(ctx.runs) +
+                   " runs: " + std::to_string(ctx.plan.repeats) + " repeats per configuration (" + costly +
+                   ": 1; the backends group: " + std::to_string(std::min(ctx.plan.repeats, ctx.plan.backend_repeats)) +
+                   "); the first repeat runs under the oracles, the others time the engine alone" +
+                   (ctx.plan.quick ? " (--quick)" : "")});
     t.add_row({"frames per run", plan_frames_text(ctx.plan)});
     t.add_row({"sweep wall time", fixed(ctx.wall_s, 1) + " s (" + fixed(ctx.wall_s / 60.0, 1) + " min)"});
     return t;
@@ -216,7 +216,8 @@ std::string ladder_sections(const ReportContext& ctx, const std::vector<Measurem
          render_markdown_table(case_frames_table(all, base)) + "\n";
     o += "### The frontier per cloth size\n\n";
     for (int grid : frontier_grids(all))
-        if (const PlotFile* p = plot_named(plots, "frontier_" + std::to_string(grid) + "x" + std::to_string(grid) + ".svg"))
+        if (const PlotFile* p =
+                plot_named(plots, "frontier_" + std::to_string(grid) + "x" + std::to_string(grid) + ".svg"))
             o += image(*p);
     o += "### Each rung's frame time against " + base + "'s, in the same run\n\n";
     o += "\"No measurable difference\": both responses take under " + percent(kMeasurableShare, 0) +
@@ -281,15 +282,14 @@ std::string render_report_markdown(const ReportContext& ctx, const std::vector<M
 
     const auto claims = judge_seed_claims(all);
     o += "## The seed's claims, tested\n\n";
-    o +=
-        "Each claim of the seed paper against what the oracles and timers measured in this sweep. Times are the "
-        "self-collision time per frame (broad phase in every substep, the response, and the end-of-frame detection), "
-        "median of the repeats; \"beyond the repeat spread\" means the fastest repeat of one is slower than the "
-        "slowest of the other, and \"no measurable difference\" that both responses take under 1% of their frames. "
-        "\"Not tested\": the cloth never touched itself in the runs behind the claim. Penetrations are "
-        "intersecting non-adjacent triangle pairs (exact CGAL predicates), counted per frame (for the seed and "
-        "backends runs, from the ladder run of the same trajectory); missed contacts are particle pairs closer "
-        "than the thickness that the engine's broad phase did not return.\n\n";
+    o += "Each claim of the seed paper against what the oracles and timers measured in this sweep. Times are the "
+         "self-collision time per frame (broad phase in every substep, the response, and the end-of-frame detection), "
+         "median of the repeats; \"beyond the repeat spread\" means the fastest repeat of one is slower than the "
+         "slowest of the other, and \"no measurable difference\" that both responses take under 1% of their frames. "
+         "\"Not tested\": the cloth never touched itself in the runs behind the claim. Penetrations are "
+         "intersecting non-adjacent triangle pairs (exact CGAL predicates), counted per frame (for the seed and "
+         "backends runs, from the ladder run of the same trajectory); missed contacts are particle pairs closer "
+         "than the thickness that the engine's broad phase did not return.\n\n";
     o += render_markdown_table(verdict_table("claims", claims)) + "\n";
     o += "### Where our figures disagree with the paper\n\n";
     int disagreements = 0;

@@ -102,8 +102,7 @@ MarkdownTable rung_cost_table(const std::vector<Measurement>& all, const std::st
                        base ? (base == m ? "1" : time_ratio_text(*m, *base)) : "not measured", share(resp, frame),
                        share(sl, frame), share(bp, frame), share(std::max(0.0, frame - resp - sl - bp), frame),
                        sig3(m->penetrations_per_frame()), sig3(m->crossings_per_frame()),
-                       ccd ? sig3(m->counter("impulse_iterations")) : "—",
-                       ccd ? sig3(m->counter("impact_zones")) : "—",
+                       ccd ? sig3(m->counter("impulse_iterations")) : "—", ccd ? sig3(m->counter("impact_zones")) : "—",
                        ccd ? count(m->impact_zone_max_particles) + " of " + std::to_string(m->particles) : "—"});
         }
     return t;
@@ -125,9 +124,9 @@ MarkdownTable rung_ratio_table(const std::vector<Measurement>& all, const std::s
     for (const char* group : {"size", "ladder"})
         for (const auto& c : cases_of(all, group))
             for (const auto* base : select(all, {group, c, "", base_rung})) {
-                std::vector<std::string> row = {c, std::to_string(base->config.grid) + "x" +
-                                                       std::to_string(base->config.grid),
-                                                fixed(base->frame().median)};
+                std::vector<std::string> row = {
+                    c, std::to_string(base->config.grid) + "x" + std::to_string(base->config.grid),
+                    fixed(base->frame().median)};
                 for (const auto& r : rungs) {
                     const Measurement* m = same_run_with(all, *base, r);
                     row.push_back(m ? time_ratio_text(*m, *base) : "not measured");
@@ -163,8 +162,13 @@ MarkdownTable motion_table(const std::vector<Measurement>& all, const std::strin
 {
     MarkdownTable t;
     t.id = "motion";
-    t.headers = {"case", "rung", "frames", "max centre-of-mass distance to " + base_rung + " (of the cloth's size)",
-                 "at frame", "mean kinetic energy / " + base_rung + "'s", "largest impact zone (of the particles)"};
+    t.headers = {"case",
+                 "rung",
+                 "frames",
+                 "max centre-of-mass distance to " + base_rung + " (of the cloth's size)",
+                 "at frame",
+                 "mean kinetic energy / " + base_rung + "'s",
+                 "largest impact zone (of the particles)"};
     t.aligns.assign(t.headers.size(), Align::Right);
     t.aligns[0] = t.aligns[1] = Align::Left;
     for (const auto& c : cases_of(all, "ladder")) {
@@ -188,8 +192,12 @@ MarkdownTable case_frames_table(const std::vector<Measurement>& all, const std::
 {
     MarkdownTable t;
     t.id = "case-frames";
-    t.headers = {"case", "grid", "frames", "first contact (" + base_rung + ")",
-                 "first penetration (" + base_rung + ")", "first crossing (" + base_rung + ")"};
+    t.headers = {"case",
+                 "grid",
+                 "frames",
+                 "first contact (" + base_rung + ")",
+                 "first penetration (" + base_rung + ")",
+                 "first crossing (" + base_rung + ")"};
     t.aligns = {Align::Left, Align::Right, Align::Right, Align::Right, Align::Right, Align::Right};
     for (const auto& c : cases_of(all, "ladder"))
         if (const Measurement* m = find_one(all, {"ladder", c, "", base_rung}))
@@ -252,8 +260,9 @@ std::vector<std::string> ladder_summary(const std::vector<Measurement>& all, con
         if (!runs.empty() && !any_contact(runs)) untouched += (untouched.empty() ? "" : " and ") + c;
     }
     if (!untouched.empty())
-        out.push_back(untouched + " never touched themselves in their ladder runs (no engine contact, no true contact): "
-                                  "their rows show what a rung costs when it has nothing to resolve.");
+        out.push_back(untouched +
+                      " never touched themselves in their ladder runs (no engine contact, no true contact): "
+                      "their rows show what a rung costs when it has nothing to resolve.");
     int capped = 0;
     for (const auto& m : all) capped += m.pass_caps.empty() ? 0 : 1;
     out.push_back(std::to_string(capped) + " of " + std::to_string(all.size()) +
@@ -283,8 +292,9 @@ std::vector<const Measurement*> substeps_runs(const std::vector<Measurement>& al
     std::vector<const Measurement*> out;
     for (const auto* m : select(all, {"knobs", c, "", ""}))
         if (m->first_penetration_frame >= 0) out.push_back(m);
-    std::stable_sort(out.begin(), out.end(),
-                     [](const Measurement* a, const Measurement* b) { return a->config.substeps < b->config.substeps; });
+    std::stable_sort(out.begin(), out.end(), [](const Measurement* a, const Measurement* b) {
+        return a->config.substeps < b->config.substeps;
+    });
     return out;
 }
 
@@ -376,8 +386,8 @@ std::vector<std::string> substeps_remarks(const std::vector<Measurement>& all)
         if (!hidden.empty() && runs.front()->frames_run > kShortWindow)
             r += " A window of the first " + std::to_string(kShortWindow) +
                  " frames (the previous report's) shows 0 penetrations for " + hidden +
-                 " beside the earlier folds of the other runs: that is the 0 against 86.3 it reported, a difference of "
-                 "when the cloth folds, not of how well IM holds it.";
+                 " beside the earlier folds of the other runs: that is why its rows read 0 there, a difference of when "
+                 "the cloth folds, not of how well the response holds it.";
         out.push_back(r);
     }
     return out;

@@ -46,7 +46,8 @@ MarkdownTable seed_table_1_reproduced(const std::vector<Measurement>& all)
             continue;
         }
         t.add_row({r.label, case_with_grid(*m) + ", " + r.backend, fixed(r.seed_ms, 0), min_median_max(m->collision()),
-                   fixed(m->frame().median), sig3(judged_run(all, *m).penetrations_per_frame()), sig3(m->missed_per_frame())});
+                   fixed(m->frame().median), sig3(judged_run(all, *m).penetrations_per_frame()),
+                   sig3(m->missed_per_frame())});
     }
     return t;
 }

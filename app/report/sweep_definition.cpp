@@ -29,7 +29,6 @@ SweepPlan quick_plan()
 {
     SweepPlan p;
     p.quick = true;
-    p.ladder_cases = {"crumple-squeeze", "drop-on-sphere", "hanging-1"};
     p.all_frames = 12;
     p.grid = 12;
     p.size_cases = {"crumple-squeeze"};
@@ -84,22 +83,49 @@ std::vector<SweepConfig> build_sweep(const SweepPlan& p, const std::vector<CaseD
     for (const auto& name : p.ladder_cases) {
         const auto& d = find(name);
         for (const auto& rung : p.ladder_rungs)
-            add({"ladder", name, own_grid(d), p.ladder_backend, rung, d.substeps, d.k, p.frames_of(d), {},
-                 p.repeats_of(rung), true});
+            add({"ladder",
+                 name,
+                 own_grid(d),
+                 p.ladder_backend,
+                 rung,
+                 d.substeps,
+                 d.k,
+                 p.frames_of(d),
+                 {},
+                 p.repeats_of(rung),
+                 true});
     }
     for (const auto& name : p.size_cases) {
         const auto& d = find(name);
         for (int grid : p.sizes)
             for (const auto& rung : p.ladder_rungs)
-                add({"size", name, grid, p.ladder_backend, rung, d.substeps, d.k, p.frames_of(d), {},
-                     p.repeats_of(rung), false});
+                add({"size",
+                     name,
+                     grid,
+                     p.ladder_backend,
+                     rung,
+                     d.substeps,
+                     d.k,
+                     p.frames_of(d),
+                     {},
+                     p.repeats_of(rung),
+                     false});
     }
     for (const auto& name : p.large_size_cases) {
         const auto& d = find(name);
         for (int grid : p.large_sizes)
             for (const auto& rung : p.ladder_rungs)
-                add({"size", name, grid, p.ladder_backend, rung, d.substeps, d.k, p.frames_of(d), {},
-                     p.repeats_of(rung), false});
+                add({"size",
+                     name,
+                     grid,
+                     p.ladder_backend,
+                     rung,
+                     d.substeps,
+                     d.k,
+                     p.frames_of(d),
+                     {},
+                     p.repeats_of(rung),
+                     false});
     }
     for (const auto& name : p.seed_cases) {
         const auto& d = find(name);
@@ -125,8 +151,17 @@ std::vector<SweepConfig> build_sweep(const SweepPlan& p, const std::vector<CaseD
         const auto& d = find(name);
         if (has_backend(p.ladder_backend))
             for (int s : p.substeps)
-                add({"knobs", name, own_grid(d), p.ladder_backend, p.substeps_rung, s, d.k, p.frames_of(d), {},
-                     p.repeats, false});
+                add({"knobs",
+                     name,
+                     own_grid(d),
+                     p.ladder_backend,
+                     p.substeps_rung,
+                     s,
+                     d.k,
+                     p.frames_of(d),
+                     {},
+                     p.repeats,
+                     false});
         for (int k : p.ks)
             for (const auto& backend : p.backends)
                 if (is_fixdec_backend(backend))

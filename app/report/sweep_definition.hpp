@@ -67,9 +67,8 @@ struct SweepPlan {
     // starts in contact and lands by frame 12 (its kinetic energy is down to a tenth by frame 40):
     // 40 frames, as the continuous oracle takes up to 3 s a frame on IM's crossings there.
     // hanging-1 first touches itself at frame 38: 100 frames for the hanging scenes.
-    std::map<std::string, int> case_frames = {{"crumple-squeeze", 200}, {"crumple-twist", 240},
-                                              {"drop-on-sphere", 200},  {"accordion-fold", 40},
-                                              {"hanging-1", 100},       {"hanging-2", 100},
+    std::map<std::string, int> case_frames = {{"crumple-squeeze", 200}, {"crumple-twist", 240}, {"drop-on-sphere", 200},
+                                              {"accordion-fold", 40},   {"hanging-1", 100},     {"hanging-2", 100},
                                               {"hanging-3", 100}};
     int all_frames = 0;  // > 0: every run has this many frames (--frames)
     std::vector<std::string> ladder_rungs = {"pcm", "im", "proximity", "ccd"};
@@ -115,8 +114,8 @@ inline bool is_fixdec_backend(const std::string& backend)
 
 inline SweepPlan full_plan() { return SweepPlan{}; }
 
-// Small enough to finish in well under a minute: few frames, 12x12..16x16 grids, three cases,
-// a subset of the backends (brute force, the project's FixDeC and the uniform grid), every rung.
+// Small enough to finish in well under a minute: 12 frames, 8x8..16x16 grids, every case on the
+// ladder (the seed's tables read their penetrations from it), a subset of the backends (brute force, the project's FixDeC and the uniform grid), every rung.
 SweepPlan quick_plan();
 
 // Every frame count of the plan set to `frames` (the --frames option).

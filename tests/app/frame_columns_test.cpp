@@ -85,6 +85,37 @@ TEST(FrameColumns, HeaderAndRowsHaveTheSameCellsForEverySceneAndOracleSet)
         }
 }
 
+TEST(FrameColumns, CentreOfMassAndKineticEnergyAreTheEnginesEveryFrame)
+{
+    Scene s = small("drop-on-sphere", true);  // falling: the centre of mass moves every frame
+    s.oracles = {};
+    test::TempDir dir;
+    app::RunOptions opt;
+    opt.out_dir = dir.path;
+    app::run_scene(s, opt);
+    const auto t = app::report::read_frames_csv((dir.path / "frames.csv").string());
+    const auto x = t.column("com_x"), y = t.column("com_y"), z = t.column("com_z"), ke = t.column("kinetic_energy");
+    ASSERT_EQ(x.size(), static_cast<std::size_t>(s.time.frames));
+    Engine engine(s);
+    for (int f = 0; f < s.time.frames; ++f) {
+        engine.step_frame();
+        const Cloth& c = engine.cloth();
+        double m = 0.0, w[3] = {0.0, 0.0, 0.0};
+        for (std::uint32_t p = 0; p < c.size(); ++p) {
+            m += c.mass[p];
+            for (int a = 0; a < 3; ++a) w[a] += c.mass[p] * c.x(a, p);
+        }
+        const std::optional<double>* cells[3] = {&x[f], &y[f], &z[f]};
+        for (int a = 0; a < 3; ++a) {
+            ASSERT_TRUE(cells[a]->has_value()) << "frame " << f + 1;
+            EXPECT_NEAR(**cells[a], w[a] / m, 1e-8 * (1.0 + std::abs(w[a] / m))) << "frame " << f + 1 << " axis " << a;
+        }
+        ASSERT_TRUE(ke[f].has_value());
+        EXPECT_NEAR(*ke[f], engine.last_frame().kinetic_energy, 1e-8 * (1.0 + engine.last_frame().kinetic_energy));
+    }
+    EXPECT_LT(*y.back(), *y.front());  // it fell
+}
+
 TEST(FrameColumns, ARenamedColumnFailsTheReport)
 {
     Scene s = small("hanging-2", true);
@@ -93,8 +124,12 @@ TEST(FrameColumns, ARenamedColumnFailsTheReport)
     opt.out_dir = dir.path;
     app::run_scene(s, opt);
     const std::string text = test::read_text(dir.path / "frames.csv");
+    std::vector<std::string> effects;
+    const Engine engine(s);
+    for (const auto& e : engine.timings()) effects.push_back(e.name);
     // As written, the report's timing reader finds every column it asks for.
-    EXPECT_NO_THROW(app::report::detail::timing_of(app::report::parse_frames_csv(text, "frames.csv"), s.oracles, 1.0));
+    EXPECT_NO_THROW(
+        app::report::detail::timing_of(app::report::parse_frames_csv(text, "frames.csv"), s.oracles, effects, 1.0));
     // The self-collision effect renamed: the reader names the file and the column, not 0.
     std::string renamed = text;
     const auto at = renamed.find("self_collision_ms");
@@ -102,7 +137,7 @@ TEST(FrameColumns, ARenamedColumnFailsTheReport)
     renamed.replace(at, 17, "collision_ms");
     const auto t = app::report::parse_frames_csv(renamed, "run/frames.csv");
     try {
-        app::report::detail::timing_of(t, s.oracles, 1.0);
+        app::report::detail::timing_of(t, s.oracles, effects, 1.0);
         FAIL() << "a missing column was read";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("run/frames.csv"), std::string::npos) << e.what();

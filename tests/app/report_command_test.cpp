@@ -59,7 +59,8 @@ std::vector<std::vector<std::string>> table_rows(const std::string& md, const st
 
 void check_outputs(const std::filesystem::path& out, const std::string& output)
 {
-    for (const char* f : {"README.md", "sweep.json", "frontier.svg", "stage_shares.svg"})
+    for (const char* f : {"README.md", "sweep.json", "frontier_12x12.svg", "stage_shares.svg",
+                          "motion_crumple-squeeze.svg", "energy_crumple-squeeze.svg"})
         EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
     EXPECT_FALSE(std::filesystem::exists(out / "runs"));  // scratch runs are removed
     EXPECT_NE(output.find("configurations"), std::string::npos) << output;
@@ -95,12 +96,21 @@ void check_verdicts_and_machine(const std::filesystem::path& out)
     const std::string md = test::read_text(out / "README.md");
     const auto claims = table_rows(md, "claims");
     EXPECT_GE(claims.size(), 5u);
-    const std::set<std::string> verdicts = {"**agrees**", "**partly**", "**not confirmed**", "**disagrees**",
-                                            "**not measured**"};
+    bool touched = false;  // some FixDeC run had an engine contact
+    const auto sweep = nlohmann::json::parse(test::read_text(out / "sweep.json"));
+    for (const auto& c : sweep["configurations"])
+        if (c["backend"].get<std::string>().rfind("fixdec", 0) == 0 && c["counts"]["pairs_contact"].get<int>() > 0)
+            touched = true;
+    const std::set<std::string> verdicts = {"**agrees**",    "**partly**",     "**not confirmed**",
+                                            "**disagrees**", "**not tested**", "**not measured**"};
     for (const auto& r : claims) {
         ASSERT_EQ(r.size(), 4u);
         EXPECT_TRUE(verdicts.count(r[3])) << r[3];
         EXPECT_FALSE(r[2].empty()) << r[0];
+        // A claim about contacts is tested only by runs in which the cloth touched itself.
+        if (r[0].find("loses no contact") != std::string::npos) {
+            EXPECT_EQ(r[3] == "**not tested**", !touched) << r[2];
+        }
     }
     const auto machine = table_rows(md, "machine");
     std::map<std::string, std::string> items;
@@ -110,6 +120,20 @@ void check_verdicts_and_machine(const std::filesystem::path& out)
     EXPECT_GE(std::stoi(items["processors (nproc)"]), 1);
     EXPECT_NE(items["command"].find("report --quick"), std::string::npos);
     EXPECT_NE(md.find("Where our figures disagree with the paper"), std::string::npos);
+}
+
+void check_ladder_tables(const std::filesystem::path& out)
+{
+    const std::string md = test::read_text(out / "README.md");
+    // The quick ladder: seven cases x four rungs, and one smaller grid of crumple-squeeze.
+    EXPECT_EQ(table_rows(md, "case-frames").size(), 7u);
+    EXPECT_EQ(table_rows(md, "rung-costs").size(), 28u);
+    EXPECT_EQ(table_rows(md, "motion").size(), 21u);  // every rung beside IM
+    const auto ratios = table_rows(md, "rung-ratios");
+    ASSERT_EQ(ratios.size(), 8u);
+    for (const auto& r : ratios)
+        for (std::size_t k = 3; k < r.size(); ++k) EXPECT_NE(r[k], "not measured") << r[0];
+    EXPECT_EQ(table_rows(md, "substeps").size(), 2u);  // hanging-1 at 2 and 4 substeps
 }
 
 void check_sweep_table(const std::filesystem::path& out)
@@ -126,12 +150,12 @@ void check_sweep_table(const std::filesystem::path& out)
     for (const auto& c : configs) {
         const std::string id = c["id"];
         EXPECT_TRUE(ids.count("`" + id + "`")) << id;
-        EXPECT_EQ(c["repeats"].size(), 2u) << id;
+        EXPECT_EQ(c["repeats"].size(), c["repeats_planned"].get<std::size_t>()) << id;
         EXPECT_EQ(c["frames_run"], c["frames"]) << id;
         EXPECT_GT(c["ms_per_frame"]["frame"]["median"].get<double>(), 0.0) << id;
         const int grid = c["grid"];
-        EXPECT_GE(grid, 16) << id;
-        EXPECT_LE(grid, 24) << id;
+        EXPECT_GE(grid, 8) << id;
+        EXPECT_LE(grid, 16) << id;
         EXPECT_EQ(c["particles"], grid * grid);
         EXPECT_TRUE(std::find(names.begin(), names.end(), c["backend"].get<std::string>()) != names.end()) << id;
         rungs.insert(c["response"].get<std::string>());
@@ -140,8 +164,8 @@ void check_sweep_table(const std::filesystem::path& out)
         for (const auto& [oracle, spread] : c["ms_per_frame"]["oracles"].items())
             EXPECT_GT(spread["median"].get<double>(), 0.0);
     }
-    EXPECT_EQ(rungs.size(), app::report::response_rungs().size());
-    EXPECT_EQ(seed_pairs.size(), 3u * app::report::response_rungs().size());
+    EXPECT_EQ(rungs, (std::set<std::string>{"pcm", "im", "proximity", "ccd"}));
+    EXPECT_EQ(seed_pairs.size(), 3u * 2u);  // the seed's three scenes x PCM and IM
 }
 
 void check_plots(const std::filesystem::path& out)
@@ -152,8 +176,8 @@ void check_plots(const std::filesystem::path& out)
     for (auto it = std::sregex_iterator(md.begin(), md.end(), image); it != std::sregex_iterator(); ++it)
         files.insert((*it)[1].str());
     for (const char* f :
-         {"frontier.svg", "stage_shares.svg", "pair_reduction_hanging-1.svg", "time_vs_size_hanging-1.svg",
-          "pair_reduction_crumple-squeeze.svg", "time_vs_size_crumple-twist.svg"})
+         {"frontier_8x8.svg", "frontier_12x12.svg", "stage_shares.svg", "motion_hanging-1.svg", "energy_hanging-1.svg",
+          "motion_drop-on-sphere.svg", "pair_reduction_crumple-squeeze.svg", "time_vs_size_crumple-squeeze.svg"})
         EXPECT_TRUE(files.count(f)) << f;
     for (const auto& f : files) {
         EXPECT_EQ(f.find('/'), std::string::npos) << "links must be relative to the report: " << f;
@@ -203,6 +227,10 @@ TEST(ReportCommand, QuickSweepWritesEveryTablePlotAndMeasurement)
         check_verdicts_and_machine(out);
     }
     {
+        SCOPED_TRACE("ladder tables");
+        check_ladder_tables(out);
+    }
+    {
         SCOPED_TRACE("sweep table");
         check_sweep_table(out);
     }
@@ -219,11 +247,10 @@ TEST(ReportCommand, QuickSweepWritesEveryTablePlotAndMeasurement)
         const auto j1 = nlohmann::json::parse(test::read_text(out / "sweep.json"));
         const auto j2 = nlohmann::json::parse(test::read_text(again / "sweep.json"));
         EXPECT_EQ(j1, j2);  // every measurement survives the round trip
-        const std::string md1 = test::read_text(out / "README.md"), md2 = test::read_text(again / "README.md");
-        for (const char* id : {"claims", "checks", "table-1", "table-2", "exponents", "knobs", "sweep"})
-            EXPECT_EQ(table_rows(md1, id), table_rows(md2, id)) << id;
-        EXPECT_EQ(test::read_text(out / "frontier.svg"), test::read_text(again / "frontier.svg"));
-        EXPECT_NE(md2.find("rendered from sweep.json by"), std::string::npos);
+        // The README, byte for byte: what the committed reports/ promises for its README.md.
+        EXPECT_EQ(test::read_text(out / "README.md"), test::read_text(again / "README.md"));
+        for (const char* f : {"frontier_12x12.svg", "stage_shares.svg", "motion_crumple-squeeze.svg"})
+            EXPECT_EQ(test::read_text(out / f), test::read_text(again / f)) << f;
         check_plots(again);
     }
 }

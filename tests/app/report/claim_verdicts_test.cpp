@@ -68,6 +68,42 @@ TEST(ClaimVerdicts, NoDifferenceBeyondTheSpreadIsNotConfirmation)
     EXPECT_EQ(verdict_name(Verdict::Unconfirmed), "not confirmed");
 }
 
+TEST(ClaimVerdicts, NothingTouchedIsNotTestedAndAContradictionStaysOne)
+{
+    auto ms = test::seed_group(10.0, 1.0, 1.5, 0);
+    for (auto& m : ms) m.counts.pairs_contact = 0;  // a --quick sweep: the cloth never touched itself
+    const auto vs = judge_seed_claims(ms);
+    EXPECT_EQ(by_id(vs, "fixdec-finds-every-contact").verdict, Verdict::NotTested);
+    EXPECT_EQ(by_id(vs, "im-stops-penetration").verdict, Verdict::NotTested);
+    // PCM and no response penetrate in seed_group: a contradiction, contact or not.
+    EXPECT_EQ(by_id(vs, "fixdec-no-penetration").verdict, Verdict::Disagrees);
+    for (auto& m : ms) m.counts[oracle::Metric::penetrations] = 0;
+    EXPECT_EQ(by_id(judge_seed_claims(ms), "fixdec-no-penetration").verdict, Verdict::NotTested);
+    EXPECT_EQ(by_id(vs, "fixdec-faster").verdict, Verdict::Agrees);  // times are measured with or without contact
+    EXPECT_EQ(verdict_name(Verdict::NotTested), "not tested");
+    // Penetrations without a contact still contradict "IM solves the penetration problem".
+    auto pen = test::seed_group(10.0, 1.0, 1.5, 7);
+    for (auto& m : pen) m.counts.pairs_contact = 0;
+    EXPECT_EQ(by_id(judge_seed_claims(pen), "im-stops-penetration").verdict, Verdict::Disagrees);
+    EXPECT_EQ(unless_untouched(Verdict::Disagrees, false), Verdict::Disagrees);
+    EXPECT_EQ(unless_untouched(Verdict::Agrees, true), Verdict::Agrees);
+}
+
+TEST(ClaimVerdicts, ResponsesUnderOnePercentOfTheFrameAreNoMeasurableDifference)
+{
+    // IM 1.5x PCM beyond the spread, but both responses take 0.5% of the frame: what differs is
+    // the broad phase, not the response.
+    auto ms = test::seed_group(10.0, 1.0, 1.5, 0);
+    for (auto& m : ms)
+        for (auto& r : m.repeats) r.response_ms = 0.005 * r.frame_ms;
+    const auto vs = judge_seed_claims(ms);
+    for (const char* id : {"im-costs-more", "fixdec-im-faster-than-pcm"}) {
+        const auto& v = by_id(vs, id);
+        EXPECT_EQ(v.verdict, Verdict::Unconfirmed) << id;
+        EXPECT_NE(v.measured.find("no measurable difference"), std::string::npos) << v.measured;
+    }
+}
+
 TEST(ClaimVerdicts, NoMeasurementsMeansNotMeasured)
 {
     for (const auto& v : judge_seed_claims({})) EXPECT_EQ(v.verdict, Verdict::NotMeasured) << v.id;

@@ -14,7 +14,7 @@ Scene hanging1() { return load_scene((test::source_dir() / "cases" / "hanging-1.
 
 TEST(ConfigRunner, ConfiguredSceneSetsEveryDial)
 {
-    const SweepConfig c{"size", "hanging-1", 12, "grid", "pcm", 3, 4, 9};
+    const SweepConfig c{"size", "hanging-1", 12, "grid", "pcm", 3, 4, 9, {}, 2, false};
     const Scene s = configured_scene(hanging1(), c);
     EXPECT_EQ(s.cloth.nx, 12);
     EXPECT_EQ(s.cloth.ny, 12);
@@ -26,12 +26,15 @@ TEST(ConfigRunner, ConfiguredSceneSetsEveryDial)
     EXPECT_EQ(sc->broadphase.k, 4);
     EXPECT_EQ(sc->response, Response::pcm);
     EXPECT_EQ(s.oracles, hanging1().oracles);
+    SweepConfig judged_detections = c;
+    judged_detections.oracles = {"contacts"};
+    EXPECT_EQ(configured_scene(hanging1(), judged_detections).oracles, std::vector<std::string>{"contacts"});
 }
 
 TEST(ConfigRunner, CasesWithoutSelfCollisionOrBadDialsAreInputErrors)
 {
     Scene s = hanging1();
-    const SweepConfig c{"size", "hanging-1", 12, "grid", "pcm", 3, 4, 9};
+    const SweepConfig c{"size", "hanging-1", 12, "grid", "pcm", 3, 4, 9, {}, 2, false};
     SweepConfig bad_backend = c;
     bad_backend.backend = "no-such-backend";
     EXPECT_THROW(configured_scene(s, bad_backend), InputError);
@@ -41,7 +44,7 @@ TEST(ConfigRunner, CasesWithoutSelfCollisionOrBadDialsAreInputErrors)
 
 TEST(ConfigRunner, RepeatsMatchADirectRunAndTheScratchFolderGoes)
 {
-    const SweepConfig c{"size", "hanging-1", 10, "fixdec", "im", 2, 2, 6};
+    const SweepConfig c{"size", "hanging-1", 10, "fixdec", "im", 2, 2, 6, {}, 2, false};
     const Scene scene = configured_scene(hanging1(), c);
     test::TempDir dir;
     const auto m = run_configuration(c, scene, 2, dir.path / "run", false);
@@ -74,9 +77,38 @@ TEST(ConfigRunner, RepeatsMatchADirectRunAndTheScratchFolderGoes)
     }
 }
 
+TEST(ConfigRunner, TimingRepeatsRunWithoutOraclesAndMustRepeatTheMotion)
+{
+    const SweepConfig c{"ladder", "hanging-1", 10, "fixdec", "im", 2, 2, 5, {}, 2, true};
+    const Scene scene = configured_scene(hanging1(), c);
+    ASSERT_FALSE(scene.oracles.empty());
+    test::TempDir dir;
+    const auto m = run_configuration(c, scene, 2, dir.path / "run", true);
+    EXPECT_FALSE(load_scene((dir.path / "run" / "repeat-1" / "scene.toml").string()).oracles.empty());
+    EXPECT_TRUE(load_scene((dir.path / "run" / "repeat-2" / "scene.toml").string()).oracles.empty());
+    EXPECT_TRUE(m.repeatable);
+    ASSERT_EQ(m.motion.size(), 5u);
+    EXPECT_EQ(m.trajectory, detail::motion_digest(m.motion));
+    EXPECT_EQ(m.trajectory.size(), 16u);
+    EXPECT_GT(m.cloth_extent, 0.0);
+    EXPECT_EQ(m.first_penetration_frame >= 0, true);  // the judged run counted penetrations
+    // The frame is integration plus every effect: the stages without the self-collision split.
+    for (const auto& r : m.repeats) {
+        double sum = 0.0;
+        for (const auto& [name, ms] : r.stage_ms)
+            if (name.rfind("self_collision.", 0) != 0) sum += ms;
+        EXPECT_NEAR(sum, r.frame_ms, 1e-9);
+        EXPECT_EQ(r.stage_ms.front().first, "integrate");
+    }
+    // A motion that differs is a different digest.
+    auto moved = m.motion;
+    moved.back().com[1] += 1e-12;
+    EXPECT_NE(detail::motion_digest(moved), m.trajectory);
+}
+
 TEST(ConfigRunner, KeptRunsHoldTheirSceneAndOutputs)
 {
-    const SweepConfig c{"size", "hanging-1", 8, "brute", "none", 1, 2, 2};
+    const SweepConfig c{"size", "hanging-1", 8, "brute", "none", 1, 2, 2, {}, 2, false};
     const Scene scene = configured_scene(hanging1(), c);
     test::TempDir dir;
     run_configuration(c, scene, 1, dir.path / "run", true);

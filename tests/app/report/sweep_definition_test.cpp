@@ -1,9 +1,12 @@
-// The sweep covers what the report promises: every backend and every rung, brute force only on
-// small grids, unique configurations, and a quick sweep on 16x16..24x24 grids.
+// The sweep covers what the report promises: every shipped case on the ladder with PCM, IM,
+// proximity and ccd over its own frame count, the costly rungs timed once, every backend in the
+// backends group (brute only on small grids), the seed's Tables I and II, the dials, unique
+// configurations, and a quick sweep that stays small.
 #include "app/report/sweep_definition.hpp"
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 namespace fixdec::app::report {
@@ -11,57 +14,68 @@ namespace {
 
 std::vector<CaseDefaults> cases()
 {
-    return {{"hanging-1", 33, 4, 2, 500},
-            {"hanging-2", 33, 4, 2, 500},
-            {"hanging-3", 33, 4, 2, 500},
-            {"crumple-twist", 32, 4, 2, 240},
-            {"crumple-squeeze", 32, 4, 2, 240}};
+    return {{"hanging-1", 33, 4, 2, 500},     {"hanging-2", 33, 4, 2, 500},       {"hanging-3", 33, 4, 2, 500},
+            {"crumple-twist", 32, 4, 2, 240}, {"crumple-squeeze", 32, 4, 2, 240}, {"drop-on-sphere", 32, 4, 2, 200},
+            {"accordion-fold", 32, 4, 2, 120}};
 }
 
-TEST(SweepDefinition, FullSweepCoversEveryBackendAndRung)
+TEST(SweepDefinition, TheLadderHasEveryShippedCaseWithTheFourRungsOverItsOwnFrames)
 {
     const SweepPlan p = full_plan();
     const auto configs = build_sweep(p, cases());
-    std::set<std::string> ids, size_backends, seed_rungs;
+    std::map<std::string, std::set<std::string>> rungs;
+    for (const auto& c : configs) {
+        if (c.group != "ladder") continue;
+        rungs[c.case_name].insert(c.response);
+        EXPECT_EQ(c.frames, p.case_frames.at(c.case_name)) << c.id();
+        EXPECT_TRUE(c.motion) << c.id();
+        EXPECT_TRUE(c.oracles.empty()) << c.id();  // the case's own oracles: every trajectory judge
+        const bool costly = c.response == "ccd" || c.response == "proximity";
+        EXPECT_EQ(c.repeats, costly ? 1 : p.repeats) << c.id();
+    }
+    ASSERT_EQ(rungs.size(), 7u);
+    for (const auto& [name, r] : rungs) EXPECT_EQ(r, (std::set<std::string>{"pcm", "im", "proximity", "ccd"})) << name;
+    // crumple-squeeze first penetrates at frame 131 with IM: its window must hold that.
+    EXPECT_GT(p.case_frames.at("crumple-squeeze"), 131);
+    EXPECT_GT(p.case_frames.at("crumple-twist"), 162);  // first contact at 162
+}
+
+TEST(SweepDefinition, IdsAreUniqueAndEveryBackendAndSizeIsThere)
+{
+    const SweepPlan p = full_plan();
+    const auto configs = build_sweep(p, cases());
+    std::set<std::string> ids, backends;
+    std::set<int> sizes;
     for (const auto& c : configs) {
         EXPECT_TRUE(ids.insert(c.id()).second) << "duplicate " << c.id();
-        if (c.group == "size") size_backends.insert(c.backend);
-        if (c.group == "seed") seed_rungs.insert(c.response);
+        if (c.group == "backends") backends.insert(c.backend);
+        if (c.group == "size") sizes.insert(c.grid);
         if (c.backend == "brute") {
             EXPECT_LE(c.particles(), p.brute_max_particles) << c.id();
+        }
+        if (c.group == "seed" || c.group == "backends") {
+            EXPECT_EQ(c.oracles, p.backend_oracles) << c.id();
         }
         EXPECT_GT(c.grid, 1);
         EXPECT_GT(c.frames, 0);
         EXPECT_GT(c.substeps, 0);
         EXPECT_GT(c.k, 0);
+        EXPECT_GE(c.repeats, 1);
     }
-    EXPECT_EQ(size_backends, std::set<std::string>(broadphase_names().begin(), broadphase_names().end()));
-    EXPECT_EQ(seed_rungs.size(), response_rungs().size());
+    EXPECT_EQ(backends, std::set<std::string>(broadphase_names().begin(), broadphase_names().end()));
+    EXPECT_EQ(sizes, (std::set<int>{16, 24, 64}));
     // Tables I and II need brute force and the FixDeC cull for every seed scene and both seed rungs.
     for (const char* scene : {"hanging-1", "hanging-2", "hanging-3"})
         for (const char* rung : {"pcm", "im"})
             for (const char* backend : {"brute", "fixdec"}) {
                 int n = 0;
                 for (const auto& c : configs)
-                    n += c.group == "seed" && c.case_name == scene && c.response == rung && c.backend == backend &&
-                         c.frames == 500;
+                    n += c.group == "seed" && c.case_name == scene && c.response == rung && c.backend == backend;
                 EXPECT_EQ(n, 1) << scene << " " << rung << " " << backend;
             }
 }
 
-TEST(SweepDefinition, BruteForceIsLeftOutOnLargeGrids)
-{
-    const auto configs = build_sweep(full_plan(), cases());
-    bool large_grid_seen = false;
-    for (const auto& c : configs)
-        if (c.group == "size" && c.grid == 48) {
-            large_grid_seen = true;
-            EXPECT_NE(c.backend, "brute");
-        }
-    EXPECT_TRUE(large_grid_seen);
-}
-
-TEST(SweepDefinition, KnobsVarySubstepsAndKOnly)
+TEST(SweepDefinition, KnobsVarySubstepsWithEveryOracleAndKOnTheBackendsAlone)
 {
     const auto configs = build_sweep(full_plan(), cases());
     std::set<int> substeps, ks;
@@ -71,6 +85,10 @@ TEST(SweepDefinition, KnobsVarySubstepsAndKOnly)
             ks.insert(c.k);
             if (c.k != 2) {
                 EXPECT_TRUE(is_fixdec_backend(c.backend)) << c.id();
+                EXPECT_FALSE(c.oracles.empty()) << c.id();
+            }
+            if (c.substeps != 4) {
+                EXPECT_TRUE(c.oracles.empty()) << c.id();
             }
         }
     EXPECT_EQ(substeps, (std::set<int>{1, 2, 4, 8}));
@@ -82,16 +100,24 @@ TEST(SweepDefinition, QuickSweepIsSmall)
     SweepPlan p = quick_plan();
     const auto configs = build_sweep(p, cases());
     EXPECT_LT(configs.size(), 60u);
-    long frames = 0;
+    long particle_frames = 0;
     for (const auto& c : configs) {
-        EXPECT_GE(c.grid, 16) << c.id();
-        EXPECT_LE(c.grid, 24) << c.id();
+        EXPECT_LE(c.grid, 16) << c.id();
         EXPECT_LE(c.frames, 20);
-        frames += c.frames;
+        particle_frames += static_cast<long>(c.frames) * c.particles() * c.repeats;
     }
-    EXPECT_LT(frames * p.repeats, 3000);
+    EXPECT_LT(particle_frames, 300000);
     set_all_frames(p, 7);
     for (const auto& c : build_sweep(p, cases())) EXPECT_EQ(c.frames, 7);
+}
+
+TEST(SweepDefinition, FramesOfACaseComeFromThePlanElseTheCase)
+{
+    SweepPlan p = full_plan();
+    EXPECT_EQ(p.frames_of({"accordion-fold", 32, 4, 2, 120}), 40);
+    EXPECT_EQ(p.frames_of({"not-in-the-plan", 32, 4, 2, 77}), 77);
+    set_all_frames(p, 9);
+    EXPECT_EQ(p.frames_of({"accordion-fold", 32, 4, 2, 120}), 9);
 }
 
 TEST(SweepDefinition, UnknownCaseIsAnInputError)

@@ -82,7 +82,7 @@ TEST(SweepCounts, MissingOrMistypedKeysAreInputErrors)
 Measurement measurement_with(const RunCounts& counts)
 {
     Measurement m;
-    m.config = {"seed", "hanging-1", 16, "fixdec", "im", 2, 2, 10};
+    m.config = {"seed", "hanging-1", 16, "fixdec", "im", 2, 2, 10, {}, 2, false};
     m.particles = 256;
     m.frames_run = 10;
     m.counts = counts;
@@ -114,6 +114,50 @@ TEST(SweepJson, CountsSurviveTheRoundTripAndUnmeasuredStaysNull)
     EXPECT_FALSE(s.measurements[1].penetrations_per_frame().has_value());
     EXPECT_FALSE(s.measurements[1].errors_per_frame().has_value());
     EXPECT_EQ(s.context.command, ctx.command);
+}
+
+TEST(SweepJson, LadderFieldsSurviveTheRoundTrip)
+{
+    Measurement m = measurement_with(mixed_counts());
+    m.config.oracles = {"contacts"};
+    m.config.repeats = 3;
+    m.config.motion = true;
+    m.cloth_extent = 1.2;
+    m.counters = {{"impulse_iterations", 1.5}, {"impact_zones", 0.25}};  // not alphabetical: order kept
+    m.impact_zone_max_particles = 17;
+    m.first_contact_frame = 4;
+    m.first_penetration_frame = 0;
+    m.first_crossing_frame = -1;
+    m.pass_caps = {{"strain_limit_2", 1000, 3, 2}};
+    m.motion = {{{0.1, 0.2, 0.30000000000000004}, 0.004}, {{-1e-300, 5.0, 1.0 / 3.0}, 0.0}};
+    m.trajectory = "0123456789abcdef";
+    m.repeats[0].stage_ms = {{"integrate", 0.1}, {"self_collision.response", 0.7}};
+    ReportContext ctx;
+    ctx.plan.case_frames = {{"a", 5}, {"b", 6}};
+    ctx.plan.costly_rungs = {"ccd"};
+    ctx.plan.backend_repeats = 1;
+    ctx.configurations = 1;
+    const nlohmann::json j = nlohmann::json::parse(sweep_json(ctx, {m}).dump(1));
+    const StoredSweep s = read_sweep_json(j, "sweep.json");
+    ASSERT_EQ(s.measurements.size(), 1u);
+    const Measurement& r = s.measurements[0];
+    EXPECT_EQ(r.config, m.config);
+    EXPECT_EQ(r.counters, m.counters);
+    EXPECT_EQ(r.impact_zone_max_particles, 17u);
+    EXPECT_EQ(r.first_contact_frame, 4);
+    EXPECT_EQ(r.first_penetration_frame, 0);
+    EXPECT_EQ(r.first_crossing_frame, -1);
+    EXPECT_EQ(r.pass_caps, m.pass_caps);
+    EXPECT_EQ(r.motion, m.motion);  // exactly: the motion table and plots are recomputed from it
+    EXPECT_EQ(r.trajectory, m.trajectory);
+    EXPECT_EQ(r.repeats[0].stage_ms, m.repeats[0].stage_ms);
+    EXPECT_EQ(s.context.plan.case_frames, ctx.plan.case_frames);
+    EXPECT_EQ(s.context.plan.costly_rungs, ctx.plan.costly_rungs);
+    EXPECT_EQ(s.context.plan.backend_repeats, 1);
+    EXPECT_EQ(sweep_json(s.context, s.measurements), sweep_json(ctx, {m}));
+    nlohmann::json bad = j;
+    bad["configurations"][0]["motion"][0] = {1.0, 2.0};
+    EXPECT_THROW(read_sweep_json(bad, "sweep.json"), InputError);
 }
 
 TEST(SweepJson, AMissingKeyIsAnInputErrorNamingTheFile)

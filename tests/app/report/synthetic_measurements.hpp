@@ -9,18 +9,20 @@
 
 namespace fixdec::test {
 
-// One measurement whose repeats' self-collision times are `ms` (and frame time 10 x that).
+// One measurement whose repeats' self-collision times are `ms` (and frame time 10 x that), with
+// `contacts` engine contacts over the run.
 inline app::report::Measurement synthetic(const std::string& group, const std::string& scene,
                                           const std::string& backend, const std::string& response,
                                           std::vector<double> ms, std::uint64_t penetrations = 0,
-                                          std::uint64_t missed = 0)
+                                          std::uint64_t missed = 0, std::uint64_t contacts = 10)
 {
     app::report::Measurement m;
-    m.config = {group, scene, 33, backend, response, 4, 2, 100};
+    m.config = {group, scene, 33, backend, response, 4, 2, 100, {}, static_cast<int>(ms.size()), false};
     m.particles = 33 * 33;
     m.frames_run = 100;
     m.counts[oracle::Metric::penetrations] = penetrations;
     m.counts[oracle::Metric::missed_contacts] = missed;
+    m.counts.pairs_contact = contacts;  // the cloth touched itself: the verdicts are tested, not vacuous
     m.pair_reduction = backend == "brute" ? 0.0 : 0.99;
     for (double t : ms) {
         app::report::RepeatTiming r;
