@@ -172,7 +172,7 @@ void register_report(CLI::App& root, CommandAction& action)
     cmd->add_option("--out", a->out, "Output folder (created if missing)")->required();
     auto* cases = cmd->add_option("--cases", a->cases, "Folder with the case files")->capture_default_str();
     auto* quick = cmd->add_flag("--quick", a->quick,
-                                "A small sweep (under a minute): few frames, 16x16..24x24 grids, three backends");
+                                "A small sweep (a few seconds): 12 frames, 8x8..16x16 grids, three backends");
     auto* repeats =
         cmd->add_option("--repeats", a->repeats,
                         "Runs per configuration of the cheap rungs (default 3, --quick 2; proximity and ccd: 1)")
