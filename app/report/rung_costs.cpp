@@ -217,6 +217,7 @@ std::vector<std::string> ladder_summary(const std::vector<Measurement>& all, con
             rungs.push_back(m.config.response);
     for (const auto& r : rungs) {
         int clean = 0, total = 0;
+        double max_strain = 0.0, limit = 0.0;
         std::vector<double> ratios;
         bool negligible_all = true;
         for (const char* group : {"ladder", "size"})
@@ -226,6 +227,10 @@ std::vector<std::string> ladder_summary(const std::vector<Measurement>& all, con
                 if (!pen || !cross) continue;
                 ++total;
                 if (*pen == 0 && *cross == 0) ++clean;
+                if (m->max_strain >= max_strain) {
+                    max_strain = m->max_strain;
+                    limit = m->strain_limit;
+                }
                 if (std::string(group) != "ladder" || r == base_rung) continue;
                 if (const Measurement* b = same_run_with(all, *m, base_rung)) {
                     if (b->frame().median > 0) ratios.push_back(m->frame().median / b->frame().median);
@@ -241,6 +246,9 @@ std::vector<std::string> ladder_summary(const std::vector<Measurement>& all, con
                                    : "; frame time " + sig3(*lo) + "x to " + sig3(*hi) + "x " + base_rung +
                                          "'s over the ladder's " + std::to_string(ratios.size()) + " cases";
         }
+        // The strain limit holds at the end of a substep only if nothing moves the cloth after the
+        // last strain-limiting stage; the ccd rungs run last.
+        line += "; max strain up to " + fixed(max_strain, 3) + " (strain limit " + fixed(limit, 3) + ")";
         if (r == "ccd" || r == "proximity") {
             std::uint64_t zone = 0;
             int particles = 0;

@@ -56,6 +56,26 @@ TEST(RungCosts, RatiosAreToIMInTheSameRunAndSharesAddUp)
     EXPECT_DOUBLE_EQ(strain_limit_ms(all[2]), 1.8);
 }
 
+TEST(RungCosts, TheSummaryCountsCleanRunsAndTheLargestStrainPerRung)
+{
+    std::vector<Measurement> all = {rung("a", "im", 2.0, 0.5), rung("a", "ccd", 6.0, 0.9), rung("b", "im", 1.0, 0.5),
+                                    rung("b", "ccd", 10.0, 0.9)};
+    for (auto& m : all) m.strain_limit = 0.1;
+    all[1].counts[oracle::Metric::crossings] = 0;
+    all[3].counts[oracle::Metric::crossings] = 0;
+    all[3].max_strain = 0.6;
+    all[3].impact_zone_max_particles = 109;
+    all[0].counts[oracle::Metric::crossings] = 4;
+    all[2].counts[oracle::Metric::crossings] = 0;
+    const auto lines = ladder_summary(all, "im");
+    ASSERT_GE(lines.size(), 2u);
+    EXPECT_NE(lines[0].find("**im**: 1 of 2 runs"), std::string::npos) << lines[0];
+    EXPECT_NE(lines[1].find("**ccd**: 2 of 2 runs"), std::string::npos) << lines[1];
+    EXPECT_NE(lines[1].find("3.00x to 10.0x"), std::string::npos) << lines[1];
+    EXPECT_NE(lines[1].find("max strain up to 0.600 (strain limit 0.100)"), std::string::npos) << lines[1];
+    EXPECT_NE(lines[1].find("109 particles (10.0% of its cloth)"), std::string::npos) << lines[1];
+}
+
 TEST(RungCosts, MotionDistanceIsRelativeToTheClothAndEnergiesAreRatios)
 {
     Measurement a = rung("c", "ccd", 1.0, 0.5), b = rung("c", "im", 1.0, 0.5);
