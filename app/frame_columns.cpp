@@ -23,6 +23,14 @@ std::vector<FrameColumn> frame_columns(const Engine& engine, const std::vector<s
                              const int p = (*r.timings)[k].passes;
                              return p >= 0 ? Cell::count(static_cast<std::uint64_t>(p)) : Cell::none();
                          }});
+    if (engine.limits_strain_after_ccd()) {
+        c.push_back({"strain_ccd_rounds", [](const FrameRow& r) {
+                         return Cell::count(static_cast<std::uint64_t>(r.frame->strain_ccd_rounds));
+                     }});
+        c.push_back({"strain_limit_unmet", [](const FrameRow& r) {
+                         return Cell::count(static_cast<std::uint64_t>(r.frame->strain_limit_unmet));
+                     }});
+    }
     if (engine.self_collision()) {
         using S = SelfCollisionStats;
         const auto counter = [&c](const char* name, std::uint64_t (*get)(const S&)) {
@@ -41,7 +49,7 @@ std::vector<FrameColumn> frame_columns(const Engine& engine, const std::vector<s
         const Response resp = engine.self_collision()->response();
         if (resp == Response::proximity)
             counter("proximity_pairs_repelled", [](const S& s) { return s.proximity.pairs; });
-        if (resp == Response::ccd || resp == Response::proximity) {
+        if (intersection_free(resp)) {
             counter("ccd_colliding_pairs", [](const S& s) { return s.ccd.colliding_pairs; });
             counter("impulse_iterations", [](const S& s) { return s.ccd.impulse_iterations; });
             counter("impact_zones", [](const S& s) { return s.ccd.impact_zones; });

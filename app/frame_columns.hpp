@@ -43,7 +43,8 @@ struct FrameColumn {
 };
 
 // The columns of a run: frame, time, step_ms, integrate_ms, <effect>_ms, max_strain,
-// kinetic_energy, <effect>_passes, the self-collision counters (with a self_collision effect),
+// kinetic_energy, <effect>_passes, strain_ccd_rounds and strain_limit_unmet (the ccd rung's
+// strain rounds, Engine::limit_strain_after_ccd), the self-collision counters (with a self_collision effect),
 // the ccd response's counters (ccd_colliding_pairs, impulse_iterations, impact_zones,
 // impact_zones_frozen, impact_zone_max_particles; with response = "ccd"), every oracle count (empty when not measured) and oracle_<name>_ms per enabled oracle.
 // `detections_measured`: detections_judged is measured (an oracle compares detections).

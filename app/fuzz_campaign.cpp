@@ -17,6 +17,7 @@
 #include <fstream>
 #include <mutex>
 #include <numbers>
+#include <sstream>
 #include <thread>
 
 namespace fixdec::app {
@@ -53,10 +54,41 @@ EffectSpec effect(EffectType type)
     return e;
 }
 
+// The ranges of a profile.
+struct ProfileRanges {
+    int grid_min, grid_max, frames_min, frames_max;
+};
+
+ProfileRanges ranges_of(FuzzProfile p)
+{
+    switch (p) {
+    case FuzzProfile::standard: return {6, 18, 10, 40};
+    case FuzzProfile::deep: return {16, 64, 40, 300};
+    }
+    throw InputError("fuzz profile " + std::to_string(static_cast<int>(p)) + " is not a FuzzProfile");
+}
+
 }  // namespace
 
-Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
+std::vector<Response> parse_fuzz_responses(const std::string& list)
 {
+    const std::string valid = enum_names_text<Response>();
+    std::vector<Response> out;
+    std::stringstream names(list);
+    std::string name;
+    while (std::getline(names, name, ',')) {
+        const auto r = enum_from_name<Response>(name);
+        if (!r) throw InputError("--responses: unknown response '" + name + "' (valid: " + valid + ")");
+        if (std::find(out.begin(), out.end(), *r) == out.end()) out.push_back(*r);
+    }
+    if (out.empty() || list.back() == ',')
+        throw InputError("--responses: expected a comma-separated list of " + valid + ", got '" + list + "'");
+    return out;
+}
+
+Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index, const FuzzGenerator& gen)
+{
+    const ProfileRanges range = ranges_of(gen.profile);
     Rng rng{seed * 0x100000001b3ull ^ (index + 1) * 0x9e3779b97f4a7c15ull};
     Scene s;
     s.name = "fuzz-" + std::to_string(seed) + "-" + std::to_string(index);
@@ -66,8 +98,8 @@ Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
     s.description = "fuzz case " + std::to_string(index) + " of seed " + std::to_string(seed) + ": " + scenario;
 
     ClothSpec& c = s.cloth;
-    c.nx = rng.integer(6, 18);
-    c.ny = rng.integer(6, 18);
+    c.nx = rng.integer(range.grid_min, range.grid_max);
+    c.ny = rng.integer(range.grid_min, range.grid_max);
     c.width = rng.uniform(0.3, 1.2);
     c.height = rng.uniform(0.3, 1.2);
     c.mass = rng.uniform(0.1, 1.0);
@@ -91,7 +123,7 @@ Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
     const std::vector<double> dts{1.0 / 30.0, 1.0 / 60.0, 1.0 / 120.0};
     s.time.dt = rng.pick(dts);
     s.time.substeps = rng.integer(1, 6);
-    s.time.frames = rng.integer(10, 40);
+    s.time.frames = rng.integer(range.frames_min, range.frames_max);
 
     s.effects.push_back(effect(EffectType::gravity));
     if (rng.chance(0.7)) {
@@ -159,13 +191,16 @@ Scene generate_fuzz_scene(std::uint64_t seed, std::uint64_t index)
     auto sc = effect(EffectType::self_collision);
     const auto backends = enum_values<BroadphaseBackend>();
     sc.broadphase.backend = rng.pick(std::vector<BroadphaseBackend>(backends.begin(), backends.end()));
-    const std::vector<Response> responses{Response::im, Response::im, Response::pcm, Response::none};
-    sc.response = rng.pick(responses);
+    const auto registered = enum_values<Response>();
+    sc.response =
+        rng.pick(gen.responses.empty() ? std::vector<Response>(registered.begin(), registered.end()) : gen.responses);
     sc.iterations = rng.integer(1, 8);
     sc.broadphase.k = rng.integer(1, 3);
     s.effects.push_back(sc);
     s.effects.push_back(effect(EffectType::strain_limit));
+    // The intersection-free rungs are judged on the motion inside substeps too: a crossing fails.
     s.oracles = {"cgal", "contacts"};
+    if (intersection_free(sc.response)) s.oracles.emplace_back("continuous");
     return s;
 }
 
@@ -204,12 +239,14 @@ std::optional<Scene> smaller_grid(const Scene& s, int axis)
     return axis == 0 ? report::resize_scene(s, m, s.cloth.ny) : report::resize_scene(s, s.cloth.nx, m);
 }
 
-FuzzCaseResult run_fuzz_case(std::uint64_t seed, std::uint64_t index, int max_trials)
+FuzzCaseResult run_fuzz_case(std::uint64_t seed, std::uint64_t index, int max_trials, const FuzzGenerator& gen)
 {
     FuzzCaseResult r;
     r.index = index;
     const auto t0 = std::chrono::steady_clock::now();
-    Scene scene = generate_fuzz_scene(seed, index);
+    Scene scene = generate_fuzz_scene(seed, index, gen);
+    for (const auto& e : scene.effects)
+        if (e.type == EffectType::self_collision) r.response = e.response;
     try {
         Trial first = judge(scene);
         r.bound_violations = first.bound_violations;
@@ -325,6 +362,14 @@ nlohmann::json summary_json(const FuzzOptions& o, const FuzzSummary& s, const st
     j["seed"] = o.seed;
     j["cases_requested"] = o.cases;
     j["shard"] = std::to_string(o.shard) + "/" + std::to_string(o.shards);
+    j["profile"] = name_of(o.generator.profile);
+    nlohmann::json responses = nlohmann::json::array();
+    for (const Response r : o.generator.responses) responses.push_back(name_of(r));
+    if (o.generator.responses.empty())
+        for (const Response r : enum_values<Response>()) responses.push_back(name_of(r));
+    j["responses"] = responses;
+    j["cases_by_response"] = s.cases_by_response;
+    j["failures_by_response"] = s.failures_by_response;
     j["cases_run"] = s.cases_run;
     j["failures"] = s.failures;
     j["failures_by_kind"] = s.failures_by_kind;
@@ -335,6 +380,7 @@ nlohmann::json summary_json(const FuzzOptions& o, const FuzzSummary& s, const st
         if (r.failed)
             list.push_back({{"case", r.index},
                             {"kind", r.kind},
+                            {"response", name_of(r.response)},
                             {"dir", "failures/case-" + std::to_string(r.index)},
                             {"bound_violations", r.bound_violations}});
     j["failed_cases"] = list;
@@ -363,7 +409,7 @@ FuzzSummary run_fuzz_campaign(const FuzzOptions& o)
             if (o.time_budget_s > 0.0 && elapsed() > o.time_budget_s) return;
             const std::size_t k = next++;
             if (k >= todo.size()) return;
-            results[k] = run_fuzz_case(o.seed, todo[k], o.max_shrink_trials);
+            results[k] = run_fuzz_case(o.seed, todo[k], o.max_shrink_trials, o.generator);
             done[k] = 1;
             std::lock_guard<std::mutex> lock(io);
             if (results[k].failed) write_failure(o, results[k]);
@@ -383,9 +429,12 @@ FuzzSummary run_fuzz_campaign(const FuzzOptions& o)
         const auto& r = results[k];
         ran.push_back(r);
         ++s.cases_run;
+        const std::string response(name_of(r.response));
+        ++s.cases_by_response[response];
         if (r.failed) {
             ++s.failures;
             ++s.failures_by_kind[r.kind];
+            ++s.failures_by_response[response];
         }
         JunitCase jc;
         jc.name = "seed-" + std::to_string(o.seed) + "-case-" + std::to_string(r.index);
@@ -418,12 +467,19 @@ FuzzSummary merge_fuzz_results(const std::vector<std::filesystem::path>& dirs, c
             s.cases_run += j.at("cases_run").get<std::uint64_t>();
             s.failures += j.at("failures").get<std::uint64_t>();
             for (const auto& [k, v] : j.at("failures_by_kind").items()) s.failures_by_kind[k] += v.get<std::uint64_t>();
+            for (const auto& [k, v] : j.value("cases_by_response", nlohmann::json::object()).items())
+                s.cases_by_response[k] += v.get<std::uint64_t>();
+            for (const auto& [k, v] : j.value("failures_by_response", nlohmann::json::object()).items())
+                s.failures_by_response[k] += v.get<std::uint64_t>();
             wall = std::max(wall, j.at("wall_s").get<double>());
             for (auto f : j.at("failed_cases")) {
                 f["dir"] = (d / f.at("dir").get<std::string>()).string();
                 failed.push_back(f);
             }
-            shards.push_back({{"dir", d.string()}, {"shard", j.at("shard")}, {"seed", j.at("seed")}});
+            shards.push_back({{"dir", d.string()},
+                              {"shard", j.at("shard")},
+                              {"seed", j.at("seed")},
+                              {"profile", j.value("profile", std::string(name_of(FuzzProfile::standard)))}});
         } catch (const nlohmann::json::exception& e) {
             throw InputError(path.string() + ": not a fuzz summary: " + e.what());
         }
@@ -435,6 +491,8 @@ FuzzSummary merge_fuzz_results(const std::vector<std::filesystem::path>& dirs, c
     j["cases_run"] = s.cases_run;
     j["failures"] = s.failures;
     j["failures_by_kind"] = s.failures_by_kind;
+    j["cases_by_response"] = s.cases_by_response;
+    j["failures_by_response"] = s.failures_by_response;
     j["wall_s"] = s.wall_s;
     j["failed_cases"] = failed;
     std::filesystem::create_directories(out_dir);

@@ -23,6 +23,8 @@ struct FuzzArgs {
     std::vector<std::string> merge;
     std::string junit;
     int shrink = 24;
+    std::string profile = std::string(name_of(FuzzProfile::standard));
+    std::string responses;  // empty: every registered response
     std::string fail_on = "penetration,missed_contact,crossing,non_finite,internal_error";
     bool force = false;
 };
@@ -67,6 +69,12 @@ std::vector<std::string> parse_fail_on(const std::string& list)
 int run(const FuzzArgs& a)
 {
     const std::vector<std::string> fail_kinds = parse_fail_on(a.fail_on);
+    FuzzGenerator generator;
+    const auto profile = enum_from_name<FuzzProfile>(a.profile);
+    if (!profile)
+        throw InputError("--profile: expected " + enum_names_text<FuzzProfile>() + ", got '" + a.profile + "'");
+    generator.profile = *profile;
+    if (!a.responses.empty()) generator.responses = parse_fuzz_responses(a.responses);
     for (const auto& d : a.merge) check_input_folder("--merge", d);
     if (!a.junit.empty()) check_output_file("--junit", a.junit);
     prepare_output_folder("--out", a.out, fuzz_output_layout(), a.force,
@@ -85,6 +93,7 @@ int run(const FuzzArgs& a)
         o.out_dir = a.out;
         o.junit = a.junit;
         o.max_shrink_trials = a.shrink;
+        o.generator = generator;
         o.progress = ::isatty(STDERR_FILENO);
         unsigned long long i = 0, n = 0;
         char tail = 0;
@@ -102,6 +111,11 @@ int run(const FuzzArgs& a)
         std::printf("  %s: %llu\n", kind.c_str(), static_cast<unsigned long long>(count));
         if (std::find(fail_kinds.begin(), fail_kinds.end(), kind) != fail_kinds.end()) fail = true;
     }
+    for (const auto& [response, count] : s.failures_by_response)
+        std::printf("  response %s: %llu failures in %llu cases\n", response.c_str(),
+                    static_cast<unsigned long long>(count),
+                    static_cast<unsigned long long>(
+                        s.cases_by_response.count(response) ? s.cases_by_response.at(response) : 0));
     std::printf("  summary: %s/fuzz.json\n", a.out.c_str());
     return fail ? 1 : 0;
 }
@@ -132,6 +146,16 @@ void register_fuzz(CLI::App& root, CommandAction& action)
     cmd->add_option("--junit", a->junit, "Write JUnit XML to FILE (its folder must exist): a testcase per fuzz case");
     cmd->add_option("--max-shrink-trials", a->shrink, "Runs allowed for minimising one failure")
         ->check(CLI::Range(0, 10000))
+        ->capture_default_str();
+    cmd->add_option("--profile", a->profile,
+                    "Scene ranges: standard (grid 6..18 a side, 10..40 frames) or deep (grid 16..64 a side, "
+                    "40..300 frames); one of " +
+                        enum_names_text<FuzzProfile>())
+        ->capture_default_str();
+    cmd->add_option("--responses", a->responses,
+                    "Self-collision responses the cases pick from (comma-separated, from " +
+                        enum_names_text<Response>(", ") +
+                        "; default: all). ccd and proximity cases are judged by the continuous oracle too")
         ->capture_default_str();
     cmd->add_option("--fail-on", a->fail_on,
                     "Failure kinds that make the exit code 1 (comma-separated exact names, from " + fail_on_text() +

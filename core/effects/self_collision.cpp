@@ -83,6 +83,21 @@ void SelfCollision::positions(StepContext& ctx)
     m_stats.response_ms += ms_since(t0);
 }
 
+void SelfCollision::resolve_motion(StepContext& ctx)
+{
+    if (!m_ccd) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    CcdStats s;
+    m_ccd->apply(ctx.cloth.x_start, ctx.cloth.x, ctx.cloth.mass, ctx.cloth.inv_mass, s);
+    CcdStats& f = m_stats.ccd;
+    f.impulse_iterations += s.impulse_iterations;
+    f.impact_zones += s.impact_zones;
+    f.impact_zones_frozen += s.impact_zones_frozen;
+    f.impact_zone_max_particles = std::max(f.impact_zone_max_particles, s.impact_zone_max_particles);
+    f.failsafe_rounds += s.failsafe_rounds;
+    m_stats.response_ms += ms_since(t0);
+}
+
 void SelfCollision::velocities(StepContext& ctx)
 {
     auto t0 = std::chrono::steady_clock::now();

@@ -42,6 +42,11 @@ public:
     void positions(StepContext& ctx) override;
     void velocities(StepContext& ctx) override;
     void end_frame(StepContext& ctx) override;
+    // ccd and proximity: the ccd response alone (no repulsion) on the substep's motion
+    // x_start -> x once more, after the engine's strain limiting moved the ccd-clean positions
+    // (Engine::limit_strain_after_ccd). Its impulse passes and zones add to the frame's ccd
+    // counters; ccd_colliding_pairs stays the substep's first check. No-op for other responses.
+    void resolve_motion(StepContext& ctx);
 
     const SelfCollisionStats& stats() const { return m_stats; }
     void reset_frame_stats();

@@ -62,7 +62,10 @@ Engine::Engine(const Scene& scene) : m_scene(scene), m_cloth(build_cloth(scene.c
     if (!scene.pins.empty()) m_effects.push_back(std::make_unique<Pins>(scene.pins, m_cloth));
     for (const auto& spec : scene.effects) {
         m_effects.push_back(make_effect(spec, scene, m_cloth));
-        if (auto* sc = dynamic_cast<SelfCollision*>(m_effects.back().get())) m_self_collision = sc;
+        if (auto* sc = dynamic_cast<SelfCollision*>(m_effects.back().get())) {
+            m_self_collision = sc;
+            m_self_collision_index = m_effects.size() - 1;
+        }
     }
     for (std::size_t e = 0; e < m_effects.size(); ++e) {
         const unsigned p = m_effects[e]->phases();
@@ -83,11 +86,13 @@ Engine::Engine(const Scene& scene) : m_scene(scene), m_cloth(build_cloth(scene.c
     // The ccd response must be the last position change of a substep (it checks the motion from
     // the substep's start to its end): it runs after every other position effect, whatever the
     // declared order (a strain limiting declared after it runs before it).
-    if (m_self_collision &&
-        (m_self_collision->response() == Response::ccd || m_self_collision->response() == Response::proximity)) {
+    m_strain_after_ccd = m_effects.size();
+    if (m_self_collision && intersection_free(m_self_collision->response())) {
         const auto it = std::find_if(m_positions.begin(), m_positions.end(),
                                      [&](std::size_t e) { return m_effects[e].get() == m_self_collision; });
         if (it != m_positions.end()) std::rotate(it, it + 1, m_positions.end());
+        for (std::size_t e : m_positions)
+            if (dynamic_cast<StrainLimit*>(m_effects[e].get())) m_strain_after_ccd = e;
     }
     m_accel = Positions::Zero(3, m_cloth.size());
 }
@@ -99,6 +104,24 @@ void Engine::run_phase(const std::vector<std::size_t>& list, StepContext& ctx, F
         const auto t0 = Clock::now();
         call(*m_effects[e], ctx);
         m_timings[e].frame_ms += ms_between(t0, Clock::now());
+    }
+}
+
+void Engine::limit_strain_after_ccd(StepContext& ctx)
+{
+    const double limit = m_cloth.strain_limit + kStrainTolerance;
+    for (int round = 0; max_strain(m_cloth) > limit; ++round) {
+        if (round == kCcdStrainRounds) {
+            ++m_frame.strain_limit_unmet;
+            return;
+        }
+        ++m_frame.strain_ccd_rounds;
+        auto t0 = Clock::now();
+        m_effects[m_strain_after_ccd]->positions(ctx);
+        const auto t1 = Clock::now();
+        m_timings[m_strain_after_ccd].frame_ms += ms_between(t0, t1);
+        m_self_collision->resolve_motion(ctx);
+        m_timings[m_self_collision_index].frame_ms += ms_between(t1, Clock::now());
     }
 }
 
@@ -130,6 +153,8 @@ void Engine::step_frame()
     const auto frame_start = Clock::now();
     for (auto& t : m_timings) t.frame_ms = 0.0;
     if (m_self_collision) m_self_collision->reset_frame_stats();
+    m_frame.strain_ccd_rounds = 0;
+    m_frame.strain_limit_unmet = 0;
     const int substeps = m_scene.time.substeps;
     const double h = m_scene.time.dt / substeps;
     double integrate_ms = 0.0;
@@ -153,6 +178,7 @@ void Engine::step_frame()
 
         run_phase(m_kinematics, ctx, [](Effect& e, StepContext& k) { e.kinematics(k); });
         run_phase(m_positions, ctx, [](Effect& e, StepContext& k) { e.positions(k); });
+        if (m_strain_after_ccd < m_effects.size()) limit_strain_after_ccd(ctx);
 
         t0 = Clock::now();
         const double inv_h = 1.0 / h;

@@ -33,7 +33,19 @@ struct FrameStats {
     double step_ms = 0.0;     // whole frame, all stages
     double max_strain = 0.0;  // largest stretch-spring strain at the end of any substep
     double kinetic_energy = 0.0;
+    // With the ccd (or proximity) response and a strain_limit effect: the strain-limit + ccd
+    // rounds run after the substep's first ccd (Engine::limit_strain_after_ccd), and the substeps
+    // that still ended above the strain limit after kCcdStrainRounds of them.
+    int strain_ccd_rounds = 0;
+    int strain_limit_unmet = 0;
 };
+
+// The ccd rung's strain rounds (Engine::limit_strain_after_ccd): at most this many strain
+// limiting + ccd rounds per substep, and the strain a substep may end above the limit by and
+// still count as within it (rounding: the limiter proves length <= (1 + s) rest, max_strain
+// divides by rest).
+inline constexpr int kCcdStrainRounds = 4;
+inline constexpr double kStrainTolerance = 1e-9;
 
 // What carries from one frame to the next: every effect is a function of these and of the scene
 // (drivers read the clock, wind its seeded waves, springs reset their multipliers every substep),
@@ -58,6 +70,9 @@ public:
     const std::vector<EffectTiming>& timings() const { return m_timings; }
     // nullptr when the scene declares no self_collision effect.
     const SelfCollision* self_collision() const { return m_self_collision; }
+    // The ccd (or proximity) response with a strain_limit effect: strain limiting runs again
+    // after ccd (limit_strain_after_ccd), and FrameStats counts its rounds and unmet substeps.
+    bool limits_strain_after_ccd() const { return m_strain_after_ccd < m_effects.size(); }
     const Scene& scene() const { return m_scene; }
     double time() const { return m_time; }
     int frames_done() const { return m_frame.frame; }
@@ -71,6 +86,12 @@ public:
 private:
     template <class F>
     void run_phase(const std::vector<std::size_t>& list, StepContext& ctx, F&& call);
+    // The ccd rung ends a substep intersection-free, and within the strain limit where it can:
+    // while a stretch spring is over the limit (and at most kCcdStrainRounds times), strain
+    // limiting runs from the ccd-clean positions, then ccd again on the whole substep's motion
+    // (x_start -> the limited positions), so ccd is still the last position change and the
+    // substep's motion stays touch-free. Counts rounds and unmet substeps into m_frame.
+    void limit_strain_after_ccd(StepContext& ctx);
 
     Scene m_scene;
     Cloth m_cloth;
@@ -78,6 +99,10 @@ private:
     std::vector<EffectTiming> m_timings;
     std::vector<std::size_t> m_forces, m_kinematics, m_positions, m_velocities, m_end_frame;
     SelfCollision* m_self_collision = nullptr;
+    std::size_t m_self_collision_index = 0;
+    // The last declared strain_limit effect, run again after ccd (ccd or proximity response
+    // only); m_effects.size(): none.
+    std::size_t m_strain_after_ccd = 0;
     StepObserver* m_observer = nullptr;
     Positions m_accel;
     FrameStats m_frame;

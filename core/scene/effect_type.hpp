@@ -100,6 +100,10 @@ constexpr std::string_view name_of(Response r)
     return {};
 }
 
+// The rungs that claim an intersection-free substep (ccd, and proximity, which ends with ccd): the
+// engine runs them last and the fuzzer judges them with the continuous oracle.
+constexpr bool intersection_free(Response r) { return r == Response::ccd || r == Response::proximity; }
+
 // Strain limiting: Provot's sequential pass, or PBD's Jacobi (averaged) pass.
 enum class StrainLimitMethod : std::uint8_t { provot, pbd };
 

@@ -5,6 +5,7 @@
 // Scenes: cases/accordion-fold.toml (eight layers in contact from the start) and a small, fast
 // crumple-squeeze (16 x 16, edges pushed at 0.6 m/s, folds stacking on each other).
 #include "app/run_job.hpp"
+#include "core/engine/engine.hpp"
 #include "core/scene/scene.hpp"
 #include "support/data_dir.hpp"
 #include "support/run_process.hpp"
@@ -17,7 +18,8 @@ namespace fixdec {
 namespace {
 
 struct FrameCounts {
-    std::vector<std::uint64_t> penetrations, crossings, zone_max, ccd_pairs;
+    std::vector<std::uint64_t> penetrations, crossings, zone_max, ccd_pairs, strain_unmet, strain_rounds;
+    std::vector<double> max_strain;
 };
 
 FrameCounts read_counts(const std::filesystem::path& csv)
@@ -35,6 +37,8 @@ FrameCounts read_counts(const std::filesystem::path& csv)
     };
     const int pen = col("penetrations"), cross = col("crossings"), zone = col("impact_zone_max_particles");
     const int ccd_pairs = col("ccd_colliding_pairs");
+    const int strain = col("max_strain"), unmet = col("strain_limit_unmet"), rounds = col("strain_ccd_rounds");
+    EXPECT_GE(strain, 0);
     EXPECT_GE(pen, 0);
     EXPECT_GE(cross, 0);
     FrameCounts c;
@@ -48,6 +52,9 @@ FrameCounts read_counts(const std::filesystem::path& csv)
         c.crossings.push_back(at(cross));
         c.zone_max.push_back(at(zone));
         c.ccd_pairs.push_back(at(ccd_pairs));
+        c.strain_unmet.push_back(at(unmet));
+        c.strain_rounds.push_back(at(rounds));
+        c.max_strain.push_back(strain >= 0 && !row[strain].empty() ? std::stod(row[strain]) : -1.0);
     }
     return c;
 }
@@ -122,6 +129,36 @@ TEST(CcdRung, ProximityKeepsTheGuaranteeAndLeavesCcdLessToDo)
     const FrameCounts ccd = run_with(s, Response::ccd, 8);
     EXPECT_LT(sum(prox.ccd_pairs) * 10, sum(ccd.ccd_pairs));
     EXPECT_GT(sum(ccd.ccd_pairs), 0u);
+}
+
+// The rung ends every substep within the strain limit where it can: strain limiting runs again
+// after ccd, then ccd on the whole substep's motion. drop-on-sphere is where ccd alone left
+// springs over the limit (frames 23-31: max strain up to 0.25 against a limit of 0.1), and it
+// still has no penetration and no crossing.
+TEST(CcdRung, DropOnSphereEndsEverySubstepWithinTheStrainLimit)
+{
+    const Scene s = load_scene((test::source_dir() / "cases" / "drop-on-sphere.toml").string());
+    ASSERT_DOUBLE_EQ(s.cloth.strain_limit, 0.1);
+    const FrameCounts ccd = expect_intersection_free(s, Response::ccd, 32);
+    ASSERT_EQ(ccd.strain_rounds.size(), 32u);
+    for (std::size_t f = 0; f < ccd.max_strain.size(); ++f) {
+        EXPECT_LE(ccd.max_strain[f], s.cloth.strain_limit + 1e-6) << "frame " << f + 1;
+        EXPECT_EQ(ccd.strain_unmet[f], 0u) << "frame " << f + 1;
+    }
+    EXPECT_GT(sum(ccd.strain_rounds), 0u) << "the frames where ccd pushed springs over the limit";
+}
+
+// Where the limit cannot be met (a pin pulled far away), the substeps left above it are counted
+// in frames.csv, never silent, and the rounds stop at the cap.
+TEST(CcdRung, UnmetStrainLimitIsCountedPerSubstep)
+{
+    Scene s = load_scene((test::source_dir() / "cases" / "hard" / "pin-pulled-away.toml").string());
+    const FrameCounts ccd = run_with(s, Response::ccd, 4);
+    for (std::size_t f = 1; f < ccd.max_strain.size(); ++f) {
+        EXPECT_GT(ccd.max_strain[f], s.cloth.strain_limit) << "frame " << f + 1;
+        EXPECT_EQ(ccd.strain_unmet[f], static_cast<std::uint64_t>(s.time.substeps)) << "frame " << f + 1;
+        EXPECT_EQ(ccd.strain_rounds[f], static_cast<std::uint64_t>(kCcdStrainRounds * s.time.substeps));
+    }
 }
 
 }  // namespace

@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <map>
+
 namespace fixdec {
 namespace {
 
@@ -115,6 +118,108 @@ TEST(Fuzz, GridShrinkScalesTheFoldGap)
     EXPECT_FALSE(app::smaller_grid(four, 0).has_value());
 }
 
+bool has_oracle(const Scene& s, const std::string& name)
+{
+    return std::find(s.oracles.begin(), s.oracles.end(), name) != s.oracles.end();
+}
+
+Response response_of(const Scene& s)
+{
+    for (const auto& e : s.effects)
+        if (e.type == EffectType::self_collision) return e.response;
+    ADD_FAILURE() << "fuzz scene without self_collision";
+    return Response::none;
+}
+
+// The generator draws every registered response, the intersection-free rungs among them, and
+// judges exactly those with the continuous oracle (their crossings are failures).
+TEST(Fuzz, GeneratesEveryResponseAndJudgesTheIntersectionFreeRungsContinuously)
+{
+    std::map<Response, int> seen;
+    for (std::uint64_t c = 0; c < 100; ++c) {
+        const Scene s = app::generate_fuzz_scene(42, c);
+        const Response r = response_of(s);
+        ++seen[r];
+        EXPECT_EQ(has_oracle(s, "continuous"), intersection_free(r)) << name_of(r);
+        EXPECT_TRUE(has_oracle(s, "cgal"));
+    }
+    for (const Response r : enum_values<Response>()) EXPECT_GT(seen[r], 0) << name_of(r);
+
+    app::FuzzGenerator only;
+    only.responses = app::parse_fuzz_responses("ccd,proximity");
+    ASSERT_EQ(only.responses.size(), 2u);
+    std::map<Response, int> picked;
+    for (std::uint64_t c = 0; c < 40; ++c) ++picked[response_of(app::generate_fuzz_scene(42, c, only))];
+    EXPECT_EQ(picked.size(), 2u);
+    EXPECT_GT(picked[Response::ccd], 0);
+    EXPECT_GT(picked[Response::proximity], 0);
+    EXPECT_THROW(app::parse_fuzz_responses("ccd,IM"), InputError);
+    EXPECT_THROW(app::parse_fuzz_responses("ccd,"), InputError);
+    EXPECT_THROW(app::parse_fuzz_responses(""), InputError);
+}
+
+// The deep profile: grids up to 64 x 64 and runs up to 300 frames, beyond the standard ranges;
+// its scenes are valid and round-trip.
+TEST(Fuzz, DeepProfileReachesLargeGridsAndLongRuns)
+{
+    app::FuzzGenerator deep;
+    deep.profile = app::FuzzProfile::deep;
+    int max_side = 0, max_frames = 0, min_side = 1000;
+    for (std::uint64_t c = 0; c < 200; ++c) {
+        const Scene s = app::generate_fuzz_scene(9, c, deep);
+        max_side = std::max({max_side, s.cloth.nx, s.cloth.ny});
+        min_side = std::min({min_side, s.cloth.nx, s.cloth.ny});
+        max_frames = std::max(max_frames, s.time.frames);
+        EXPECT_LE(std::max(s.cloth.nx, s.cloth.ny), 64);
+        EXPECT_LE(s.time.frames, 300);
+        ASSERT_NO_THROW(parse_scene(scene_to_toml(s), "deep.toml")) << scene_to_toml(s);
+    }
+    EXPECT_GE(max_side, 60);
+    EXPECT_GT(min_side, 18 - 3);
+    EXPECT_GE(max_frames, 280);
+    for (std::uint64_t c = 0; c < 200; ++c) {
+        const Scene s = app::generate_fuzz_scene(9, c);
+        EXPECT_LE(std::max(s.cloth.nx, s.cloth.ny), 18);
+        EXPECT_LE(s.time.frames, 40);
+    }
+}
+
+// A small campaign of the intersection-free rungs only: every case judged by cgal and continuous,
+// none fails. (With CcdResponse::apply returning at once, this campaign fails: checked by hand.)
+// The same cases with the response taken away do fail on penetrations or crossings, so the
+// campaign's judges see what a broken rung would leave.
+TEST(Fuzz, IntersectionFreeCampaignIsCleanAndWouldCatchABrokenRung)
+{
+    test::TempDir dir;
+    const auto out = dir.path / "f";
+    const auto r = run_process(bin() + " fuzz --seed 3 --cases 8 --jobs 2 --responses ccd,proximity --out " +
+                               out.string() + " --max-shrink-trials 0");
+    const auto j = fuzz_json(out);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(j["cases_run"], 8);
+    EXPECT_EQ(j["failures"], 0) << j.dump(2);
+    EXPECT_GT(j["cases_by_response"].value("ccd", 0), 0);
+    EXPECT_GT(j["cases_by_response"].value("proximity", 0), 0);
+
+    app::FuzzGenerator gen;
+    gen.responses = {Response::ccd, Response::proximity};
+    int failing = 0;
+    for (std::uint64_t c = 0; c < 8; ++c) {
+        Scene s = app::generate_fuzz_scene(3, c, gen);
+        ASSERT_TRUE(has_oracle(s, "continuous"));
+        for (auto& e : s.effects)
+            if (e.type == EffectType::self_collision) e.response = Response::none;
+        app::RunOptions opt;
+        opt.write_outputs = false;
+        opt.stop_at_first_violation = true;
+        const app::RunTotals t = app::run_scene(s, opt);
+        if (t.first_violation_kind == oracle::DiscrepancyKind::penetration ||
+            t.first_violation_kind == oracle::DiscrepancyKind::crossing)
+            ++failing;
+    }
+    EXPECT_GT(failing, 0) << "seed 3's cases do not touch themselves: the campaign would not test the rung";
+}
+
 TEST(Fuzz, BadOptionsExitTwo)
 {
     test::TempDir dir;
@@ -123,6 +228,8 @@ TEST(Fuzz, BadOptionsExitTwo)
     EXPECT_EQ(
         run_process(bin() + " fuzz --merge " + (dir.path / "nope").string() + " --out " + dir.path.string()).exit_code,
         2);
+    EXPECT_EQ(run_process(bin() + " fuzz --cases 3 --profile huge --out " + dir.path.string()).exit_code, 2);
+    EXPECT_EQ(run_process(bin() + " fuzz --cases 3 --responses ccd,cdd --out " + dir.path.string()).exit_code, 2);
 }
 
 }  // namespace
