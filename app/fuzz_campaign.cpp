@@ -467,10 +467,11 @@ FuzzSummary merge_fuzz_results(const std::vector<std::filesystem::path>& dirs, c
             s.cases_run += j.at("cases_run").get<std::uint64_t>();
             s.failures += j.at("failures").get<std::uint64_t>();
             for (const auto& [k, v] : j.at("failures_by_kind").items()) s.failures_by_kind[k] += v.get<std::uint64_t>();
-            for (const auto& [k, v] : j.value("cases_by_response", nlohmann::json::object()).items())
-                s.cases_by_response[k] += v.get<std::uint64_t>();
-            for (const auto& [k, v] : j.value("failures_by_response", nlohmann::json::object()).items())
-                s.failures_by_response[k] += v.get<std::uint64_t>();
+            // Summaries written before the per-response counts have none (kept alive for the loops).
+            const nlohmann::json cases = j.value("cases_by_response", nlohmann::json::object());
+            const nlohmann::json failures = j.value("failures_by_response", nlohmann::json::object());
+            for (const auto& [k, v] : cases.items()) s.cases_by_response[k] += v.get<std::uint64_t>();
+            for (const auto& [k, v] : failures.items()) s.failures_by_response[k] += v.get<std::uint64_t>();
             wall = std::max(wall, j.at("wall_s").get<double>());
             for (auto f : j.at("failed_cases")) {
                 f["dir"] = (d / f.at("dir").get<std::string>()).string();

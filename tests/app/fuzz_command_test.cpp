@@ -55,6 +55,8 @@ TEST(Fuzz, SameSeedSameCampaignAndShardsMergeToTheWhole)
     EXPECT_EQ(a["failed_cases"].size(), b["failed_cases"].size());
     EXPECT_EQ(c["cases_run"], 24);
     EXPECT_EQ(c["failures_by_kind"], a["failures_by_kind"]);
+    EXPECT_EQ(c["cases_by_response"], a["cases_by_response"]);
+    EXPECT_EQ(c["failures_by_response"], a["failures_by_response"]);
     EXPECT_EQ(fuzz_json(s0)["cases_run"], 12);
 }
 
