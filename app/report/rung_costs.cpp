@@ -3,11 +3,24 @@
 #include "app/report/measurement_lookup.hpp"
 #include "app/report/number_format.hpp"
 #include "app/report/response_rungs.hpp"
+#include "core/enum_names.hpp"
+#include "core/scene/effect_type.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace fixdec::app::report {
+
+namespace {
+
+// The rungs that end every substep with ccd (core/scene/effect_type.hpp's one definition).
+bool intersection_free_rung(const std::string& response)
+{
+    const auto r = enum_from_name<Response>(response);
+    return r && intersection_free(*r);
+}
+
+}  // namespace
 
 bool response_negligible(const Measurement& m)
 {
@@ -96,7 +109,7 @@ MarkdownTable rung_cost_table(const std::vector<Measurement>& all, const std::st
             const Measurement* base = same_run_with(all, *m, base_rung);
             const double frame = m->frame().median;
             const double resp = m->response().median, bp = m->broadphase().median, sl = strain_limit_ms(*m);
-            const bool ccd = m->config.response == "ccd" || m->config.response == "proximity";
+            const bool ccd = intersection_free_rung(m->config.response);
             t.add_row({case_label(*m), m->config.response,
                        fixed(frame) + " (" + std::to_string(m->repeats.size()) + ")",
                        base ? (base == m ? "1" : time_ratio_text(*m, *base)) : "not measured", share(resp, frame),
@@ -177,7 +190,7 @@ MarkdownTable motion_table(const std::vector<Measurement>& all, const std::strin
         for (const auto* m : select(all, {"ladder", c, "", ""})) {
             if (m == base || m->motion.empty()) continue;
             const MotionComparison mc = compare_motion(*m, *base);
-            const bool zones = m->config.response == "ccd" || m->config.response == "proximity";
+            const bool zones = intersection_free_rung(m->config.response);
             t.add_row({c, m->config.response, std::to_string(mc.frames), percent(mc.max_com_distance, 2),
                        std::to_string(mc.frame_of_max), mc.ke_ratio ? sig3(*mc.ke_ratio) : "n/a",
                        zones && m->particles > 0
@@ -246,10 +259,10 @@ std::vector<std::string> ladder_summary(const std::vector<Measurement>& all, con
                                    : "; frame time " + sig3(*lo) + "x to " + sig3(*hi) + "x " + base_rung +
                                          "'s over the ladder's " + std::to_string(ratios.size()) + " cases";
         }
-        // The strain limit holds at the end of a substep only if nothing moves the cloth after the
-        // last strain-limiting stage; the ccd rungs run last.
+        // The ccd rungs run last in a substep and then alternate strain limiting with ccd a few
+        // rounds (Engine::limit_strain_after_ccd): the limit is best effort there, measured here.
         line += "; max strain up to " + fixed(max_strain, 3) + " (strain limit " + fixed(limit, 3) + ")";
-        if (r == "ccd" || r == "proximity") {
+        if (intersection_free_rung(r)) {
             std::uint64_t zone = 0;
             int particles = 0;
             for (const auto* m : select(all, {"ladder", "", "", r}))

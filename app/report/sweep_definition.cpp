@@ -95,38 +95,27 @@ std::vector<SweepConfig> build_sweep(const SweepPlan& p, const std::vector<CaseD
                  p.repeats_of(rung),
                  true});
     }
-    for (const auto& name : p.size_cases) {
-        const auto& d = find(name);
-        for (int grid : p.sizes)
-            for (const auto& rung : p.ladder_rungs)
-                add({"size",
-                     name,
-                     grid,
-                     p.ladder_backend,
-                     rung,
-                     d.substeps,
-                     d.k,
-                     p.frames_of(d),
-                     {},
-                     p.repeats_of(rung),
-                     false});
-    }
-    for (const auto& name : p.large_size_cases) {
-        const auto& d = find(name);
-        for (int grid : p.large_sizes)
-            for (const auto& rung : p.ladder_rungs)
-                add({"size",
-                     name,
-                     grid,
-                     p.ladder_backend,
-                     rung,
-                     d.substeps,
-                     d.k,
-                     p.frames_of(d),
-                     {},
-                     p.repeats_of(rung),
-                     false});
-    }
+    // The size group: the ladder's rungs on each case at each of the given grids.
+    auto add_sizes = [&](const std::vector<std::string>& cases, const std::vector<int>& sizes) {
+        for (const auto& name : cases) {
+            const auto& d = find(name);
+            for (int grid : sizes)
+                for (const auto& rung : p.ladder_rungs)
+                    add({"size",
+                         name,
+                         grid,
+                         p.ladder_backend,
+                         rung,
+                         d.substeps,
+                         d.k,
+                         p.frames_of(d),
+                         {},
+                         p.repeats_of(rung),
+                         false});
+        }
+    };
+    add_sizes(p.size_cases, p.sizes);
+    add_sizes(p.large_size_cases, p.large_sizes);
     for (const auto& name : p.seed_cases) {
         const auto& d = find(name);
         for (const auto& rung : p.seed_rungs)
