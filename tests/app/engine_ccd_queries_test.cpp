@@ -7,6 +7,7 @@
 #include "core/collision/swept_ccd.hpp"
 #include "oracle/continuous/sample_queries.hpp"
 #include "support/data_dir.hpp"
+#include "support/sample_query_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,28 +23,12 @@ namespace {
 namespace fs = std::filesystem;
 using oracle::QueryKind;
 
-struct QueryFile {
-    fs::path path;
-    QueryKind kind;
-};
-
-std::vector<QueryFile> query_files()
-{
-    std::vector<QueryFile> files;
-    for (const auto& entry : fs::recursive_directory_iterator(test::data_dir() / "ccd_sample_queries")) {
-        if (!entry.is_regular_file() || entry.path().extension() != ".csv") continue;
-        const std::string dir = entry.path().parent_path().filename().string();
-        if (dir == "vertex-face") files.push_back({entry.path(), QueryKind::vertex_face});
-        if (dir == "edge-edge") files.push_back({entry.path(), QueryKind::edge_edge});
-    }
-    std::sort(files.begin(), files.end(), [](const QueryFile& a, const QueryFile& b) { return a.path < b.path; });
-    return files;
-}
+using test::sample_query_files;
 
 TEST(EngineCcdQueries, NoFalseNegativeOnAnySampleQuery)
 {
     FIXDEC_REQUIRE_DATA();
-    const auto files = query_files();
+    const auto files = sample_query_files();
     ASSERT_FALSE(files.empty());
     // 0: the files' question (contact); the others: a separation only adds "close" answers, so a
     // contact must be caught at every separation.

@@ -4,6 +4,7 @@
 
 #include "core/types.hpp"
 #include "support/data_dir.hpp"
+#include "support/sample_query_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,24 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct QueryFile {
-    fs::path path;
-    QueryKind kind;
-};
-
-std::vector<QueryFile> query_files()
-{
-    std::vector<QueryFile> files;
-    const fs::path root = test::data_dir() / "ccd_sample_queries";
-    for (const auto& entry : fs::recursive_directory_iterator(root)) {
-        if (!entry.is_regular_file() || entry.path().extension() != ".csv") continue;
-        const std::string dir = entry.path().parent_path().filename().string();
-        if (dir == "vertex-face") files.push_back({entry.path(), QueryKind::vertex_face});
-        if (dir == "edge-edge") files.push_back({entry.path(), QueryKind::edge_edge});
-    }
-    std::sort(files.begin(), files.end(), [](const QueryFile& a, const QueryFile& b) { return a.path < b.path; });
-    return files;
-}
+using test::sample_query_files;
 
 // Expects the InputError message of parse_sample_queries to start with "name:LINE:COL:".
 void expect_error_at(const std::string& text, const std::string& where)
@@ -133,7 +117,7 @@ TEST(SampleQueries, NearestDoubleRoundsToNearestTiesToEven)
 TEST(SampleQueries, ExactChecksAgreeWithEveryGroundTruthLabel)
 {
     FIXDEC_REQUIRE_DATA();
-    const auto files = query_files();
+    const auto files = sample_query_files();
     ASSERT_FALSE(files.empty());
     std::size_t total = 0, positives = 0, expected_positives = 0, fp = 0, fn = 0;
     double seconds = 0.0;
