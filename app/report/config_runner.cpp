@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <stdexcept>
 
 namespace fixdec::app::report {
 
@@ -108,22 +109,28 @@ int first_frame_over_zero(const FramesTable& t, const std::string& column)
 
 std::vector<PassCapHits> pass_cap_hits(const FramesTable& t, const Scene& scene)
 {
-    // The n-th strain_limit effect of the scene writes the n-th strain_limit*_passes column
-    // (app/frame_columns.cpp writes the passes columns in the effects' order).
+    // The n-th strain_limit effect of the scene writes the n-th strain_limit*_capped column
+    // (app/frame_columns.cpp writes the effects' columns in the effects' order): the calls of the
+    // frame that stopped at the pass cap without proving every stretch spring within the limit. A
+    // call whose last allowed pass proved the limit is not counted, though its passes equal the cap.
+    const std::string suffix = "_capped";
     std::vector<std::string> columns;
     for (const auto& c : t.columns)
-        if (c.rfind("strain_limit", 0) == 0 && c.size() > 7 && c.compare(c.size() - 7, 7, "_passes") == 0)
+        if (c.rfind("strain_limit", 0) == 0 && c.size() > suffix.size() &&
+            c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0)
             columns.push_back(c);
     std::vector<PassCapHits> out;
     std::size_t n = 0;
     for (const auto& e : scene.effects) {
         if (e.type != EffectType::strain_limit) continue;
-        if (n >= columns.size()) break;
+        if (n >= columns.size())
+            throw std::runtime_error(t.name + ": no " + suffix + " column for strain-limiting stage " +
+                                     std::to_string(n + 1));
         const std::string& col = columns[n++];
-        PassCapHits h{col.substr(0, col.size() - 7), e.iterations, 0, 0};
+        PassCapHits h{col.substr(0, col.size() - suffix.size()), e.iterations, 0, 0};
         const auto cells = t.column(col);
         for (std::size_t f = 0; f < cells.size(); ++f)
-            if (cells[f] && *cells[f] >= e.iterations) {
+            if (cells[f] && *cells[f] > 0) {
                 ++h.frames;
                 if (h.first_frame == 0) h.first_frame = static_cast<int>(f) + 1;
             }

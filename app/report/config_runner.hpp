@@ -27,7 +27,8 @@ RepeatTiming timing_of(const FramesTable& t, const std::vector<std::string>& ora
 // The first frame whose cell in `column` is above 0; 0 when none is; -1 when the column is
 // missing or never measured.
 int first_frame_over_zero(const FramesTable& t, const std::string& column);
-// The strain-limiting stages of `scene` that ran their full pass cap (iterations) in some frame.
+// The strain-limiting stages of `scene` that stopped at their pass cap (iterations) in some frame
+// without proving the limit (frames.csv `<stage>_capped` above 0).
 std::vector<PassCapHits> pass_cap_hits(const FramesTable& t, const Scene& scene);
 // com_x, com_y, com_z and kinetic_energy per frame, up to the first frame without them.
 std::vector<FrameMotion> motion_of(const FramesTable& t);

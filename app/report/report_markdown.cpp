@@ -256,7 +256,7 @@ std::string ladder_sections(const ReportContext& ctx, const std::vector<Measurem
              ? "No run's strain limiting reached its pass cap: every stage stopped because every stretch spring was "
                "within the limit.\n\n"
              : "These runs reached a strain-limiting stage's pass cap (the `iterations` of a `strain_limit` effect; "
-               "frames.csv `<stage>_passes` equal to the cap) in some frames: there the limiter stopped at its cap, "
+               "frames.csv `<stage>_capped` above 0) in some frames: there the limiter stopped at its cap, "
                "not because every spring was within the limit (max strain shows by how much it was missed).\n\n" +
                    render_markdown_table(caps) + "\n";
 

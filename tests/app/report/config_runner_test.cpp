@@ -106,6 +106,37 @@ TEST(ConfigRunner, TimingRepeatsRunWithoutOraclesAndMustRepeatTheMotion)
     EXPECT_NE(detail::motion_digest(moved), m.trajectory);
 }
 
+// A pass cap is a frame whose limiter call stopped at the cap without proving the limit
+// (frames.csv <stage>_capped), not a frame whose passes merely reached the cap: the last allowed
+// pass may be the one that proved every spring within the limit.
+TEST(ConfigRunner, PassCapsAreTheCappedCallsNotThePassCounts)
+{
+    const Scene scene = hanging1();  // two strain_limit stages, 1000 iterations each
+    const std::string head =
+        "frame,strain_limit_passes,strain_limit_2_passes,strain_limit_capped,strain_limit_2_capped\n";
+    const std::string csv = head + "1,1000,3,0,0\n"  // the last allowed pass proved the limit
+                                   "2,1000,3,1,0\n"  // stopped at the cap
+                                   "3,12,3,0,0\n"
+                                   "4,,,,\n"          // not measured
+                                   "5,2000,3,2,0\n";  // two capped calls in the frame
+    const auto hits = detail::pass_cap_hits(parse_frames_csv(csv, "frames.csv"), scene);
+    ASSERT_EQ(hits.size(), 1u);
+    EXPECT_EQ(hits[0].stage, "strain_limit");
+    EXPECT_EQ(hits[0].cap, 1000);
+    EXPECT_EQ(hits[0].frames, 2);
+    EXPECT_EQ(hits[0].first_frame, 2);
+    // The second stage's column is read for the second stage.
+    const auto second = detail::pass_cap_hits(parse_frames_csv(head + "1,3,1000,0,1\n", "frames.csv"), scene);
+    ASSERT_EQ(second.size(), 1u);
+    EXPECT_EQ(second[0].stage, "strain_limit_2");
+    // No capped call: no entry, even with every pass used.
+    EXPECT_TRUE(detail::pass_cap_hits(parse_frames_csv(head + "1,1000,1000,0,0\n", "frames.csv"), scene).empty());
+    // A frames.csv without the stages' _capped columns is not read as "never capped".
+    EXPECT_THROW(detail::pass_cap_hits(
+                     parse_frames_csv("frame,strain_limit_passes,strain_limit_2_passes\n1,5,5\n", "frames.csv"), scene),
+                 std::runtime_error);
+}
+
 TEST(ConfigRunner, KeptRunsHoldTheirSceneAndOutputs)
 {
     const SweepConfig c{"size", "hanging-1", 8, "brute", "none", 1, 2, 2, {}, 2, false};

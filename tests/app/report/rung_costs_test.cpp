@@ -96,10 +96,11 @@ TEST(RungCosts, MotionDistanceIsRelativeToTheClothAndEnergiesAreRatios)
 
 TEST(RungCosts, PassCapsAndFirstFramesComeFromFramesCsv)
 {
-    const auto t = parse_frames_csv("frame,strain_limit_passes,pairs_contact,strain_limit_2_passes,penetrations\n"
-                                    "1,5,0,2,\n"
-                                    "2,3,0,7,0\n"
-                                    "3,5,4,7,2\n",
+    const auto t = parse_frames_csv("frame,strain_limit_passes,pairs_contact,strain_limit_2_passes,penetrations,"
+                                    "strain_limit_capped,strain_limit_2_capped\n"
+                                    "1,5,0,2,,1,0\n"
+                                    "2,3,0,7,0,0,0\n"
+                                    "3,5,4,7,2,1,0\n",
                                     "frames.csv");
     Scene s;
     EffectSpec sl;
