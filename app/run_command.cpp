@@ -272,7 +272,8 @@ void register_run(CLI::App& root, CommandAction& action)
     for (const std::string_view n : enum_names<Response>()) responses.emplace_back(n);
     cmd->add_option("--response", args->response, "Self-collision response (default: the scene's)")
         ->check(CLI::IsMember(responses));
-    cmd->add_option("--threads", args->threads, "Threads for the broad phase (default: the scene's)")
+    cmd->add_option("--threads", args->threads,
+                    "Threads for the broad phase and the cgal and contacts oracles (default: the scene's)")
         ->check(CLI::Range(1, 256));
     std::string oracles;
     for (const std::string& n : oracle::oracle_names()) oracles += (oracles.empty() ? "" : ",") + n;

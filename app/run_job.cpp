@@ -101,9 +101,13 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
     if (scene.time.frames < 1) throw InputError("--frames must be at least 1");
     if (opt.max_records < 1) throw InputError("--max-records: expected a positive integer, got 0");
 
+    // The oracles run on the run's threads: the broad phase's (--threads), one without self-collision.
+    oracle::OracleOptions oracle_options;
+    if (const EffectSpec* sc = scene.find_effect(EffectType::self_collision))
+        oracle_options.threads = sc->broadphase.threads;
     std::vector<std::unique_ptr<oracle::Oracle>> oracles;
     for (const auto& name : scene.oracles)
-        oracles.push_back(opt.make_oracle ? opt.make_oracle(name) : oracle::make_oracle(name));
+        oracles.push_back(opt.make_oracle ? opt.make_oracle(name) : oracle::make_oracle(name, oracle_options));
 
     Engine engine(scene);
     const bool meshes = opt.write_outputs && (opt.export_meshes || scene.export_meshes);

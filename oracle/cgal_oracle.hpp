@@ -12,7 +12,8 @@ namespace fixdec::oracle {
 // penetrations += intersecting pairs; one "penetration" discrepancy per pair (ids {ta, tb},
 // coordinates = the 6 vertices, detail = penetration_detail) and one "degenerate_triangle"
 // record per zero-area triangle (ids {t}, its 3 vertices), which is judged in the pair tests all
-// the same.
-std::unique_ptr<Oracle> make_cgal_oracle();
+// the same. The search runs on options.threads threads (the same verdict, records in the same
+// order, for every count).
+std::unique_ptr<Oracle> make_cgal_oracle(const OracleOptions& options = {});
 
 }  // namespace fixdec::oracle

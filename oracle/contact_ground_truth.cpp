@@ -1,6 +1,8 @@
 #include "oracle/contact_ground_truth.hpp"
 
 #include "oracle/aabb_grid.hpp"
+#include "oracle/details/slab_overlap.hpp"
+#include "oracle/details/worker_pool.hpp"
 #include "oracle/exact_closer_than.hpp"
 
 #include <algorithm>
@@ -87,11 +89,20 @@ private:
     std::vector<Triangle> m_mesh_triangles;
 };
 
-// Buffers reused from one call to the next by the oracle (it runs on every detection).
+// Chunk sizes of the parallel loops (particles; candidate pairs).
+constexpr std::size_t kParticleGrain = 4096;
+constexpr std::size_t kCandidateGrain = 8192;
+
+// Buffers reused from one call to the next by the oracle (it runs on every detection), and the
+// threads its work is spread over.
 struct ContactWorkspace {
+    explicit ContactWorkspace(int threads = 1) : pool(threads) {}
+    WorkerPool pool;
     std::vector<Aabb> boxes;
     std::vector<IndexPair> candidates;
-    OverlapFinder finder;
+    std::vector<char> closer;  // per candidate: 1 when it is a contact
+    std::vector<ParticlePair> sort_tmp;
+    SlabOverlapFinder finder;
     NeighbourRule rule;
     std::vector<ParticlePair> truth;
     std::vector<ParticlePair> engine;  // canonical (i < j) and sorted, copies kept
@@ -110,14 +121,22 @@ void contacts_with(const FrameInput& in, const NeighbourRule& rule, ContactWorks
     if (r == 0.0) return;
     std::vector<Aabb>& boxes = work.boxes;
     boxes.resize(static_cast<std::size_t>(x.cols()));
-    for (Eigen::Index i = 0; i < x.cols(); ++i)
-        boxes[static_cast<std::size_t>(i)] = inflated(aabb_of(x.col(i)), 0.5 * r);
-    work.finder.self_pairs(boxes, work.candidates);
-    for (const auto& [i, j] : work.candidates) {
-        if (rule.neighbours(i, j)) continue;
-        if (point_point_closer(x.col(i), x.col(j), r)) out.push_back(make_pair_canonical(i, j));
-    }
-    std::sort(out.begin(), out.end());
+    work.pool.for_chunks(boxes.size(), kParticleGrain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+            boxes[i] = inflated(aabb_of(x.col(static_cast<Eigen::Index>(i))), 0.5 * r);
+    });
+    work.finder.self_pairs(boxes, work.candidates, work.pool);
+    // Each candidate's verdict in its own slot, collected in candidate order, then sorted.
+    work.closer.resize(work.candidates.size());
+    work.pool.for_chunks(work.candidates.size(), kCandidateGrain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const auto [i, j] = work.candidates[k];
+            work.closer[k] = !rule.neighbours(i, j) && point_point_closer(x.col(i), x.col(j), r);
+        }
+    });
+    for (std::size_t k = 0; k < work.candidates.size(); ++k)
+        if (work.closer[k]) out.push_back(make_pair_canonical(work.candidates[k].first, work.candidates[k].second));
+    parallel_sort(work.pool, out, work.sort_tmp);
 }
 
 void check_input(const FrameInput& in)
@@ -157,7 +176,7 @@ void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerd
     std::vector<ParticlePair>& engine = work.engine;
     engine.clear();
     for (const ParticlePair& p : *in.engine_contacts) engine.push_back(make_pair_canonical(p.i, p.j));
-    std::sort(engine.begin(), engine.end());
+    parallel_sort(work.pool, engine, work.sort_tmp);
 
     // Every copy beyond the first of a pair ((i, j) and (j, i) are one pair) is a duplicate.
     work.unique_engine.clear();
@@ -205,6 +224,7 @@ void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerd
 
 class ContactsOracle final : public Oracle {
 public:
+    explicit ContactsOracle(const OracleOptions& options) : m_work(options.threads) {}
     std::string_view name() const override { return "contacts"; }
     std::vector<Metric> measures() const override
     {
@@ -247,6 +267,9 @@ std::vector<ParticlePair> ground_truth_contacts(const FrameInput& in)
     return out;
 }
 
-std::unique_ptr<Oracle> make_contacts_oracle() { return std::make_unique<ContactsOracle>(); }
+std::unique_ptr<Oracle> make_contacts_oracle(const OracleOptions& options)
+{
+    return std::make_unique<ContactsOracle>(options);
+}
 
 }  // namespace fixdec::oracle

@@ -25,7 +25,9 @@ std::vector<ParticlePair> ground_truth_contacts(const FrameInput& in);
 // "missed_contact" (ids {i, j}, both positions, distance; missed_contacts += 1); every engine pair
 // that is not a ground-truth contact an "extra_contact" (detail says why: neighbours, not closer
 // than r, or an invalid pair; extra_contacts += 1); every copy of a pair beyond its first a
-// "duplicate_contact" (duplicate_contacts += 1). Each record carries in.substep.
-std::unique_ptr<Oracle> make_contacts_oracle();
+// "duplicate_contact" (duplicate_contacts += 1). Each record carries in.substep. The search and
+// the sorts run on options.threads threads (the same verdict, records in the same order, for
+// every count).
+std::unique_ptr<Oracle> make_contacts_oracle(const OracleOptions& options = {});
 
 }  // namespace fixdec::oracle

@@ -90,8 +90,17 @@ public:
     virtual void check_detection(const FrameInput&, FrameVerdict&) {}
 };
 
-// names: cgal | contacts | proximity | fcl | libccd | continuous. Throws InputError for an unknown name.
-std::unique_ptr<Oracle> make_oracle(const std::string& name);
+// How an oracle may run, from the run's settings.
+struct OracleOptions {
+    // Threads of one check (the run's --threads, the self_collision effect's `threads`); the
+    // exact oracles cgal and contacts spread their work over them and give the same verdict,
+    // records in the same order, for every count. The others run on one.
+    int threads = 1;
+};
+
+// names: cgal | contacts | proximity | fcl | libccd | continuous. Throws InputError for an
+// unknown name or options.threads < 1.
+std::unique_ptr<Oracle> make_oracle(const std::string& name, const OracleOptions& options = {});
 const std::vector<std::string>& oracle_names();
 
 }  // namespace fixdec::oracle

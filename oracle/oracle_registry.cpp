@@ -9,6 +9,8 @@
 #include "oracle/fcl_distance.hpp"
 #include "oracle/proximity.hpp"
 
+#include <string>
+
 namespace fixdec::oracle {
 
 const std::vector<std::string>& oracle_names()
@@ -17,10 +19,11 @@ const std::vector<std::string>& oracle_names()
     return names;
 }
 
-std::unique_ptr<Oracle> make_oracle(const std::string& name)
+std::unique_ptr<Oracle> make_oracle(const std::string& name, const OracleOptions& options)
 {
-    if (name == "cgal") return make_cgal_oracle();
-    if (name == "contacts") return make_contacts_oracle();
+    if (options.threads < 1) throw InputError("oracle threads must be >= 1, got " + std::to_string(options.threads));
+    if (name == "cgal") return make_cgal_oracle(options);
+    if (name == "contacts") return make_contacts_oracle(options);
     if (name == "proximity") return make_proximity_oracle();
     if (name == "fcl") return make_fcl_oracle();
     if (name == "libccd") return make_ccd_oracle();

@@ -9,6 +9,10 @@ namespace fixdec::oracle {
 
 namespace {
 
+// Chunk sizes of the parallel loops (triangles; candidate pairs, a few microseconds each).
+constexpr std::size_t kTriangleGrain = 2048;
+constexpr std::size_t kCandidateGrain = 1024;
+
 // The filter in front of the rule: true only when the pair certainly does not count, decided
 // by the semi-static orientation filter (details/plane_filter.hpp) with the same early outs the
 // rule takes exactly (a triangle strictly on one side of the other's plane; for a shared edge,
@@ -63,23 +67,33 @@ TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<T
     return find_intersecting_triangles(V, F, work);
 }
 
-TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F, TriTriWorkspace& work)
+TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F, TriTriWorkspace& work,
+                                         WorkerPool& pool)
 {
     validate_mesh(V, F);
     TriangleCandidates& c = work.candidates;
-    work.broad_phase.find(V, F, c);
+    work.broad_phase.find(V, F, c, pool);
     TriTriResult r;
     r.degenerate = c.degenerate;
     r.degenerate_triangles = r.degenerate.size();
     r.candidate_pairs = c.size();
 
     work.planes.resize(F.size());
-    for (std::uint32_t t = 0; t < F.size(); ++t)
-        if (!c.is_degenerate[t]) work.planes[t] = plane_of(V, F[t]);
-    for (const auto& [a, b] : c.regular) {
-        if (certainly_apart(V, F[a], F[b], work.planes[a], work.planes[b])) continue;
-        if (triangles_intersect(V, F[a], F[b])) r.pairs.emplace_back(a, b);
-    }
+    pool.for_chunks(F.size(), kTriangleGrain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t t = begin; t < end; ++t)
+            if (!c.is_degenerate[t]) work.planes[t] = plane_of(V, F[t]);
+    });
+    // Each candidate's verdict in its own slot, collected in candidate order afterwards.
+    work.hit.resize(c.regular.size());
+    pool.for_chunks(c.regular.size(), kCandidateGrain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const auto [a, b] = c.regular[k];
+            work.hit[k] =
+                !certainly_apart(V, F[a], F[b], work.planes[a], work.planes[b]) && triangles_intersect(V, F[a], F[b]);
+        }
+    });
+    for (std::size_t k = 0; k < c.regular.size(); ++k)
+        if (work.hit[k]) r.pairs.push_back(c.regular[k]);
     // Zero-area triangles, as the segments or points they are, against every triangle whose box
     // overlaps theirs.
     for (const auto& [a, b] : c.collapsed)

@@ -32,12 +32,16 @@ struct TriTriResult {
 // one); holds no result.
 struct TriTriWorkspace {
     std::vector<FilteredPlane> planes;  // per triangle (unused for degenerate ones)
+    std::vector<char> hit;              // per regular candidate: 1 when the pair counts
     TriangleCandidates candidates;
     TriangleBroadPhase broad_phase;
 };
 
 // Throws InputError when a triangle indexes past V or a coordinate is not finite.
 TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F);
-TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F, TriTriWorkspace& work);
+// The work (broad phase, planes, pair tests) spread over `pool`: the same result for every
+// thread count.
+TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<Triangle>& F, TriTriWorkspace& work,
+                                         WorkerPool& pool = serial_pool());
 
 }  // namespace fixdec::oracle
