@@ -15,20 +15,27 @@ struct CrumpledFrame {
     std::vector<Triangle> triangles;
 };
 
+// Two triangles per grid quad, as the engine's cloth (core/cloth/cloth.cpp).
+inline std::vector<Triangle> grid_triangles(const GridTopology& g)
+{
+    std::vector<Triangle> triangles;
+    for (int j = 0; j + 1 < g.ny; ++j)
+        for (int i = 0; i + 1 < g.nx; ++i) {
+            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1),
+                                d = g.index(i, j + 1);
+            triangles.push_back({a, b, c});
+            triangles.push_back({a, c, d});
+        }
+    return triangles;
+}
+
 inline const CrumpledFrame& crumpled_frame(int n)
 {
     static std::map<int, CrumpledFrame> cache;
     auto it = cache.find(n);
     if (it != cache.end()) return it->second;
     CrumpledFrame f{crumpled_ball(n, 1), {}};
-    const GridTopology& g = f.config.grid;
-    for (int j = 0; j + 1 < g.ny; ++j)
-        for (int i = 0; i + 1 < g.nx; ++i) {
-            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1),
-                                d = g.index(i, j + 1);
-            f.triangles.push_back({a, b, c});
-            f.triangles.push_back({a, c, d});
-        }
+    f.triangles = grid_triangles(f.config.grid);
     return cache.emplace(n, std::move(f)).first->second;
 }
 

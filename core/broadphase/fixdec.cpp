@@ -64,6 +64,7 @@ struct ThreadState {
     DuoBoxes duos;
     std::vector<ParticlePair> contacts;
     std::uint64_t candidates = 0;
+    ContactSorter sorter;  // of `contacts`, when two workers sort their own in parallel
 };
 
 // One tile size: everything described at the top of this file except the choice of k.
@@ -151,14 +152,43 @@ private:
 
         process_pairs();
         std::size_t total = 0;
-        for (const ThreadState* s : m_scheduler.states()) total += s->contacts.size();
-        out.clear();
-        out.reserve(total);
         for (const ThreadState* s : m_scheduler.states()) {
-            out.insert(out.end(), s->contacts.begin(), s->contacts.end());
+            total += s->contacts.size();
             stats.candidates += s->candidates;
         }
+        out.clear();
+        out.reserve(total);
+        if (m_scheduler.parallel()) {
+            merge_workers(count, out);
+            return;
+        }
+        out.insert(out.end(), m_scheduler.serial().contacts.begin(), m_scheduler.serial().contacts.end());
         m_sorter.sort(out, count);
+    }
+
+    // More than one worker: each state sorts its own contacts (in parallel); two non-empty sorted
+    // lists are then merged in two halves at once (Scheduler::merge); more are concatenated and
+    // sorted. Either way: the pairs of every list, ascending, which is what sorting their
+    // concatenation gives.
+    void merge_workers(std::uint32_t count, std::vector<ParticlePair>& out)
+    {
+        const std::vector<ThreadState*>& states = m_scheduler.states();
+        m_scheduler.for_ranges(states.size(), 1, [&](std::size_t s0, std::size_t s1) {
+            for (std::size_t s = s0; s < s1; ++s) states[s]->sorter.sort(states[s]->contacts, count);
+        });
+        const std::vector<ParticlePair>* lists[2] = {nullptr, nullptr};
+        std::size_t filled = 0;
+        for (const ThreadState* s : states)
+            if (!s->contacts.empty()) {
+                if (filled < 2) lists[filled] = &s->contacts;
+                ++filled;
+            }
+        if (filled != 2) {
+            for (const ThreadState* s : states) out.insert(out.end(), s->contacts.begin(), s->contacts.end());
+            if (filled > 2) m_sorter.sort(out, count);
+            return;
+        }
+        m_scheduler.merge(*lists[0], *lists[1], out);
     }
 
     // The buffers whose size follows from the layout, grown once per grid so that later calls

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -61,7 +62,32 @@ public:
         for (State& s : m_tls) m_view.push_back(&s);
     }
 
-    const std::vector<const State*>& states() const { return m_view; }
+    // out = the elements of the ascending lists a and b, ascending (std::merge's result), merged
+    // in two halves at once: the first len(a)/2 elements of the longer list with the elements of
+    // the other below the next one (its lower bound there), and the rest with the rest.
+    template <class T>
+    void merge(const std::vector<T>& a_in, const std::vector<T>& b_in, std::vector<T>& out)
+    {
+        const bool a_longer = a_in.size() >= b_in.size();
+        const std::vector<T>& a = a_longer ? a_in : b_in;
+        const std::vector<T>& b = a_longer ? b_in : a_in;
+        out.resize(a.size() + b.size());
+        if (a.empty()) return;
+        const auto a_mid = a.begin() + static_cast<std::ptrdiff_t>(a.size() / 2);
+        const auto b_mid = std::lower_bound(b.begin(), b.end(), *a_mid);
+        const auto out_mid = out.begin() + ((a_mid - a.begin()) + (b_mid - b.begin()));
+        for_ranges(2, 1, [&](std::size_t h0, std::size_t h1) {
+            for (std::size_t h = h0; h < h1; ++h) {
+                if (h == 0)
+                    std::merge(a.begin(), a_mid, b.begin(), b_mid, out.begin());
+                else
+                    std::merge(a_mid, a.end(), b_mid, b.end(), out_mid);
+            }
+        });
+    }
+
+    // (Mutable: the caller may finish their work, e.g. sort their results, between calls.)
+    const std::vector<State*>& states() const { return m_view; }
     // The state of the single-threaded path (where buffers are reserved ahead of the first call).
     State& serial() { return m_serial; }
 
@@ -69,7 +95,7 @@ private:
     std::unique_ptr<tbb::task_arena> m_arena;
     State m_serial;
     tbb::enumerable_thread_specific<State> m_tls;
-    std::vector<const State*> m_view;  // the states that worked in this call
+    std::vector<State*> m_view;  // the states that worked in this call
 };
 
 }  // namespace fixdec::broadphase_backends::fixdec_details

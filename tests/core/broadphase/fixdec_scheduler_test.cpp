@@ -1,11 +1,16 @@
 // FixDeC's thread scheduling alone (core/broadphase/details/fixdec_scheduler.hpp): every index
-// runs once, in one or many workers, and the states of a call hold that call's work only.
+// runs once, in one or many workers, and the states of a call hold that call's work only; the
+// two-halves merge of two sorted lists is std::merge's (fixdec's two-thread contact vector).
 #include "core/broadphase/details/fixdec_scheduler.hpp"
 
 #include <gtest/gtest.h>
 
+#include "core/types.hpp"
+
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 namespace fixdec {
@@ -59,6 +64,27 @@ TEST(FixdecScheduler, ForStatesSplitsTheWorkAndResetsEveryStateEachCall)
                 ASSERT_EQ(seen[k], 1) << "threads " << threads << " n " << n << " index " << k;
         }
     }
+}
+
+TEST(FixdecScheduler, MergeIsStdMerge)
+{
+    std::mt19937 rng(3);
+    // Few distinct values: many repeats, within and across the lists.
+    std::uniform_int_distribution<std::uint32_t> id(0, 40);
+    for (int threads : {1, 2})
+        for (std::size_t na : {0u, 1u, 2u, 7u, 1000u})
+            for (std::size_t nb : {0u, 1u, 3u, 999u}) {
+                Scheduler<State> scheduler(threads);
+                std::vector<ParticlePair> a(na), b(nb), out{{1, 2}};
+                for (ParticlePair& p : a) p = {id(rng), id(rng)};
+                for (ParticlePair& p : b) p = {id(rng), id(rng)};
+                std::sort(a.begin(), a.end());
+                std::sort(b.begin(), b.end());
+                std::vector<ParticlePair> expected(na + nb);
+                std::merge(a.begin(), a.end(), b.begin(), b.end(), expected.begin());
+                scheduler.merge(a, b, out);
+                EXPECT_EQ(out, expected) << threads << " threads, " << na << " + " << nb;
+            }
 }
 
 }  // namespace

@@ -150,7 +150,8 @@ TEST(Fixdec, RejectsInvalidSpringBound)
 
 TEST(Fixdec, ThreadsGiveTheSameResultAndStatistics)
 {
-    for (const SyntheticConfiguration& c : {crumpled_ball(64, 2), accordion_fold(64)}) {
+    // 128: enough tile pairs that both workers find contacts (their sorted lists are merged).
+    for (const SyntheticConfiguration& c : {crumpled_ball(64, 2), accordion_fold(64), crumpled_ball(128, 1)}) {
         const BroadphaseInput in = input_of(c);
         for (int threads : {2, 3}) {
             // Call by call against one thread: the tile size may change after the first call
