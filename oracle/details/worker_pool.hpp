@@ -3,8 +3,9 @@
 // then runs inline on the caller). Work is split into tasks whose boundaries depend only on the
 // input and the thread count, each task writing its own slots, so what the oracle reports is
 // the same for every thread count. TBB runs each task with the floating-point settings of the
-// thread that called (task_group_context captures them), and CGAL's filters set the rounding
-// mode they need themselves (Protect_FPU_rounding), in whichever thread they run.
+// thread that called (its task_group_context captures the rounding mode and the exception masks;
+// tests/oracle/oracle_threads_test.cpp checks it), and CGAL's filters set the rounding mode they
+// need themselves (Protect_FPU_rounding), in whichever thread they run.
 #pragma once
 
 #include <algorithm>

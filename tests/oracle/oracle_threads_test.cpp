@@ -13,8 +13,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cfenv>
+#include <chrono>
+#include <mutex>
 #include <random>
+#include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace fixdec::oracle {
@@ -174,6 +179,34 @@ TEST(OracleThreads, ThreadsBelowOneIsAnInputError)
     EXPECT_THROW(make_oracle("cgal", OracleOptions{0}), InputError);
     EXPECT_THROW(make_oracle("contacts", OracleOptions{-1}), InputError);
     EXPECT_THROW(WorkerPool(0), InputError);
+}
+
+// Every task sees the caller's rounding mode and traps, on whichever thread it runs: TBB's
+// propagation of the caller's floating-point settings, which the pool relies on (worker_pool.hpp).
+// The tasks sleep, so that the second thread takes some of them even on a loaded machine.
+TEST(OracleThreads, TasksRunUnderTheCallersRoundingAndTraps)
+{
+    WorkerPool pool(2);
+    std::mutex m;
+    std::set<std::thread::id> ran_on;
+    std::vector<int> round(200, -1), traps(200, -1);
+    const int caller_traps = fegetexcept();
+    std::fesetround(FE_UPWARD);
+    feenableexcept(FE_DIVBYZERO);
+    pool.for_tasks(round.size(), [&](std::size_t t) {
+        round[t] = std::fegetround();
+        traps[t] = fegetexcept();
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        const std::lock_guard<std::mutex> lock(m);
+        ran_on.insert(std::this_thread::get_id());
+    });
+    fedisableexcept(FE_DIVBYZERO & ~caller_traps);
+    std::fesetround(FE_TONEAREST);
+    for (std::size_t t = 0; t < round.size(); ++t) {
+        EXPECT_EQ(round[t], FE_UPWARD) << "task " << t;
+        EXPECT_EQ(traps[t], caller_traps | FE_DIVBYZERO) << "task " << t;
+    }
+    if (ran_on.size() < 2) GTEST_SKIP() << "the second thread took no task (machine too loaded to check)";
 }
 
 std::vector<IndexPair> sorted(std::vector<IndexPair> v)
