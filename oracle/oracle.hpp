@@ -94,7 +94,7 @@ public:
 struct OracleOptions {
     // Threads of one check (the run's --threads, the self_collision effect's `threads`); the
     // exact oracles cgal and contacts spread their work over them and give the same verdict,
-    // records in the same order, for every count. The others run on one.
+    // records in the same order, for every count. The other oracles do not read it.
     int threads = 1;
 };
 
