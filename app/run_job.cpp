@@ -107,7 +107,8 @@ RunTotals run_scene(const Scene& scene_in, const RunOptions& opt)
         oracle_options.threads = sc->broadphase.threads;
     std::vector<std::unique_ptr<oracle::Oracle>> oracles;
     for (const auto& name : scene.oracles)
-        oracles.push_back(opt.make_oracle ? opt.make_oracle(name) : oracle::make_oracle(name, oracle_options));
+        oracles.push_back(opt.make_oracle ? opt.make_oracle(name, oracle_options)
+                                          : oracle::make_oracle(name, oracle_options));
 
     Engine engine(scene);
     const bool meshes = opt.write_outputs && (opt.export_meshes || scene.export_meshes);

@@ -28,8 +28,9 @@ struct RunOptions {
     bool stop_at_first_violation = false;            // end the run at the first penetration, missed contact or crossing
     std::optional<bool> judge_detections;            // overrides the scene's judge_detections
     std::uint64_t max_records = kDefaultMaxRecords;  // per kind in discrepancies.jsonl (>= 1)
-    // Builds the oracles by name (empty: oracle::make_oracle); tests plug fakes in here.
-    std::function<std::unique_ptr<oracle::Oracle>(const std::string&)> make_oracle;
+    // Builds the oracles by name, with the run's options (empty: oracle::make_oracle); tests plug
+    // fakes in here.
+    std::function<std::unique_ptr<oracle::Oracle>(const std::string&, const oracle::OracleOptions&)> make_oracle;
 };
 
 // Totals of a run. A count is meaningful only when measured: see `measured` and measured_total().

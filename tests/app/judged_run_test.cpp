@@ -133,7 +133,7 @@ JudgedOutputs run(const Scene& s, Calls& calls, bool judge_detections, int recor
     opt.out_dir = dir.path;
     opt.judge_detections = judge_detections;
     opt.max_records = max_records;
-    opt.make_oracle = [&calls, records_per_substep](const std::string&) {
+    opt.make_oracle = [&calls, records_per_substep](const std::string&, const oracle::OracleOptions&) {
         return std::make_unique<FakeJudge>(calls, true, true, records_per_substep);
     };
     JudgedOutputs r;
@@ -229,7 +229,7 @@ TEST(JudgedRun, WithoutTheOptionOnlyTheEndOfFrameDetectionIsJudged)
     test::TempDir dir;
     app::RunOptions opt;
     opt.out_dir = dir.path;
-    opt.make_oracle = [&keyed_calls](const std::string&) {
+    opt.make_oracle = [&keyed_calls](const std::string&, const oracle::OracleOptions&) {
         return std::make_unique<FakeJudge>(keyed_calls, true, true);
     };
     app::run_scene(keyed, opt);
