@@ -125,6 +125,7 @@ void bm_continuous(benchmark::State& state, int n, int frames, int threads)
         state.counters["separating_axis_per_substep"] = static_cast<double>(st.separating_axis) / substeps;
         state.counters["touching_at_start_per_substep"] = static_cast<double>(st.touching_at_start) / substeps;
         state.counters["filter_apart_per_substep"] = static_cast<double>(st.filter_apart) / substeps;
+        state.counters["certified_crossing_per_substep"] = static_cast<double>(st.certified_crossings) / substeps;
         state.counters["contact_at_end_per_substep"] = static_cast<double>(st.contact_at_end) / substeps;
         state.counters["exact_per_substep"] = static_cast<double>(st.exact_checks) / substeps;
         state.counters["rebuild_ms_per_frame"] = st.rebuild_ms / frames;

@@ -184,6 +184,70 @@ FilterVerdict subdivide(const Bernstein (&poly)[N], const Decide& decide, int de
     return l == FilterVerdict::apart && r == FilterVerdict::apart ? FilterVerdict::apart : FilterVerdict::undecided;
 }
 
+// Exactly one root of f inside its subinterval: every coefficient of a certain sign and exactly
+// one sign change along them (the Bernstein form's rule of signs: at most as many roots as sign
+// changes, of the same parity), so f is non-zero at both ends.
+bool single_root(const Bernstein& f)
+{
+    int prev = f.c[0].sign(), changes = 0;
+    if (prev == 0) return false;
+    for (int k = 1; k <= f.degree; ++k) {
+        const int s = f.c[k].sign();
+        if (s == 0) return false;
+        changes += s != prev;
+        prev = s;
+    }
+    return changes == 1;
+}
+
+// The single root of f on [a, b] (single_root(f)) bracketed by halving: the sign of f at each
+// midpoint (the last coefficient of the left half) picks the half that keeps a certain sign
+// change. True with t the bracket's midpoint once the bracket is at most 2 kCertifiedTimeError
+// wide (|t - root| <= kCertifiedTimeError); false when a midpoint's sign is uncertain before.
+// a and b are multiples of 2^-kDepth in [0, 1] and every midpoint a multiple of 2^-45: exact.
+bool bracket_root(Bernstein f, double a, double b, double& t)
+{
+    const int sign_a = f.c[0].sign();
+    while (b - a > 2 * kCertifiedTimeError) {
+        Bernstein left, right;
+        f.split(left, right);
+        const int s = left.c[f.degree].sign();
+        if (s == 0) return false;
+        const double m = 0.5 * (a + b);
+        if (s == sign_a) {
+            f = right;
+            a = m;
+        } else {
+            f = left;
+            b = m;
+        }
+    }
+    t = 0.5 * (a + b);
+    return true;
+}
+
+// The first contact, walking the subintervals from t = 0: the first subinterval that is not
+// apart must prove a contact (decide() says collides: coplanar exactly at the roots of poly[0]
+// there and in contact at every such root) with a single root of poly[0], which is then the first
+// contact; anything else leaves the pair undecided. Apart: every subinterval is.
+enum class Walk { apart, contact, unknown };
+
+template <int N, class Decide>
+Walk walk(const Bernstein (&poly)[N], const Decide& decide, double a, double b, int depth, double& t)
+{
+    const FilterVerdict v = decide(poly);
+    if (v == FilterVerdict::apart) return Walk::apart;
+    if (v == FilterVerdict::collides)
+        return single_root(poly[0]) && bracket_root(poly[0], a, b, t) ? Walk::contact : Walk::unknown;
+    if (depth == kDepth) return Walk::unknown;
+    Bernstein left[N], right[N];
+    for (int i = 0; i < N; ++i) poly[i].split(left[i], right[i]);
+    const double m = 0.5 * (a + b);
+    const Walk l = walk(left, decide, a, m, depth + 1, t);
+    if (l != Walk::apart) return l;
+    return walk(right, decide, m, b, depth + 1, t);
+}
+
 // Which question the filter answers: contact on the closed [0, 1], or on [0, 1) given that the
 // four points are exactly coplanar at t = 1 (the caller's precondition). In the second, a
 // subinterval [a, 1] is apart when the coplanarity cubic's coefficients other than the last (its
@@ -212,6 +276,13 @@ auto in_span(const Decide& decide, Span span)
     };
 }
 
+FilterVerdict verdict_of(Walk w)
+{
+    return w == Walk::apart     ? FilterVerdict::apart
+           : w == Walk::contact ? FilterVerdict::collides
+                                : FilterVerdict::undecided;
+}
+
 CoplanarityBound bound_of(const Bernstein& f) { return {f.sign_throughout() != 0, f.c[0].sign() == 0}; }
 
 bool all_in_range(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e, const Vec3& f,
@@ -221,8 +292,11 @@ bool all_in_range(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, co
            in_range(h);
 }
 
+// first_time: answer the first-contact question instead (Span closed): collides with *first_time
+// the time.
 FilterVerdict vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0, const Vec3& v_t1,
-                          const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1, Span span)
+                          const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1, Span span,
+                          double* first_time = nullptr)
 {
     if (!all_in_range(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1)) return FilterVerdict::undecided;
     const Vec3 e1[2] = {f1_t0 - f0_t0, f1_t1 - f0_t1};
@@ -252,13 +326,15 @@ FilterVerdict vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0
         const Projection proj((first + k) % 3);
         const Bernstein poly[5] = {f, proj.orientation(a, b, p), proj.orientation(b, c, p), proj.orientation(c, a, p),
                                    proj.orientation(a, b, c)};
-        v = subdivide(poly, in_span(decide, span), 0, true);
+        v = first_time ? verdict_of(walk(poly, decide, 0.0, 1.0, 0, *first_time))
+                       : subdivide(poly, in_span(decide, span), 0, true);
     }
     return v;
 }
 
 FilterVerdict edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
-                        const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1, Span span)
+                        const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1, Span span,
+                        double* first_time = nullptr)
 {
     if (!all_in_range(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1)) return FilterVerdict::undecided;
     const Vec3 da[2] = {ea1_t0 - ea0_t0, ea1_t1 - ea0_t1};
@@ -287,7 +363,8 @@ FilterVerdict edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_
         const Projection proj((first + k) % 3);
         const Bernstein poly[5] = {f, proj.orientation(b0, b1, a0), proj.orientation(b0, b1, a1),
                                    proj.orientation(a0, a1, b0), proj.orientation(a0, a1, b1)};
-        v = subdivide(poly, in_span(decide, span), 0, true);
+        v = first_time ? verdict_of(walk(poly, decide, 0.0, 1.0, 0, *first_time))
+                       : subdivide(poly, in_span(decide, span), 0, true);
     }
     return v;
 }
@@ -304,6 +381,24 @@ FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec
                                const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
 {
     return edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, Span::closed);
+}
+
+CertifiedContact first_contact_filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                                  const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                                  const Vec3& f1_t1, const Vec3& f2_t1)
+{
+    CertifiedContact c;
+    c.verdict = vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1, Span::closed, &c.t);
+    return c;
+}
+
+CertifiedContact first_contact_filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                                const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                                const Vec3& eb0_t1, const Vec3& eb1_t1)
+{
+    CertifiedContact c;
+    c.verdict = edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, Span::closed, &c.t);
+    return c;
 }
 
 CoplanarityBound coplanarity_bound_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,

@@ -57,6 +57,28 @@ FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3
 FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
                                const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
 
+// The first contact time, when the filter can certify it: the same subintervals, walked from
+// t = 0; every one before the first that is not apart must be apart, and that one must prove a
+// contact (the point strictly inside the projected triangle, or the projected segments strictly
+// crossing, throughout) with the coplanarity cubic's coefficients there of certain signs with a
+// single sign change, so that the cubic has a single root there: the first contact. The root is
+// bracketed by halving (the cubic's sign at each midpoint, enclosed) down to a bracket of width
+// 2 kCertifiedTimeError; t is its midpoint, so |t - first contact| <= kCertifiedTimeError, and t is
+// in (0, 1) (strictly: the root is inside a subinterval whose ends are not roots). Verdicts:
+// collides with that t; apart (no contact on [0, 1], as filter_*); undecided (left to the exact
+// check: touching, coplanar, degenerate, several roots close together, within rounding...).
+constexpr double kCertifiedTimeError = 0x1p-45;  // ~2.8e-14
+struct CertifiedContact {
+    FilterVerdict verdict = FilterVerdict::undecided;
+    double t = 0.0;  // verdict collides: the first contact time within kCertifiedTimeError
+};
+CertifiedContact first_contact_filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                                  const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                                  const Vec3& f1_t1, const Vec3& f2_t1);
+CertifiedContact first_contact_filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                                const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                                const Vec3& eb0_t1, const Vec3& eb1_t1);
+
 // The filter's first and cheapest test alone, the enclosure of the coplanarity cubic on [0, 1]:
 // never_zero only if it certainly keeps one strict sign (the primitives never meet: what filter_*
 // says "apart" to first); zero_possible_at_start false only if it is certainly non-zero at t = 0

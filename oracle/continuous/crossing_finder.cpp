@@ -157,6 +157,8 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
             for (IndexPair& p : m_ee)
                 if (p.first > p.second) std::swap(p.first, p.second);
         });
+    m_vf_hint.assign(m_vf.size(), PairHint{});
+    m_ee_hint.assign(m_ee.size(), PairHint{});
     // Not sorted: find() orders its (few) crossings itself.
     m_stats.vertex_face_candidates = m_vf.size();
     m_stats.edge_edge_candidates = m_ee.size();
@@ -244,38 +246,44 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     m_vf_path.resize(m_vf_kept.size());
     m_ee_hit.resize(m_ee_kept.size());
     m_ee_path.resize(m_ee_kept.size());
-    auto record = [](const PairContact& c, double& hit, std::uint8_t& path) {
+    auto record = [](const PairContact& c, double& hit, std::uint8_t& path, PairHint& hint) {
         hit = c.t ? *c.t : kNoContact;
         path = static_cast<std::uint8_t>(c.path);
+        hint = {c.path, c.axis};
     };
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, m_vf_kept.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t k = r.begin(); k < r.end(); ++k) {
-                const auto [v, f] = m_vf[m_vf_kept[k]];
-                const Triangle& t = F[f];
-                record(vertex_face_contact(col(x_t0, v), col(x_t0, t[0]), col(x_t0, t[1]), col(x_t0, t[2]),
-                                           col(x_t1, v), col(x_t1, t[0]), col(x_t1, t[1]), col(x_t1, t[2])),
-                       m_vf_hit[k], m_vf_path[k]);
-            }
-        });
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, m_ee_kept.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t k = r.begin(); k < r.end(); ++k) {
-                const auto [e, g] = m_ee[m_ee_kept[k]];
-                const Edge& p = m_edges[e];
-                const Edge& q = m_edges[g];
-                record(edge_edge_contact(col(x_t0, p[0]), col(x_t0, p[1]), col(x_t0, q[0]), col(x_t0, q[1]),
-                                         col(x_t1, p[0]), col(x_t1, p[1]), col(x_t1, q[0]), col(x_t1, q[1])),
-                       m_ee_hit[k], m_ee_path[k]);
-            }
-        });
-    std::uint64_t paths[6] = {0, 0, 0, 0, 0, 0};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_vf_kept.size(), kGrain),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t k = r.begin(); k < r.end(); ++k) {
+                              const std::uint32_t c = m_vf_kept[k];
+                              const auto [v, f] = m_vf[c];
+                              const Triangle& t = F[f];
+                              record(vertex_face_contact(col(x_t0, v), col(x_t0, t[0]), col(x_t0, t[1]),
+                                                         col(x_t0, t[2]), col(x_t1, v), col(x_t1, t[0]),
+                                                         col(x_t1, t[1]), col(x_t1, t[2]), m_vf_hint[c]),
+                                     m_vf_hit[k], m_vf_path[k], m_vf_hint[c]);
+                          }
+                      });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_ee_kept.size(), kGrain),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t k = r.begin(); k < r.end(); ++k) {
+                              const std::uint32_t c = m_ee_kept[k];
+                              const auto [e, g] = m_ee[c];
+                              const Edge& p = m_edges[e];
+                              const Edge& q = m_edges[g];
+                              record(edge_edge_contact(col(x_t0, p[0]), col(x_t0, p[1]), col(x_t0, q[0]),
+                                                       col(x_t0, q[1]), col(x_t1, p[0]), col(x_t1, p[1]),
+                                                       col(x_t1, q[0]), col(x_t1, q[1]), m_ee_hint[c]),
+                                     m_ee_hit[k], m_ee_path[k], m_ee_hint[c]);
+                          }
+                      });
+    std::uint64_t paths[7] = {0, 0, 0, 0, 0, 0, 0};
     for (const std::uint8_t p : m_vf_path) ++paths[p];
     for (const std::uint8_t p : m_ee_path) ++paths[p];
     m_stats.never_coplanar += paths[static_cast<int>(ContactPath::never_coplanar)];
     m_stats.separating_axis += paths[static_cast<int>(ContactPath::separating_axis)];
     m_stats.touching_at_start += paths[static_cast<int>(ContactPath::touching_at_start)];
     m_stats.filter_apart += paths[static_cast<int>(ContactPath::filter_apart)];
+    m_stats.certified_crossings += paths[static_cast<int>(ContactPath::certified_crossing)];
     m_stats.contact_at_end += paths[static_cast<int>(ContactPath::contact_at_end)];
     m_stats.exact_checks += paths[static_cast<int>(ContactPath::exact)];
 

@@ -1,4 +1,5 @@
-// The crossings of find_crossings (crossings.hpp: same definition, same exact answer, same order)
+// The crossings of find_crossings (crossings.hpp: same definition, same exact answer, same order;
+// the same times, except those certified by pair_contact.hpp's step 4, within 2^-44 of them)
 // for a caller that asks again and again on one mesh moving a little each time: the continuous
 // oracle, once per substep. It keeps its buffers, the mesh's edges and its candidate pairs from
 // one call to the next, so after warm-up a call allocates nothing unless the candidates grow.
@@ -14,12 +15,13 @@
 // float box holds its double box and the float test never drops an overlapping pair), stored
 // axis by axis; one branch-free pass over the list keeps the pairs whose float boxes overlap; each
 // of those is decided by pair_contact.hpp (certified tests first, the exact check last), in
-// parallel over the kept pairs.
+// parallel over the kept pairs, with what decided the same pair last time as a hint.
 #pragma once
 
 #include "core/types.hpp"
 #include "oracle/aabb_grid.hpp"
 #include "oracle/continuous/crossings.hpp"
+#include "oracle/continuous/pair_contact.hpp"
 
 #include <array>
 #include <cstdint>
@@ -33,13 +35,14 @@ struct CrossingFinderStats {
     std::uint64_t vertex_face_candidates = 0;  // in the current list
     std::uint64_t edge_edge_candidates = 0;
     // All calls: the candidate pairs scanned, those whose swept boxes overlap, and the step of
-    // pair_contact.hpp that decided each of those (the last six add up to box_overlaps).
+    // pair_contact.hpp that decided each of those (the last seven add up to box_overlaps).
     std::uint64_t scanned = 0;
     std::uint64_t box_overlaps = 0;
     std::uint64_t never_coplanar = 0;
     std::uint64_t separating_axis = 0;
     std::uint64_t touching_at_start = 0;
     std::uint64_t filter_apart = 0;
+    std::uint64_t certified_crossings = 0;  // crossings whose time the filter certified
     std::uint64_t contact_at_end = 0;
     std::uint64_t exact_checks = 0;  // left to the exact rational check
     // Wall time of all calls, ms: candidate rebuilds; cache check, swept boxes and box tests;
@@ -87,6 +90,8 @@ private:
     std::vector<Aabb> m_cached_vertex, m_cached_face, m_cached_edge;
     std::vector<IndexPair> m_vf, m_ee;  // (vertex, face), (edge, edge) with first < second
     OverlapFinder m_vf_finder, m_ee_finder;
+    // Per candidate: what decided it when its boxes last overlapped (pair_contact.hpp).
+    std::vector<PairHint> m_vf_hint, m_ee_hint;
     // This call's swept boxes, the candidates (indices into m_vf, m_ee) whose boxes overlap, and
     // their results (-1: no contact) and deciding steps (ContactPath).
     FloatBoxes m_vertex_box, m_face_box, m_edge_box;

@@ -43,16 +43,26 @@ bool coplanar(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 }  // namespace
 
 PairContact vertex_face_contact(const Vec3& v0, const Vec3& a0, const Vec3& b0, const Vec3& c0, const Vec3& v1,
-                                const Vec3& a1, const Vec3& b1, const Vec3& c1)
+                                const Vec3& a1, const Vec3& b1, const Vec3& c1, PairHint hint)
 {
+    const bool hinted_touch = hint.path == ContactPath::touching_at_start;
+    if (hinted_touch && vertex_face_touch(v0, a0, b0, c0) == Touch::yes) return {0.0, ContactPath::touching_at_start};
+    const bool hinted_axis = hint.path == ContactPath::separating_axis;
+    if (hinted_axis) {
+        if (const int k = separating_axis_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1, hint.axis); k >= 0)
+            return {std::nullopt, ContactPath::separating_axis, static_cast<std::int8_t>(k)};
+    }
     const CoplanarityBound f = coplanarity_bound_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1);
     if (f.never_zero) return {std::nullopt, ContactPath::never_coplanar};
-    if (certainly_separated_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1))
-        return {std::nullopt, ContactPath::separating_axis};
-    if (f.zero_possible_at_start && vertex_face_touch(v0, a0, b0, c0) == Touch::yes)
+    if (!hinted_axis) {
+        if (const int k = separating_axis_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1, -1); k >= 0)
+            return {std::nullopt, ContactPath::separating_axis, static_cast<std::int8_t>(k)};
+    }
+    if (!hinted_touch && f.zero_possible_at_start && vertex_face_touch(v0, a0, b0, c0) == Touch::yes)
         return {0.0, ContactPath::touching_at_start};
-    if (filter_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1) == FilterVerdict::apart)
-        return {std::nullopt, ContactPath::filter_apart};
+    const CertifiedContact certified = first_contact_filter_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1);
+    if (certified.verdict == FilterVerdict::apart) return {std::nullopt, ContactPath::filter_apart};
+    if (certified.verdict == FilterVerdict::collides) return {certified.t, ContactPath::certified_crossing};
     if (coplanar(a1, b1, c1, v1) && apart_before_end_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1)) {
         const Touch end = vertex_face_touch(v1, a1, b1, c1);
         if (end != Touch::degenerate)
@@ -63,16 +73,26 @@ PairContact vertex_face_contact(const Vec3& v0, const Vec3& a0, const Vec3& b0, 
 }
 
 PairContact edge_edge_contact(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, const Vec3& r0,
-                              const Vec3& r1, const Vec3& s0, const Vec3& s1)
+                              const Vec3& r1, const Vec3& s0, const Vec3& s1, PairHint hint)
 {
+    const bool hinted_touch = hint.path == ContactPath::touching_at_start;
+    if (hinted_touch && edge_edge_touch(p0, p1, q0, q1) == Touch::yes) return {0.0, ContactPath::touching_at_start};
+    const bool hinted_axis = hint.path == ContactPath::separating_axis;
+    if (hinted_axis) {
+        if (const int k = separating_axis_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, hint.axis); k >= 0)
+            return {std::nullopt, ContactPath::separating_axis, static_cast<std::int8_t>(k)};
+    }
     const CoplanarityBound f = coplanarity_bound_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1);
     if (f.never_zero) return {std::nullopt, ContactPath::never_coplanar};
-    if (certainly_separated_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1))
-        return {std::nullopt, ContactPath::separating_axis};
-    if (f.zero_possible_at_start && edge_edge_touch(p0, p1, q0, q1) == Touch::yes)
+    if (!hinted_axis) {
+        if (const int k = separating_axis_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, -1); k >= 0)
+            return {std::nullopt, ContactPath::separating_axis, static_cast<std::int8_t>(k)};
+    }
+    if (!hinted_touch && f.zero_possible_at_start && edge_edge_touch(p0, p1, q0, q1) == Touch::yes)
         return {0.0, ContactPath::touching_at_start};
-    if (filter_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1) == FilterVerdict::apart)
-        return {std::nullopt, ContactPath::filter_apart};
+    const CertifiedContact certified = first_contact_filter_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1);
+    if (certified.verdict == FilterVerdict::apart) return {std::nullopt, ContactPath::filter_apart};
+    if (certified.verdict == FilterVerdict::collides) return {certified.t, ContactPath::certified_crossing};
     if (coplanar(r0, r1, s0, s1) && apart_before_end_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1)) {
         const Touch end = edge_edge_touch(r0, r1, s0, s1);
         if (end != Touch::degenerate)

@@ -1,7 +1,9 @@
 // The first contact time of one moving pair, decided by the cheapest test that can decide it,
 // with the exact rational check last: the narrow phase of CrossingFinder. Its answer is the exact
-// check's (vertex_face_first_contact / edge_edge_first_contact on the doubles converted exactly),
-// bit for bit, time of impact included; only the path to it differs. In order:
+// check's (vertex_face_first_contact / edge_edge_first_contact on the doubles converted exactly):
+// the same contact or none, always; the same time of impact bit for bit, except for a crossing
+// certified by step 4, whose time is within kCertifiedTimeError (2^-45) of the exact first
+// contact time, so within 2^-44 of the exact check's double. In order:
 //  1. the coplanarity cubic's enclosure (certified_filter.hpp, coplanarity_bound_*, ~8
 //     determinants): certainly never zero on [0, 1], no contact. Most pairs whose swept boxes
 //     overlap.
@@ -11,16 +13,22 @@
 //  3. touching at t = 0 (CGAL's filtered exact predicates; only when the cubic's enclosure
 //     allows a zero at t = 0): first contact t = 0 exactly. The resting contact of a cloth
 //     pressed flat.
-//  4. the whole certified filter: "apart" decides; "collides" and "undecided" go on.
+//  4. the whole certified filter, walked from t = 0 (first_contact_filter_*): "apart" decides;
+//     so does a certified first contact (a single coplanarity root inside a subinterval where
+//     the primitives certainly meet when coplanar, all before it apart), its time bracketed in
+//     doubles (certified_crossing); "undecided" goes on. Most real crossings within a substep.
 //  5. contact at the end only: exactly coplanar at t = 1 (exact orientation predicate) and
 //     certainly apart on [0, 1) (apart_before_end_*): contact iff the primitives touch at t = 1
 //     (exact predicate), at t = 1 exactly. A vertex landing on a face in the floor plane.
 //  6. the exact rational check (real_root.hpp), for the time of impact of every other contact.
 // Steps 3 and 5 leave degenerate primitives (a zero-area triangle, a zero-length edge) to step 5.
+// A hint (PairHint: what decided the pair in the previous substep) moves step 3 or step 2 (with
+// its axis tried first) to the front; nothing else changes.
 #pragma once
 
 #include "core/types.hpp"
 
+#include <cstdint>
 #include <optional>
 
 namespace fixdec::oracle {
@@ -31,6 +39,7 @@ enum class ContactPath {
     separating_axis,
     touching_at_start,
     filter_apart,
+    certified_crossing,
     contact_at_end,
     exact,
 };
@@ -38,13 +47,25 @@ enum class ContactPath {
 struct PairContact {
     std::optional<double> t;  // first contact time in [0, 1]; nullopt: never meet
     ContactPath path = ContactPath::exact;
+    std::int8_t axis = -1;  // path separating_axis: which axis (separation_filter.hpp)
+};
+
+// What decided a pair in the caller's previous substep (its PairContact's path and axis), tried
+// first: a separating axis, or touching at t = 0. Any hint gives the same answer (each shortcut
+// is one of the certified steps, and touching at t = 0 is the first contact whatever follows);
+// only the cost changes. The default hint is none.
+struct PairHint {
+    ContactPath path = ContactPath::exact;
+    std::int8_t axis = -1;
 };
 
 // Arguments in the order of a Sample-Queries vertex-face / edge-edge query. Coordinates must be
 // finite (InputError otherwise, from the exact check).
 PairContact vertex_face_contact(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
-                                const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1);
+                                const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1,
+                                PairHint hint = {});
 PairContact edge_edge_contact(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
-                              const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
+                              const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1,
+                              PairHint hint = {});
 
 }  // namespace fixdec::oracle

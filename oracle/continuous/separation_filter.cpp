@@ -54,40 +54,81 @@ bool separated_along(std::span<const Vec3> a0, std::span<const Vec3> a1, std::sp
     return true;
 }
 
+// The guessed axes, by index: vertex-face, for the face at t = 0 (0-3) then at t = 1 (4-7), its
+// normal and its three in-plane edge normals, and (8) the vertex's offset from the face's
+// centroid at t = 0; edge-edge, for the edges at t = 0 (0-5) then at t = 1 (6-11), their common
+// normal, each edge's in-plane normal, the two directions and the offset of the midpoints.
+Vec3 vertex_face_axis(int k, const Vec3& v_t0, const std::array<Vec3, 3>& t0, const std::array<Vec3, 3>& t1)
+{
+    if (k == 8) return v_t0 - (t0[0] + t0[1] + t0[2]) / 3.0;
+    const std::array<Vec3, 3>& f = k < 4 ? t0 : t1;
+    const Vec3 n = (f[1] - f[0]).cross(f[2] - f[0]);
+    switch (k % 4) {
+    case 0: return n;
+    case 1: return n.cross(f[1] - f[0]);
+    case 2: return n.cross(f[2] - f[1]);
+    default: return n.cross(f[0] - f[2]);
+    }
+}
+
+Vec3 edge_edge_axis(int k, const std::array<Vec3, 2>& a0, const std::array<Vec3, 2>& a1, const std::array<Vec3, 2>& b0,
+                    const std::array<Vec3, 2>& b1)
+{
+    const auto& A = k < 6 ? a0 : a1;
+    const auto& B = k < 6 ? b0 : b1;
+    const Vec3 da = A[1] - A[0], db = B[1] - B[0];
+    switch (k % 6) {
+    case 0: return da.cross(db);
+    case 1: return da.cross(da.cross(db));
+    case 2: return db.cross(da.cross(db));
+    case 3: return da;
+    case 4: return db;
+    default: return (B[0] + B[1] - A[0] - A[1]) / 2.0;
+    }
+}
+
+// The first axis that separates, the hinted one `first` tried before the others; -1: none.
+template <class Axis>
+int first_separating(int count, int first, const Axis& separates)
+{
+    if (first >= 0 && first < count && separates(first)) return first;
+    for (int k = 0; k < count; ++k)
+        if (k != first && separates(k)) return k;
+    return -1;
+}
+
 }  // namespace
+
+int separating_axis_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1, int first)
+{
+    const std::array<Vec3, 1> p0{v_t0}, p1{v_t1};
+    const std::array<Vec3, 3> t0{f0_t0, f1_t0, f2_t0}, t1{f0_t1, f1_t1, f2_t1};
+    if (!in_range(p0) || !in_range(p1) || !in_range(t0) || !in_range(t1)) return -1;
+    return first_separating(kVertexFaceAxes, first,
+                            [&](int k) { return separated_along(p0, p1, t0, t1, vertex_face_axis(k, v_t0, t0, t1)); });
+}
+
+int separating_axis_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                              const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1, int first)
+{
+    const std::array<Vec3, 2> a0{ea0_t0, ea1_t0}, a1{ea0_t1, ea1_t1};
+    const std::array<Vec3, 2> b0{eb0_t0, eb1_t0}, b1{eb0_t1, eb1_t1};
+    if (!in_range(a0) || !in_range(a1) || !in_range(b0) || !in_range(b1)) return -1;
+    return first_separating(kEdgeEdgeAxes, first,
+                            [&](int k) { return separated_along(a0, a1, b0, b1, edge_edge_axis(k, a0, a1, b0, b1)); });
+}
 
 bool certainly_separated_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
                                      const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)
 {
-    const std::array<Vec3, 1> p0{v_t0}, p1{v_t1};
-    const std::array<Vec3, 3> t0{f0_t0, f1_t0, f2_t0}, t1{f0_t1, f1_t1, f2_t1};
-    if (!in_range(p0) || !in_range(p1) || !in_range(t0) || !in_range(t1)) return false;
-    for (const auto* f : {&t0, &t1}) {
-        const Vec3& a = (*f)[0];
-        const Vec3& b = (*f)[1];
-        const Vec3& c = (*f)[2];
-        const Vec3 n = (b - a).cross(c - a);
-        for (const Vec3& u : {n, n.cross(b - a), n.cross(c - b), n.cross(a - c)})
-            if (separated_along(p0, p1, t0, t1, u)) return true;
-    }
-    return separated_along(p0, p1, t0, t1, v_t0 - (f0_t0 + f1_t0 + f2_t0) / 3.0);
+    return separating_axis_vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1, -1) >= 0;
 }
 
 bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
                                    const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1)
 {
-    const std::array<Vec3, 2> a0{ea0_t0, ea1_t0}, a1{ea0_t1, ea1_t1};
-    const std::array<Vec3, 2> b0{eb0_t0, eb1_t0}, b1{eb0_t1, eb1_t1};
-    if (!in_range(a0) || !in_range(a1) || !in_range(b0) || !in_range(b1)) return false;
-    for (int time = 0; time < 2; ++time) {
-        const auto& A = time == 0 ? a0 : a1;
-        const auto& B = time == 0 ? b0 : b1;
-        const Vec3 da = A[1] - A[0], db = B[1] - B[0];
-        const Vec3 m = da.cross(db);
-        for (const Vec3& u : {m, da.cross(m), db.cross(m), da, db, Vec3((B[0] + B[1] - A[0] - A[1]) / 2.0)})
-            if (separated_along(a0, a1, b0, b1, u)) return true;
-    }
-    return false;
+    return separating_axis_edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, -1) >= 0;
 }
 
 }  // namespace fixdec::oracle

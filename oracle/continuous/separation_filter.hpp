@@ -22,4 +22,15 @@ bool certainly_separated_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const 
 bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
                                    const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1);
 
+// The same tests, saying which guessed axis separated (0 .. kVertexFaceAxes - 1, resp.
+// kEdgeEdgeAxes - 1; -1: none), trying the axis `first` before the others (a hint: the axis that
+// separated the pair in the caller's previous substep; any value, -1 for none).
+constexpr int kVertexFaceAxes = 9;
+constexpr int kEdgeEdgeAxes = 12;
+int separating_axis_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1, int first);
+int separating_axis_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                              const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1,
+                              int first);
+
 }  // namespace fixdec::oracle

@@ -2,6 +2,8 @@
 // meshes, one call at a time and along a sequence of substeps where its candidate list is reused.
 #include "oracle/continuous/crossing_finder.hpp"
 
+#include "oracle/continuous/certified_filter.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -36,7 +38,10 @@ void expect_same(const std::vector<Crossing>& got, const std::vector<Crossing>& 
     for (std::size_t k = 0; k < got.size(); ++k) {
         EXPECT_EQ(got[k].kind, want[k].kind) << what;
         EXPECT_EQ(got[k].ids, want[k].ids) << what;
-        EXPECT_EQ(got[k].t, want[k].t) << what;
+        // The same time bit for bit, or one certified by the filter (pair_contact.hpp, step 4):
+        // within kCertifiedTimeError of the exact root, so within 2^-44 of the exact double.
+        EXPECT_NEAR(got[k].t, want[k].t, kCertifiedTimeError + 0x1p-53) << what;
+        EXPECT_EQ(got[k].t == 0.0, want[k].t == 0.0) << what;  // what the oracle's t = 0 rule sees
     }
 }
 

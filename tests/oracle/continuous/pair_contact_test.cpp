@@ -1,6 +1,7 @@
 // The staged narrow phase of the continuous oracle (pair_contact.hpp) against the exact rational
 // check alone, on thousands of random and near-degenerate moving pairs: the same answer and the
-// same time of impact, bit for bit, whichever step decided. Each step must decide some of the
+// same time of impact, bit for bit, whichever step decided (a certified crossing's time: within
+// kCertifiedTimeError of the exact root). Each step must decide some of the
 // pairs, so that a wrong shortcut in any of them shows. Also apart_before_end_* against the exact
 // check on pairs exactly coplanar at t = 1, and the float swept boxes of CrossingFinder on boxes
 // that touch at a single double value.
@@ -148,7 +149,14 @@ void expect_same(const PairContact& got, const std::optional<double>& want, cons
 {
     ASSERT_EQ(got.t.has_value(), want.has_value())
         << kind << " shape " << shape << " path " << static_cast<int>(got.path) << ": " << describe(q);
-    if (want) {
+    if (want && got.path == ContactPath::certified_crossing) {
+        // A certified time: within kCertifiedTimeError of the exact root, which the exact check's
+        // double is within 2^-53 of; strictly inside (0, 1).
+        EXPECT_LE(std::abs(*got.t - *want), kCertifiedTimeError + 0x1p-53)
+            << kind << " shape " << shape << ": " << describe(q);
+        EXPECT_GT(*got.t, 0.0) << describe(q);
+        EXPECT_LT(*got.t, 1.0) << describe(q);
+    } else if (want) {
         // Bit for bit: the logged time of impact is the exact check's.
         EXPECT_EQ(*got.t, *want) << kind << " shape " << shape << " path " << static_cast<int>(got.path) << ": "
                                  << describe(q);
@@ -181,12 +189,56 @@ TEST(PairContact, AgreesWithTheExactCheckOnRandomAndDegeneratePairs)
     // Every step decides some pairs of each kind, and the pairs are not all of one answer.
     for (int vf = 0; vf < 2; ++vf) {
         for (ContactPath p : {ContactPath::never_coplanar, ContactPath::separating_axis, ContactPath::touching_at_start,
-                              ContactPath::filter_apart, ContactPath::contact_at_end, ContactPath::exact})
+                              ContactPath::filter_apart, ContactPath::certified_crossing, ContactPath::contact_at_end,
+                              ContactPath::exact})
             EXPECT_GE(paths[vf][p], 20) << (vf ? "vertex-face" : "edge-edge") << " path " << static_cast<int>(p);
         EXPECT_GT(contacts[vf], 300);
         EXPECT_LT(contacts[vf], 2700);
         EXPECT_GT(at_end[vf], 25);
     }
+}
+
+// Certified crossings where the coplanarity cubic has several roots in [0, 1]: a vertex held
+// inside a triangle (in projection) whose corners swing up and down (y) across it while they
+// slide in x and z, so that the triangle's plane passes the vertex up to three times within the
+// step. The certified time must be the FIRST contact and within kCertifiedTimeError of it.
+double coplanarity_at(const Query& q, double t)
+{
+    const auto at = [&](int k) { return Vec3((1 - t) * q[k] + t * q[k + 4]); };
+    return (at(2) - at(1)).cross(at(3) - at(1)).dot(at(0) - at(1));
+}
+
+TEST(PairContact, CertifiedCrossingsAreTheFirstOfSeveralRoots)
+{
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int certified = 0, several = 0;
+    for (int i = 0; i < 6000; ++i) {
+        Query q;
+        // The vertex crosses the triangle's middle (so its barycentric weights change a lot) while
+        // the corners, far out, swing across it and slide.
+        q[0] = Vec3(0.8 * u(rng), 0.05 * u(rng), 0.8 * u(rng));
+        q[4] = Vec3(0.8 * u(rng), 0.05 * u(rng), 0.8 * u(rng));
+        for (int k = 0; k < 3; ++k) {
+            const double angle = 2.0944 * k;
+            q[1 + k] = Vec3(4 * std::cos(angle) + 0.8 * u(rng), u(rng), 4 * std::sin(angle) + 0.8 * u(rng));
+            q[5 + k] = Vec3(4 * std::cos(angle) + 0.8 * u(rng), u(rng), 4 * std::sin(angle) + 0.8 * u(rng));
+        }
+        const PairContact got = staged_vf(q);
+        const std::optional<double> want = exact_vf(q);
+        expect_same(got, want, q, "vertex-face", -1);
+        if (testing::Test::HasFailure()) return;
+        if (got.path != ContactPath::certified_crossing) continue;
+        ++certified;
+        // Sign changes of the cubic on a fine grid (only to count the cases that test "first").
+        int changes = 0;
+        for (int k = 1; k <= 1000; ++k)
+            changes += (coplanarity_at(q, (k - 1) / 1000.0) > 0) != (coplanarity_at(q, k / 1000.0) > 0);
+        several += changes >= 2;
+    }
+    std::printf("certified %d, of which with several roots %d\n", certified, several);
+    EXPECT_GT(certified, 500);
+    EXPECT_GT(several, 10);
 }
 
 // apart_before_end_* on its own, on pairs exactly coplanar at t = 1 (its precondition): whenever
