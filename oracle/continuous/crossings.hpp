@@ -23,7 +23,7 @@ namespace fixdec::oracle {
 struct Crossing {
     std::string kind;                   // "vertex_face" | "edge_edge"
     std::array<std::int64_t, 4> ids{};  // v,f0,f1,f2 vertex ids or ea0,ea1,eb0,eb1
-    double t = 0.0;                     // time in [0,1] of first contact (within ~1e-16 of exact)
+    double t = 0.0;                     // time in [0,1] of first contact (within 2^-52 of exact; CrossingFinder: 2^-44)
 };
 
 // x_t0 and x_t1 must have the same number of columns, finite coordinates of magnitude at most

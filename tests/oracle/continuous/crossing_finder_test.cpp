@@ -40,7 +40,7 @@ void expect_same(const std::vector<Crossing>& got, const std::vector<Crossing>& 
         EXPECT_EQ(got[k].ids, want[k].ids) << what;
         // The same time bit for bit, or one certified by the filter (pair_contact.hpp, step 4):
         // within kCertifiedTimeError of the exact root, so within 2^-44 of the exact double.
-        EXPECT_NEAR(got[k].t, want[k].t, kCertifiedTimeError + 0x1p-53) << what;
+        EXPECT_NEAR(got[k].t, want[k].t, kCertifiedTimeError + 0x1p-52) << what;
         EXPECT_EQ(got[k].t == 0.0, want[k].t == 0.0) << what;  // what the oracle's t = 0 rule sees
     }
 }

@@ -151,8 +151,8 @@ void expect_same(const PairContact& got, const std::optional<double>& want, cons
         << kind << " shape " << shape << " path " << static_cast<int>(got.path) << ": " << describe(q);
     if (want && got.path == ContactPath::certified_crossing) {
         // A certified time: within kCertifiedTimeError of the exact root, which the exact check's
-        // double is within 2^-53 of; strictly inside (0, 1).
-        EXPECT_LE(std::abs(*got.t - *want), kCertifiedTimeError + 0x1p-53)
+        // double is within 2^-52 of (approximate() rounds toward zero); strictly inside (0, 1).
+        EXPECT_LE(std::abs(*got.t - *want), kCertifiedTimeError + 0x1p-52)
             << kind << " shape " << shape << ": " << describe(q);
         EXPECT_GT(*got.t, 0.0) << describe(q);
         EXPECT_LT(*got.t, 1.0) << describe(q);

@@ -31,7 +31,7 @@ public:
         for (std::size_t k = 0; k < want.size(); ++k) {
             EXPECT_EQ(m_got[k].kind, want[k].kind) << what;
             EXPECT_EQ(m_got[k].ids, want[k].ids) << what;
-            EXPECT_NEAR(m_got[k].t, want[k].t, kCertifiedTimeError + 0x1p-53) << what;
+            EXPECT_NEAR(m_got[k].t, want[k].t, kCertifiedTimeError + 0x1p-52) << what;
             EXPECT_EQ(m_got[k].t == 0.0, want[k].t == 0.0) << what;
             exact_times += m_got[k].t == want[k].t;
         }
