@@ -1,5 +1,6 @@
 #include "oracle/continuous/certified_filter.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace fixdec::oracle {
@@ -369,7 +370,113 @@ FilterVerdict edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_
     return v;
 }
 
+// Planar motion: the axis along which all eight points share one coordinate exactly, or -1. Then
+// the primitives move in one axis-aligned plane, and dropping that axis maps the plane onto the
+// coordinate plane exactly, so they meet in 3D exactly when they meet in that projection.
+int shared_axis(const std::array<Vec3, 8>& p)
+{
+    for (int k = 0; k < 3; ++k) {
+        bool same = true;
+        for (const Vec3& q : p) same &= q[k] == p[0][k];
+        if (same) return k;
+    }
+    return -1;
+}
+
+// The first contact in the plane, walked from t = 0 as in walk(), when it starts on one edge: on
+// the subinterval where it starts, one orientation quadratic has a single root (where the point,
+// or an endpoint, reaches the other primitive's line from outside) while the other orientations
+// certainly keep the signs that put that point strictly inside the rest of the other primitive.
+template <class Decide>
+Walk planar_walk(const Bernstein (&poly)[4], const Decide& decide, double a, double b, int depth, double& t)
+{
+    int root = -1;
+    const FilterVerdict v = decide(poly, root);
+    if (v == FilterVerdict::apart) return Walk::apart;
+    if (v == FilterVerdict::collides) return bracket_root(poly[root], a, b, t) ? Walk::contact : Walk::unknown;
+    if (depth == kDepth) return Walk::unknown;
+    Bernstein left[4], right[4];
+    for (int i = 0; i < 4; ++i) poly[i].split(left[i], right[i]);
+    const double m = 0.5 * (a + b);
+    const Walk l = planar_walk(left, decide, a, m, depth + 1, t);
+    if (l != Walk::apart) return l;
+    return planar_walk(right, decide, m, b, depth + 1, t);
+}
+
+// The start sign of a single-root quadratic (0 if it has not a single root).
+int entering_sign(const Bernstein& g) { return single_root(g) ? g.c[0].sign() : 0; }
+
 }  // namespace
+
+CertifiedContact planar_first_contact_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                                  const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                                  const Vec3& f1_t1, const Vec3& f2_t1)
+{
+    CertifiedContact c;
+    if (!all_in_range(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1)) return c;
+    const int k = shared_axis({v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1});
+    if (k < 0) return c;
+    const Vec3 p[2] = {v_t0, v_t1}, a[2] = {f0_t0, f0_t1}, b[2] = {f1_t0, f1_t1}, c2[2] = {f2_t0, f2_t1};
+    const Projection proj(k);
+    // The point's side of each edge's line (edges ab, bc, ca), then the triangle's orientation.
+    const Bernstein poly[4] = {proj.orientation(a, b, p), proj.orientation(b, c2, p), proj.orientation(c2, a, p),
+                               proj.orientation(a, b, c2)};
+    const auto decide = [](const Bernstein(&q)[4], int& root) {
+        const int s = q[3].sign_throughout();  // the triangle's orientation, when certain
+        if (s == 0) return FilterVerdict::undecided;
+        const int side[3] = {q[0].sign_throughout(), q[1].sign_throughout(), q[2].sign_throughout()};
+        // Strictly beyond one edge's line throughout: apart.
+        for (int e = 0; e < 3; ++e)
+            if (side[e] == -s) return FilterVerdict::apart;
+        // Entering through edge e: from outside its line (a single root) while strictly inside
+        // the other two lines throughout; at the root the point is on the open edge.
+        for (int e = 0; e < 3; ++e)
+            if (side[(e + 1) % 3] == s && side[(e + 2) % 3] == s && entering_sign(q[e]) == -s) {
+                root = e;
+                return FilterVerdict::collides;
+            }
+        return FilterVerdict::undecided;
+    };
+    c.verdict = verdict_of(planar_walk(poly, decide, 0.0, 1.0, 0, c.t));
+    return c;
+}
+
+CertifiedContact planar_first_contact_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                                const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                                const Vec3& eb0_t1, const Vec3& eb1_t1)
+{
+    CertifiedContact c;
+    if (!all_in_range(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1)) return c;
+    const int k = shared_axis({ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1});
+    if (k < 0) return c;
+    const Vec3 a0[2] = {ea0_t0, ea0_t1}, a1[2] = {ea1_t0, ea1_t1};
+    const Vec3 b0[2] = {eb0_t0, eb0_t1}, b1[2] = {eb1_t0, eb1_t1};
+    const Projection proj(k);
+    // Each endpoint's side of the other edge's line: a0, a1 of line b; b0, b1 of line a.
+    const Bernstein poly[4] = {proj.orientation(b0, b1, a0), proj.orientation(b0, b1, a1), proj.orientation(a0, a1, b0),
+                               proj.orientation(a0, a1, b1)};
+    const auto decide = [](const Bernstein(&q)[4], int& root) {
+        const int s[4] = {q[0].sign_throughout(), q[1].sign_throughout(), q[2].sign_throughout(),
+                          q[3].sign_throughout()};
+        // One edge strictly on one side of the other's line throughout: apart.
+        if ((s[0] != 0 && s[0] == s[1]) || (s[2] != 0 && s[2] == s[3])) return FilterVerdict::apart;
+        // Endpoint i reaching the other edge's line (a single root) while its partner stays
+        // strictly on the side it comes from, and the other edge's endpoints strictly on opposite
+        // sides of this edge's line throughout: at the root the endpoint is where the two lines
+        // cross, inside the other edge.
+        for (int i = 0; i < 4; ++i) {
+            const int partner = i ^ 1, other = i < 2 ? 2 : 0;
+            const int enter = entering_sign(q[i]);
+            if (enter != 0 && s[partner] == enter && s[other] * s[other + 1] < 0) {
+                root = i;
+                return FilterVerdict::collides;
+            }
+        }
+        return FilterVerdict::undecided;
+    };
+    c.verdict = verdict_of(planar_walk(poly, decide, 0.0, 1.0, 0, c.t));
+    return c;
+}
 
 FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
                                  const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1)

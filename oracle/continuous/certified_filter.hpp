@@ -79,6 +79,22 @@ CertifiedContact first_contact_filter_edge_edge(const Vec3& ea0_t0, const Vec3& 
                                                 const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
                                                 const Vec3& eb0_t1, const Vec3& eb1_t1);
 
+// The same for primitives moving in one axis-aligned plane (all eight points share one
+// coordinate exactly: a cloth pressed on the floor), where the coplanarity cubic is zero and
+// proves nothing: the problem is the 2D one in the other two coordinates, exactly. Collides when,
+// walked from t = 0, every subinterval before the first that is not apart is apart, and on that
+// one the contact certainly starts on one edge: the point (an endpoint) crosses an edge's line
+// (one orientation quadratic with a single root there, from outside) while strictly inside the
+// rest of the triangle (strictly between the other edge's endpoints, through the crossing of the
+// two lines). t as above (|t - first contact| <= kCertifiedTimeError, in (0, 1)). Undecided for
+// every other configuration, and for motion that is not planar in that sense.
+CertifiedContact planar_first_contact_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                                  const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                                  const Vec3& f1_t1, const Vec3& f2_t1);
+CertifiedContact planar_first_contact_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                                const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                                const Vec3& eb0_t1, const Vec3& eb1_t1);
+
 // The filter's first and cheapest test alone, the enclosure of the coplanarity cubic on [0, 1]:
 // never_zero only if it certainly keeps one strict sign (the primitives never meet: what filter_*
 // says "apart" to first); zero_possible_at_start false only if it is certainly non-zero at t = 0

@@ -68,6 +68,9 @@ PairContact vertex_face_contact(const Vec3& v0, const Vec3& a0, const Vec3& b0, 
         if (end != Touch::degenerate)
             return {end == Touch::yes ? std::optional<double>(1.0) : std::nullopt, ContactPath::contact_at_end};
     }
+    const CertifiedContact planar = planar_first_contact_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1);
+    if (planar.verdict == FilterVerdict::apart) return {std::nullopt, ContactPath::filter_apart};
+    if (planar.verdict == FilterVerdict::collides) return {planar.t, ContactPath::certified_crossing};
     const RationalQuery q = to_rational_query(v0, a0, b0, c0, v1, a1, b1, c1);
     return {vertex_face_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]), ContactPath::exact};
 }
@@ -98,6 +101,9 @@ PairContact edge_edge_contact(const Vec3& p0, const Vec3& p1, const Vec3& q0, co
         if (end != Touch::degenerate)
             return {end == Touch::yes ? std::optional<double>(1.0) : std::nullopt, ContactPath::contact_at_end};
     }
+    const CertifiedContact planar = planar_first_contact_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1);
+    if (planar.verdict == FilterVerdict::apart) return {std::nullopt, ContactPath::filter_apart};
+    if (planar.verdict == FilterVerdict::collides) return {planar.t, ContactPath::certified_crossing};
     const RationalQuery q = to_rational_query(p0, p1, q0, q1, r0, r1, s0, s1);
     return {edge_edge_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]), ContactPath::exact};
 }

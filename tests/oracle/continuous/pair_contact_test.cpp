@@ -241,6 +241,38 @@ TEST(PairContact, CertifiedCrossingsAreTheFirstOfSeveralRoots)
     EXPECT_GT(several, 10);
 }
 
+// Motion in one axis-aligned plane (the cloth pressed on the floor): every point keeps the same
+// coordinate along one axis, exactly; the planar certified path (planar_first_contact_*) must
+// agree with the exact check, and decide many of the contacts.
+TEST(PairContact, PlanarMotionCertifiedCrossingsAgreeWithTheExactCheck)
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int certified[2] = {0, 0}, contacts[2] = {0, 0};
+    for (int i = 0; i < 1500; ++i) {
+        const int axis = i % 3;
+        const double level = i % 2 ? 0.0 : 0.3 * u(rng);
+        for (int vf = 0; vf < 2; ++vf) {
+            Query q;
+            for (Vec3& p : q) {
+                p = Vec3(u(rng), u(rng), u(rng));
+                p[axis] = level;
+            }
+            const PairContact got = vf ? staged_vf(q) : staged_ee(q);
+            const std::optional<double> want = vf ? exact_vf(q) : exact_ee(q);
+            expect_same(got, want, q, vf ? "planar vertex-face" : "planar edge-edge", -2);
+            if (testing::Test::HasFailure()) return;
+            certified[vf] += got.path == ContactPath::certified_crossing;
+            contacts[vf] += want.has_value();
+        }
+    }
+    for (int vf = 0; vf < 2; ++vf) {
+        std::printf("planar %s: contacts %d, certified %d\n", vf ? "vertex-face" : "edge-edge", contacts[vf],
+                    certified[vf]);
+        EXPECT_GT(certified[vf], contacts[vf] / 4);
+    }
+}
+
 // apart_before_end_* on its own, on pairs exactly coplanar at t = 1 (its precondition): whenever
 // it says apart on [0, 1), the exact first contact is none or t = 1; and it does say so often.
 TEST(PairContact, ApartBeforeTheEndNeverHidesAnEarlierContact)
