@@ -96,6 +96,33 @@ std::array<double, 2> segment_params(const Vec3& p1, const Vec3& q1, const Vec3&
 
 constexpr double kU = 0x1p-53;
 
+// Rounding of the moving-axis test: each corner difference x_i - x_k at ta or tb is within
+// 2 * 10 u M + u 2 M = 22 u M of exact per coordinate; a dot product with n adds 3 u (2 M) |n|_1
+// plus the error of n's own rounding (n is used as computed: any n gives a valid plane); c1's
+// sum and halving add u |c1| <= 2 u M |n|_1. So 40 u M max(|na|_1, |nb|_1) + 1e-300 bounds the
+// error of each computed coefficient, the bound used by the fixed axes.
+bool moving_axis_apart(PrimitivePair kind, std::size_t na, const PairCorners& pa, const PairCorners& pb, double m,
+                       double s)
+{
+    const ClosestPoints ca = closest_points(kind, pa);
+    const ClosestPoints cb = closest_points(kind, pb);
+    if (!(ca.dist > 0.0) || !(cb.dist > 0.0)) return false;
+    const Vec3 n0 = ca.d / ca.dist, n1 = cb.d / cb.dist;
+    if (!n0.allFinite() || !n1.allFinite()) return false;
+    const double norm = std::max(n0.norm(), n1.norm()) * (1.0 + 1e-14);
+    const double l1 = std::max(n0.cwiseAbs().sum(), n1.cwiseAbs().sum());
+    const double err = 40.0 * kU * m * l1 * (1.0 + 1e-12) + 1e-300;
+    const double need = s * norm + err;
+    for (std::size_t i = 0; i < na; ++i)
+        for (std::size_t k = na; k < 4; ++k) {
+            const Vec3 ra = pa[i] - pa[k], rb = pb[i] - pb[k];
+            const double c0 = n0.dot(ra), c2 = n1.dot(rb);
+            const double c1 = 0.5 * (n0.dot(rb) + n1.dot(ra));
+            if (!(std::min({c0, c1, c2}) > need)) return false;
+        }
+    return true;
+}
+
 struct Node {
     double ta, tb;
     int depth;
@@ -199,6 +226,16 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
             const double need = s * n.norm() * (1.0 + 1e-14);
             apart = gap - err > need;
         }
+        // The moving axis: the closest-point directions at ta and tb, interpolated linearly
+        // (n(t) = (1 - s) na + s nb). For each pair of corners (i of the first primitive, k of
+        // the second) g(s) = n(s).(x_i(s) - x_k(s)) is a quadratic in s whose Bernstein
+        // coefficients on [ta, tb] are c0 = na.r_a, c1 = (na.r_b + nb.r_a) / 2, c2 = nb.r_b
+        // (r = x_i - x_k), and g >= min(c0, c1, c2). When every g is above s |n(t)| (|n(t)| <=
+        // max(|na|, |nb|) by convexity) the plane n(t).x = const separates the primitives by
+        // more than s at every t of the interval. A shearing or rotating pair (the normal turns
+        // during the interval, a sliver much longer than its distance) is proven here without
+        // the subdivision the fixed axes need: for a rigid motion c1 = c0 to first order.
+        if (!apart) apart = moving_axis_apart(kind, na, pa, pb, m, s);
         if (apart) continue;
         if (!s_final) {
             s_final = true;
