@@ -137,6 +137,71 @@ TEST(SweptCheck, FarFromTheOriginAndTinyScales)
     EXPECT_EQ(close, 4);
 }
 
+// A sliver 0.09 long and 2e-7 tall sheared by 1.7e-4 (sliver-triangles' first substep: its far
+// column falls, the near one is pinned) past a vertex 2e-7 above it, and a near-touching pair
+// (gap 1e-6, size 1) turned by 0.3 rad the impact zones' way (x + t w x (x - c)): both stay far above the separation at every t
+// (checked by sampling), and both are proven apart: the sliver at the first interval, the turn
+// within the node budget (the moving axis' error is second order in the turn per interval). The
+// fixed axes alone need the axis to turn by less than gap / size per interval (about 500
+// intervals for the sliver, 3e5 for the turn), past the node budget and the depth, so the old
+// check answered "close" on both, and froze sliver-triangles' whole cloth from its first frame.
+TEST(SweptCheck, ShearingSliversAndRigidTurnsAreProvenApart)
+{
+    const double sep = 1e-8, drop = 1.7e-4;
+    const PairCorners s0{Vec3(0, 2e-7, 0), Vec3(0, 0, 0), Vec3(0.09, 0, 0), Vec3(0.09, 2e-7, 0)};
+    PairCorners s1 = s0;
+    s1[2].y() -= drop;
+    s1[3].y() -= drop;
+    EXPECT_GT(sampled_min(PrimitivePair::vertex_face, s0, s1), 10 * sep);
+    const SweptCheck rs = swept_check(PrimitivePair::vertex_face, s0, s1, sep);
+    EXPECT_FALSE(rs.close);
+    EXPECT_EQ(rs.nodes, 1);
+    // Two parallel slivers' long edges, one sliding along and shearing past the other.
+    const PairCorners e0{Vec3(0, 2e-7, 0), Vec3(0.09, 2e-7, 0), Vec3(0, 0, 0), Vec3(0.09, 0, 0)};
+    PairCorners e1 = e0;
+    e1[3].y() -= drop;
+    EXPECT_GT(sampled_min(PrimitivePair::edge_edge, e0, e1), 10 * sep);
+    EXPECT_FALSE(swept_check(PrimitivePair::edge_edge, e0, e1, sep).close);
+    // A rigid turn of a vertex 1e-6 above a unit triangle, about the triangle's centre, linearly
+    // interpolated (what a rigid impact zone does).
+    const Vec3 c(1.0 / 3, 1.0 / 3, 0);
+    const PairCorners r0{Vec3(0.3, 0.3, 1e-6), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+    const Vec3 w = 0.3 * Vec3(1, 2, 0).normalized();
+    PairCorners r1;
+    for (std::size_t k = 0; k < 4; ++k) r1[k] = r0[k] + w.cross(r0[k] - c);
+    EXPECT_GT(sampled_min(PrimitivePair::vertex_face, r0, r1), 0.999e-6);
+    const SweptCheck rr = swept_check(PrimitivePair::vertex_face, r0, r1, 1e-7);
+    EXPECT_FALSE(rr.close) << rr.nodes << " nodes";
+}
+
+// No false negative on near-touching slivers and rigidly turning pairs (the moving axis' cases):
+// random slivers (long 1, tall 1e-4) sheared and turned by up to 0.5 rad, some passing through.
+TEST(SweptCheck, NoFalseNegativeOnShearingAndTurningSlivers)
+{
+    std::mt19937_64 g(23);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int close = 0, apart = 0;
+    for (int trial = 0; trial < 1500; ++trial) {
+        const double sep = 2e-5;
+        const Eigen::Matrix3d rot = Eigen::AngleAxisd(0.5 * u(g), rnd(g, 1.0).normalized()).toRotationMatrix();
+        const Vec3 shift = rnd(g, 1e-3);
+        for (const PrimitivePair kind : {PrimitivePair::vertex_face, PrimitivePair::edge_edge}) {
+            PairCorners x0{Vec3(u(g), 1e-4 * (1.0 + u(g)), 1e-4 * u(g)), Vec3(-1, 0, 0), Vec3(1, 0, 0),
+                           Vec3(u(g), 1e-4 * u(g), 1e-4 * u(g))};
+            if (kind == PrimitivePair::edge_edge) x0[1] = Vec3(u(g), 1e-4 * (1.0 + u(g)), 1e-4 * u(g));
+            PairCorners x1;
+            for (std::size_t k = 0; k < 4; ++k) x1[k] = rot * x0[k] + shift;
+            // Shear: the first primitive's corners get an extra motion across the sliver.
+            x1[0] += Vec3(0, 3e-4 * u(g), 3e-4 * u(g));
+            int before = close;
+            expect_no_false_negative(kind, x0, x1, sep, close);
+            if (close == before && !swept_check(kind, x0, x1, sep).close) ++apart;
+        }
+    }
+    EXPECT_GT(close, 100);
+    EXPECT_GT(apart, 100);
+}
+
 TEST(SweptCheck, NonFiniteInputIsClose)
 {
     PairCorners x0{Vec3(0, 0, 1), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
