@@ -36,4 +36,15 @@ private:
 void rigidify_zone(const Positions& x0, Positions& x1, const Eigen::VectorXd& mass,
                    std::span<const std::uint32_t> members);
 
+// A zone with kinematic particles (inv_mass 0: pinned or driven; their x1 is their target and is
+// kept). When every kinematic member has the same displacement u (x1 - x0, compared exactly) the
+// zone moves rigidly with it: translation u and a spin about the kinematic members, fitted to the
+// free members' angular momentum about the first kinematic one (any spin when the kinematic
+// members coincide, a spin about their line when they are collinear, none otherwise). Returns
+// false, changing nothing, when the kinematic displacements differ (no rigid motion fits: the
+// caller freezes the zone). The motion is rigid in the sense above (x + t (u + w x (x - p))), so
+// the zone cannot collide with itself; the kinematic members reach their targets exactly.
+bool rigidify_kinematic_zone(const Positions& x0, Positions& x1, const Eigen::VectorXd& mass,
+                             const Eigen::VectorXd& inv_mass, std::span<const std::uint32_t> members);
+
 }  // namespace fixdec

@@ -128,19 +128,21 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
         for (std::size_t b = 0; b < m_by_zone.size();) {
             std::size_t e = b;
             m_members.clear();
-            bool frozen = false;
+            bool frozen = false, kinematic = false;
             while (e < m_by_zone.size() && (m_by_zone[e] >> 32) == (m_by_zone[b] >> 32)) {
                 const auto p = static_cast<std::uint32_t>(m_by_zone[e]);
                 m_members.push_back(p);
-                frozen = frozen || m_frozen[p] != 0 || !(inv_mass[p] > 0.0);
+                frozen = frozen || m_frozen[p] != 0;
+                kinematic = kinematic || !(inv_mass[p] > 0.0);
                 ++e;
             }
+            if (!frozen && kinematic) frozen = !rigidify_kinematic_zone(x0, x1, mass, inv_mass, m_members);
             if (frozen) {
                 for (const std::uint32_t p : m_members) {
                     x1.col(p) = x0.col(p);
                     m_frozen[p] = 1;
                 }
-            } else {
+            } else if (!kinematic) {
                 rigidify_zone(x0, x1, mass, m_members);
             }
             b = e;

@@ -8,11 +8,13 @@
 //      barycentric weights of the closest points at the first unproven time;
 //   2. the fail-safe, rigid impact zones: the particles of every remaining pair are merged into
 //      zones, each zone moves rigidly with its linear and angular momentum (collision/
-//      impact_zones.hpp), then detection runs again, and so on. A zone with a kinematic
-//      (pinned or driven) particle cannot move rigidly and is frozen (x1 = x0 for all its
-//      particles, the kinematic ones included: they catch up with their targets next substep);
-//      so is a zone with a pair left inside it after a rigid motion (a false positive of the
-//      check, or rounding), and a zone merged with a frozen one.
+//      impact_zones.hpp), then detection runs again, and so on. A zone with kinematic (pinned
+//      or driven) particles moves rigidly with them when they all have the same displacement
+//      (a spin about them fitted to the free particles: rigidify_kinematic_zone); when they do
+//      not, no rigid motion fits and the zone is frozen (x1 = x0 for all its particles, the
+//      kinematic ones included: they catch up with their targets next substep); so is a zone
+//      with a pair left inside it after a rigid motion (a false positive of the check, or
+//      rounding), and a zone merged with a frozen one.
 // Termination and the guarantee: a detection in the fail-safe skips only pairs whose four
 // particles do not move at all (x1 == x0 exactly), which keep their touch-free start distance.
 // Every other pair found either joins two zones (fewer zones) or freezes a zone (fewer moving

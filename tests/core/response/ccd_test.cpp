@@ -396,18 +396,45 @@ TEST(CcdResponse, FailSafeZonesEndCollisionFreeAndKeepMomentum)
     EXPECT_LT((angular(s.x0, s.x1, s.mass) - l_before).norm(), 1e-12);
 }
 
-TEST(CcdResponse, AZoneWithAPinnedParticleIsFrozen)
+// A zone with one driven particle moves rigidly with it (its target is kept exactly, the rest
+// follows with a spin about it); a zone whose kinematic particles move differently (no rigid
+// motion fits) is frozen, the kinematic ones included.
+TEST(CcdResponse, AZoneMovesWithItsKinematicParticleOrFreezes)
 {
     TwoSheets s;
     s.inv_mass[0] = 0.0;  // a corner of the lower sheet is kinematic
     s.x1.col(0) += Vec3(0, 0, 0.05);
+    const Vec3 target = s.x1.col(0);
     CcdResponse r(s.tris, 8, {0.01, 0});
     CcdStats st;
     r.apply(s.x0, s.x1, s.mass, s.inv_mass, st);
-    EXPECT_GE(st.impact_zones_frozen, 1u);
-    EXPECT_EQ(s.x1.col(0), s.x0.col(0));  // the pinned particle's zone stands still
+    EXPECT_GE(st.impact_zones, 1u);
+    EXPECT_EQ(st.impact_zones_frozen, 0u);
+    EXPECT_EQ(s.x1.col(0), target);
     EXPECT_TRUE(r.detect(s.x0, s.x1, true).empty());
     EXPECT_GT(mesh_min_distance(s.tris, s.x0, s.x1), 0.0);
+    // The zone's motion is rigid: x1 - x0 = u + w x (x0 - x0[0]) for its members, so every
+    // distance between two of them at t = 1 is at least the one at t = 0.
+    std::uint32_t moved_rigidly = 0;
+    for (std::uint32_t i = 1; i < 8; ++i)
+        for (std::uint32_t j = i + 1; j < 8; ++j) {
+            const double d0 = (s.x0.col(i) - s.x0.col(j)).norm(), d1 = (s.x1.col(i) - s.x1.col(j)).norm();
+            if (d1 >= d0 * (1.0 - 1e-12)) ++moved_rigidly;
+        }
+    EXPECT_EQ(moved_rigidly, 21u);
+
+    TwoSheets f;
+    f.inv_mass[0] = 0.0;
+    f.inv_mass[7] = 0.0;  // a corner of each sheet, moving differently
+    f.x1.col(0) += Vec3(0, 0, 0.05);
+    CcdResponse rf(f.tris, 8, {0.01, 0});
+    CcdStats sf;
+    rf.apply(f.x0, f.x1, f.mass, f.inv_mass, sf);
+    EXPECT_GE(sf.impact_zones_frozen, 1u);
+    EXPECT_EQ(f.x1.col(0), f.x0.col(0));  // the kinematic particles' zone stands still
+    EXPECT_EQ(f.x1.col(7), f.x0.col(7));
+    EXPECT_TRUE(rf.detect(f.x0, f.x1, true).empty());
+    EXPECT_GT(mesh_min_distance(f.tris, f.x0, f.x1), 0.0);
 }
 
 TEST(CcdResponse, DegenerateMeshesStayFinite)
