@@ -19,7 +19,7 @@ namespace {
 
 struct FrameCounts {
     std::vector<std::uint64_t> penetrations, crossings, zone_max, ccd_pairs, strain_unmet, strain_rounds;
-    std::vector<double> max_strain;
+    std::vector<double> max_strain, kinetic_energy, com_y;
 };
 
 FrameCounts read_counts(const std::filesystem::path& csv)
@@ -38,6 +38,7 @@ FrameCounts read_counts(const std::filesystem::path& csv)
     const int pen = col("penetrations"), cross = col("crossings"), zone = col("impact_zone_max_particles");
     const int ccd_pairs = col("ccd_colliding_pairs");
     const int strain = col("max_strain"), unmet = col("strain_limit_unmet"), rounds = col("strain_ccd_rounds");
+    const int ke = col("kinetic_energy"), com_y = col("com_y");
     EXPECT_GE(strain, 0);
     EXPECT_GE(pen, 0);
     EXPECT_GE(cross, 0);
@@ -54,7 +55,10 @@ FrameCounts read_counts(const std::filesystem::path& csv)
         c.ccd_pairs.push_back(at(ccd_pairs));
         c.strain_unmet.push_back(at(unmet));
         c.strain_rounds.push_back(at(rounds));
-        c.max_strain.push_back(strain >= 0 && !row[strain].empty() ? std::stod(row[strain]) : -1.0);
+        const auto real = [&](int k) { return k >= 0 && !row[k].empty() ? std::stod(row[k]) : -1.0; };
+        c.max_strain.push_back(real(strain));
+        c.kinetic_energy.push_back(real(ke));
+        c.com_y.push_back(real(com_y));
     }
     return c;
 }
@@ -158,6 +162,27 @@ TEST(CcdRung, UnmetStrainLimitIsCountedPerSubstep)
         EXPECT_GT(ccd.max_strain[f], s.cloth.strain_limit) << "frame " << f + 1;
         EXPECT_EQ(ccd.strain_unmet[f], static_cast<std::uint64_t>(s.time.substeps)) << "frame " << f + 1;
         EXPECT_EQ(ccd.strain_rounds[f], static_cast<std::uint64_t>(kCcdStrainRounds * s.time.substeps));
+    }
+}
+
+// sliver-triangles (cases/hard/: triangles 0.09 long and 2e-7 tall, hanging from two corners):
+// the swept check could not prove a shearing sliver apart (the fixed axes must turn by less than
+// gap / length per interval), so every pair was "close", the fail-safe froze the whole cloth at
+// its first substep (kinetic energy 0, 3.4 s a frame) and it never moved. It must stay
+// intersection-free, move (it falls and swings: kinetic energy above 0 in every frame, the
+// centre of mass lower than at the start) and finish its frames.
+TEST(CcdRung, SliverTrianglesMoveAndStayIntersectionFree)
+{
+    const Scene s = load_scene((test::source_dir() / "cases" / "hard" / "sliver-triangles.toml").string());
+    constexpr int kFrames = 6;
+    const FrameCounts ccd = run_with(s, Response::ccd, kFrames);
+    ASSERT_EQ(ccd.kinetic_energy.size(), static_cast<std::size_t>(kFrames));
+    const double y0 = s.cloth.origin.y();  // the cloth starts within 1e-6 of it
+    for (std::size_t f = 0; f < ccd.penetrations.size(); ++f) {
+        EXPECT_EQ(ccd.penetrations[f], 0u) << "frame " << f + 1;
+        EXPECT_EQ(ccd.crossings[f], 0u) << "frame " << f + 1;
+        EXPECT_GT(ccd.kinetic_energy[f], 1e-6) << "frame " << f + 1;
+        EXPECT_LT(ccd.com_y[f], y0 - 1e-4) << "frame " << f + 1;
     }
 }
 
