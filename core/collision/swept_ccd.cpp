@@ -178,6 +178,31 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
     bool s_final = false;
     const std::size_t na = kind == PrimitivePair::vertex_face ? 1 : 2;  // corners of the first primitive
 
+    // First the coordinate axes over the whole motion: the hulls' boxes more than sep apart on
+    // one axis (exact projections; the translation's error is in the bound). Most candidates of
+    // a broad phase are neighbours one ring away, which this proves without closest points.
+    {
+        const double err = 40.0 * kU * m * (1.0 + 1e-12) + 1e-300;
+        for (int ax = 0; ax < 3; ++ax) {
+            double lo_a = 1e300, hi_a = -1e300, lo_b = 1e300, hi_b = -1e300;
+            for (std::size_t k = 0; k < 4; ++k) {
+                const double e0 = a[k][ax], e1 = b[k][ax];
+                if (k < na) {
+                    lo_a = std::min({lo_a, e0, e1});
+                    hi_a = std::max({hi_a, e0, e1});
+                } else {
+                    lo_b = std::min({lo_b, e0, e1});
+                    hi_b = std::max({hi_b, e0, e1});
+                }
+            }
+            if (lo_a - hi_b - err > sep * (1.0 + 1e-14) || lo_b - hi_a - err > sep * (1.0 + 1e-14)) {
+                out.close = false;
+                out.nodes = 1;
+                return out;
+            }
+        }
+    }
+
     Node stack[2 * kSweptMaxDepth + 2];
     int top = 0;
     stack[top++] = {0.0, 1.0, 0};

@@ -10,10 +10,14 @@
 // moving primitive lies in the convex hull of its corners' positions at ta and tb (each corner
 // moves on a segment, and a primitive's point is a fixed convex combination of its corners). For
 // any direction n, dist >= (min over A's hull of n.x - max over B's hull of n.y) / |n|. The axes
-// tried are the closest-point direction at the interval's middle time and the triangle normal
-// (edge-edge: the edges' cross product). An interval no axis proves apart is halved, earliest
-// half first, down to depth kMaxDepth; the start of the first interval left unproven is the
-// reported time.
+// tried are the three coordinate axes (on the whole motion, first), then on each interval the
+// closest-point direction at its middle time, the triangle normal (edge-edge: the edges' cross
+// product) and a moving axis: the closest-point directions at the interval's ends, interpolated
+// linearly in time, whose separation of every corner pair is a quadratic in t bounded below by
+// its Bernstein coefficients (it proves shearing slivers and turning pairs, whose fixed axes
+// would need the normal to turn by less than distance / size per interval). An interval no axis
+// proves apart is halved, earliest half first, down to depth kMaxDepth; the start of the first
+// interval left unproven is the reported time.
 //
 // Separation used: min(sep, dist0 / 2), dist0 the pair's distance at t = 0 (floating point): a
 // pair that starts closer than sep and does not approach is not "close", and a rigid or still

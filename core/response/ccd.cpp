@@ -11,18 +11,21 @@ CcdResponse::CcdResponse(const std::vector<Triangle>& triangles, std::uint32_t p
     m_hits.reserve(4 * static_cast<std::size_t>(particles));
     m_frozen.assign(particles, 0);
     m_in_zone.assign(particles, 0);
+    m_dirty.assign(particles, 0);
     m_by_zone.reserve(particles);
     m_members.reserve(particles);
     m_zones.reset(particles);
 }
 
-const std::vector<CcdResponse::Hit>& CcdResponse::detect(const Positions& x0, const Positions& x1, bool skip_still)
+const std::vector<CcdResponse::Hit>& CcdResponse::detect(const Positions& x0, const Positions& x1, bool skip_still,
+                                                         const std::vector<std::uint8_t>* dirty)
 {
     const double sep = m_params.separation;
     m_broadphase.find(x0, x1, sep);
     m_hits.clear();
     PairCorners c0, c1;
     const auto test = [&](PrimitivePair kind, const std::array<std::uint32_t, 4>& ids) {
+        if (dirty && !((*dirty)[ids[0]] | (*dirty)[ids[1]] | (*dirty)[ids[2]] | (*dirty)[ids[3]])) return;
         bool still = skip_still;
         for (std::size_t k = 0; k < 4; ++k) {
             c0[k] = x0.col(ids[k]);
@@ -91,11 +94,18 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
     const auto n = static_cast<std::uint32_t>(x0.cols());
     detect(x0, x1, false);
     stats.colliding_pairs += m_hits.size();
+    // Later detections test only the pairs with a dirty particle (one of a pair found by the
+    // previous detection: the impulses move no other): every other pair kept its four x1 since a
+    // detection proved it apart.
     int it = 0;
     while (!m_hits.empty() && it < m_params.iterations) {
-        for (const Hit& h : m_hits) impulse(h, x0, x1, inv_mass);
+        std::fill(m_dirty.begin(), m_dirty.end(), std::uint8_t{0});
+        for (const Hit& h : m_hits) {
+            for (const std::uint32_t p : h.ids) m_dirty[p] = 1;
+            impulse(h, x0, x1, inv_mass);
+        }
         ++it;
-        detect(x0, x1, false);
+        detect(x0, x1, false, &m_dirty);
     }
     stats.impulse_iterations += static_cast<std::uint64_t>(it);
     if (m_hits.empty()) return;
@@ -147,7 +157,8 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
             }
             b = e;
         }
-        detect(x0, x1, true);
+        // The fail-safe moves only zone members, and every particle of a pair found is one.
+        detect(x0, x1, true, &m_in_zone);
     }
     stats.failsafe_rounds += rounds;
     // The zones formed: groups of members, their sizes and how many were frozen.

@@ -16,7 +16,10 @@
 //      with a pair left inside it after a rigid motion (a false positive of the check, or
 //      rounding), and a zone merged with a frozen one.
 // Termination and the guarantee: a detection in the fail-safe skips only pairs whose four
-// particles do not move at all (x1 == x0 exactly), which keep their touch-free start distance.
+// particles do not move at all (x1 == x0 exactly), which keep their touch-free start distance,
+// and pairs with no zone member, whose x1 did not change since a detection proved them apart
+// (the fail-safe moves zone members only; likewise an impulse pass moves only particles of the
+// pairs found, and the next detection tests only pairs with one of those).
 // Every other pair found either joins two zones (fewer zones) or freezes a zone (fewer moving
 // zones at the same number of zones), so the loop ends, at the latest with one frozen zone of
 // every particle; when it ends the check proved every moving pair apart. So the substep's motion
@@ -63,8 +66,11 @@ public:
         double t = 0.0;
     };
     // Every candidate pair the swept check does not prove apart, in canonical order. With
-    // `skip_still`, pairs whose four particles have x1 == x0 are left out.
-    const std::vector<Hit>& detect(const Positions& x0, const Positions& x1, bool skip_still);
+    // `skip_still`, pairs whose four particles have x1 == x0 are left out; with `dirty` (one
+    // flag per particle), pairs none of whose particles is flagged are left out (the caller
+    // knows them proven apart: their corners did not change since a detection that did so).
+    const std::vector<Hit>& detect(const Positions& x0, const Positions& x1, bool skip_still,
+                                   const std::vector<std::uint8_t>* dirty = nullptr);
 
 private:
     void impulse(const Hit& h, const Positions& x0, Positions& x1, const Eigen::VectorXd& inv_mass) const;
@@ -78,6 +84,7 @@ private:
     std::vector<Hit> m_hits;
     std::vector<std::uint8_t> m_frozen;       // per particle: its zone is frozen
     std::vector<std::uint8_t> m_in_zone;      // per particle: member of a zone of two or more
+    std::vector<std::uint8_t> m_dirty;        // per particle: in a pair of the last detection
     std::vector<std::uint64_t> m_by_zone;     // (root << 32 | particle) of zone members
     std::vector<std::uint32_t> m_members;     // one zone's members
     std::vector<std::uint8_t> m_zone_frozen;  // per root, scratch
