@@ -1,5 +1,8 @@
 #include "core/collision/primitive_broadphase.hpp"
 
+#include "core/collision/details/candidate_sort.hpp"
+#include "core/collision/details/primitive_tiles.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,9 +22,15 @@ std::vector<Edge> mesh_edges(const std::vector<Triangle>& triangles)
     return e;
 }
 
-PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices)
-    : m_tris(triangles), m_edges(mesh_edges(triangles))
+PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices,
+                                         PrimitiveCull cull)
+    : m_cull(cull), m_tris(triangles), m_edges(mesh_edges(triangles))
 {
+    if (m_cull == PrimitiveCull::tiles) {
+        m_tiles = std::make_unique<primitive_details::PrimitiveTiles>(m_tris, m_edges, vertices);
+        m_vf_sorter = std::make_unique<VfSorter>();
+        m_ee_sorter = std::make_unique<EeSorter>();
+    }
     m_vbox.resize(vertices);
     m_ebox.resize(m_edges.size());
     m_tbox.resize(m_tris.size());
@@ -32,6 +41,8 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
     m_cvf.reserve(16 * static_cast<std::size_t>(vertices));
     m_cee.reserve(32 * static_cast<std::size_t>(vertices));
 }
+
+PrimitiveBroadphase::~PrimitiveBroadphase() = default;
 
 std::array<std::int64_t, 3> PrimitiveBroadphase::cell_of(const Vec3& p) const
 {
@@ -93,6 +104,7 @@ void PrimitiveBroadphase::grid_pairs(const std::vector<Box>& a, const std::vecto
                 }
                 const Box& bp = a[p];
                 const Box& bq = same ? a[q] : b[q];
+                ++m_box_tests;
                 if (!overlap(bp, bq)) continue;
                 if (key_of(cell_of(bp.lo.cwiseMax(bq.lo))) != cell) continue;  // reported in another cell
                 emit(p, q);
@@ -100,6 +112,7 @@ void PrimitiveBroadphase::grid_pairs(const std::vector<Box>& a, const std::vecto
         g = e;
     }
     // Boxes too large for the grid against every box of the other kind.
+    m_box_tests += m_big_a.size() * (same ? a.size() : b.size()) + m_big_b.size() * a.size();
     if (same) {
         for (const std::uint32_t i : m_big_a)
             for (std::uint32_t j = 0; j < a.size(); ++j)
@@ -187,6 +200,14 @@ void PrimitiveBroadphase::rebuild(double margin)
     if (!std::isfinite(m_inv_cell)) m_inv_cell = 1.0;
     m_cvf.clear();
     m_cee.clear();
+    m_box_tests = 0;
+    if (m_cull == PrimitiveCull::tiles) {
+        m_tiles->find(m_cbox, m_ebox, m_tbox, m_cvf, m_cee);
+        m_box_tests = m_tiles->box_tests();
+        m_vf_sorter->sort(m_cvf, n);
+        m_ee_sorter->sort(m_cee, static_cast<std::uint32_t>(m_edges.size()));
+        return;
+    }
     grid_pairs(m_cbox, m_tbox, false, [&](std::uint32_t v, std::uint32_t f) {
         const Triangle& t = m_tris[f];
         if (t[0] != v && t[1] != v && t[2] != v) m_cvf.push_back({v, f});

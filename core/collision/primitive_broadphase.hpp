@@ -16,47 +16,53 @@
 // swept box lies in its grown box (exact comparisons), filtered by the overlap of the current
 // swept boxes. Buffers are kept: after warm-up a call allocates nothing unless the candidates
 // or the grid entries outgrow every earlier call.
+//
+// The cull of a rebuild (PrimitiveCull): `grid`, the uniform grid above, whose order is the grid's
+// (deterministic); or `tiles`, FixDeC's fixed clusters of triangles, edges and vertices with their
+// spheres and boxes (details/primitive_tiles.hpp), whose kept pairs are sorted into the canonical
+// ascending order ((v, f), then (e0, e1)) so that the output order depends on the input alone,
+// never on the tiles. Both find the same pair set: every pair whose boxes overlap.
 #pragma once
 
+#include "core/collision/primitive_candidates.hpp"
 #include "core/types.hpp"
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace fixdec {
 
-struct Edge {
-    std::uint32_t a = 0, b = 0;  // a < b
-    friend auto operator<=>(const Edge&, const Edge&) = default;
-};
+namespace primitive_details {
+class PrimitiveTiles;
+template <class Pair, std::uint32_t Pair::*First, std::uint32_t Pair::*Second>
+class CandidateSorter;
+}  // namespace primitive_details
 
-// The unique edges of a triangle list, sorted; a triangle's repeated vertex gives no edge.
-std::vector<Edge> mesh_edges(const std::vector<Triangle>& triangles);
-
-struct VertexFaceCandidate {
-    std::uint32_t v = 0, f = 0;  // vertex id, triangle index
-    friend auto operator<=>(const VertexFaceCandidate&, const VertexFaceCandidate&) = default;
-};
-struct EdgeEdgeCandidate {
-    std::uint32_t e0 = 0, e1 = 0;  // edge indices, e0 < e1
-    friend auto operator<=>(const EdgeEdgeCandidate&, const EdgeEdgeCandidate&) = default;
-};
+enum class PrimitiveCull { grid, tiles };
 
 class PrimitiveBroadphase {
 public:
-    PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices);
+    PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices,
+                        PrimitiveCull cull = PrimitiveCull::grid);
+    ~PrimitiveBroadphase();
+    PrimitiveBroadphase(const PrimitiveBroadphase&) = delete;
+    PrimitiveBroadphase& operator=(const PrimitiveBroadphase&) = delete;
     void find(const Positions& x0, const Positions& x1, double margin);
     const std::vector<VertexFaceCandidate>& vertex_face() const { return m_vf; }
     const std::vector<EdgeEdgeCandidate>& edge_edge() const { return m_ee; }
     const std::vector<Edge>& edges() const { return m_edges; }
     const std::vector<Triangle>& triangles() const { return m_tris; }
     std::uint64_t rebuilds() const { return m_rebuilds; }
+    // Primitive pairs whose boxes the last rebuild compared (the cull's candidates), and the pairs
+    // it kept (its overlapping pairs at the skin-grown boxes).
+    std::uint64_t box_tests() const { return m_box_tests; }
+    std::uint64_t kept_pairs() const { return m_cvf.size() + m_cee.size(); }
+    PrimitiveCull cull() const { return m_cull; }
 
 private:
-    struct Box {
-        Vec3 lo, hi;
-    };
+    using Box = PrimitiveBox;
     struct Entry {
         std::uint64_t key;
         std::uint32_t id;  // bit 31: the box is of the second set
@@ -65,14 +71,22 @@ private:
             return l.key < r.key || (l.key == r.key && l.id < r.id);
         }
     };
+    using VfSorter =
+        primitive_details::CandidateSorter<VertexFaceCandidate, &VertexFaceCandidate::v, &VertexFaceCandidate::f>;
+    using EeSorter =
+        primitive_details::CandidateSorter<EdgeEdgeCandidate, &EdgeEdgeCandidate::e0, &EdgeEdgeCandidate::e1>;
     template <class Emit>
     void grid_pairs(const std::vector<Box>& a, const std::vector<Box>& b, bool same, Emit&& emit);
     std::array<std::int64_t, 3> cell_of(const Vec3& p) const;
     void box_unions(const std::vector<Box>& vbox);
     void rebuild(double margin);
 
+    PrimitiveCull m_cull;
     std::vector<Triangle> m_tris;
     std::vector<Edge> m_edges;
+    std::unique_ptr<primitive_details::PrimitiveTiles> m_tiles;  // PrimitiveCull::tiles
+    std::unique_ptr<VfSorter> m_vf_sorter;
+    std::unique_ptr<EeSorter> m_ee_sorter;
     std::vector<Box> m_vbox, m_ebox, m_tbox;
     std::vector<Entry> m_entries;
     std::vector<std::uint32_t> m_big_a, m_big_b;
@@ -82,7 +96,7 @@ private:
     std::vector<Box> m_cbox;  // cached vertex boxes: a rebuild's swept boxes grown by the skin
     bool m_cached = false;
     double m_cached_margin = 0.0, m_skin = 0.0;
-    std::uint64_t m_rebuilds = 0;
+    std::uint64_t m_rebuilds = 0, m_box_tests = 0;
     Vec3 m_origin = Vec3::Zero();
     double m_inv_cell = 1.0;
 };

@@ -8,7 +8,7 @@
 namespace fixdec {
 
 ProximityResponse::ProximityResponse(const std::vector<Triangle>& triangles, std::uint32_t particles, double thickness)
-    : m_thickness(thickness), m_broadphase(triangles, particles)
+    : m_thickness(thickness), m_broadphase(triangles, particles, PrimitiveCull::tiles)
 {}
 
 namespace {

@@ -1,6 +1,7 @@
 // The proximity stage of the proximity rung (Bridson, Fedkiw and Anderson 2002, section 7.1, in
 // this position-based engine): before the continuous check, every vertex-face and edge-edge pair
-// (the same candidates and exclusions as ccd, core/collision/primitive_broadphase.hpp) whose
+// (the same candidates and exclusions as ccd, core/collision/primitive_broadphase.hpp, found with
+// the FixDeC tile cull, PrimitiveCull::tiles, in the canonical pair order) whose
 // predicted positions x1 are closer than the thickness h gets
 //   - an inelastic impulse: the approach along the contact normal n over the substep
 //     (n . (d(x1) - d(x0)) < 0, d the closest-point difference with x1's weights) is removed;

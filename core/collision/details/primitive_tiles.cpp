@@ -1,0 +1,249 @@
+#include "core/collision/details/primitive_tiles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fixdec::primitive_details {
+
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr double kRelative = 1.0 + 0x1p-28;  // the widening of every rejecting test
+constexpr double kAbsolute = 0x1p-1000;      // covers underflow in the squares
+constexpr double kWideRadius = 0x1p+500;
+
+// The distance from c to the farthest corner of b, squared.
+double far_corner_sq(const PrimitiveBox& b, const Vec3& c)
+{
+    double s = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const double d = std::max(std::fabs(b.lo[k] - c[k]), std::fabs(b.hi[k] - c[k]));
+        s += d * d;
+    }
+    return s;
+}
+
+// The distance from c to the nearest point of b, squared (0 inside; NaN boxes give 0, and the box
+// tests reject them).
+double near_point_sq(const PrimitiveBox& b, const Vec3& c)
+{
+    double s = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const double d = std::max({0.0, b.lo[k] - c[k], c[k] - b.hi[k]});
+        s += d * d;
+    }
+    return s;
+}
+
+bool within(double sq, double radius) { return sq <= radius * radius * kRelative + kAbsolute; }
+
+}  // namespace
+
+PrimitiveTiles::PrimitiveTiles(const std::vector<Triangle>& triangles, const std::vector<Edge>& edges,
+                               std::uint32_t vertices, std::uint32_t tile_triangles)
+    : m_tris(triangles), m_edges(edges)
+{
+    const std::uint32_t cap = std::max<std::uint32_t>(1, tile_triangles);
+    const auto nt = static_cast<std::uint32_t>(m_tris.size());
+    // Vertex -> triangles holding it (each once), ascending.
+    std::vector<std::uint32_t> off(static_cast<std::size_t>(vertices) + 1, 0), adj;
+    const auto distinct = [](const Triangle& t, int k) { return (k == 0 || t[k] != t[0]) && (k < 2 || t[2] != t[1]); };
+    for (const Triangle& t : m_tris)
+        for (int k = 0; k < 3; ++k)
+            if (distinct(t, k)) ++off[t[k] + 1];
+    for (std::uint32_t v = 0; v < vertices; ++v) off[v + 1] += off[v];
+    adj.resize(off[vertices]);
+    {
+        std::vector<std::uint32_t> at(off.begin(), off.end() - 1);
+        for (std::uint32_t f = 0; f < nt; ++f)
+            for (int k = 0; k < 3; ++k)
+                if (distinct(m_tris[f], k)) adj[at[m_tris[f][k]]++] = f;
+    }
+    // Triangle patches, grown breadth-first.
+    std::vector<std::uint32_t> tile_of(nt, kNone);
+    m_t.reserve(nt);
+    for (std::uint32_t seed = 0; seed < nt; ++seed) {
+        if (tile_of[seed] != kNone) continue;
+        const auto id = static_cast<std::uint32_t>(m_tiles.size());
+        Tile tile;
+        tile.t0 = static_cast<std::uint32_t>(m_t.size());
+        m_t.push_back(seed);
+        tile_of[seed] = id;
+        for (std::size_t head = tile.t0; head < m_t.size() && m_t.size() - tile.t0 < cap; ++head) {
+            const Triangle& t = m_tris[m_t[head]];
+            for (int k = 0; k < 3; ++k)
+                for (std::uint32_t a = off[t[k]]; a < off[t[k] + 1] && m_t.size() - tile.t0 < cap; ++a)
+                    if (tile_of[adj[a]] == kNone) {
+                        tile_of[adj[a]] = id;
+                        m_t.push_back(adj[a]);
+                    }
+        }
+        tile.t1 = static_cast<std::uint32_t>(m_t.size());
+        m_tiles.push_back(tile);
+    }
+    // Vertices and edges: the tile of their lowest-index triangle; vertices of no triangle in
+    // tiles of their own.
+    std::vector<std::uint32_t> v_tile(vertices), e_tile(m_edges.size());
+    std::uint32_t loose = 0;
+    for (std::uint32_t v = 0; v < vertices; ++v) {
+        if (off[v] < off[v + 1]) {
+            v_tile[v] = tile_of[adj[off[v]]];
+            continue;
+        }
+        if (loose % cap == 0) m_tiles.push_back(Tile{});
+        ++loose;
+        v_tile[v] = static_cast<std::uint32_t>(m_tiles.size() - 1);
+        m_tiles.back().t0 = m_tiles.back().t1 = nt;
+    }
+    for (std::size_t e = 0; e < m_edges.size(); ++e) {
+        const Edge& ed = m_edges[e];
+        std::uint32_t best = kNone;
+        for (std::uint32_t a = off[ed.a]; a < off[ed.a + 1] && best == kNone; ++a) {
+            const Triangle& t = m_tris[adj[a]];
+            if (t[0] == ed.b || t[1] == ed.b || t[2] == ed.b) best = adj[a];
+        }
+        e_tile[e] = tile_of[best];  // every mesh edge lies in a triangle
+    }
+    const auto bucket = [&](const std::vector<std::uint32_t>& of, std::vector<std::uint32_t>& out,
+                            std::uint32_t Tile::*begin, std::uint32_t Tile::*end) {
+        std::vector<std::uint32_t> count(m_tiles.size() + 1, 0);
+        for (std::uint32_t t : of) ++count[t + 1];
+        for (std::size_t t = 0; t < m_tiles.size(); ++t) {
+            count[t + 1] += count[t];
+            m_tiles[t].*begin = count[t];
+            m_tiles[t].*end = count[t + 1];
+        }
+        out.resize(of.size());
+        for (std::uint32_t i = 0; i < of.size(); ++i) out[count[of[i]]++] = i;
+    };
+    bucket(v_tile, m_v, &Tile::v0, &Tile::v1);
+    bucket(e_tile, m_e, &Tile::e0, &Tile::e1);
+    m_sweep.reserve(m_tiles.size());
+    m_wide.reserve(m_tiles.size());
+    // A tile holds at most cap triangles, 3 cap edges and 3 cap vertices (cap for a tile of
+    // loose vertices): survivors never outgrow this.
+    for (Survivors* s : {&m_sa, &m_sb}) {
+        s->v.reserve(3 * static_cast<std::size_t>(cap));
+        s->e.reserve(3 * static_cast<std::size_t>(cap));
+        s->t.reserve(cap);
+    }
+}
+
+void PrimitiveTiles::measure(Tile& tile, const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
+                             const std::vector<PrimitiveBox>& tbox) const
+{
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    bool finite = true;
+    const auto over = [&](auto&& fn) {
+        for (std::uint32_t i = tile.v0; i < tile.v1; ++i) fn(vbox[m_v[i]]);
+        for (std::uint32_t i = tile.e0; i < tile.e1; ++i) fn(ebox[m_e[i]]);
+        for (std::uint32_t i = tile.t0; i < tile.t1; ++i) fn(tbox[m_t[i]]);
+    };
+    over([&](const PrimitiveBox& b) {
+        finite = finite && b.lo.allFinite() && b.hi.allFinite();
+        lo = lo.cwiseMin(b.lo);
+        hi = hi.cwiseMax(b.hi);
+    });
+    tile.wide = !finite;
+    if (tile.wide) return;
+    tile.box = {lo, hi};
+    tile.c = 0.5 * lo + 0.5 * hi;
+    double r2 = 0.0;
+    over([&](const PrimitiveBox& b) { r2 = std::max(r2, far_corner_sq(b, tile.c)); });
+    tile.radius = std::sqrt(r2 * kRelative + kAbsolute);
+    tile.wide = !(tile.radius <= kWideRadius);
+}
+
+void PrimitiveTiles::filter(const Tile& own, const Tile& other, Survivors& s, const std::vector<PrimitiveBox>& vbox,
+                            const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox) const
+{
+    s.v.clear();
+    s.e.clear();
+    s.t.clear();
+    const auto keep = [&](const PrimitiveBox& b) {
+        return other.wide || (boxes_overlap(b, other.box) && within(near_point_sq(b, other.c), other.radius));
+    };
+    for (std::uint32_t i = own.v0; i < own.v1; ++i)
+        if (keep(vbox[m_v[i]])) s.v.push_back({vbox[m_v[i]], m_v[i]});
+    for (std::uint32_t i = own.e0; i < own.e1; ++i)
+        if (keep(ebox[m_e[i]])) s.e.push_back({ebox[m_e[i]], m_e[i]});
+    for (std::uint32_t i = own.t0; i < own.t1; ++i)
+        if (keep(tbox[m_t[i]])) s.t.push_back({tbox[m_t[i]], m_t[i]});
+}
+
+void PrimitiveTiles::pair(const Survivors& a, const Survivors& b, std::vector<VertexFaceCandidate>& vf,
+                          std::vector<EdgeEdgeCandidate>& ee)
+{
+    const auto vertex_face = [&](const std::vector<Member>& vs, const std::vector<Member>& ts) {
+        m_box_tests += vs.size() * ts.size();
+        for (const Member& v : vs)
+            for (const Member& t : ts)
+                if (boxes_overlap(v.box, t.box)) emit_vf(v.id, t.id, vf);
+    };
+    vertex_face(a.v, b.t);
+    vertex_face(b.v, a.t);
+    m_box_tests += a.e.size() * b.e.size();
+    for (const Member& p : a.e)
+        for (const Member& q : b.e)
+            if (boxes_overlap(p.box, q.box)) emit_ee(p.id, q.id, ee);
+}
+
+void PrimitiveTiles::self_pair(const Tile& tile, const std::vector<PrimitiveBox>& vbox,
+                               const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
+                               std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee)
+{
+    m_box_tests += static_cast<std::uint64_t>(tile.v1 - tile.v0) * (tile.t1 - tile.t0);
+    for (std::uint32_t i = tile.v0; i < tile.v1; ++i)
+        for (std::uint32_t k = tile.t0; k < tile.t1; ++k)
+            if (boxes_overlap(vbox[m_v[i]], tbox[m_t[k]])) emit_vf(m_v[i], m_t[k], vf);
+    const std::uint64_t ne = tile.e1 - tile.e0;
+    m_box_tests += ne * (ne - (ne > 0)) / 2;
+    for (std::uint32_t i = tile.e0; i < tile.e1; ++i)
+        for (std::uint32_t k = i + 1; k < tile.e1; ++k)
+            if (boxes_overlap(ebox[m_e[i]], ebox[m_e[k]])) emit_ee(m_e[i], m_e[k], ee);
+}
+
+void PrimitiveTiles::find(const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
+                          const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf,
+                          std::vector<EdgeEdgeCandidate>& ee)
+{
+    m_box_tests = m_tile_pairs = 0;
+    m_sweep.clear();
+    m_wide.clear();
+    for (std::uint32_t t = 0; t < m_tiles.size(); ++t) {
+        measure(m_tiles[t], vbox, ebox, tbox);
+        (m_tiles[t].wide ? m_wide : m_sweep).push_back(t);
+    }
+    std::sort(m_sweep.begin(), m_sweep.end(), [&](std::uint32_t a, std::uint32_t b) {
+        const double la = m_tiles[a].box.lo.x(), lb = m_tiles[b].box.lo.x();
+        return la < lb || (la == lb && a < b);
+    });
+    const auto tile_pair = [&](const Tile& a, const Tile& b) {
+        ++m_tile_pairs;
+        filter(a, b, m_sa, vbox, ebox, tbox);
+        if (m_sa.v.empty() && m_sa.e.empty() && m_sa.t.empty()) return;
+        filter(b, a, m_sb, vbox, ebox, tbox);
+        pair(m_sa, m_sb, vf, ee);
+    };
+    for (std::size_t i = 0; i < m_sweep.size(); ++i) {
+        const Tile& a = m_tiles[m_sweep[i]];
+        for (std::size_t j = i + 1; j < m_sweep.size(); ++j) {
+            const Tile& b = m_tiles[m_sweep[j]];
+            if (b.box.lo.x() > a.box.hi.x()) break;
+            if (!boxes_overlap(a.box, b.box)) continue;
+            const double reach = a.radius + b.radius;
+            if (!within((a.c - b.c).squaredNorm(), reach)) continue;
+            tile_pair(a, b);
+        }
+    }
+    for (std::size_t w = 0; w < m_wide.size(); ++w)
+        for (std::uint32_t t = 0; t < m_tiles.size(); ++t)
+            if (t != m_wide[w] && (!m_tiles[t].wide || t > m_wide[w])) tile_pair(m_tiles[m_wide[w]], m_tiles[t]);
+    for (const Tile& t : m_tiles) {
+        ++m_tile_pairs;
+        self_pair(t, vbox, ebox, tbox, vf, ee);
+    }
+}
+
+}  // namespace fixdec::primitive_details

@@ -1,0 +1,97 @@
+// The FixDeC cull of the primitive broad phase (core/collision/primitive_broadphase.hpp,
+// PrimitiveCull::tiles): the seed's fixed clusters over patches of cloth, for triangles, edges and
+// vertices instead of particles.
+//
+// Tiles. Fixed for a mesh: triangles are grouped into patches of up to kTileTriangles by growing
+// each patch breadth-first over triangles that share a vertex (seeds in index order); each edge
+// belongs to the tile of the lowest-index triangle holding it, each vertex to the tile of the
+// lowest-index triangle holding it, and vertices of no triangle to tiles of their own (runs of
+// consecutive ids). So every primitive is in exactly one tile, and every pair of primitives in
+// exactly one tile pair (a tile with itself, or two tiles once).
+//
+// Spheres and boxes, measured each call from the boxes of the members: a tile's box is the union
+// of its members' boxes, its centre c the middle of that box, and its radius R the largest
+// distance from c to a corner of a member box (each member box lies in the ball), rounded up.
+// Soundness: two primitive boxes that overlap share a point, which lies in both tiles' balls and
+// boxes, so their tiles' boxes overlap and |ca - cb| <= Ra + Rb; and a primitive box overlapping a
+// member of tile B overlaps B's box and comes within R_B of c_B. Tile pairs are kept when their
+// boxes overlap (a sweep over the boxes' low x) and their spheres do; in each kept pair, each
+// side's primitives are filtered against the other tile's box and sphere, and the survivors are
+// tested box against box, exactly as the grid does. Every test that rejects is widened by 2^-30
+// relative (the rounding of the distances is far below that), so no overlapping pair is lost. A
+// tile with a non-finite box or a radius above 2^500 (a NaN or flung vertex) is `wide`: paired with
+// every tile and filtering nothing, so a non-finite coordinate changes only the cost; the box
+// tests decide those pairs as they would elsewhere (a NaN overlaps nothing).
+#pragma once
+
+#include "core/collision/primitive_candidates.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace fixdec::primitive_details {
+
+inline constexpr std::uint32_t kTileTriangles = 32;
+
+class PrimitiveTiles {
+public:
+    PrimitiveTiles(const std::vector<Triangle>& triangles, const std::vector<Edge>& edges, std::uint32_t vertices,
+                   std::uint32_t tile_triangles = kTileTriangles);
+
+    // Appends to vf and ee every vertex-face pair (vertex not a corner of the face) and edge-edge
+    // pair (no shared vertex, e0 < e1) whose boxes overlap, each once, in no particular order.
+    void find(const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
+              const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf,
+              std::vector<EdgeEdgeCandidate>& ee);
+
+    std::size_t size() const { return m_tiles.size(); }
+    std::uint64_t box_tests() const { return m_box_tests; }    // primitive pair box tests, last find
+    std::uint64_t tile_pairs() const { return m_tile_pairs; }  // kept tile pairs (self pairs included)
+
+private:
+    struct Tile {
+        PrimitiveBox box{Vec3::Zero(), Vec3::Zero()};
+        Vec3 c = Vec3::Zero();
+        double radius = 0.0;
+        bool wide = false;
+        std::uint32_t v0 = 0, v1 = 0, e0 = 0, e1 = 0, t0 = 0, t1 = 0;  // member ranges in m_v, m_e, m_t
+    };
+    struct Member {
+        PrimitiveBox box{Vec3::Zero(), Vec3::Zero()};
+        std::uint32_t id;
+    };
+    struct Survivors {
+        std::vector<Member> v, e, t;
+    };
+
+    void measure(Tile& tile, const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
+                 const std::vector<PrimitiveBox>& tbox) const;
+    void filter(const Tile& own, const Tile& other, Survivors& s, const std::vector<PrimitiveBox>& vbox,
+                const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox) const;
+    void pair(const Survivors& a, const Survivors& b, std::vector<VertexFaceCandidate>& vf,
+              std::vector<EdgeEdgeCandidate>& ee);
+    void self_pair(const Tile& tile, const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
+                   const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf,
+                   std::vector<EdgeEdgeCandidate>& ee);
+    void emit_vf(std::uint32_t v, std::uint32_t f, std::vector<VertexFaceCandidate>& vf) const
+    {
+        const Triangle& t = m_tris[f];
+        if (t[0] != v && t[1] != v && t[2] != v) vf.push_back({v, f});
+    }
+    void emit_ee(std::uint32_t i, std::uint32_t j, std::vector<EdgeEdgeCandidate>& ee) const
+    {
+        const Edge& p = m_edges[i];
+        const Edge& q = m_edges[j];
+        if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b) ee.push_back({std::min(i, j), std::max(i, j)});
+    }
+
+    std::vector<Triangle> m_tris;
+    std::vector<Edge> m_edges;
+    std::vector<Tile> m_tiles;
+    std::vector<std::uint32_t> m_v, m_e, m_t;  // members, tile by tile
+    std::vector<std::uint32_t> m_sweep, m_wide;
+    Survivors m_sa, m_sb;
+    std::uint64_t m_box_tests = 0, m_tile_pairs = 0;
+};
+
+}  // namespace fixdec::primitive_details

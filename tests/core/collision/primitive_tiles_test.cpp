@@ -1,0 +1,165 @@
+// The FixDeC tile cull of the primitive broad phase (PrimitiveCull::tiles) against the grid cull
+// (PrimitiveCull::grid, itself checked against brute force in tests/core/response/ccd_test.cpp):
+// element by element the same pairs, the tiles' already in the canonical order, on crumpled and
+// accordion frames and on degenerate inputs, over calls that rebuild and calls that reuse.
+#include "core/cloth/synthetic_configurations.hpp"
+#include "core/collision/primitive_broadphase.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace fixdec {
+namespace {
+
+std::vector<Triangle> grid_triangles(const GridTopology& g)
+{
+    std::vector<Triangle> t;
+    for (int j = 0; j + 1 < g.ny; ++j)
+        for (int i = 0; i + 1 < g.nx; ++i) {
+            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1),
+                                d = g.index(i, j + 1);
+            t.push_back({a, b, c});
+            t.push_back({a, c, d});
+        }
+    return t;
+}
+
+template <class T>
+std::vector<T> sorted(std::vector<T> v)
+{
+    std::sort(v.begin(), v.end());
+    return v;
+}
+
+// Runs both culls on the same calls; returns the pairs of the last call.
+std::size_t expect_same_pairs(const std::vector<Triangle>& tris, const std::vector<Positions>& x, double margin,
+                              const std::string& what)
+{
+    const auto n = static_cast<std::uint32_t>(x.front().cols());
+    PrimitiveBroadphase grid(tris, n, PrimitiveCull::grid), tiles(tris, n, PrimitiveCull::tiles);
+    std::size_t last = 0;
+    for (std::size_t k = 0; k + 1 < x.size(); ++k) {
+        grid.find(x[k], x[k + 1], margin);
+        tiles.find(x[k], x[k + 1], margin);
+        // The tiles' output is compared unsorted: it must already be in the canonical order.
+        EXPECT_EQ(tiles.vertex_face(), sorted(grid.vertex_face())) << what << " call " << k;
+        EXPECT_EQ(tiles.edge_edge(), sorted(grid.edge_edge())) << what << " call " << k;
+        last = tiles.vertex_face().size() + tiles.edge_edge().size();
+    }
+    EXPECT_EQ(tiles.rebuilds(), grid.rebuilds()) << what;
+    return last;
+}
+
+// x, then small seeded moves of it (the later calls reuse the list), then one large move (a
+// rebuild).
+std::vector<Positions> motion(const Positions& x, double step, std::uint64_t seed)
+{
+    std::mt19937_64 g(seed);
+    std::uniform_real_distribution<double> d(-step, step);
+    std::vector<Positions> out{x};
+    for (int k = 0; k < 4; ++k) {
+        Positions y = out.back();
+        for (Eigen::Index p = 0; p < y.cols(); ++p)
+            for (int c = 0; c < 3; ++c) y(c, p) += (k == 3 ? 20.0 : 1.0) * d(g);
+        out.push_back(y);
+    }
+    return out;
+}
+
+TEST(PrimitiveTiles, SamePairsAsTheGridOnCrumpledBalls)
+{
+    for (const int n : {16, 40}) {
+        const SyntheticConfiguration c = crumpled_ball(n, 1);
+        const std::size_t pairs = expect_same_pairs(grid_triangles(c.grid), motion(c.x, 0.02 * c.h, 3), c.thickness,
+                                                    "crumpled " + std::to_string(n));
+        EXPECT_GT(pairs, static_cast<std::size_t>(n * n));  // a real crumple: pairs beyond the mesh's own
+    }
+}
+
+TEST(PrimitiveTiles, SamePairsAsTheGridOnAccordionFolds)
+{
+    for (const int n : {16, 48}) {
+        const SyntheticConfiguration c = accordion_fold(n);
+        const std::size_t pairs = expect_same_pairs(grid_triangles(c.grid), motion(c.x, 0.02 * c.h, 4), c.thickness,
+                                                    "accordion " + std::to_string(n));
+        EXPECT_GT(pairs, static_cast<std::size_t>(n * n));
+    }
+}
+
+// A margin of zero: the proximity stage's find(x1, x1, h) with the boxes of single points grown by
+// the rounding allowance alone, where touching boxes decide.
+TEST(PrimitiveTiles, SamePairsAsTheGridWithAZeroMargin)
+{
+    const SyntheticConfiguration c = accordion_fold(20, 4, 0.0001);
+    expect_same_pairs(grid_triangles(c.grid), {c.x, c.x}, 0.0, "zero margin");
+}
+
+TEST(PrimitiveTiles, SamePairsAsTheGridOnDegenerateInputs)
+{
+    const SyntheticConfiguration base = crumpled_ball(12, 2);
+    const GridTopology& g = base.grid;
+    const std::vector<Triangle> tris = grid_triangles(g);
+    const double m = base.thickness;
+    {   // zero-length edges and zero-area triangles: a column collapsed onto its neighbour, a row
+        // collapsed onto a line
+        Positions x = base.x;
+        for (int j = 0; j < g.ny; ++j) x.col(g.index(5, j)) = x.col(g.index(4, j));
+        for (int i = 0; i < g.nx; ++i) x.col(g.index(i, 7)) = Vec3(0.001 * i, 0.0, 0.0);
+        expect_same_pairs(tris, motion(x, 0.02 * base.h, 5), m, "collapsed");
+    }
+    {  // every particle coincident
+        Positions x = Positions::Zero(3, base.x.cols());
+        x.colwise() += Vec3(0.3, -0.2, 0.1);
+        EXPECT_GT(expect_same_pairs(tris, {x, x}, m, "coincident"), 0u);
+        EXPECT_GT(expect_same_pairs(tris, {x, x}, 0.0, "coincident, margin 0"), 0u);
+    }
+    {  // triangles with a repeated vertex, and vertices in no triangle at all
+        std::vector<Triangle> t = tris;
+        t[3] = {t[3][0], t[3][0], t[3][1]};
+        t[10] = {t[10][2], t[10][2], t[10][2]};
+        const auto extra = static_cast<Eigen::Index>(40);
+        Positions x(3, base.x.cols() + extra);
+        x.leftCols(base.x.cols()) = base.x;
+        for (Eigen::Index p = 0; p < extra; ++p) x.col(base.x.cols() + p) = base.x.col(p * 3);
+        expect_same_pairs(t, motion(x, 0.02 * base.h, 6), m, "repeated and loose vertices");
+    }
+    {  // far from the origin, a flung vertex, a huge coordinate, NaN and infinity
+        Positions far = base.x;
+        far.colwise() += Vec3(1e7, -3e6, 5e5);
+        expect_same_pairs(tris, motion(far, 0.02 * base.h, 7), m, "far");
+        Positions x = base.x;
+        x.col(17) += Vec3(1e3, 0.0, 0.0);
+        x.col(30) = Vec3(1e300, -1e300, 1e300);
+        expect_same_pairs(tris, {base.x, x}, m, "flung");
+        x.col(40) = Vec3(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+        x.col(41) = Vec3(0.0, std::numeric_limits<double>::infinity(), 0.0);
+        EXPECT_GT(expect_same_pairs(tris, {base.x, x}, m, "non-finite"), 0u);
+    }
+    {  // no triangles, one triangle
+        Positions x = base.x.leftCols(3);
+        expect_same_pairs({}, {x, x}, m, "no triangles");
+        expect_same_pairs({{0, 1, 2}}, {x, x}, m, "one triangle");
+    }
+}
+
+// The cull is a cull: on the crumpled frame it compares far fewer box pairs than the vertex
+// count times the triangle count, and at most as many as the grid does.
+TEST(PrimitiveTiles, TestsFewerBoxPairsThanTheGrid)
+{
+    const SyntheticConfiguration c = crumpled_ball(48, 1);
+    const std::vector<Triangle> tris = grid_triangles(c.grid);
+    const auto n = static_cast<std::uint32_t>(c.x.cols());
+    PrimitiveBroadphase grid(tris, n, PrimitiveCull::grid), tiles(tris, n, PrimitiveCull::tiles);
+    grid.find(c.x, c.x, c.thickness);
+    tiles.find(c.x, c.x, c.thickness);
+    ASSERT_GT(tiles.kept_pairs(), 0u);
+    EXPECT_EQ(tiles.kept_pairs(), grid.kept_pairs());
+    EXPECT_LT(tiles.box_tests(), 20 * tiles.kept_pairs());
+}
+
+}  // namespace
+}  // namespace fixdec
