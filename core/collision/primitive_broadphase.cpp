@@ -23,8 +23,8 @@ std::vector<Edge> mesh_edges(const std::vector<Triangle>& triangles)
 }
 
 PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices,
-                                         PrimitiveCull cull)
-    : m_cull(cull), m_tris(triangles), m_edges(mesh_edges(triangles))
+                                         PrimitiveCull cull, bool verlet_list)
+    : m_cull(cull), m_verlet(verlet_list), m_tris(triangles), m_edges(mesh_edges(triangles))
 {
     if (m_cull == PrimitiveCull::tiles) {
         m_tiles = std::make_unique<primitive_details::PrimitiveTiles>(m_tris, m_edges, vertices);
@@ -147,7 +147,7 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
     // Swept boxes grown by the margin plus two units in the last place of each coordinate, so
     // the rounded box holds the exact one.
-    bool reuse = m_cached && margin == m_cached_margin;
+    bool reuse = m_verlet && m_cached && margin == m_cached_margin;
     for (std::uint32_t p = 0; p < n; ++p) {
         const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
         m_vbox[p].lo = lo.array() - margin - 4e-16 * lo.array().abs();
@@ -173,7 +173,7 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
 void PrimitiveBroadphase::rebuild(double margin)
 {
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
-    if (m_skin == 0.0) {  // a quarter of the mean edge box extent of the first call
+    if (m_verlet && m_skin == 0.0) {  // a quarter of the mean edge box extent of the first call
         box_unions(m_vbox);
         double extent = 0.0;
         for (const Box& b : m_ebox) extent += (b.hi - b.lo).maxCoeff();
@@ -204,8 +204,9 @@ void PrimitiveBroadphase::rebuild(double margin)
     if (m_cull == PrimitiveCull::tiles) {
         m_tiles->find(m_cbox, m_ebox, m_tbox, m_cvf, m_cee);
         m_box_tests = m_tiles->box_tests();
-        m_vf_sorter->sort(m_cvf, n);
-        m_ee_sorter->sort(m_cee, static_cast<std::uint32_t>(m_edges.size()));
+        const auto edges = static_cast<std::uint32_t>(m_edges.size());
+        m_vf_sorter->sort(m_cvf, n, static_cast<std::uint32_t>(m_tris.size()));
+        m_ee_sorter->sort(m_cee, edges, edges);
         return;
     }
     grid_pairs(m_cbox, m_tbox, false, [&](std::uint32_t v, std::uint32_t f) {

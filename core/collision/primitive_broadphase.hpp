@@ -22,6 +22,8 @@
 // spheres and boxes (details/primitive_tiles.hpp), whose kept pairs are sorted into the canonical
 // ascending order ((v, f), then (e0, e1)) so that the output order depends on the input alone,
 // never on the tiles. Both find the same pair set: every pair whose boxes overlap.
+// With verlet_list = false no list is kept: every call runs the cull on its own boxes (the
+// benchmarks' comparison with the off-the-shelf peers on the same boxes).
 #pragma once
 
 #include "core/collision/primitive_candidates.hpp"
@@ -45,7 +47,7 @@ enum class PrimitiveCull { grid, tiles };
 class PrimitiveBroadphase {
 public:
     PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices,
-                        PrimitiveCull cull = PrimitiveCull::grid);
+                        PrimitiveCull cull = PrimitiveCull::grid, bool verlet_list = true);
     ~PrimitiveBroadphase();
     PrimitiveBroadphase(const PrimitiveBroadphase&) = delete;
     PrimitiveBroadphase& operator=(const PrimitiveBroadphase&) = delete;
@@ -82,6 +84,7 @@ private:
     void rebuild(double margin);
 
     PrimitiveCull m_cull;
+    bool m_verlet;  // false: every call rebuilds from its own boxes (no skin): the cull alone
     std::vector<Triangle> m_tris;
     std::vector<Edge> m_edges;
     std::unique_ptr<primitive_details::PrimitiveTiles> m_tiles;  // PrimitiveCull::tiles

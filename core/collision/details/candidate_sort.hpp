@@ -1,7 +1,7 @@
-// The canonical ascending order of candidate pairs (the primitive broad phase's output), in
-// O(N + M) for cloth-like inputs: a counting pass by the first id, then an insertion sort by the
-// second of each (short) run; a long run falls back to std::sort. The same method as the particle
-// contacts' ContactSorter (core/broadphase/contact_sort.hpp), for the two candidate types.
+// The canonical ascending order of candidate pairs (the primitive broad phase's output) in
+// O(M + N1 + N2): a stable counting sort by the second id, then one by the first (least
+// significant digit first), instead of a comparison sort, which cost more than the tile cull
+// itself (a vertex of a crumpled frame has hundreds of candidates, so per-vertex runs are long).
 #pragma once
 
 #include <algorithm>
@@ -10,49 +10,34 @@
 
 namespace fixdec::primitive_details {
 
-// Sorts `pairs` ascending; each pair's first id (`First`) is below `count`. The buffers grow
-// once and are reused.
+// Sorts `pairs` ascending; each pair's first id is below `first_count` and its second below
+// `second_count`. The buffers grow once and are reused.
 template <class Pair, std::uint32_t Pair::*First, std::uint32_t Pair::*Second>
 class CandidateSorter {
 public:
-    void sort(std::vector<Pair>& pairs, std::uint32_t count)
+    void sort(std::vector<Pair>& pairs, std::uint32_t first_count, std::uint32_t second_count)
     {
         const std::size_t m = pairs.size();
-        if (m < 256 || m * 16 < count) {
+        if (m < 256) {
             std::sort(pairs.begin(), pairs.end());
             return;
         }
-        if (m_count.size() < static_cast<std::size_t>(count) + 1) m_count.resize(static_cast<std::size_t>(count) + 1);
         if (m_scratch.size() < m) m_scratch.resize(m);
-        std::fill(m_count.begin(), m_count.begin() + count + 1, 0u);
-        for (const Pair& p : pairs) ++m_count[p.*First + 1];
-        for (std::uint32_t i = 0; i < count; ++i) m_count[i + 1] += m_count[i];
-        for (const Pair& p : pairs) m_scratch[m_count[p.*First]++] = p;
-        std::size_t begin = 0;
-        for (std::uint32_t i = 0; i < count && begin < m; ++i) {
-            const std::size_t end = m_count[i];
-            if (end - begin <= 16) {
-                for (std::size_t k = begin; k < end; ++k) {
-                    const Pair p = m_scratch[k];
-                    std::size_t at = k;
-                    while (at > begin && pairs[at - 1].*Second > p.*Second) {
-                        pairs[at] = pairs[at - 1];
-                        --at;
-                    }
-                    pairs[at] = p;
-                }
-            } else {
-                std::copy(m_scratch.begin() + static_cast<std::ptrdiff_t>(begin),
-                          m_scratch.begin() + static_cast<std::ptrdiff_t>(end),
-                          pairs.begin() + static_cast<std::ptrdiff_t>(begin));
-                std::sort(pairs.begin() + static_cast<std::ptrdiff_t>(begin),
-                          pairs.begin() + static_cast<std::ptrdiff_t>(end));
-            }
-            begin = end;
-        }
+        scatter<Second>(pairs, m_scratch, m, second_count);
+        scatter<First>(m_scratch, pairs, m, first_count);
     }
 
 private:
+    // A stable counting sort of the first m entries of `from` by `Key` into `to`.
+    template <std::uint32_t Pair::*Key>
+    void scatter(const std::vector<Pair>& from, std::vector<Pair>& to, std::size_t m, std::uint32_t count)
+    {
+        m_count.assign(static_cast<std::size_t>(count) + 1, 0u);
+        for (std::size_t k = 0; k < m; ++k) ++m_count[from[k].*Key + 1];
+        for (std::uint32_t i = 0; i < count; ++i) m_count[i + 1] += m_count[i];
+        for (std::size_t k = 0; k < m; ++k) to[m_count[from[k].*Key]++] = from[k];
+    }
+
     std::vector<std::uint32_t> m_count;
     std::vector<Pair> m_scratch;
 };
