@@ -156,6 +156,11 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
                 (m_vbox[p].hi.array() <= m_cbox[p].hi.array()).all();
     }
     if (!reuse) rebuild(margin);
+    if (!m_verlet) {  // the cull ran on these very boxes
+        m_vf.assign(m_cvf.begin(), m_cvf.end());
+        m_ee.assign(m_cee.begin(), m_cee.end());
+        return;
+    }
     // The cached pairs whose swept boxes overlap now (every such pair is cached: each swept box
     // lies in its cached box).
     box_unions(m_vbox);

@@ -118,7 +118,9 @@ INSTANTIATE_TEST_SUITE_P(Engine, PerFrameAllocation,
                                            Case{"accordion-fold", BroadphaseBackend::brute},
                                            Case{"accordion-fold", BroadphaseBackend::fixdec_seed},
                                            Case{"accordion-fold", BroadphaseBackend::fixdec, "ccd"},
-                                           Case{"crumple-squeeze", BroadphaseBackend::fixdec, "ccd"}),
+                                           Case{"crumple-squeeze", BroadphaseBackend::fixdec, "ccd"},
+                                           Case{"accordion-fold", BroadphaseBackend::fixdec, "proximity"},
+                                           Case{"crumple-squeeze", BroadphaseBackend::fixdec, "proximity"}),
                          [](const auto& info) {
                              std::string n =
                                  std::string(info.param.scene) + "_" + std::string(name_of(info.param.backend));

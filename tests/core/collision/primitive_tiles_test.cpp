@@ -104,7 +104,7 @@ TEST(PrimitiveTiles, SamePairsAsTheGridOnDegenerateInputs)
     const GridTopology& g = base.grid;
     const std::vector<Triangle> tris = grid_triangles(g);
     const double m = base.thickness;
-    {   // zero-length edges and zero-area triangles: a column collapsed onto its neighbour, a row
+    {  // zero-length edges and zero-area triangles: a column collapsed onto its neighbour, a row
         // collapsed onto a line
         Positions x = base.x;
         for (int j = 0; j < g.ny; ++j) x.col(g.index(5, j)) = x.col(g.index(4, j));
@@ -144,6 +144,44 @@ TEST(PrimitiveTiles, SamePairsAsTheGridOnDegenerateInputs)
         expect_same_pairs({}, {x, x}, m, "no triangles");
         expect_same_pairs({{0, 1, 2}}, {x, x}, m, "one triangle");
     }
+}
+
+// Two one-triangle tiles (disconnected triangles are tiles of their own) whose boxes are equal
+// cubes meeting corner to corner on their diagonal: the spheres touch exactly (|ca - cb| =
+// Ra + Rb) and the touching vertex box reaches the other tile's sphere at exactly its radius, so a
+// cull with a sphere any smaller loses the pair.
+TEST(PrimitiveTiles, KeepsAPairWhoseTileSpheresJustTouch)
+{
+    const double m = 0.125, shift = 1.0 + 2.0 * m;
+    const std::vector<Triangle> tris{{0, 1, 2}, {3, 4, 5}};
+    Positions x(3, 6);
+    x.col(0) = Vec3(0, 0, 0);
+    x.col(1) = Vec3(1, 1, 0);
+    x.col(2) = Vec3(1, 0, 1);
+    for (int p = 0; p < 3; ++p) x.col(3 + p) = x.col(p) + Vec3::Constant(shift);
+    for (const double scale : {1.0, 1e-6, 1e6}) {
+        const Positions y = scale * x;
+        expect_same_pairs(tris, {y, y}, scale * m, "touching spheres");
+        PrimitiveBroadphase tiles(tris, 6, PrimitiveCull::tiles, false);
+        tiles.find(y, y, scale * m);
+        const auto& vf = tiles.vertex_face();
+        EXPECT_NE(std::find(vf.begin(), vf.end(), VertexFaceCandidate{3, 0}), vf.end()) << scale;
+    }
+    // The same cubes meeting at the origin with a margin of zero: no rounding allowance (it is
+    // 4e-16 |x|), so the boxes touch exactly, at a single point (a vertex of each triangle there).
+    Positions z(3, 6);
+    z.col(0) = Vec3(-1, -1, 0);
+    z.col(1) = Vec3(0, 0, 0);
+    z.col(2) = Vec3(0, -1, -1);
+    z.col(3) = Vec3(0, 0, 0);
+    z.col(4) = Vec3(1, 1, 0);
+    z.col(5) = Vec3(1, 0, 1);
+    expect_same_pairs(tris, {z, z}, 0.0, "touching at the origin");
+    PrimitiveBroadphase tiles(tris, 6, PrimitiveCull::tiles, false);
+    tiles.find(z, z, 0.0);
+    const auto& vf = tiles.vertex_face();
+    EXPECT_NE(std::find(vf.begin(), vf.end(), VertexFaceCandidate{3, 0}), vf.end());
+    EXPECT_NE(std::find(vf.begin(), vf.end(), VertexFaceCandidate{1, 1}), vf.end());
 }
 
 // The cull is a cull: on the crumpled frame it compares far fewer box pairs than the vertex
