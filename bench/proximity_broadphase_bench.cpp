@@ -1,10 +1,12 @@
 // BM_proximity_broadphase/<impl>/<input>/<n>: the proximity rung's candidate search
-// (core/response/proximity.cpp calls PrimitiveBroadphase::find(x1, x1, thickness)) with the FixDeC
+// (core/response/proximity.cpp calls PrimitiveBroadphase::find(x1, x1, kProximityBoxMargin x
+// thickness)) with the FixDeC
 // tile cull against the grid cull it replaced and two off-the-shelf peers on the same boxes
 // (bench/primitive_peers.hpp: CGAL's box_intersection_d, FCL's DynamicAABBTreeCollisionManager),
 // issue 16 item 1. Inputs, n = 64 and 128: the crumpled, compressed sheet crumpled_ball(n, 1)
 // and the accordion fold accordion_fold(n) of core/cloth/synthetic_configurations.hpp, two
-// triangles per quad, the margin their thickness (0.5 h).
+// triangles per quad, the margin the rung's: kProximityBoxMargin x their thickness (0.5 h); the
+// pairs the rung acts on are those closer than the thickness.
 //
 // <impl>: `tiles-cull` and `grid-cull` are a call with no Verlet list (verlet_list = false):
 // the cull alone on exactly the peers' boxes (the tiles' with their sort into canonical order),
@@ -29,6 +31,7 @@
 #include "core/cloth/synthetic_configurations.hpp"
 #include "core/collision/primitive_broadphase.hpp"
 #include "core/collision/swept_ccd.hpp"
+#include "core/response/proximity.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -46,6 +49,7 @@ struct Frame {
     std::vector<Triangle> triangles;
     Positions x;
     double thickness = 0.0;
+    double margin = 0.0;  // the boxes' margin
 };
 
 const Frame& input(const std::string& name, int n)
@@ -64,6 +68,7 @@ const Frame& input(const std::string& name, int n)
         f.x = c.x;
         f.thickness = c.thickness;
     }
+    f.margin = kProximityBoxMargin * f.thickness;
     return cache.emplace(std::pair{name, n}, std::move(f)).first->second;
 }
 
@@ -88,8 +93,8 @@ const Check& checked(const std::string& name, int n)
     const auto count = static_cast<std::uint32_t>(f.x.cols());
     Check c;
     PrimitiveBroadphase tiles(f.triangles, count, PrimitiveCull::tiles), grid(f.triangles, count, PrimitiveCull::grid);
-    tiles.find(f.x, f.x, f.thickness);
-    grid.find(f.x, f.x, f.thickness);
+    tiles.find(f.x, f.x, f.margin);
+    grid.find(f.x, f.x, f.margin);
     const auto& vf = tiles.vertex_face();
     const auto& ee = tiles.edge_edge();
     if (vf != sorted(vf) || ee != sorted(ee)) c.error += "the tile cull's pairs are not in canonical order; ";
@@ -106,17 +111,17 @@ const Check& checked(const std::string& name, int n)
     compare("grid", grid.vertex_face(), grid.edge_edge());
     for (const PrimitiveCull cull : {PrimitiveCull::tiles, PrimitiveCull::grid}) {
         PrimitiveBroadphase alone(f.triangles, count, cull, false);
-        alone.find(f.x, f.x, f.thickness);
+        alone.find(f.x, f.x, f.margin);
         compare(cull == PrimitiveCull::tiles ? "tiles without a list" : "grid without a list", alone.vertex_face(),
                 alone.edge_edge());
     }
     bench::CgalPeer cgal(f.triangles, count);
-    cgal.find(f.x, f.x, f.thickness);
+    cgal.find(f.x, f.x, f.margin);
     compare("CGAL", cgal.vertex_face(), cgal.edge_edge());
     bench::FclPeer fcl(f.triangles, count);
-    fcl.find(f.x, f.x, f.thickness);
+    fcl.find(f.x, f.x, f.margin);
     compare("FCL", fcl.vertex_face(), fcl.edge_edge());
-    tiles.find(f.x, f.x, f.thickness);
+    tiles.find(f.x, f.x, f.margin);
     if (tiles.rebuilds() != 1) c.error += "the second call rebuilt its list; ";
     compare("the reused list", tiles.vertex_face(), tiles.edge_edge());
     // The pairs the rung acts on: closer than the thickness.
@@ -144,9 +149,9 @@ template <class Peer>
 void time_peer(benchmark::State& state, const Frame& f, std::size_t& pairs)
 {
     Peer peer(f.triangles, static_cast<std::uint32_t>(f.x.cols()));
-    peer.find(f.x, f.x, f.thickness);  // warm-up: buffers sized
+    peer.find(f.x, f.x, f.margin);  // warm-up: buffers sized
     for (auto _ : state) {
-        peer.find(f.x, f.x, f.thickness);
+        peer.find(f.x, f.x, f.margin);
         benchmark::DoNotOptimize(peer.vertex_face().data());
     }
     pairs = peer.vertex_face().size() + peer.edge_edge().size();
@@ -169,9 +174,9 @@ void BM_proximity_broadphase(benchmark::State& state, Impl impl, const std::stri
         time_peer<bench::FclPeer>(state, f, pairs);
     } else if (impl == Impl::tiles_reuse) {
         PrimitiveBroadphase ours(f.triangles, count, PrimitiveCull::tiles);
-        ours.find(f.x, f.x, f.thickness);  // the rebuild whose list the timed calls reuse
+        ours.find(f.x, f.x, f.margin);  // the rebuild whose list the timed calls reuse
         for (auto _ : state) {
-            ours.find(f.x, f.x, f.thickness);
+            ours.find(f.x, f.x, f.margin);
             benchmark::DoNotOptimize(ours.vertex_face().data());
         }
         if (ours.rebuilds() != 1) {
@@ -182,9 +187,9 @@ void BM_proximity_broadphase(benchmark::State& state, Impl impl, const std::stri
     } else if (impl == Impl::tiles_cull || impl == Impl::grid_cull) {
         PrimitiveBroadphase ours(f.triangles, count,
                                  impl == Impl::tiles_cull ? PrimitiveCull::tiles : PrimitiveCull::grid, false);
-        ours.find(f.x, f.x, f.thickness);  // warm-up: buffers sized
+        ours.find(f.x, f.x, f.margin);  // warm-up: buffers sized
         for (auto _ : state) {
-            ours.find(f.x, f.x, f.thickness);
+            ours.find(f.x, f.x, f.margin);
             benchmark::DoNotOptimize(ours.vertex_face().data());
         }
         if (ours.rebuilds() < 2) {
@@ -204,7 +209,7 @@ void BM_proximity_broadphase(benchmark::State& state, Impl impl, const std::stri
             state.PauseTiming();
             ours = std::make_unique<PrimitiveBroadphase>(f.triangles, count, cull);
             state.ResumeTiming();
-            ours->find(f.x, f.x, f.thickness);
+            ours->find(f.x, f.x, f.margin);
             benchmark::DoNotOptimize(ours->vertex_face().data());
         }
         pairs = ours ? ours->vertex_face().size() + ours->edge_edge().size() : 0;

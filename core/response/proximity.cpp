@@ -49,7 +49,7 @@ bool repel(PrimitivePair kind, const std::array<std::uint32_t, 4>& ids, const Po
 void ProximityResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorXd& inv_mass,
                               ProximityStats& stats)
 {
-    m_broadphase.find(x1, x1, m_thickness);
+    m_broadphase.find(x1, x1, kProximityBoxMargin * m_thickness);
     const auto& tris = m_broadphase.triangles();
     for (const auto& vf : m_broadphase.vertex_face()) {
         const Triangle& t = tris[vf.f];

@@ -9,7 +9,7 @@
 //     so the repulsion cannot throw a pair apart faster than a fraction of the overlap a substep;
 // shared by inverse mass and barycentric weights (linear momentum kept). n is the closest-point
 // direction at x1, or at x0 when the pair (nearly) touches at x1. One Gauss-Seidel pass in
-// candidate order. It proves nothing: response = "proximity" runs ccd (core/response/ccd.hpp)
+// candidate order (canonical), over the candidates found at the pass's start. It proves nothing: response = "proximity" runs ccd (core/response/ccd.hpp)
 // right after it, which keeps the guarantee; the stage keeps most pairs from colliding at all.
 #pragma once
 
@@ -20,6 +20,13 @@
 #include <vector>
 
 namespace fixdec {
+
+// The margin of the stage's broad-phase boxes as a fraction of the thickness h: a pair closer
+// than h is closer than h on every axis, so the boxes of its primitives grown by h / 2 overlap (a
+// margin of h, the boxes' own definition, would also keep pairs up to 2 h apart on every axis:
+// on crumple-squeeze 32 the pass then ran closest_points on about twice the pairs, for the same
+// trajectory).
+inline constexpr double kProximityBoxMargin = 0.5;
 
 struct ProximityStats {
     std::uint64_t pairs = 0;  // pairs closer than the thickness, over the frame's substeps

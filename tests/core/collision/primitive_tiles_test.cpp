@@ -4,6 +4,8 @@
 // accordion frames and on degenerate inputs, over calls that rebuild and calls that reuse.
 #include "core/cloth/synthetic_configurations.hpp"
 #include "core/collision/primitive_broadphase.hpp"
+#include "core/collision/swept_ccd.hpp"
+#include "core/response/proximity.hpp"
 
 #include <gtest/gtest.h>
 
@@ -182,6 +184,45 @@ TEST(PrimitiveTiles, KeepsAPairWhoseTileSpheresJustTouch)
     const auto& vf = tiles.vertex_face();
     EXPECT_NE(std::find(vf.begin(), vf.end(), VertexFaceCandidate{3, 0}), vf.end());
     EXPECT_NE(std::find(vf.begin(), vf.end(), VertexFaceCandidate{1, 1}), vf.end());
+}
+
+// The proximity stage's boxes (margin kProximityBoxMargin x h) keep every vertex-face and
+// edge-edge pair closer than the thickness h (brute force over all pairs), on a crumpled ball
+// and an accordion fold.
+TEST(PrimitiveTiles, ProximityMarginKeepsEveryPairCloserThanTheThickness)
+{
+    for (const SyntheticConfiguration& c : {crumpled_ball(14, 1), accordion_fold(14, 4)}) {
+        const std::vector<Triangle> tris = grid_triangles(c.grid);
+        const auto n = static_cast<std::uint32_t>(c.x.cols());
+        const double h = c.thickness;
+        PrimitiveBroadphase bp(tris, n, PrimitiveCull::tiles);
+        bp.find(c.x, c.x, kProximityBoxMargin * h);
+        const auto& vf = bp.vertex_face();
+        const auto& ee = bp.edge_edge();
+        const auto& edges = bp.edges();
+        std::size_t close = 0, missed = 0;
+        PairCorners k;
+        for (std::uint32_t v = 0; v < n; ++v)
+            for (std::uint32_t f = 0; f < tris.size(); ++f) {
+                const Triangle& t = tris[f];
+                if (t[0] == v || t[1] == v || t[2] == v) continue;
+                k = {c.x.col(v), c.x.col(t[0]), c.x.col(t[1]), c.x.col(t[2])};
+                if (!(closest_points(PrimitivePair::vertex_face, k).dist < h)) continue;
+                ++close;
+                missed += !std::binary_search(vf.begin(), vf.end(), VertexFaceCandidate{v, f});
+            }
+        for (std::uint32_t i = 0; i < edges.size(); ++i)
+            for (std::uint32_t j = i + 1; j < edges.size(); ++j) {
+                const Edge p = edges[i], q = edges[j];
+                if (p.a == q.a || p.a == q.b || p.b == q.a || p.b == q.b) continue;
+                k = {c.x.col(p.a), c.x.col(p.b), c.x.col(q.a), c.x.col(q.b)};
+                if (!(closest_points(PrimitivePair::edge_edge, k).dist < h)) continue;
+                ++close;
+                missed += !std::binary_search(ee.begin(), ee.end(), EdgeEdgeCandidate{i, j});
+            }
+        EXPECT_GT(close, static_cast<std::size_t>(n)) << c.name;
+        EXPECT_EQ(missed, 0u) << c.name << ": " << close << " pairs closer than h";
+    }
 }
 
 // The cull is a cull: on the crumpled frame it compares far fewer box pairs than the vertex
