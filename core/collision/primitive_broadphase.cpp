@@ -1,5 +1,8 @@
 #include "core/collision/primitive_broadphase.hpp"
 
+#include "core/collision/details/candidate_sort.hpp"
+#include "core/collision/details/primitive_tiles.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,9 +22,15 @@ std::vector<Edge> mesh_edges(const std::vector<Triangle>& triangles)
     return e;
 }
 
-PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices)
-    : m_tris(triangles), m_edges(mesh_edges(triangles))
+PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices,
+                                         PrimitiveCull cull, bool verlet_list)
+    : m_cull(cull), m_verlet(verlet_list), m_tris(triangles), m_edges(mesh_edges(triangles))
 {
+    if (m_cull == PrimitiveCull::tiles) {
+        m_tiles = std::make_unique<primitive_details::PrimitiveTiles>(m_tris, m_edges, vertices);
+        m_vf_sorter = std::make_unique<VfSorter>();
+        m_ee_sorter = std::make_unique<EeSorter>();
+    }
     m_vbox.resize(vertices);
     m_ebox.resize(m_edges.size());
     m_tbox.resize(m_tris.size());
@@ -32,6 +41,8 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
     m_cvf.reserve(16 * static_cast<std::size_t>(vertices));
     m_cee.reserve(32 * static_cast<std::size_t>(vertices));
 }
+
+PrimitiveBroadphase::~PrimitiveBroadphase() = default;
 
 std::array<std::int64_t, 3> PrimitiveBroadphase::cell_of(const Vec3& p) const
 {
@@ -93,6 +104,7 @@ void PrimitiveBroadphase::grid_pairs(const std::vector<Box>& a, const std::vecto
                 }
                 const Box& bp = a[p];
                 const Box& bq = same ? a[q] : b[q];
+                ++m_box_tests;
                 if (!overlap(bp, bq)) continue;
                 if (key_of(cell_of(bp.lo.cwiseMax(bq.lo))) != cell) continue;  // reported in another cell
                 emit(p, q);
@@ -100,6 +112,7 @@ void PrimitiveBroadphase::grid_pairs(const std::vector<Box>& a, const std::vecto
         g = e;
     }
     // Boxes too large for the grid against every box of the other kind.
+    m_box_tests += m_big_a.size() * (same ? a.size() : b.size()) + m_big_b.size() * a.size();
     if (same) {
         for (const std::uint32_t i : m_big_a)
             for (std::uint32_t j = 0; j < a.size(); ++j)
@@ -134,7 +147,7 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
     // Swept boxes grown by the margin plus two units in the last place of each coordinate, so
     // the rounded box holds the exact one.
-    bool reuse = m_cached && margin == m_cached_margin;
+    bool reuse = m_verlet && m_cached && margin == m_cached_margin;
     for (std::uint32_t p = 0; p < n; ++p) {
         const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
         m_vbox[p].lo = lo.array() - margin - 4e-16 * lo.array().abs();
@@ -143,6 +156,11 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
                 (m_vbox[p].hi.array() <= m_cbox[p].hi.array()).all();
     }
     if (!reuse) rebuild(margin);
+    if (!m_verlet) {  // the cull ran on these very boxes
+        m_vf.assign(m_cvf.begin(), m_cvf.end());
+        m_ee.assign(m_cee.begin(), m_cee.end());
+        return;
+    }
     // The cached pairs whose swept boxes overlap now (every such pair is cached: each swept box
     // lies in its cached box).
     box_unions(m_vbox);
@@ -160,7 +178,7 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
 void PrimitiveBroadphase::rebuild(double margin)
 {
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
-    if (m_skin == 0.0) {  // a quarter of the mean edge box extent of the first call
+    if (m_verlet && m_skin == 0.0) {  // a quarter of the mean edge box extent of the first call
         box_unions(m_vbox);
         double extent = 0.0;
         for (const Box& b : m_ebox) extent += (b.hi - b.lo).maxCoeff();
@@ -187,6 +205,15 @@ void PrimitiveBroadphase::rebuild(double margin)
     if (!std::isfinite(m_inv_cell)) m_inv_cell = 1.0;
     m_cvf.clear();
     m_cee.clear();
+    m_box_tests = 0;
+    if (m_cull == PrimitiveCull::tiles) {
+        m_tiles->find(m_cbox, m_ebox, m_tbox, m_cvf, m_cee);
+        m_box_tests = m_tiles->box_tests();
+        const auto edges = static_cast<std::uint32_t>(m_edges.size());
+        m_vf_sorter->sort(m_cvf, n, static_cast<std::uint32_t>(m_tris.size()));
+        m_ee_sorter->sort(m_cee, edges, edges);
+        return;
+    }
     grid_pairs(m_cbox, m_tbox, false, [&](std::uint32_t v, std::uint32_t f) {
         const Triangle& t = m_tris[f];
         if (t[0] != v && t[1] != v && t[2] != v) m_cvf.push_back({v, f});

@@ -1,6 +1,7 @@
 // The proximity stage of the proximity rung (Bridson, Fedkiw and Anderson 2002, section 7.1, in
 // this position-based engine): before the continuous check, every vertex-face and edge-edge pair
-// (the same candidates and exclusions as ccd, core/collision/primitive_broadphase.hpp) whose
+// (the same candidates and exclusions as ccd, core/collision/primitive_broadphase.hpp, found with
+// the FixDeC tile cull, PrimitiveCull::tiles, in the canonical pair order) whose
 // predicted positions x1 are closer than the thickness h gets
 //   - an inelastic impulse: the approach along the contact normal n over the substep
 //     (n . (d(x1) - d(x0)) < 0, d the closest-point difference with x1's weights) is removed;
@@ -8,7 +9,7 @@
 //     so the repulsion cannot throw a pair apart faster than a fraction of the overlap a substep;
 // shared by inverse mass and barycentric weights (linear momentum kept). n is the closest-point
 // direction at x1, or at x0 when the pair (nearly) touches at x1. One Gauss-Seidel pass in
-// candidate order. It proves nothing: response = "proximity" runs ccd (core/response/ccd.hpp)
+// candidate order (canonical), over the candidates found at the pass's start. It proves nothing: response = "proximity" runs ccd (core/response/ccd.hpp)
 // right after it, which keeps the guarantee; the stage keeps most pairs from colliding at all.
 #pragma once
 
@@ -19,6 +20,13 @@
 #include <vector>
 
 namespace fixdec {
+
+// The margin of the stage's broad-phase boxes as a fraction of the thickness h: a pair closer
+// than h is closer than h on every axis, so the boxes of its primitives grown by h / 2 overlap (a
+// margin of h, the boxes' own definition, would also keep pairs up to 2 h apart on every axis:
+// on crumple-squeeze 32 the pass then ran closest_points on about twice the pairs, for the same
+// trajectory).
+inline constexpr double kProximityBoxMargin = 0.5;
 
 struct ProximityStats {
     std::uint64_t pairs = 0;  // pairs closer than the thickness, over the frame's substeps
