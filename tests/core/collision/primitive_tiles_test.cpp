@@ -226,7 +226,7 @@ TEST(PrimitiveTiles, ProximityMarginKeepsEveryPairCloserThanTheThickness)
 }
 
 // The cull is a cull: on the crumpled frame it compares far fewer box pairs than the vertex
-// count times the triangle count, and at most as many as the grid does.
+// count times the triangle count, and fewer than the grid does.
 TEST(PrimitiveTiles, TestsFewerBoxPairsThanTheGrid)
 {
     const SyntheticConfiguration c = crumpled_ball(48, 1);
@@ -238,6 +238,8 @@ TEST(PrimitiveTiles, TestsFewerBoxPairsThanTheGrid)
     ASSERT_GT(tiles.kept_pairs(), 0u);
     EXPECT_EQ(tiles.kept_pairs(), grid.kept_pairs());
     EXPECT_LT(tiles.box_tests(), 20 * tiles.kept_pairs());
+    ASSERT_GT(grid.box_tests(), 0u);
+    EXPECT_LT(tiles.box_tests(), grid.box_tests());
 }
 
 }  // namespace
