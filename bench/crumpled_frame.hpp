@@ -15,19 +15,8 @@ struct CrumpledFrame {
     std::vector<Triangle> triangles;
 };
 
-// Two triangles per grid quad, as the engine's cloth (core/cloth/cloth.cpp).
-inline std::vector<Triangle> grid_triangles(const GridTopology& g)
-{
-    std::vector<Triangle> triangles;
-    for (int j = 0; j + 1 < g.ny; ++j)
-        for (int i = 0; i + 1 < g.nx; ++i) {
-            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1),
-                                d = g.index(i, j + 1);
-            triangles.push_back({a, b, c});
-            triangles.push_back({a, c, d});
-        }
-    return triangles;
-}
+// Two triangles per grid quad, as the engine's cloth (core/cloth/grid_topology.hpp).
+using fixdec::grid_triangles;
 
 inline const CrumpledFrame& crumpled_frame(int n)
 {

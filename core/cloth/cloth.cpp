@@ -73,13 +73,11 @@ Cloth build_cloth(const ClothSpec& spec, std::uint64_t seed)
             if (i + 1 < spec.nx && j + 1 < spec.ny) {
                 add(c.stretch, p, c.grid.index(i + 1, j + 1));
                 add(c.stretch, c.grid.index(i + 1, j), c.grid.index(i, j + 1));
-                // Two triangles per quad, counter-clockwise seen from `normal`.
-                c.triangles.push_back({p, c.grid.index(i + 1, j), c.grid.index(i + 1, j + 1)});
-                c.triangles.push_back({p, c.grid.index(i + 1, j + 1), c.grid.index(i, j + 1)});
             }
             if (i + 2 < spec.nx) add(c.bend, p, c.grid.index(i + 2, j));
             if (j + 2 < spec.ny) add(c.bend, p, c.grid.index(i, j + 2));
         }
+    c.triangles = grid_triangles(c.grid);
     return c;
 }
 

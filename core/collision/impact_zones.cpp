@@ -6,6 +6,27 @@
 
 namespace fixdec {
 
+namespace {
+
+// The spin w with I w = l on the range of the inertia tensor I (symmetric positive
+// semi-definite): its null space (a collinear zone's line, or everything for coincident
+// particles) carries no angular momentum, so the pseudo-inverse gives the momentum-preserving
+// spin. 0 when I is 0 or not finite.
+Vec3 momentum_spin(const Eigen::Matrix3d& inertia, const Vec3& l)
+{
+    Vec3 w = Vec3::Zero();
+    const double tr = inertia.trace();
+    if (!(tr > 0.0 && std::isfinite(tr))) return w;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(inertia);
+    const Vec3 ev = es.eigenvalues();
+    const Eigen::Matrix3d q = es.eigenvectors();
+    for (int k = 0; k < 3; ++k)
+        if (ev[k] > 1e-12 * tr) w += (q.col(k).dot(l) / ev[k]) * q.col(k);
+    return w;
+}
+
+}  // namespace
+
 void ZoneSets::reset(std::uint32_t n)
 {
     m_parent.resize(n);
@@ -54,18 +75,7 @@ void rigidify_zone(const Positions& x0, Positions& x1, const Eigen::VectorXd& ma
         l += mass[i] * r.cross(x1.col(i) - x0.col(i));
         inertia += mass[i] * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
     }
-    // The inertia tensor is symmetric positive semi-definite; its null space (a collinear zone's
-    // line, or everything for coincident particles) carries no angular momentum, so the
-    // pseudo-inverse gives the momentum-preserving spin.
-    Vec3 w = Vec3::Zero();
-    const double tr = inertia.trace();
-    if (tr > 0.0 && std::isfinite(tr)) {
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(inertia);
-        const Vec3 ev = es.eigenvalues();
-        const Eigen::Matrix3d q = es.eigenvectors();
-        for (int k = 0; k < 3; ++k)
-            if (ev[k] > 1e-12 * tr) w += (q.col(k).dot(l) / ev[k]) * q.col(k);
-    }
+    Vec3 w = momentum_spin(inertia, l);
     if (!w.allFinite()) w.setZero();
     for (const std::uint32_t i : members) x1.col(i) = x0.col(i) + u_lin + w.cross(x0.col(i) - c);
 }
@@ -120,11 +130,7 @@ bool rigidify_kinematic_zone(const Positions& x0, Positions& x1, const Eigen::Ve
             const double ia = axis.dot(inertia * axis);
             if (ia > 1e-12 * tr) w = (axis.dot(l) / ia) * axis;
         } else {
-            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(inertia);
-            const Vec3 ev = es.eigenvalues();
-            const Eigen::Matrix3d q = es.eigenvectors();
-            for (int k = 0; k < 3; ++k)
-                if (ev[k] > 1e-12 * tr) w += (q.col(k).dot(l) / ev[k]) * q.col(k);
+            w = momentum_spin(inertia, l);
         }
     }
     if (!w.allFinite()) w.setZero();

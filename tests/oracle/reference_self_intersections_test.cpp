@@ -10,20 +10,6 @@
 namespace fixdec::oracle {
 namespace {
 
-// Two triangles per grid quad, as bench/oracle_bench.cpp triangulates the synthetic cloths.
-std::vector<Triangle> grid_triangles(const GridTopology& g)
-{
-    std::vector<Triangle> F;
-    for (int j = 0; j + 1 < g.ny; ++j)
-        for (int i = 0; i + 1 < g.nx; ++i) {
-            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1),
-                                d = g.index(i, j + 1);
-            F.push_back({a, b, c});
-            F.push_back({a, c, d});
-        }
-    return F;
-}
-
 // The oracle (own grid, plane filter, Epick) and the reference (box_self_intersection_d, Epeck)
 // must give the same pairs and the same degenerate triangles. Returns the pair count.
 std::size_t expect_same(const Positions& V, const std::vector<Triangle>& F, const std::string& what)

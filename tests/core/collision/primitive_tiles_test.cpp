@@ -17,19 +17,6 @@
 namespace fixdec {
 namespace {
 
-std::vector<Triangle> grid_triangles(const GridTopology& g)
-{
-    std::vector<Triangle> t;
-    for (int j = 0; j + 1 < g.ny; ++j)
-        for (int i = 0; i + 1 < g.nx; ++i) {
-            const std::uint32_t a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1),
-                                d = g.index(i, j + 1);
-            t.push_back({a, b, c});
-            t.push_back({a, c, d});
-        }
-    return t;
-}
-
 template <class T>
 std::vector<T> sorted(std::vector<T> v)
 {
