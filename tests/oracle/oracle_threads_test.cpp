@@ -183,7 +183,8 @@ TEST(OracleThreads, ThreadsBelowOneIsAnInputError)
 
 // Every task sees the caller's rounding mode and traps, on whichever thread it runs: TBB's
 // propagation of the caller's floating-point settings, which the pool relies on (worker_pool.hpp).
-// The tasks sleep, so that the second thread takes some of them even on a loaded machine.
+// The tasks sleep (200 ms in all), so that the second thread takes some of them even on a loaded
+// machine; the test fails if it took none.
 TEST(OracleThreads, TasksRunUnderTheCallersRoundingAndTraps)
 {
     WorkerPool pool(2);
@@ -206,7 +207,8 @@ TEST(OracleThreads, TasksRunUnderTheCallersRoundingAndTraps)
         EXPECT_EQ(round[t], FE_UPWARD) << "task " << t;
         EXPECT_EQ(traps[t], caller_traps | FE_DIVBYZERO) << "task " << t;
     }
-    if (ran_on.size() < 2) GTEST_SKIP() << "the second thread took no task (machine too loaded to check)";
+    // Both threads must have run tasks, else the check above says nothing about the second one.
+    EXPECT_GE(ran_on.size(), 2u) << "the second thread took no task";
 }
 
 std::vector<IndexPair> sorted(std::vector<IndexPair> v)
