@@ -40,6 +40,8 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
     m_ee.reserve(8 * static_cast<std::size_t>(vertices));
     m_cvf.reserve(16 * static_cast<std::size_t>(vertices));
     m_cee.reserve(32 * static_cast<std::size_t>(vertices));
+    m_vf_src.reserve(8 * static_cast<std::size_t>(vertices));
+    m_ee_src.reserve(8 * static_cast<std::size_t>(vertices));
 }
 
 PrimitiveBroadphase::~PrimitiveBroadphase() = default;
@@ -159,6 +161,10 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
     if (!m_verlet) {  // the cull ran on these very boxes
         m_vf.assign(m_cvf.begin(), m_cvf.end());
         m_ee.assign(m_cee.begin(), m_cee.end());
+        m_vf_src.resize(m_vf.size());
+        m_ee_src.resize(m_ee.size());
+        for (std::size_t i = 0; i < m_vf_src.size(); ++i) m_vf_src[i] = static_cast<std::uint32_t>(i);
+        for (std::size_t i = 0; i < m_ee_src.size(); ++i) m_ee_src[i] = static_cast<std::uint32_t>(i);
         return;
     }
     // The cached pairs whose swept boxes overlap now (every such pair is cached: each swept box
@@ -169,10 +175,18 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
     };
     m_vf.clear();
     m_ee.clear();
-    for (const auto& c : m_cvf)
-        if (overlap(m_vbox[c.v], m_tbox[c.f])) m_vf.push_back(c);
-    for (const auto& c : m_cee)
-        if (overlap(m_ebox[c.e0], m_ebox[c.e1])) m_ee.push_back(c);
+    m_vf_src.clear();
+    m_ee_src.clear();
+    for (std::size_t i = 0; i < m_cvf.size(); ++i)
+        if (overlap(m_vbox[m_cvf[i].v], m_tbox[m_cvf[i].f])) {
+            m_vf.push_back(m_cvf[i]);
+            m_vf_src.push_back(static_cast<std::uint32_t>(i));
+        }
+    for (std::size_t i = 0; i < m_cee.size(); ++i)
+        if (overlap(m_ebox[m_cee[i].e0], m_ebox[m_cee[i].e1])) {
+            m_ee.push_back(m_cee[i]);
+            m_ee_src.push_back(static_cast<std::uint32_t>(i));
+        }
 }
 
 void PrimitiveBroadphase::rebuild(double margin)

@@ -56,6 +56,13 @@ public:
     const std::vector<EdgeEdgeCandidate>& edge_edge() const { return m_ee; }
     const std::vector<Edge>& edges() const { return m_edges; }
     const std::vector<Triangle>& triangles() const { return m_tris; }
+    // Where each pair of vertex_face() / edge_edge() stands in the list the last rebuild kept
+    // (an index below cached_vertex_faces() / cached_edge_edges()): a caller can keep data per
+    // kept pair, valid until rebuilds() changes. Without a Verlet list, the output's own index.
+    const std::vector<std::uint32_t>& vertex_face_source() const { return m_vf_src; }
+    const std::vector<std::uint32_t>& edge_edge_source() const { return m_ee_src; }
+    const std::vector<VertexFaceCandidate>& cached_vertex_faces() const { return m_cvf; }
+    const std::vector<EdgeEdgeCandidate>& cached_edge_edges() const { return m_cee; }
     std::uint64_t rebuilds() const { return m_rebuilds; }
     // Primitive pairs whose boxes the last rebuild compared (the cull's candidates), and the pairs
     // it kept (its overlapping pairs at the skin-grown boxes).
@@ -96,7 +103,8 @@ private:
     std::vector<std::uint8_t> m_is_big_a, m_is_big_b;
     std::vector<VertexFaceCandidate> m_vf, m_cvf;  // m_c*: the cached pairs
     std::vector<EdgeEdgeCandidate> m_ee, m_cee;
-    std::vector<Box> m_cbox;  // cached vertex boxes: a rebuild's swept boxes grown by the skin
+    std::vector<std::uint32_t> m_vf_src, m_ee_src;  // index of each output pair in m_cvf / m_cee
+    std::vector<Box> m_cbox;                        // cached vertex boxes: a rebuild's swept boxes grown by the skin
     bool m_cached = false;
     double m_cached_margin = 0.0, m_skin = 0.0;
     std::uint64_t m_rebuilds = 0, m_box_tests = 0;

@@ -101,31 +101,54 @@ constexpr double kU = 0x1p-53;
 // plus the error of n's own rounding (n is used as computed: any n gives a valid plane); c1's
 // sum and halving add u |c1| <= 2 u M |n|_1. So 40 u M max(|na|_1, |nb|_1) + 1e-300 bounds the
 // error of each computed coefficient, the bound used by the fixed axes.
-bool moving_axis_apart(PrimitivePair kind, std::size_t na, const PairCorners& pa, const PairCorners& pb, double m,
-                       double s)
+// Apart: returns a certified lower bound on the distance over the interval (> s); not proven: 0.
+// An end of an interval: the closest-point difference and distance there.
+struct End {
+    Vec3 d;
+    double dist;
+};
+End end_of(const ClosestPoints& c) { return {c.d, c.dist}; }
+
+// ca, cb: the closest points of pa and pb.
+double moving_axis_apart(std::size_t na, const PairCorners& pa, const PairCorners& pb, const End& ca, const End& cb,
+                         double m, double s)
 {
-    const ClosestPoints ca = closest_points(kind, pa);
-    const ClosestPoints cb = closest_points(kind, pb);
-    if (!(ca.dist > 0.0) || !(cb.dist > 0.0)) return false;
+    if (!(ca.dist > 0.0) || !(cb.dist > 0.0)) return 0.0;
     const Vec3 n0 = ca.d / ca.dist, n1 = cb.d / cb.dist;
-    if (!n0.allFinite() || !n1.allFinite()) return false;
+    if (!n0.allFinite() || !n1.allFinite()) return 0.0;
     const double norm = std::max(n0.norm(), n1.norm()) * (1.0 + 1e-14);
     const double l1 = std::max(n0.cwiseAbs().sum(), n1.cwiseAbs().sum());
     const double err = 40.0 * kU * m * l1 * (1.0 + 1e-12) + 1e-300;
     const double need = s * norm + err;
+    double least = 1e300;
     for (std::size_t i = 0; i < na; ++i)
         for (std::size_t k = na; k < 4; ++k) {
             const Vec3 ra = pa[i] - pa[k], rb = pb[i] - pb[k];
             const double c0 = n0.dot(ra), c2 = n1.dot(rb);
             const double c1 = 0.5 * (n0.dot(rb) + n1.dot(ra));
-            if (!(std::min({c0, c1, c2}) > need)) return false;
+            const double c = std::min({c0, c1, c2});
+            if (!(c > need)) return 0.0;
+            least = std::min(least, c);
         }
-    return true;
+    // Every plane n(t).x = const separates by at least (least - err) / |n(t)|, |n(t)| <= norm.
+    return (least - err) / norm * (1.0 - 1e-14);
 }
 
+// The slack of a distance bound `dist` (> sep, both certified or exact) against sep, rounded
+// down: the subtraction's rounding is taken off.
+double slack_of(double dist, double sep)
+{
+    const double d = dist - sep;
+    return d > 0.0 ? d - 4.0 * kU * (dist + sep) : 0.0;
+}
+
+// An interval and the closest points at its ends when already computed (a parent's middle is
+// its children's end: the same corner positions, the same numbers).
 struct Node {
     double ta, tb;
     int depth;
+    bool has_a, has_b;
+    End ca, cb;  // valid when has_a / has_b
 };
 
 }  // namespace
@@ -195,9 +218,11 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
                     hi_b = std::max({hi_b, e0, e1});
                 }
             }
-            if (lo_a - hi_b - err > sep * (1.0 + 1e-14) || lo_b - hi_a - err > sep * (1.0 + 1e-14)) {
+            const double gap = std::max(lo_a - hi_b, lo_b - hi_a) - err;
+            if (gap > sep * (1.0 + 1e-14)) {
                 out.close = false;
                 out.nodes = 1;
+                out.slack = slack_of(gap * (1.0 - 1e-14), sep);
                 return out;
             }
         }
@@ -205,10 +230,10 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
 
     Node stack[2 * kSweptMaxDepth + 2];
     int top = 0;
-    stack[top++] = {0.0, 1.0, 0};
+    stack[top++] = {0.0, 1.0, 0, false, false, {Vec3::Zero(), 0.0}, {Vec3::Zero(), 0.0}};
     PairCorners pa, pb, pm;
     while (top > 0) {
-        const Node nd = stack[--top];
+        Node nd = stack[--top];
         if (++out.nodes > kSweptNodeBudget) {
             out.t = nd.ta;
             return out;
@@ -232,6 +257,7 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
             axes[n_axes++] = nrm;
         }
         bool apart = false;
+        double bound = 0.0;  // apart: a certified lower bound on the distance over the interval
         for (int q = 0; q < n_axes && !apart; ++q) {
             const double scale = axes[q].cwiseAbs().maxCoeff();
             if (!(scale > 0.0) || !std::isfinite(scale)) continue;
@@ -248,8 +274,10 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
             const double gap = min_a - max_b;
             const double n1 = n.cwiseAbs().sum();
             const double err = 40.0 * kU * m * n1 * (1.0 + 1e-12) + 1e-300;
-            const double need = s * n.norm() * (1.0 + 1e-14);
+            const double nn = n.norm() * (1.0 + 1e-14);
+            const double need = s * nn;
             apart = gap - err > need;
+            if (apart) bound = (gap - err) / nn * (1.0 - 1e-14);
         }
         // The moving axis: the closest-point directions at ta and tb, interpolated linearly
         // (n(t) = (1 - s) na + s nb). For each pair of corners (i of the first primitive, k of
@@ -260,8 +288,18 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
         // more than s at every t of the interval. A shearing or rotating pair (the normal turns
         // during the interval, a sliver much longer than its distance) is proven here without
         // the subdivision the fixed axes need: for a rigid motion c1 = c0 to first order.
-        if (!apart) apart = moving_axis_apart(kind, na, pa, pb, m, s);
-        if (apart) continue;
+        if (!apart) {
+            if (!nd.has_a) nd.ca = end_of(closest_points(kind, pa));
+            if (!nd.has_b) nd.cb = end_of(closest_points(kind, pb));
+            nd.has_a = nd.has_b = true;
+            bound = moving_axis_apart(na, pa, pb, nd.ca, nd.cb, m, s);
+            apart = bound > 0.0;
+        }
+        if (apart) {
+            // One plane for the whole motion at the full separation: the certificate.
+            if (nd.depth == 0 && s == sep) out.slack = slack_of(bound, sep);
+            continue;
+        }
         if (!s_final) {
             s_final = true;
             s = swept_separation(kind, a, sep);
@@ -275,8 +313,8 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
             return out;
         }
         // Earliest half on top of the stack.
-        stack[top++] = {tm, nd.tb, nd.depth + 1};
-        stack[top++] = {nd.ta, tm, nd.depth + 1};
+        stack[top++] = {tm, nd.tb, nd.depth + 1, true, nd.has_b, end_of(cp), nd.cb};
+        stack[top++] = {nd.ta, tm, nd.depth + 1, nd.has_a, true, nd.ca, end_of(cp)};
     }
     out.close = false;
     return out;

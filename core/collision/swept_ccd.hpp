@@ -56,6 +56,13 @@ struct SweptCheck {
     bool close = false;
     double t = 0.0;  // close: start of the first time interval not proven apart
     int nodes = 0;   // intervals examined
+    // Apart and proven on the whole motion at once by one plane (the coordinate axes, or the
+    // first interval's fixed or moving axis, at the full separation): a certified lower bound on
+    // (distance - sep) at every t in [0, 1], rounding included. 0 otherwise (no bound). Every
+    // corner may move by up to `slack` in total (each of the two primitives' corners together
+    // by at most slack) and the pair is still farther apart than sep: the ccd response keeps it
+    // as a certificate across detections (response/ccd.hpp).
+    double slack = 0.0;
 };
 
 inline constexpr int kSweptMaxDepth = 14;

@@ -6,7 +6,7 @@
 namespace fixdec {
 
 CcdResponse::CcdResponse(const std::vector<Triangle>& triangles, std::uint32_t particles, const CcdParams& params)
-    : m_params(params), m_broadphase(triangles, particles)
+    : m_params(params), m_broadphase(triangles, particles, PrimitiveCull::tiles), m_certificates(particles)
 {
     m_hits.reserve(4 * static_cast<std::size_t>(particles));
     m_frozen.assign(particles, 0);
@@ -22,10 +22,13 @@ const std::vector<CcdResponse::Hit>& CcdResponse::detect(const Positions& x0, co
 {
     const double sep = m_params.separation;
     m_broadphase.find(x0, x1, sep);
+    m_certificates.update(m_broadphase, x0, x1);
     m_hits.clear();
     PairCorners c0, c1;
-    const auto test = [&](PrimitivePair kind, const std::array<std::uint32_t, 4>& ids) {
+    const auto test = [&](PrimitivePair kind, const std::array<std::uint32_t, 4>& ids, std::uint32_t source) {
         if (dirty && !((*dirty)[ids[0]] | (*dirty)[ids[1]] | (*dirty)[ids[2]] | (*dirty)[ids[3]])) return;
+        const double travel = m_certificates.travel(ids);
+        if (m_certificates.holds(kind, source, travel)) return;
         bool still = skip_still;
         for (std::size_t k = 0; k < 4; ++k) {
             c0[k] = x0.col(ids[k]);
@@ -34,18 +37,23 @@ const std::vector<CcdResponse::Hit>& CcdResponse::detect(const Positions& x0, co
         }
         if (still) return;
         const SweptCheck r = swept_check(kind, c0, c1, sep);
+        m_certificates.set(kind, source, r.slack, travel);
         if (r.close) m_hits.push_back({kind, ids, r.t});
     };
     const auto& tris = m_broadphase.triangles();
-    for (const auto& vf : m_broadphase.vertex_face()) {
-        const Triangle& t = tris[vf.f];
-        test(PrimitivePair::vertex_face, {vf.v, t[0], t[1], t[2]});
+    const auto& vfs = m_broadphase.vertex_face();
+    const auto& vf_src = m_broadphase.vertex_face_source();
+    for (std::size_t i = 0; i < vfs.size(); ++i) {
+        const Triangle& t = tris[vfs[i].f];
+        test(PrimitivePair::vertex_face, {vfs[i].v, t[0], t[1], t[2]}, vf_src[i]);
     }
     const auto& edges = m_broadphase.edges();
-    for (const auto& ee : m_broadphase.edge_edge()) {
-        const Edge& p = edges[ee.e0];
-        const Edge& q = edges[ee.e1];
-        test(PrimitivePair::edge_edge, {p.a, p.b, q.a, q.b});
+    const auto& ees = m_broadphase.edge_edge();
+    const auto& ee_src = m_broadphase.edge_edge_source();
+    for (std::size_t i = 0; i < ees.size(); ++i) {
+        const Edge& p = edges[ees[i].e0];
+        const Edge& q = edges[ees[i].e1];
+        test(PrimitivePair::edge_edge, {p.a, p.b, q.a, q.b}, ee_src[i]);
     }
     return m_hits;
 }

@@ -15,8 +15,13 @@
 //      kinematic ones included: they catch up with their targets next substep); so is a zone
 //      with a pair left inside it after a rigid motion (a false positive of the check, or
 //      rounding), and a zone merged with a frozen one.
+// Certificates (collision/pair_certificates.hpp): a pair the swept check proves apart by one
+// plane over the whole motion comes with a slack (SweptCheck::slack); while its particles' travel
+// since then stays below it, the pair is still farther apart than the separation and later
+// detections do not test it again.
 // Termination and the guarantee: a detection in the fail-safe skips only pairs whose four
 // particles do not move at all (x1 == x0 exactly), which keep their touch-free start distance,
+// pairs a certificate still proves apart,
 // and pairs with no zone member, whose x1 did not change since a detection proved them apart
 // (the fail-safe moves zone members only; likewise an impulse pass moves only particles of the
 // pairs found, and the next detection tests only pairs with one of those).
@@ -27,6 +32,7 @@
 #pragma once
 
 #include "core/collision/impact_zones.hpp"
+#include "core/collision/pair_certificates.hpp"
 #include "core/collision/primitive_broadphase.hpp"
 #include "core/collision/swept_ccd.hpp"
 #include "core/types.hpp"
@@ -88,6 +94,7 @@ private:
     std::vector<std::uint64_t> m_by_zone;     // (root << 32 | particle) of zone members
     std::vector<std::uint32_t> m_members;     // one zone's members
     std::vector<std::uint8_t> m_zone_frozen;  // per root, scratch
+    PairCertificates m_certificates;
 };
 
 }  // namespace fixdec

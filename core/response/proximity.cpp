@@ -8,22 +8,32 @@
 namespace fixdec {
 
 ProximityResponse::ProximityResponse(const std::vector<Triangle>& triangles, std::uint32_t particles, double thickness)
-    : m_thickness(thickness), m_broadphase(triangles, particles, PrimitiveCull::tiles)
-{}
+    : m_thickness(thickness), m_broadphase(triangles, particles, PrimitiveCull::tiles), m_certificates(particles)
+{
+    m_moved.assign(particles, 0);
+    m_moved_ids.reserve(particles);
+}
 
 namespace {
 
-// One pair: returns true when it was closer than h.
+// One pair: returns true when it was closer than h (it moved its particles, unless it found no
+// direction). Not closer: `slack` is how much farther than h, less the rounding allowance.
 bool repel(PrimitivePair kind, const std::array<std::uint32_t, 4>& ids, const Positions& x0, Positions& x1,
-           const Eigen::VectorXd& inv_mass, double h)
+           const Eigen::VectorXd& inv_mass, double h, double& slack)
 {
     PairCorners c1, c0;
+    double magnitude = 0.0;
     for (std::size_t k = 0; k < 4; ++k) {
         c1[k] = x1.col(ids[k]);
         c0[k] = x0.col(ids[k]);
+        magnitude = std::max(magnitude, c1[k].cwiseAbs().maxCoeff());
     }
     const ClosestPoints cp = closest_points(kind, c1);
-    if (!(cp.dist < h)) return false;
+    slack = 0.0;
+    if (!(cp.dist < h)) {
+        if (std::isfinite(cp.dist)) slack = cp.dist - h - 1e-9 * (magnitude + cp.dist);
+        return false;
+    }
     Vec3 n = cp.d;
     if (!(cp.dist > 1e-3 * h)) n = closest_points(kind, c0).d;
     const double len = n.norm();
@@ -50,17 +60,40 @@ void ProximityResponse::apply(const Positions& x0, Positions& x1, const Eigen::V
                               ProximityStats& stats)
 {
     m_broadphase.find(x1, x1, kProximityBoxMargin * m_thickness);
+    m_certificates.update(m_broadphase, x1, x1);
+    const auto pair = [&](PrimitivePair kind, const std::array<std::uint32_t, 4>& ids, std::uint32_t source) {
+        const double travel = m_certificates.travel(ids);
+        const bool moved = m_moved[ids[0]] | m_moved[ids[1]] | m_moved[ids[2]] | m_moved[ids[3]];
+        if (!moved && m_certificates.holds(kind, source, travel)) return;
+        double slack = 0.0;
+        const bool closer = repel(kind, ids, x0, x1, inv_mass, m_thickness, slack);
+        // A certificate only from positions the travel accounts for (none moved in this pass).
+        m_certificates.set(kind, source, moved ? 0.0 : slack, travel);
+        if (!closer) return;
+        ++stats.pairs;
+        for (const std::uint32_t p : ids)
+            if (!m_moved[p]) {
+                m_moved[p] = 1;
+                m_moved_ids.push_back(p);
+            }
+    };
     const auto& tris = m_broadphase.triangles();
-    for (const auto& vf : m_broadphase.vertex_face()) {
-        const Triangle& t = tris[vf.f];
-        stats.pairs += repel(PrimitivePair::vertex_face, {vf.v, t[0], t[1], t[2]}, x0, x1, inv_mass, m_thickness);
+    const auto& vfs = m_broadphase.vertex_face();
+    const auto& vf_src = m_broadphase.vertex_face_source();
+    for (std::size_t i = 0; i < vfs.size(); ++i) {
+        const Triangle& t = tris[vfs[i].f];
+        pair(PrimitivePair::vertex_face, {vfs[i].v, t[0], t[1], t[2]}, vf_src[i]);
     }
     const auto& edges = m_broadphase.edges();
-    for (const auto& ee : m_broadphase.edge_edge()) {
-        const Edge& p = edges[ee.e0];
-        const Edge& q = edges[ee.e1];
-        stats.pairs += repel(PrimitivePair::edge_edge, {p.a, p.b, q.a, q.b}, x0, x1, inv_mass, m_thickness);
+    const auto& ees = m_broadphase.edge_edge();
+    const auto& ee_src = m_broadphase.edge_edge_source();
+    for (std::size_t i = 0; i < ees.size(); ++i) {
+        const Edge& p = edges[ees[i].e0];
+        const Edge& q = edges[ees[i].e1];
+        pair(PrimitivePair::edge_edge, {p.a, p.b, q.a, q.b}, ee_src[i]);
     }
+    for (const std::uint32_t p : m_moved_ids) m_moved[p] = 0;
+    m_moved_ids.clear();
 }
 
 }  // namespace fixdec

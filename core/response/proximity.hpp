@@ -11,8 +11,13 @@
 // direction at x1, or at x0 when the pair (nearly) touches at x1. One Gauss-Seidel pass in
 // candidate order (canonical), over the candidates found at the pass's start. It proves nothing: response = "proximity" runs ccd (core/response/ccd.hpp)
 // right after it, which keeps the guarantee; the stage keeps most pairs from colliding at all.
+// A pair found farther than h (by its floating-point closest points) is certified with the
+// excess less 1e-9 of its coordinates' magnitude (collision/pair_certificates.hpp) and not
+// measured again while the travel of its particles stays below that, unless one of them was
+// moved earlier in the same pass.
 #pragma once
 
+#include "core/collision/pair_certificates.hpp"
 #include "core/collision/primitive_broadphase.hpp"
 #include "core/types.hpp"
 
@@ -40,6 +45,9 @@ public:
 private:
     double m_thickness;
     PrimitiveBroadphase m_broadphase;
+    PairCertificates m_certificates;
+    std::vector<std::uint8_t> m_moved;       // per particle: moved by this pass
+    std::vector<std::uint32_t> m_moved_ids;  // the particles flagged in m_moved
 };
 
 }  // namespace fixdec

@@ -1,0 +1,83 @@
+#include "core/collision/pair_certificates.hpp"
+
+#include <algorithm>
+
+namespace fixdec {
+
+PairCertificates::PairCertificates(std::uint32_t particles)
+{
+    m_travel.assign(particles, 0.0);
+    m_prev0.resize(3, particles);
+    m_prev1.resize(3, particles);
+    for (auto* v : {&m_vf, &m_ee, &m_scratch}) v->reserve(32 * static_cast<std::size_t>(particles));
+    m_vf_keys.reserve(16 * static_cast<std::size_t>(particles));
+    m_ee_keys.reserve(32 * static_cast<std::size_t>(particles));
+}
+
+namespace {
+// Room for n: growing by doubling, as push_back would (assign alone would allocate exactly n, and
+// again at every larger list).
+template <class T>
+void make_room(std::vector<T>& v, std::size_t n)
+{
+    if (n > v.capacity()) v.reserve(std::max(n, 2 * v.capacity()));
+}
+}  // namespace
+
+template <class Pair>
+void PairCertificates::carry_over(std::vector<Pair>& keys, std::vector<Slot>& slots, const std::vector<Pair>& now,
+                                  std::vector<Slot>& scratch)
+{
+    make_room(scratch, now.size());
+    make_room(slots, now.size());
+    make_room(keys, now.size());
+    scratch.assign(now.size(), Slot{});
+    bool sorted = true;
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < now.size() && sorted; ++i) {
+        if (i > 0 && !(now[i - 1] < now[i])) sorted = false;
+        while (j < keys.size() && keys[j] < now[i]) ++j;
+        if (j < keys.size() && keys[j] == now[i]) scratch[i] = slots[j];
+    }
+    for (std::size_t j2 = 1; j2 < keys.size() && sorted; ++j2) sorted = keys[j2 - 1] < keys[j2];
+    if (!sorted) std::fill(scratch.begin(), scratch.end(), Slot{});
+    slots.swap(scratch);
+    keys.assign(now.begin(), now.end());
+}
+
+void PairCertificates::update(const PrimitiveBroadphase& broadphase, const Positions& x0, const Positions& x1)
+{
+    const auto n = static_cast<std::uint32_t>(m_travel.size());
+    if (m_updates >= 4096 || x0.cols() != n || x1.cols() != n) {  // start over
+        m_seen_rebuilds = broadphase.rebuilds();
+        m_updates = 0;
+        std::fill(m_travel.begin(), m_travel.end(), 0.0);
+        make_room(m_vf_keys, broadphase.cached_vertex_faces().size());
+        make_room(m_ee_keys, broadphase.cached_edge_edges().size());
+        make_room(m_vf, broadphase.cached_vertex_faces().size());
+        make_room(m_ee, broadphase.cached_edge_edges().size());
+        m_vf_keys.assign(broadphase.cached_vertex_faces().begin(), broadphase.cached_vertex_faces().end());
+        m_ee_keys.assign(broadphase.cached_edge_edges().begin(), broadphase.cached_edge_edges().end());
+        m_vf.assign(m_vf_keys.size(), Slot{});
+        m_ee.assign(m_ee_keys.size(), Slot{});
+    } else {
+        if (broadphase.rebuilds() != m_seen_rebuilds) {  // a new kept list: carry the certificates over
+            m_seen_rebuilds = broadphase.rebuilds();
+            carry_over(m_vf_keys, m_vf, broadphase.cached_vertex_faces(), m_scratch);
+            carry_over(m_ee_keys, m_ee, broadphase.cached_edge_edges(), m_scratch);
+        }
+        ++m_updates;
+        // Rounded up: the norm's relative error is a few units in the last place. A NaN makes the
+        // travel NaN, which no certificate passes, until the next start-over.
+        for (std::uint32_t p = 0; p < n; ++p) {
+            const double d = std::max((x0.col(p) - m_prev0.col(p)).norm(), (x1.col(p) - m_prev1.col(p)).norm());
+            if (d != 0.0) m_travel[p] += d * (1.0 + 1e-13) + 1e-300;
+        }
+    }
+    if (x0.cols() == n && x1.cols() == n) {
+        m_prev0 = x0;
+        m_prev1 = x1;
+    }
+}
+
+}  // namespace fixdec

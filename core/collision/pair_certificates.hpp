@@ -1,0 +1,78 @@
+// Certificates that a candidate pair of a primitive broad phase (primitive_broadphase.hpp) is
+// still farther apart than a threshold, kept from one call to the next so the pair is not tested
+// again while its particles have not moved enough to matter.
+//
+// A certificate is a slack: when the pair was tested, its distance exceeded the threshold by at
+// least `slack` (a certified bound). Every call adds to each particle's travel the larger of how
+// far its x0 and its x1 moved since the previous call (rounded up). Every point of a primitive is
+// a fixed convex combination of its corners, so while the travel of a pair's four particles since
+// the certificate stays below the slack, each primitive moved by less than its corners' travel at
+// every t and the pair is still farther apart than the threshold. The data is kept per pair of
+// the broad phase's kept list; when the broad phase rebuilt that list, the certificates of the
+// pairs it kept again are carried over (both lists in canonical order, merged; a list out of
+// order starts every certificate over). Certificates and travel start over after 4096 calls
+// (which bounds the rounding of the travel sums by 2e-12 of the sum, the allowance `holds` takes
+// off).
+#pragma once
+
+#include "core/collision/primitive_broadphase.hpp"
+#include "core/collision/swept_ccd.hpp"
+#include "core/types.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace fixdec {
+
+class PairCertificates {
+public:
+    explicit PairCertificates(std::uint32_t particles);
+    // After broadphase.find(x0, x1, ...): starts over if it rebuilt, else adds the motion since
+    // the previous call to the travel.
+    void update(const PrimitiveBroadphase& broadphase, const Positions& x0, const Positions& x1);
+    // The travel sum of a pair's four particles.
+    double travel(const std::array<std::uint32_t, 4>& ids) const
+    {
+        return m_travel[ids[0]] + m_travel[ids[1]] + m_travel[ids[2]] + m_travel[ids[3]];
+    }
+    // `source`: the pair's index in the broad phase's kept list (vertex_face_source() /
+    // edge_edge_source()); `travel`: travel(ids) now.
+    bool holds(PrimitivePair kind, std::uint32_t source, double travel) const
+    {
+        const Slot& s = slot(kind, source);
+        return (travel - s.at) + 2e-12 * travel < s.slack;  // a NaN travel holds nothing
+    }
+    // The pair was tested now: `slack` > 0 certifies it (0 or less: no certificate).
+    void set(PrimitivePair kind, std::uint32_t source, double slack, double travel)
+    {
+        Slot& s = slot(kind, source);
+        s.slack = slack > 0.0 ? slack : 0.0;
+        s.at = travel;
+    }
+
+private:
+    struct Slot {
+        double slack = 0.0, at = 0.0;
+    };
+    const Slot& slot(PrimitivePair kind, std::uint32_t source) const
+    {
+        return kind == PrimitivePair::vertex_face ? m_vf[source] : m_ee[source];
+    }
+    Slot& slot(PrimitivePair kind, std::uint32_t source)
+    {
+        return kind == PrimitivePair::vertex_face ? m_vf[source] : m_ee[source];
+    }
+    std::vector<double> m_travel;
+    Positions m_prev0, m_prev1;
+    template <class Pair>
+    static void carry_over(std::vector<Pair>& keys, std::vector<Slot>& slots, const std::vector<Pair>& now,
+                           std::vector<Slot>& scratch);
+    std::vector<Slot> m_vf, m_ee, m_scratch;
+    std::vector<VertexFaceCandidate> m_vf_keys;  // the kept list the slots are for
+    std::vector<EdgeEdgeCandidate> m_ee_keys;
+    std::uint64_t m_seen_rebuilds = ~std::uint64_t{0};
+    int m_updates = 4096;  // calls since the last start-over (the first call starts over)
+};
+
+}  // namespace fixdec

@@ -1,0 +1,215 @@
+// Certificates of the primitive pairs (core/collision/pair_certificates.hpp) and the slack the
+// swept check certifies (SweptCheck::slack): the slack is a lower bound on how far the pair stays
+// beyond the separation over the whole motion, the travel bounds how far x0 and x1 moved, the
+// certificates survive a rebuild of the candidate list, and the ccd response's detections with
+// certificates find what a fresh detection finds.
+#include "core/cloth/grid_topology.hpp"
+#include "core/cloth/synthetic_configurations.hpp"
+#include "core/collision/pair_certificates.hpp"
+#include "core/collision/primitive_broadphase.hpp"
+#include "core/collision/swept_ccd.hpp"
+#include "core/response/ccd.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <tuple>
+
+namespace fixdec {
+namespace {
+
+double sampled_min(PrimitivePair kind, const PairCorners& x0, const PairCorners& x1)
+{
+    double m = 1e300;
+    for (int i = 0; i <= 2000; ++i) {
+        const double t = i / 2000.0;
+        PairCorners x;
+        for (std::size_t k = 0; k < 4; ++k) x[k] = x0[k] + t * (x1[k] - x0[k]);
+        m = std::min(m, closest_points(kind, x).dist);
+    }
+    return m;
+}
+
+Vec3 rnd(std::mt19937_64& g, double scale)
+{
+    std::uniform_real_distribution<double> u(-scale, scale);
+    return {u(g), u(g), u(g)};
+}
+
+TEST(SweptCheck, SlackIsALowerBoundOnTheDistanceBeyondTheSeparation)
+{
+    std::mt19937_64 g(11);
+    const double sep = 0.05;
+    int certified = 0, tight = 0;
+    const auto check = [&](PrimitivePair kind, const PairCorners& x0, const PairCorners& x1) {
+        const SweptCheck r = swept_check(kind, x0, x1, sep);
+        EXPECT_GE(r.slack, 0.0);
+        if (r.close) {
+            EXPECT_EQ(r.slack, 0.0);
+            return;
+        }
+        if (!(r.slack > 0.0)) return;
+        ++certified;
+        // The sampled minimum is at least the true minimum: the slack must not exceed it.
+        const double excess = sampled_min(kind, x0, x1) - sep;
+        EXPECT_LE(r.slack, excess * (1.0 + 1e-9)) << "slack " << r.slack << " beyond the sampled excess " << excess;
+        if (r.slack > 0.6 * excess) ++tight;
+    };
+    for (int trial = 0; trial < 2000; ++trial)
+        for (const PrimitivePair kind : {PrimitivePair::vertex_face, PrimitivePair::edge_edge}) {
+            PairCorners x0, x1;
+            for (std::size_t k = 0; k < 4; ++k) {
+                x0[k] = rnd(g, 1.0);
+                x1[k] = x0[k] + rnd(g, 0.2);
+            }
+            check(kind, x0, x1);
+        }
+    // A vertex above a flat triangle sliding sideways, and parallel edges one above the other:
+    // the distance is the height, and the certified slack must come close to height - sep.
+    for (int i = 1; i <= 20; ++i) {
+        const double z = 0.06 + 0.05 * i;
+        const Vec3 slide(0.01 * i, 0.02, 0.0);
+        const PairCorners vf0{Vec3(0.2, 0.2, z), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+        const PairCorners ee0{Vec3(0, 0.5, z), Vec3(1, 0.5, z), Vec3(0, 0.4, 0), Vec3(1, 0.4, 0)};
+        PairCorners vf1 = vf0, ee1 = ee0;
+        vf1[0] += slide;
+        ee1[0] += slide;
+        ee1[1] += slide;
+        check(PrimitivePair::vertex_face, vf0, vf1);
+        check(PrimitivePair::edge_edge, ee0, ee1);
+    }
+    EXPECT_GT(certified, 500);
+    EXPECT_GT(tight, 30);  // bounds that are nearly the distance: a slack too large shows
+}
+
+// Two far-apart triangles (a pair certified between them) and a third one far away that moves.
+struct ThreeTriangles {
+    std::vector<Triangle> tris{{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};
+    Positions x = Positions(3, 9);
+    ThreeTriangles()
+    {
+        x << 0, 1, 0, 0, 1, 0, 50, 51, 50,  //
+            0, 0, 1, 0, 0, 1, 0, 0, 1,      //
+            0, 0, 0, 0.5, 0.5, 0.5, 0, 0, 0;
+    }
+};
+
+// The index in the broad phase's kept list of vertex 3 against triangle 0.
+std::uint32_t source_of(const PrimitiveBroadphase& bp)
+{
+    for (std::size_t i = 0; i < bp.vertex_face().size(); ++i)
+        if (bp.vertex_face()[i].v == 3 && bp.vertex_face()[i].f == 0) return bp.vertex_face_source()[i];
+    ADD_FAILURE() << "the pair (3, 0) is not a candidate";
+    return 0;
+}
+
+TEST(PairCertificates, TravelOfX0AndX1BoundsTheCertificate)
+{
+    ThreeTriangles s;
+    PrimitiveBroadphase bp(s.tris, 9, PrimitiveCull::tiles);
+    PairCertificates c(9);
+    const std::array<std::uint32_t, 4> ids{3, 0, 1, 2};
+    const auto call = [&](const Positions& x0, const Positions& x1) {
+        bp.find(x0, x1, 0.3);
+        c.update(bp, x0, x1);
+        return source_of(bp);
+    };
+    std::uint32_t src = call(s.x, s.x);
+    c.set(PrimitivePair::vertex_face, src, 0.1, c.travel(ids));
+    EXPECT_TRUE(c.holds(PrimitivePair::vertex_face, src, c.travel(ids)));
+    // x0 of vertex 3 moves by 0.04: still within the slack.
+    Positions x0 = s.x, x1 = s.x;
+    x0(2, 3) -= 0.04;
+    src = call(x0, x1);
+    EXPECT_TRUE(c.holds(PrimitivePair::vertex_face, src, c.travel(ids)));
+    // x1 of vertex 0 moves by 0.07: 0.11 in all, beyond the slack.
+    x1(2, 0) += 0.07;
+    src = call(x0, x1);
+    EXPECT_FALSE(c.holds(PrimitivePair::vertex_face, src, c.travel(ids)));
+    // A certificate set now holds until its own travel reaches its slack.
+    c.set(PrimitivePair::vertex_face, src, 0.05, c.travel(ids));
+    x1(2, 1) += 0.03;
+    src = call(x0, x1);
+    EXPECT_TRUE(c.holds(PrimitivePair::vertex_face, src, c.travel(ids)));
+    x1(0, 2) += 0.03;
+    src = call(x0, x1);
+    EXPECT_FALSE(c.holds(PrimitivePair::vertex_face, src, c.travel(ids)));
+    // No slack, no certificate; a NaN travel holds nothing.
+    c.set(PrimitivePair::vertex_face, src, 0.0, c.travel(ids));
+    EXPECT_FALSE(c.holds(PrimitivePair::vertex_face, src, c.travel(ids)));
+    c.set(PrimitivePair::vertex_face, src, 1.0, c.travel(ids));
+    EXPECT_FALSE(c.holds(PrimitivePair::vertex_face, src, std::nan("")));
+}
+
+TEST(PairCertificates, CarriedOverARebuildAndStartedOverAfter4096Calls)
+{
+    ThreeTriangles s;
+    PrimitiveBroadphase bp(s.tris, 9, PrimitiveCull::tiles);
+    PairCertificates c(9);
+    const std::array<std::uint32_t, 4> ids{3, 0, 1, 2};
+    bp.find(s.x, s.x, 0.3);
+    c.update(bp, s.x, s.x);
+    c.set(PrimitivePair::vertex_face, source_of(bp), 0.1, c.travel(ids));
+    // The far triangle jumps: the list is rebuilt; the pair's certificate is carried over.
+    Positions x = s.x;
+    x.row(1).segment(6, 3).array() += 30.0;
+    const auto before = bp.rebuilds();
+    bp.find(x, x, 0.3);
+    c.update(bp, x, x);
+    ASSERT_GT(bp.rebuilds(), before);
+    EXPECT_TRUE(c.holds(PrimitivePair::vertex_face, source_of(bp), c.travel(ids)));
+    for (int i = 0; i < 4096; ++i) {
+        bp.find(x, x, 0.3);
+        c.update(bp, x, x);
+    }
+    EXPECT_FALSE(c.holds(PrimitivePair::vertex_face, source_of(bp), c.travel(ids)));
+}
+
+using HitKey = std::tuple<int, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>;
+
+std::set<HitKey> keys_of(const std::vector<CcdResponse::Hit>& hits)
+{
+    std::set<HitKey> k;
+    for (const auto& h : hits) k.insert({static_cast<int>(h.kind), h.ids[0], h.ids[1], h.ids[2], h.ids[3]});
+    return k;
+}
+
+TEST(CcdResponse, DetectionsWithCertificatesFindWhatAFreshDetectionFinds)
+{
+    const SyntheticConfiguration cfg = crumpled_ball(16, 3);
+    const auto tris = grid_triangles(cfg.grid);
+    const auto n = static_cast<std::uint32_t>(cfg.x.cols());
+    const CcdParams params{kCcdSeparation * cfg.thickness, 4};
+    CcdResponse warm(tris, n, params);
+    std::mt19937_64 g(5);
+    Positions x0 = cfg.x;
+    std::size_t hits = 0, extra_checked = 0;
+    for (int step = 0; step < 40; ++step) {
+        Positions x1 = x0;
+        for (std::uint32_t p = 0; p < n; ++p) x1.col(p) += rnd(g, 0.15 * cfg.h);
+        const auto found = keys_of(warm.detect(x0, x1, false));
+        CcdResponse fresh(tris, n, params);
+        const auto& fresh_hits = fresh.detect(x0, x1, false);
+        hits += fresh_hits.size();
+        for (const auto& h : fresh_hits) {
+            if (found.count({static_cast<int>(h.kind), h.ids[0], h.ids[1], h.ids[2], h.ids[3]})) continue;
+            // Left out by a certificate: it must be apart by more than the separation.
+            PairCorners a, b;
+            for (std::size_t k = 0; k < 4; ++k) {
+                a[k] = x0.col(h.ids[k]);
+                b[k] = x1.col(h.ids[k]);
+            }
+            EXPECT_GT(sampled_min(h.kind, a, b), params.separation) << "step " << step;
+            ++extra_checked;
+        }
+        for (const auto& k : found) EXPECT_TRUE(keys_of(fresh_hits).count(k)) << "step " << step;
+        x0 = x1;
+    }
+    EXPECT_GT(hits, 100u);  // the motion brings pairs within the separation
+    EXPECT_LT(extra_checked, hits / 10 + 1);
+}
+
+}  // namespace
+}  // namespace fixdec
