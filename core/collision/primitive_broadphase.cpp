@@ -23,8 +23,8 @@ std::vector<Edge> mesh_edges(const std::vector<Triangle>& triangles)
 }
 
 PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices,
-                                         PrimitiveCull cull, bool verlet_list)
-    : m_cull(cull), m_verlet(verlet_list), m_tris(triangles), m_edges(mesh_edges(triangles))
+                                         PrimitiveCull cull, bool verlet_list, double skin_scale)
+    : m_cull(cull), m_verlet(verlet_list), m_skin_scale(skin_scale), m_tris(triangles), m_edges(mesh_edges(triangles))
 {
     if (m_cull == PrimitiveCull::tiles) {
         m_tiles = std::make_unique<primitive_details::PrimitiveTiles>(m_tris, m_edges, vertices);
@@ -197,7 +197,7 @@ void PrimitiveBroadphase::rebuild(double margin)
         double extent = 0.0;
         for (const Box& b : m_ebox) extent += (b.hi - b.lo).maxCoeff();
         extent = m_ebox.empty() ? 0.0 : extent / static_cast<double>(m_ebox.size());
-        m_skin = std::isfinite(extent) ? std::max(0.25 * extent, margin) : margin;
+        m_skin = std::isfinite(extent) ? m_skin_scale * std::max(0.25 * extent, margin) : margin;
         if (!(m_skin > 0.0)) m_skin = 1e-300;
     }
     Vec3 lo_c = Vec3::Constant(1e300);

@@ -47,7 +47,7 @@ enum class PrimitiveCull { grid, tiles };
 class PrimitiveBroadphase {
 public:
     PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices,
-                        PrimitiveCull cull = PrimitiveCull::grid, bool verlet_list = true);
+                        PrimitiveCull cull = PrimitiveCull::grid, bool verlet_list = true, double skin_scale = 1.0);
     ~PrimitiveBroadphase();
     PrimitiveBroadphase(const PrimitiveBroadphase&) = delete;
     PrimitiveBroadphase& operator=(const PrimitiveBroadphase&) = delete;
@@ -91,7 +91,8 @@ private:
     void rebuild(double margin);
 
     PrimitiveCull m_cull;
-    bool m_verlet;  // false: every call rebuilds from its own boxes (no skin): the cull alone
+    bool m_verlet;        // false: every call rebuilds from its own boxes (no skin): the cull alone
+    double m_skin_scale;  // the skin is skin_scale x max(a quarter of the mean edge box extent, the margin)
     std::vector<Triangle> m_tris;
     std::vector<Edge> m_edges;
     std::unique_ptr<primitive_details::PrimitiveTiles> m_tiles;  // PrimitiveCull::tiles

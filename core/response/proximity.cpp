@@ -8,7 +8,9 @@
 namespace fixdec {
 
 ProximityResponse::ProximityResponse(const std::vector<Triangle>& triangles, std::uint32_t particles, double thickness)
-    : m_thickness(thickness), m_broadphase(triangles, particles, PrimitiveCull::tiles), m_certificates(particles)
+    : m_thickness(thickness),
+      m_broadphase(triangles, particles, PrimitiveCull::tiles, true, kProximitySkinScale),
+      m_certificates(particles)
 {
     m_moved.assign(particles, 0);
     m_moved_ids.reserve(particles);

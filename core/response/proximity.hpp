@@ -33,6 +33,11 @@ namespace fixdec {
 // trajectory).
 inline constexpr double kProximityBoxMargin = 0.5;
 
+// The Verlet skin of the stage's broad phase, as a fraction of the default
+// (primitive_broadphase.hpp): the stage's margin (h / 2) is large beside its motion per substep,
+// and a thinner skin keeps fewer pairs for the same number of rebuilds.
+inline constexpr double kProximitySkinScale = 0.5;
+
 struct ProximityStats {
     std::uint64_t pairs = 0;  // pairs closer than the thickness, over the frame's substeps
 };
