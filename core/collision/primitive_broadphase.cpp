@@ -144,8 +144,57 @@ void PrimitiveBroadphase::box_unions(const std::vector<Box>& vbox)
     }
 }
 
-void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double margin)
+bool PrimitiveBroadphase::find_changed(const Positions& x0, const Positions& x1,
+                                       const std::vector<std::uint8_t>& changed)
 {
+    const auto n = static_cast<std::uint32_t>(m_vbox.size());
+    const double margin = m_cached_margin;
+    for (std::uint32_t p = 0; p < n; ++p) {
+        if (!changed[p]) continue;
+        const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
+        m_vbox[p].lo = lo.array() - margin - 4e-16 * lo.array().abs();
+        m_vbox[p].hi = hi.array() + margin + 4e-16 * hi.array().abs();
+        if (!((m_vbox[p].lo.array() >= m_cbox[p].lo.array()).all() &&
+              (m_vbox[p].hi.array() <= m_cbox[p].hi.array()).all()))
+            return false;  // out of its cached box: the whole search (the boxes computed so far are current)
+    }
+    const auto unite = [&](std::uint32_t i, std::uint32_t j) {
+        return Box{m_vbox[i].lo.cwiseMin(m_vbox[j].lo), m_vbox[i].hi.cwiseMax(m_vbox[j].hi)};
+    };
+    m_vf.clear();
+    m_ee.clear();
+    m_vf_src.clear();
+    m_ee_src.clear();
+    for (std::size_t i = 0; i < m_cvf.size(); ++i) {
+        const VertexFaceCandidate c = m_cvf[i];
+        const Triangle& t = m_tris[c.f];
+        if (!(changed[c.v] | changed[t[0]] | changed[t[1]] | changed[t[2]])) continue;
+        const Box e = unite(t[0], t[1]);
+        const Box f{e.lo.cwiseMin(m_vbox[t[2]].lo), e.hi.cwiseMax(m_vbox[t[2]].hi)};
+        if (boxes_overlap(m_vbox[c.v], f)) {
+            m_vf.push_back(c);
+            m_vf_src.push_back(static_cast<std::uint32_t>(i));
+        }
+    }
+    for (std::size_t i = 0; i < m_cee.size(); ++i) {
+        const EdgeEdgeCandidate c = m_cee[i];
+        const Edge& p = m_edges[c.e0];
+        const Edge& q = m_edges[c.e1];
+        if (!(changed[p.a] | changed[p.b] | changed[q.a] | changed[q.b])) continue;
+        if (boxes_overlap(unite(p.a, p.b), unite(q.a, q.b))) {
+            m_ee.push_back(c);
+            m_ee_src.push_back(static_cast<std::uint32_t>(i));
+        }
+    }
+    return true;
+}
+
+void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double margin,
+                               const std::vector<std::uint8_t>* changed)
+{
+    if (changed && m_verlet && m_cached && margin == m_cached_margin && changed->size() == m_vbox.size() &&
+        find_changed(x0, x1, *changed))
+        return;
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
     // Swept boxes grown by the margin plus two units in the last place of each coordinate, so
     // the rounded box holds the exact one.

@@ -51,7 +51,13 @@ public:
     ~PrimitiveBroadphase();
     PrimitiveBroadphase(const PrimitiveBroadphase&) = delete;
     PrimitiveBroadphase& operator=(const PrimitiveBroadphase&) = delete;
-    void find(const Positions& x0, const Positions& x1, double margin);
+    // With `changed` (one flag per vertex; the caller's promise: no unflagged vertex's x0 or x1
+    // changed since the previous call, made with the same margin), the output may hold only the
+    // pairs with a flagged vertex: while every flagged vertex's swept box stays in its cached
+    // box, only those pairs are filtered (the others' boxes did not change); otherwise the
+    // whole search runs as without it.
+    void find(const Positions& x0, const Positions& x1, double margin,
+              const std::vector<std::uint8_t>* changed = nullptr);
     const std::vector<VertexFaceCandidate>& vertex_face() const { return m_vf; }
     const std::vector<EdgeEdgeCandidate>& edge_edge() const { return m_ee; }
     const std::vector<Edge>& edges() const { return m_edges; }
@@ -89,6 +95,7 @@ private:
     std::array<std::int64_t, 3> cell_of(const Vec3& p) const;
     void box_unions(const std::vector<Box>& vbox);
     void rebuild(double margin);
+    bool find_changed(const Positions& x0, const Positions& x1, const std::vector<std::uint8_t>& changed);
 
     PrimitiveCull m_cull;
     bool m_verlet;        // false: every call rebuilds from its own boxes (no skin): the cull alone

@@ -21,7 +21,9 @@ const std::vector<CcdResponse::Hit>& CcdResponse::detect(const Positions& x0, co
                                                          const std::vector<std::uint8_t>* dirty)
 {
     const double sep = m_params.separation;
-    m_broadphase.find(x0, x1, sep);
+    // The flagged particles are the only ones moved since the previous detection (detect's
+    // contract), the broad phase's promise.
+    m_broadphase.find(x0, x1, sep, dirty);
     m_certificates.update(m_broadphase, x0, x1);
     m_hits.clear();
     PairCorners c0, c1;

@@ -74,7 +74,9 @@ public:
     // Every candidate pair the swept check does not prove apart, in canonical order. With
     // `skip_still`, pairs whose four particles have x1 == x0 are left out; with `dirty` (one
     // flag per particle), pairs none of whose particles is flagged are left out (the caller
-    // knows them proven apart: their corners did not change since a detection that did so).
+    // knows them proven apart: their corners did not change since a detection that did so); the
+    // caller then also promises that no unflagged particle's x0 or x1 changed since the previous
+    // detect call, so the broad phase filters only the pairs with a flagged particle.
     const std::vector<Hit>& detect(const Positions& x0, const Positions& x1, bool skip_still,
                                    const std::vector<std::uint8_t>* dirty = nullptr);
 

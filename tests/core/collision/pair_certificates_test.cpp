@@ -213,3 +213,62 @@ TEST(CcdResponse, DetectionsWithCertificatesFindWhatAFreshDetectionFinds)
 
 }  // namespace
 }  // namespace fixdec
+
+namespace fixdec {
+namespace {
+
+TEST(PrimitiveBroadphase, ChangedVerticesGiveTheirPairsOfAFullSearch)
+{
+    const SyntheticConfiguration cfg = crumpled_ball(16, 7);
+    const auto tris = grid_triangles(cfg.grid);
+    const auto n = static_cast<std::uint32_t>(cfg.x.cols());
+    const double margin = 0.05 * cfg.h;
+    PrimitiveBroadphase bp(tris, n, PrimitiveCull::tiles);
+    std::mt19937_64 g(9);
+    Positions x0 = cfg.x, x1 = cfg.x;
+    for (std::uint32_t p = 0; p < n; ++p) x1.col(p) += rnd(g, 0.1 * cfg.h);
+    bp.find(x0, x1, margin);
+    int partial = 0;
+    for (int round = 0; round < 20; ++round) {
+        std::vector<std::uint8_t> changed(n, 0);
+        for (int k = 0; k < 12; ++k) {
+            const auto p = static_cast<std::uint32_t>(g() % n);
+            changed[p] = 1;
+            x1.col(p) += rnd(g, round < 15 ? 0.02 * cfg.h : 2.0 * cfg.h);  // the last rounds escape the skin
+        }
+        const auto rebuilds = bp.rebuilds();
+        bp.find(x0, x1, margin, &changed);
+        partial += bp.rebuilds() == rebuilds ? 1 : 0;
+        PrimitiveBroadphase fresh(tris, n, PrimitiveCull::tiles);
+        fresh.find(x0, x1, margin);
+        const auto& edges = bp.edges();
+        const auto touches = [&](const std::array<std::uint32_t, 4>& ids) {
+            return changed[ids[0]] || changed[ids[1]] || changed[ids[2]] || changed[ids[3]];
+        };
+        std::set<std::pair<std::uint32_t, std::uint32_t>> want_vf, got_vf, want_ee, got_ee;
+        for (const auto& c : fresh.vertex_face()) {
+            const Triangle& t = tris[c.f];
+            if (touches({c.v, t[0], t[1], t[2]})) want_vf.insert({c.v, c.f});
+        }
+        for (const auto& c : bp.vertex_face()) {
+            const Triangle& t = tris[c.f];
+            if (touches({c.v, t[0], t[1], t[2]})) got_vf.insert({c.v, c.f});
+        }
+        for (const auto& c : fresh.edge_edge())
+            if (touches({edges[c.e0].a, edges[c.e0].b, edges[c.e1].a, edges[c.e1].b})) want_ee.insert({c.e0, c.e1});
+        for (const auto& c : bp.edge_edge())
+            if (touches({edges[c.e0].a, edges[c.e0].b, edges[c.e1].a, edges[c.e1].b})) got_ee.insert({c.e0, c.e1});
+        EXPECT_EQ(got_vf, want_vf) << "round " << round;
+        EXPECT_EQ(got_ee, want_ee) << "round " << round;
+        EXPECT_FALSE(want_vf.empty() && want_ee.empty()) << "round " << round;
+        // Every pair of the output stands where vertex_face_source() says in the kept list.
+        for (std::size_t i = 0; i < bp.vertex_face().size(); ++i)
+            EXPECT_EQ(bp.cached_vertex_faces()[bp.vertex_face_source()[i]], bp.vertex_face()[i]);
+        for (std::size_t i = 0; i < bp.edge_edge().size(); ++i)
+            EXPECT_EQ(bp.cached_edge_edges()[bp.edge_edge_source()[i]], bp.edge_edge()[i]);
+    }
+    EXPECT_GE(partial, 10);  // most rounds took the partial path
+}
+
+}  // namespace
+}  // namespace fixdec
