@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace fixdec::oracle {
 namespace {
@@ -154,7 +155,37 @@ public:
         return g;
     }
 
+    // (r(t) - q(t)) . (s(t) - q(t)) in the projection, a quadratic, in Bernstein form (the same
+    // sums of products of two rounded differences as orientation(), so the same bounds).
+    Bernstein inner(const Vec3 (&q)[2], const Vec3 (&r)[2], const Vec3 (&s)[2]) const
+    {
+        double x[2][2], y[2][2];
+        for (int t = 0; t < 2; ++t) {
+            x[t][0] = r[t][u_] - q[t][u_];
+            x[t][1] = r[t][v_] - q[t][v_];
+            y[t][0] = s[t][u_] - q[t][u_];
+            y[t][1] = s[t][v_] - q[t][v_];
+        }
+        Sum g0, g1, g2;
+        add_dot2(x[0], y[0], g0);
+        add_dot2(x[0], y[1], g1);
+        add_dot2(x[1], y[0], g1);
+        add_dot2(x[1], y[1], g2);
+        Bernstein g;
+        g.degree = 2;
+        g.c[0] = enclose(g0, kQuadraticUnderflow);
+        g.c[1] = divided(enclose(g1, 2 * kQuadraticUnderflow), 2.0);
+        g.c[2] = enclose(g2, kQuadraticUnderflow);
+        return g;
+    }
+
 private:
+    static void add_dot2(const double (&x)[2], const double (&y)[2], Sum& s)
+    {
+        const double p = x[0] * y[0], q = x[1] * y[1];
+        s.value += p + q;
+        s.permanent += std::abs(p) + std::abs(q);
+    }
     static void add_det2(const double (&x)[2], const double (&y)[2], Sum& s)
     {
         const double p = x[0] * y[1], q = x[1] * y[0];
@@ -231,22 +262,45 @@ bool bracket_root(Bernstein f, double a, double b, double& t)
 // apart must prove a contact (decide() says collides: coplanar exactly at the roots of poly[0]
 // there and in contact at every such root) with a single root of poly[0], which is then the first
 // contact; anything else leaves the pair undecided. Apart: every subinterval is.
+// When the root is certain but halving in doubles cannot bracket it to kCertifiedTimeError
+// (the midpoints' signs get lost in rounding: motion tiny against the coordinates), the contact
+// is still certain: `found` keeps the subinterval and the root's polynomial, for exact timing
+// (root_time.hpp).
 enum class Walk { apart, contact, unknown };
 
+// Where a certified contact's root lies: bracketed (t set), or only known to be the single root
+// of poly[index] inside [lo, hi].
+struct Found {
+    double t = 0.0;
+    bool bracketed = false;
+    double lo = 0.0, hi = 0.0;
+    int index = 0;
+};
+
+// The contact found on [a, b], the single root of poly (poly[index] of the walk); bracket: try
+// to bracket it in doubles.
+Walk contact_at(const Bernstein& poly, int index, double a, double b, Found& found, bool bracket = true)
+{
+    found.bracketed = bracket && bracket_root(poly, a, b, found.t);
+    found.lo = a;
+    found.hi = b;
+    found.index = index;
+    return Walk::contact;
+}
+
 template <int N, class Decide>
-Walk walk(const Bernstein (&poly)[N], const Decide& decide, double a, double b, int depth, double& t)
+Walk walk(const Bernstein (&poly)[N], const Decide& decide, double a, double b, int depth, Found& found)
 {
     const FilterVerdict v = decide(poly);
     if (v == FilterVerdict::apart) return Walk::apart;
-    if (v == FilterVerdict::collides)
-        return single_root(poly[0]) && bracket_root(poly[0], a, b, t) ? Walk::contact : Walk::unknown;
+    if (v == FilterVerdict::collides) return single_root(poly[0]) ? contact_at(poly[0], 0, a, b, found) : Walk::unknown;
     if (depth == kDepth) return Walk::unknown;
     Bernstein left[N], right[N];
     for (int i = 0; i < N; ++i) poly[i].split(left[i], right[i]);
     const double m = 0.5 * (a + b);
-    const Walk l = walk(left, decide, a, m, depth + 1, t);
+    const Walk l = walk(left, decide, a, m, depth + 1, found);
     if (l != Walk::apart) return l;
-    return walk(right, decide, m, b, depth + 1, t);
+    return walk(right, decide, m, b, depth + 1, found);
 }
 
 // Which question the filter answers: contact on the closed [0, 1], or on [0, 1) given that the
@@ -293,11 +347,27 @@ bool all_in_range(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, co
            in_range(h);
 }
 
-// first_time: answer the first-contact question instead (Span closed): collides with *first_time
-// the time.
+// The certified contact of a walk that found one (found.index: the walk's polynomial), with
+// `root` the description of the walk's polynomial 0 (the coplanarity cubic) or of the other ones.
+CertifiedContact certified(const Found& found, const RootPolynomial& root)
+{
+    CertifiedContact c;
+    c.verdict = FilterVerdict::collides;
+    if (found.bracketed) {
+        c.t = found.t;
+        return c;
+    }
+    c.exact_time = true;
+    c.lo = found.lo;
+    c.hi = found.hi;
+    c.root = root;
+    return c;
+}
+
+// first_time: answer the first-contact question instead (Span closed): *first_time the contact.
 FilterVerdict vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0, const Vec3& v_t1,
                           const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1, Span span,
-                          double* first_time = nullptr)
+                          CertifiedContact* first_time = nullptr)
 {
     if (!all_in_range(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1)) return FilterVerdict::undecided;
     const Vec3 e1[2] = {f1_t0 - f0_t0, f1_t1 - f0_t1};
@@ -327,15 +397,21 @@ FilterVerdict vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0
         const Projection proj((first + k) % 3);
         const Bernstein poly[5] = {f, proj.orientation(a, b, p), proj.orientation(b, c, p), proj.orientation(c, a, p),
                                    proj.orientation(a, b, c)};
-        v = first_time ? verdict_of(walk(poly, decide, 0.0, 1.0, 0, *first_time))
-                       : subdivide(poly, in_span(decide, span), 0, true);
+        if (!first_time) {
+            v = subdivide(poly, in_span(decide, span), 0, true);
+            continue;
+        }
+        Found found;
+        v = verdict_of(walk(poly, decide, 0.0, 1.0, 0, found));
+        // The cubic det(f1 - f0, f2 - f0, v - f0), points in the order (v, f0, f1, f2).
+        if (v == FilterVerdict::collides) *first_time = certified(found, {-1, {1, 2, 1, 3, 1, 0}});
     }
     return v;
 }
 
 FilterVerdict edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
                         const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1, Span span,
-                        double* first_time = nullptr)
+                        CertifiedContact* first_time = nullptr)
 {
     if (!all_in_range(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1)) return FilterVerdict::undecided;
     const Vec3 da[2] = {ea1_t0 - ea0_t0, ea1_t1 - ea0_t1};
@@ -364,8 +440,14 @@ FilterVerdict edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_
         const Projection proj((first + k) % 3);
         const Bernstein poly[5] = {f, proj.orientation(b0, b1, a0), proj.orientation(b0, b1, a1),
                                    proj.orientation(a0, a1, b0), proj.orientation(a0, a1, b1)};
-        v = first_time ? verdict_of(walk(poly, decide, 0.0, 1.0, 0, *first_time))
-                       : subdivide(poly, in_span(decide, span), 0, true);
+        if (!first_time) {
+            v = subdivide(poly, in_span(decide, span), 0, true);
+            continue;
+        }
+        Found found;
+        v = verdict_of(walk(poly, decide, 0.0, 1.0, 0, found));
+        // The cubic det(ea1 - ea0, eb1 - eb0, eb0 - ea0), points in the order (ea0, ea1, eb0, eb1).
+        if (v == FilterVerdict::collides) *first_time = certified(found, {-1, {0, 1, 2, 3, 0, 2}});
     }
     return v;
 }
@@ -387,20 +469,58 @@ int shared_axis(const std::array<Vec3, 8>& p)
 // the subinterval where it starts, one orientation quadratic has a single root (where the point,
 // or an endpoint, reaches the other primitive's line from outside) while the other orientations
 // certainly keep the signs that put that point strictly inside the rest of the other primitive.
-template <class Decide>
-Walk planar_walk(const Bernstein (&poly)[4], const Decide& decide, double a, double b, int depth, double& t)
+template <int N, class Decide>
+Walk planar_walk(const Bernstein (&poly)[N], const Decide& decide, double a, double b, int depth, Found& found,
+                 bool bracket = true)
 {
     int root = -1;
     const FilterVerdict v = decide(poly, root);
     if (v == FilterVerdict::apart) return Walk::apart;
-    if (v == FilterVerdict::collides) return bracket_root(poly[root], a, b, t) ? Walk::contact : Walk::unknown;
+    if (v == FilterVerdict::collides) return contact_at(poly[root], root, a, b, found, bracket);
     if (depth == kDepth) return Walk::unknown;
-    Bernstein left[4], right[4];
-    for (int i = 0; i < 4; ++i) poly[i].split(left[i], right[i]);
+    Bernstein left[N], right[N];
+    for (int i = 0; i < N; ++i) poly[i].split(left[i], right[i]);
     const double m = 0.5 * (a + b);
-    const Walk l = planar_walk(left, decide, a, m, depth + 1, t);
+    const Walk l = planar_walk(left, decide, a, m, depth + 1, found, bracket);
     if (l != Walk::apart) return l;
-    return planar_walk(right, decide, m, b, depth + 1, t);
+    return planar_walk(right, decide, m, b, depth + 1, found, bracket);
+}
+
+// The point p (the query's point ip) against the segment ab (points ia, ib) in the projection
+// that drops axis k (plane_edge_first_contact_*): orientation(a, b, p), zero when p is on the
+// segment's line, and p's position along the segment from either end, (b - a) . (p - a) and
+// (a - b) . (p - b), both positive when strictly between the ends.
+CertifiedContact point_segment_first_contact(const Vec3 (&p)[2], const Vec3 (&a)[2], const Vec3 (&b)[2], int k,
+                                             std::uint8_t ip, std::uint8_t ia, std::uint8_t ib)
+{
+    const Projection proj(k);
+    const Bernstein poly[3] = {proj.orientation(a, b, p), proj.inner(a, b, p), proj.inner(b, a, p)};
+    const auto decide = [](const Bernstein(&q)[3], int& root) {
+        const int from_a = q[1].sign_throughout(), from_b = q[2].sign_throughout();
+        if (q[0].sign_throughout() != 0 || from_a < 0 || from_b < 0) return FilterVerdict::apart;
+        if (from_a > 0 && from_b > 0 && single_root(q[0])) {
+            root = 0;
+            return FilterVerdict::collides;
+        }
+        return FilterVerdict::undecided;
+    };
+    Found found;
+    if (planar_walk(poly, decide, 0.0, 1.0, 0, found, false) != Walk::contact) return {};
+    // orientation(a, b, p) = det2(b - a, p - a).
+    return certified(found, {k, {ia, ib, ia, ip, 0, 0}});
+}
+
+// Where a point's trajectory is against the plane x[k] = c: 0 in it at t = 0 and t = 1 (so
+// throughout); +1 or -1 strictly on that side on (0, 1) and at each end except where it is in
+// the plane (at t = 0 only if apart_at_start); kNoSide otherwise (it crosses the plane, or is in
+// it at t = 0 with a possible touch there). Exact comparisons.
+constexpr int kNoSide = 2;
+int side_of_plane(const Vec3& x_t0, const Vec3& x_t1, int k, double c, bool apart_at_start)
+{
+    const int s0 = (x_t0[k] > c) - (x_t0[k] < c), s1 = (x_t1[k] > c) - (x_t1[k] < c);
+    if (s0 == 0 && s1 == 0) return 0;
+    if (s0 * s1 < 0 || (s0 == 0 && !apart_at_start)) return kNoSide;
+    return s0 != 0 ? s0 : s1;
 }
 
 // The start sign of a single-root quadratic (0 if it has not a single root).
@@ -437,8 +557,13 @@ CertifiedContact planar_first_contact_vertex_face(const Vec3& v_t0, const Vec3& 
             }
         return FilterVerdict::undecided;
     };
-    c.verdict = verdict_of(planar_walk(poly, decide, 0.0, 1.0, 0, c.t));
-    return c;
+    Found found;
+    c.verdict = verdict_of(planar_walk(poly, decide, 0.0, 1.0, 0, found));
+    if (c.verdict != FilterVerdict::collides) return c;
+    // orientation(q, r, s) = det2(r - q, s - q); points in the order (v, f0, f1, f2).
+    constexpr std::uint8_t kEdges[3][2] = {{1, 2}, {2, 3}, {3, 1}};
+    const auto [q, r] = kEdges[found.index];
+    return certified(found, {k, {q, r, q, 0, 0, 0}});
 }
 
 CertifiedContact planar_first_contact_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
@@ -474,8 +599,63 @@ CertifiedContact planar_first_contact_edge_edge(const Vec3& ea0_t0, const Vec3& 
         }
         return FilterVerdict::undecided;
     };
-    c.verdict = verdict_of(planar_walk(poly, decide, 0.0, 1.0, 0, c.t));
-    return c;
+    Found found;
+    c.verdict = verdict_of(planar_walk(poly, decide, 0.0, 1.0, 0, found));
+    if (c.verdict != FilterVerdict::collides) return c;
+    // Endpoint i against the other edge's line; points in the order (ea0, ea1, eb0, eb1).
+    const std::uint8_t i = static_cast<std::uint8_t>(found.index), q = i < 2 ? 2 : 0;
+    return certified(found, {k, {q, static_cast<std::uint8_t>(q + 1), q, i, 0, 0}});
+}
+
+CertifiedContact plane_edge_first_contact_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                                      const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                                      const Vec3& f1_t1, const Vec3& f2_t1, bool apart_at_start)
+{
+    if (!all_in_range(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1)) return {};
+    const Vec3 p[2] = {v_t0, v_t1}, corner[3][2] = {{f0_t0, f0_t1}, {f1_t0, f1_t1}, {f2_t0, f2_t1}};
+    for (int k = 0; k < 3; ++k) {
+        const double c = v_t0[k];
+        if (v_t1[k] != c) continue;
+        // The vertex in the plane; two corners in it and the third on one side.
+        int side[3], lifted = -1, in_plane = 0;
+        for (int i = 0; i < 3; ++i) {
+            side[i] = side_of_plane(corner[i][0], corner[i][1], k, c, apart_at_start);
+            if (side[i] == 0)
+                ++in_plane;
+            else
+                lifted = i;
+        }
+        if (in_plane != 2 || side[lifted] == kNoSide) continue;
+        const int a = (lifted + 1) % 3, b = (lifted + 2) % 3;
+        return point_segment_first_contact(p, corner[a], corner[b], k, 0, static_cast<std::uint8_t>(a + 1),
+                                           static_cast<std::uint8_t>(b + 1));
+    }
+    return {};
+}
+
+CertifiedContact plane_edge_first_contact_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                                    const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                                    const Vec3& eb0_t1, const Vec3& eb1_t1, bool apart_at_start)
+{
+    if (!all_in_range(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1)) return {};
+    // Endpoints by the query's index: ea0, ea1, eb0, eb1.
+    const Vec3 x[4][2] = {{ea0_t0, ea0_t1}, {ea1_t0, ea1_t1}, {eb0_t0, eb0_t1}, {eb1_t0, eb1_t1}};
+    for (int k = 0; k < 3; ++k)
+        for (int in = 0; in < 4; in += 2) {  // the edge (in, in + 1) lies in the plane
+            const double c = x[in][0][k];
+            if (x[in][1][k] != c || x[in + 1][0][k] != c || x[in + 1][1][k] != c) continue;
+            const int other = 2 - in;
+            const int s0 = side_of_plane(x[other][0], x[other][1], k, c, apart_at_start);
+            const int s1 = side_of_plane(x[other + 1][0], x[other + 1][1], k, c, apart_at_start);
+            // One endpoint of the other edge in the plane, the other on one side.
+            int point = -1;
+            if (s0 == 0 && (s1 == 1 || s1 == -1)) point = other;
+            if (s1 == 0 && (s0 == 1 || s0 == -1)) point = other + 1;
+            if (point < 0) continue;
+            return point_segment_first_contact(x[point], x[in], x[in + 1], k, static_cast<std::uint8_t>(point),
+                                               static_cast<std::uint8_t>(in), static_cast<std::uint8_t>(in + 1));
+        }
+    return {};
 }
 
 FilterVerdict filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
@@ -495,7 +675,11 @@ CertifiedContact first_contact_filter_vertex_face(const Vec3& v_t0, const Vec3& 
                                                   const Vec3& f1_t1, const Vec3& f2_t1)
 {
     CertifiedContact c;
-    c.verdict = vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1, Span::closed, &c.t);
+    const FilterVerdict v = vertex_face(v_t0, f0_t0, f1_t0, f2_t0, v_t1, f0_t1, f1_t1, f2_t1, Span::closed, &c);
+    if (v != FilterVerdict::collides) {
+        c = CertifiedContact{};
+        c.verdict = v;
+    }
     return c;
 }
 
@@ -504,7 +688,11 @@ CertifiedContact first_contact_filter_edge_edge(const Vec3& ea0_t0, const Vec3& 
                                                 const Vec3& eb0_t1, const Vec3& eb1_t1)
 {
     CertifiedContact c;
-    c.verdict = edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, Span::closed, &c.t);
+    const FilterVerdict v = edge_edge(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, Span::closed, &c);
+    if (v != FilterVerdict::collides) {
+        c = CertifiedContact{};
+        c.verdict = v;
+    }
     return c;
 }
 

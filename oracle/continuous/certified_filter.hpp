@@ -37,6 +37,7 @@
 #pragma once
 
 #include "core/types.hpp"
+#include "oracle/continuous/root_time.hpp"
 
 namespace fixdec::oracle {
 
@@ -67,10 +68,17 @@ FilterVerdict filter_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec
 // in (0, 1) (strictly: the root is inside a subinterval whose ends are not roots). Verdicts:
 // collides with that t; apart (no contact on [0, 1], as filter_*); undecided (left to the exact
 // check: touching, coplanar, degenerate, several roots close together, within rounding...).
+// When the bracket cannot be narrowed that far in doubles (a midpoint's sign uncertain: motion
+// tiny against the coordinates), the contact is certain all the same, and exact_time says that
+// its time is the single root of `root` inside (lo, hi), for exact_root_time (root_time.hpp),
+// which gives the exact check's double.
 constexpr double kCertifiedTimeError = 0x1p-45;  // ~2.8e-14
 struct CertifiedContact {
     FilterVerdict verdict = FilterVerdict::undecided;
-    double t = 0.0;  // verdict collides: the first contact time within kCertifiedTimeError
+    double t = 0.0;  // verdict collides, !exact_time: the first contact time within kCertifiedTimeError
+    bool exact_time = false;
+    double lo = 0.0, hi = 0.0;  // exact_time: the subinterval, multiples of 2^-6
+    RootPolynomial root;  // exact_time: the polynomial, by the query's points (v, f0, f1, f2 / ea0, ea1, eb0, eb1)
 };
 CertifiedContact first_contact_filter_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
                                                   const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
@@ -94,6 +102,30 @@ CertifiedContact planar_first_contact_vertex_face(const Vec3& v_t0, const Vec3& 
 CertifiedContact planar_first_contact_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
                                                 const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
                                                 const Vec3& eb0_t1, const Vec3& eb1_t1);
+
+// A contact in an axis-aligned plane that one primitive lies in (its points share one coordinate
+// c exactly, at t = 0 and t = 1) while the other meets that plane only in a smaller piece: one
+// point (the vertex, or one edge's endpoint) also stays in the plane, and the remaining points of
+// that primitive (one face corner, or the edge's other endpoint) stay strictly on one side of it,
+// except possibly at t = 0 or t = 1. A cloth on the floor with one vertex lifted: its face meets
+// the floor in one edge, its edge in one endpoint. Then, wherever the lifted point is off the
+// plane, contact is exactly that of a point (the vertex; the edge's endpoint on the plane) with
+// a segment (the face's edge on the plane; the other edge) in the 2D projection that drops the
+// axis; and the coplanarity cubic is the lifted point's height times that projected orientation,
+// so the filter above, which needs a point strictly inside, cannot decide these (the contact is
+// on the face's boundary). Collides when, walked from t = 0, every subinterval before the first
+// that is not apart is apart (the point strictly beyond the segment's line, or strictly beyond
+// one end of the segment, throughout), and on that one the orientation has a single root while
+// the point is strictly between the segment's ends throughout: the contact time is that root
+// (always exact_time). Undecided otherwise, and never apart (a contact at t = 1, where the lifted
+// point may land, is left to the other tests). apart_at_start: the caller knows the primitives do
+// not touch at t = 0 (needed only when the lifted point is in the plane at t = 0).
+CertifiedContact plane_edge_first_contact_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0,
+                                                      const Vec3& f2_t0, const Vec3& v_t1, const Vec3& f0_t1,
+                                                      const Vec3& f1_t1, const Vec3& f2_t1, bool apart_at_start);
+CertifiedContact plane_edge_first_contact_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0,
+                                                    const Vec3& eb1_t0, const Vec3& ea0_t1, const Vec3& ea1_t1,
+                                                    const Vec3& eb0_t1, const Vec3& eb1_t1, bool apart_at_start);
 
 // The filter's first and cheapest test alone, the enclosure of the coplanarity cubic on [0, 1]:
 // never_zero only if it certainly keeps one strict sign (the primitives never meet: what filter_*

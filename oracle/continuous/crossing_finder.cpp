@@ -276,7 +276,7 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                                      m_ee_hit[k], m_ee_path[k], m_ee_hint[c]);
                           }
                       });
-    std::uint64_t paths[7] = {0, 0, 0, 0, 0, 0, 0};
+    std::uint64_t paths[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     for (const std::uint8_t p : m_vf_path) ++paths[p];
     for (const std::uint8_t p : m_ee_path) ++paths[p];
     m_stats.never_coplanar += paths[static_cast<int>(ContactPath::never_coplanar)];
@@ -284,6 +284,7 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     m_stats.touching_at_start += paths[static_cast<int>(ContactPath::touching_at_start)];
     m_stats.filter_apart += paths[static_cast<int>(ContactPath::filter_apart)];
     m_stats.certified_crossings += paths[static_cast<int>(ContactPath::certified_crossing)];
+    m_stats.exact_time_crossings += paths[static_cast<int>(ContactPath::certified_exact_time)];
     m_stats.contact_at_end += paths[static_cast<int>(ContactPath::contact_at_end)];
     m_stats.exact_checks += paths[static_cast<int>(ContactPath::exact)];
 

@@ -35,14 +35,15 @@ struct CrossingFinderStats {
     std::uint64_t vertex_face_candidates = 0;  // in the current list
     std::uint64_t edge_edge_candidates = 0;
     // All calls: the candidate pairs scanned, those whose swept boxes overlap, and the step of
-    // pair_contact.hpp that decided each of those (the last seven add up to box_overlaps).
+    // pair_contact.hpp that decided each of those (the last eight add up to box_overlaps).
     std::uint64_t scanned = 0;
     std::uint64_t box_overlaps = 0;
     std::uint64_t never_coplanar = 0;
     std::uint64_t separating_axis = 0;
     std::uint64_t touching_at_start = 0;
     std::uint64_t filter_apart = 0;
-    std::uint64_t certified_crossings = 0;  // crossings whose time the filter certified
+    std::uint64_t certified_crossings = 0;   // crossings whose time the filter certified
+    std::uint64_t exact_time_crossings = 0;  // crossings the filter certified, timed exactly (root_time.hpp)
     std::uint64_t contact_at_end = 0;
     std::uint64_t exact_checks = 0;  // left to the exact rational check
     // Wall time of all calls, ms: candidate rebuilds; cache check, swept boxes and box tests;

@@ -6,6 +6,8 @@
 #include "oracle/continuous/separation_filter.hpp"
 #include "oracle/continuous/vertex_face_ccd.hpp"
 
+#include "oracle/continuous/root_time.hpp"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Intersections_3/Point_3_Triangle_3.h>
 #include <CGAL/Intersections_3/Segment_3_Segment_3.h>
@@ -40,13 +42,21 @@ bool coplanar(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
     return CGAL::orientation(point(a), point(b), point(c), point(d)) == CGAL::COPLANAR;
 }
 
+// A certified contact's time: the filter's bracket, or the exact check's double of its root.
+double time_of(const CertifiedContact& c, const std::array<Vec3, 4>& x_t0, const std::array<Vec3, 4>& x_t1)
+{
+    return c.exact_time ? exact_root_time(x_t0, x_t1, c.root, c.lo, c.hi) : c.t;
+}
+
 }  // namespace
 
 PairContact vertex_face_contact(const Vec3& v0, const Vec3& a0, const Vec3& b0, const Vec3& c0, const Vec3& v1,
                                 const Vec3& a1, const Vec3& b1, const Vec3& c1, PairHint hint)
 {
     const bool hinted_touch = hint.path == ContactPath::touching_at_start;
-    if (hinted_touch && vertex_face_touch(v0, a0, b0, c0) == Touch::yes) return {0.0, ContactPath::touching_at_start};
+    Touch start = Touch::degenerate;  // not tested yet
+    if (hinted_touch && (start = vertex_face_touch(v0, a0, b0, c0)) == Touch::yes)
+        return {0.0, ContactPath::touching_at_start};
     const bool hinted_axis = hint.path == ContactPath::separating_axis;
     if (hinted_axis) {
         if (const int k = separating_axis_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1, hint.axis); k >= 0)
@@ -58,19 +68,27 @@ PairContact vertex_face_contact(const Vec3& v0, const Vec3& a0, const Vec3& b0, 
         if (const int k = separating_axis_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1, -1); k >= 0)
             return {std::nullopt, ContactPath::separating_axis, static_cast<std::int8_t>(k)};
     }
-    if (!hinted_touch && f.zero_possible_at_start && vertex_face_touch(v0, a0, b0, c0) == Touch::yes)
+    if (!hinted_touch && f.zero_possible_at_start && (start = vertex_face_touch(v0, a0, b0, c0)) == Touch::yes)
         return {0.0, ContactPath::touching_at_start};
+    const bool apart_at_start = !f.zero_possible_at_start || start == Touch::no;
+    const std::array<Vec3, 4> x_t0{v0, a0, b0, c0}, x_t1{v1, a1, b1, c1};
     const CertifiedContact certified = first_contact_filter_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1);
     if (certified.verdict == FilterVerdict::apart) return {std::nullopt, ContactPath::filter_apart};
-    if (certified.verdict == FilterVerdict::collides) return {certified.t, ContactPath::certified_crossing};
+    if (certified.verdict == FilterVerdict::collides)
+        return {time_of(certified, x_t0, x_t1),
+                certified.exact_time ? ContactPath::certified_exact_time : ContactPath::certified_crossing};
+    const CertifiedContact edge = plane_edge_first_contact_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1, apart_at_start);
+    if (edge.verdict == FilterVerdict::collides) return {time_of(edge, x_t0, x_t1), ContactPath::certified_exact_time};
+    const CertifiedContact planar = planar_first_contact_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1);
+    if (planar.verdict == FilterVerdict::apart) return {std::nullopt, ContactPath::filter_apart};
+    if (planar.verdict == FilterVerdict::collides)
+        return {time_of(planar, x_t0, x_t1),
+                planar.exact_time ? ContactPath::certified_exact_time : ContactPath::certified_crossing};
     if (coplanar(a1, b1, c1, v1) && apart_before_end_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1)) {
         const Touch end = vertex_face_touch(v1, a1, b1, c1);
         if (end != Touch::degenerate)
             return {end == Touch::yes ? std::optional<double>(1.0) : std::nullopt, ContactPath::contact_at_end};
     }
-    const CertifiedContact planar = planar_first_contact_vertex_face(v0, a0, b0, c0, v1, a1, b1, c1);
-    if (planar.verdict == FilterVerdict::apart) return {std::nullopt, ContactPath::filter_apart};
-    if (planar.verdict == FilterVerdict::collides) return {planar.t, ContactPath::certified_crossing};
     const RationalQuery q = to_rational_query(v0, a0, b0, c0, v1, a1, b1, c1);
     return {vertex_face_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]), ContactPath::exact};
 }
@@ -79,7 +97,9 @@ PairContact edge_edge_contact(const Vec3& p0, const Vec3& p1, const Vec3& q0, co
                               const Vec3& r1, const Vec3& s0, const Vec3& s1, PairHint hint)
 {
     const bool hinted_touch = hint.path == ContactPath::touching_at_start;
-    if (hinted_touch && edge_edge_touch(p0, p1, q0, q1) == Touch::yes) return {0.0, ContactPath::touching_at_start};
+    Touch start = Touch::degenerate;  // not tested yet
+    if (hinted_touch && (start = edge_edge_touch(p0, p1, q0, q1)) == Touch::yes)
+        return {0.0, ContactPath::touching_at_start};
     const bool hinted_axis = hint.path == ContactPath::separating_axis;
     if (hinted_axis) {
         if (const int k = separating_axis_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, hint.axis); k >= 0)
@@ -91,19 +111,27 @@ PairContact edge_edge_contact(const Vec3& p0, const Vec3& p1, const Vec3& q0, co
         if (const int k = separating_axis_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, -1); k >= 0)
             return {std::nullopt, ContactPath::separating_axis, static_cast<std::int8_t>(k)};
     }
-    if (!hinted_touch && f.zero_possible_at_start && edge_edge_touch(p0, p1, q0, q1) == Touch::yes)
+    if (!hinted_touch && f.zero_possible_at_start && (start = edge_edge_touch(p0, p1, q0, q1)) == Touch::yes)
         return {0.0, ContactPath::touching_at_start};
+    const bool apart_at_start = !f.zero_possible_at_start || start == Touch::no;
+    const std::array<Vec3, 4> x_t0{p0, p1, q0, q1}, x_t1{r0, r1, s0, s1};
     const CertifiedContact certified = first_contact_filter_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1);
     if (certified.verdict == FilterVerdict::apart) return {std::nullopt, ContactPath::filter_apart};
-    if (certified.verdict == FilterVerdict::collides) return {certified.t, ContactPath::certified_crossing};
+    if (certified.verdict == FilterVerdict::collides)
+        return {time_of(certified, x_t0, x_t1),
+                certified.exact_time ? ContactPath::certified_exact_time : ContactPath::certified_crossing};
+    const CertifiedContact edge = plane_edge_first_contact_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, apart_at_start);
+    if (edge.verdict == FilterVerdict::collides) return {time_of(edge, x_t0, x_t1), ContactPath::certified_exact_time};
+    const CertifiedContact planar = planar_first_contact_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1);
+    if (planar.verdict == FilterVerdict::apart) return {std::nullopt, ContactPath::filter_apart};
+    if (planar.verdict == FilterVerdict::collides)
+        return {time_of(planar, x_t0, x_t1),
+                planar.exact_time ? ContactPath::certified_exact_time : ContactPath::certified_crossing};
     if (coplanar(r0, r1, s0, s1) && apart_before_end_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1)) {
         const Touch end = edge_edge_touch(r0, r1, s0, s1);
         if (end != Touch::degenerate)
             return {end == Touch::yes ? std::optional<double>(1.0) : std::nullopt, ContactPath::contact_at_end};
     }
-    const CertifiedContact planar = planar_first_contact_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1);
-    if (planar.verdict == FilterVerdict::apart) return {std::nullopt, ContactPath::filter_apart};
-    if (planar.verdict == FilterVerdict::collides) return {planar.t, ContactPath::certified_crossing};
     const RationalQuery q = to_rational_query(p0, p1, q0, q1, r0, r1, s0, s1);
     return {edge_edge_first_contact(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]), ContactPath::exact};
 }

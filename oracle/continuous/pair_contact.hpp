@@ -40,6 +40,7 @@ enum class ContactPath {
     touching_at_start,
     filter_apart,
     certified_crossing,
+    certified_exact_time,
     contact_at_end,
     exact,
 };
