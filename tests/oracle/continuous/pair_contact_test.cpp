@@ -11,7 +11,9 @@
 #include "oracle/continuous/crossing_finder.hpp"
 #include "oracle/continuous/edge_edge_ccd.hpp"
 #include "oracle/continuous/rational_point.hpp"
+#include "oracle/continuous/sample_queries.hpp"
 #include "oracle/continuous/vertex_face_ccd.hpp"
+#include "support/sample_query_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -300,6 +302,195 @@ TEST(PairContact, ApartBeforeTheEndNeverHidesAnEarlierContact)
         EXPECT_GT(apart[vf], 500);
         EXPECT_GT(earlier[vf], 50);  // there were earlier contacts to hide
     }
+}
+
+// A primitive lying in an axis-aligned plane and the other meeting it there only along an edge
+// (a face with one corner lifted) or at an endpoint (an edge with one end lifted): the contacts
+// the plane-edge stage certifies (plane_edge_first_contact_*, on the face's boundary, where the
+// filter cannot see them), timed by the exact bisection. The same answer as the exact check and
+// the same time, bit for bit; most contacts decided so. The lifted point stays strictly on one
+// side, or touches the plane at t = 0 or t = 1 only, or crosses it (not for this stage: then the
+// other steps decide); motion large, or tiny against the coordinates (0.5 + 1e-6 steps).
+Query plane_edge_query(std::mt19937& rng, bool vf, int i)
+{
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const int axis = i % 3;
+    const bool tiny = i % 4 >= 2;
+    const double level = i % 2 ? 0.0 : 0.3 * u(rng);
+    Query q;
+    for (int k = 0; k < 4; ++k) {
+        Vec3 p =
+            tiny ? Vec3(0.5 + 0.01 * u(rng), 0.5 + 0.01 * u(rng), 0.5 + 0.01 * u(rng)) : Vec3(u(rng), u(rng), u(rng));
+        p[axis] = level;
+        q[k] = p;
+        Vec3 d = tiny ? Vec3(0.02 * u(rng), 0.02 * u(rng), 0.02 * u(rng)) : Vec3(u(rng), u(rng), u(rng));
+        d[axis] = 0.0;
+        q[k + 4] = q[k] + d;
+    }
+    // The lifted point: a face corner (vf) or an endpoint of the second edge.
+    const int lifted = vf ? 1 + i % 3 : 2 + i % 2;
+    const double h0 = 0.2 * std::abs(u(rng)) + 1e-3, h1 = 0.2 * std::abs(u(rng)) + 1e-3;
+    const double sign = u(rng) < 0 ? -1.0 : 1.0;
+    switch ((i / 4) % 5) {
+    case 0: q[lifted][axis] += sign * h0, q[lifted + 4][axis] += sign * h1; break;
+    case 1: q[lifted + 4][axis] += sign * h1; break;                                     // in the plane at t = 0
+    case 2: q[lifted][axis] += sign * h0; break;                                         // lands in the plane at t = 1
+    case 3: q[lifted][axis] += sign * h0, q[lifted + 4][axis] -= sign * h1; break;       // crosses it
+    default: q[lifted][axis] += sign * 1e-9, q[lifted + 4][axis] += sign * 1e-9; break;  // barely lifted
+    }
+    return q;
+}
+
+TEST(PairContact, PlaneEdgeContactsAgreeWithTheExactCheck)
+{
+    std::mt19937 rng(314);
+    // contacts: inside the step (0 < t < 1) with the lifted point never crossing the plane (the
+    // stage's configurations); by_stage: those the stage alone certified.
+    int by_stage[2] = {0, 0}, contacts[2] = {0, 0};
+    for (int i = 0; i < 4000; ++i)
+        for (int vf = 0; vf < 2; ++vf) {
+            const Query q = plane_edge_query(rng, vf == 1, i);
+            const PairContact got = vf ? staged_vf(q) : staged_ee(q);
+            const std::optional<double> want = vf ? exact_vf(q) : exact_ee(q);
+            expect_same(got, want, q, vf ? "plane-edge vertex-face" : "plane-edge edge-edge", -3);
+            if (testing::Test::HasFailure()) return;
+            const bool inside = want && *want > 0.0 && *want < 1.0 && (i / 4) % 5 != 3;
+            contacts[vf] += inside;
+            // The stage alone: a collision it certifies is the exact first contact, bit for bit.
+            // Its precondition: apart_at_start only when the pair does not touch at t = 0.
+            const bool apart_at_start = !want || *want > 0.0;
+            const CertifiedContact c =
+                vf ? plane_edge_first_contact_vertex_face(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7],
+                                                          apart_at_start)
+                   : plane_edge_first_contact_edge_edge(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7], apart_at_start);
+            if (c.verdict == FilterVerdict::undecided) continue;
+            ASSERT_EQ(c.verdict, FilterVerdict::collides) << describe(q);
+            ASSERT_TRUE(c.exact_time);
+            ASSERT_TRUE(want.has_value()) << describe(q);
+            by_stage[vf] += inside;
+            const std::array<Vec3, 4> x0{q[0], q[1], q[2], q[3]}, x1{q[4], q[5], q[6], q[7]};
+            EXPECT_EQ(exact_root_time(x0, x1, c.root, c.lo, c.hi), *want) << describe(q);
+        }
+    for (int vf = 0; vf < 2; ++vf) {
+        std::printf("plane-edge %s: contacts inside the step %d, certified by the stage %d\n",
+                    vf ? "vertex-face" : "edge-edge", contacts[vf], by_stage[vf]);
+        EXPECT_GT(contacts[vf], 400);
+        EXPECT_GT(by_stage[vf], contacts[vf] / 2);
+    }
+}
+
+// Crossings with motion tiny against the coordinates (a cloth at 0.5 m moving 1e-6 per step),
+// in 3D and in one plane: doubles cannot bracket the time to kCertifiedTimeError, so the filter's
+// certified contacts are timed by the exact bisection (certified_exact_time), bit for bit the
+// exact check's time.
+TEST(PairContact, TinyMotionCrossingsAreTimedExactly)
+{
+    std::mt19937 rng(2718);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const auto random = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+    int exact_timed[2][2] = {{0, 0}, {0, 0}}, contacts[2][2] = {{0, 0}, {0, 0}};
+    for (int i = 0; i < 3000; ++i)
+        for (int planar = 0; planar < 2; ++planar)
+            for (int vf = 0; vf < 2; ++vf) {
+                const double scale = i % 2 ? 1e-6 : 1e-4;
+                // A triangle (or an edge) of size ~0.01 near (0.5, 0.5, 0.5), in the plane y = 0.5
+                // when planar; n: its normal (planar: an in-plane normal of the crossed edge).
+                Query q;
+                for (int k = 0; k < 4; ++k) {
+                    q[k] = Vec3(0.5, 0.5, 0.5) + 0.01 * random();
+                    if (planar) q[k].y() = 0.5;
+                }
+                const Vec3 up(0, 1, 0);
+                const double before = scale * (0.5 + std::abs(u(rng))), after = scale * (0.5 + std::abs(u(rng)));
+                if (vf) {
+                    const Vec3 face = (q[2] - q[1]).cross(q[3] - q[1]);
+                    if (planar) {  // the vertex enters through the edge (f0, f1), from outside
+                        Vec3 n = (q[2] - q[1]).cross(up).normalized();
+                        if (n.dot(q[3] - q[1]) > 0) n = -n;
+                        const Vec3 on = q[1] + (0.2 + 0.6 * std::abs(u(rng))) * (q[2] - q[1]);
+                        q[0] = on + before * n;
+                        q[4] = on - after * n;
+                    } else {  // the vertex passes through the face's plane inside the face
+                        const Vec3 n = face.normalized();
+                        double w[3] = {0.1 + std::abs(u(rng)), 0.1 + std::abs(u(rng)), 0.1 + std::abs(u(rng))};
+                        const double sum = w[0] + w[1] + w[2];
+                        const Vec3 in = (w[0] * q[1] + w[1] * q[2] + w[2] * q[3]) / sum;
+                        q[0] = in + before * n;
+                        q[4] = in - after * n;
+                    }
+                    for (int k = 1; k < 4; ++k) q[k + 4] = q[k] + 0.1 * scale * random();
+                } else {
+                    // The second edge, across the first's middle: it passes through the first
+                    // (3D: along their common normal; planar: one endpoint reaches the first).
+                    const Vec3 along = q[1] - q[0], mid = (q[0] + q[1]) / 2.0;
+                    const Vec3 n = planar ? along.cross(up).normalized() : along.cross(random()).normalized();
+                    const Vec3 across = planar ? n : along.cross(n).normalized();
+                    if (planar) {
+                        q[2] = mid + before * n;
+                        q[3] = mid + 0.005 * n;
+                        q[6] = mid - after * n;
+                        q[7] = q[3] - (before + after) * n;
+                    } else {
+                        q[2] = mid - 0.005 * across + before * n;
+                        q[3] = mid + 0.005 * across + before * n;
+                        q[6] = q[2] - (before + after) * n;
+                        q[7] = q[3] - (before + after) * n;
+                    }
+                    for (int k = 0; k < 2; ++k) q[k + 4] = q[k] + 0.1 * scale * random();
+                }
+                if (planar) {  // everything in the plane y = 0.5 exactly
+                    for (Vec3& p : q) p.y() = 0.5;
+                }
+                const PairContact got = vf ? staged_vf(q) : staged_ee(q);
+                const std::optional<double> want = vf ? exact_vf(q) : exact_ee(q);
+                expect_same(got, want, q, vf ? "tiny-motion vertex-face" : "tiny-motion edge-edge", -4);
+                if (testing::Test::HasFailure()) return;
+                exact_timed[planar][vf] += got.path == ContactPath::certified_exact_time;
+                contacts[planar][vf] += want.has_value();
+            }
+    for (int planar = 0; planar < 2; ++planar)
+        for (int vf = 0; vf < 2; ++vf) {
+            std::printf("tiny motion, %s %s: contacts %d, timed exactly %d\n", planar ? "planar" : "3D",
+                        vf ? "vertex-face" : "edge-edge", contacts[planar][vf], exact_timed[planar][vf]);
+            EXPECT_GT(contacts[planar][vf], 1000);
+            EXPECT_GT(exact_timed[planar][vf], contacts[planar][vf] / 2);
+        }
+}
+
+// The staged narrow phase on every Sample-Queries query (EXTERNAL ground truth: the gt column),
+// on the doubles (every upstream coordinate is one): 0 false positives, 0 false negatives, and
+// a time of impact exactly the exact check's wherever a step other than the bracketed filter
+// decided.
+TEST(PairContact, AgreesWithEverySampleQueriesGroundTruthLabel)
+{
+    FIXDEC_REQUIRE_DATA();
+    const auto files = test::sample_query_files();
+    ASSERT_FALSE(files.empty());
+    std::size_t total = 0, fp = 0, fn = 0;
+    std::map<ContactPath, int> paths;
+    for (const auto& file : files) {
+        for (const SampleQuery& sq : read_sample_queries(file.path)) {
+            if (!sq.exact_doubles) continue;
+            const Query& q = sq.doubles;
+            const bool vf = file.kind == QueryKind::vertex_face;
+            const PairContact got = vf ? staged_vf(q) : staged_ee(q);
+            ++total;
+            ++paths[got.path];
+            fp += got.t.has_value() && !sq.expected;
+            fn += !got.t.has_value() && sq.expected;
+            EXPECT_EQ(got.t.has_value(), sq.expected) << file.path.string() << ":" << sq.line;
+            const std::optional<double> want = vf ? exact_vf(q) : exact_ee(q);
+            expect_same(got, want, q, vf ? "sample vertex-face" : "sample edge-edge", -5);
+        }
+    }
+    std::string line;
+    for (const auto& [p, count] : paths)
+        line += " " + std::to_string(static_cast<int>(p)) + ":" + std::to_string(count);
+    std::printf("Sample-Queries through the staged narrow phase: %zu queries, FP %zu, FN %zu; paths%s\n", total, fp, fn,
+                line.c_str());
+    EXPECT_EQ(total, 3324u);
+    EXPECT_EQ(fp, 0u);
+    EXPECT_EQ(fn, 0u);
 }
 
 // The float swept boxes of CrossingFinder keep a pair whose double boxes touch at one value that
