@@ -5,7 +5,7 @@
 // substep, as `fixdec run` does. Per frame: the oracle's wall time (all substeps) and the
 // engine's self_collision frame_ms (EffectTiming). Counters: ratio = oracle / self-collision over
 // the whole run, both per frame in ms, the crossings counted, and how often the oracle rebuilt its
-// candidate list. One iteration is the whole run; the manual time is the oracle's.
+// candidate list (in full, or for a few vertices). One iteration is the whole run; the manual time is the oracle's.
 #include "core/engine/engine.hpp"
 #include "core/engine/step_observer.hpp"
 #include "core/scene/scene.hpp"
@@ -115,6 +115,7 @@ void bm_continuous(benchmark::State& state, int n, int frames, int threads)
         state.counters["crossings"] = static_cast<double>(observer.crossings());
         state.counters["substeps"] = static_cast<double>(observer.finder_stats().calls);
         state.counters["rebuilds"] = static_cast<double>(observer.finder_stats().rebuilds);
+        state.counters["partial_rebuilds"] = static_cast<double>(observer.finder_stats().partial_rebuilds);
         const oracle::CrossingFinderStats& st = observer.finder_stats();
         const double substeps = static_cast<double>(st.calls);
         // Per substep: candidates scanned, pairs whose swept boxes overlap, and the step that
@@ -126,6 +127,7 @@ void bm_continuous(benchmark::State& state, int n, int frames, int threads)
         state.counters["touching_at_start_per_substep"] = static_cast<double>(st.touching_at_start) / substeps;
         state.counters["filter_apart_per_substep"] = static_cast<double>(st.filter_apart) / substeps;
         state.counters["certified_crossing_per_substep"] = static_cast<double>(st.certified_crossings) / substeps;
+        state.counters["exact_time_crossing_per_substep"] = static_cast<double>(st.exact_time_crossings) / substeps;
         state.counters["contact_at_end_per_substep"] = static_cast<double>(st.contact_at_end) / substeps;
         state.counters["exact_per_substep"] = static_cast<double>(st.exact_checks) / substeps;
         state.counters["rebuild_ms_per_frame"] = st.rebuild_ms / frames;

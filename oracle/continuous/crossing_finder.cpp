@@ -102,16 +102,127 @@ void CrossingFinder::set_mesh(std::size_t n, const std::vector<Triangle>& F)
         }
     std::sort(m_edges.begin(), m_edges.end());
     m_edges.erase(std::unique(m_edges.begin(), m_edges.end()), m_edges.end());
+    // Each vertex's faces and edges (a face that repeats a vertex lists it once).
+    const auto csr = [n](std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& items, std::size_t count,
+                         auto&& vertices_of) {
+        begin.assign(n + 1, 0);
+        for (std::size_t i = 0; i < count; ++i) vertices_of(i, [&](std::uint32_t v) { ++begin[v + 1]; });
+        for (std::size_t v = 0; v < n; ++v) begin[v + 1] += begin[v];
+        items.resize(begin[n]);
+        std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+        for (std::size_t i = 0; i < count; ++i)
+            vertices_of(i, [&](std::uint32_t v) { items[fill[v]++] = static_cast<std::uint32_t>(i); });
+    };
+    csr(m_vertex_face_begin, m_vertex_faces, F.size(), [&](std::size_t f, auto&& add) {
+        const Triangle& t = F[f];
+        add(t[0]);
+        if (t[1] != t[0]) add(t[1]);
+        if (t[2] != t[0] && t[2] != t[1]) add(t[2]);
+    });
+    csr(m_vertex_edge_begin, m_vertex_edges, m_edges.size(), [&](std::size_t e, auto&& add) {
+        add(m_edges[e][0]);
+        add(m_edges[e][1]);
+    });
+    m_dirty_vertices.clear();
+    m_dirty_faces.clear();
+    m_dirty_edges.clear();
+    m_dirty_vertex.assign(n, 0);
+    m_dirty_face.assign(F.size(), 0);
+    m_dirty_edge.assign(m_edges.size(), 0);
+    m_now_vertex.assign(n, 0);
+    m_now_face.assign(F.size(), 0);
+    m_now_edge.assign(m_edges.size(), 0);
 }
 
-bool CrossingFinder::cache_holds(const Positions& x_t0, const Positions& x_t1) const
+// Cells of about the mean box's largest extent over the boxes' bounds, at most 2^21 cells.
+void CrossingFinder::BoxGrid::build(const std::vector<Aabb>& boxes)
 {
+    Aabb all = boxes.empty() ? Aabb{} : boxes[0];
+    double extent = 0.0;
+    for (const Aabb& b : boxes) {
+        extend(all, b);
+        extent += std::max({b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]});
+    }
+    double size = boxes.empty() ? 1.0 : extent / static_cast<double>(boxes.size());
+    for (int k = 0; k < 3; ++k) size = std::max(size, (all.hi[k] - all.lo[k]) / 128.0);
+    if (!(size > 0.0) || !std::isfinite(size)) size = 1.0;
+    origin = all.lo;
+    inv_cell = 1.0 / size;
+    for (int k = 0; k < 3; ++k) dims[k] = std::clamp(static_cast<int>((all.hi[k] - all.lo[k]) * inv_cell) + 1, 1, 129);
+    const std::size_t cells = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+    const auto for_cells = [&](const Aabb& b, auto&& f) {
+        const int x0 = cell(0, b.lo[0]), x1 = cell(0, b.hi[0]), y0 = cell(1, b.lo[1]), y1 = cell(1, b.hi[1]);
+        const int z0 = cell(2, b.lo[2]), z1 = cell(2, b.hi[2]);
+        for (int z = z0; z <= z1; ++z)
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) f((static_cast<std::size_t>(z) * dims[1] + y) * dims[0] + x);
+    };
+    begin.assign(cells + 1, 0);
+    for (const Aabb& b : boxes) for_cells(b, [&](std::size_t c) { ++begin[c + 1]; });
+    for (std::size_t c = 0; c < cells; ++c) begin[c + 1] += begin[c];
+    items.resize(begin[cells]);
+    fill.assign(begin.begin(), begin.end() - 1);
+    for (std::size_t j = 0; j < boxes.size(); ++j)
+        for_cells(boxes[j], [&](std::size_t c) { items[fill[c]++] = static_cast<std::uint32_t>(j); });
+}
+
+// A monotone function of x (so a point of a box is in a cell the box was binned in).
+int CrossingFinder::BoxGrid::cell(int k, double x) const
+{
+    const double c = (x - origin[k]) * inv_cell;
+    if (!(c >= 0.0)) return 0;  // NaN cannot happen (finite input), -inf neither
+    return c >= dims[k] - 1 ? dims[k] - 1 : static_cast<int>(c);
+}
+
+// Each overlapping box once: from the cell holding the lower corner of the two boxes'
+// intersection (a point of both, so in a cell both were binned in or visit).
+template <class F>
+void CrossingFinder::BoxGrid::query(const Aabb& b, const std::vector<Aabb>& boxes,
+                                    const std::vector<std::uint8_t>& skip, F&& f) const
+{
+    const int x0 = cell(0, b.lo[0]), x1 = cell(0, b.hi[0]), y0 = cell(1, b.lo[1]), y1 = cell(1, b.hi[1]);
+    const int z0 = cell(2, b.lo[2]), z1 = cell(2, b.hi[2]);
+    for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                const std::size_t c = (static_cast<std::size_t>(z) * dims[1] + y) * dims[0] + x;
+                for (std::uint32_t i = begin[c]; i < begin[c + 1]; ++i) {
+                    const std::uint32_t j = items[i];
+                    if (skip[j] || !boxes[j].overlaps(b)) continue;
+                    if (cell(0, std::max(b.lo[0], boxes[j].lo[0])) != x ||
+                        cell(1, std::max(b.lo[1], boxes[j].lo[1])) != y ||
+                        cell(2, std::max(b.lo[2], boxes[j].lo[2])) != z)
+                        continue;
+                    f(j);
+                }
+            }
+}
+
+bool CrossingFinder::find_escaped(const Positions& x_t0, const Positions& x_t1)
+{
+    m_escaped.clear();
     if (!m_cache_valid) return false;
     for (Eigen::Index v = 0; v < x_t0.cols(); ++v) {
         const Aabb& box = m_cached_vertex[static_cast<std::size_t>(v)];
-        if (!contains(box, x_t0, v) || !contains(box, x_t1, v)) return false;
+        if (!contains(box, x_t0, v) || !contains(box, x_t1, v)) m_escaped.push_back(static_cast<std::uint32_t>(v));
     }
     return true;
+}
+
+// The swept box, reaching kAhead steps further along the motion, grown by the margin and the
+// vertex's own motion (each bound rounded outward: inflated()).
+Aabb CrossingFinder::cached_box(const Positions& x_t0, const Positions& x_t1, std::size_t v) const
+{
+    const Vec3 a = x_t0.col(static_cast<Eigen::Index>(v)), b = x_t1.col(static_cast<Eigen::Index>(v));
+    Aabb box = aabb_of(a, b);
+    if (m_margin <= 0.0) return box;
+    const Vec3 d = b - a;
+    const Vec3 ahead = b + kAhead * d;
+    for (int k = 0; k < 3; ++k) {
+        box.lo[k] = std::min(box.lo[k], ahead[k]);
+        box.hi[k] = std::max(box.hi[k], ahead[k]);
+    }
+    return inflated(box, m_margin * m_mean_edge + d.cwiseAbs().maxCoeff());
 }
 
 void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F)
@@ -121,17 +232,19 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
     double edge_sum = 0.0;
     for (const Edge& e : m_edges) edge_sum += (x_t0.col(e[0]) - x_t0.col(e[1])).norm();
     m_mean_edge = m_edges.empty() ? 0.0 : edge_sum / static_cast<double>(m_edges.size());
-    double motion = 0.0;
-    for (Eigen::Index v = 0; v < x_t0.cols(); ++v)
-        motion = std::max(motion, (x_t1.col(v) - x_t0.col(v)).cwiseAbs().maxCoeff());
-    const double grow = m_margin > 0.0 ? m_margin * m_mean_edge + motion : 0.0;
-
     m_cached_vertex.resize(n);
-    for (std::size_t v = 0; v < n; ++v) {
-        const Aabb swept = aabb_of(x_t0.col(static_cast<Eigen::Index>(v)), x_t1.col(static_cast<Eigen::Index>(v)));
-        m_cached_vertex[v] = grow > 0.0 ? inflated(swept, grow) : swept;
-    }
+    for (std::size_t v = 0; v < n; ++v) m_cached_vertex[v] = cached_box(x_t0, x_t1, v);
     primitive_boxes(m_cached_vertex, F, m_edges, m_cached_face, m_cached_edge);
+    // The grids for partial rebuilds, and nothing dirty.
+    if (m_margin > 0.0)
+        tbb::parallel_invoke([&] { m_vertex_grid.build(m_cached_vertex); }, [&] { m_face_grid.build(m_cached_face); },
+                             [&] { m_edge_grid.build(m_cached_edge); });
+    for (const std::uint32_t v : m_dirty_vertices) m_dirty_vertex[v] = 0;
+    for (const std::uint32_t f : m_dirty_faces) m_dirty_face[f] = 0;
+    for (const std::uint32_t e : m_dirty_edges) m_dirty_edge[e] = 0;
+    m_dirty_vertices.clear();
+    m_dirty_faces.clear();
+    m_dirty_edges.clear();
 
     // Vertex-face (the vertex is no corner of the face) and edge-edge (no shared vertex, each
     // unordered pair once as (low, high)), side by side.
@@ -163,6 +276,99 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
     m_stats.vertex_face_candidates = m_vf.size();
     m_stats.edge_edge_candidates = m_ee.size();
     m_cache_valid = true;
+}
+
+void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F)
+{
+    ++m_stats.partial_rebuilds;
+    // The escaped vertices' new boxes, and their faces' and edges'; all of them dirty.
+    m_now_faces.clear();
+    m_now_edges.clear();
+    for (const std::uint32_t v : m_escaped) {
+        m_cached_vertex[v] = cached_box(x_t0, x_t1, v);
+        m_now_vertex[v] = 1;
+        if (!m_dirty_vertex[v]) m_dirty_vertices.push_back(v);
+        m_dirty_vertex[v] = 1;
+    }
+    for (const std::uint32_t v : m_escaped) {
+        for (std::uint32_t i = m_vertex_face_begin[v]; i < m_vertex_face_begin[v + 1]; ++i) {
+            const std::uint32_t f = m_vertex_faces[i];
+            if (m_now_face[f]) continue;
+            m_now_face[f] = 1;
+            m_now_faces.push_back(f);
+            const Triangle& t = F[f];
+            m_cached_face[f] = m_cached_vertex[t[0]];
+            extend(m_cached_face[f], m_cached_vertex[t[1]]);
+            extend(m_cached_face[f], m_cached_vertex[t[2]]);
+            if (!m_dirty_face[f]) m_dirty_faces.push_back(f);
+            m_dirty_face[f] = 1;
+        }
+        for (std::uint32_t i = m_vertex_edge_begin[v]; i < m_vertex_edge_begin[v + 1]; ++i) {
+            const std::uint32_t e = m_vertex_edges[i];
+            if (m_now_edge[e]) continue;
+            m_now_edge[e] = 1;
+            m_now_edges.push_back(e);
+            m_cached_edge[e] = m_cached_vertex[m_edges[e][0]];
+            extend(m_cached_edge[e], m_cached_vertex[m_edges[e][1]]);
+            if (!m_dirty_edge[e]) m_dirty_edges.push_back(e);
+            m_dirty_edge[e] = 1;
+        }
+    }
+    // Drop the changed primitives' pairs (with their hints).
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < m_vf.size(); ++k) {
+        if (m_now_vertex[m_vf[k].first] || m_now_face[m_vf[k].second]) continue;
+        m_vf[kept] = m_vf[k];
+        m_vf_hint[kept++] = m_vf_hint[k];
+    }
+    m_vf.resize(kept);
+    m_vf_hint.resize(kept);
+    kept = 0;
+    for (std::size_t k = 0; k < m_ee.size(); ++k) {
+        if (m_now_edge[m_ee[k].first] || m_now_edge[m_ee[k].second]) continue;
+        m_ee[kept] = m_ee[k];
+        m_ee_hint[kept++] = m_ee_hint[k];
+    }
+    m_ee.resize(kept);
+    m_ee_hint.resize(kept);
+    // Their pairs again: against the clean primitives through the grids, against the dirty ones
+    // directly. A pair of two changed primitives is found from one side only.
+    const auto add_vf = [&](std::uint32_t v, std::uint32_t f) {
+        const Triangle& t = F[f];
+        if (v == t[0] || v == t[1] || v == t[2]) return;
+        m_vf.push_back({v, f});
+        m_vf_hint.push_back(PairHint{});
+    };
+    for (const std::uint32_t v : m_escaped) {  // against every face
+        const Aabb& box = m_cached_vertex[v];
+        m_face_grid.query(box, m_cached_face, m_dirty_face, [&](std::uint32_t f) { add_vf(v, f); });
+        for (const std::uint32_t f : m_dirty_faces)
+            if (box.overlaps(m_cached_face[f])) add_vf(v, f);
+    }
+    for (const std::uint32_t f : m_now_faces) {  // against every vertex that did not escape
+        const Aabb& box = m_cached_face[f];
+        m_vertex_grid.query(box, m_cached_vertex, m_dirty_vertex, [&](std::uint32_t v) { add_vf(v, f); });
+        for (const std::uint32_t v : m_dirty_vertices)
+            if (!m_now_vertex[v] && box.overlaps(m_cached_vertex[v])) add_vf(v, f);
+    }
+    const auto add_ee = [&](std::uint32_t e, std::uint32_t g) {
+        const Edge& a = m_edges[e];
+        const Edge& b = m_edges[g];
+        if (a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1]) return;
+        m_ee.push_back({std::min(e, g), std::max(e, g)});
+        m_ee_hint.push_back(PairHint{});
+    };
+    for (const std::uint32_t e : m_now_edges) {
+        const Aabb& box = m_cached_edge[e];
+        m_edge_grid.query(box, m_cached_edge, m_dirty_edge, [&](std::uint32_t g) { add_ee(e, g); });
+        for (const std::uint32_t g : m_dirty_edges)
+            if ((!m_now_edge[g] || e < g) && box.overlaps(m_cached_edge[g])) add_ee(e, g);
+    }
+    for (const std::uint32_t v : m_escaped) m_now_vertex[v] = 0;
+    for (const std::uint32_t f : m_now_faces) m_now_face[f] = 0;
+    for (const std::uint32_t e : m_now_edges) m_now_edge[e] = 0;
+    m_stats.vertex_face_candidates = m_vf.size();
+    m_stats.edge_edge_candidates = m_ee.size();
 }
 
 void CrossingFinder::FloatBoxes::resize(std::size_t n)
@@ -201,9 +407,13 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     if (n == 0 || F.empty()) return;
     set_mesh(n, F);
     const Clock::time_point scan_start = Clock::now();
-    if (!cache_holds(x_t0, x_t1)) {
+    const bool valid = find_escaped(x_t0, x_t1);
+    if (!valid || !m_escaped.empty()) {
         const Clock::time_point rebuild_start = Clock::now();
-        rebuild(x_t0, x_t1, F);
+        if (valid && m_margin > 0.0 && m_dirty_vertices.size() + m_escaped.size() <= n / kPartialShare)
+            partial_rebuild(x_t0, x_t1, F);
+        else
+            rebuild(x_t0, x_t1, F);
         m_stats.rebuild_ms += ms_since(rebuild_start);
     }
 

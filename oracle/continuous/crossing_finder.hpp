@@ -5,11 +5,18 @@
 // one call to the next, so after warm-up a call allocates nothing unless the candidates grow.
 //
 // Candidates (a Verlet list): at a rebuild every vertex gets a cached box, its swept box of that
-// call grown by a margin, and a triangle's or an edge's cached box is the union of its vertices'.
-// The pairs whose cached boxes overlap (OverlapFinder, exact comparisons), less the pairs that
-// share a vertex, are kept. A later call reuses them while every vertex's start and end position
-// lie in its cached box (exact comparisons): then every swept box lies in its cached box, so no
-// pair whose swept boxes overlap is missing from the list. Otherwise the list is rebuilt.
+// call extended kAhead steps further along its motion and grown by a margin (a share of the mean
+// edge plus its own motion), and a triangle's or an edge's cached box is the union of its
+// vertices'. The pairs whose cached boxes overlap (OverlapFinder, exact comparisons), less the
+// pairs that share a vertex, are kept. A later call reuses them while every vertex's start and
+// end position lie in its cached box (exact comparisons): then every swept box lies in its cached
+// box, so no pair whose swept boxes overlap is missing from the list. When a few vertices leave
+// their boxes (at most kPartialShare of them since the last full rebuild), only those get new
+// boxes, with their faces and edges, and only the pairs of those primitives are found again
+// (partial rebuild): against the others through uniform grids of the cached boxes built at the
+// full rebuild (BoxGrid; exact comparisons, each pair once), against the ones changed since by
+// brute force; the list then holds again every non-adjacent pair whose cached boxes overlap.
+// Otherwise the list is rebuilt in full.
 //
 // Each call: the swept boxes in floats, rounded outward (lower bounds down, upper bounds up, so a
 // float box holds its double box and the float test never drops an overlapping pair), stored
@@ -31,7 +38,8 @@ namespace fixdec::oracle {
 
 struct CrossingFinderStats {
     std::uint64_t calls = 0;
-    std::uint64_t rebuilds = 0;                // calls that rebuilt the candidate list
+    std::uint64_t rebuilds = 0;                // calls that rebuilt the candidate list in full
+    std::uint64_t partial_rebuilds = 0;        // calls that rebuilt the pairs of a few vertices
     std::uint64_t vertex_face_candidates = 0;  // in the current list
     std::uint64_t edge_edge_candidates = 0;
     // All calls: the candidate pairs scanned, those whose swept boxes overlap, and the step of
@@ -65,8 +73,25 @@ public:
 
     const CrossingFinderStats& stats() const { return m_stats; }
 
+    // The share of vertices that may have left their boxes since the last full rebuild before a
+    // full one, and how many steps of its own motion a vertex's cached box reaches ahead.
+    static constexpr std::size_t kPartialShare = 32;  // 1 / 32
+    static constexpr double kAhead = 2.0;
+
 private:
     using Edge = std::array<std::uint32_t, 2>;
+    // A uniform grid of boxes (CSR: the boxes overlapping each cell), built at a full rebuild.
+    struct BoxGrid {
+        std::array<double, 3> origin{0, 0, 0};
+        double inv_cell = 1.0;
+        std::array<int, 3> dims{1, 1, 1};
+        std::vector<std::uint32_t> begin, items, fill;
+        void build(const std::vector<Aabb>& boxes);
+        int cell(int k, double x) const;
+        // f(j) once for every j with !skip[j] whose box overlaps b (closed boxes).
+        template <class F>
+        void query(const Aabb& b, const std::vector<Aabb>& boxes, const std::vector<std::uint8_t>& skip, F&& f) const;
+    };
     // Float boxes axis by axis (lo[k][i], hi[k][i]), rounded outward from the double ones.
     struct FloatBoxes {
         std::vector<float> lo[3], hi[3];
@@ -76,8 +101,11 @@ private:
     void keep_overlapping(const Pairs& pairs, const FloatBoxes& a, const FloatBoxes& b,
                           std::vector<std::uint32_t>& kept);
     void set_mesh(std::size_t n, const std::vector<Triangle>& F);
-    bool cache_holds(const Positions& x_t0, const Positions& x_t1) const;
+    // The vertices that left their cached boxes (m_escaped); false when the cache is not valid.
+    bool find_escaped(const Positions& x_t0, const Positions& x_t1);
+    Aabb cached_box(const Positions& x_t0, const Positions& x_t1, std::size_t v) const;
     void rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
+    void partial_rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
 
     double m_margin;
     CrossingFinderStats m_stats;
@@ -87,6 +115,16 @@ private:
     std::vector<Edge> m_edges;  // each mesh edge once, (low, high), sorted
     double m_mean_edge = 0.0;   // at the last rebuild
     bool m_cache_valid = false;
+    // Per vertex, its faces and its edges (CSR).
+    std::vector<std::uint32_t> m_vertex_face_begin, m_vertex_faces, m_vertex_edge_begin, m_vertex_edges;
+    // Grids of the cached boxes at the last full rebuild; the primitives whose cached boxes
+    // changed since (dirty: their grid entries are stale), as flags and lists; and those changed
+    // by the current partial rebuild (flags).
+    BoxGrid m_vertex_grid, m_face_grid, m_edge_grid;
+    std::vector<std::uint8_t> m_dirty_vertex, m_dirty_face, m_dirty_edge;
+    std::vector<std::uint32_t> m_dirty_vertices, m_dirty_faces, m_dirty_edges;
+    std::vector<std::uint8_t> m_now_vertex, m_now_face, m_now_edge;
+    std::vector<std::uint32_t> m_escaped, m_now_faces, m_now_edges;
     // Cached boxes (vertices, triangles, edges) and the candidate pairs they give.
     std::vector<Aabb> m_cached_vertex, m_cached_face, m_cached_edge;
     std::vector<IndexPair> m_vf, m_ee;  // (vertex, face), (edge, edge) with first < second

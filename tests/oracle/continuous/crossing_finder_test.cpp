@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 #include <tuple>
 
@@ -99,6 +100,56 @@ TEST(CrossingFinder, ReusedCandidatesAgreeAlongASequenceOfSubsteps)
     EXPECT_EQ(finder.stats().calls, 60u);
     EXPECT_GT(finder.stats().rebuilds, 1u);   // the walk leaves the margin
     EXPECT_LT(finder.stats().rebuilds, 60u);  // and the list is reused in between
+}
+
+// Partial rebuilds: two 12 x 12 sheets drifting slowly (inside their margins), and each substep
+// two random vertices of a patch of the upper one jump through the lower one (out of their boxes), so their
+// faces and edges get new pairs from a partial rebuild (the grids of the clean primitives, and
+// the ones changed since directly) and cross the lower sheet. Every answer matches
+// find_crossings; most rebuilds are partial.
+TEST(CrossingFinder, PartialRebuildsAgreeWithFindCrossings)
+{
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> jitter(-0.1, 0.1), drift(-0.004, 0.004), jump(-0.3, 0.3);
+    Mesh m;
+    add_sheet(m, 12, 1.0, Vec3(0, 0, 0));
+    add_sheet(m, 12, 1.0, Vec3(0.4, 0.3, 0.25));
+    for (Eigen::Index v = 0; v < m.x.cols(); ++v) m.x.col(v) += Vec3(jitter(rng), jitter(rng), 0.2 * jitter(rng));
+    const int lower = 144;
+    // From a 4 x 4 patch, so that the faces changed by one partial rebuild meet vertices changed
+    // by earlier ones (their grid entries stale).
+    std::uniform_int_distribution<int> pick(0, 15);
+    CrossingFinder finder;
+    std::vector<Crossing> got;
+    Positions x0 = m.x;
+    std::size_t total = 0, jumped = 0;
+    for (int s = 0; s < 80; ++s) {
+        Positions x1 = x0;
+        for (Eigen::Index v = 0; v < x1.cols(); ++v) x1.col(v) += Vec3(drift(rng), drift(rng), drift(rng));
+        int moved[2];
+        for (int& v : moved) {
+            const int k = pick(rng);
+            v = lower + (4 + k / 4) * 12 + 4 + k % 4;
+            // Down through the lower sheet (z = 0), or back up when below it.
+            const double z = x1(2, v);
+            x1.col(v) += Vec3(jump(rng), jump(rng), z > 0.0 ? -0.5 - z : 0.5 - z);
+        }
+        finder.find(x0, x1, m.F, got);
+        const std::vector<Crossing> want = find_crossings(x0, x1, m.F);
+        expect_same(got, want, "substep " + std::to_string(s));
+        if (testing::Test::HasFailure()) return;
+        total += want.size();
+        for (const Crossing& c : want)
+            for (const std::int64_t id : c.ids) jumped += id == moved[0] || id == moved[1];
+        x0 = x1;
+    }
+    std::printf("crossings %zu (%zu ids of jumping vertices); rebuilds %llu, partial %llu of %llu calls\n", total,
+                jumped, static_cast<unsigned long long>(finder.stats().rebuilds),
+                static_cast<unsigned long long>(finder.stats().partial_rebuilds),
+                static_cast<unsigned long long>(finder.stats().calls));
+    EXPECT_GT(jumped, 100u);  // the jumping vertices' primitives do cross
+    EXPECT_GT(finder.stats().partial_rebuilds, 40u);
+    EXPECT_LT(finder.stats().rebuilds, 20u);
 }
 
 TEST(CrossingFinder, BadInputIsRejectedLikeFindCrossings)

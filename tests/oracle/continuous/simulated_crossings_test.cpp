@@ -56,18 +56,20 @@ TEST(SimulatedCrossings, FinderAgreesWithFindCrossingsOnCrumpleSqueeze)
     engine.set_observer(&judge);
     for (int f = 1; f <= 134 && !testing::Test::HasFailure(); ++f) engine.step_frame();
     const CrossingFinderStats& st = judge.stats();
-    std::printf("crossings %zu (times bit for bit %zu); certified %llu, exact %llu, at the end %llu, at the start "
-                "%llu; rebuilds %llu of %llu calls\n",
+    std::printf("crossings %zu (times bit for bit %zu); certified %llu, timed exactly %llu, exact %llu, at the end "
+                "%llu, at the start %llu; rebuilds %llu of %llu calls\n",
                 judge.crossings, judge.exact_times, static_cast<unsigned long long>(st.certified_crossings),
+                static_cast<unsigned long long>(st.exact_time_crossings),
                 static_cast<unsigned long long>(st.exact_checks), static_cast<unsigned long long>(st.contact_at_end),
                 static_cast<unsigned long long>(st.touching_at_start), static_cast<unsigned long long>(st.rebuilds),
                 static_cast<unsigned long long>(st.calls));
     EXPECT_GT(judge.crossings, 100u);
     // The crossings of this case are floor contacts (touching at t = 0, landing at t = 1) and
-    // crossings within the floor plane (coplanar motion, the exact check's): no certified times.
+    // crossings within the floor plane or on a floor edge of a face with one corner lifted, which
+    // the filter certifies and the exact bisection times (root_time.hpp, the exact check's time).
     EXPECT_GT(st.touching_at_start, 0u);
     EXPECT_GT(st.contact_at_end, 0u);
-    EXPECT_GT(st.exact_checks, 0u);
+    EXPECT_GT(st.exact_time_crossings, 0u);
     EXPECT_GT(st.rebuilds, 1u);
     EXPECT_LT(st.rebuilds, st.calls);
 }
