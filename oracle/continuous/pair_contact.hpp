@@ -2,8 +2,11 @@
 // with the exact rational check last: the narrow phase of CrossingFinder. Its answer is the exact
 // check's (vertex_face_first_contact / edge_edge_first_contact on the doubles converted exactly):
 // the same contact or none, always; the same time of impact bit for bit, except for a crossing
-// certified by step 4, whose time is within kCertifiedTimeError (2^-45) of the exact first
-// contact time, so within 2^-44 of the exact check's double. In order:
+// certified by step 4 with its time bracketed in doubles (certified_crossing), within
+// kCertifiedTimeError (2^-45) of the exact first contact time, so within 2^-44 of the exact
+// check's double. A certified contact whose root doubles cannot bracket that finely (motion tiny
+// against the coordinates) is timed by exact bisection (root_time.hpp: the exact check's double;
+// certified_exact_time), and so is every contact of step 4b. In order:
 //  1. the coplanarity cubic's enclosure (certified_filter.hpp, coplanarity_bound_*, ~8
 //     determinants): certainly never zero on [0, 1], no contact. Most pairs whose swept boxes
 //     overlap.
@@ -16,7 +19,14 @@
 //  4. the whole certified filter, walked from t = 0 (first_contact_filter_*): "apart" decides;
 //     so does a certified first contact (a single coplanarity root inside a subinterval where
 //     the primitives certainly meet when coplanar, all before it apart), its time bracketed in
-//     doubles (certified_crossing); "undecided" goes on. Most real crossings within a substep.
+//     doubles (certified_crossing) or timed exactly (certified_exact_time); "undecided" goes on.
+//     Most real crossings within a substep.
+//  4b. the plane-edge stage (plane_edge_first_contact_*): one primitive in an axis-aligned plane,
+//     the other meeting it there only along an edge or at an endpoint (its other corner lifted):
+//     a certified 2D point-segment first contact (a cloth on the floor with a vertex lifted, the
+//     contact on a face's boundary, which step 4 cannot prove). Only "collides" decides.
+//  4c. the planar filter (planar_first_contact_*: all eight points in one axis-aligned plane),
+//     its contacts timed as in step 4.
 //  5. contact at the end only: exactly coplanar at t = 1 (exact orientation predicate) and
 //     certainly apart on [0, 1) (apart_before_end_*): contact iff the primitives touch at t = 1
 //     (exact predicate), at t = 1 exactly. A vertex landing on a face in the floor plane.
