@@ -2,7 +2,8 @@
 // the same times, except those certified by pair_contact.hpp's step 4, within 2^-44 of them)
 // for a caller that asks again and again on one mesh moving a little each time: the continuous
 // oracle, once per substep. It keeps its buffers, the mesh's edges and its candidate pairs from
-// one call to the next, so after warm-up a call allocates nothing unless the candidates grow.
+// one call to the next, so after warm-up a call allocates nothing unless the candidates grow or a
+// pair needs rational arithmetic (the exact check, or a certified contact's exact timing).
 //
 // Candidates (a Verlet list): at a rebuild every vertex gets a cached box, its swept box of that
 // call extended kAhead steps further along its motion and grown by a margin (a share of the mean
