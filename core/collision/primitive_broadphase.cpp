@@ -149,13 +149,19 @@ bool PrimitiveBroadphase::find_changed(const Positions& x0, const Positions& x1,
 {
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
     const double margin = m_cached_margin;
+    const Eigen::Array3d shift_err = 4e-16 * m_shift.array().abs();
     for (std::uint32_t p = 0; p < n; ++p) {
         if (!changed[p]) continue;
         const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
         m_vbox[p].lo = lo.array() - margin - 4e-16 * lo.array().abs();
         m_vbox[p].hi = hi.array() + margin + 4e-16 * hi.array().abs();
-        if (!((m_vbox[p].lo.array() >= m_cbox[p].lo.array()).all() &&
-              (m_vbox[p].hi.array() <= m_cbox[p].hi.array()).all()))
+        // The last whole search's shift: every unflagged box lay in its cached box with it.
+        if (!((m_vbox[p].lo.array() - m_shift.array() - 4e-16 * m_vbox[p].lo.array().abs() - shift_err >=
+               m_cbox[p].lo.array())
+                  .all() &&
+              (m_vbox[p].hi.array() - m_shift.array() + 4e-16 * m_vbox[p].hi.array().abs() + shift_err <=
+               m_cbox[p].hi.array())
+                  .all()))
             return false;  // out of its cached box: the whole search (the boxes computed so far are current)
     }
     const auto unite = [&](std::uint32_t i, std::uint32_t j) {
@@ -199,14 +205,33 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
     // Swept boxes grown by the margin plus two units in the last place of each coordinate, so
     // the rounded box holds the exact one.
     bool reuse = m_verlet && m_cached && margin == m_cached_margin;
+    // The list is kept in a frame that moves with the mean of x1 (a common translation changes no
+    // pair's overlap): each swept box, translated back by the mean's shift since the rebuild
+    // (rounded outward), must lie in its cached box.
+    Vec3 mean = Vec3::Zero();
+    for (std::uint32_t p = 0; p < n; ++p) mean += x1.col(p);
+    mean /= std::max<double>(n, 1.0);
+    const Vec3 shift = mean - m_cached_mean;
+    const Eigen::Array3d shift_err = 4e-16 * shift.array().abs();
     for (std::uint32_t p = 0; p < n; ++p) {
         const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
         m_vbox[p].lo = lo.array() - margin - 4e-16 * lo.array().abs();
         m_vbox[p].hi = hi.array() + margin + 4e-16 * hi.array().abs();
-        reuse = reuse && (m_vbox[p].lo.array() >= m_cbox[p].lo.array()).all() &&
-                (m_vbox[p].hi.array() <= m_cbox[p].hi.array()).all();
+        reuse = reuse &&
+                (m_vbox[p].lo.array() - shift.array() - 4e-16 * m_vbox[p].lo.array().abs() - shift_err >=
+                 m_cbox[p].lo.array())
+                    .all() &&
+                (m_vbox[p].hi.array() - shift.array() + 4e-16 * m_vbox[p].hi.array().abs() + shift_err <=
+                 m_cbox[p].hi.array())
+                    .all();
     }
-    if (!reuse) rebuild(margin);
+    if (reuse) {
+        m_shift = shift;
+    } else {
+        m_cached_mean = mean;
+        m_shift = Vec3::Zero();
+        rebuild(margin);
+    }
     if (!m_verlet) {  // the cull ran on these very boxes
         m_vf.assign(m_cvf.begin(), m_cvf.end());
         m_ee.assign(m_cee.begin(), m_cee.end());

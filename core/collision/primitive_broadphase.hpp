@@ -13,8 +13,9 @@
 // the same order). Candidates are kept from one call to the next (a Verlet list): a rebuild
 // grows every vertex's swept box by a skin (a quarter of the mean edge box extent of the first
 // call) and keeps the pairs of the grown boxes; a later call reuses them while every vertex's
-// swept box lies in its grown box (exact comparisons), filtered by the overlap of the current
-// swept boxes. Buffers are kept: after warm-up a call allocates nothing unless the candidates
+// swept box, translated back by how far the mean of x1 moved since the rebuild (a common
+// translation changes no pair's overlap; rounded outward), lies in its grown box, filtered by
+// the overlap of the current swept boxes. Buffers are kept: after warm-up a call allocates nothing unless the candidates
 // or the grid entries outgrow every earlier call.
 //
 // The cull of a rebuild (PrimitiveCull): `grid`, the uniform grid above, whose order is the grid's
@@ -117,6 +118,9 @@ private:
     double m_cached_margin = 0.0, m_skin = 0.0;
     std::uint64_t m_rebuilds = 0, m_box_tests = 0;
     Vec3 m_origin = Vec3::Zero();
+    // The mean of x1 at the last rebuild, and the mean's shift since then at the last whole
+    // search (the Verlet list's frame moves with it).
+    Vec3 m_cached_mean = Vec3::Zero(), m_shift = Vec3::Zero();
     double m_inv_cell = 1.0;
 };
 

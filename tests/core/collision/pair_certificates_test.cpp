@@ -2,7 +2,8 @@
 // swept check certifies (SweptCheck::slack): the slack is a lower bound on how far the pair stays
 // beyond the separation over the whole motion, the travel bounds how far x0 and x1 moved, the
 // certificates survive a rebuild of the candidate list, and the ccd response's detections with
-// certificates find what a fresh detection finds.
+// certificates find what a fresh detection finds; the broad phase's partial search of changed
+// vertices and its Verlet list in a frame moving with the mean.
 #include "core/cloth/grid_topology.hpp"
 #include "core/cloth/synthetic_configurations.hpp"
 #include "core/collision/pair_certificates.hpp"
@@ -268,6 +269,54 @@ TEST(PrimitiveBroadphase, ChangedVerticesGiveTheirPairsOfAFullSearch)
             EXPECT_EQ(bp.cached_edge_edges()[bp.edge_edge_source()[i]], bp.edge_edge()[i]);
     }
     EXPECT_GE(partial, 10);  // most rounds took the partial path
+}
+
+}  // namespace
+}  // namespace fixdec
+
+namespace fixdec {
+namespace {
+
+std::pair<std::set<VertexFaceCandidate>, std::set<EdgeEdgeCandidate>> pair_sets(const PrimitiveBroadphase& bp)
+{
+    return {{bp.vertex_face().begin(), bp.vertex_face().end()}, {bp.edge_edge().begin(), bp.edge_edge().end()}};
+}
+
+TEST(PrimitiveBroadphase, ACommonTranslationKeepsTheListAndItsPairs)
+{
+    const SyntheticConfiguration cfg = crumpled_ball(16, 4);
+    const auto tris = grid_triangles(cfg.grid);
+    const auto n = static_cast<std::uint32_t>(cfg.x.cols());
+    const double margin = 0.05 * cfg.h;
+    PrimitiveBroadphase bp(tris, n, PrimitiveCull::tiles);
+    bp.find(cfg.x, cfg.x, margin);
+    const auto rebuilds = bp.rebuilds();
+    std::mt19937_64 g(3);
+    Positions x = cfg.x;
+    for (int step = 0; step < 10; ++step) {
+        // The whole cloth falls by 3 spacings a step (far beyond the skin) and jitters a little.
+        Positions y = x;
+        for (std::uint32_t p = 0; p < n; ++p) y.col(p) += Vec3(0.0, 0.0, -3.0 * cfg.h) + rnd(g, 0.01 * cfg.h);
+        bp.find(x, y, margin);
+        PrimitiveBroadphase fresh(tris, n, PrimitiveCull::tiles);
+        fresh.find(x, y, margin);
+        EXPECT_EQ(pair_sets(bp), pair_sets(fresh)) << "step " << step;
+        x = y;
+    }
+    // Each swept box spans 3 spacings, so the first call after the start rebuilds; later ones
+    // translate with the mean and keep the list.
+    EXPECT_LE(bp.rebuilds(), rebuilds + 2);
+    // Half the cloth stops while the other half falls on: no common translation; still exact.
+    for (int step = 0; step < 5; ++step) {
+        Positions y = x;
+        for (std::uint32_t p = 0; p < n; ++p)
+            if (p % 16 < 8) y.col(p) += Vec3(0.0, 0.0, -0.5 * cfg.h);
+        bp.find(x, y, margin);
+        PrimitiveBroadphase fresh(tris, n, PrimitiveCull::tiles);
+        fresh.find(x, y, margin);
+        EXPECT_EQ(pair_sets(bp), pair_sets(fresh)) << "step " << step;
+        x = y;
+    }
 }
 
 }  // namespace
