@@ -52,25 +52,43 @@ StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
         m_count = Eigen::VectorXi::Zero(cloth.size());
     }
     // The springs at each particle (compressed rows), for the dirty marks of the passes.
-    m_incident_begin.assign(static_cast<std::size_t>(cloth.size()) + 1, 0);
+    std::vector<std::uint32_t> incident_begin(static_cast<std::size_t>(cloth.size()) + 1, 0);
     for (const auto& s : cloth.stretch) {
-        ++m_incident_begin[s.a + 1];
-        ++m_incident_begin[s.b + 1];
+        ++incident_begin[s.a + 1];
+        ++incident_begin[s.b + 1];
     }
-    for (std::size_t p = 0; p + 1 < m_incident_begin.size(); ++p) m_incident_begin[p + 1] += m_incident_begin[p];
-    m_incident.resize(m_incident_begin.back());
-    std::vector<std::uint32_t> fill(m_incident_begin.begin(), m_incident_begin.end() - 1);
+    for (std::size_t p = 0; p + 1 < incident_begin.size(); ++p) incident_begin[p + 1] += incident_begin[p];
+    std::vector<std::uint32_t> incident(incident_begin.back());
+    std::vector<std::uint32_t> fill(incident_begin.begin(), incident_begin.end() - 1);
     for (std::uint32_t k = 0; k < cloth.stretch.size(); ++k) {
-        m_incident[fill[cloth.stretch[k].a]++] = k;
-        m_incident[fill[cloth.stretch[k].b]++] = k;
+        incident[fill[cloth.stretch[k].a]++] = k;
+        incident[fill[cloth.stretch[k].b]++] = k;
     }
+    // The same springs as (word, bits) marks: a particle's springs lie in a few words of the
+    // spring order (its row and the row before), so a correction sets a few words, not a bit per
+    // spring. Each particle's springs are in increasing order (filled in spring order).
+    m_mark_begin.assign(incident_begin.size(), 0);
+    for (std::size_t p = 0; p + 1 < incident_begin.size(); ++p) {
+        for (std::uint32_t e = incident_begin[p]; e < incident_begin[p + 1]; ++e) {
+            const std::uint32_t word = incident[e] / 64;
+            const std::uint64_t bit = std::uint64_t{1} << (incident[e] % 64);
+            if (m_marks.size() > m_mark_begin[p] && m_marks.back().word == word)
+                m_marks.back().bits |= bit;
+            else
+                m_marks.push_back({word, bit});
+        }
+        m_mark_begin[p + 1] = static_cast<std::uint32_t>(m_marks.size());
+    }
+    m_springs.reserve(cloth.stretch.size());
+    for (std::size_t k = 0; k < cloth.stretch.size(); ++k)
+        m_springs.push_back({cloth.stretch[k].a, cloth.stretch[k].b, m_limit[k], m_target[k]});
     m_dirty.assign((cloth.stretch.size() + 63) / 64, 0);
 }
 
 void StrainLimit::mark_dirty(std::uint32_t particle)
 {
-    for (std::uint32_t e = m_incident_begin[particle]; e < m_incident_begin[particle + 1]; ++e)
-        m_dirty[m_incident[e] / 64] |= std::uint64_t{1} << (m_incident[e] % 64);
+    for (std::uint32_t e = m_mark_begin[particle]; e < m_mark_begin[particle + 1]; ++e)
+        m_dirty[m_marks[e].word] |= m_marks[e].bits;
 }
 
 void StrainLimit::mark_unclear_springs(const Cloth& c)
@@ -104,22 +122,23 @@ bool StrainLimit::gauss_seidel_pass(Cloth& c, bool backward)
     double* x = c.x.data();
     const double* w = c.inv_mass.data();
     const auto visit = [&](std::uint32_t s) {
-        const Spring& sp = c.stretch[s];
+        const LimitSpring& sp = m_springs[s];
         double* xa = x + 3 * static_cast<std::size_t>(sp.a);
         double* xb = x + 3 * static_cast<std::size_t>(sp.b);
         const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
-        const double sq = dx * dx + dy * dy + dz * dz;
-        // The same length spring_length gives (the norm of b - a), so this pass and max_strain
-        // agree on every spring; most springs are decided on the square alone.
-        const double len = sq <= m_clear_sq[s] ? 0.0 : spring_length(c.x, sp);
-        if (!(len > m_limit[s])) {
+        // The length spring_length gives (the norm of a - b, the same expression), so this pass
+        // and max_strain agree on every spring. Every looked-at spring takes its root: a marked
+        // spring is as often clear as not, and the branch on its square cost more in
+        // mispredictions than the root (the square decides nothing the root would not).
+        const double len = (c.x.col(sp.a) - c.x.col(sp.b)).norm();
+        if (!(len > sp.limit)) {
             m_dirty[s / 64] &= ~(std::uint64_t{1} << (s % 64));
             return;
         }
         violated = true;  // stays marked: it is looked at again next pass
         const double wa = w[sp.a], wb = w[sp.b];
         if (wa + wb == 0.0) return;
-        const Vec3 corr = (kOmega * (len - m_target[s]) / (len * (wa + wb))) * Vec3(dx, dy, dz);
+        const Vec3 corr = (kOmega * (len - sp.target) / (len * (wa + wb))) * Vec3(dx, dy, dz);
         c.x.col(sp.a) += wa * corr;
         c.x.col(sp.b) -= wb * corr;
         mark_dirty(sp.a);

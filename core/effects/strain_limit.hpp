@@ -56,11 +56,24 @@ private:
     std::size_t m_tether_stride = 0;
     std::vector<double> m_limit;  // SL_max per stretch spring
     // clear_square(m_limit) (strain_limit.cpp): a squared length at or below it is certainly not
-    // over the limit, so most springs are decided without a root, as the root would decide them.
+    // over the limit, so the first pass's marks are set without roots, as the roots would set them.
     std::vector<double> m_clear_sq;
-    // Springs per particle (m_incident[m_incident_begin[p] .. m_incident_begin[p + 1]]) and one
-    // bit per spring: may be over the limit (see gauss_seidel_pass).
-    std::vector<std::uint32_t> m_incident_begin, m_incident;
+    // What a Gauss-Seidel pass reads of a spring, in one place: its particles, SL_max and the
+    // length a violation is projected to.
+    struct LimitSpring {
+        std::uint32_t a, b;
+        double limit, target;
+    };
+    std::vector<LimitSpring> m_springs;
+    // The springs at each particle as bits of m_dirty to set (m_marks[m_mark_begin[p] ..
+    // m_mark_begin[p + 1]], one entry per word), and one bit per spring: may be over the limit
+    // (see gauss_seidel_pass).
+    struct DirtyMark {
+        std::uint32_t word;
+        std::uint64_t bits;
+    };
+    std::vector<std::uint32_t> m_mark_begin;
+    std::vector<DirtyMark> m_marks;
     std::vector<std::uint64_t> m_dirty;
     std::vector<double> m_target;  // the length a violating spring is projected to
     Positions m_delta;
