@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 namespace fixdec {
 namespace {
@@ -223,6 +224,40 @@ TEST(StrainLimit, MarkedSpringPassesEqualCheckingEverySpring)
         }
     }
     EXPECT_GE(most_passes, 10);  // the comparison covered long runs of passes
+}
+
+// A correction marks its particles' springs a word of marks at a time (strain_limit.hpp): on
+// cloths so narrow that a word holds several rows of springs, a particle's springs in one word, and
+// so wide that they straddle words, the passes are still exactly those of checking every spring.
+TEST(StrainLimit, WordMarksEqualCheckingEverySpringOnNarrowAndWideCloths)
+{
+    EffectSpec e;
+    e.type = EffectType::strain_limit;
+    e.iterations = 1000;
+    int compared = 0;
+    for (const auto& [nx, ny] : {std::pair{2, 60}, std::pair{5, 31}, std::pair{17, 9}, std::pair{70, 5}}) {
+        ClothSpec spec;
+        spec.nx = nx;
+        spec.ny = ny;
+        Cloth c = build_cloth(spec, 7);
+        std::mt19937 rng(static_cast<unsigned>(31 * nx + ny));
+        std::uniform_real_distribution<double> u(-0.01, 0.01);
+        StrainLimit sl(e, c);
+        for (int trial = 0; trial < 3; ++trial) {
+            const double stretch = 1.1 + 0.1 * trial;
+            for (int p = 0; p < static_cast<int>(c.size()); ++p)
+                c.x.col(p) = stretch * c.x_rest.col(p) + Vec3(u(rng), u(rng), u(rng));
+            c.inv_mass.setOnes();
+            Cloth ref = c;
+            limit_strain(sl, c);
+            const int want = reference_passes(ref, e.iterations);
+            ASSERT_GE(want, 3) << nx << " x " << ny;  // corrections marked springs for later passes
+            EXPECT_EQ(sl.last_passes(), want) << nx << " x " << ny << " trial " << trial;
+            ASSERT_TRUE(c.x == ref.x) << nx << " x " << ny << " trial " << trial;
+            ++compared;
+        }
+    }
+    EXPECT_EQ(compared, 12);
 }
 
 }  // namespace
