@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -16,13 +17,25 @@ namespace {
 // springs without oscillating on the boundary; 1e-6 relative is far below any visible effect.
 constexpr double kInside = 1.0 - 1e-3;
 // Over-relaxation of the Gauss-Seidel corrections (SOR): a violated spring is shortened by
-// kOmega times its excess, which carries a load hanging from one pin through the grid several
-// times faster than plain projection; it only ever shortens a spring that was too long. Measured
-// and not adopted: 1.97 (SOR's best factor nears 2 as the grid grows) takes 73-91 passes a call
-// at 128 x 128 (drop-on-sphere, frames 96-101; 0.47 M corrections a frame) where 1.9 takes
-// 160-196 (0.70 M), but it changes the motion so that cases/hard/pin-pulled-away no longer makes
-// the seed's spheres miss a contact, which tests/app/hard_cases_test.cpp needs to exercise.
-constexpr double kOmega = 1.9;
+// omega times its excess, which carries a load hanging from one pin through the grid several
+// times faster than plain projection; it only ever shortens a spring that was too long (omega < 2).
+// omega is 1.9, or SOR's best factor for the cloth's grid where that is larger (sor_factor):
+// the passes a load needs grow with the grid, and so does the best factor (Young's
+// 2 / (1 + sqrt(1 - rho^2)), rho = (cos(pi / nx) + cos(pi / ny)) / 2 the spectral radius of
+// Jacobi's iteration on the grid's Laplacian). Below 60 x 60 that is under 1.9, so every cloth up
+// to 59 x 59 (the shipped cases, cases/hard) keeps 1.9 to the bit; at 128 x 128 it is 1.952,
+// which takes 86-88 passes in the first call of each substep of drop-on-sphere frame 100 where
+// 1.9 takes 144-196. A constant 1.97 (73-91 passes) was not adopted: it changes the motion of
+// the small cases too, so that cases/hard/pin-pulled-away no longer makes the seed's spheres miss
+// a contact, which tests/app/hard_cases_test.cpp needs to exercise.
+constexpr double kMinOmega = 1.9;
+
+double sor_factor(const GridTopology& g)
+{
+    if (g.nx < 2 || g.ny < 2) return kMinOmega;
+    const double rho = 0.5 * (std::cos(std::numbers::pi / g.nx) + std::cos(std::numbers::pi / g.ny));
+    return std::max(kMinOmega, 2.0 / (1.0 + std::sqrt(1.0 - rho * rho)));
+}
 
 // A squared length at or below this is certainly not over `limit`: limit^2 rounded down by 1e-12
 // relative, far more than the rounding of the square and of the root. Only where the square is
@@ -35,7 +48,7 @@ double clear_square(double limit)
 }  // namespace
 
 StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
-    : m_iterations(spec.iterations), m_jacobi(spec.method == StrainLimitMethod::pbd)
+    : m_iterations(spec.iterations), m_jacobi(spec.method == StrainLimitMethod::pbd), m_omega(sor_factor(cloth.grid))
 {
     m_limit.reserve(cloth.stretch.size());
     m_target.reserve(cloth.stretch.size());
@@ -138,7 +151,7 @@ bool StrainLimit::gauss_seidel_pass(Cloth& c, bool backward)
         violated = true;  // stays marked: it is looked at again next pass
         const double wa = w[sp.a], wb = w[sp.b];
         if (wa + wb == 0.0) return;
-        const Vec3 corr = (kOmega * (len - sp.target) / (len * (wa + wb))) * Vec3(dx, dy, dz);
+        const Vec3 corr = (m_omega * (len - sp.target) / (len * (wa + wb))) * Vec3(dx, dy, dz);
         c.x.col(sp.a) += wa * corr;
         c.x.col(sp.b) -= wb * corr;
         mark_dirty(sp.a);

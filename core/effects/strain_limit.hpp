@@ -18,9 +18,10 @@ namespace fixdec {
 // free particle to within (1 + s) x its rest geodesic distance of each driven particle: a
 // necessary condition of the limit that removes the global sag in one pass, so the local passes
 // only clean up (without it a cloth hanging from one corner needs hundreds of passes).
-//   provot: Gauss-Seidel, springs in grid order, each correction applied at once (a pass looks
-//           only at springs whose particles moved since they were last found within the limit:
-//           the same corrections and passes as looking at all, tested against that reference).
+//   provot: Gauss-Seidel, springs in grid order, each correction over-relaxed (omega()) and
+//           applied at once (a pass looks only at springs whose particles moved since they were
+//           last found within the limit: the same corrections and passes as looking at all,
+//           tested against that reference).
 //   pbd:    Jacobi, corrections of one pass averaged per particle (order-independent).
 class StrainLimit final : public Effect {
 public:
@@ -32,6 +33,9 @@ public:
     // The last call stopped at its pass cap: every pass, the last included, found a spring over
     // the limit, so nothing proves the limit holds.
     bool last_capped() const { return m_last_capped; }
+    // The over-relaxation factor of the Gauss-Seidel passes: 1.9, or SOR's best factor for the
+    // cloth's grid where that is larger (from 60 x 60; 1.952 at 128 x 128; strain_limit.cpp).
+    double omega() const { return m_omega; }
     int take_max_passes() override { return std::exchange(m_max_passes, 0); }
     int take_capped_calls() override { return std::exchange(m_capped_calls, 0); }
 
@@ -42,6 +46,7 @@ private:
     bool jacobi_pass(Cloth& c);
     int m_iterations;
     bool m_jacobi;
+    double m_omega;
     void attachment_pass(Cloth& c) const;
     // Tethers, particle by particle: free particle m_tethered[t] is held within
     // m_tether_limit[t * A + k] ((1 + s) x rest geodesic distance) of driven particle

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <utility>
 
@@ -99,9 +100,10 @@ TEST(StrainLimit, ATetherAtItsLengthHoldsAndOneUlpLongerPulls)
     }
 }
 
-// The reference: Gauss-Seidel passes over every spring, alternating directions, SOR 1.9, projected
-// to 0.999 SL_max, until a pass finds none (the algorithm as documented in the header).
-int reference_passes(Cloth& c, int iterations)
+// The reference: Gauss-Seidel passes over every spring, alternating directions, SOR `omega` (1.9
+// on every grid below 60 x 60), projected to 0.999 SL_max, until a pass finds none (the algorithm
+// as documented in the header).
+int reference_passes(Cloth& c, int iterations, double omega = 1.9)
 {
     int pass = 0;
     while (pass < iterations) {
@@ -117,7 +119,7 @@ int reference_passes(Cloth& c, int iterations)
             const double wa = c.inv_mass[sp.a], wb = c.inv_mass[sp.b];
             if (wa + wb == 0.0) continue;
             const Vec3 d = c.x.col(sp.b) - c.x.col(sp.a);
-            const Vec3 corr = (1.9 * (len - limit * (1.0 - 1e-3)) / (len * (wa + wb))) * d;
+            const Vec3 corr = (omega * (len - limit * (1.0 - 1e-3)) / (len * (wa + wb))) * d;
             c.x.col(sp.a) += wa * corr;
             c.x.col(sp.b) -= wb * corr;
         }
@@ -258,6 +260,48 @@ TEST(StrainLimit, WordMarksEqualCheckingEverySpringOnNarrowAndWideCloths)
         }
     }
     EXPECT_EQ(compared, 12);
+}
+
+// The over-relaxation factor: 1.9 on every grid below 60 x 60 (the shipped cases keep their
+// motion), Young's best SOR factor 2 / (1 + sqrt(1 - rho^2)), rho = (cos(pi / nx) + cos(pi / ny)) / 2,
+// where that is larger (the figures computed in Python's double arithmetic); and the passes on a
+// grid above it are those of the every-spring reference with that factor.
+TEST(StrainLimit, OverRelaxesByTheGridsBestSorFactorFromSixtyBySixty)
+{
+    EffectSpec e;
+    e.type = EffectType::strain_limit;
+    e.iterations = 1000;
+    const auto omega_for = [&](int nx, int ny) {
+        ClothSpec spec;
+        spec.nx = nx;
+        spec.ny = ny;
+        return StrainLimit(e, build_cloth(spec, 1)).omega();
+    };
+    for (const auto& [nx, ny] : {std::pair{12, 12}, std::pair{32, 32}, std::pair{59, 59}, std::pair{200, 40},
+                                 std::pair{1, 500}, std::pair{2, 2}})
+        EXPECT_EQ(omega_for(nx, ny), 1.9) << nx << " x " << ny;
+    EXPECT_NEAR(omega_for(60, 60), 1.9005337488803573, 1e-12);
+    EXPECT_NEAR(omega_for(128, 128), 1.9520932338500554, 1e-12);
+
+    ClothSpec spec;
+    spec.nx = spec.ny = 64;
+    Cloth c = build_cloth(spec, 3);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-0.005, 0.005);
+    for (int p = 0; p < static_cast<int>(c.size()); ++p)
+        c.x.col(p) = 1.15 * c.x_rest.col(p) + Vec3(u(rng), u(rng), u(rng));
+    c.inv_mass.setOnes();
+    const double rho = 0.5 * (std::cos(std::numbers::pi / 64) + std::cos(std::numbers::pi / 64));
+    const double omega = 2.0 / (1.0 + std::sqrt(1.0 - rho * rho));
+    ASSERT_GT(omega, 1.9);
+    Cloth ref = c;
+    StrainLimit sl(e, c);
+    limit_strain(sl, c);
+    const int want = reference_passes(ref, e.iterations, omega);
+    ASSERT_GE(want, 100);  // long enough that the factor shows: 161 passes here, 171 with 1.9
+    EXPECT_EQ(sl.last_passes(), want);
+    EXPECT_TRUE(c.x == ref.x);
+    EXPECT_LE(max_strain(c), c.strain_limit);
 }
 
 }  // namespace
