@@ -134,6 +134,16 @@ bool StrainLimit::gauss_seidel_pass(Cloth& c, bool backward)
     bool violated = false;
     double* x = c.x.data();
     const double* w = c.inv_mass.data();
+    // The clear bits of the word being swept are collected in `cleared` and written before the
+    // next correction's marks and at the end of the word: the marks see the same bits as when
+    // each clear is written at once, and the sweep reads its word from a register until a
+    // correction may have marked springs ahead of it.
+    std::uint64_t cleared = 0;
+    const auto flush = [&](std::size_t wd) {
+        m_dirty[wd] &= ~cleared;
+        cleared = 0;
+    };
+    // Returns whether the spring was corrected (then it marked springs).
     const auto visit = [&](std::uint32_t s) {
         const LimitSpring& sp = m_springs[s];
         double* xa = x + 3 * static_cast<std::size_t>(sp.a);
@@ -145,36 +155,42 @@ bool StrainLimit::gauss_seidel_pass(Cloth& c, bool backward)
         // mispredictions than the root (the square decides nothing the root would not).
         const double len = (c.x.col(sp.a) - c.x.col(sp.b)).norm();
         if (!(len > sp.limit)) {
-            m_dirty[s / 64] &= ~(std::uint64_t{1} << (s % 64));
-            return;
+            cleared |= std::uint64_t{1} << (s % 64);
+            return false;
         }
         violated = true;  // stays marked: it is looked at again next pass
         const double wa = w[sp.a], wb = w[sp.b];
-        if (wa + wb == 0.0) return;
+        if (wa + wb == 0.0) return false;
         const Vec3 corr = (m_omega * (len - sp.target) / (len * (wa + wb))) * Vec3(dx, dy, dz);
         c.x.col(sp.a) += wa * corr;
         c.x.col(sp.b) -= wb * corr;
+        flush(s / 64);
         mark_dirty(sp.a);
         mark_dirty(sp.b);
+        return true;
     };
     const std::size_t words = m_dirty.size();
     if (!backward) {
         for (std::size_t wd = 0; wd < words; ++wd) {
             std::uint64_t ahead = ~std::uint64_t{0};  // bits not yet passed in this word
-            while (const std::uint64_t m = m_dirty[wd] & ahead) {
+            std::uint64_t m = m_dirty[wd];
+            while (m != 0) {
                 const int bit = std::countr_zero(m);
                 ahead = bit == 63 ? 0 : ~std::uint64_t{0} << (bit + 1);
-                visit(static_cast<std::uint32_t>(64 * wd + bit));
+                m = (visit(static_cast<std::uint32_t>(64 * wd + bit)) ? m_dirty[wd] : m) & ahead;
             }
+            flush(wd);
         }
     } else {
         for (std::size_t wd = words; wd-- > 0;) {
             std::uint64_t ahead = ~std::uint64_t{0};
-            while (const std::uint64_t m = m_dirty[wd] & ahead) {
+            std::uint64_t m = m_dirty[wd];
+            while (m != 0) {
                 const int bit = 63 - std::countl_zero(m);
                 ahead = bit == 0 ? 0 : ~std::uint64_t{0} >> (64 - bit);
-                visit(static_cast<std::uint32_t>(64 * wd + bit));
+                m = (visit(static_cast<std::uint32_t>(64 * wd + bit)) ? m_dirty[wd] : m) & ahead;
             }
+            flush(wd);
         }
     }
     return violated;
