@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -16,13 +17,25 @@ namespace {
 // springs without oscillating on the boundary; 1e-6 relative is far below any visible effect.
 constexpr double kInside = 1.0 - 1e-3;
 // Over-relaxation of the Gauss-Seidel corrections (SOR): a violated spring is shortened by
-// kOmega times its excess, which carries a load hanging from one pin through the grid several
-// times faster than plain projection; it only ever shortens a spring that was too long. Measured
-// and not adopted: 1.97 (SOR's best factor nears 2 as the grid grows) takes 73-91 passes a call
-// at 128 x 128 (drop-on-sphere, frames 96-101; 0.47 M corrections a frame) where 1.9 takes
-// 160-196 (0.70 M), but it changes the motion so that cases/hard/pin-pulled-away no longer makes
-// the seed's spheres miss a contact, which tests/app/hard_cases_test.cpp needs to exercise.
-constexpr double kOmega = 1.9;
+// omega times its excess, which carries a load hanging from one pin through the grid several
+// times faster than plain projection; it only ever shortens a spring that was too long (omega < 2).
+// omega is 1.9, or SOR's best factor for the cloth's grid where that is larger (sor_factor):
+// the passes a load needs grow with the grid, and so does the best factor (Young's
+// 2 / (1 + sqrt(1 - rho^2)), rho = (cos(pi / nx) + cos(pi / ny)) / 2 the spectral radius of
+// Jacobi's iteration on the grid's Laplacian). Below 60 x 60 that is under 1.9, so every cloth up
+// to 59 x 59 (the shipped cases, cases/hard) keeps 1.9 to the bit; at 128 x 128 it is 1.952,
+// which takes 86-88 passes in the first call of each substep of drop-on-sphere frame 100 where
+// 1.9 takes 144-196. A constant 1.97 (73-91 passes) was not adopted: it changes the motion of
+// the small cases too, so that cases/hard/pin-pulled-away no longer makes the seed's spheres miss
+// a contact, which tests/app/hard_cases_test.cpp needs to exercise.
+constexpr double kMinOmega = 1.9;
+
+double sor_factor(const GridTopology& g)
+{
+    if (g.nx < 2 || g.ny < 2) return kMinOmega;
+    const double rho = 0.5 * (std::cos(std::numbers::pi / g.nx) + std::cos(std::numbers::pi / g.ny));
+    return std::max(kMinOmega, 2.0 / (1.0 + std::sqrt(1.0 - rho * rho)));
+}
 
 // A squared length at or below this is certainly not over `limit`: limit^2 rounded down by 1e-12
 // relative, far more than the rounding of the square and of the root. Only where the square is
@@ -35,7 +48,7 @@ double clear_square(double limit)
 }  // namespace
 
 StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
-    : m_iterations(spec.iterations), m_jacobi(spec.method == StrainLimitMethod::pbd)
+    : m_iterations(spec.iterations), m_jacobi(spec.method == StrainLimitMethod::pbd), m_omega(sor_factor(cloth.grid))
 {
     m_limit.reserve(cloth.stretch.size());
     m_target.reserve(cloth.stretch.size());
@@ -52,25 +65,43 @@ StrainLimit::StrainLimit(const EffectSpec& spec, const Cloth& cloth)
         m_count = Eigen::VectorXi::Zero(cloth.size());
     }
     // The springs at each particle (compressed rows), for the dirty marks of the passes.
-    m_incident_begin.assign(static_cast<std::size_t>(cloth.size()) + 1, 0);
+    std::vector<std::uint32_t> incident_begin(static_cast<std::size_t>(cloth.size()) + 1, 0);
     for (const auto& s : cloth.stretch) {
-        ++m_incident_begin[s.a + 1];
-        ++m_incident_begin[s.b + 1];
+        ++incident_begin[s.a + 1];
+        ++incident_begin[s.b + 1];
     }
-    for (std::size_t p = 0; p + 1 < m_incident_begin.size(); ++p) m_incident_begin[p + 1] += m_incident_begin[p];
-    m_incident.resize(m_incident_begin.back());
-    std::vector<std::uint32_t> fill(m_incident_begin.begin(), m_incident_begin.end() - 1);
+    for (std::size_t p = 0; p + 1 < incident_begin.size(); ++p) incident_begin[p + 1] += incident_begin[p];
+    std::vector<std::uint32_t> incident(incident_begin.back());
+    std::vector<std::uint32_t> fill(incident_begin.begin(), incident_begin.end() - 1);
     for (std::uint32_t k = 0; k < cloth.stretch.size(); ++k) {
-        m_incident[fill[cloth.stretch[k].a]++] = k;
-        m_incident[fill[cloth.stretch[k].b]++] = k;
+        incident[fill[cloth.stretch[k].a]++] = k;
+        incident[fill[cloth.stretch[k].b]++] = k;
     }
+    // The same springs as (word, bits) marks: a particle's springs lie in a few words of the
+    // spring order (its row and the row before), so a correction sets a few words, not a bit per
+    // spring. Each particle's springs are in increasing order (filled in spring order).
+    m_mark_begin.assign(incident_begin.size(), 0);
+    for (std::size_t p = 0; p + 1 < incident_begin.size(); ++p) {
+        for (std::uint32_t e = incident_begin[p]; e < incident_begin[p + 1]; ++e) {
+            const std::uint32_t word = incident[e] / 64;
+            const std::uint64_t bit = std::uint64_t{1} << (incident[e] % 64);
+            if (m_marks.size() > m_mark_begin[p] && m_marks.back().word == word)
+                m_marks.back().bits |= bit;
+            else
+                m_marks.push_back({word, bit});
+        }
+        m_mark_begin[p + 1] = static_cast<std::uint32_t>(m_marks.size());
+    }
+    m_springs.reserve(cloth.stretch.size());
+    for (std::size_t k = 0; k < cloth.stretch.size(); ++k)
+        m_springs.push_back({cloth.stretch[k].a, cloth.stretch[k].b, m_limit[k], m_target[k]});
     m_dirty.assign((cloth.stretch.size() + 63) / 64, 0);
 }
 
 void StrainLimit::mark_dirty(std::uint32_t particle)
 {
-    for (std::uint32_t e = m_incident_begin[particle]; e < m_incident_begin[particle + 1]; ++e)
-        m_dirty[m_incident[e] / 64] |= std::uint64_t{1} << (m_incident[e] % 64);
+    for (std::uint32_t e = m_mark_begin[particle]; e < m_mark_begin[particle + 1]; ++e)
+        m_dirty[m_marks[e].word] |= m_marks[e].bits;
 }
 
 void StrainLimit::mark_unclear_springs(const Cloth& c)
@@ -103,46 +134,63 @@ bool StrainLimit::gauss_seidel_pass(Cloth& c, bool backward)
     bool violated = false;
     double* x = c.x.data();
     const double* w = c.inv_mass.data();
+    // The clear bits of the word being swept are collected in `cleared` and written before the
+    // next correction's marks and at the end of the word: the marks see the same bits as when
+    // each clear is written at once, and the sweep reads its word from a register until a
+    // correction may have marked springs ahead of it.
+    std::uint64_t cleared = 0;
+    const auto flush = [&](std::size_t wd) {
+        m_dirty[wd] &= ~cleared;
+        cleared = 0;
+    };
+    // Returns whether the spring was corrected (then it marked springs).
     const auto visit = [&](std::uint32_t s) {
-        const Spring& sp = c.stretch[s];
+        const LimitSpring& sp = m_springs[s];
         double* xa = x + 3 * static_cast<std::size_t>(sp.a);
         double* xb = x + 3 * static_cast<std::size_t>(sp.b);
         const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
-        const double sq = dx * dx + dy * dy + dz * dz;
-        // The same length spring_length gives (the norm of b - a), so this pass and max_strain
-        // agree on every spring; most springs are decided on the square alone.
-        const double len = sq <= m_clear_sq[s] ? 0.0 : spring_length(c.x, sp);
-        if (!(len > m_limit[s])) {
-            m_dirty[s / 64] &= ~(std::uint64_t{1} << (s % 64));
-            return;
+        // The length spring_length gives (the norm of a - b, the same expression), so this pass
+        // and max_strain agree on every spring. Every looked-at spring takes its root: a marked
+        // spring is as often clear as not, and the branch on its square cost more in
+        // mispredictions than the root (the square decides nothing the root would not).
+        const double len = (c.x.col(sp.a) - c.x.col(sp.b)).norm();
+        if (!(len > sp.limit)) {
+            cleared |= std::uint64_t{1} << (s % 64);
+            return false;
         }
         violated = true;  // stays marked: it is looked at again next pass
         const double wa = w[sp.a], wb = w[sp.b];
-        if (wa + wb == 0.0) return;
-        const Vec3 corr = (kOmega * (len - m_target[s]) / (len * (wa + wb))) * Vec3(dx, dy, dz);
+        if (wa + wb == 0.0) return false;
+        const Vec3 corr = (m_omega * (len - sp.target) / (len * (wa + wb))) * Vec3(dx, dy, dz);
         c.x.col(sp.a) += wa * corr;
         c.x.col(sp.b) -= wb * corr;
+        flush(s / 64);
         mark_dirty(sp.a);
         mark_dirty(sp.b);
+        return true;
     };
     const std::size_t words = m_dirty.size();
     if (!backward) {
         for (std::size_t wd = 0; wd < words; ++wd) {
             std::uint64_t ahead = ~std::uint64_t{0};  // bits not yet passed in this word
-            while (const std::uint64_t m = m_dirty[wd] & ahead) {
+            std::uint64_t m = m_dirty[wd];
+            while (m != 0) {
                 const int bit = std::countr_zero(m);
                 ahead = bit == 63 ? 0 : ~std::uint64_t{0} << (bit + 1);
-                visit(static_cast<std::uint32_t>(64 * wd + bit));
+                m = (visit(static_cast<std::uint32_t>(64 * wd + bit)) ? m_dirty[wd] : m) & ahead;
             }
+            flush(wd);
         }
     } else {
         for (std::size_t wd = words; wd-- > 0;) {
             std::uint64_t ahead = ~std::uint64_t{0};
-            while (const std::uint64_t m = m_dirty[wd] & ahead) {
+            std::uint64_t m = m_dirty[wd];
+            while (m != 0) {
                 const int bit = 63 - std::countl_zero(m);
                 ahead = bit == 0 ? 0 : ~std::uint64_t{0} >> (64 - bit);
-                visit(static_cast<std::uint32_t>(64 * wd + bit));
+                m = (visit(static_cast<std::uint32_t>(64 * wd + bit)) ? m_dirty[wd] : m) & ahead;
             }
+            flush(wd);
         }
     }
     return violated;
