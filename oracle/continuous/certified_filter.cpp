@@ -135,29 +135,21 @@ public:
     // and t = 1 points.
     Bernstein orientation(const Vec3 (&q)[2], const Vec3 (&r)[2], const Vec3 (&s)[2]) const
     {
-        double x[2][2], y[2][2];
-        for (int t = 0; t < 2; ++t) {
-            x[t][0] = r[t][u_] - q[t][u_];
-            x[t][1] = r[t][v_] - q[t][v_];
-            y[t][0] = s[t][u_] - q[t][u_];
-            y[t][1] = s[t][v_] - q[t][v_];
-        }
-        Sum g0, g1, g2;
-        add_det2(x[0], y[0], g0);
-        add_det2(x[0], y[1], g1);
-        add_det2(x[1], y[0], g1);
-        add_det2(x[1], y[1], g2);
-        Bernstein g;
-        g.degree = 2;
-        g.c[0] = enclose(g0, kQuadraticUnderflow);
-        g.c[1] = divided(enclose(g1, 2 * kQuadraticUnderflow), 2.0);
-        g.c[2] = enclose(g2, kQuadraticUnderflow);
-        return g;
+        return quadratic(q, r, s, &Projection::add_det2);
     }
 
     // (r(t) - q(t)) . (s(t) - q(t)) in the projection, a quadratic, in Bernstein form (the same
     // sums of products of two rounded differences as orientation(), so the same bounds).
     Bernstein inner(const Vec3 (&q)[2], const Vec3 (&r)[2], const Vec3 (&s)[2]) const
+    {
+        return quadratic(q, r, s, &Projection::add_dot2);
+    }
+
+private:
+    using Product = void (*)(const double (&)[2], const double (&)[2], Sum&);
+    // product(r(t) - q(t), s(t) - q(t)) in the projection (det2 or dot2), bilinear in the two
+    // differences: in Bernstein form, the products at (0, 0), (0, 1) + (1, 0) halved, (1, 1).
+    Bernstein quadratic(const Vec3 (&q)[2], const Vec3 (&r)[2], const Vec3 (&s)[2], Product product) const
     {
         double x[2][2], y[2][2];
         for (int t = 0; t < 2; ++t) {
@@ -167,10 +159,10 @@ public:
             y[t][1] = s[t][v_] - q[t][v_];
         }
         Sum g0, g1, g2;
-        add_dot2(x[0], y[0], g0);
-        add_dot2(x[0], y[1], g1);
-        add_dot2(x[1], y[0], g1);
-        add_dot2(x[1], y[1], g2);
+        product(x[0], y[0], g0);
+        product(x[0], y[1], g1);
+        product(x[1], y[0], g1);
+        product(x[1], y[1], g2);
         Bernstein g;
         g.degree = 2;
         g.c[0] = enclose(g0, kQuadraticUnderflow);
@@ -178,8 +170,6 @@ public:
         g.c[2] = enclose(g2, kQuadraticUnderflow);
         return g;
     }
-
-private:
     static void add_dot2(const double (&x)[2], const double (&y)[2], Sum& s)
     {
         const double p = x[0] * y[0], q = x[1] * y[1];
