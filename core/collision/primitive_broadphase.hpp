@@ -71,6 +71,21 @@ public:
     const std::vector<VertexFaceCandidate>& cached_vertex_faces() const { return m_cvf; }
     const std::vector<EdgeEdgeCandidate>& cached_edge_edges() const { return m_cee; }
     std::uint64_t rebuilds() const { return m_rebuilds; }
+    // Every pair of the last find(), vertex-face pairs first: f(kind, corner ids, source), the
+    // corners as in PrimitivePair, source the pair's index in the kept list (as above).
+    template <class F>
+    void for_each_pair(F&& f) const
+    {
+        for (std::size_t i = 0; i < m_vf.size(); ++i) {
+            const Triangle& t = m_tris[m_vf[i].f];
+            f(PrimitivePair::vertex_face, std::array<std::uint32_t, 4>{m_vf[i].v, t[0], t[1], t[2]}, m_vf_src[i]);
+        }
+        for (std::size_t i = 0; i < m_ee.size(); ++i) {
+            const Edge& p = m_edges[m_ee[i].e0];
+            const Edge& q = m_edges[m_ee[i].e1];
+            f(PrimitivePair::edge_edge, std::array<std::uint32_t, 4>{p.a, p.b, q.a, q.b}, m_ee_src[i]);
+        }
+    }
     // Primitive pairs whose boxes the last rebuild compared (the cull's candidates), and the pairs
     // it kept (its overlapping pairs at the skin-grown boxes).
     std::uint64_t box_tests() const { return m_box_tests; }

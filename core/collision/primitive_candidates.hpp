@@ -18,6 +18,10 @@ struct Edge {
 // The unique edges of a triangle list, sorted; a triangle's repeated vertex gives no edge.
 std::vector<Edge> mesh_edges(const std::vector<Triangle>& triangles);
 
+// The two kinds of primitive pair; corners in this order: vertex-face (p, a, b, c), edge-edge
+// (a0, a1, b0, b1).
+enum class PrimitivePair : std::uint8_t { vertex_face, edge_edge };
+
 struct VertexFaceCandidate {
     std::uint32_t v = 0, f = 0;  // vertex id, triangle index
     friend auto operator<=>(const VertexFaceCandidate&, const VertexFaceCandidate&) = default;

@@ -29,14 +29,13 @@
 // the difference u 2 M |n|_1: 40 u M |n|_1 + 1e-300 bounds the error of a computed gap.
 #pragma once
 
+#include "core/collision/primitive_candidates.hpp"
 #include "core/types.hpp"
 
 #include <array>
 #include <cstdint>
 
 namespace fixdec {
-
-enum class PrimitivePair : std::uint8_t { vertex_face, edge_edge };
 
 // Corners: vertex-face (p, a, b, c); edge-edge (a0, a1, b0, b1).
 using PairCorners = std::array<Vec3, 4>;

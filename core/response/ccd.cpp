@@ -42,21 +42,7 @@ const std::vector<CcdResponse::Hit>& CcdResponse::detect(const Positions& x0, co
         m_certificates.set(kind, source, r.slack, travel);
         if (r.close) m_hits.push_back({kind, ids, r.t});
     };
-    const auto& tris = m_broadphase.triangles();
-    const auto& vfs = m_broadphase.vertex_face();
-    const auto& vf_src = m_broadphase.vertex_face_source();
-    for (std::size_t i = 0; i < vfs.size(); ++i) {
-        const Triangle& t = tris[vfs[i].f];
-        test(PrimitivePair::vertex_face, {vfs[i].v, t[0], t[1], t[2]}, vf_src[i]);
-    }
-    const auto& edges = m_broadphase.edges();
-    const auto& ees = m_broadphase.edge_edge();
-    const auto& ee_src = m_broadphase.edge_edge_source();
-    for (std::size_t i = 0; i < ees.size(); ++i) {
-        const Edge& p = edges[ees[i].e0];
-        const Edge& q = edges[ees[i].e1];
-        test(PrimitivePair::edge_edge, {p.a, p.b, q.a, q.b}, ee_src[i]);
-    }
+    m_broadphase.for_each_pair(test);
     return m_hits;
 }
 

@@ -79,21 +79,7 @@ void ProximityResponse::apply(const Positions& x0, Positions& x1, const Eigen::V
                 m_moved_ids.push_back(p);
             }
     };
-    const auto& tris = m_broadphase.triangles();
-    const auto& vfs = m_broadphase.vertex_face();
-    const auto& vf_src = m_broadphase.vertex_face_source();
-    for (std::size_t i = 0; i < vfs.size(); ++i) {
-        const Triangle& t = tris[vfs[i].f];
-        pair(PrimitivePair::vertex_face, {vfs[i].v, t[0], t[1], t[2]}, vf_src[i]);
-    }
-    const auto& edges = m_broadphase.edges();
-    const auto& ees = m_broadphase.edge_edge();
-    const auto& ee_src = m_broadphase.edge_edge_source();
-    for (std::size_t i = 0; i < ees.size(); ++i) {
-        const Edge& p = edges[ees[i].e0];
-        const Edge& q = edges[ees[i].e1];
-        pair(PrimitivePair::edge_edge, {p.a, p.b, q.a, q.b}, ee_src[i]);
-    }
+    m_broadphase.for_each_pair(pair);
     for (const std::uint32_t p : m_moved_ids) m_moved[p] = 0;
     m_moved_ids.clear();
 }
