@@ -1,6 +1,7 @@
 #include "oracle/continuous/crossing_finder.hpp"
 
 #include "oracle/continuous/pair_contact.hpp"
+#include "oracle/continuous/separation_filter.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -51,6 +52,26 @@ void primitive_boxes(const std::vector<Aabb>& vertex, const std::vector<Triangle
 
 Vec3 col(const Positions& x, std::uint32_t i) { return x.col(i); }
 
+// An upper bound on |b - a| (coordinates within 1e150, check_crossing_input: no overflow).
+// Relative errors: 2^-53 in each difference, 3 * 2^-53 in the sum of squares, 1.5 * 2^-53 more
+// in the square root, 2^-53 in the product, all covered by 1 + 1e-15; underflowing squares (a
+// difference below 1e-154) by the absolute 1e-150. 0 when a == b.
+double distance_above(const Positions& xa, const Positions& xb, Eigen::Index v)
+{
+    const double dx = xb(0, v) - xa(0, v), dy = xb(1, v) - xa(1, v), dz = xb(2, v) - xa(2, v);
+    if (dx == 0.0 && dy == 0.0 && dz == 0.0) return 0.0;
+    return std::sqrt(dx * dx + dy * dy + dz * dz) * (1.0 + 1e-15) + 1e-150;
+}
+
+// Sums of four nonnegative doubles rounded up (the true sum at most fl(sum) (1 + 3 * 2^-53))
+// and, with a gap, down (fl(fl(s) + gap) at most (s + gap)(1 + 4 * 2^-53), times 1 - 1e-15 with
+// its rounding: below s + gap). Both finite for finite arguments.
+double sum_above(double a, double b, double c, double d) { return (a + b + c + d) * (1.0 + 1e-15); }
+double gap_plus_sum_below(double gap, double a, double b, double c, double d)
+{
+    return (gap + (a + b + c + d)) * (1.0 - 1e-15);
+}
+
 // Float bounds that never cut into the double box: the nearest float at or below (above) x.
 // |x| <= 1e150 (check_crossing_input), so x beyond the float range maps to -inf (+inf) or to
 // the largest float, without an overflowing conversion.
@@ -75,6 +96,9 @@ float float_above(double x)
 
 // No contact, in a result slot.
 constexpr double kNoContact = -1.0;
+
+// The deciding-step code of a pair decided by its still-apart threshold (after ContactPath's).
+constexpr std::uint8_t kStillApart = static_cast<std::uint8_t>(ContactPath::exact) + 1;
 
 // Pairs per parallel task: enough work to amortize the scheduling.
 constexpr std::size_t kGrain = 64;
@@ -272,6 +296,8 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
         });
     m_vf_hint.assign(m_vf.size(), PairHint{});
     m_ee_hint.assign(m_ee.size(), PairHint{});
+    m_vf_apart.assign(m_vf.size(), 0.0);
+    m_ee_apart.assign(m_ee.size(), 0.0);
     // Not sorted: find() orders its (few) crossings itself.
     m_stats.vertex_face_candidates = m_vf.size();
     m_stats.edge_edge_candidates = m_ee.size();
@@ -319,18 +345,22 @@ void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t
     for (std::size_t k = 0; k < m_vf.size(); ++k) {
         if (m_now_vertex[m_vf[k].first] || m_now_face[m_vf[k].second]) continue;
         m_vf[kept] = m_vf[k];
+        m_vf_apart[kept] = m_vf_apart[k];
         m_vf_hint[kept++] = m_vf_hint[k];
     }
     m_vf.resize(kept);
     m_vf_hint.resize(kept);
+    m_vf_apart.resize(kept);
     kept = 0;
     for (std::size_t k = 0; k < m_ee.size(); ++k) {
         if (m_now_edge[m_ee[k].first] || m_now_edge[m_ee[k].second]) continue;
         m_ee[kept] = m_ee[k];
+        m_ee_apart[kept] = m_ee_apart[k];
         m_ee_hint[kept++] = m_ee_hint[k];
     }
     m_ee.resize(kept);
     m_ee_hint.resize(kept);
+    m_ee_apart.resize(kept);
     // Their pairs again: against the clean primitives through the grids, against the dirty ones
     // directly. A pair of two changed primitives is found from one side only.
     const auto add_vf = [&](std::uint32_t v, std::uint32_t f) {
@@ -338,6 +368,7 @@ void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t
         if (v == t[0] || v == t[1] || v == t[2]) return;
         m_vf.push_back({v, f});
         m_vf_hint.push_back(PairHint{});
+        m_vf_apart.push_back(0.0);
     };
     for (const std::uint32_t v : m_escaped) {  // against every face
         const Aabb& box = m_cached_vertex[v];
@@ -357,6 +388,7 @@ void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t
         if (a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1]) return;
         m_ee.push_back({std::min(e, g), std::max(e, g)});
         m_ee_hint.push_back(PairHint{});
+        m_ee_apart.push_back(0.0);
     };
     for (const std::uint32_t e : m_now_edges) {
         const Aabb& box = m_cached_edge[e];
@@ -369,6 +401,23 @@ void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t
     for (const std::uint32_t e : m_now_edges) m_now_edge[e] = 0;
     m_stats.vertex_face_candidates = m_vf.size();
     m_stats.edge_edge_candidates = m_ee.size();
+}
+
+void CrossingFinder::update_travel(const Positions& x_t0, const Positions& x_t1, bool restart)
+{
+    const std::size_t n = m_vertices;
+    if (restart || m_travel.size() != n || m_prev_x1.cols() != x_t0.cols()) {
+        m_travel.assign(n, 0.0);
+    } else {
+        // Each step's bound added, the sum rounded up by one ulp (at least the exact sum).
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        for (std::size_t v = 0; v < n; ++v) {
+            const auto i = static_cast<Eigen::Index>(v);
+            const double step = distance_above(m_prev_x1, x_t0, i) + distance_above(x_t0, x_t1, i);
+            if (step > 0.0) m_travel[v] = std::nextafter(m_travel[v] + step, kInf);
+        }
+    }
+    m_prev_x1 = x_t1;
 }
 
 void CrossingFinder::FloatBoxes::resize(std::size_t n)
@@ -408,14 +457,18 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     set_mesh(n, F);
     const Clock::time_point scan_start = Clock::now();
     const bool valid = find_escaped(x_t0, x_t1);
+    bool full_rebuild = false;
     if (!valid || !m_escaped.empty()) {
         const Clock::time_point rebuild_start = Clock::now();
-        if (valid && m_margin > 0.0 && m_dirty_vertices.size() + m_escaped.size() <= n / kPartialShare)
+        if (valid && m_margin > 0.0 && m_dirty_vertices.size() + m_escaped.size() <= n / kPartialShare) {
             partial_rebuild(x_t0, x_t1, F);
-        else
+        } else {
             rebuild(x_t0, x_t1, F);
+            full_rebuild = true;
+        }
         m_stats.rebuild_ms += ms_since(rebuild_start);
     }
+    update_travel(x_t0, x_t1, full_rebuild);
 
     // This call's swept boxes (a linear trajectory stays inside the box of its end points), and
     // the triangles' and edges' as unions of their vertices' (min and max are exact in floats).
@@ -461,32 +514,56 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
         path = static_cast<std::uint8_t>(c.path);
         hint = {c.path, c.axis};
     };
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_vf_kept.size(), kGrain),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t k = r.begin(); k < r.end(); ++k) {
-                              const std::uint32_t c = m_vf_kept[k];
-                              const auto [v, f] = m_vf[c];
-                              const Triangle& t = F[f];
-                              record(vertex_face_contact(col(x_t0, v), col(x_t0, t[0]), col(x_t0, t[1]),
-                                                         col(x_t0, t[2]), col(x_t1, v), col(x_t1, t[0]),
-                                                         col(x_t1, t[1]), col(x_t1, t[2]), m_vf_hint[c]),
-                                     m_vf_hit[k], m_vf_path[k], m_vf_hint[c]);
-                          }
-                      });
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_ee_kept.size(), kGrain),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t k = r.begin(); k < r.end(); ++k) {
-                              const std::uint32_t c = m_ee_kept[k];
-                              const auto [e, g] = m_ee[c];
-                              const Edge& p = m_edges[e];
-                              const Edge& q = m_edges[g];
-                              record(edge_edge_contact(col(x_t0, p[0]), col(x_t0, p[1]), col(x_t0, q[0]),
-                                                       col(x_t0, q[1]), col(x_t1, p[0]), col(x_t1, p[1]),
-                                                       col(x_t1, q[0]), col(x_t1, q[1]), m_ee_hint[c]),
-                                     m_ee_hit[k], m_ee_path[k], m_ee_hint[c]);
-                          }
-                      });
-    std::uint64_t paths[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    const std::vector<double>& travel = m_travel;
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, m_vf_kept.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t k = r.begin(); k < r.end(); ++k) {
+                const std::uint32_t c = m_vf_kept[k];
+                const auto [v, f] = m_vf[c];
+                const Triangle& t = F[f];
+                double& apart = m_vf_apart[c];
+                if (sum_above(travel[v], travel[t[0]], travel[t[1]], travel[t[2]]) < apart) {
+                    m_vf_hit[k] = kNoContact;
+                    m_vf_path[k] = kStillApart;
+                    continue;
+                }
+                const Vec3 p0 = col(x_t0, v), a0 = col(x_t0, t[0]), b0 = col(x_t0, t[1]), c0 = col(x_t0, t[2]);
+                const Vec3 p1 = col(x_t1, v), a1 = col(x_t1, t[0]), b1 = col(x_t1, t[1]), c1 = col(x_t1, t[2]);
+                const PairContact contact = vertex_face_contact(p0, a0, b0, c0, p1, a1, b1, c1, m_vf_hint[c]);
+                record(contact, m_vf_hit[k], m_vf_path[k], m_vf_hint[c]);
+                apart = 0.0;
+                if (contact.path == ContactPath::separating_axis) {
+                    const double gap = separation_margin_vertex_face(p0, a0, b0, c0, p1, a1, b1, c1, contact.axis);
+                    if (gap > 0.0) apart = gap_plus_sum_below(gap, travel[v], travel[t[0]], travel[t[1]], travel[t[2]]);
+                }
+            }
+        });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, m_ee_kept.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t k = r.begin(); k < r.end(); ++k) {
+                const std::uint32_t c = m_ee_kept[k];
+                const auto [e, g] = m_ee[c];
+                const Edge& p = m_edges[e];
+                const Edge& q = m_edges[g];
+                double& apart = m_ee_apart[c];
+                if (sum_above(travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]) < apart) {
+                    m_ee_hit[k] = kNoContact;
+                    m_ee_path[k] = kStillApart;
+                    continue;
+                }
+                const Vec3 p0 = col(x_t0, p[0]), p1 = col(x_t0, p[1]), q0 = col(x_t0, q[0]), q1 = col(x_t0, q[1]);
+                const Vec3 r0 = col(x_t1, p[0]), r1 = col(x_t1, p[1]), s0 = col(x_t1, q[0]), s1 = col(x_t1, q[1]);
+                const PairContact contact = edge_edge_contact(p0, p1, q0, q1, r0, r1, s0, s1, m_ee_hint[c]);
+                record(contact, m_ee_hit[k], m_ee_path[k], m_ee_hint[c]);
+                apart = 0.0;
+                if (contact.path == ContactPath::separating_axis) {
+                    const double gap = separation_margin_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, contact.axis);
+                    if (gap > 0.0)
+                        apart = gap_plus_sum_below(gap, travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]);
+                }
+            }
+        });
+    std::uint64_t paths[kStillApart + 1] = {};
     for (const std::uint8_t p : m_vf_path) ++paths[p];
     for (const std::uint8_t p : m_ee_path) ++paths[p];
     m_stats.never_coplanar += paths[static_cast<int>(ContactPath::never_coplanar)];
@@ -497,6 +574,7 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     m_stats.exact_time_crossings += paths[static_cast<int>(ContactPath::certified_exact_time)];
     m_stats.contact_at_end += paths[static_cast<int>(ContactPath::contact_at_end)];
     m_stats.exact_checks += paths[static_cast<int>(ContactPath::exact)];
+    m_stats.still_apart += paths[kStillApart];
 
     // The candidates come in the grid's order: the crossings are put in (pair) order first, so
     // that triangles with the same corners keep find_crossings' order (by index) after the sort.

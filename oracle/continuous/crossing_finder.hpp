@@ -24,6 +24,16 @@
 // axis by axis; one branch-free pass over the list keeps the pairs whose float boxes overlap; each
 // of those is decided by pair_contact.hpp (certified tests first, the exact check last), in
 // parallel over the kept pairs, with what decided the same pair last time as a hint.
+//
+// Temporal coherence (still apart): every vertex carries a certified upper bound on the distance
+// it has travelled since the last full rebuild (m_travel: per call, the jump from the previous
+// call's end to this start plus this call's motion, each bounded from above, summed rounding
+// upward). When a separating axis decides a pair, its certified gap along that axis at t = 1
+// (separation_filter.hpp, separation_margin_*) plus its four vertices' travel so far, rounded
+// down, is kept as the pair's threshold; in a later call, while the four vertices' travel
+// (rounded up) stays below it, their displacements since that end sum to less than the gap, so
+// the pair is still apart on the whole call: no contact, without a test. Exact: the same answer
+// the other steps would give. A full rebuild drops every threshold and restarts the travel.
 #pragma once
 
 #include "core/types.hpp"
@@ -44,7 +54,8 @@ struct CrossingFinderStats {
     std::uint64_t vertex_face_candidates = 0;  // in the current list
     std::uint64_t edge_edge_candidates = 0;
     // All calls: the candidate pairs scanned, those whose swept boxes overlap, and the step of
-    // pair_contact.hpp that decided each of those (the last eight add up to box_overlaps).
+    // pair_contact.hpp that decided each of those, or the margin of an earlier separating
+    // axis (still_apart; the last nine add up to box_overlaps).
     std::uint64_t scanned = 0;
     std::uint64_t box_overlaps = 0;
     std::uint64_t never_coplanar = 0;
@@ -55,6 +66,7 @@ struct CrossingFinderStats {
     std::uint64_t exact_time_crossings = 0;  // crossings the filter certified, timed exactly (root_time.hpp)
     std::uint64_t contact_at_end = 0;
     std::uint64_t exact_checks = 0;  // left to the exact rational check
+    std::uint64_t still_apart = 0;   // decided by an earlier separating axis's margin (coherence)
     // Wall time of all calls, ms: candidate rebuilds; cache check, swept boxes and box tests;
     // the pair decisions.
     double rebuild_ms = 0.0, scan_ms = 0.0, decide_ms = 0.0;
@@ -107,6 +119,8 @@ private:
     Aabb cached_box(const Positions& x_t0, const Positions& x_t1, std::size_t v) const;
     void rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
     void partial_rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
+    // Adds this call's travel bounds (after a full rebuild: restarts from 0).
+    void update_travel(const Positions& x_t0, const Positions& x_t1, bool restart);
 
     double m_margin;
     CrossingFinderStats m_stats;
@@ -132,6 +146,11 @@ private:
     OverlapFinder m_vf_finder, m_ee_finder;
     // Per candidate: what decided it when its boxes last overlapped (pair_contact.hpp).
     std::vector<PairHint> m_vf_hint, m_ee_hint;
+    // Per vertex, its travel since the last full rebuild (an upper bound), and the previous
+    // call's end positions; per candidate, its still-apart threshold (0: none).
+    std::vector<double> m_travel;
+    Positions m_prev_x1;
+    std::vector<double> m_vf_apart, m_ee_apart;
     // This call's swept boxes, the candidates (indices into m_vf, m_ee) whose boxes overlap, and
     // their results (-1: no contact) and deciding steps (ContactPath).
     FloatBoxes m_vertex_box, m_face_box, m_edge_box;

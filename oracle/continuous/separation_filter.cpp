@@ -2,8 +2,10 @@
 
 #include "oracle/continuous/rational_point.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <span>
 
 namespace fixdec::oracle {
@@ -97,7 +99,62 @@ int first_separating(int count, int first, const Axis& separates)
     return -1;
 }
 
+// The certified least gap between A and B along u / |u| (B on one side of A, the same for every
+// pair), or 0. Per pair, side * fl(s) - err bounds side * s from below (certain_sign's err with
+// room for the rounding of that subtraction, at most 2^-53 * |fl(s)| <= 2^-53 * scale * (1 +
+// small)): err' = 1.5e-15 * scale + 1e-290. |u| <= sqrt(fl(u . u)) * (1 + 1e-15) (relative
+// errors: 3 * 2^-53 in the dot product, half of it and 2^-53 more in the square root), for
+// max_k |u_k| in [1e-100, 1e100] (no overflow; an underflowing square is below 1e-200 of the
+// largest). The quotient's and the final product's roundings (2^-53 each) are covered by the
+// factor 1 - 1e-15; a result below 1e-290 (near underflow) is dropped.
+double gap_along(std::span<const Vec3> a, std::span<const Vec3> b, const Vec3& u)
+{
+    const double umax = u.cwiseAbs().maxCoeff();
+    if (!(umax >= 1e-100 && umax <= 1e100)) return 0.0;
+    int side = 0;
+    double least = std::numeric_limits<double>::infinity();
+    for (const auto& p : a)
+        for (const auto& q : b) {
+            const double s = (q.x() - p.x()) * u.x() + (q.y() - p.y()) * u.y() + (q.z() - p.z()) * u.z();
+            const double scale = (std::abs(p.x()) + std::abs(q.x())) * std::abs(u.x()) +
+                                 (std::abs(p.y()) + std::abs(q.y())) * std::abs(u.y()) +
+                                 (std::abs(p.z()) + std::abs(q.z())) * std::abs(u.z());
+            const int sign = s > 0.0 ? 1 : -1;
+            if (side != 0 && sign != side) return 0.0;
+            side = sign;
+            const double lower = std::abs(s) - (1.5e-15 * scale + 1e-290);
+            if (!(lower > 0.0)) return 0.0;
+            least = std::min(least, lower);
+        }
+    const double norm = std::sqrt(u.squaredNorm()) * (1.0 + 1e-15);
+    const double gap = least / norm * (1.0 - 1e-15);
+    return gap >= 1e-290 ? gap : 0.0;
+}
+
 }  // namespace
+
+double separation_margin_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                     const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1,
+                                     int axis)
+{
+    const std::array<Vec3, 1> p1{v_t1};
+    const std::array<Vec3, 3> t0{f0_t0, f1_t0, f2_t0}, t1{f0_t1, f1_t1, f2_t1};
+    const std::array<Vec3, 1> p0{v_t0};
+    if (axis < 0 || axis >= kVertexFaceAxes) return 0.0;
+    if (!in_range(p0) || !in_range(p1) || !in_range(t0) || !in_range(t1)) return 0.0;
+    return gap_along(p1, t1, vertex_face_axis(axis, v_t0, t0, t1));
+}
+
+double separation_margin_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                                   const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1,
+                                   int axis)
+{
+    const std::array<Vec3, 2> a0{ea0_t0, ea1_t0}, a1{ea0_t1, ea1_t1};
+    const std::array<Vec3, 2> b0{eb0_t0, eb1_t0}, b1{eb0_t1, eb1_t1};
+    if (axis < 0 || axis >= kEdgeEdgeAxes) return 0.0;
+    if (!in_range(a0) || !in_range(a1) || !in_range(b0) || !in_range(b1)) return 0.0;
+    return gap_along(a1, b1, edge_edge_axis(axis, a0, a1, b0, b1));
+}
 
 int separating_axis_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
                                 const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1, int first)

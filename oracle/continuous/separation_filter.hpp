@@ -33,4 +33,19 @@ int separating_axis_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3
                               const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1,
                               int first);
 
+// A certified lower bound on the gap at t = 1 along the separating axis `axis` (as returned by
+// the functions above for the same arguments): the least distance, along that axis's unit
+// direction, between the two point sets at t = 1 (the vertex and the face's corners, resp. the
+// two edges' endpoints), with every rounding error bounded; 0 when no positive bound is certain
+// (axis out of range or not separating at t = 1, coordinates beyond 1e75, an axis too long or
+// too short to normalize safely). Whatever the primitives do after t = 1, they stay apart while
+// the sum of the four vertices' displacements since t = 1 stays below it (the convex hulls'
+// projections on the axis each move by at most their vertices' largest displacement).
+double separation_margin_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
+                                     const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1,
+                                     int axis);
+double separation_margin_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
+                                   const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1,
+                                   int axis);
+
 }  // namespace fixdec::oracle

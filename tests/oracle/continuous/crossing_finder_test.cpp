@@ -152,6 +152,47 @@ TEST(CrossingFinder, PartialRebuildsAgreeWithFindCrossings)
     EXPECT_LT(finder.stats().rebuilds, 20u);
 }
 
+// Temporal coherence: two sheets side by side in the plane z = 0 (their neighbouring pairs
+// decided by in-plane separating axes, which leave still-apart thresholds), the second sliding
+// into the first a little each substep, sometimes with a jump between one call's end and the
+// next call's start (inside the cached boxes). A pair kept apart by its threshold must have been
+// apart: every answer matches find_crossings, and the thresholds do decide pairs.
+TEST(CrossingFinder, StillApartThresholdsAgreeWithFindCrossings)
+{
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> wobble(-0.004, 0.004);
+    Mesh m;
+    add_sheet(m, 6, 1.0, Vec3(0, 0, 0));
+    add_sheet(m, 5, 1.0, Vec3(5.4, 0.5, 0));
+    const auto second = Eigen::Index(36);
+    CrossingFinder finder(0.5);
+    std::vector<Crossing> got;
+    Positions x0 = m.x;
+    std::size_t total = 0;
+    for (int s = 0; s < 90; ++s) {
+        if (s % 7 == 3)  // not where the previous call ended
+            for (Eigen::Index v = second; v < x0.cols(); ++v) x0(0, v) -= 0.03;
+        Positions x1 = x0;
+        for (Eigen::Index v = 0; v < x1.cols(); ++v) {
+            x1(0, v) += wobble(rng) + (v >= second ? -0.02 : 0.0);
+            x1(1, v) += wobble(rng);
+        }
+        finder.find(x0, x1, m.F, got);
+        const std::vector<Crossing> want = find_crossings(x0, x1, m.F);
+        expect_same(got, want, "substep " + std::to_string(s));
+        if (testing::Test::HasFailure()) return;
+        total += want.size();
+        x0 = x1;
+    }
+    std::printf("crossings %zu; still apart %llu, separating axis %llu; rebuilds %llu, partial %llu\n", total,
+                static_cast<unsigned long long>(finder.stats().still_apart),
+                static_cast<unsigned long long>(finder.stats().separating_axis),
+                static_cast<unsigned long long>(finder.stats().rebuilds),
+                static_cast<unsigned long long>(finder.stats().partial_rebuilds));
+    EXPECT_GT(total, 20u);                        // the sheets do meet
+    EXPECT_GT(finder.stats().still_apart, 500u);  // and thresholds decide many pairs
+}
+
 TEST(CrossingFinder, BadInputIsRejectedLikeFindCrossings)
 {
     Positions x0 = Positions::Zero(3, 3), x1 = Positions::Zero(3, 4);
