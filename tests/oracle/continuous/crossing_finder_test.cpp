@@ -170,11 +170,11 @@ TEST(CrossingFinder, StillApartThresholdsAgreeWithFindCrossings)
     Positions x0 = m.x;
     std::size_t total = 0;
     for (int s = 0; s < 90; ++s) {
-        if (s % 7 == 3)  // not where the previous call ended
-            for (Eigen::Index v = second; v < x0.cols(); ++v) x0(0, v) -= 0.03;
+        if (s % 5 == 3)  // not where the previous call ended
+            for (Eigen::Index v = second; v < x0.cols(); ++v) x0(0, v) -= 0.15;
         Positions x1 = x0;
         for (Eigen::Index v = 0; v < x1.cols(); ++v) {
-            x1(0, v) += wobble(rng) + (v >= second ? -0.02 : 0.0);
+            x1(0, v) += wobble(rng) + (v >= second ? -0.01 : 0.0);
             x1(1, v) += wobble(rng);
         }
         finder.find(x0, x1, m.F, got);
