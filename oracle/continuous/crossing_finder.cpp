@@ -100,6 +100,16 @@ constexpr double kNoContact = -1.0;
 // The deciding-step code of a pair decided by its still-apart threshold (after ContactPath's).
 constexpr std::uint8_t kStillApart = static_cast<std::uint8_t>(ContactPath::exact) + 1;
 
+// The axis whose gap at t = 1 a pair decided "no contact" tries for a still-apart threshold:
+// its separating axis, or for a pair never coplanar the normal at t = 1 (a vertex above a
+// face, an edge above another: stacked layers); -1: none.
+int margin_axis(const PairContact& c, int normal_at_end)
+{
+    if (c.path == ContactPath::separating_axis) return c.axis;
+    if (c.path == ContactPath::never_coplanar) return normal_at_end;
+    return -1;
+}
+
 // Pairs per parallel task: enough work to amortize the scheduling.
 constexpr std::size_t kGrain = 64;
 
@@ -532,8 +542,8 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 const PairContact contact = vertex_face_contact(p0, a0, b0, c0, p1, a1, b1, c1, m_vf_hint[c]);
                 record(contact, m_vf_hit[k], m_vf_path[k], m_vf_hint[c]);
                 apart = 0.0;
-                if (contact.path == ContactPath::separating_axis) {
-                    const double gap = separation_margin_vertex_face(p0, a0, b0, c0, p1, a1, b1, c1, contact.axis);
+                if (const int axis = margin_axis(contact, kVertexFaceNormalAtEnd); axis >= 0) {
+                    const double gap = separation_margin_vertex_face(p0, a0, b0, c0, p1, a1, b1, c1, axis);
                     if (gap > 0.0) apart = gap_plus_sum_below(gap, travel[v], travel[t[0]], travel[t[1]], travel[t[2]]);
                 }
             }
@@ -556,8 +566,8 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 const PairContact contact = edge_edge_contact(p0, p1, q0, q1, r0, r1, s0, s1, m_ee_hint[c]);
                 record(contact, m_ee_hit[k], m_ee_path[k], m_ee_hint[c]);
                 apart = 0.0;
-                if (contact.path == ContactPath::separating_axis) {
-                    const double gap = separation_margin_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, contact.axis);
+                if (const int axis = margin_axis(contact, kEdgeEdgeNormalAtEnd); axis >= 0) {
+                    const double gap = separation_margin_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, axis);
                     if (gap > 0.0)
                         apart = gap_plus_sum_below(gap, travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]);
                 }

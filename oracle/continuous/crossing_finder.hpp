@@ -33,7 +33,9 @@
 // down, is kept as the pair's threshold; in a later call, while the four vertices' travel
 // (rounded up) stays below it, their displacements since that end sum to less than the gap, so
 // the pair is still apart on the whole call: no contact, without a test. Exact: the same answer
-// the other steps would give. A full rebuild drops every threshold and restarts the travel.
+// the other steps would give. A pair found never coplanar gets one the same way from its normal
+// at t = 1 when that separates its points at t = 1 (stacked layers). A full rebuild drops every
+// threshold and restarts the travel.
 #pragma once
 
 #include "core/types.hpp"

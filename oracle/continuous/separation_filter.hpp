@@ -27,14 +27,17 @@ bool certainly_separated_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const
 // separated the pair in the caller's previous substep; any value, -1 for none).
 constexpr int kVertexFaceAxes = 9;
 constexpr int kEdgeEdgeAxes = 12;
+// The face's normal at t = 1, the edges' common normal at t = 1.
+constexpr int kVertexFaceNormalAtEnd = 4;
+constexpr int kEdgeEdgeNormalAtEnd = 6;
 int separating_axis_vertex_face(const Vec3& v_t0, const Vec3& f0_t0, const Vec3& f1_t0, const Vec3& f2_t0,
                                 const Vec3& v_t1, const Vec3& f0_t1, const Vec3& f1_t1, const Vec3& f2_t1, int first);
 int separating_axis_edge_edge(const Vec3& ea0_t0, const Vec3& ea1_t0, const Vec3& eb0_t0, const Vec3& eb1_t0,
                               const Vec3& ea0_t1, const Vec3& ea1_t1, const Vec3& eb0_t1, const Vec3& eb1_t1,
                               int first);
 
-// A certified lower bound on the gap at t = 1 along the separating axis `axis` (as returned by
-// the functions above for the same arguments): the least distance, along that axis's unit
+// A certified lower bound on the gap at t = 1 along the guessed axis `axis` (the index of the
+// functions above; it need only separate the points at t = 1): the least distance, along its unit
 // direction, between the two point sets at t = 1 (the vertex and the face's corners, resp. the
 // two edges' endpoints), with every rounding error bounded; 0 when no positive bound is certain
 // (axis out of range or not separating at t = 1, coordinates beyond 1e75, an axis too long or

@@ -107,6 +107,13 @@ TEST(SeparationFilter, MarginBoundsTheGapAlongTheAxis)
     // Not a separating axis at t = 1, or no axis: 0.
     EXPECT_EQ(separation_margin_vertex_face(v, a, b, c, Vec3(0.2, 0.2, 0), a, b, c, 0), 0.0);
     EXPECT_EQ(separation_margin_vertex_face(v, a, b, c, v, a, b, c, -1), 0.0);
+    // The normal at t = 1 (tried for pairs found never coplanar), the face tilted at t = 1: the
+    // vertex's height over the tilted plane through a, b' = b + (0, 0, 3), c.
+    const Vec3 bt = b + Vec3(0, 0, 3);
+    const double mt = separation_margin_vertex_face(v, a, b, c, v, a, bt, c, kVertexFaceNormalAtEnd);
+    const double height = (0.5 - 0.2) / std::sqrt(2.0);  // plane z = x, normal (-1, 0, 1) / sqrt(2)
+    EXPECT_LE(mt, height);
+    EXPECT_GE(mt, height * (1 - 1e-12));
     EXPECT_EQ(separation_margin_vertex_face(v, a, b, c, v, a, b, c, kVertexFaceAxes), 0.0);
     // Edges 2 apart along z (common normal of length 9): gap 2.
     const Vec3 p(0, 0, 2), q(0, 3, 2);
@@ -134,8 +141,12 @@ TEST(SeparationFilter, MotionBelowTheMarginNeverMeets)
     for (int k = 0; k < 3000; ++k) {
         const Q q = random_query(rng, k);
         for (int kind = 0; kind < 2; ++kind) {
-            const int axis = kind == 0 ? separating_axis_vertex_face(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7], -1)
-                                       : separating_axis_edge_edge(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7], -1);
+            // The separating axis, or (every third query) the normal at t = 1 whether or not it
+            // separates at t = 0.
+            const int axis = k % 3 == 2 ? (kind == 0 ? kVertexFaceNormalAtEnd : kEdgeEdgeNormalAtEnd)
+                             : kind == 0
+                                 ? separating_axis_vertex_face(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7], -1)
+                                 : separating_axis_edge_edge(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7], -1);
             if (axis < 0) continue;
             const double m = kind == 0
                                  ? separation_margin_vertex_face(q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7], axis)
