@@ -586,29 +586,29 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     m_stats.exact_checks += paths[static_cast<int>(ContactPath::exact)];
     m_stats.still_apart += paths[kStillApart];
 
-    // The candidates come in the grid's order: the crossings are put in (pair) order first, so
-    // that triangles with the same corners keep find_crossings' order (by index) after the sort.
+    // find_crossings' order: by kind ("edge_edge" first), then by ids, and triangles with the same
+    // corners by index (the pair's order breaks ties: sorting by (ids, pair) is sorting by pair
+    // and then stably by ids).
+    const auto by_ids = [](const Hit& a, const Hit& b) { return std::tie(a.ids, a.pair) < std::tie(b.ids, b.pair); };
     m_hits.clear();
     for (std::size_t k = 0; k < m_ee_kept.size(); ++k)
-        if (m_ee_hit[k] != kNoContact) m_hits.push_back({m_ee[m_ee_kept[k]], m_ee_hit[k]});
-    std::sort(m_hits.begin(), m_hits.end());
-    for (const auto& [pair, t] : m_hits) {
-        const Edge& p = m_edges[pair.first];
-        const Edge& q = m_edges[pair.second];
-        out.push_back({"edge_edge", {p[0], p[1], q[0], q[1]}, t});
-    }
+        if (m_ee_hit[k] != kNoContact) {
+            const IndexPair pair = m_ee[m_ee_kept[k]];
+            const Edge& p = m_edges[pair.first];
+            const Edge& q = m_edges[pair.second];
+            m_hits.push_back({{p[0], p[1], q[0], q[1]}, pair, m_ee_hit[k]});
+        }
+    std::sort(m_hits.begin(), m_hits.end(), by_ids);
+    for (const Hit& h : m_hits) out.push_back({"edge_edge", {h.ids[0], h.ids[1], h.ids[2], h.ids[3]}, h.t});
     m_hits.clear();
     for (std::size_t k = 0; k < m_vf_kept.size(); ++k)
-        if (m_vf_hit[k] != kNoContact) m_hits.push_back({m_vf[m_vf_kept[k]], m_vf_hit[k]});
-    std::sort(m_hits.begin(), m_hits.end());
-    for (const auto& [pair, t] : m_hits) {
-        const Triangle& f = F[pair.second];
-        out.push_back({"vertex_face", {pair.first, f[0], f[1], f[2]}, t});
-    }
-    // find_crossings' order: (kind, ids); the lists are nearly in that order already.
-    std::stable_sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) {
-        return std::tie(a.kind, a.ids) < std::tie(b.kind, b.ids);
-    });
+        if (m_vf_hit[k] != kNoContact) {
+            const IndexPair pair = m_vf[m_vf_kept[k]];
+            const Triangle& f = F[pair.second];
+            m_hits.push_back({{pair.first, f[0], f[1], f[2]}, pair, m_vf_hit[k]});
+        }
+    std::sort(m_hits.begin(), m_hits.end(), by_ids);
+    for (const Hit& h : m_hits) out.push_back({"vertex_face", {h.ids[0], h.ids[1], h.ids[2], h.ids[3]}, h.t});
     m_stats.decide_ms += ms_since(decide_start);
 }
 

@@ -159,7 +159,13 @@ private:
     std::vector<std::uint32_t> m_vf_kept, m_ee_kept;
     std::vector<double> m_vf_hit, m_ee_hit;
     std::vector<std::uint8_t> m_vf_path, m_ee_path;
-    std::vector<std::pair<IndexPair, double>> m_hits;  // one kind's crossings: (pair, time)
+    // One kind's crossings: their vertex ids, the pair, the time.
+    struct Hit {
+        std::array<std::uint32_t, 4> ids;
+        IndexPair pair;
+        double t;
+    };
+    std::vector<Hit> m_hits;
 };
 
 }  // namespace fixdec::oracle
