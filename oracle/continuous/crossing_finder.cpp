@@ -259,51 +259,9 @@ Aabb CrossingFinder::cached_box(const Positions& x_t0, const Positions& x_t1, st
     return inflated(box, m_margin * m_mean_edge + d.cwiseAbs().maxCoeff());
 }
 
-namespace {
-
-// The items (second, value) of the pairs with a positive value, grouped by first (< count).
-template <class Pairs>
-void group_by_first(const Pairs& pairs, const std::vector<double>& value, std::size_t count,
-                    std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& fill,
-                    std::vector<std::pair<std::uint32_t, double>>& items)
-{
-    begin.assign(count + 1, 0);
-    for (std::size_t k = 0; k < pairs.size(); ++k)
-        if (value[k] > 0.0) ++begin[pairs[k].first + 1];
-    for (std::size_t i = 0; i < count; ++i) begin[i + 1] += begin[i];
-    items.resize(begin[count]);
-    fill.assign(begin.begin(), begin.end() - 1);
-    for (std::size_t k = 0; k < pairs.size(); ++k)
-        if (value[k] > 0.0) items[fill[pairs[k].first]++] = {pairs[k].second, value[k]};
-}
-
-// Each pair's value among the grouped items (0 when absent).
-template <class Pairs>
-void look_up(const Pairs& pairs, const std::vector<std::uint32_t>& begin,
-             const std::vector<std::pair<std::uint32_t, double>>& items, std::vector<double>& value)
-{
-    value.assign(pairs.size(), 0.0);
-    if (items.empty()) return;
-    for (std::size_t k = 0; k < pairs.size(); ++k)
-        for (std::uint32_t i = begin[pairs[k].first]; i < begin[pairs[k].first + 1]; ++i)
-            if (items[i].first == pairs[k].second) {
-                value[k] = items[i].second;
-                break;
-            }
-}
-
-}  // namespace
-
-void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F, bool carry)
+void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F)
 {
     ++m_stats.rebuilds;
-    // The thresholds to carry over (the travel goes on; a pair found again keeps its own).
-    m_carry_vf.clear();
-    m_carry_ee.clear();
-    if (carry) {
-        group_by_first(m_vf, m_vf_apart, m_vertices, m_carry_vf_begin, m_carry_fill, m_carry_vf);
-        group_by_first(m_ee, m_ee_apart, m_edges.size(), m_carry_ee_begin, m_carry_fill, m_carry_ee);
-    }
     const std::size_t n = m_vertices;
     double edge_sum = 0.0;
     for (const Edge& e : m_edges) edge_sum += (x_t0.col(e[0]) - x_t0.col(e[1])).norm();
@@ -348,8 +306,8 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
         });
     m_vf_hint.assign(m_vf.size(), PairHint{});
     m_ee_hint.assign(m_ee.size(), PairHint{});
-    tbb::parallel_invoke([&] { look_up(m_vf, m_carry_vf_begin, m_carry_vf, m_vf_apart); },
-                         [&] { look_up(m_ee, m_carry_ee_begin, m_carry_ee, m_ee_apart); });
+    m_vf_apart.assign(m_vf.size(), 0.0);
+    m_ee_apart.assign(m_ee.size(), 0.0);
     // Not sorted: find() orders its (few) crossings itself.
     m_stats.vertex_face_candidates = m_vf.size();
     m_stats.edge_edge_candidates = m_ee.size();
@@ -509,16 +467,18 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     set_mesh(n, F);
     const Clock::time_point scan_start = Clock::now();
     const bool valid = find_escaped(x_t0, x_t1);
+    bool full_rebuild = false;
     if (!valid || !m_escaped.empty()) {
         const Clock::time_point rebuild_start = Clock::now();
         if (valid && m_margin > 0.0 && m_dirty_vertices.size() + m_escaped.size() <= n / kPartialShare) {
             partial_rebuild(x_t0, x_t1, F);
         } else {
-            rebuild(x_t0, x_t1, F, valid);
+            rebuild(x_t0, x_t1, F);
+            full_rebuild = true;
         }
         m_stats.rebuild_ms += ms_since(rebuild_start);
     }
-    update_travel(x_t0, x_t1, !valid);
+    update_travel(x_t0, x_t1, full_rebuild);
 
     // This call's swept boxes (a linear trajectory stays inside the box of its end points), and
     // the triangles' and edges' as unions of their vertices' (min and max are exact in floats).

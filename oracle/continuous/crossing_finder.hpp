@@ -26,7 +26,7 @@
 // parallel over the kept pairs, with what decided the same pair last time as a hint.
 //
 // Temporal coherence (still apart): every vertex carries a certified upper bound on the distance
-// it has travelled since the cache was first built for this mesh (m_travel: per call, the jump from the previous
+// it has travelled since the last full rebuild (m_travel: per call, the jump from the previous
 // call's end to this start plus this call's motion, each bounded from above, summed rounding
 // upward). When a separating axis decides a pair, its certified gap along that axis at t = 1
 // (separation_filter.hpp, separation_margin_*) plus its four vertices' travel so far, rounded
@@ -34,8 +34,8 @@
 // (rounded up) stays below it, their displacements since that end sum to less than the gap, so
 // the pair is still apart on the whole call: no contact, without a test. Exact: the same answer
 // the other steps would give. A pair found never coplanar gets one the same way from its normal
-// at t = 1 when that separates its points at t = 1 (stacked layers). A full rebuild keeps the
-// thresholds of the pairs it finds again; a new mesh (or the first call) restarts the travel.
+// at t = 1 when that separates its points at t = 1 (stacked layers). A full rebuild drops every
+// threshold and restarts the travel.
 #pragma once
 
 #include "core/types.hpp"
@@ -119,9 +119,7 @@ private:
     // The vertices that left their cached boxes (m_escaped); false when the cache is not valid.
     bool find_escaped(const Positions& x_t0, const Positions& x_t1);
     Aabb cached_box(const Positions& x_t0, const Positions& x_t1, std::size_t v) const;
-    // carry: the list was valid (the same mesh): the still-apart thresholds of the pairs found
-    // again are kept.
-    void rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F, bool carry);
+    void rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
     void partial_rebuild(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
     // Adds this call's travel bounds (after a full rebuild: restarts from 0).
     void update_travel(const Positions& x_t0, const Positions& x_t1, bool restart);
@@ -155,10 +153,6 @@ private:
     std::vector<double> m_travel;
     Positions m_prev_x1;
     std::vector<double> m_vf_apart, m_ee_apart;
-    // The thresholds carried over a full rebuild: by the pair's first index (CSR), its second
-    // index and threshold.
-    std::vector<std::uint32_t> m_carry_vf_begin, m_carry_ee_begin, m_carry_fill;
-    std::vector<std::pair<std::uint32_t, double>> m_carry_vf, m_carry_ee;
     // This call's swept boxes, the candidates (indices into m_vf, m_ee) whose boxes overlap, and
     // their results (-1: no contact) and deciding steps (ContactPath).
     FloatBoxes m_vertex_box, m_face_box, m_edge_box;
