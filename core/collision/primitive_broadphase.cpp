@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace fixdec {
 
@@ -144,24 +145,33 @@ void PrimitiveBroadphase::box_unions(const std::vector<Box>& vbox)
     }
 }
 
+void PrimitiveBroadphase::set_swept_box(std::uint32_t p, const Positions& x0, const Positions& x1, double margin)
+{
+    // Grown by the margin plus two units in the last place of each coordinate, so the rounded box
+    // holds the exact one.
+    const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
+    m_vbox[p].lo = lo.array() - margin - 4e-16 * lo.array().abs();
+    m_vbox[p].hi = hi.array() + margin + 4e-16 * hi.array().abs();
+}
+
+bool PrimitiveBroadphase::in_cached_box(std::uint32_t p, const Vec3& shift) const
+{
+    // Translated back by the shift, rounded outward.
+    const Eigen::Array3d err = 4e-16 * shift.array().abs();
+    const Box& b = m_vbox[p];
+    return (b.lo.array() - shift.array() - 4e-16 * b.lo.array().abs() - err >= m_cbox[p].lo.array()).all() &&
+           (b.hi.array() - shift.array() + 4e-16 * b.hi.array().abs() + err <= m_cbox[p].hi.array()).all();
+}
+
 bool PrimitiveBroadphase::find_changed(const Positions& x0, const Positions& x1,
                                        const std::vector<std::uint8_t>& changed)
 {
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
-    const double margin = m_cached_margin;
-    const Eigen::Array3d shift_err = 4e-16 * m_shift.array().abs();
     for (std::uint32_t p = 0; p < n; ++p) {
         if (!changed[p]) continue;
-        const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
-        m_vbox[p].lo = lo.array() - margin - 4e-16 * lo.array().abs();
-        m_vbox[p].hi = hi.array() + margin + 4e-16 * hi.array().abs();
+        set_swept_box(p, x0, x1, m_cached_margin);
         // The last whole search's shift: every unflagged box lay in its cached box with it.
-        if (!((m_vbox[p].lo.array() - m_shift.array() - 4e-16 * m_vbox[p].lo.array().abs() - shift_err >=
-               m_cbox[p].lo.array())
-                  .all() &&
-              (m_vbox[p].hi.array() - m_shift.array() + 4e-16 * m_vbox[p].hi.array().abs() + shift_err <=
-               m_cbox[p].hi.array())
-                  .all()))
+        if (!in_cached_box(p, m_shift))
             return false;  // out of its cached box: the whole search (the boxes computed so far are current)
     }
     const auto unite = [&](std::uint32_t i, std::uint32_t j) {
@@ -202,28 +212,17 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
         find_changed(x0, x1, *changed))
         return;
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
-    // Swept boxes grown by the margin plus two units in the last place of each coordinate, so
-    // the rounded box holds the exact one.
     bool reuse = m_verlet && m_cached && margin == m_cached_margin;
     // The list is kept in a frame that moves with the mean of x1 (a common translation changes no
-    // pair's overlap): each swept box, translated back by the mean's shift since the rebuild
-    // (rounded outward), must lie in its cached box.
+    // pair's overlap): each swept box, translated back by the mean's shift since the rebuild,
+    // must lie in its cached box.
     Vec3 mean = Vec3::Zero();
     for (std::uint32_t p = 0; p < n; ++p) mean += x1.col(p);
     mean /= std::max<double>(n, 1.0);
     const Vec3 shift = mean - m_cached_mean;
-    const Eigen::Array3d shift_err = 4e-16 * shift.array().abs();
     for (std::uint32_t p = 0; p < n; ++p) {
-        const Vec3 lo = x0.col(p).cwiseMin(x1.col(p)), hi = x0.col(p).cwiseMax(x1.col(p));
-        m_vbox[p].lo = lo.array() - margin - 4e-16 * lo.array().abs();
-        m_vbox[p].hi = hi.array() + margin + 4e-16 * hi.array().abs();
-        reuse = reuse &&
-                (m_vbox[p].lo.array() - shift.array() - 4e-16 * m_vbox[p].lo.array().abs() - shift_err >=
-                 m_cbox[p].lo.array())
-                    .all() &&
-                (m_vbox[p].hi.array() - shift.array() + 4e-16 * m_vbox[p].hi.array().abs() + shift_err <=
-                 m_cbox[p].hi.array())
-                    .all();
+        set_swept_box(p, x0, x1, margin);
+        reuse = reuse && in_cached_box(p, shift);
     }
     if (reuse) {
         m_shift = shift;
@@ -237,8 +236,8 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
         m_ee.assign(m_cee.begin(), m_cee.end());
         m_vf_src.resize(m_vf.size());
         m_ee_src.resize(m_ee.size());
-        for (std::size_t i = 0; i < m_vf_src.size(); ++i) m_vf_src[i] = static_cast<std::uint32_t>(i);
-        for (std::size_t i = 0; i < m_ee_src.size(); ++i) m_ee_src[i] = static_cast<std::uint32_t>(i);
+        std::iota(m_vf_src.begin(), m_vf_src.end(), 0u);
+        std::iota(m_ee_src.begin(), m_ee_src.end(), 0u);
         return;
     }
     // The cached pairs whose swept boxes overlap now (every such pair is cached: each swept box

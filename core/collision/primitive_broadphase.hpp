@@ -111,6 +111,8 @@ private:
     std::array<std::int64_t, 3> cell_of(const Vec3& p) const;
     void box_unions(const std::vector<Box>& vbox);
     void rebuild(double margin);
+    void set_swept_box(std::uint32_t p, const Positions& x0, const Positions& x1, double margin);
+    bool in_cached_box(std::uint32_t p, const Vec3& shift) const;
     bool find_changed(const Positions& x0, const Positions& x1, const std::vector<std::uint8_t>& changed);
 
     PrimitiveCull m_cull;
