@@ -8,6 +8,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -78,12 +79,25 @@ double gap_plus_sum_below(double gap, double a, double b, double c, double d)
 constexpr float kFloatMax = std::numeric_limits<float>::max();
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
+// The next float toward -inf (+inf) of a finite float, by its bits (what std::nextafter
+// returns, without the library call): one step of the magnitude away from (toward) zero for a
+// negative (positive) x, and the smallest subnormal of the sign for 0.
+float float_down(float f)
+{
+    if (f == 0.0f) return -std::numeric_limits<float>::denorm_min();
+    std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
+    bits = f > 0.0f ? bits - 1 : bits + 1;
+    return std::bit_cast<float>(bits);
+}
+
+float float_up(float f) { return -float_down(-f); }
+
 float float_below(double x)
 {
     if (x < -double(kFloatMax)) return -kInf;
     if (x > double(kFloatMax)) return kFloatMax;
     const float f = static_cast<float>(x);
-    return double(f) > x ? std::nextafter(f, -kInf) : f;
+    return double(f) > x ? float_down(f) : f;
 }
 
 float float_above(double x)
@@ -91,7 +105,7 @@ float float_above(double x)
     if (x > double(kFloatMax)) return kInf;
     if (x < -double(kFloatMax)) return -kFloatMax;
     const float f = static_cast<float>(x);
-    return double(f) < x ? std::nextafter(f, kInf) : f;
+    return double(f) < x ? float_up(f) : f;
 }
 
 // No contact, in a result slot.
@@ -430,14 +444,6 @@ void CrossingFinder::update_travel(const Positions& x_t0, const Positions& x_t1,
     m_prev_x1 = x_t1;
 }
 
-void CrossingFinder::FloatBoxes::resize(std::size_t n)
-{
-    for (int k = 0; k < 3; ++k) {
-        lo[k].resize(n);
-        hi[k].resize(n);
-    }
-}
-
 // The indices of the pairs (i into a, j into b) whose boxes overlap (closed boxes), in order.
 // Branch-free: every pair is written, and the count advances only past the overlapping ones.
 template <class Pairs>
@@ -447,13 +453,50 @@ void CrossingFinder::keep_overlapping(const Pairs& pairs, const FloatBoxes& a, c
     kept.resize(pairs.size());
     std::size_t count = 0;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const std::uint32_t i = pairs[k].first, j = pairs[k].second;
+        const FloatBox& p = a[pairs[k].first];
+        const FloatBox& q = b[pairs[k].second];
         bool overlap = true;
-        for (int d = 0; d < 3; ++d) overlap &= (a.lo[d][i] <= b.hi[d][j]) & (b.lo[d][j] <= a.hi[d][i]);
+        for (int d = 0; d < 3; ++d) overlap &= (p.lo[d] <= q.hi[d]) & (q.lo[d] <= p.hi[d]);
         kept[count] = static_cast<std::uint32_t>(k);
         count += overlap ? 1 : 0;
     }
     kept.resize(count);
+}
+
+// A linear trajectory stays inside the box of its end points; a triangle's or an edge's box is
+// the union of its vertices' (min and max are exact in floats).
+void CrossingFinder::swept_boxes(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F)
+{
+    const std::size_t n = m_vertices;
+    m_vertex_box.resize(n);
+    for (std::size_t v = 0; v < n; ++v) {
+        FloatBox& b = m_vertex_box[v];
+        for (int k = 0; k < 3; ++k) {
+            const double p = x_t0(k, static_cast<Eigen::Index>(v)), q = x_t1(k, static_cast<Eigen::Index>(v));
+            b.lo[k] = float_below(std::min(p, q));
+            b.hi[k] = float_above(std::max(p, q));
+        }
+        b.lo[3] = b.hi[3] = 0.0f;
+    }
+    const auto join = [](FloatBox& out, const FloatBox& a, const FloatBox& b) {
+        for (int k = 0; k < 4; ++k) {
+            out.lo[k] = std::min(a.lo[k], b.lo[k]);
+            out.hi[k] = std::max(a.hi[k], b.hi[k]);
+        }
+    };
+    m_face_box.resize(F.size());
+    m_edge_box.resize(m_edges.size());
+    const FloatBoxes& vb = m_vertex_box;
+    tbb::parallel_invoke(
+        [&] {
+            for (std::size_t f = 0; f < F.size(); ++f) {
+                join(m_face_box[f], vb[F[f][0]], vb[F[f][1]]);
+                join(m_face_box[f], m_face_box[f], vb[F[f][2]]);
+            }
+        },
+        [&] {
+            for (std::size_t e = 0; e < m_edges.size(); ++e) join(m_edge_box[e], vb[m_edges[e][0]], vb[m_edges[e][1]]);
+        });
 }
 
 void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F,
@@ -480,32 +523,7 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     }
     update_travel(x_t0, x_t1, full_rebuild);
 
-    // This call's swept boxes (a linear trajectory stays inside the box of its end points), and
-    // the triangles' and edges' as unions of their vertices' (min and max are exact in floats).
-    m_vertex_box.resize(n);
-    for (std::size_t v = 0; v < n; ++v)
-        for (int k = 0; k < 3; ++k) {
-            const double p = x_t0(k, static_cast<Eigen::Index>(v)), q = x_t1(k, static_cast<Eigen::Index>(v));
-            m_vertex_box.lo[k][v] = float_below(std::min(p, q));
-            m_vertex_box.hi[k][v] = float_above(std::max(p, q));
-        }
-    m_face_box.resize(F.size());
-    for (std::size_t f = 0; f < F.size(); ++f)
-        for (int k = 0; k < 3; ++k) {
-            const auto& lo = m_vertex_box.lo[k];
-            const auto& hi = m_vertex_box.hi[k];
-            const Triangle& t = F[f];
-            m_face_box.lo[k][f] = std::min({lo[t[0]], lo[t[1]], lo[t[2]]});
-            m_face_box.hi[k][f] = std::max({hi[t[0]], hi[t[1]], hi[t[2]]});
-        }
-    m_edge_box.resize(m_edges.size());
-    for (std::size_t e = 0; e < m_edges.size(); ++e)
-        for (int k = 0; k < 3; ++k) {
-            const auto& lo = m_vertex_box.lo[k];
-            const auto& hi = m_vertex_box.hi[k];
-            m_edge_box.lo[k][e] = std::min(lo[m_edges[e][0]], lo[m_edges[e][1]]);
-            m_edge_box.hi[k][e] = std::max(hi[m_edges[e][0]], hi[m_edges[e][1]]);
-        }
+    swept_boxes(x_t0, x_t1, F);
     tbb::parallel_invoke([&] { keep_overlapping(m_vf, m_vertex_box, m_face_box, m_vf_kept); },
                          [&] { keep_overlapping(m_ee, m_edge_box, m_edge_box, m_ee_kept); });
     m_stats.scanned += m_vf.size() + m_ee.size();

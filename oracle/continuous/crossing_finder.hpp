@@ -107,14 +107,18 @@ private:
         template <class F>
         void query(const Aabb& b, const std::vector<Aabb>& boxes, const std::vector<std::uint8_t>& skip, F&& f) const;
     };
-    // Float boxes axis by axis (lo[k][i], hi[k][i]), rounded outward from the double ones.
-    struct FloatBoxes {
-        std::vector<float> lo[3], hi[3];
-        void resize(std::size_t n);
+    // A float box, rounded outward from the double one: lo[0..2], hi[0..2] (lanes 3 unused,
+    // 0), one 32-byte record per primitive so that a pair's test reads two records.
+    struct alignas(32) FloatBox {
+        float lo[4];
+        float hi[4];
     };
+    using FloatBoxes = std::vector<FloatBox>;
     template <class Pairs>
     void keep_overlapping(const Pairs& pairs, const FloatBoxes& a, const FloatBoxes& b,
                           std::vector<std::uint32_t>& kept);
+    // This call's swept float boxes of the vertices, then of the triangles and the edges.
+    void swept_boxes(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F);
     void set_mesh(std::size_t n, const std::vector<Triangle>& F);
     // The vertices that left their cached boxes (m_escaped); false when the cache is not valid.
     bool find_escaped(const Positions& x_t0, const Positions& x_t1);
