@@ -251,6 +251,37 @@ void OverlapFinder::run(const std::vector<const std::vector<Aabb>*>& sets, std::
         } else {
             std::sort(m_items.begin(), m_items.end(), by_lo_x);
         }
+        if constexpr (Bipartite) {
+            // The two sets apart (each still sorted by lo x), swept against each other: the box
+            // that starts first (a tie: the first set's) meets the other set's boxes that start
+            // within its x extent, so each pair overlapping in x is compared once and no pair
+            // of one set is compared at all.
+            m_first.clear();
+            m_second.clear();
+            for (const Item& it : m_items) ((it.id & set_bit) ? m_second : m_first).push_back(it);
+            if (m_first.empty() || m_second.empty()) return;
+            if (out.size() < w + m_first.size() * m_second.size())
+                out.resize(std::max(2 * out.size(), w + m_first.size() * m_second.size() + 4096));
+            IndexPair* const dst = out.data();
+            const auto test = [&](const Item& a, const Item& b) {
+                const bool keep = ((a.home | b.home) == 7u) & (a.lo[1] <= b.hi[1]) & (b.lo[1] <= a.hi[1]) &
+                                  (a.lo[2] <= b.hi[2]) & (b.lo[2] <= a.hi[2]);
+                dst[w] = IndexPair(a.id, b.id & ~set_bit);
+                w += keep ? 1 : 0;
+            };
+            std::size_t i = 0, j = 0;
+            const std::size_t na = m_first.size(), nb = m_second.size();
+            while (i < na && j < nb) {
+                if (m_first[i].lo[0] <= m_second[j].lo[0]) {
+                    const Item& a = m_first[i++];
+                    for (std::size_t q = j; q < nb && m_second[q].lo[0] <= a.hi[0]; ++q) test(a, m_second[q]);
+                } else {
+                    const Item& b = m_second[j++];
+                    for (std::size_t q = i; q < na && m_first[q].lo[0] <= b.hi[0]; ++q) test(m_first[q], b);
+                }
+            }
+            return;
+        }
         // Sorted by lo x: q after p overlaps p along x iff q.lo x <= p.hi x. The rest of the test
         // is evaluated without branches (it is true for a near-random half of the pairs) and
         // the pair written unconditionally, kept by advancing w.
@@ -261,20 +292,9 @@ void OverlapFinder::run(const std::vector<const std::vector<Aabb>*>& sets, std::
             const Item& a = m_items[p];
             for (std::size_t q = p + 1; q < count && m_items[q].lo[0] <= a.hi[0]; ++q) {
                 const Item& b = m_items[q];
-                bool keep = ((a.home | b.home) == 7u) & (a.lo[1] <= b.hi[1]) & (b.lo[1] <= a.hi[1]) &
-                            (a.lo[2] <= b.hi[2]) & (b.lo[2] <= a.hi[2]);
-                std::uint32_t i = a.id, j = b.id;
-                if constexpr (Bipartite) {
-                    keep &= ((i ^ j) & set_bit) != 0;
-                    const std::uint32_t first = (i & set_bit) ? j : i;
-                    j = ((i & set_bit) ? i : j) & ~set_bit;
-                    i = first;
-                } else {
-                    const std::uint32_t lo = std::min(i, j);
-                    j = std::max(i, j);
-                    i = lo;
-                }
-                dst[w] = IndexPair(i, j);
+                const bool keep = ((a.home | b.home) == 7u) & (a.lo[1] <= b.hi[1]) & (b.lo[1] <= a.hi[1]) &
+                                  (a.lo[2] <= b.hi[2]) & (b.lo[2] <= a.hi[2]);
+                dst[w] = IndexPair(std::min(a.id, b.id), std::max(a.id, b.id));
                 w += keep ? 1 : 0;
             }
         }

@@ -69,6 +69,7 @@ private:
     std::vector<std::uint64_t> m_tmp;
     std::vector<std::uint32_t> m_ids;  // tagged ids, grouped by cell
     std::vector<Item> m_items;         // one cell's boxes
+    std::vector<Item> m_first, m_second;  // a bipartite cell's boxes of each set
 };
 
 }  // namespace fixdec::oracle
