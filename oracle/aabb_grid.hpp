@@ -67,8 +67,8 @@ private:
     std::vector<std::uint32_t> m_cell_begin;  // counting sort: offsets per cell
     std::vector<std::uint64_t> m_entries;     // radix sort: (cell key << 32 | tagged id)
     std::vector<std::uint64_t> m_tmp;
-    std::vector<std::uint32_t> m_ids;  // tagged ids, grouped by cell
-    std::vector<Item> m_items;         // one cell's boxes
+    std::vector<std::uint32_t> m_ids;     // tagged ids, grouped by cell
+    std::vector<Item> m_items;            // one cell's boxes
     std::vector<Item> m_first, m_second;  // a bipartite cell's boxes of each set
 };
 

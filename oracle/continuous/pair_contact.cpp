@@ -5,6 +5,7 @@
 #include "oracle/continuous/rational_point.hpp"
 #include "oracle/continuous/separation_filter.hpp"
 #include "oracle/continuous/vertex_face_ccd.hpp"
+#include "oracle/details/plane_filter.hpp"
 
 #include "oracle/continuous/root_time.hpp"
 
@@ -20,11 +21,65 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 K::Point_3 point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
 
 // Static contact, exactly; `degenerate` for a zero-area triangle or a zero-length edge, which
-// these predicates do not take (left to the exact check).
-enum class Touch { yes, no, degenerate };
+// these predicates do not take (left to the exact check). `undecided` from the fast paths only.
+enum class Touch { yes, no, degenerate, undecided };
+
+// The fast paths first (semi-static filters, details/plane_filter.hpp; each answer certified):
+// four points certainly not coplanar cannot touch; four points with one coordinate exactly in
+// common (a cloth pressed onto an axis-aligned floor) are decided by 2D orientations in the
+// other two when those are certain. Whatever they leave is CGAL's.
+
+// The axis all four points share exactly, or -1.
+int shared_axis(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+    for (int k = 0; k < 3; ++k)
+        if (a[k] == b[k] && a[k] == c[k] && a[k] == d[k]) return k;
+    return -1;
+}
+
+int orientation_3(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s)
+{
+    return filtered_orientation(filtered_plane(p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), r.x(), r.y(), r.z()), s.x(),
+                                s.y(), s.z());
+}
+
+// orientation_2 in the plane of the two axes other than k.
+int orientation_2(int k, const Vec3& p, const Vec3& q, const Vec3& r)
+{
+    const int i = k == 0 ? 1 : 0, j = k == 2 ? 1 : 2;
+    return filtered_orientation_2(p[i], p[j], q[i], q[j], r[i], r[j]);
+}
+
+Touch vertex_face_touch_fast(const Vec3& v, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    if (orientation_3(a, b, c, v) != 0) return Touch::no;  // not coplanar, so not collinear either
+    const int k = shared_axis(v, a, b, c);
+    if (k < 0) return Touch::undecided;
+    const int o = orientation_2(k, a, b, c);  // nonzero: not collinear
+    if (o == 0) return Touch::undecided;
+    const int o1 = orientation_2(k, a, b, v), o2 = orientation_2(k, b, c, v), o3 = orientation_2(k, c, a, v);
+    if (o1 == -o || o2 == -o || o3 == -o) return Touch::no;  // outside one edge's line
+    if (o1 == o && o2 == o && o3 == o) return Touch::yes;    // strictly inside
+    return Touch::undecided;                                 // on the boundary, or uncertain
+}
+
+Touch edge_edge_touch_fast(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1)
+{
+    if (orientation_3(p0, p1, q0, q1) != 0) return Touch::no;  // not coplanar
+    const int k = shared_axis(p0, p1, q0, q1);
+    if (k < 0) return Touch::undecided;
+    const int o1 = orientation_2(k, p0, p1, q0), o2 = orientation_2(k, p0, p1, q1);
+    if (o1 != 0 && o1 == o2) return Touch::no;  // q strictly on one side of p's line
+    const int o3 = orientation_2(k, q0, q1, p0), o4 = orientation_2(k, q0, q1, p1);
+    if (o3 != 0 && o3 == o4) return Touch::no;
+    if (o1 * o2 == -1 && o3 * o4 == -1) return Touch::yes;  // a proper crossing
+    return Touch::undecided;
+}
 
 Touch vertex_face_touch(const Vec3& v, const Vec3& a, const Vec3& b, const Vec3& c)
 {
+    // A fast answer certifies a triangle that is not collinear, so it comes first.
+    if (const Touch fast = vertex_face_touch_fast(v, a, b, c); fast != Touch::undecided) return fast;
     const K::Point_3 pa = point(a), pb = point(b), pc = point(c);
     if (CGAL::collinear(pa, pb, pc)) return Touch::degenerate;
     return CGAL::do_intersect(point(v), K::Triangle_3(pa, pb, pc)) ? Touch::yes : Touch::no;
@@ -33,6 +88,7 @@ Touch vertex_face_touch(const Vec3& v, const Vec3& a, const Vec3& b, const Vec3&
 Touch edge_edge_touch(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1)
 {
     if (p0 == p1 || q0 == q1) return Touch::degenerate;
+    if (const Touch fast = edge_edge_touch_fast(p0, p1, q0, q1); fast != Touch::undecided) return fast;
     return CGAL::do_intersect(K::Segment_3(point(p0), point(p1)), K::Segment_3(point(q0), point(q1))) ? Touch::yes
                                                                                                       : Touch::no;
 }

@@ -1,4 +1,4 @@
-// A semi-static filter for CGAL::orientation(p, q, r, s) with the triangle (p, q, r) prepared
+// Semi-static filters for CGAL::orientation: in 3D, orientation(p, q, r, s) with the triangle (p, q, r) prepared
 // once: the plain double determinant with CGAL's own static error bound (the
 // Filtered_kernel/internal/Static_filters/Orientation_3.h filter of Epick: the same translated
 // differences, the same 3x3 evaluation tree, the same epsilon 5.1107127829973299e-15 * maxx *
@@ -8,8 +8,15 @@
 //
 // The determinant is expanded along the s row, s - p dotted with (q - p) x (r - p): the same
 // tree shape as CGAL::determinant (three products of an entry with a 2x2 minor, summed left to
-// right), whose error bound does not depend on which entries play which role. Requires IEEE
-// double arithmetic in round-to-nearest without fast-math (the project's options forbid it).
+// right), whose error bound does not depend on which entries play which role.
+//
+// In 2D, filtered_orientation_2 is CGAL's Orientation_2 static filter of Epick
+// (Filtered_kernel/internal/Static_filters/Orientation_2.h): the same differences, the same
+// determinant (q - p).x (r - p).y - (r - p).x (q - p).y, epsilon 8.8872057372592798e-16 * maxx *
+// maxy and the same guards; +1 / -1 only when certified, 0 undecided.
+//
+// Both require IEEE double arithmetic in round-to-nearest without fast-math or contraction
+// (the project's options forbid both).
 #pragma once
 
 #include <algorithm>
@@ -55,6 +62,23 @@ inline int filtered_orientation(const FilteredPlane& f, double sx, double sy, do
     // Underflow of eps (CGAL: cbrt(min_double / eps)) and overflow of det (cbrt(max_double / 4)):
     // undecided, as in CGAL, which then falls back to its dynamic filter. NaN fails both tests.
     if (!(lo >= 1e-97 && hi < 1e102)) return 0;
+    if (det > eps) return 1;
+    if (det < -eps) return -1;
+    return 0;
+}
+
+// +1 / -1: certainly CGAL::LEFT_TURN / RIGHT_TURN for orientation((px, py), (qx, qy), (rx, ry));
+// 0: undecided.
+inline int filtered_orientation_2(double px, double py, double qx, double qy, double rx, double ry)
+{
+    const double pqx = qx - px, pqy = qy - py, prx = rx - px, pry = ry - py;
+    const double det = pqx * pry - prx * pqy;
+    double lo = std::max(std::fabs(pqx), std::fabs(prx));
+    double hi = std::max(std::fabs(pqy), std::fabs(pry));
+    if (lo > hi) std::swap(lo, hi);
+    // CGAL's guards: underflow of eps (sqrt(min_double / eps)) and overflow of det; NaN fails.
+    if (!(lo >= 1e-146 && hi < 1e153)) return 0;
+    const double eps = 8.8872057372592798e-16 * lo * hi;
     if (det > eps) return 1;
     if (det < -eps) return -1;
     return 0;

@@ -80,5 +80,69 @@ TEST(PlaneFilter, ExactlyCoplanarAndOutOfRangeAreUndecided)
     EXPECT_EQ(filtered(p, q, r, nan), 0);
 }
 
+int exact_orientation_2(const double* p, const double* q, const double* r)
+{
+    const auto o = CGAL::orientation(EK::Point_2(p[0], p[1]), EK::Point_2(q[0], q[1]), EK::Point_2(r[0], r[1]));
+    return o == CGAL::LEFT_TURN ? 1 : o == CGAL::RIGHT_TURN ? -1 : 0;
+}
+
+int filtered_2(const double* p, const double* q, const double* r)
+{
+    return filtered_orientation_2(p[0], p[1], q[0], q[1], r[0], r[1]);
+}
+
+// The 2D filter, the same way: whenever it answers, the exact sign; it answers for generic input
+// and not for points collinear up to rounding or one ulp off the line.
+TEST(PlaneFilter, Orientation2AnswersOnlyWithTheExactSign)
+{
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int answered = 0, wrong = 0, zero_answered = 0, generic = 0, generic_answered = 0, near = 0, near_answered = 0;
+    for (int it = 0; it < 20000; ++it) {
+        double p[2], q[2], r[2];
+        for (int k = 0; k < 2; ++k) {
+            p[k] = u(rng);
+            q[k] = u(rng);
+        }
+        const int mode = it % 4;
+        const double t = u(rng);
+        // 0: generic; 1: on the line up to rounding; 2: one ulp off it; 3: scaled tiny.
+        for (int k = 0; k < 2; ++k) r[k] = mode == 0 ? u(rng) : p[k] + t * (q[k] - p[k]);
+        if (mode == 2) r[1] = std::nextafter(r[1], 2.0);
+        if (mode == 3)
+            for (double* v : {p, q, r})
+                for (int k = 0; k < 2; ++k) v[k] *= 1e-140;
+        const int e = exact_orientation_2(p, q, r), f = filtered_2(p, q, r);
+        if (f != 0) {
+            ++answered;
+            wrong += f != e;
+            zero_answered += e == 0;
+        }
+        if (mode == 0) {
+            ++generic;
+            generic_answered += f != 0;
+        }
+        if (mode == 1 || mode == 2) {
+            ++near;
+            near_answered += f != 0;
+        }
+    }
+    EXPECT_EQ(wrong, 0);
+    EXPECT_EQ(zero_answered, 0);
+    EXPECT_GT(generic_answered, generic * 99 / 100);
+    EXPECT_LT(near_answered, near / 10);
+    EXPECT_GT(answered, 5000);
+    // Exactly collinear, and differences outside CGAL's guards: undecided.
+    const double a[2] = {0, 0}, b[2] = {1, 1}, c[2] = {0.5, 0.5}, left[2] = {0, 1};
+    EXPECT_EQ(filtered_2(a, b, c), 0);
+    EXPECT_EQ(filtered_2(a, b, left), 1);
+    EXPECT_EQ(filtered_2(b, a, left), -1);
+    const double tiny[2] = {1e-147, 1e-147}, tiny_left[2] = {0, 1e-147};
+    EXPECT_EQ(filtered_2(a, tiny, tiny_left), 0);
+    const double huge[2] = {1e154, 0}, nan[2] = {std::nan(""), 1};
+    EXPECT_EQ(filtered_2(a, huge, left), 0);
+    EXPECT_EQ(filtered_2(a, b, nan), 0);
+}
+
 }  // namespace
 }  // namespace fixdec::oracle
