@@ -33,11 +33,10 @@ public:
     {
         if (!in.x_start || !in.x_end || !in.triangles)
             throw InputError("oracle continuous: the substep has no start or end positions or no triangles");
-        m_finder.find(*in.x_start, *in.x_end, *in.triangles, m_crossings);
-        const bool first_substep = !m_judged_any;
+        // After the first substep a contact at t = 0 began in an earlier substep, reported there.
+        m_finder.find(*in.x_start, *in.x_end, *in.triangles, m_crossings, !m_judged_any);
         m_judged_any = true;
         for (const Crossing& c : m_crossings) {
-            if (c.t == 0.0 && !first_substep) continue;  // began in an earlier substep, reported there
             ++verdict.crossings;
             Discrepancy& d = verdict.discrepancies.emplace_back();
             d.frame = in.frame;

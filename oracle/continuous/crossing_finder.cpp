@@ -11,6 +11,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <tuple>
@@ -434,11 +435,11 @@ void CrossingFinder::update_travel(const Positions& x_t0, const Positions& x_t1,
         m_travel.assign(n, 0.0);
     } else {
         // Each step's bound added, the sum rounded up by one ulp (at least the exact sum).
-        constexpr double kInf = std::numeric_limits<double>::infinity();
         for (std::size_t v = 0; v < n; ++v) {
             const auto i = static_cast<Eigen::Index>(v);
             const double step = distance_above(m_prev_x1, x_t0, i) + distance_above(x_t0, x_t1, i);
-            if (step > 0.0) m_travel[v] = std::nextafter(m_travel[v] + step, kInf);
+            // The next double up of a positive finite sum, by its bits (std::nextafter's value).
+            if (step > 0.0) m_travel[v] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(m_travel[v] + step) + 1);
         }
     }
     m_prev_x1 = x_t1;
@@ -446,6 +447,25 @@ void CrossingFinder::update_travel(const Positions& x_t0, const Positions& x_t1,
 
 // The indices of the pairs (i into a, j into b) whose boxes overlap (closed boxes), in order.
 // Branch-free: every pair is written, and the count advances only past the overlapping ones.
+namespace {
+
+// Four float lanes (GCC/Clang vector extension, no instruction set named): a FloatBox's lo or
+// hi, loaded whole, so a box test or a union is a few vector operations; lane 3 is 0 in every
+// box, which compares equal and stays 0 under min and max.
+using Lanes = float __attribute__((vector_size(16)));
+using LaneMask = std::int32_t __attribute__((vector_size(16)));
+
+Lanes load(const float* p)
+{
+    Lanes v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+void store(float* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+
+}  // namespace
+
 template <class Pairs>
 void CrossingFinder::keep_overlapping(const Pairs& pairs, const FloatBoxes& a, const FloatBoxes& b,
                                       std::vector<std::uint32_t>& kept)
@@ -455,10 +475,9 @@ void CrossingFinder::keep_overlapping(const Pairs& pairs, const FloatBoxes& a, c
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const FloatBox& p = a[pairs[k].first];
         const FloatBox& q = b[pairs[k].second];
-        bool overlap = true;
-        for (int d = 0; d < 3; ++d) overlap &= (p.lo[d] <= q.hi[d]) & (q.lo[d] <= p.hi[d]);
+        const LaneMask m = (load(p.lo) <= load(q.hi)) & (load(q.lo) <= load(p.hi));
         kept[count] = static_cast<std::uint32_t>(k);
-        count += overlap ? 1 : 0;
+        count += (m[0] & m[1] & m[2]) != 0 ? 1 : 0;
     }
     kept.resize(count);
 }
@@ -478,11 +497,11 @@ void CrossingFinder::swept_boxes(const Positions& x_t0, const Positions& x_t1, c
         }
         b.lo[3] = b.hi[3] = 0.0f;
     }
+    // Lane-wise min and max (no NaN: finite input, outward rounding keeps infinities ordered).
     const auto join = [](FloatBox& out, const FloatBox& a, const FloatBox& b) {
-        for (int k = 0; k < 4; ++k) {
-            out.lo[k] = std::min(a.lo[k], b.lo[k]);
-            out.hi[k] = std::max(a.hi[k], b.hi[k]);
-        }
+        const Lanes alo = load(a.lo), blo = load(b.lo), ahi = load(a.hi), bhi = load(b.hi);
+        store(out.lo, alo < blo ? alo : blo);
+        store(out.hi, ahi > bhi ? ahi : bhi);
     };
     m_face_box.resize(F.size());
     m_edge_box.resize(m_edges.size());
@@ -500,7 +519,7 @@ void CrossingFinder::swept_boxes(const Positions& x_t0, const Positions& x_t1, c
 }
 
 void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F,
-                          std::vector<Crossing>& out)
+                          std::vector<Crossing>& out, bool start_contacts)
 {
     out.clear();
     check_crossing_input(x_t0, x_t1, F);
@@ -609,8 +628,9 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     // and then stably by ids).
     const auto by_ids = [](const Hit& a, const Hit& b) { return std::tie(a.ids, a.pair) < std::tie(b.ids, b.pair); };
     m_hits.clear();
+    const auto wanted = [start_contacts](double t) { return t != kNoContact && (start_contacts || t != 0.0); };
     for (std::size_t k = 0; k < m_ee_kept.size(); ++k)
-        if (m_ee_hit[k] != kNoContact) {
+        if (wanted(m_ee_hit[k])) {
             const IndexPair pair = m_ee[m_ee_kept[k]];
             const Edge& p = m_edges[pair.first];
             const Edge& q = m_edges[pair.second];
@@ -620,7 +640,7 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     for (const Hit& h : m_hits) out.push_back({"edge_edge", {h.ids[0], h.ids[1], h.ids[2], h.ids[3]}, h.t});
     m_hits.clear();
     for (std::size_t k = 0; k < m_vf_kept.size(); ++k)
-        if (m_vf_hit[k] != kNoContact) {
+        if (wanted(m_vf_hit[k])) {
             const IndexPair pair = m_vf[m_vf_kept[k]];
             const Triangle& f = F[pair.second];
             m_hits.push_back({{pair.first, f[0], f[1], f[2]}, pair, m_vf_hit[k]});

@@ -83,8 +83,10 @@ public:
     explicit CrossingFinder(double margin = 0.15) : m_margin(margin) {}
 
     // Writes to `out` (cleared first) what find_crossings(x_t0, x_t1, F) returns; the same
-    // InputError for the same bad input.
-    void find(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F, std::vector<Crossing>& out);
+    // InputError for the same bad input. start_contacts false leaves out the contacts at t = 0
+    // (for a caller that reported them at the end of the previous step), the rest unchanged.
+    void find(const Positions& x_t0, const Positions& x_t1, const std::vector<Triangle>& F, std::vector<Crossing>& out,
+              bool start_contacts = true);
 
     const CrossingFinderStats& stats() const { return m_stats; }
 

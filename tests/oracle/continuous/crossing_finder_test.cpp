@@ -102,6 +102,40 @@ TEST(CrossingFinder, ReusedCandidatesAgreeAlongASequenceOfSubsteps)
     EXPECT_LT(finder.stats().rebuilds, 60u);  // and the list is reused in between
 }
 
+// start_contacts = false (the continuous oracle after its first substep): exactly
+// find_crossings' answer less its contacts at t = 0. Two overlapping sheets in the plane z = 0
+// sliding in it touch all along (contacts at t = 0) and cross edges within steps.
+TEST(CrossingFinder, WithoutStartContactsDropsExactlyTheContactsAtTimeZero)
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> move(-0.05, 0.05);
+    Mesh m;
+    add_sheet(m, 4, 1.0, Vec3(0, 0, 0));
+    add_sheet(m, 4, 1.0, Vec3(0.37, 0.41, 0.0));
+    CrossingFinder finder;
+    std::vector<Crossing> got;
+    Positions x0 = m.x;
+    std::size_t at_zero = 0, later = 0;
+    for (int s = 0; s < 12; ++s) {
+        Positions x1 = x0;
+        for (Eigen::Index v = 0; v < x1.cols(); ++v) x1.col(v) += Vec3(move(rng), move(rng), 0.0);
+        finder.find(x0, x1, m.F, got, false);
+        std::vector<Crossing> want;
+        for (const Crossing& c : find_crossings(x0, x1, m.F)) {
+            if (c.t == 0.0) {
+                ++at_zero;
+                continue;
+            }
+            want.push_back(c);
+        }
+        expect_same(got, want, "substep " + std::to_string(s));
+        later += want.size();
+        x0 = x1;
+    }
+    EXPECT_GT(at_zero, 50u);  // there were contacts at t = 0 to leave out
+    EXPECT_GT(later, 0u);     // and crossings within steps to keep
+}
+
 // Partial rebuilds: two 12 x 12 sheets drifting slowly (inside their margins), and each substep
 // two random vertices of a patch of the upper one jump through the lower one (out of their boxes), so their
 // faces and edges get new pairs from a partial rebuild (the grids of the clean primitives, and
