@@ -284,10 +284,9 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
     m_cached_vertex.resize(n);
     for (std::size_t v = 0; v < n; ++v) m_cached_vertex[v] = cached_box(x_t0, x_t1, v);
     primitive_boxes(m_cached_vertex, F, m_edges, m_cached_face, m_cached_edge);
-    // The grids for partial rebuilds, and nothing dirty.
-    if (m_margin > 0.0)
-        tbb::parallel_invoke([&] { m_vertex_grid.build(m_cached_vertex); }, [&] { m_face_grid.build(m_cached_face); },
-                             [&] { m_edge_grid.build(m_cached_edge); });
+    // The grids (for this search and later partial rebuilds), and nothing dirty.
+    tbb::parallel_invoke([&] { m_vertex_grid.build(m_cached_vertex); }, [&] { m_face_grid.build(m_cached_face); },
+                         [&] { m_edge_grid.build(m_cached_edge); });
     for (const std::uint32_t v : m_dirty_vertices) m_dirty_vertex[v] = 0;
     for (const std::uint32_t f : m_dirty_faces) m_dirty_face[f] = 0;
     for (const std::uint32_t e : m_dirty_edges) m_dirty_edge[e] = 0;
@@ -295,29 +294,27 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
     m_dirty_faces.clear();
     m_dirty_edges.clear();
 
-    // Vertex-face (the vertex is no corner of the face) and edge-edge (no shared vertex, each
-    // unordered pair once as (low, high)), side by side.
+    // Vertex-face (the vertex is no corner of the face): each vertex's box against the face
+    // grid; edge-edge (no shared vertex, each unordered pair once as (low, high)): each edge's
+    // box against the edge grid, keeping the later edges. Side by side.
     tbb::parallel_invoke(
         [&] {
-            m_vf_finder.pairs(m_cached_vertex, m_cached_face, m_vf);
-            m_vf.erase(std::remove_if(m_vf.begin(), m_vf.end(),
-                                      [&](const IndexPair& p) {
-                                          const Triangle& t = F[p.second];
-                                          return p.first == t[0] || p.first == t[1] || p.first == t[2];
-                                      }),
-                       m_vf.end());
+            m_vf.clear();
+            for (std::uint32_t v = 0; v < n; ++v)
+                m_face_grid.query(m_cached_vertex[v], m_cached_face, m_dirty_face, [&](std::uint32_t f) {
+                    const Triangle& t = F[f];
+                    if (v != t[0] && v != t[1] && v != t[2]) m_vf.push_back({v, f});
+                });
         },
         [&] {
-            m_ee_finder.self_pairs(m_cached_edge, m_ee);
-            m_ee.erase(std::remove_if(m_ee.begin(), m_ee.end(),
-                                      [&](const IndexPair& p) {
-                                          const Edge& a = m_edges[p.first];
-                                          const Edge& b = m_edges[p.second];
-                                          return a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1];
-                                      }),
-                       m_ee.end());
-            for (IndexPair& p : m_ee)
-                if (p.first > p.second) std::swap(p.first, p.second);
+            m_ee.clear();
+            for (std::uint32_t e = 0; e < m_edges.size(); ++e) {
+                const Edge& a = m_edges[e];
+                m_edge_grid.query(m_cached_edge[e], m_cached_edge, m_dirty_edge, [&](std::uint32_t g) {
+                    const Edge& b = m_edges[g];
+                    if (g > e && a[0] != b[0] && a[0] != b[1] && a[1] != b[0] && a[1] != b[1]) m_ee.push_back({e, g});
+                });
+            }
         });
     m_vf_hint.assign(m_vf.size(), PairHint{});
     m_ee_hint.assign(m_ee.size(), PairHint{});

@@ -8,15 +8,16 @@
 // Candidates (a Verlet list): at a rebuild every vertex gets a cached box, its swept box of that
 // call extended kAhead steps further along its motion and grown by a margin (a share of the mean
 // edge plus its own motion), and a triangle's or an edge's cached box is the union of its
-// vertices'. The pairs whose cached boxes overlap (OverlapFinder, exact comparisons), less the
-// pairs that share a vertex, are kept. A later call reuses them while every vertex's start and
+// vertices'. The pairs whose cached boxes overlap, less the pairs that share a vertex, are kept:
+// found through uniform grids of the cached boxes (BoxGrid: each box binned in the cells it
+// covers, a pair reported from one cell only; exact comparisons), each vertex's box against the
+// faces', each edge's against the edges'. A later call reuses them while every vertex's start and
 // end position lie in its cached box (exact comparisons): then every swept box lies in its cached
 // box, so no pair whose swept boxes overlap is missing from the list. When a few vertices leave
 // their boxes (at most kPartialShare of them since the last full rebuild), only those get new
 // boxes, with their faces and edges, and only the pairs of those primitives are found again
-// (partial rebuild): against the others through uniform grids of the cached boxes built at the
-// full rebuild (BoxGrid; exact comparisons, each pair once), against the ones changed since by
-// brute force; the list then holds again every non-adjacent pair whose cached boxes overlap.
+// (partial rebuild): against the others through the grids built at the full rebuild, against
+// the ones changed since by brute force; the list then holds again every non-adjacent pair whose cached boxes overlap.
 // Otherwise the list is rebuilt in full.
 //
 // Each call: the swept boxes in floats, rounded outward (lower bounds down, upper bounds up, so a
@@ -151,7 +152,6 @@ private:
     // Cached boxes (vertices, triangles, edges) and the candidate pairs they give.
     std::vector<Aabb> m_cached_vertex, m_cached_face, m_cached_edge;
     std::vector<IndexPair> m_vf, m_ee;  // (vertex, face), (edge, edge) with first < second
-    OverlapFinder m_vf_finder, m_ee_finder;
     // Per candidate: what decided it when its boxes last overlapped (pair_contact.hpp).
     std::vector<PairHint> m_vf_hint, m_ee_hint;
     // Per vertex, its travel since the last full rebuild (an upper bound), and the previous
