@@ -131,6 +131,7 @@ void bm_continuous(benchmark::State& state, int n, int frames, int threads)
         state.counters["contact_at_end_per_substep"] = static_cast<double>(st.contact_at_end) / substeps;
         state.counters["exact_per_substep"] = static_cast<double>(st.exact_checks) / substeps;
         state.counters["still_apart_per_substep"] = static_cast<double>(st.still_apart) / substeps;
+        state.counters["still_apart_shape_per_substep"] = static_cast<double>(st.still_apart_shape) / substeps;
         state.counters["rebuild_ms_per_frame"] = st.rebuild_ms / frames;
         state.counters["scan_ms_per_frame"] = (st.scan_ms - st.rebuild_ms) / frames;
         state.counters["decide_ms_per_frame"] = st.decide_ms / frames;

@@ -109,11 +109,48 @@ float float_above(double x)
     return double(f) < x ? float_up(f) : f;
 }
 
+// The pair's shape: its other three vertices less its first (ids[0]), at x.
+void shape_of(const Positions& x, const std::array<std::uint32_t, 4>& ids, double* shape)
+{
+    for (int m = 0; m < 3; ++m)
+        for (int k = 0; k < 3; ++k) shape[3 * m + k] = x(k, ids[m + 1]) - x(k, ids[0]);
+}
+
+// Still apart by the change of the pair's shape since a certificate (gap g along a fixed unit
+// axis u at its positions c, shape R_m(c) = x_m(c) - x_0(c)): at positions x, for vertices i of
+// one primitive and j of the other, u . (x_j - x_i) = u . (x_j(c) - x_i(c)) + u . (D_j - D_i)
+// with D_m = (x_m - x_0) - R_m(c) (D_0 = 0: a common translation cancels), so the gap at x is at
+// least g - |D_i| - |D_j| >= g - sum_m |D_m|_1. Along this call's linear motion each D_m is
+// affine in t, so the sum is convex and its largest value is at x_t0 or x_t1: both below g
+// keep the pair apart on the whole call. Rounding (u = 2^-53): the computed a = fl(x_m - x_0),
+// stored b and d = fl(a - b) give |D_m| <= |d| (1 + 2u) + 1.0001 u (|a| + |b|) per
+// component; the sums of nine terms (at most 8 roundings each) are covered by 1 + 1e-15, the
+// products and the last sum by the factors below. Coordinates are finite and within 1e150
+// (check_crossing_input): no overflow; an underflowing difference is exact.
+bool shape_still_apart(const Positions& x_t0, const Positions& x_t1, const std::array<std::uint32_t, 4>& ids,
+                       const double* shape, double gap)
+{
+    for (const Positions* x : {&x_t0, &x_t1}) {
+        double S = 0.0, E = 0.0;
+        for (int m = 0; m < 3; ++m)
+            for (int k = 0; k < 3; ++k) {
+                const double a = (*x)(k, ids[m + 1]) - (*x)(k, ids[0]);
+                const double b = shape[3 * m + k];
+                S += std::abs(a - b);
+                E += std::abs(a) + std::abs(b);
+            }
+        const double bound = (S * (1.0 + 2e-15) + 2.3e-16 * E) * (1.0 + 2e-15) + 1e-300;
+        if (!(bound < gap)) return false;
+    }
+    return true;
+}
+
 // No contact, in a result slot.
 constexpr double kNoContact = -1.0;
 
 // The deciding-step code of a pair decided by its still-apart threshold (after ContactPath's).
 constexpr std::uint8_t kStillApart = static_cast<std::uint8_t>(ContactPath::exact) + 1;
+constexpr std::uint8_t kStillApartShape = kStillApart + 1;  // by its shape's change, not travel
 
 // The axis whose gap at t = 1 a pair decided "no contact" tries for a still-apart threshold:
 // its separating axis, or for a pair never coplanar the normal at t = 1 (a vertex above a
@@ -295,8 +332,9 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
     m_dirty_edges.clear();
 
     // Vertex-face (the vertex is no corner of the face): each vertex's box against the face
-    // grid; edge-edge (no shared vertex, each unordered pair once as (low, high)): each edge's
-    // box against the edge grid, keeping the later edges. Side by side.
+    // grid; edge-edge (no shared vertex, each unordered pair once as (low, high)): one
+    // OverlapFinder pass over the edge boxes (a grid query per edge would meet each pair from
+    // both sides, and costs twice its instructions). Side by side.
     tbb::parallel_invoke(
         [&] {
             m_vf.clear();
@@ -307,19 +345,21 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
                 });
         },
         [&] {
-            m_ee.clear();
-            for (std::uint32_t e = 0; e < m_edges.size(); ++e) {
-                const Edge& a = m_edges[e];
-                m_edge_grid.query(m_cached_edge[e], m_cached_edge, m_dirty_edge, [&](std::uint32_t g) {
-                    const Edge& b = m_edges[g];
-                    if (g > e && a[0] != b[0] && a[0] != b[1] && a[1] != b[0] && a[1] != b[1]) m_ee.push_back({e, g});
-                });
-            }
+            m_ee_finder.self_pairs(m_cached_edge, m_ee);
+            m_ee.erase(std::remove_if(m_ee.begin(), m_ee.end(),
+                                      [&](const IndexPair& p) {
+                                          const Edge& a = m_edges[p.first];
+                                          const Edge& b = m_edges[p.second];
+                                          return a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1];
+                                      }),
+                       m_ee.end());
+            for (IndexPair& p : m_ee)
+                if (p.first > p.second) std::swap(p.first, p.second);
         });
     m_vf_hint.assign(m_vf.size(), PairHint{});
     m_ee_hint.assign(m_ee.size(), PairHint{});
-    m_vf_apart.assign(m_vf.size(), 0.0);
-    m_ee_apart.assign(m_ee.size(), 0.0);
+    m_vf_apart.assign(m_vf.size(), StillApart{});
+    m_ee_apart.assign(m_ee.size(), StillApart{});
     // Not sorted: find() orders its (few) crossings itself.
     m_stats.vertex_face_candidates = m_vf.size();
     m_stats.edge_edge_candidates = m_ee.size();
@@ -390,7 +430,7 @@ void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t
         if (v == t[0] || v == t[1] || v == t[2]) return;
         m_vf.push_back({v, f});
         m_vf_hint.push_back(PairHint{});
-        m_vf_apart.push_back(0.0);
+        m_vf_apart.push_back(StillApart{});
     };
     for (const std::uint32_t v : m_escaped) {  // against every face
         const Aabb& box = m_cached_vertex[v];
@@ -410,7 +450,7 @@ void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t
         if (a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1]) return;
         m_ee.push_back({std::min(e, g), std::max(e, g)});
         m_ee_hint.push_back(PairHint{});
-        m_ee_apart.push_back(0.0);
+        m_ee_apart.push_back(StillApart{});
     };
     for (const std::uint32_t e : m_now_edges) {
         const Aabb& box = m_cached_edge[e];
@@ -565,20 +605,26 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 const std::uint32_t c = m_vf_kept[k];
                 const auto [v, f] = m_vf[c];
                 const Triangle& t = F[f];
-                double& apart = m_vf_apart[c];
-                if (sum_above(travel[v], travel[t[0]], travel[t[1]], travel[t[2]]) < apart) {
+                StillApart& apart = m_vf_apart[c];
+                const std::array<std::uint32_t, 4> ids{v, t[0], t[1], t[2]};
+                const bool by_travel = sum_above(travel[v], travel[t[0]], travel[t[1]], travel[t[2]]) < apart.threshold;
+                if (by_travel || (apart.gap > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.gap))) {
                     m_vf_hit[k] = kNoContact;
-                    m_vf_path[k] = kStillApart;
+                    m_vf_path[k] = by_travel ? kStillApart : kStillApartShape;
                     continue;
                 }
                 const Vec3 p0 = col(x_t0, v), a0 = col(x_t0, t[0]), b0 = col(x_t0, t[1]), c0 = col(x_t0, t[2]);
                 const Vec3 p1 = col(x_t1, v), a1 = col(x_t1, t[0]), b1 = col(x_t1, t[1]), c1 = col(x_t1, t[2]);
                 const PairContact contact = vertex_face_contact(p0, a0, b0, c0, p1, a1, b1, c1, m_vf_hint[c]);
                 record(contact, m_vf_hit[k], m_vf_path[k], m_vf_hint[c]);
-                apart = 0.0;
+                apart.threshold = apart.gap = 0.0;
                 if (const int axis = margin_axis(contact, kVertexFaceNormalAtEnd); axis >= 0) {
                     const double gap = separation_margin_vertex_face(p0, a0, b0, c0, p1, a1, b1, c1, axis);
-                    if (gap > 0.0) apart = gap_plus_sum_below(gap, travel[v], travel[t[0]], travel[t[1]], travel[t[2]]);
+                    if (gap > 0.0) {
+                        apart.threshold = gap_plus_sum_below(gap, travel[v], travel[t[0]], travel[t[1]], travel[t[2]]);
+                        apart.gap = gap;
+                        shape_of(x_t1, ids, apart.shape);
+                    }
                 }
             }
         });
@@ -589,25 +635,32 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 const auto [e, g] = m_ee[c];
                 const Edge& p = m_edges[e];
                 const Edge& q = m_edges[g];
-                double& apart = m_ee_apart[c];
-                if (sum_above(travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]) < apart) {
+                StillApart& apart = m_ee_apart[c];
+                const std::array<std::uint32_t, 4> ids{p[0], p[1], q[0], q[1]};
+                const bool by_travel =
+                    sum_above(travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]) < apart.threshold;
+                if (by_travel || (apart.gap > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.gap))) {
                     m_ee_hit[k] = kNoContact;
-                    m_ee_path[k] = kStillApart;
+                    m_ee_path[k] = by_travel ? kStillApart : kStillApartShape;
                     continue;
                 }
                 const Vec3 p0 = col(x_t0, p[0]), p1 = col(x_t0, p[1]), q0 = col(x_t0, q[0]), q1 = col(x_t0, q[1]);
                 const Vec3 r0 = col(x_t1, p[0]), r1 = col(x_t1, p[1]), s0 = col(x_t1, q[0]), s1 = col(x_t1, q[1]);
                 const PairContact contact = edge_edge_contact(p0, p1, q0, q1, r0, r1, s0, s1, m_ee_hint[c]);
                 record(contact, m_ee_hit[k], m_ee_path[k], m_ee_hint[c]);
-                apart = 0.0;
+                apart.threshold = apart.gap = 0.0;
                 if (const int axis = margin_axis(contact, kEdgeEdgeNormalAtEnd); axis >= 0) {
                     const double gap = separation_margin_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, axis);
-                    if (gap > 0.0)
-                        apart = gap_plus_sum_below(gap, travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]);
+                    if (gap > 0.0) {
+                        apart.threshold =
+                            gap_plus_sum_below(gap, travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]);
+                        apart.gap = gap;
+                        shape_of(x_t1, ids, apart.shape);
+                    }
                 }
             }
         });
-    std::uint64_t paths[kStillApart + 1] = {};
+    std::uint64_t paths[kStillApartShape + 1] = {};
     for (const std::uint8_t p : m_vf_path) ++paths[p];
     for (const std::uint8_t p : m_ee_path) ++paths[p];
     m_stats.never_coplanar += paths[static_cast<int>(ContactPath::never_coplanar)];
@@ -618,7 +671,8 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     m_stats.exact_time_crossings += paths[static_cast<int>(ContactPath::certified_exact_time)];
     m_stats.contact_at_end += paths[static_cast<int>(ContactPath::contact_at_end)];
     m_stats.exact_checks += paths[static_cast<int>(ContactPath::exact)];
-    m_stats.still_apart += paths[kStillApart];
+    m_stats.still_apart += paths[kStillApart] + paths[kStillApartShape];
+    m_stats.still_apart_shape += paths[kStillApartShape];
 
     // find_crossings' order: by kind ("edge_edge" first), then by ids, and triangles with the same
     // corners by index (the pair's order breaks ties: sorting by (ids, pair) is sorting by pair

@@ -9,9 +9,9 @@
 // call extended kAhead steps further along its motion and grown by a margin (a share of the mean
 // edge plus its own motion), and a triangle's or an edge's cached box is the union of its
 // vertices'. The pairs whose cached boxes overlap, less the pairs that share a vertex, are kept:
-// found through uniform grids of the cached boxes (BoxGrid: each box binned in the cells it
-// covers, a pair reported from one cell only; exact comparisons), each vertex's box against the
-// faces', each edge's against the edges'. A later call reuses them while every vertex's start and
+// each vertex's box against a uniform grid of the faces' (BoxGrid: each box binned in the cells
+// it covers, a pair reported from one cell only; exact comparisons), the edges' among themselves
+// by OverlapFinder. A later call reuses them while every vertex's start and
 // end position lie in its cached box (exact comparisons): then every swept box lies in its cached
 // box, so no pair whose swept boxes overlap is missing from the list. When a few vertices leave
 // their boxes (at most kPartialShare of them since the last full rebuild), only those get new
@@ -68,8 +68,9 @@ struct CrossingFinderStats {
     std::uint64_t certified_crossings = 0;   // crossings whose time the filter certified
     std::uint64_t exact_time_crossings = 0;  // crossings the filter certified, timed exactly (root_time.hpp)
     std::uint64_t contact_at_end = 0;
-    std::uint64_t exact_checks = 0;  // left to the exact rational check
-    std::uint64_t still_apart = 0;   // decided by an earlier separating axis's margin (coherence)
+    std::uint64_t exact_checks = 0;       // left to the exact rational check
+    std::uint64_t still_apart = 0;        // decided by an earlier separating axis's margin (coherence)
+    std::uint64_t still_apart_shape = 0;  // of those, by the change of the pair's shape (not travel)
     // Wall time of all calls, ms: candidate rebuilds; cache check, swept boxes and box tests;
     // the pair decisions.
     double rebuild_ms = 0.0, scan_ms = 0.0, decide_ms = 0.0;
@@ -152,13 +153,19 @@ private:
     // Cached boxes (vertices, triangles, edges) and the candidate pairs they give.
     std::vector<Aabb> m_cached_vertex, m_cached_face, m_cached_edge;
     std::vector<IndexPair> m_vf, m_ee;  // (vertex, face), (edge, edge) with first < second
+    OverlapFinder m_ee_finder;
     // Per candidate: what decided it when its boxes last overlapped (pair_contact.hpp).
     std::vector<PairHint> m_vf_hint, m_ee_hint;
     // Per vertex, its travel since the last full rebuild (an upper bound), and the previous
-    // call's end positions; per candidate, its still-apart threshold (0: none).
+    // call's end positions; per candidate, its still-apart certificate (threshold 0: none).
     std::vector<double> m_travel;
     Positions m_prev_x1;
-    std::vector<double> m_vf_apart, m_ee_apart;
+    struct StillApart {
+        double threshold = 0.0;  // the gap plus the four vertices' travel then (rounded down)
+        double gap = 0.0;        // the certified gap at t = 1 of the call that found it
+        double shape[9] = {};    // then: the pair's other three vertices less its first, at t = 1
+    };
+    std::vector<StillApart> m_vf_apart, m_ee_apart;
     // This call's swept boxes, the candidates (indices into m_vf, m_ee) whose boxes overlap, and
     // their results (-1: no contact) and deciding steps (ContactPath).
     FloatBoxes m_vertex_box, m_face_box, m_edge_box;

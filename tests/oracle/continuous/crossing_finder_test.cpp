@@ -227,6 +227,51 @@ TEST(CrossingFinder, StillApartThresholdsAgreeWithFindCrossings)
     EXPECT_GT(finder.stats().still_apart, 500u);  // and thresholds decide many pairs
 }
 
+// Still apart by the pair's shape: two stacked sheets 0.3 apart carried together along x, 0.05
+// a substep (their travel soon exceeds every gap, so travel alone decides nothing), with a
+// wobble, and from substep 30 on the upper one sinking through the lower one (before that, some
+// calls start with it below the lower one, not where the previous call ended). The pairs whose
+// shape barely changes stay decided without a test; those that approach are tested again and
+// their crossings found: every answer matches find_crossings.
+TEST(CrossingFinder, ShapeCertificatesAgreeWithFindCrossings)
+{
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> wobble(-0.002, 0.002);
+    Mesh m;
+    add_sheet(m, 6, 1.0, Vec3(0, 0, 0));
+    add_sheet(m, 5, 1.0, Vec3(0.45, 0.55, 0.3));
+    for (Eigen::Index v = 0; v < m.x.cols(); ++v) m.x(2, v) += m.x(0, v);  // tilted: boxes meet
+    const auto upper = Eigen::Index(36);
+    CrossingFinder finder(0.5);
+    std::vector<Crossing> got;
+    Positions x0 = m.x;
+    std::size_t total = 0;
+    for (int s = 0; s < 60; ++s) {
+        Positions x1 = x0;
+        for (Eigen::Index v = 0; v < x1.cols(); ++v) {
+            x1.col(v) += Vec3(0.05 + wobble(rng), wobble(rng), wobble(rng));
+            if (v >= upper && s >= 30) x1(2, v) -= 0.03;
+        }
+        // Now and then a call starts with the upper sheet below the lower one and ends where it
+        // would have (inside its cached boxes): its shape at the end is unchanged, at the start it is
+        // not (and it crosses).
+        if (s % 7 == 4 && s < 30)
+            for (Eigen::Index v = upper; v < x0.cols(); ++v) x0(2, v) -= 0.4;
+        finder.find(x0, x1, m.F, got);
+        const std::vector<Crossing> want = find_crossings(x0, x1, m.F);
+        expect_same(got, want, "substep " + std::to_string(s));
+        if (testing::Test::HasFailure()) return;
+        total += want.size();
+        x0 = x1;
+    }
+    std::printf("crossings %zu; still apart %llu, by shape %llu; rebuilds %llu\n", total,
+                static_cast<unsigned long long>(finder.stats().still_apart),
+                static_cast<unsigned long long>(finder.stats().still_apart_shape),
+                static_cast<unsigned long long>(finder.stats().rebuilds));
+    EXPECT_GT(total, 20u);                              // the sheets do cross
+    EXPECT_GT(finder.stats().still_apart_shape, 300u);  // and shapes decide many pairs
+}
+
 TEST(CrossingFinder, BadInputIsRejectedLikeFindCrossings)
 {
     Positions x0 = Positions::Zero(3, 3), x1 = Positions::Zero(3, 4);
