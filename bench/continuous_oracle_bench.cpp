@@ -132,6 +132,8 @@ void bm_continuous(benchmark::State& state, int n, int frames, int threads)
         state.counters["exact_per_substep"] = static_cast<double>(st.exact_checks) / substeps;
         state.counters["still_apart_per_substep"] = static_cast<double>(st.still_apart) / substeps;
         state.counters["still_apart_shape_per_substep"] = static_cast<double>(st.still_apart_shape) / substeps;
+        state.counters["carried_over_per_rebuild"] =
+            static_cast<double>(st.carried_over) / std::max(1.0, static_cast<double>(st.rebuilds));
         state.counters["rebuild_ms_per_frame"] = st.rebuild_ms / frames;
         state.counters["scan_ms_per_frame"] = (st.scan_ms - st.rebuild_ms) / frames;
         state.counters["decide_ms_per_frame"] = st.decide_ms / frames;

@@ -179,6 +179,9 @@ void CrossingFinder::set_mesh(std::size_t n, const std::vector<Triangle>& F)
     m_vertices = n;
     m_triangles = F;
     m_cache_valid = false;
+    // Nothing of another mesh's pairs is carried into the next rebuild.
+    m_vf.clear();
+    m_ee.clear();
     // Each mesh edge once; the (i, i) "edge" of a triangle that repeats a vertex is no edge.
     m_edges.clear();
     for (const Triangle& t : F)
@@ -218,6 +221,39 @@ void CrossingFinder::set_mesh(std::size_t n, const std::vector<Triangle>& F)
     m_now_vertex.assign(n, 0);
     m_now_face.assign(F.size(), 0);
     m_now_edge.assign(m_edges.size(), 0);
+}
+
+// The certificates and hints of the pairs that a full rebuild finds again, from the list it
+// replaces (grouped by first index: counting sort): a shape certificate does not depend on the
+// travel, which restarts, so it holds on; its travel threshold is dropped. A hint only orders
+// the steps. Returns how many certificates were carried.
+std::uint64_t CrossingFinder::carry_over(const std::vector<IndexPair>& old, const std::vector<StillApart>& old_apart,
+                                         const std::vector<PairHint>& old_hint, std::size_t firsts,
+                                         const std::vector<IndexPair>& now, std::vector<StillApart>& apart,
+                                         std::vector<PairHint>& hint)
+{
+    if (old.empty() || now.empty()) return 0;
+    m_carry_begin.assign(firsts + 1, 0);
+    for (const IndexPair& p : old) ++m_carry_begin[p.first + 1];
+    for (std::size_t i = 0; i < firsts; ++i) m_carry_begin[i + 1] += m_carry_begin[i];
+    m_carry_order.resize(old.size());
+    for (std::uint32_t k = 0; k < old.size(); ++k) m_carry_order[m_carry_begin[old[k].first]++] = k;
+    for (std::size_t i = firsts; i > 0; --i) m_carry_begin[i] = m_carry_begin[i - 1];  // back to the starts
+    m_carry_begin[0] = 0;
+    std::uint64_t carried = 0;
+    for (std::size_t k = 0; k < now.size(); ++k)
+        for (std::uint32_t i = m_carry_begin[now[k].first]; i < m_carry_begin[now[k].first + 1]; ++i) {
+            const std::uint32_t o = m_carry_order[i];
+            if (old[o].second != now[k].second) continue;
+            hint[k] = old_hint[o];
+            if (old_apart[o].gap > 0.0) {
+                apart[k] = old_apart[o];
+                apart[k].threshold = 0.0;
+                ++carried;
+            }
+            break;
+        }
+    return carried;
 }
 
 // Cells of about the mean box's largest extent over the boxes' bounds, at most 2^21 cells.
@@ -321,6 +357,13 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
     m_cached_vertex.resize(n);
     for (std::size_t v = 0; v < n; ++v) m_cached_vertex[v] = cached_box(x_t0, x_t1, v);
     primitive_boxes(m_cached_vertex, F, m_edges, m_cached_face, m_cached_edge);
+    // The list being replaced, for carry_over.
+    m_old_vf.swap(m_vf);
+    m_old_ee.swap(m_ee);
+    m_old_vf_apart.swap(m_vf_apart);
+    m_old_ee_apart.swap(m_ee_apart);
+    m_old_vf_hint.swap(m_vf_hint);
+    m_old_ee_hint.swap(m_ee_hint);
     // The grids (for this search and later partial rebuilds), and nothing dirty.
     tbb::parallel_invoke([&] { m_vertex_grid.build(m_cached_vertex); }, [&] { m_face_grid.build(m_cached_face); },
                          [&] { m_edge_grid.build(m_cached_edge); });
@@ -360,6 +403,9 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
     m_ee_hint.assign(m_ee.size(), PairHint{});
     m_vf_apart.assign(m_vf.size(), StillApart{});
     m_ee_apart.assign(m_ee.size(), StillApart{});
+    m_stats.carried_over +=
+        carry_over(m_old_vf, m_old_vf_apart, m_old_vf_hint, n, m_vf, m_vf_apart, m_vf_hint) +
+        carry_over(m_old_ee, m_old_ee_apart, m_old_ee_hint, m_edges.size(), m_ee, m_ee_apart, m_ee_hint);
     // Not sorted: find() orders its (few) crossings itself.
     m_stats.vertex_face_candidates = m_vf.size();
     m_stats.edge_edge_candidates = m_ee.size();

@@ -71,6 +71,7 @@ struct CrossingFinderStats {
     std::uint64_t exact_checks = 0;       // left to the exact rational check
     std::uint64_t still_apart = 0;        // decided by an earlier separating axis's margin (coherence)
     std::uint64_t still_apart_shape = 0;  // of those, by the change of the pair's shape (not travel)
+    std::uint64_t carried_over = 0;       // shape certificates a full rebuild kept for pairs it found again
     // Wall time of all calls, ms: candidate rebuilds; cache check, swept boxes and box tests;
     // the pair decisions.
     double rebuild_ms = 0.0, scan_ms = 0.0, decide_ms = 0.0;
@@ -166,6 +167,15 @@ private:
         double shape[9] = {};    // then: the pair's other three vertices less its first, at t = 1
     };
     std::vector<StillApart> m_vf_apart, m_ee_apart;
+    // A full rebuild's previous list, and carry_over's buffers.
+    std::vector<IndexPair> m_old_vf, m_old_ee;
+    std::vector<StillApart> m_old_vf_apart, m_old_ee_apart;
+    std::vector<PairHint> m_old_vf_hint, m_old_ee_hint;
+    std::vector<std::uint32_t> m_carry_begin, m_carry_order;
+    std::uint64_t carry_over(const std::vector<IndexPair>& old, const std::vector<StillApart>& old_apart,
+                             const std::vector<PairHint>& old_hint, std::size_t firsts,
+                             const std::vector<IndexPair>& now, std::vector<StillApart>& apart,
+                             std::vector<PairHint>& hint);
     // This call's swept boxes, the candidates (indices into m_vf, m_ee) whose boxes overlap, and
     // their results (-1: no contact) and deciding steps (ContactPath).
     FloatBoxes m_vertex_box, m_face_box, m_edge_box;
