@@ -109,38 +109,41 @@ float float_above(double x)
     return double(f) < x ? float_up(f) : f;
 }
 
-// The pair's shape: its other three vertices less its first (ids[0]), at x.
-void shape_of(const Positions& x, const std::array<std::uint32_t, 4>& ids, double* shape)
+// Still apart by the change of the pair's shape since a certificate (gap g along a fixed unit
+// axis u at its positions c, shape R_m(c) = x_m(c) - x_0(c), m = 1..3): at positions x, for
+// vertices i of one primitive and j of the other, u . (x_j - x_i) = u . (x_j(c) - x_i(c)) +
+// u . (D_j - D_i) with D_m = (x_m - x_0) - R_m(c) (D_0 = 0: a common translation cancels), so
+// the gap at x is at least g - |D_i| - |D_j| >= g - sum_m |D_m|_1. Along a call's linear
+// motion each D_m is affine in t, so the sum is convex and its largest value is at x_t0 or
+// x_t1: both below g keep the pair apart on the whole call.
+//
+// Rounding (u = 2^-53), per component: a = fl(x_m - x_0), the stored b, d = fl(a - b): |D| <=
+// |d| (1 + 2u) + 1.0001 u (|a| + |b|), and |a| <= |d| (1 + u) + |b|, so |D| <= |d| (1 + 3.01 u)
+// + 2.0002 u |b|. With S = fl(sum |d|) and B = fl(sum |b|) (nine terms each: true sums within
+// 1 + 8.08 u), sum |D| <= S (1 + 11.2 u) + 2.0002 u (1 + 9e-16) B. So shape_budget keeps
+// g - 2.3e-16 B - 1e-300 rounded down (the last term for underflowing products), and the test
+// is fl(S (1 + 1.5e-15)) < budget. Coordinates are finite and within 1e150
+// (check_crossing_input): nothing overflows; a difference that underflows is exact.
+double shape_budget(const Positions& x, const std::array<std::uint32_t, 4>& ids, double gap, double* shape)
 {
+    double B = 0.0;
     for (int m = 0; m < 3; ++m)
-        for (int k = 0; k < 3; ++k) shape[3 * m + k] = x(k, ids[m + 1]) - x(k, ids[0]);
+        for (int k = 0; k < 3; ++k) {
+            shape[3 * m + k] = x(k, ids[m + 1]) - x(k, ids[0]);
+            B += std::abs(shape[3 * m + k]);
+        }
+    const double budget = (gap - 2.3e-16 * B - 1e-300) * (1.0 - 1e-15);
+    return budget > 0.0 ? budget : 0.0;
 }
 
-// Still apart by the change of the pair's shape since a certificate (gap g along a fixed unit
-// axis u at its positions c, shape R_m(c) = x_m(c) - x_0(c)): at positions x, for vertices i of
-// one primitive and j of the other, u . (x_j - x_i) = u . (x_j(c) - x_i(c)) + u . (D_j - D_i)
-// with D_m = (x_m - x_0) - R_m(c) (D_0 = 0: a common translation cancels), so the gap at x is at
-// least g - |D_i| - |D_j| >= g - sum_m |D_m|_1. Along this call's linear motion each D_m is
-// affine in t, so the sum is convex and its largest value is at x_t0 or x_t1: both below g
-// keep the pair apart on the whole call. Rounding (u = 2^-53): the computed a = fl(x_m - x_0),
-// stored b and d = fl(a - b) give |D_m| <= |d| (1 + 2u) + 1.0001 u (|a| + |b|) per
-// component; the sums of nine terms (at most 8 roundings each) are covered by 1 + 1e-15, the
-// products and the last sum by the factors below. Coordinates are finite and within 1e150
-// (check_crossing_input): no overflow; an underflowing difference is exact.
 bool shape_still_apart(const Positions& x_t0, const Positions& x_t1, const std::array<std::uint32_t, 4>& ids,
-                       const double* shape, double gap)
+                       const double* shape, double budget)
 {
     for (const Positions* x : {&x_t0, &x_t1}) {
-        double S = 0.0, E = 0.0;
+        double S = 0.0;
         for (int m = 0; m < 3; ++m)
-            for (int k = 0; k < 3; ++k) {
-                const double a = (*x)(k, ids[m + 1]) - (*x)(k, ids[0]);
-                const double b = shape[3 * m + k];
-                S += std::abs(a - b);
-                E += std::abs(a) + std::abs(b);
-            }
-        const double bound = (S * (1.0 + 2e-15) + 2.3e-16 * E) * (1.0 + 2e-15) + 1e-300;
-        if (!(bound < gap)) return false;
+            for (int k = 0; k < 3; ++k) S += std::abs(((*x)(k, ids[m + 1]) - (*x)(k, ids[0])) - shape[3 * m + k]);
+        if (!(S * (1.0 + 1.5e-15) < budget)) return false;
     }
     return true;
 }
@@ -246,7 +249,7 @@ std::uint64_t CrossingFinder::carry_over(const std::vector<IndexPair>& old, cons
             const std::uint32_t o = m_carry_order[i];
             if (old[o].second != now[k].second) continue;
             hint[k] = old_hint[o];
-            if (old_apart[o].gap > 0.0) {
+            if (old_apart[o].budget > 0.0) {
                 apart[k] = old_apart[o];
                 apart[k].threshold = 0.0;
                 ++carried;
@@ -654,7 +657,8 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 StillApart& apart = m_vf_apart[c];
                 const std::array<std::uint32_t, 4> ids{v, t[0], t[1], t[2]};
                 const bool by_travel = sum_above(travel[v], travel[t[0]], travel[t[1]], travel[t[2]]) < apart.threshold;
-                if (by_travel || (apart.gap > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.gap))) {
+                if (by_travel ||
+                    (apart.budget > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.budget))) {
                     m_vf_hit[k] = kNoContact;
                     m_vf_path[k] = by_travel ? kStillApart : kStillApartShape;
                     continue;
@@ -663,13 +667,12 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 const Vec3 p1 = col(x_t1, v), a1 = col(x_t1, t[0]), b1 = col(x_t1, t[1]), c1 = col(x_t1, t[2]);
                 const PairContact contact = vertex_face_contact(p0, a0, b0, c0, p1, a1, b1, c1, m_vf_hint[c]);
                 record(contact, m_vf_hit[k], m_vf_path[k], m_vf_hint[c]);
-                apart.threshold = apart.gap = 0.0;
+                apart.threshold = apart.budget = 0.0;
                 if (const int axis = margin_axis(contact, kVertexFaceNormalAtEnd); axis >= 0) {
                     const double gap = separation_margin_vertex_face(p0, a0, b0, c0, p1, a1, b1, c1, axis);
                     if (gap > 0.0) {
                         apart.threshold = gap_plus_sum_below(gap, travel[v], travel[t[0]], travel[t[1]], travel[t[2]]);
-                        apart.gap = gap;
-                        shape_of(x_t1, ids, apart.shape);
+                        apart.budget = shape_budget(x_t1, ids, gap, apart.shape);
                     }
                 }
             }
@@ -685,7 +688,8 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 const std::array<std::uint32_t, 4> ids{p[0], p[1], q[0], q[1]};
                 const bool by_travel =
                     sum_above(travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]) < apart.threshold;
-                if (by_travel || (apart.gap > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.gap))) {
+                if (by_travel ||
+                    (apart.budget > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.budget))) {
                     m_ee_hit[k] = kNoContact;
                     m_ee_path[k] = by_travel ? kStillApart : kStillApartShape;
                     continue;
@@ -694,14 +698,13 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 const Vec3 r0 = col(x_t1, p[0]), r1 = col(x_t1, p[1]), s0 = col(x_t1, q[0]), s1 = col(x_t1, q[1]);
                 const PairContact contact = edge_edge_contact(p0, p1, q0, q1, r0, r1, s0, s1, m_ee_hint[c]);
                 record(contact, m_ee_hit[k], m_ee_path[k], m_ee_hint[c]);
-                apart.threshold = apart.gap = 0.0;
+                apart.threshold = apart.budget = 0.0;
                 if (const int axis = margin_axis(contact, kEdgeEdgeNormalAtEnd); axis >= 0) {
                     const double gap = separation_margin_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, axis);
                     if (gap > 0.0) {
                         apart.threshold =
                             gap_plus_sum_below(gap, travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]);
-                        apart.gap = gap;
-                        shape_of(x_t1, ids, apart.shape);
+                        apart.budget = shape_budget(x_t1, ids, gap, apart.shape);
                     }
                 }
             }

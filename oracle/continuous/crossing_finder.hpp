@@ -163,7 +163,7 @@ private:
     Positions m_prev_x1;
     struct StillApart {
         double threshold = 0.0;  // the gap plus the four vertices' travel then (rounded down)
-        double gap = 0.0;        // the certified gap at t = 1 of the call that found it
+        double budget = 0.0;     // the certified gap at t = 1 of the call that found it, less rounding
         double shape[9] = {};    // then: the pair's other three vertices less its first, at t = 1
     };
     std::vector<StillApart> m_vf_apart, m_ee_apart;
