@@ -136,10 +136,16 @@ double shape_budget(const Positions& x, const std::array<std::uint32_t, 4>& ids,
     return budget > 0.0 ? budget : 0.0;
 }
 
+// `start` false: the start positions need no test. They are the end positions of the previous
+// call, and that call found the pair apart by this certificate (by its travel threshold or its
+// shape, or made it there): separated along the certificate's axis at that end. Separation
+// along one fixed axis at both ends of a linear motion holds in between (each vertex pair's
+// projected distance is linear in t), so the end's test alone decides the call.
 bool shape_still_apart(const Positions& x_t0, const Positions& x_t1, const std::array<std::uint32_t, 4>& ids,
-                       const double* shape, double budget)
+                       const double* shape, double budget, bool start)
 {
     for (const Positions* x : {&x_t0, &x_t1}) {
+        if (x == &x_t0 && !start) continue;
         double S = 0.0;
         for (int m = 0; m < 3; ++m)
             for (int k = 0; k < 3; ++k) S += std::abs(((*x)(k, ids[m + 1]) - (*x)(k, ids[0])) - shape[3 * m + k]);
@@ -626,6 +632,8 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
         }
         m_stats.rebuild_ms += ms_since(rebuild_start);
     }
+    // Every vertex starts where the previous call ended (a substep after the one before).
+    m_continued = m_prev_x1.cols() == x_t0.cols() && m_prev_x1 == x_t0;
     update_travel(x_t0, x_t1, full_rebuild);
 
     swept_boxes(x_t0, x_t1, F);
@@ -648,6 +656,8 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
         hint = {c.path, c.axis};
     };
     const std::vector<double>& travel = m_travel;
+    const std::uint64_t call = m_stats.calls;
+    const bool continued = m_continued;
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, m_vf_kept.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t k = r.begin(); k < r.end(); ++k) {
@@ -657,8 +667,9 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 StillApart& apart = m_vf_apart[c];
                 const std::array<std::uint32_t, 4> ids{v, t[0], t[1], t[2]};
                 const bool by_travel = sum_above(travel[v], travel[t[0]], travel[t[1]], travel[t[2]]) < apart.threshold;
-                if (by_travel ||
-                    (apart.budget > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.budget))) {
+                if (by_travel || (apart.budget > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.budget,
+                                                                          !continued || apart.confirmed + 1 != call))) {
+                    apart.confirmed = call;
                     m_vf_hit[k] = kNoContact;
                     m_vf_path[k] = by_travel ? kStillApart : kStillApartShape;
                     continue;
@@ -673,6 +684,7 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                     if (gap > 0.0) {
                         apart.threshold = gap_plus_sum_below(gap, travel[v], travel[t[0]], travel[t[1]], travel[t[2]]);
                         apart.budget = shape_budget(x_t1, ids, gap, apart.shape);
+                        apart.confirmed = call;
                     }
                 }
             }
@@ -688,8 +700,9 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 const std::array<std::uint32_t, 4> ids{p[0], p[1], q[0], q[1]};
                 const bool by_travel =
                     sum_above(travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]) < apart.threshold;
-                if (by_travel ||
-                    (apart.budget > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.budget))) {
+                if (by_travel || (apart.budget > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.budget,
+                                                                          !continued || apart.confirmed + 1 != call))) {
+                    apart.confirmed = call;
                     m_ee_hit[k] = kNoContact;
                     m_ee_path[k] = by_travel ? kStillApart : kStillApartShape;
                     continue;
@@ -705,6 +718,7 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                         apart.threshold =
                             gap_plus_sum_below(gap, travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]);
                         apart.budget = shape_budget(x_t1, ids, gap, apart.shape);
+                        apart.confirmed = call;
                     }
                 }
             }

@@ -161,10 +161,12 @@ private:
     // call's end positions; per candidate, its still-apart certificate (threshold 0: none).
     std::vector<double> m_travel;
     Positions m_prev_x1;
+    bool m_continued = false;  // this call starts where the previous one ended, every vertex
     struct StillApart {
-        double threshold = 0.0;  // the gap plus the four vertices' travel then (rounded down)
-        double budget = 0.0;     // the certified gap at t = 1 of the call that found it, less rounding
-        double shape[9] = {};    // then: the pair's other three vertices less its first, at t = 1
+        double threshold = 0.0;       // the gap plus the four vertices' travel then (rounded down)
+        double budget = 0.0;          // the certified gap at t = 1 of the call that found it, less rounding
+        double shape[9] = {};         // then: the pair's other three vertices less its first, at t = 1
+        std::uint64_t confirmed = 0;  // the last call it kept the pair apart in (or was made in)
     };
     std::vector<StillApart> m_vf_apart, m_ee_apart;
     // A full rebuild's previous list, and carry_over's buffers.
