@@ -457,27 +457,26 @@ void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t
             m_dirty_edge[e] = 1;
         }
     }
-    // Drop the changed primitives' pairs (with their hints).
-    std::size_t kept = 0;
-    for (std::size_t k = 0; k < m_vf.size(); ++k) {
-        if (m_now_vertex[m_vf[k].first] || m_now_face[m_vf[k].second]) continue;
-        m_vf[kept] = m_vf[k];
-        m_vf_apart[kept] = m_vf_apart[k];
-        m_vf_hint[kept++] = m_vf_hint[k];
-    }
-    m_vf.resize(kept);
-    m_vf_hint.resize(kept);
-    m_vf_apart.resize(kept);
-    kept = 0;
-    for (std::size_t k = 0; k < m_ee.size(); ++k) {
-        if (m_now_edge[m_ee[k].first] || m_now_edge[m_ee[k].second]) continue;
-        m_ee[kept] = m_ee[k];
-        m_ee_apart[kept] = m_ee_apart[k];
-        m_ee_hint[kept++] = m_ee_hint[k];
-    }
-    m_ee.resize(kept);
-    m_ee_hint.resize(kept);
-    m_ee_apart.resize(kept);
+    // Drop the changed primitives' pairs (with their hints and certificates): each one's place
+    // taken by the list's last pair, so only the dropped ones cost a move (the list's order
+    // does not matter: find() orders its crossings itself).
+    const auto drop = [](auto& pairs, auto& apart, auto& hint, auto&& dropped) {
+        for (std::size_t k = 0; k < pairs.size();) {
+            if (!dropped(pairs[k])) {
+                ++k;
+                continue;
+            }
+            pairs[k] = pairs.back();
+            apart[k] = apart.back();
+            hint[k] = hint.back();
+            pairs.pop_back();
+            apart.pop_back();
+            hint.pop_back();
+        }
+    };
+    drop(m_vf, m_vf_apart, m_vf_hint,
+         [&](const IndexPair& p) { return m_now_vertex[p.first] || m_now_face[p.second]; });
+    drop(m_ee, m_ee_apart, m_ee_hint, [&](const IndexPair& p) { return m_now_edge[p.first] || m_now_edge[p.second]; });
     // Their pairs again: against the clean primitives through the grids, against the dirty ones
     // directly. A pair of two changed primitives is found from one side only.
     const auto add_vf = [&](std::uint32_t v, std::uint32_t f) {
