@@ -265,6 +265,31 @@ std::uint64_t CrossingFinder::carry_over(const std::vector<IndexPair>& old, cons
     return carried;
 }
 
+void CrossingFinder::SortedBoxes::build(const std::vector<std::uint32_t>& ids, const std::vector<Aabb>& boxes)
+{
+    items.clear();
+    width = 0.0;
+    for (const std::uint32_t id : ids) {
+        items.push_back({boxes[id].lo[0], id});
+        width = std::max(width, boxes[id].hi[0] - boxes[id].lo[0]);
+    }
+    std::sort(items.begin(), items.end());
+    // At least every box's exact width (the difference was rounded to nearest).
+    width = std::nextafter(width, std::numeric_limits<double>::infinity());
+}
+
+// A box j overlapping b along x has lo_j <= b.hi and lo_j >= b.lo - (hi_j - lo_j) >= b.lo -
+// width; the key is that bound rounded down, so no such box is before it.
+template <class F>
+void CrossingFinder::SortedBoxes::query(const Aabb& b, const std::vector<Aabb>& boxes, F&& f) const
+{
+    const double key = std::nextafter(b.lo[0] - width, -std::numeric_limits<double>::infinity());
+    auto it = std::lower_bound(items.begin(), items.end(), key,
+                               [](const std::pair<double, std::uint32_t>& item, double x) { return item.first < x; });
+    for (; it != items.end() && it->first <= b.hi[0]; ++it)
+        if (boxes[it->second].overlaps(b)) f(it->second);
+}
+
 // Cells of about the mean box's largest extent over the boxes' bounds, at most 2^21 cells.
 void CrossingFinder::BoxGrid::build(const std::vector<Aabb>& boxes)
 {
@@ -478,7 +503,11 @@ void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t
          [&](const IndexPair& p) { return m_now_vertex[p.first] || m_now_face[p.second]; });
     drop(m_ee, m_ee_apart, m_ee_hint, [&](const IndexPair& p) { return m_now_edge[p.first] || m_now_edge[p.second]; });
     // Their pairs again: against the clean primitives through the grids, against the dirty ones
-    // directly. A pair of two changed primitives is found from one side only.
+    // (sorted by their lower x bound) directly. A pair of two changed primitives is found from
+    // one side only.
+    m_sorted_dirty_vertices.build(m_dirty_vertices, m_cached_vertex);
+    m_sorted_dirty_faces.build(m_dirty_faces, m_cached_face);
+    m_sorted_dirty_edges.build(m_dirty_edges, m_cached_edge);
     const auto add_vf = [&](std::uint32_t v, std::uint32_t f) {
         const Triangle& t = F[f];
         if (v == t[0] || v == t[1] || v == t[2]) return;
@@ -489,14 +518,14 @@ void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t
     for (const std::uint32_t v : m_escaped) {  // against every face
         const Aabb& box = m_cached_vertex[v];
         m_face_grid.query(box, m_cached_face, m_dirty_face, [&](std::uint32_t f) { add_vf(v, f); });
-        for (const std::uint32_t f : m_dirty_faces)
-            if (box.overlaps(m_cached_face[f])) add_vf(v, f);
+        m_sorted_dirty_faces.query(box, m_cached_face, [&](std::uint32_t f) { add_vf(v, f); });
     }
     for (const std::uint32_t f : m_now_faces) {  // against every vertex that did not escape
         const Aabb& box = m_cached_face[f];
         m_vertex_grid.query(box, m_cached_vertex, m_dirty_vertex, [&](std::uint32_t v) { add_vf(v, f); });
-        for (const std::uint32_t v : m_dirty_vertices)
-            if (!m_now_vertex[v] && box.overlaps(m_cached_vertex[v])) add_vf(v, f);
+        m_sorted_dirty_vertices.query(box, m_cached_vertex, [&](std::uint32_t v) {
+            if (!m_now_vertex[v]) add_vf(v, f);
+        });
     }
     const auto add_ee = [&](std::uint32_t e, std::uint32_t g) {
         const Edge& a = m_edges[e];
@@ -509,8 +538,9 @@ void CrossingFinder::partial_rebuild(const Positions& x_t0, const Positions& x_t
     for (const std::uint32_t e : m_now_edges) {
         const Aabb& box = m_cached_edge[e];
         m_edge_grid.query(box, m_cached_edge, m_dirty_edge, [&](std::uint32_t g) { add_ee(e, g); });
-        for (const std::uint32_t g : m_dirty_edges)
-            if ((!m_now_edge[g] || e < g) && box.overlaps(m_cached_edge[g])) add_ee(e, g);
+        m_sorted_dirty_edges.query(box, m_cached_edge, [&](std::uint32_t g) {
+            if (!m_now_edge[g] || e < g) add_ee(e, g);
+        });
     }
     for (const std::uint32_t v : m_escaped) m_now_vertex[v] = 0;
     for (const std::uint32_t f : m_now_faces) m_now_face[f] = 0;

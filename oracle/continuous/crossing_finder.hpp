@@ -112,6 +112,15 @@ private:
         template <class F>
         void query(const Aabb& b, const std::vector<Aabb>& boxes, const std::vector<std::uint8_t>& skip, F&& f) const;
     };
+    // Boxes (a few: the changed primitives) by their lower x bound, with the largest x extent:
+    // f(j) once for every listed j whose box overlaps b (closed boxes, exact comparisons).
+    struct SortedBoxes {
+        std::vector<std::pair<double, std::uint32_t>> items;
+        double width = 0.0;
+        void build(const std::vector<std::uint32_t>& ids, const std::vector<Aabb>& boxes);
+        template <class F>
+        void query(const Aabb& b, const std::vector<Aabb>& boxes, F&& f) const;
+    };
     // A float box, rounded outward from the double one: lo[0..2], hi[0..2] (lanes 3 unused,
     // 0), one 32-byte record per primitive so that a pair's test reads two records.
     struct alignas(32) FloatBox {
@@ -151,6 +160,7 @@ private:
     std::vector<std::uint32_t> m_dirty_vertices, m_dirty_faces, m_dirty_edges;
     std::vector<std::uint8_t> m_now_vertex, m_now_face, m_now_edge;
     std::vector<std::uint32_t> m_escaped, m_now_faces, m_now_edges;
+    SortedBoxes m_sorted_dirty_vertices, m_sorted_dirty_faces, m_sorted_dirty_edges;
     // Cached boxes (vertices, triangles, edges) and the candidate pairs they give.
     std::vector<Aabb> m_cached_vertex, m_cached_face, m_cached_edge;
     std::vector<IndexPair> m_vf, m_ee;  // (vertex, face), (edge, edge) with first < second
