@@ -96,7 +96,9 @@ public:
     // The share of vertices that may have left their boxes since the last full rebuild before a
     // full one, and how many steps of its own motion a vertex's cached box reaches ahead.
     static constexpr std::size_t kPartialShare = 32;  // 1 / 32
-    static constexpr double kAhead = 2.0;
+    // kAhead 6 against 2: 4% fewer instructions in the oracle on crumple-squeeze 64 x 64
+    // (callgrind, 240 frames), fewer full rebuilds for a longer list.
+    static constexpr double kAhead = 6.0;
 
 private:
     using Edge = std::array<std::uint32_t, 2>;
