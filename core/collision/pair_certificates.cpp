@@ -49,7 +49,7 @@ void PairCertificates::update(const PrimitiveBroadphase& broadphase, const Posit
 {
     const auto n = static_cast<std::uint32_t>(m_travel.size());
     if (m_updates >= 4096 || x0.cols() != n || x1.cols() != n) {  // start over
-        m_seen_rebuilds = broadphase.rebuilds();
+        m_seen_rebuilds = broadphase.list_version();
         m_updates = 0;
         std::fill(m_travel.begin(), m_travel.end(), 0.0);
         make_room(m_vf_keys, broadphase.cached_vertex_faces().size());
@@ -61,8 +61,8 @@ void PairCertificates::update(const PrimitiveBroadphase& broadphase, const Posit
         m_vf.assign(m_vf_keys.size(), Slot{});
         m_ee.assign(m_ee_keys.size(), Slot{});
     } else {
-        if (broadphase.rebuilds() != m_seen_rebuilds) {  // a new kept list: carry the certificates over
-            m_seen_rebuilds = broadphase.rebuilds();
+        if (broadphase.list_version() != m_seen_rebuilds) {  // a new kept list: carry the certificates over
+            m_seen_rebuilds = broadphase.list_version();
             carry_over(m_vf_keys, m_vf, broadphase.cached_vertex_faces(), m_scratch);
             carry_over(m_ee_keys, m_ee, broadphase.cached_edge_edges(), m_scratch);
         }

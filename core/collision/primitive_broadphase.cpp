@@ -1,5 +1,6 @@
 #include "core/collision/primitive_broadphase.hpp"
 
+#include "core/collision/details/box_grid.hpp"
 #include "core/collision/details/candidate_sort.hpp"
 #include "core/collision/details/primitive_tiles.hpp"
 
@@ -43,6 +44,43 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
     m_cee.reserve(32 * static_cast<std::size_t>(vertices));
     m_vf_src.reserve(8 * static_cast<std::size_t>(vertices));
     m_ee_src.reserve(8 * static_cast<std::size_t>(vertices));
+    if (m_cull == PrimitiveCull::tiles && m_verlet) {
+        m_vgrid = std::make_unique<primitive_details::BoxGrid>();
+        m_egrid = std::make_unique<primitive_details::BoxGrid>();
+        m_tgrid = std::make_unique<primitive_details::BoxGrid>();
+        m_cebox.resize(m_edges.size());
+        m_ctbox.resize(m_tris.size());
+        // Each vertex's triangles (a triangle repeating a vertex lists it once) and edges.
+        const auto rows = [vertices](std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& items,
+                                     std::size_t count, auto&& corners) {
+            begin.assign(vertices + 1, 0);
+            for (std::size_t i = 0; i < count; ++i) corners(i, [&](std::uint32_t v) { ++begin[v + 1]; });
+            for (std::uint32_t v = 0; v < vertices; ++v) begin[v + 1] += begin[v];
+            items.resize(begin[vertices]);
+            std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+            for (std::size_t i = 0; i < count; ++i)
+                corners(i, [&](std::uint32_t v) { items[fill[v]++] = static_cast<std::uint32_t>(i); });
+        };
+        rows(m_vt_begin, m_vt, m_tris.size(), [&](std::size_t f, auto&& add) {
+            const Triangle& t = m_tris[f];
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = t[static_cast<std::size_t>(k)];
+                if (v < vertices && (k == 0 || v != t[0]) && (k < 2 || v != t[1])) add(v);
+            }
+        });
+        rows(m_ve_begin, m_ve, m_edges.size(), [&](std::size_t e, auto&& add) {
+            if (m_edges[e].a < vertices) add(m_edges[e].a);
+            if (m_edges[e].b < vertices) add(m_edges[e].b);
+        });
+        for (auto* f : {&m_dirty_v, &m_now_v}) f->assign(vertices, 0);
+        for (auto* f : {&m_dirty_e, &m_now_e}) f->assign(m_edges.size(), 0);
+        for (auto* f : {&m_dirty_t, &m_now_t}) f->assign(m_tris.size(), 0);
+        for (auto* l : {&m_dirty_vs, &m_escaped}) l->reserve(vertices);
+        for (auto* l : {&m_dirty_es, &m_now_es}) l->reserve(m_edges.size());
+        for (auto* l : {&m_dirty_ts, &m_now_ts}) l->reserve(m_tris.size());
+        m_new_vf.reserve(vertices);
+        m_new_ee.reserve(vertices);
+    }
 }
 
 PrimitiveBroadphase::~PrimitiveBroadphase() = default;
@@ -220,12 +258,15 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
     for (std::uint32_t p = 0; p < n; ++p) mean += x1.col(p);
     mean /= std::max<double>(n, 1.0);
     const Vec3 shift = mean - m_cached_mean;
+    m_escaped.clear();
     for (std::uint32_t p = 0; p < n; ++p) {
         set_swept_box(p, x0, x1, margin);
-        reuse = reuse && in_cached_box(p, shift);
+        if (reuse && !in_cached_box(p, shift)) m_escaped.push_back(p);
     }
-    if (reuse) {
+    if (reuse &&
+        (m_escaped.empty() || (partial_allowed() && m_dirty_vs.size() + m_escaped.size() <= n / kPartialShare))) {
         m_shift = shift;
+        if (!m_escaped.empty()) partial_rebuild(shift);
     } else {
         m_cached_mean = mean;
         m_shift = Vec3::Zero();
@@ -260,6 +301,104 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
             m_ee.push_back(m_cee[i]);
             m_ee_src.push_back(static_cast<std::uint32_t>(i));
         }
+}
+
+bool PrimitiveBroadphase::partial_allowed() const { return m_vgrid != nullptr && m_skin > 0.0; }
+
+void PrimitiveBroadphase::partial_rebuild(const Vec3& shift)
+{
+    ++m_partial_rebuilds;
+    // The escaped vertices' new cached boxes (their swept boxes translated back by the shift,
+    // rounded outward as in in_cached_box, grown by the skin), then their triangles' and edges'.
+    const Eigen::Array3d err = 4e-16 * shift.array().abs();
+    const auto mark = [](std::vector<std::uint8_t>& flags, std::vector<std::uint32_t>& list, std::uint32_t i) {
+        if (!flags[i]) list.push_back(i);
+        flags[i] = 1;
+    };
+    for (const std::uint32_t v : m_escaped) {
+        const Box& b = m_vbox[v];
+        m_cbox[v].lo = b.lo.array() - shift.array() - 4e-16 * b.lo.array().abs() - err - m_skin;
+        m_cbox[v].hi = b.hi.array() - shift.array() + 4e-16 * b.hi.array().abs() + err + m_skin;
+        m_now_v[v] = 1;
+        mark(m_dirty_v, m_dirty_vs, v);
+    }
+    m_now_ts.clear();
+    m_now_es.clear();
+    for (const std::uint32_t v : m_escaped) {
+        for (std::uint32_t i = m_vt_begin[v]; i < m_vt_begin[v + 1]; ++i) {
+            const std::uint32_t f = m_vt[i];
+            if (m_now_t[f]) continue;
+            mark(m_now_t, m_now_ts, f);
+            mark(m_dirty_t, m_dirty_ts, f);
+            const Box& p = m_cbox[m_tris[f][0]];
+            const Box& q = m_cbox[m_tris[f][1]];
+            const Box& r = m_cbox[m_tris[f][2]];
+            m_ctbox[f] = {p.lo.cwiseMin(q.lo).cwiseMin(r.lo), p.hi.cwiseMax(q.hi).cwiseMax(r.hi)};
+        }
+        for (std::uint32_t i = m_ve_begin[v]; i < m_ve_begin[v + 1]; ++i) {
+            const std::uint32_t e = m_ve[i];
+            if (m_now_e[e]) continue;
+            mark(m_now_e, m_now_es, e);
+            mark(m_dirty_e, m_dirty_es, e);
+            const Box& p = m_cbox[m_edges[e].a];
+            const Box& q = m_cbox[m_edges[e].b];
+            m_cebox[e] = {p.lo.cwiseMin(q.lo), p.hi.cwiseMax(q.hi)};
+        }
+    }
+    // Drop the changed primitives' pairs (the order stays canonical).
+    std::size_t kept = 0;
+    for (const VertexFaceCandidate c : m_cvf)
+        if (!m_now_v[c.v] && !m_now_t[c.f]) m_cvf[kept++] = c;
+    m_cvf.resize(kept);
+    kept = 0;
+    for (const EdgeEdgeCandidate c : m_cee)
+        if (!m_now_e[c.e0] && !m_now_e[c.e1]) m_cee[kept++] = c;
+    m_cee.resize(kept);
+    // Their pairs again: against the primitives the grids hold as they are, through the grids,
+    // and against the dirty ones directly; a pair of two changed primitives from one side only.
+    m_new_vf.clear();
+    m_new_ee.clear();
+    const auto add_vf = [&](std::uint32_t v, std::uint32_t f) {
+        const Triangle& t = m_tris[f];
+        if (t[0] != v && t[1] != v && t[2] != v) m_new_vf.push_back({v, f});
+    };
+    const auto add_ee = [&](std::uint32_t i, std::uint32_t j) {
+        const Edge& p = m_edges[i];
+        const Edge& q = m_edges[j];
+        if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b) m_new_ee.push_back({std::min(i, j), std::max(i, j)});
+    };
+    for (const std::uint32_t v : m_escaped) {  // against every triangle
+        const Box& b = m_cbox[v];
+        m_tgrid->query(b, m_ctbox, m_dirty_t, [&](std::uint32_t f) { add_vf(v, f); });
+        for (const std::uint32_t f : m_dirty_ts)
+            if (boxes_overlap(b, m_ctbox[f])) add_vf(v, f);
+    }
+    for (const std::uint32_t f : m_now_ts) {  // against every vertex that did not escape
+        const Box& b = m_ctbox[f];
+        m_vgrid->query(b, m_cbox, m_dirty_v, [&](std::uint32_t v) { add_vf(v, f); });
+        for (const std::uint32_t v : m_dirty_vs)
+            if (!m_now_v[v] && boxes_overlap(b, m_cbox[v])) add_vf(v, f);
+    }
+    for (const std::uint32_t e : m_now_es) {
+        const Box& b = m_cebox[e];
+        m_egrid->query(b, m_cebox, m_dirty_e, [&](std::uint32_t g) { add_ee(e, g); });
+        for (const std::uint32_t g : m_dirty_es)
+            if ((!m_now_e[g] || e < g) && boxes_overlap(b, m_cebox[g])) add_ee(e, g);
+    }
+    for (const std::uint32_t v : m_escaped) m_now_v[v] = 0;
+    for (const std::uint32_t f : m_now_ts) m_now_t[f] = 0;
+    for (const std::uint32_t e : m_now_es) m_now_e[e] = 0;
+    // Merged into the kept list in the canonical order.
+    const auto merge_in = [](auto& list, auto& fresh, auto& merged) {
+        std::sort(fresh.begin(), fresh.end());
+        if (merged.capacity() < list.size() + fresh.size())
+            merged.reserve(std::max(list.size() + fresh.size(), 2 * merged.capacity()));
+        merged.resize(list.size() + fresh.size());
+        std::merge(list.begin(), list.end(), fresh.begin(), fresh.end(), merged.begin());
+        list.swap(merged);
+    };
+    merge_in(m_cvf, m_new_vf, m_merged_vf);
+    merge_in(m_cee, m_new_ee, m_merged_ee);
 }
 
 void PrimitiveBroadphase::rebuild(double margin)
@@ -299,6 +438,19 @@ void PrimitiveBroadphase::rebuild(double margin)
         const auto edges = static_cast<std::uint32_t>(m_edges.size());
         m_vf_sorter->sort(m_cvf, n, static_cast<std::uint32_t>(m_tris.size()));
         m_ee_sorter->sort(m_cee, edges, edges);
+        if (m_vgrid) {  // the partial rebuilds' grids, and nothing dirty
+            m_cebox.assign(m_ebox.begin(), m_ebox.end());
+            m_ctbox.assign(m_tbox.begin(), m_tbox.end());
+            m_vgrid->build(m_cbox);
+            m_egrid->build(m_cebox);
+            m_tgrid->build(m_ctbox);
+            for (const std::uint32_t v : m_dirty_vs) m_dirty_v[v] = 0;
+            for (const std::uint32_t e : m_dirty_es) m_dirty_e[e] = 0;
+            for (const std::uint32_t f : m_dirty_ts) m_dirty_t[f] = 0;
+            m_dirty_vs.clear();
+            m_dirty_es.clear();
+            m_dirty_ts.clear();
+        }
         return;
     }
     grid_pairs(m_cbox, m_tbox, false, [&](std::uint32_t v, std::uint32_t f) {

@@ -15,8 +15,16 @@
 // call) and keeps the pairs of the grown boxes; a later call reuses them while every vertex's
 // swept box, translated back by how far the mean of x1 moved since the rebuild (a common
 // translation changes no pair's overlap; rounded outward), lies in its grown box, filtered by
-// the overlap of the current swept boxes. Buffers are kept: after warm-up a call allocates nothing unless the candidates
-// or the grid entries outgrow every earlier call.
+// the overlap of the current swept boxes. With the tiles cull, a call where a few vertices' boxes
+// left their cached boxes (with the earlier such vertices since the last rebuild, at most
+// 1/kPartialShare of the vertices) does a partial rebuild instead (the continuous oracle's idea):
+// only those vertices get new cached boxes (their swept boxes, translated back, grown by the
+// skin), and only the pairs of their vertices, edges and triangles are found again, through grids
+// of the cached boxes the last rebuild left (details/box_grid.hpp) and directly against the
+// primitives whose cached boxes changed since; the kept list stays every pair whose cached boxes
+// overlap, in the canonical order (the pairs found again are sorted and merged in), so the output
+// is the one a rebuild would give. Buffers are kept: after warm-up a call allocates nothing unless
+// the candidates or the grid entries outgrow every earlier call.
 //
 // The cull of a rebuild (PrimitiveCull): `grid`, the uniform grid above, whose order is the grid's
 // (deterministic); or `tiles`, FixDeC's fixed clusters of triangles, edges and vertices with their
@@ -39,6 +47,7 @@ namespace fixdec {
 
 namespace primitive_details {
 class PrimitiveTiles;
+class BoxGrid;
 template <class Pair, std::uint32_t Pair::*First, std::uint32_t Pair::*Second>
 class CandidateSorter;
 }  // namespace primitive_details
@@ -47,6 +56,7 @@ enum class PrimitiveCull { grid, tiles };
 
 class PrimitiveBroadphase {
 public:
+    static constexpr std::uint32_t kPartialShare = 16;  // a partial rebuild for at most 1/16 of the vertices
     PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices,
                         PrimitiveCull cull = PrimitiveCull::grid, bool verlet_list = true, double skin_scale = 1.0);
     ~PrimitiveBroadphase();
@@ -65,12 +75,17 @@ public:
     const std::vector<Triangle>& triangles() const { return m_tris; }
     // Where each pair of vertex_face() / edge_edge() stands in the list the last rebuild kept
     // (an index below cached_vertex_faces() / cached_edge_edges()): a caller can keep data per
-    // kept pair, valid until rebuilds() changes. Without a Verlet list, the output's own index.
+    // kept pair, valid until list_version() changes. Without a Verlet list, the output's own index.
     const std::vector<std::uint32_t>& vertex_face_source() const { return m_vf_src; }
     const std::vector<std::uint32_t>& edge_edge_source() const { return m_ee_src; }
     const std::vector<VertexFaceCandidate>& cached_vertex_faces() const { return m_cvf; }
     const std::vector<EdgeEdgeCandidate>& cached_edge_edges() const { return m_cee; }
     std::uint64_t rebuilds() const { return m_rebuilds; }
+    // Calls that kept the list but found again the pairs of the few vertices whose swept boxes
+    // left their cached boxes (see the partial rebuild above), and how many kept lists there have
+    // been (rebuilds and partial rebuilds: the sources above are valid until it changes).
+    std::uint64_t partial_rebuilds() const { return m_partial_rebuilds; }
+    std::uint64_t list_version() const { return m_rebuilds + m_partial_rebuilds; }
     // Every pair of the last find(), vertex-face pairs first: f(kind, corner ids, source), the
     // corners as in PrimitivePair, source the pair's index in the kept list (as above).
     template <class F>
@@ -111,6 +126,8 @@ private:
     std::array<std::int64_t, 3> cell_of(const Vec3& p) const;
     void box_unions(const std::vector<Box>& vbox);
     void rebuild(double margin);
+    void partial_rebuild(const Vec3& shift);
+    bool partial_allowed() const;
     void set_swept_box(std::uint32_t p, const Positions& x0, const Positions& x1, double margin);
     bool in_cached_box(std::uint32_t p, const Vec3& shift) const;
     bool find_changed(const Positions& x0, const Positions& x1, const std::vector<std::uint8_t>& changed);
@@ -133,7 +150,19 @@ private:
     std::vector<Box> m_cbox;                        // cached vertex boxes: a rebuild's swept boxes grown by the skin
     bool m_cached = false;
     double m_cached_margin = 0.0, m_skin = 0.0;
-    std::uint64_t m_rebuilds = 0, m_box_tests = 0;
+    std::uint64_t m_rebuilds = 0, m_partial_rebuilds = 0, m_box_tests = 0;
+    // The partial rebuilds (tiles cull with a Verlet list): the cached boxes of the edges and
+    // triangles (unions of m_cbox), each vertex's triangles and edges (compressed rows), grids of
+    // the cached boxes as the last rebuild left them, and the primitives whose cached boxes
+    // changed since (dirty: flags and lists); the vertices that left their boxes at this call
+    // and their primitives (now: flags and lists); scratch for the pairs found again.
+    std::vector<Box> m_cebox, m_ctbox;
+    std::vector<std::uint32_t> m_vt_begin, m_vt, m_ve_begin, m_ve;
+    std::unique_ptr<primitive_details::BoxGrid> m_vgrid, m_egrid, m_tgrid;
+    std::vector<std::uint8_t> m_dirty_v, m_dirty_e, m_dirty_t, m_now_v, m_now_e, m_now_t;
+    std::vector<std::uint32_t> m_dirty_vs, m_dirty_es, m_dirty_ts, m_escaped, m_now_es, m_now_ts;
+    std::vector<VertexFaceCandidate> m_new_vf, m_merged_vf;
+    std::vector<EdgeEdgeCandidate> m_new_ee, m_merged_ee;
     Vec3 m_origin = Vec3::Zero();
     // The mean of x1 at the last rebuild, and the mean's shift since then at the last whole
     // search (the Verlet list's frame moves with it).
