@@ -38,6 +38,8 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
     m_tbox.resize(m_tris.size());
     m_entries.reserve(8 * (m_vbox.size() + m_tbox.size() + m_ebox.size()));
     m_cbox.resize(vertices);
+    m_prev_c.setZero(3, vertices);
+    m_ahead.setZero(3, vertices);
     m_vf.reserve(8 * static_cast<std::size_t>(vertices));
     m_ee.reserve(8 * static_cast<std::size_t>(vertices));
     m_cvf.reserve(16 * static_cast<std::size_t>(vertices));
@@ -263,6 +265,23 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
         set_swept_box(p, x0, x1, margin);
         if (reuse && !in_cached_box(p, shift)) m_escaped.push_back(p);
     }
+    if (m_verlet) {
+        // Each box's motion since the previous whole search, less the mean's, kAheadCalls times
+        // over (capped by kAheadCap skins; zero when not finite): how far a new cached box reaches
+        // ahead of the box.
+        const Vec3 moved = mean - m_prev_mean;
+        const double cap = kAheadCap * m_skin;
+        for (std::uint32_t p = 0; p < n; ++p) {
+            const Vec3 c = 0.5 * (m_vbox[p].lo + m_vbox[p].hi);
+            const Vec3 u = kAheadCalls * ((c - m_prev_c.col(p)) - moved);
+            m_ahead.col(p) = m_have_prev && u.allFinite()
+                                 ? Vec3(u.cwiseMax(Vec3::Constant(-cap)).cwiseMin(Vec3::Constant(cap)))
+                                 : Vec3::Zero();
+            m_prev_c.col(p) = c;
+        }
+        m_prev_mean = mean;
+        m_have_prev = mean.allFinite();
+    }
     if (reuse &&
         (m_escaped.empty() || (partial_allowed() && m_dirty_vs.size() + m_escaped.size() <= n / kPartialShare))) {
         m_shift = shift;
@@ -308,6 +327,12 @@ bool PrimitiveBroadphase::partial_allowed() const { return m_vgrid != nullptr &&
 void PrimitiveBroadphase::partial_rebuild(const Vec3& shift)
 {
     ++m_partial_rebuilds;
+    if (!m_grids_built) {  // the cached boxes as the last rebuild left them (nothing dirty yet)
+        m_vgrid->build(m_cbox);
+        m_egrid->build(m_cebox);
+        m_tgrid->build(m_ctbox);
+        m_grids_built = true;
+    }
     // The escaped vertices' new cached boxes (their swept boxes translated back by the shift,
     // rounded outward as in in_cached_box, grown by the skin), then their triangles' and edges'.
     const Eigen::Array3d err = 4e-16 * shift.array().abs();
@@ -317,8 +342,11 @@ void PrimitiveBroadphase::partial_rebuild(const Vec3& shift)
     };
     for (const std::uint32_t v : m_escaped) {
         const Box& b = m_vbox[v];
-        m_cbox[v].lo = b.lo.array() - shift.array() - 4e-16 * b.lo.array().abs() - err - m_skin;
-        m_cbox[v].hi = b.hi.array() - shift.array() + 4e-16 * b.hi.array().abs() + err + m_skin;
+        const Vec3 lo = b.lo.array() - shift.array() - 4e-16 * b.lo.array().abs() - err;
+        const Vec3 hi = b.hi.array() - shift.array() + 4e-16 * b.hi.array().abs() + err;
+        const Vec3 ahead = m_ahead.col(v);
+        m_cbox[v].lo = lo.cwiseMin(lo + ahead).array() - m_skin;
+        m_cbox[v].hi = hi.cwiseMax(hi + ahead).array() + m_skin;
         m_now_v[v] = 1;
         mark(m_dirty_v, m_dirty_vs, v);
     }
@@ -414,8 +442,9 @@ void PrimitiveBroadphase::rebuild(double margin)
     }
     Vec3 lo_c = Vec3::Constant(1e300);
     for (std::uint32_t p = 0; p < n; ++p) {
-        m_cbox[p].lo = m_vbox[p].lo.array() - m_skin;
-        m_cbox[p].hi = m_vbox[p].hi.array() + m_skin;
+        const Vec3 ahead = m_verlet ? Vec3(m_ahead.col(p)) : Vec3::Zero();
+        m_cbox[p].lo = m_vbox[p].lo.cwiseMin(m_vbox[p].lo + ahead).array() - m_skin;
+        m_cbox[p].hi = m_vbox[p].hi.cwiseMax(m_vbox[p].hi + ahead).array() + m_skin;
         lo_c = lo_c.cwiseMin(m_cbox[p].lo);
     }
     m_origin = lo_c;
@@ -441,9 +470,7 @@ void PrimitiveBroadphase::rebuild(double margin)
         if (m_vgrid) {  // the partial rebuilds' grids, and nothing dirty
             m_cebox.assign(m_ebox.begin(), m_ebox.end());
             m_ctbox.assign(m_tbox.begin(), m_tbox.end());
-            m_vgrid->build(m_cbox);
-            m_egrid->build(m_cebox);
-            m_tgrid->build(m_ctbox);
+            m_grids_built = false;  // at the first partial rebuild (when one comes)
             for (const std::uint32_t v : m_dirty_vs) m_dirty_v[v] = 0;
             for (const std::uint32_t e : m_dirty_es) m_dirty_e[e] = 0;
             for (const std::uint32_t f : m_dirty_ts) m_dirty_t[f] = 0;

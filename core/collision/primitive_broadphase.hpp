@@ -11,16 +11,19 @@
 // pairs whose vertex is a corner of the face and edge-edge pairs sharing a vertex are left out
 // (the continuous oracle's rule). The order of the output is deterministic (the same input gives
 // the same order). Candidates are kept from one call to the next (a Verlet list): a rebuild
-// grows every vertex's swept box by a skin (a quarter of the mean edge box extent of the first
-// call) and keeps the pairs of the grown boxes; a later call reuses them while every vertex's
+// extends every vertex's swept box ahead along its motion (the box's move since the previous call,
+// less the mean's, kAheadCalls times over: a steadily moving vertex stays in for a few calls),
+// grows it by a skin (a quarter of the mean edge box extent of the first call) and keeps the pairs
+// of these cached boxes; a later call reuses them while every vertex's
 // swept box, translated back by how far the mean of x1 moved since the rebuild (a common
 // translation changes no pair's overlap; rounded outward), lies in its grown box, filtered by
 // the overlap of the current swept boxes. With the tiles cull, a call where a few vertices' boxes
 // left their cached boxes (with the earlier such vertices since the last rebuild, at most
 // 1/kPartialShare of the vertices) does a partial rebuild instead (the continuous oracle's idea):
-// only those vertices get new cached boxes (their swept boxes, translated back, grown by the
-// skin), and only the pairs of their vertices, edges and triangles are found again, through grids
-// of the cached boxes the last rebuild left (details/box_grid.hpp) and directly against the
+// only those vertices get new cached boxes (their swept boxes, translated back, extended ahead
+// and grown by the skin), and only the pairs of their vertices, edges and triangles are found again, through grids
+// of the cached boxes the last rebuild left (details/box_grid.hpp; built at the first partial
+// rebuild after it, before that rebuild changes a box) and directly against the
 // primitives whose cached boxes changed since; the kept list stays every pair whose cached boxes
 // overlap, in the canonical order (the pairs found again are sorted and merged in), so the output
 // is the one a rebuild would give. Buffers are kept: after warm-up a call allocates nothing unless
@@ -57,6 +60,8 @@ enum class PrimitiveCull { grid, tiles };
 class PrimitiveBroadphase {
 public:
     static constexpr std::uint32_t kPartialShare = 16;  // a partial rebuild for at most 1/16 of the vertices
+    static constexpr double kAheadCalls = 2.0;          // cached boxes reach two calls' motion ahead
+    static constexpr double kAheadCap = 8.0;            // at most 8 skins
     PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices,
                         PrimitiveCull cull = PrimitiveCull::grid, bool verlet_list = true, double skin_scale = 1.0);
     ~PrimitiveBroadphase();
@@ -159,6 +164,7 @@ private:
     std::vector<Box> m_cebox, m_ctbox;
     std::vector<std::uint32_t> m_vt_begin, m_vt, m_ve_begin, m_ve;
     std::unique_ptr<primitive_details::BoxGrid> m_vgrid, m_egrid, m_tgrid;
+    bool m_grids_built = false;
     std::vector<std::uint8_t> m_dirty_v, m_dirty_e, m_dirty_t, m_now_v, m_now_e, m_now_t;
     std::vector<std::uint32_t> m_dirty_vs, m_dirty_es, m_dirty_ts, m_escaped, m_now_es, m_now_ts;
     std::vector<VertexFaceCandidate> m_new_vf, m_merged_vf;
@@ -168,6 +174,11 @@ private:
     // search (the Verlet list's frame moves with it).
     Vec3 m_cached_mean = Vec3::Zero(), m_shift = Vec3::Zero();
     double m_inv_cell = 1.0;
+    // Each box's centre at the previous whole search and the mean of x1 then; how far each new
+    // cached box reaches ahead.
+    Positions m_prev_c, m_ahead;
+    Vec3 m_prev_mean = Vec3::Zero();
+    bool m_have_prev = false;
 };
 
 }  // namespace fixdec
