@@ -207,13 +207,19 @@ bool PrimitiveBroadphase::find_changed(const Positions& x0, const Positions& x1,
                                        const std::vector<std::uint8_t>& changed)
 {
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
+    m_escaped.clear();
     for (std::uint32_t p = 0; p < n; ++p) {
         if (!changed[p]) continue;
         set_swept_box(p, x0, x1, m_cached_margin);
         // The last whole search's shift: every unflagged box lay in its cached box with it.
-        if (!in_cached_box(p, m_shift))
-            return false;  // out of its cached box: the whole search (the boxes computed so far are current)
+        if (!in_cached_box(p, m_shift)) {
+            // Out of its cached box: a partial rebuild for the few, else the whole search (the
+            // boxes computed so far are current).
+            if (!partial_allowed() || m_dirty_vs.size() + m_escaped.size() >= n / kPartialShare) return false;
+            m_escaped.push_back(p);
+        }
     }
+    if (!m_escaped.empty()) partial_rebuild(m_shift);
     const auto unite = [&](std::uint32_t i, std::uint32_t j) {
         return Box{m_vbox[i].lo.cwiseMin(m_vbox[j].lo), m_vbox[i].hi.cwiseMax(m_vbox[j].hi)};
     };

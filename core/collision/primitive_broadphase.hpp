@@ -70,8 +70,8 @@ public:
     // With `changed` (one flag per vertex; the caller's promise: no unflagged vertex's x0 or x1
     // changed since the previous call, made with the same margin), the output may hold only the
     // pairs with a flagged vertex: while every flagged vertex's swept box stays in its cached
-    // box, only those pairs are filtered (the others' boxes did not change); otherwise the
-    // whole search runs as without it.
+    // box, or the few that left theirs are taken in by a partial rebuild, only those pairs are
+    // filtered (the others' boxes did not change); otherwise the whole search runs as without it.
     void find(const Positions& x0, const Positions& x1, double margin,
               const std::vector<std::uint8_t>* changed = nullptr);
     const std::vector<VertexFaceCandidate>& vertex_face() const { return m_vf; }

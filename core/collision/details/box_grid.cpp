@@ -31,8 +31,8 @@ void BoxGrid::build(const std::vector<PrimitiveBox>& boxes)
         const double d = (hi[static_cast<int>(k)] - lo[static_cast<int>(k)]) * m_inv_cell;
         m_dims[k] = d >= 0.0 ? static_cast<int>(std::min(d, 128.0)) + 1 : 1;  // NaN: one cell
     }
-    const std::size_t cells = static_cast<std::size_t>(m_dims[0]) * static_cast<std::size_t>(m_dims[1]) *
-                              static_cast<std::size_t>(m_dims[2]);
+    const std::size_t cells =
+        static_cast<std::size_t>(m_dims[0]) * static_cast<std::size_t>(m_dims[1]) * static_cast<std::size_t>(m_dims[2]);
     m_big.clear();
     m_begin.assign(cells + 1, 0);
     const auto binned = [&](const PrimitiveBox& b, std::array<int, 3>& l, std::array<int, 3>& h) {

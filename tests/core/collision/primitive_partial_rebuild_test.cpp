@@ -99,6 +99,58 @@ TEST(PrimitivePartialRebuild, ThrownVerticesInAFallingFrameGiveTheFullSearchsPai
 TEST(PrimitivePartialRebuild, ProximityBoxesGiveTheFullSearchsPairs) { throw_vertices(true, false); }
 TEST(PrimitivePartialRebuild, ProximityBoxesInAFallingFrameGiveTheFullSearchsPairs) { throw_vertices(true, true); }
 
+// The ccd stage's calls with changed flags: a flagged vertex thrown out of its cached box is
+// taken in by a partial rebuild (no whole search), and the output holds every pair with a flagged
+// vertex that a fresh full search finds, in the canonical order.
+TEST(PrimitivePartialRebuild, ChangedVerticesThrownGiveTheFullSearchsPairs)
+{
+    const SyntheticConfiguration c = crumpled_ball(24, 5);
+    const auto tris = grid_triangles(c.grid);
+    const auto n = static_cast<std::uint32_t>(c.x.cols());
+    const double margin = 0.05 * c.h;
+    PrimitiveBroadphase bp(tris, n, PrimitiveCull::tiles);
+    std::mt19937_64 g(21);
+    Positions x0 = c.x, x1 = c.x;
+    for (std::uint32_t p = 0; p < n; ++p) x1.col(p) += jitter(g, 0.05 * c.h);
+    bp.find(x0, x1, margin);
+    const auto& edges = bp.edges();
+    for (int call = 0; call < 8; ++call) {
+        std::vector<std::uint8_t> changed(n, 0);
+        for (int k = 0; k < 3; ++k) {
+            const auto p = static_cast<std::uint32_t>(g() % n);
+            changed[p] = 1;
+            x1.col(p) = x1.col(static_cast<std::uint32_t>(g() % n)) + jitter(g, 0.3 * c.h);
+        }
+        bp.find(x0, x1, margin, &changed);
+        PrimitiveBroadphase fresh(tris, n, PrimitiveCull::grid, false);
+        fresh.find(x0, x1, margin);
+        const auto touches = [&](std::uint32_t a, std::uint32_t b, std::uint32_t d, std::uint32_t e) {
+            return changed[a] || changed[b] || changed[d] || changed[e];
+        };
+        std::vector<VertexFaceCandidate> want_vf, got_vf;
+        std::vector<EdgeEdgeCandidate> want_ee, got_ee;
+        for (const auto& q : sorted(fresh.vertex_face()))
+            if (touches(q.v, tris[q.f][0], tris[q.f][1], tris[q.f][2])) want_vf.push_back(q);
+        for (const auto& q : bp.vertex_face())
+            if (touches(q.v, tris[q.f][0], tris[q.f][1], tris[q.f][2])) got_vf.push_back(q);
+        for (const auto& q : sorted(fresh.edge_edge()))
+            if (touches(edges[q.e0].a, edges[q.e0].b, edges[q.e1].a, edges[q.e1].b)) want_ee.push_back(q);
+        for (const auto& q : bp.edge_edge())
+            if (touches(edges[q.e0].a, edges[q.e0].b, edges[q.e1].a, edges[q.e1].b)) got_ee.push_back(q);
+        EXPECT_EQ(got_vf, want_vf) << "call " << call;
+        EXPECT_EQ(got_ee, want_ee) << "call " << call;
+        EXPECT_FALSE(want_vf.empty()) << "call " << call;
+        for (std::size_t i = 0; i < bp.vertex_face().size(); ++i)
+            EXPECT_EQ(bp.cached_vertex_faces()[bp.vertex_face_source()[i]], bp.vertex_face()[i]);
+        for (std::size_t i = 0; i < bp.edge_edge().size(); ++i)
+            EXPECT_EQ(bp.cached_edge_edges()[bp.edge_edge_source()[i]], bp.edge_edge()[i]);
+        // Only the pairs with a flagged vertex were filtered: far fewer than the whole output.
+        EXPECT_LT(bp.vertex_face().size(), fresh.vertex_face().size()) << "call " << call;
+    }
+    EXPECT_EQ(bp.rebuilds(), 1u);
+    EXPECT_EQ(bp.partial_rebuilds(), 8u);
+}
+
 // A vertex flung far (its boxes span more cells than a grid bins): the partial rebuild still
 // gives the full search's pairs; then a NaN (the mean is NaN: rebuilds) and a NaN in x0 alone
 // (a NaN box overlaps nothing).
