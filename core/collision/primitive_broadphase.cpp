@@ -50,6 +50,9 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
         m_vgrid = std::make_unique<primitive_details::BoxGrid>();
         m_egrid = std::make_unique<primitive_details::BoxGrid>();
         m_tgrid = std::make_unique<primitive_details::BoxGrid>();
+        m_vgrid->reserve(vertices);
+        m_egrid->reserve(m_edges.size());
+        m_tgrid->reserve(m_tris.size());
         m_cebox.resize(m_edges.size());
         m_ctbox.resize(m_tris.size());
         // Each vertex's triangles (a triangle repeating a vertex lists it once) and edges.
@@ -80,8 +83,10 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
         for (auto* l : {&m_dirty_vs, &m_escaped}) l->reserve(vertices);
         for (auto* l : {&m_dirty_es, &m_now_es}) l->reserve(m_edges.size());
         for (auto* l : {&m_dirty_ts, &m_now_ts}) l->reserve(m_tris.size());
-        m_new_vf.reserve(vertices);
-        m_new_ee.reserve(vertices);
+        m_new_vf.reserve(4 * static_cast<std::size_t>(vertices));
+        m_new_ee.reserve(8 * static_cast<std::size_t>(vertices));
+        m_merged_vf.reserve(m_cvf.capacity());
+        m_merged_ee.reserve(m_cee.capacity());
     }
 }
 

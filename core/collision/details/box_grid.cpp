@@ -6,6 +6,22 @@
 
 namespace fixdec::primitive_details {
 
+namespace {
+template <class T>
+void make_room(std::vector<T>& v, std::size_t n)
+{
+    if (n > v.capacity()) v.reserve(std::max(n, 2 * v.capacity()));
+}
+}  // namespace
+
+void BoxGrid::reserve(std::size_t boxes)
+{
+    m_begin.reserve(kCellsPerBox * boxes + 65);
+    m_fill.reserve(kCellsPerBox * boxes + 65);
+    m_items.reserve(4 * boxes);
+    m_big.reserve(boxes);
+}
+
 void BoxGrid::build(const std::vector<PrimitiveBox>& boxes)
 {
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -27,13 +43,24 @@ void BoxGrid::build(const std::vector<PrimitiveBox>& boxes)
     m_origin = lo;
     m_inv_cell = 1.0 / size;
     if (!std::isfinite(m_inv_cell) || !(m_inv_cell > 0.0)) m_inv_cell = 1.0;
-    for (std::size_t k = 0; k < 3; ++k) {
-        const double d = (hi[static_cast<int>(k)] - lo[static_cast<int>(k)]) * m_inv_cell;
-        m_dims[k] = d >= 0.0 ? static_cast<int>(std::min(d, 128.0)) + 1 : 1;  // NaN: one cell
+    const std::size_t limit = kCellsPerBox * boxes.size() + 64;
+    std::size_t cells = 0;
+    for (int round = 0; round < 64; ++round) {  // the cell edge grows until the cells fit the limit
+        for (std::size_t k = 0; k < 3; ++k) {
+            const double d = (hi[static_cast<int>(k)] - lo[static_cast<int>(k)]) * m_inv_cell;
+            m_dims[k] = d >= 0.0 ? static_cast<int>(std::min(d, 128.0)) + 1 : 1;  // NaN: one cell
+        }
+        cells = static_cast<std::size_t>(m_dims[0]) * static_cast<std::size_t>(m_dims[1]) *
+                static_cast<std::size_t>(m_dims[2]);
+        if (cells <= limit) break;
+        m_inv_cell *= 0.75;
     }
-    const std::size_t cells =
-        static_cast<std::size_t>(m_dims[0]) * static_cast<std::size_t>(m_dims[1]) * static_cast<std::size_t>(m_dims[2]);
+    if (cells > limit) {  // bounds too wide to shrink (an overflowing extent): one cell
+        m_dims = {1, 1, 1};
+        cells = 1;
+    }
     m_big.clear();
+    make_room(m_begin, cells + 1);
     m_begin.assign(cells + 1, 0);
     const auto binned = [&](const PrimitiveBox& b, std::array<int, 3>& l, std::array<int, 3>& h) {
         if (!finite(b)) return false;
@@ -52,7 +79,9 @@ void BoxGrid::build(const std::vector<PrimitiveBox>& boxes)
                 for (int x = l[0]; x <= h[0]; ++x) ++m_begin[index(x, y, z) + 1];
     }
     for (std::size_t c = 0; c < cells; ++c) m_begin[c + 1] += m_begin[c];
+    make_room(m_items, m_begin[cells]);
     m_items.resize(m_begin[cells]);
+    make_room(m_fill, cells);
     m_fill.assign(m_begin.begin(), m_begin.end() - 1);
     for (std::uint32_t j = 0; j < boxes.size(); ++j) {
         if (!binned(boxes[j], l, h)) continue;

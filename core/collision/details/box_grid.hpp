@@ -1,14 +1,14 @@
 // A uniform grid over a set of boxes, for the partial rebuilds of the primitive broad phase
 // (core/collision/primitive_broadphase.hpp): built once from the boxes, then queried with other
 // boxes. Cells of about the mean box's largest extent over the boxes' finite bounds (at least
-// 1/128 of them, at most 129 cells a side), stored as ranges of box ids (compressed rows). The
+// 1/128 of them, at most 129 cells a side, at most kCellsPerBox cells a box (plus 64) in all), stored as ranges of box ids (compressed rows). The
 // cell of a coordinate is a monotone function of it, clamped to the grid, so a point of a box lies
 // in a cell the box was binned in, wherever the box lies. A box that spans more than kMaxCells
 // cells (or has a non-finite bound) is kept in a list of its own that every query tests; a query
 // box that spans more tests every box. A query reports each overlapping box once: from the cell
 // holding the low corner of the two boxes' intersection (a point of both). Overlap is decided by
-// exact comparisons (boxes_overlap). Buffers are kept: a build allocates nothing unless it
-// outgrows every earlier one.
+// exact comparisons (boxes_overlap). Buffers are kept: after reserve(), a build allocates nothing
+// unless its entries outgrow every earlier build's (then they double).
 #pragma once
 
 #include "core/collision/primitive_candidates.hpp"
@@ -22,7 +22,11 @@ namespace fixdec::primitive_details {
 class BoxGrid {
 public:
     static constexpr std::int64_t kMaxCells = 512;
+    static constexpr std::size_t kCellsPerBox = 8;
 
+    // Room for a grid of `boxes` boxes: the cells (at most kCellsPerBox per box, the cell edge
+    // grown to fit) and the big boxes never need more; the entries grow by doubling.
+    void reserve(std::size_t boxes);
     void build(const std::vector<PrimitiveBox>& boxes);
     // f(j) for every box j of `boxes` (the boxes built from, at the ids not flagged in `skip`:
     // those are current) that overlaps b and is not flagged in skip, each once.
