@@ -1,5 +1,6 @@
 #include "core/collision/primitive_broadphase.hpp"
 
+#include "core/collision/details/box_grid.hpp"
 #include "core/collision/details/candidate_sort.hpp"
 #include "core/collision/details/primitive_tiles.hpp"
 
@@ -37,12 +38,56 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
     m_tbox.resize(m_tris.size());
     m_entries.reserve(8 * (m_vbox.size() + m_tbox.size() + m_ebox.size()));
     m_cbox.resize(vertices);
+    m_prev_c.setZero(3, vertices);
+    m_ahead.setZero(3, vertices);
     m_vf.reserve(8 * static_cast<std::size_t>(vertices));
     m_ee.reserve(8 * static_cast<std::size_t>(vertices));
     m_cvf.reserve(16 * static_cast<std::size_t>(vertices));
     m_cee.reserve(32 * static_cast<std::size_t>(vertices));
     m_vf_src.reserve(8 * static_cast<std::size_t>(vertices));
     m_ee_src.reserve(8 * static_cast<std::size_t>(vertices));
+    if (m_cull == PrimitiveCull::tiles && m_verlet) {
+        m_vgrid = std::make_unique<primitive_details::BoxGrid>();
+        m_egrid = std::make_unique<primitive_details::BoxGrid>();
+        m_tgrid = std::make_unique<primitive_details::BoxGrid>();
+        m_vgrid->reserve(vertices);
+        m_egrid->reserve(m_edges.size());
+        m_tgrid->reserve(m_tris.size());
+        m_cebox.resize(m_edges.size());
+        m_ctbox.resize(m_tris.size());
+        // Each vertex's triangles (a triangle repeating a vertex lists it once) and edges.
+        const auto rows = [vertices](std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& items,
+                                     std::size_t count, auto&& corners) {
+            begin.assign(vertices + 1, 0);
+            for (std::size_t i = 0; i < count; ++i) corners(i, [&](std::uint32_t v) { ++begin[v + 1]; });
+            for (std::uint32_t v = 0; v < vertices; ++v) begin[v + 1] += begin[v];
+            items.resize(begin[vertices]);
+            std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+            for (std::size_t i = 0; i < count; ++i)
+                corners(i, [&](std::uint32_t v) { items[fill[v]++] = static_cast<std::uint32_t>(i); });
+        };
+        rows(m_vt_begin, m_vt, m_tris.size(), [&](std::size_t f, auto&& add) {
+            const Triangle& t = m_tris[f];
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = t[static_cast<std::size_t>(k)];
+                if (v < vertices && (k == 0 || v != t[0]) && (k < 2 || v != t[1])) add(v);
+            }
+        });
+        rows(m_ve_begin, m_ve, m_edges.size(), [&](std::size_t e, auto&& add) {
+            if (m_edges[e].a < vertices) add(m_edges[e].a);
+            if (m_edges[e].b < vertices) add(m_edges[e].b);
+        });
+        for (auto* f : {&m_dirty_v, &m_now_v}) f->assign(vertices, 0);
+        for (auto* f : {&m_dirty_e, &m_now_e}) f->assign(m_edges.size(), 0);
+        for (auto* f : {&m_dirty_t, &m_now_t}) f->assign(m_tris.size(), 0);
+        for (auto* l : {&m_dirty_vs, &m_escaped}) l->reserve(vertices);
+        for (auto* l : {&m_dirty_es, &m_now_es}) l->reserve(m_edges.size());
+        for (auto* l : {&m_dirty_ts, &m_now_ts}) l->reserve(m_tris.size());
+        m_new_vf.reserve(4 * static_cast<std::size_t>(vertices));
+        m_new_ee.reserve(8 * static_cast<std::size_t>(vertices));
+        m_merged_vf.reserve(m_cvf.capacity());
+        m_merged_ee.reserve(m_cee.capacity());
+    }
 }
 
 PrimitiveBroadphase::~PrimitiveBroadphase() = default;
@@ -167,13 +212,19 @@ bool PrimitiveBroadphase::find_changed(const Positions& x0, const Positions& x1,
                                        const std::vector<std::uint8_t>& changed)
 {
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
+    m_escaped.clear();
     for (std::uint32_t p = 0; p < n; ++p) {
         if (!changed[p]) continue;
         set_swept_box(p, x0, x1, m_cached_margin);
         // The last whole search's shift: every unflagged box lay in its cached box with it.
-        if (!in_cached_box(p, m_shift))
-            return false;  // out of its cached box: the whole search (the boxes computed so far are current)
+        if (!in_cached_box(p, m_shift)) {
+            // Out of its cached box: a partial rebuild for the few, else the whole search (the
+            // boxes computed so far are current).
+            if (!partial_allowed() || m_dirty_vs.size() + m_escaped.size() >= n / kPartialShare) return false;
+            m_escaped.push_back(p);
+        }
     }
+    if (!m_escaped.empty()) partial_rebuild(m_shift);
     const auto unite = [&](std::uint32_t i, std::uint32_t j) {
         return Box{m_vbox[i].lo.cwiseMin(m_vbox[j].lo), m_vbox[i].hi.cwiseMax(m_vbox[j].hi)};
     };
@@ -220,12 +271,32 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
     for (std::uint32_t p = 0; p < n; ++p) mean += x1.col(p);
     mean /= std::max<double>(n, 1.0);
     const Vec3 shift = mean - m_cached_mean;
+    m_escaped.clear();
     for (std::uint32_t p = 0; p < n; ++p) {
         set_swept_box(p, x0, x1, margin);
-        reuse = reuse && in_cached_box(p, shift);
+        if (reuse && !in_cached_box(p, shift)) m_escaped.push_back(p);
     }
-    if (reuse) {
+    if (m_verlet) {
+        // Each box's motion since the previous whole search, less the mean's, kAheadCalls times
+        // over (capped by kAheadCap skins; zero when not finite): how far a new cached box reaches
+        // ahead of the box.
+        const Vec3 moved = mean - m_prev_mean;
+        const double cap = kAheadCap * m_skin;
+        for (std::uint32_t p = 0; p < n; ++p) {
+            const Vec3 c = 0.5 * (m_vbox[p].lo + m_vbox[p].hi);
+            const Vec3 u = kAheadCalls * ((c - m_prev_c.col(p)) - moved);
+            m_ahead.col(p) = m_have_prev && u.allFinite()
+                                 ? Vec3(u.cwiseMax(Vec3::Constant(-cap)).cwiseMin(Vec3::Constant(cap)))
+                                 : Vec3::Zero();
+            m_prev_c.col(p) = c;
+        }
+        m_prev_mean = mean;
+        m_have_prev = mean.allFinite();
+    }
+    if (reuse &&
+        (m_escaped.empty() || (partial_allowed() && m_dirty_vs.size() + m_escaped.size() <= n / kPartialShare))) {
         m_shift = shift;
+        if (!m_escaped.empty()) partial_rebuild(shift);
     } else {
         m_cached_mean = mean;
         m_shift = Vec3::Zero();
@@ -262,6 +333,113 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
         }
 }
 
+bool PrimitiveBroadphase::partial_allowed() const { return m_vgrid != nullptr && m_skin > 0.0; }
+
+void PrimitiveBroadphase::partial_rebuild(const Vec3& shift)
+{
+    ++m_partial_rebuilds;
+    if (!m_grids_built) {  // the cached boxes as the last rebuild left them (nothing dirty yet)
+        m_vgrid->build(m_cbox);
+        m_egrid->build(m_cebox);
+        m_tgrid->build(m_ctbox);
+        m_grids_built = true;
+    }
+    // The escaped vertices' new cached boxes (their swept boxes translated back by the shift,
+    // rounded outward as in in_cached_box, grown by the skin), then their triangles' and edges'.
+    const Eigen::Array3d err = 4e-16 * shift.array().abs();
+    const auto mark = [](std::vector<std::uint8_t>& flags, std::vector<std::uint32_t>& list, std::uint32_t i) {
+        if (!flags[i]) list.push_back(i);
+        flags[i] = 1;
+    };
+    for (const std::uint32_t v : m_escaped) {
+        const Box& b = m_vbox[v];
+        const Vec3 lo = b.lo.array() - shift.array() - 4e-16 * b.lo.array().abs() - err;
+        const Vec3 hi = b.hi.array() - shift.array() + 4e-16 * b.hi.array().abs() + err;
+        const Vec3 ahead = m_ahead.col(v);
+        m_cbox[v].lo = lo.cwiseMin(lo + ahead).array() - m_skin;
+        m_cbox[v].hi = hi.cwiseMax(hi + ahead).array() + m_skin;
+        m_now_v[v] = 1;
+        mark(m_dirty_v, m_dirty_vs, v);
+    }
+    m_now_ts.clear();
+    m_now_es.clear();
+    for (const std::uint32_t v : m_escaped) {
+        for (std::uint32_t i = m_vt_begin[v]; i < m_vt_begin[v + 1]; ++i) {
+            const std::uint32_t f = m_vt[i];
+            if (m_now_t[f]) continue;
+            mark(m_now_t, m_now_ts, f);
+            mark(m_dirty_t, m_dirty_ts, f);
+            const Box& p = m_cbox[m_tris[f][0]];
+            const Box& q = m_cbox[m_tris[f][1]];
+            const Box& r = m_cbox[m_tris[f][2]];
+            m_ctbox[f] = {p.lo.cwiseMin(q.lo).cwiseMin(r.lo), p.hi.cwiseMax(q.hi).cwiseMax(r.hi)};
+        }
+        for (std::uint32_t i = m_ve_begin[v]; i < m_ve_begin[v + 1]; ++i) {
+            const std::uint32_t e = m_ve[i];
+            if (m_now_e[e]) continue;
+            mark(m_now_e, m_now_es, e);
+            mark(m_dirty_e, m_dirty_es, e);
+            const Box& p = m_cbox[m_edges[e].a];
+            const Box& q = m_cbox[m_edges[e].b];
+            m_cebox[e] = {p.lo.cwiseMin(q.lo), p.hi.cwiseMax(q.hi)};
+        }
+    }
+    // Drop the changed primitives' pairs (the order stays canonical).
+    std::size_t kept = 0;
+    for (const VertexFaceCandidate c : m_cvf)
+        if (!m_now_v[c.v] && !m_now_t[c.f]) m_cvf[kept++] = c;
+    m_cvf.resize(kept);
+    kept = 0;
+    for (const EdgeEdgeCandidate c : m_cee)
+        if (!m_now_e[c.e0] && !m_now_e[c.e1]) m_cee[kept++] = c;
+    m_cee.resize(kept);
+    // Their pairs again: against the primitives the grids hold as they are, through the grids,
+    // and against the dirty ones directly; a pair of two changed primitives from one side only.
+    m_new_vf.clear();
+    m_new_ee.clear();
+    const auto add_vf = [&](std::uint32_t v, std::uint32_t f) {
+        const Triangle& t = m_tris[f];
+        if (t[0] != v && t[1] != v && t[2] != v) m_new_vf.push_back({v, f});
+    };
+    const auto add_ee = [&](std::uint32_t i, std::uint32_t j) {
+        const Edge& p = m_edges[i];
+        const Edge& q = m_edges[j];
+        if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b) m_new_ee.push_back({std::min(i, j), std::max(i, j)});
+    };
+    for (const std::uint32_t v : m_escaped) {  // against every triangle
+        const Box& b = m_cbox[v];
+        m_tgrid->query(b, m_ctbox, m_dirty_t, [&](std::uint32_t f) { add_vf(v, f); });
+        for (const std::uint32_t f : m_dirty_ts)
+            if (boxes_overlap(b, m_ctbox[f])) add_vf(v, f);
+    }
+    for (const std::uint32_t f : m_now_ts) {  // against every vertex that did not escape
+        const Box& b = m_ctbox[f];
+        m_vgrid->query(b, m_cbox, m_dirty_v, [&](std::uint32_t v) { add_vf(v, f); });
+        for (const std::uint32_t v : m_dirty_vs)
+            if (!m_now_v[v] && boxes_overlap(b, m_cbox[v])) add_vf(v, f);
+    }
+    for (const std::uint32_t e : m_now_es) {
+        const Box& b = m_cebox[e];
+        m_egrid->query(b, m_cebox, m_dirty_e, [&](std::uint32_t g) { add_ee(e, g); });
+        for (const std::uint32_t g : m_dirty_es)
+            if ((!m_now_e[g] || e < g) && boxes_overlap(b, m_cebox[g])) add_ee(e, g);
+    }
+    for (const std::uint32_t v : m_escaped) m_now_v[v] = 0;
+    for (const std::uint32_t f : m_now_ts) m_now_t[f] = 0;
+    for (const std::uint32_t e : m_now_es) m_now_e[e] = 0;
+    // Merged into the kept list in the canonical order.
+    const auto merge_in = [](auto& list, auto& fresh, auto& merged) {
+        std::sort(fresh.begin(), fresh.end());
+        if (merged.capacity() < list.size() + fresh.size())
+            merged.reserve(std::max(list.size() + fresh.size(), 2 * merged.capacity()));
+        merged.resize(list.size() + fresh.size());
+        std::merge(list.begin(), list.end(), fresh.begin(), fresh.end(), merged.begin());
+        list.swap(merged);
+    };
+    merge_in(m_cvf, m_new_vf, m_merged_vf);
+    merge_in(m_cee, m_new_ee, m_merged_ee);
+}
+
 void PrimitiveBroadphase::rebuild(double margin)
 {
     const auto n = static_cast<std::uint32_t>(m_vbox.size());
@@ -275,8 +453,9 @@ void PrimitiveBroadphase::rebuild(double margin)
     }
     Vec3 lo_c = Vec3::Constant(1e300);
     for (std::uint32_t p = 0; p < n; ++p) {
-        m_cbox[p].lo = m_vbox[p].lo.array() - m_skin;
-        m_cbox[p].hi = m_vbox[p].hi.array() + m_skin;
+        const Vec3 ahead = m_verlet ? Vec3(m_ahead.col(p)) : Vec3::Zero();
+        m_cbox[p].lo = m_vbox[p].lo.cwiseMin(m_vbox[p].lo + ahead).array() - m_skin;
+        m_cbox[p].hi = m_vbox[p].hi.cwiseMax(m_vbox[p].hi + ahead).array() + m_skin;
         lo_c = lo_c.cwiseMin(m_cbox[p].lo);
     }
     m_origin = lo_c;
@@ -299,6 +478,17 @@ void PrimitiveBroadphase::rebuild(double margin)
         const auto edges = static_cast<std::uint32_t>(m_edges.size());
         m_vf_sorter->sort(m_cvf, n, static_cast<std::uint32_t>(m_tris.size()));
         m_ee_sorter->sort(m_cee, edges, edges);
+        if (m_vgrid) {  // the partial rebuilds' grids, and nothing dirty
+            m_cebox.assign(m_ebox.begin(), m_ebox.end());
+            m_ctbox.assign(m_tbox.begin(), m_tbox.end());
+            m_grids_built = false;  // at the first partial rebuild (when one comes)
+            for (const std::uint32_t v : m_dirty_vs) m_dirty_v[v] = 0;
+            for (const std::uint32_t e : m_dirty_es) m_dirty_e[e] = 0;
+            for (const std::uint32_t f : m_dirty_ts) m_dirty_t[f] = 0;
+            m_dirty_vs.clear();
+            m_dirty_es.clear();
+            m_dirty_ts.clear();
+        }
         return;
     }
     grid_pairs(m_cbox, m_tbox, false, [&](std::uint32_t v, std::uint32_t f) {
