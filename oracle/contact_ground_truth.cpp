@@ -100,7 +100,8 @@ struct ContactWorkspace {
     WorkerPool pool;
     std::vector<Aabb> boxes;
     std::vector<IndexPair> candidates;
-    std::vector<char> closer;  // per candidate: 1 when it is a contact
+    std::vector<char> closer;          // per candidate: 1 when it is a contact
+    std::vector<std::size_t> offsets;  // per chunk of candidates: where its contacts go
     std::vector<ParticlePair> sort_tmp;
     SlabOverlapFinder finder;
     NeighbourRule rule;
@@ -134,8 +135,9 @@ void contacts_with(const FrameInput& in, const NeighbourRule& rule, ContactWorks
             work.closer[k] = !rule.neighbours(i, j) && point_point_closer(x.col(i), x.col(j), r);
         }
     });
-    for (std::size_t k = 0; k < work.candidates.size(); ++k)
-        if (work.closer[k]) out.push_back(make_pair_canonical(work.candidates[k].first, work.candidates[k].second));
+    collect_marked(work.pool, work.closer, kCandidateGrain, work.offsets, out, [&](std::size_t k) {
+        return make_pair_canonical(work.candidates[k].first, work.candidates[k].second);
+    });
     parallel_sort(work.pool, out, work.sort_tmp);
 }
 
@@ -174,8 +176,11 @@ void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerd
     const std::string where = in.substep < 0 ? std::string("the end-of-frame detection")
                                              : "the detection of substep " + std::to_string(in.substep);
     std::vector<ParticlePair>& engine = work.engine;
-    engine.clear();
-    for (const ParticlePair& p : *in.engine_contacts) engine.push_back(make_pair_canonical(p.i, p.j));
+    const std::vector<ParticlePair>& given = *in.engine_contacts;
+    engine.resize(given.size());
+    work.pool.for_chunks(given.size(), kCandidateGrain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) engine[k] = make_pair_canonical(given[k].i, given[k].j);
+    });
     parallel_sort(work.pool, engine, work.sort_tmp);
 
     // Every copy beyond the first of a pair ((i, j) and (j, i) are one pair) is a duplicate.
@@ -196,10 +201,15 @@ void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerd
     const std::vector<ParticlePair>& truth = work.truth;
     work.missed.clear();
     work.extra.clear();
-    std::set_difference(truth.begin(), truth.end(), work.unique_engine.begin(), work.unique_engine.end(),
-                        std::back_inserter(work.missed));
-    std::set_difference(work.unique_engine.begin(), work.unique_engine.end(), truth.begin(), truth.end(),
-                        std::back_inserter(work.extra));
+    // The two differences at once.
+    work.pool.for_tasks(2, [&](std::size_t which) {
+        if (which == 0)
+            std::set_difference(truth.begin(), truth.end(), work.unique_engine.begin(), work.unique_engine.end(),
+                                std::back_inserter(work.missed));
+        else
+            std::set_difference(work.unique_engine.begin(), work.unique_engine.end(), truth.begin(), truth.end(),
+                                std::back_inserter(work.extra));
+    });
     verdict.missed_contacts += work.missed.size();
     verdict.extra_contacts += work.extra.size();
     for (const ParticlePair& p : work.missed) {

@@ -92,18 +92,19 @@ TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<T
                 !certainly_apart(V, F[a], F[b], work.planes[a], work.planes[b]) && triangles_intersect(V, F[a], F[b]);
         }
     });
-    for (std::size_t k = 0; k < c.regular.size(); ++k)
-        if (work.hit[k]) r.pairs.push_back(c.regular[k]);
+    collect_marked(pool, work.hit, kCandidateGrain, work.offsets, r.pairs, [&](std::size_t k) { return c.regular[k]; });
     // Zero-area triangles, as the segments or points they are, against every triangle whose box
     // overlaps theirs.
     for (const auto& [a, b] : c.collapsed)
         if (collapsed_pair_intersects(V, F[a], c.is_degenerate[a] != 0, F[b], c.is_degenerate[b] != 0))
             r.pairs.emplace_back(a, b);
-    std::sort(r.pairs.begin(), r.pairs.end());
-    r.adjacency.reserve(r.pairs.size());
-    for (const auto& [a, b] : r.pairs) {
-        const Adjacency adj = adjacency_of(F[a], F[b]);
-        r.adjacency.push_back(adj);
+    parallel_sort(pool, r.pairs, work.sort_tmp);
+    r.adjacency.resize(r.pairs.size());
+    pool.for_chunks(r.pairs.size(), kCandidateGrain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k)
+            r.adjacency[k] = adjacency_of(F[r.pairs[k].first], F[r.pairs[k].second]);
+    });
+    for (const Adjacency adj : r.adjacency) {
         (adj == Adjacency::disjoint        ? r.by_adjacency.disjoint
          : adj == Adjacency::shared_vertex ? r.by_adjacency.shared_vertex
                                            : r.by_adjacency.shared_edge)++;

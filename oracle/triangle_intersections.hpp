@@ -33,6 +33,8 @@ struct TriTriResult {
 struct TriTriWorkspace {
     std::vector<FilteredPlane> planes;  // per triangle (unused for degenerate ones)
     std::vector<char> hit;              // per regular candidate: 1 when the pair counts
+    std::vector<std::size_t> offsets;   // per chunk of candidates: where its hits go
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> sort_tmp;
     TriangleCandidates candidates;
     TriangleBroadPhase broad_phase;
 };

@@ -58,9 +58,41 @@ private:
 // The one-thread pool of the callers that run inline (stateless: shared by every thread).
 WorkerPool& serial_pool();
 
-// Sorts `v` ascending: one part per thread sorted in parallel, then merged pairwise. The result
-// is std::sort's for any thread count when equal elements are indistinguishable (the oracles
-// sort plain index pairs). `tmp` is scratch, kept by the caller.
+// The first d elements of std::merge(a, b) are a[0, i) and b[0, d - i): this i (std::merge takes
+// from a on ties, so a[i] belongs before b[j - 1] when !(b[j - 1] < a[i])).
+template <class It>
+std::size_t merge_split(It a, std::size_t na, It b, std::size_t nb, std::size_t d)
+{
+    std::size_t lo = d > nb ? d - nb : 0, hi = std::min(d, na);
+    while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (b[static_cast<std::ptrdiff_t>(d - mid - 1)] < a[static_cast<std::ptrdiff_t>(mid)])
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return lo;
+}
+
+// std::merge(a, a + na, b, b + nb, out) cut into `pieces` tasks of equal output length (each
+// piece's start found by merge_split), run on the pool: the same elements in the same order.
+template <class It, class Out>
+void parallel_merge(WorkerPool& pool, std::size_t pieces, It a, std::size_t na, It b, std::size_t nb, Out out)
+{
+    const std::size_t n = na + nb;
+    pieces = std::max<std::size_t>(1, std::min(pieces, n));
+    pool.for_tasks(pieces, [&](std::size_t p) {
+        const std::size_t d0 = p * n / pieces, d1 = (p + 1) * n / pieces;
+        const std::size_t i0 = merge_split(a, na, b, nb, d0), i1 = merge_split(a, na, b, nb, d1);
+        const auto at = [](It it, std::size_t k) { return it + static_cast<std::ptrdiff_t>(k); };
+        std::merge(at(a, i0), at(a, i1), at(b, d0 - i0), at(b, d1 - i1), out + static_cast<std::ptrdiff_t>(d0));
+    });
+}
+
+// Sorts `v` ascending: one part per thread sorted in parallel, then merged pairwise, each merge
+// cut into one piece per thread (parallel_merge). The result is std::sort's for any thread
+// count when equal elements are indistinguishable (the oracles sort plain index pairs). `tmp` is
+// scratch, kept by the caller.
 template <class T>
 void parallel_sort(WorkerPool& pool, std::vector<T>& v, std::vector<T>& tmp)
 {
@@ -69,21 +101,50 @@ void parallel_sort(WorkerPool& pool, std::vector<T>& v, std::vector<T>& tmp)
         std::sort(v.begin(), v.end());
         return;
     }
-    const auto bound = [&](std::size_t p, std::size_t of) {
-        return v.begin() + static_cast<std::ptrdiff_t>(p * v.size() / of);
-    };
-    pool.for_tasks(parts, [&](std::size_t p) { std::sort(bound(p, parts), bound(p + 1, parts)); });
+    const auto bound = [&](std::size_t p, std::size_t of) { return p * v.size() / of; };
+    pool.for_tasks(parts, [&](std::size_t p) {
+        std::sort(v.begin() + static_cast<std::ptrdiff_t>(bound(p, parts)),
+                  v.begin() + static_cast<std::ptrdiff_t>(bound(p + 1, parts)));
+    });
     tmp.resize(v.size());
-    // Sorted runs of `width` parts; each round merges neighbouring runs.
+    // Sorted runs of `width` parts; each round merges neighbouring runs (a run without a
+    // partner is copied).
     for (std::size_t width = 1; width < parts; width *= 2) {
         const std::size_t runs = (parts + 2 * width - 1) / (2 * width);
-        pool.for_tasks(runs, [&](std::size_t r) {
-            const std::size_t a = 2 * r * width, m = std::min(parts, a + width), e = std::min(parts, a + 2 * width);
-            std::merge(bound(a, parts), bound(m, parts), bound(m, parts), bound(e, parts),
-                       tmp.begin() + (bound(a, parts) - v.begin()));
-        });
+        for (std::size_t r = 0; r < runs; ++r) {
+            const std::size_t a = bound(2 * r * width, parts), m = bound(std::min(parts, (2 * r + 1) * width), parts),
+                              e = bound(std::min(parts, (2 * r + 2) * width), parts);
+            parallel_merge(pool, parts, v.begin() + static_cast<std::ptrdiff_t>(a), m - a,
+                           v.begin() + static_cast<std::ptrdiff_t>(m), e - m,
+                           tmp.begin() + static_cast<std::ptrdiff_t>(a));
+        }
         v.swap(tmp);
     }
+}
+
+// out = make(k) for every k in [0, marked.size()) with marked[k], in k order (appended), counted
+// and written in parallel chunks of `grain`; `offsets` is scratch kept by the caller.
+template <class T, class Make>
+void collect_marked(WorkerPool& pool, const std::vector<char>& marked, std::size_t grain,
+                    std::vector<std::size_t>& offsets, std::vector<T>& out, Make&& make)
+{
+    const std::size_t n = marked.size();
+    grain = std::max<std::size_t>(grain, 1);
+    const std::size_t chunks = (n + grain - 1) / grain;
+    offsets.assign(chunks + 1, 0);
+    pool.for_chunks(n, grain, [&](std::size_t begin, std::size_t end) {
+        std::size_t c = 0;
+        for (std::size_t k = begin; k < end; ++k) c += marked[k] ? 1 : 0;
+        offsets[begin / grain + 1] = c;
+    });
+    offsets[0] = out.size();
+    for (std::size_t c = 0; c < chunks; ++c) offsets[c + 1] += offsets[c];
+    out.resize(offsets[chunks]);
+    pool.for_chunks(n, grain, [&](std::size_t begin, std::size_t end) {
+        std::size_t w = offsets[begin / grain];
+        for (std::size_t k = begin; k < end; ++k)
+            if (marked[k]) out[w++] = make(k);
+    });
 }
 
 }  // namespace fixdec::oracle

@@ -277,5 +277,59 @@ TEST(OracleThreads, ParallelSortIsStdSort)
         }
 }
 
+// Equal keys told apart by a tag: the pieces must reproduce std::merge's order of ties too.
+struct Tagged {
+    int key = 0, tag = 0;
+    bool operator<(const Tagged& o) const { return key < o.key; }
+    bool operator==(const Tagged& o) const { return key == o.key && tag == o.tag; }
+};
+
+TEST(OracleThreads, ParallelMergeIsStdMergeTiesIncluded)
+{
+    std::mt19937 rng(13);
+    std::uniform_int_distribution<int> key(0, 40);
+    for (int threads : {1, 2, 3})
+        for (std::size_t pieces : {1u, 2u, 3u, 7u})
+            for (const auto& [na, nb] : {std::pair<std::size_t, std::size_t>{0, 0},
+                                         {0, 9},
+                                         {9, 0},
+                                         {1, 1},
+                                         {300, 17},
+                                         {17, 300},
+                                         {1000, 1000}}) {
+                std::vector<Tagged> a(na), b(nb);
+                int tag = 0;
+                for (Tagged& t : a) t = {key(rng), tag++};
+                for (Tagged& t : b) t = {key(rng), tag++};
+                std::stable_sort(a.begin(), a.end());
+                std::stable_sort(b.begin(), b.end());
+                std::vector<Tagged> expected(na + nb), out(na + nb);
+                std::merge(a.begin(), a.end(), b.begin(), b.end(), expected.begin());
+                WorkerPool pool(threads);
+                parallel_merge(pool, pieces, a.begin(), na, b.begin(), nb, out.begin());
+                EXPECT_TRUE(out == expected) << threads << " threads, " << pieces << " pieces, " << na << " + " << nb;
+            }
+}
+
+// collect_marked: the marked indices' values in index order, appended, for every grain.
+TEST(OracleThreads, CollectMarkedKeepsIndexOrder)
+{
+    std::mt19937 rng(17);
+    std::bernoulli_distribution mark(0.3);
+    for (int threads : {1, 2, 3})
+        for (std::size_t n : {0u, 1u, 5u, 1000u, 4099u})
+            for (std::size_t grain : {1u, 7u, 1024u}) {
+                std::vector<char> marked(n);
+                for (char& m : marked) m = mark(rng) ? 1 : 0;
+                std::vector<std::size_t> expected = {12345}, out = {12345}, offsets;
+                for (std::size_t k = 0; k < n; ++k) {
+                    if (marked[k]) expected.push_back(3 * k + 1);
+                }
+                WorkerPool pool(threads);
+                collect_marked(pool, marked, grain, offsets, out, [](std::size_t k) { return 3 * k + 1; });
+                EXPECT_EQ(out, expected) << threads << " threads, " << n << " indices, grain " << grain;
+            }
+}
+
 }  // namespace
 }  // namespace fixdec::oracle
