@@ -5,7 +5,8 @@
 // - fixdec_tile_layout: tiles of (2k+1) x (2k+1) particles, their spheres (fixed or tight
 //   radius), boxes, duos (Z-ordered member slots) and bound check;
 // - fixdec_near_list: the near list kept across calls (skin) and its back-off rule;
-// - fixdec_tile_pairs: the tile pairs whose spheres and boxes overlap;
+// - fixdec_tile_pairs: the tile pairs whose spheres and boxes overlap (searched in one part per
+//   thread);
 // - fixdec_scheduler: the TBB arena and the per-worker states;
 // - fixdec_kernels: the float pair kernels (SSE2, with scalar twins behind one switch).
 //
@@ -142,7 +143,13 @@ private:
         stats.clusters = m_layout.size();
         stats.bound_violations += m_layout.bound_violations();
 
-        m_search.find(m_layout, m_r);
+        // The tile-pair search in one part per thread (the same pairs in the same order).
+        const std::size_t parts = m_scheduler.threads();
+        m_search.prepare(m_layout, m_r, parts);
+        m_scheduler.for_ranges(parts, 1, [&](std::size_t p0, std::size_t p1) {
+            for (std::size_t p = p0; p < p1; ++p) m_search.find_part(m_layout, m_r, p);
+        });
+        m_search.finish(m_layout, m_r);
         const std::vector<char>& border = m_search.border();
         for (std::size_t t = 0; t < m_layout.size(); ++t)
             if (!border[t])

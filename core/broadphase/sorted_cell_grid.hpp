@@ -43,7 +43,21 @@ public:
     // its 13 forward neighbours (the half of the 26 neighbours that follow a in key order), so
     // each unordered pair of neighbouring cells is visited exactly once.
     template <class F>
-    void for_each_forward_cell_pair(F&& f) const;
+    void for_each_forward_cell_pair(F&& f) const
+    {
+        for_each_forward_cell_pair(0, cell_count(), f);
+    }
+    // The same for the cells a in [first, last) only (the calls of the whole sweep whose a lies
+    // there, in the same order); ranges may be swept concurrently.
+    template <class F>
+    void for_each_forward_cell_pair(std::uint32_t first, std::uint32_t last, F&& f) const;
+    // The first cell c whose points start at or after slot s (begin(c) >= s; cell_count() if none):
+    // cuts of the cells into ranges of about equal point counts.
+    std::uint32_t first_cell_from(std::uint32_t s) const
+    {
+        const auto it = std::lower_bound(m_cell_begin.begin(), m_cell_begin.end() - 1, s);
+        return static_cast<std::uint32_t>(it - m_cell_begin.begin());
+    }
 
     // The same neighbourhoods as runs of contiguous slots (indices into order()): for each cell a,
     // f(a, runs) with run 0 = cell a followed by its +z neighbour, runs 1-4 = the rows of three
@@ -77,7 +91,6 @@ private:
     std::vector<std::uint32_t> m_order;
     std::vector<std::uint64_t> m_cell_key;    // occupied cells, then a sentinel above every key
     std::vector<std::uint32_t> m_cell_begin;  // per cell, then count twice (the sentinel's run)
-    mutable std::array<std::uint32_t, 13> m_sweep{};
 };
 
 template <class PointFn>
@@ -132,7 +145,7 @@ void SortedCellGrid::build(std::uint32_t count, const Vec3& origin, const Vec3& 
 }
 
 template <class F>
-void SortedCellGrid::for_each_forward_cell_pair(F&& f) const
+void SortedCellGrid::for_each_forward_cell_pair(std::uint32_t first, std::uint32_t last, F&& f) const
 {
     // Key offsets of the 13 forward neighbours (dx, dy, dz) > (0, 0, 0) lexicographically. The
     // padding cells keep every neighbour key of an occupied cell inside the key range, so a
@@ -145,15 +158,22 @@ void SortedCellGrid::for_each_forward_cell_pair(F&& f) const
                 if (dx == 0 && (dy < 0 || (dy == 0 && dz <= 0))) continue;
                 offset[n++] = (dx * m_dims[1] + dy) * m_dims[2] + dz;
             }
-    const std::uint32_t cells = cell_count();
-    m_sweep.fill(0);
-    // The sentinel key ends every sweep.
-    for (std::uint32_t a = 0; a < cells; ++a) {
+    last = std::min(last, cell_count());
+    if (first >= last) return;
+    // Each sweep starts where a sweep from cell 0 would be at cell `first` (the offsets are
+    // positive); the sentinel key ends every sweep.
+    std::array<std::uint32_t, 13> sweep{};
+    for (int o = 0; o < 13; ++o)
+        sweep[o] =
+            static_cast<std::uint32_t>(std::lower_bound(m_cell_key.begin(), m_cell_key.end(),
+                                                        m_cell_key[first] + static_cast<std::uint64_t>(offset[o])) -
+                                       m_cell_key.begin());
+    for (std::uint32_t a = first; a < last; ++a) {
         f(a, a);
         const std::uint64_t key = m_cell_key[a];
         for (int o = 0; o < 13; ++o) {
             const std::uint64_t target = key + static_cast<std::uint64_t>(offset[o]);
-            std::uint32_t& s = m_sweep[o];
+            std::uint32_t& s = sweep[o];
             while (m_cell_key[s] < target) ++s;
             if (m_cell_key[s] == target) f(a, s);
         }

@@ -18,12 +18,13 @@ namespace fixdec::broadphase_backends::fixdec_details {
 template <class State>
 class Scheduler {
 public:
-    explicit Scheduler(int threads)
+    explicit Scheduler(int threads) : m_threads(static_cast<std::size_t>(std::max(1, threads)))
     {
         if (threads > 1) m_arena = std::make_unique<tbb::task_arena>(threads);
     }
 
     bool parallel() const { return m_arena != nullptr; }
+    std::size_t threads() const { return m_threads; }
 
     // body(begin, end) over chunks of [0, n) of about `grain` indices, in parallel when there
     // are workers; every index in exactly one chunk.
@@ -92,6 +93,7 @@ public:
     State& serial() { return m_serial; }
 
 private:
+    std::size_t m_threads;
     std::unique_ptr<tbb::task_arena> m_arena;
     State m_serial;
     tbb::enumerable_thread_specific<State> m_tls;

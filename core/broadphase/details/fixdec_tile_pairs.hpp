@@ -27,17 +27,39 @@ public:
 
     // The overlapping tile pairs of `layout` (measured at contact distance r): first the pairs
     // a < b (in the grid's cell order, then the big tiles'), then the self pairs ascending.
-    void find(const TileLayout& layout, double r);
+    void find(const TileLayout& layout, double r)
+    {
+        prepare(layout, r, 1);
+        find_part(layout, r, 0);
+        finish(layout, r);
+    }
+    // The same in `parts` pieces, which find_part may run concurrently (one call per part):
+    // prepare (the grid of tile centres), find_part(p) for every p < parts (the cell pairs of
+    // the p-th of `parts` ranges of about equal tile counts), then finish (the parts'
+    // pairs in part order, which is the cell order of find, then the big tiles' and the self
+    // pairs). The same pairs, in the same order, for any number of parts.
+    void prepare(const TileLayout& layout, double r, std::size_t parts);
+    void find_part(const TileLayout& layout, double r, std::size_t part);
+    void finish(const TileLayout& layout, double r);
 
     const std::vector<ParticlePair>& pairs() const { return m_pairs; }  // tile index pairs (i <= j)
     // Per tile, whether it is in some pair with another tile (a "border" cluster in the stats).
     const std::vector<char>& border() const { return m_border; }
 
 private:
+    struct Part {
+        std::vector<ParticlePair> pairs;
+        std::vector<char> border;
+    };
+    // a and b (tiles) into `part` when their boxes and spheres overlap.
+    static void test(const std::vector<Tile>& tiles, double r, std::uint32_t a, std::uint32_t b, Part& part);
+
     std::vector<char> m_border;
     std::vector<std::uint32_t> m_normal, m_big;
     SortedCellGrid m_centres;
     std::vector<ParticlePair> m_pairs;
+    std::vector<Part> m_parts;
+    std::size_t m_part_count = 0;
 };
 
 }  // namespace fixdec::broadphase_backends::fixdec_details

@@ -116,5 +116,32 @@ TEST(FixdecTilePairs, TheTilesOfEveryContactArePaired)
     EXPECT_GT(checked, 1000u);
 }
 
+// The search in parts (one per thread in the backend) gives find's pairs in find's order and its
+// border flags, whatever the number of parts, the parts run in any order.
+TEST(FixdecTilePairs, SearchInPartsIsTheWholeSearch)
+{
+    std::size_t compared = 0;
+    for (const Case& k : cases()) {
+        const SyntheticConfiguration& c = k.c;
+        TileLayout layout(k.k);
+        layout.build(c.grid, c.neighbour_rings);
+        const TileScale scale{c.thickness, 1.0 / c.thickness, k.k * c.max_spring_length, k.tight};
+        for (std::size_t t = 0; t < layout.size(); ++t) layout.measure(t, c.x, scale);
+        TilePairSearch whole;
+        whole.find(layout, c.thickness);
+        compared += whole.pairs().size();
+        TilePairSearch split;
+        for (std::size_t parts : {1u, 2u, 3u, 7u}) {
+            const std::string what = c.name + " k=" + std::to_string(k.k) + ", " + std::to_string(parts) + " parts";
+            split.prepare(layout, c.thickness, parts);
+            for (std::size_t p = parts; p-- > 0;) split.find_part(layout, c.thickness, p);
+            split.finish(layout, c.thickness);
+            EXPECT_EQ(split.pairs(), whole.pairs()) << what;
+            EXPECT_EQ(split.border(), whole.border()) << what;
+        }
+    }
+    EXPECT_GT(compared, 1000u);
+}
+
 }  // namespace
 }  // namespace fixdec
