@@ -21,6 +21,12 @@ public:
     std::vector<Metric> measures() const override { return {Metric::penetrations}; }
     void check(const FrameInput& in, FrameVerdict& verdict) override
     {
+        m_pool.execute([&] { check_in_pool(in, verdict); });
+    }
+
+private:
+    void check_in_pool(const FrameInput& in, FrameVerdict& verdict)
+    {
         require_mesh(in, "cgal");
         const Positions& V = *in.x;
         const std::vector<Triangle>& F = *in.triangles;
@@ -50,7 +56,6 @@ public:
         }
     }
 
-private:
     WorkerPool m_pool;
     TriTriWorkspace m_work;
 };

@@ -242,6 +242,17 @@ public:
     }
     void check(const FrameInput& in, FrameVerdict& verdict) override
     {
+        m_work.pool.execute([&] { check_in_pool(in, verdict); });
+    }
+    bool judges_detections() const override { return true; }
+    void check_detection(const FrameInput& in, FrameVerdict& verdict) override
+    {
+        m_work.pool.execute([&] { check_detection_in_pool(in, verdict); });
+    }
+
+private:
+    void check_in_pool(const FrameInput& in, FrameVerdict& verdict)
+    {
         check_input(in);
         m_work.rule.prepare(in);
         contacts_with(in, m_work.rule, m_work, m_work.truth);
@@ -250,8 +261,7 @@ public:
         ++verdict.detections_judged;
         compare_with_engine(in, m_work, verdict);
     }
-    bool judges_detections() const override { return true; }
-    void check_detection(const FrameInput& in, FrameVerdict& verdict) override
+    void check_detection_in_pool(const FrameInput& in, FrameVerdict& verdict)
     {
         check_input(in);
         if (!in.engine_contacts) throw InputError("contacts: a detection to judge needs the engine's pairs");
@@ -261,7 +271,6 @@ public:
         compare_with_engine(in, m_work, verdict);
     }
 
-private:
     ContactWorkspace m_work;
 };
 

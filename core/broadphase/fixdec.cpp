@@ -128,6 +128,11 @@ private:
     // A tile pass at contact distance r: every non-neighbour pair closer than r, sorted.
     void tile_pass(double r, std::vector<ParticlePair>& out, BroadphaseStats& stats)
     {
+        m_scheduler.execute([&] { tile_pass_in_arena(r, out, stats); });
+    }
+
+    void tile_pass_in_arena(double r, std::vector<ParticlePair>& out, BroadphaseStats& stats)
+    {
         const BroadphaseInput& in = *m_in;
         const auto count = static_cast<std::uint32_t>(in.x->cols());
         m_r = r;

@@ -38,4 +38,9 @@ void WorkerPool::run(std::size_t tasks, void (*call)(void*, std::size_t), void* 
     });
 }
 
+void WorkerPool::enter(void (*call)(void*), void* f)
+{
+    m_arena->arena.execute([&] { call(f); });
+}
+
 }  // namespace fixdec::oracle

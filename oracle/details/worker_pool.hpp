@@ -26,6 +26,20 @@ public:
 
     int threads() const { return m_threads; }
 
+    // f() on the calling thread inside the pool's arena (inline for one thread): the loops it
+    // runs join the arena without each entering it anew, so the workers in it can stay between
+    // them.
+    template <class F>
+    void execute(F&& f)
+    {
+        if (m_threads == 1) {
+            f();
+            return;
+        }
+        using G = std::remove_reference_t<F>;
+        enter([](void* g) { (*static_cast<G*>(g))(); }, static_cast<void*>(&f));
+    }
+
     // body(task) for every task in [0, tasks), each exactly once, on the pool's threads.
     template <class Body>
     void for_tasks(std::size_t tasks, Body&& body)
@@ -49,6 +63,7 @@ public:
 
 private:
     void run(std::size_t tasks, void (*call)(void*, std::size_t), void* body);
+    void enter(void (*call)(void*), void* f);
 
     struct Arena;
     int m_threads;

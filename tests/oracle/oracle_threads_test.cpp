@@ -13,8 +13,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cfenv>
 #include <chrono>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <set>
@@ -179,6 +181,29 @@ TEST(OracleThreads, ThreadsBelowOneIsAnInputError)
     EXPECT_THROW(make_oracle("cgal", OracleOptions{0}), InputError);
     EXPECT_THROW(make_oracle("contacts", OracleOptions{-1}), InputError);
     EXPECT_THROW(WorkerPool(0), InputError);
+}
+
+// A bad input is the same InputError on two threads, where the check runs inside the pool's
+// arena (WorkerPool::execute), as on one.
+TEST(OracleThreads, BadInputIsAnInputErrorOnTwoThreads)
+{
+    Frame f = frame_of(crumpled_ball(8, 1));
+    f.config.x(1, 5) = std::numeric_limits<double>::quiet_NaN();
+    const FrameInput in = input_of(f, false);
+    for (const std::string name : {"cgal", "contacts"})
+        for (int threads : {1, 2}) {
+            auto oracle = make_oracle(name, OracleOptions{threads});
+            FrameVerdict v;
+            EXPECT_THROW(oracle->check(in, v), InputError) << name << ", " << threads << " threads";
+        }
+    std::atomic<int> ran{0};
+    WorkerPool pool(2);
+    EXPECT_THROW(pool.execute([&] {
+        pool.for_tasks(4, [&](std::size_t) { ++ran; });
+        throw InputError("from inside the arena");
+    }),
+                 InputError);
+    EXPECT_EQ(ran.load(), 4);
 }
 
 // Every task sees the caller's rounding mode and traps, on whichever thread it runs: TBB's

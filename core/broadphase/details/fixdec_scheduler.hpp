@@ -26,6 +26,18 @@ public:
     bool parallel() const { return m_arena != nullptr; }
     std::size_t threads() const { return m_threads; }
 
+    // f() inside the arena (inline for one thread): the loops it runs then join the arena
+    // without each entering it anew, so the workers that are in it can stay.
+    template <class F>
+    void execute(F&& f)
+    {
+        if (!m_arena) {
+            f();
+            return;
+        }
+        m_arena->execute(f);
+    }
+
     // body(begin, end) over chunks of [0, n) of about `grain` indices, in parallel when there
     // are workers; every index in exactly one chunk.
     template <class Body>

@@ -87,5 +87,23 @@ TEST(FixdecScheduler, MergeIsStdMerge)
             }
 }
 
+// Loops inside execute (the whole tile pass runs in one) still run every index once, and an
+// InputError thrown there (a rejected position) reaches the caller.
+TEST(FixdecScheduler, ExecuteRunsNestedLoopsAndPassesErrorsOn)
+{
+    for (int threads : {1, 2}) {
+        Scheduler<State> scheduler(threads);
+        EXPECT_EQ(scheduler.threads(), static_cast<std::size_t>(threads));
+        std::vector<std::atomic<int>> seen(5000);
+        scheduler.execute([&] {
+            scheduler.for_ranges(seen.size(), 16, [&](std::size_t b, std::size_t e) {
+                for (std::size_t k = b; k < e; ++k) ++seen[k];
+            });
+        });
+        for (std::size_t k = 0; k < seen.size(); ++k) ASSERT_EQ(seen[k].load(), 1) << threads << " threads, " << k;
+        EXPECT_THROW(scheduler.execute([] { throw InputError("rejected"); }), InputError) << threads << " threads";
+    }
+}
+
 }  // namespace
 }  // namespace fixdec
