@@ -4,6 +4,25 @@
 
 namespace fixdec::broadphase_backends::fixdec_details {
 
+namespace {
+
+// a and b (tiles) into `pairs` and `border` when their boxes and spheres overlap (inlined into
+// the cell loop, as the lambda of the one-part search was; out of line it showed in perf).
+[[gnu::always_inline]] inline void test_pair(const std::vector<Tile>& tiles, double r, std::uint32_t a, std::uint32_t b,
+                                             std::vector<ParticlePair>& pairs, std::vector<char>& border)
+{
+    const Tile& ta = tiles[a];
+    const Tile& tb = tiles[b];
+    for (int k = 0; k < 3; ++k)
+        if (ta.wlo[k] > tb.whi[k] || tb.wlo[k] > ta.whi[k]) return;
+    const double reach = (ta.radius + tb.radius + r) * (1.0 + 0x1p-30);
+    if ((ta.c - tb.c).squaredNorm() >= reach * reach) return;
+    pairs.push_back({std::min(a, b), std::max(a, b)});
+    border[a] = border[b] = 1;
+}
+
+}  // namespace
+
 void TilePairSearch::reserve(std::size_t tiles)
 {
     m_pairs.reserve(tiles * 27);
@@ -13,18 +32,6 @@ void TilePairSearch::reserve(std::size_t tiles)
         part.pairs.reserve(tiles * 27);
         part.border.reserve(tiles);
     }
-}
-
-void TilePairSearch::test(const std::vector<Tile>& tiles, double r, std::uint32_t a, std::uint32_t b, Part& part)
-{
-    const Tile& ta = tiles[a];
-    const Tile& tb = tiles[b];
-    for (int k = 0; k < 3; ++k)
-        if (ta.wlo[k] > tb.whi[k] || tb.wlo[k] > ta.whi[k]) return;
-    const double reach = (ta.radius + tb.radius + r) * (1.0 + 0x1p-30);
-    if ((ta.c - tb.c).squaredNorm() >= reach * reach) return;
-    part.pairs.push_back({std::min(a, b), std::max(a, b)});
-    part.border[a] = part.border[b] = 1;
 }
 
 void TilePairSearch::prepare(const TileLayout& layout, double r, std::size_t parts)
@@ -77,7 +84,7 @@ void TilePairSearch::find_part(const TileLayout& layout, double r, std::size_t p
     m_centres.for_each_forward_cell_pair(first, last, [&](std::uint32_t ca, std::uint32_t cb) {
         for (std::uint32_t sa = m_centres.begin(ca); sa < m_centres.end(ca); ++sa)
             for (std::uint32_t sb = (ca == cb ? sa + 1 : m_centres.begin(cb)); sb < m_centres.end(cb); ++sb)
-                test(tiles, r, m_normal[order[sa]], m_normal[order[sb]], out);
+                test_pair(tiles, r, m_normal[order[sa]], m_normal[order[sb]], out.pairs, out.border);
     });
 }
 
@@ -88,8 +95,9 @@ void TilePairSearch::finish(const TileLayout& layout, double r)
     // The big tiles' pairs after every cell pair, as in one sweep.
     Part& last = m_parts[m_part_count - 1];
     for (std::size_t g = 0; g < m_big.size(); ++g) {
-        for (std::uint32_t t : m_normal) test(tiles, r, m_big[g], t, last);
-        for (std::size_t h = g + 1; h < m_big.size(); ++h) test(tiles, r, m_big[g], m_big[h], last);
+        for (std::uint32_t t : m_normal) test_pair(tiles, r, m_big[g], t, last.pairs, last.border);
+        for (std::size_t h = g + 1; h < m_big.size(); ++h)
+            test_pair(tiles, r, m_big[g], m_big[h], last.pairs, last.border);
     }
     m_pairs.clear();
     m_border.assign(count, 0);

@@ -51,9 +51,6 @@ private:
         std::vector<ParticlePair> pairs;
         std::vector<char> border;
     };
-    // a and b (tiles) into `part` when their boxes and spheres overlap.
-    static void test(const std::vector<Tile>& tiles, double r, std::uint32_t a, std::uint32_t b, Part& part);
-
     std::vector<char> m_border;
     std::vector<std::uint32_t> m_normal, m_big;
     SortedCellGrid m_centres;
