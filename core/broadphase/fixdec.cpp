@@ -178,16 +178,13 @@ private:
         m_sorter.sort(out, count);
     }
 
-    // More than one worker: each state sorts its own contacts (in parallel); two non-empty sorted
-    // lists are then merged in two halves at once (Scheduler::merge); more are concatenated and
+    // More than one worker: each state's contacts are sorted (process_pairs); two non-empty
+    // sorted lists are merged in two halves at once (Scheduler::merge); more are concatenated and
     // sorted. Either way: the pairs of every list, ascending, which is what sorting their
     // concatenation gives.
     void merge_workers(std::uint32_t count, std::vector<ParticlePair>& out)
     {
         const std::vector<ThreadState*>& states = m_scheduler.states();
-        m_scheduler.for_ranges(states.size(), 1, [&](std::size_t s0, std::size_t s1) {
-            for (std::size_t s = s0; s < s1; ++s) states[s]->sorter.sort(states[s]->contacts, count);
-        });
         const std::vector<ParticlePair>* lists[2] = {nullptr, nullptr};
         std::size_t filled = 0;
         for (const ThreadState* s : states)
@@ -222,13 +219,22 @@ private:
             s.contacts.clear();
             s.candidates = 0;
         };
-        m_scheduler.for_states(pairs.size(), 256, reset, [&](ThreadState& s, std::size_t begin, std::size_t end) {
-            reserve_buffers(s);
-            for (std::size_t k = begin; k < end; ++k) {
-                if (k + 2 < end) prefetch_tile(m_layout.tile(pairs[k + 2].j));
-                process_pair(s, pairs[k]);
-            }
-        });
+        // With workers each sorts its own contacts when it has no pair left (merge_workers then
+        // merges them); the single state's are sorted by tile_pass.
+        const auto count = static_cast<std::uint32_t>(m_in->x->cols());
+        const auto finish = [&](ThreadState& s) {
+            if (m_scheduler.parallel()) s.sorter.sort(s.contacts, count);
+        };
+        m_scheduler.for_states(
+            pairs.size(), 256, reset,
+            [&](ThreadState& s, std::size_t begin, std::size_t end) {
+                reserve_buffers(s);
+                for (std::size_t k = begin; k < end; ++k) {
+                    if (k + 2 < end) prefetch_tile(m_layout.tile(pairs[k + 2].j));
+                    process_pair(s, pairs[k]);
+                }
+            },
+            finish);
     }
 
     // Survivor lists and duo boxes at their largest size (a whole tile survives): the pair

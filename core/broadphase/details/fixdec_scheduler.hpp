@@ -4,11 +4,11 @@
 #pragma once
 
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -20,7 +20,11 @@ class Scheduler {
 public:
     explicit Scheduler(int threads) : m_threads(static_cast<std::size_t>(std::max(1, threads)))
     {
-        if (threads > 1) m_arena = std::make_unique<tbb::task_arena>(threads);
+        if (threads > 1) {
+            m_arena = std::make_unique<tbb::task_arena>(threads);
+            m_task_states.resize(m_threads);
+        }
+        m_view.reserve(m_threads);
     }
 
     bool parallel() const { return m_arena != nullptr; }
@@ -53,26 +57,44 @@ public:
         });
     }
 
-    // body(state, begin, end) over chunks of [0, n), each with its worker's state; every state
-    // kept from earlier calls is reset(state) first. states() lists the states of this call
-    // afterwards (some may have had no chunk: they are reset, so they add nothing).
-    template <class Reset, class Body>
-    void for_states(std::size_t n, std::size_t grain, Reset&& reset, Body&& body)
+    // body(state, begin, end) over chunks [begin, end) of [0, n) of `grain` indices, then
+    // finish(state) once per state after its last chunk; every state kept from earlier calls is
+    // reset(state) first. With workers: one task per thread, each with its own state, taking the
+    // next chunk until none is left (so the split follows the chunks' cost), then finishing its
+    // state in the same task (no second parallel loop, which a worker woken late would miss).
+    // states() lists the states of this call afterwards (some may have had no chunk: they are
+    // reset and finished, so they add nothing).
+    template <class Reset, class Body, class Finish>
+    void for_states(std::size_t n, std::size_t grain, Reset&& reset, Body&& body, Finish&& finish)
     {
         m_view.clear();
         if (!m_arena) {
             reset(m_serial);
             body(m_serial, std::size_t{0}, n);
+            finish(m_serial);
             m_view.push_back(&m_serial);
             return;
         }
-        for (State& s : m_tls) reset(s);
+        grain = std::max<std::size_t>(grain, 1);
+        for (State& s : m_task_states) reset(s);
+        std::atomic<std::size_t> next{0};
         m_arena->execute([&] {
             tbb::parallel_for(
-                tbb::blocked_range<std::size_t>(0, n, grain),
-                [&](const tbb::blocked_range<std::size_t>& r) { body(m_tls.local(), r.begin(), r.end()); });
+                tbb::blocked_range<std::size_t>(0, m_task_states.size(), 1),
+                [&](const tbb::blocked_range<std::size_t>& r) {
+                    for (std::size_t t = r.begin(); t < r.end(); ++t) {
+                        State& s = m_task_states[t];
+                        for (;;) {
+                            const std::size_t begin = next.fetch_add(grain, std::memory_order_relaxed);
+                            if (begin >= n) break;
+                            body(s, begin, std::min(n, begin + grain));
+                        }
+                        finish(s);
+                    }
+                },
+                tbb::simple_partitioner());
         });
-        for (State& s : m_tls) m_view.push_back(&s);
+        for (State& s : m_task_states) m_view.push_back(&s);
     }
 
     // out = the elements of the ascending lists a and b, ascending (std::merge's result), merged
@@ -108,8 +130,8 @@ private:
     std::size_t m_threads;
     std::unique_ptr<tbb::task_arena> m_arena;
     State m_serial;
-    tbb::enumerable_thread_specific<State> m_tls;
-    std::vector<State*> m_view;  // the states that worked in this call
+    std::vector<State> m_task_states;  // one per task of for_states (with workers)
+    std::vector<State*> m_view;        // the states that worked in this call
 };
 
 }  // namespace fixdec::broadphase_backends::fixdec_details

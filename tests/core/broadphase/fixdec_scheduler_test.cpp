@@ -1,6 +1,7 @@
 // FixDeC's thread scheduling alone (core/broadphase/details/fixdec_scheduler.hpp): every index
-// runs once, in one or many workers, and the states of a call hold that call's work only; the
-// two-halves merge of two sorted lists is std::merge's (fixdec's two-thread contact vector).
+// runs once, in one or many workers, the states of a call hold that call's work only and are
+// finished once after it; the two-halves merge of two sorted lists is std::merge's (fixdec's
+// two-thread contact vector).
 #include "core/broadphase/details/fixdec_scheduler.hpp"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,9 @@ using broadphase_backends::fixdec_details::Scheduler;
 
 struct State {
     std::vector<std::uint32_t> done;
-    std::uint64_t calls = 0;  // chunks run since the last reset
+    std::uint64_t calls = 0;     // chunks run since the last reset
+    std::int64_t finished = -1;  // done.size() when finish ran (-1: not since the last reset)
+    int finishes = 0;
 };
 
 TEST(FixdecScheduler, ForRangesRunsEveryIndexOnce)
@@ -37,23 +40,37 @@ TEST(FixdecScheduler, ForRangesRunsEveryIndexOnce)
     }
 }
 
-TEST(FixdecScheduler, ForStatesSplitsTheWorkAndResetsEveryStateEachCall)
+TEST(FixdecScheduler, ForStatesSplitsTheWorkFinishesAndResetsEveryStateEachCall)
 {
     for (int threads : {1, 2, 4}) {
         Scheduler<State> scheduler(threads);
         const auto reset = [](State& s) {
             s.done.clear();
             s.calls = 0;
+            s.finished = -1;
+            s.finishes = 0;
+        };
+        const auto finish = [](State& s) {
+            s.finished = static_cast<std::int64_t>(s.done.size());
+            ++s.finishes;
         };
         for (std::size_t n : {std::size_t{20000}, std::size_t{3000}, std::size_t{0}, std::size_t{700}}) {
-            scheduler.for_states(n, 256, reset, [](State& s, std::size_t begin, std::size_t end) {
-                ++s.calls;
-                for (std::size_t k = begin; k < end; ++k) s.done.push_back(static_cast<std::uint32_t>(k));
-            });
+            scheduler.for_states(
+                n, 256, reset,
+                [](State& s, std::size_t begin, std::size_t end) {
+                    ++s.calls;
+                    for (std::size_t k = begin; k < end; ++k) s.done.push_back(static_cast<std::uint32_t>(k));
+                },
+                finish);
             std::vector<int> seen(n, 0);
             ASSERT_FALSE(scheduler.states().empty());
             if (threads == 1) {
                 EXPECT_EQ(scheduler.states().size(), 1u);
+            }
+            for (const State* s : scheduler.states()) {
+                // Finished once, after its last chunk.
+                EXPECT_EQ(s->finishes, 1) << "threads " << threads << " n " << n;
+                EXPECT_EQ(s->finished, static_cast<std::int64_t>(s->done.size())) << "threads " << threads;
             }
             for (const State* s : scheduler.states())
                 for (std::uint32_t k : s->done) {
