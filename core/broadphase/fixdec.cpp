@@ -5,7 +5,8 @@
 // - fixdec_tile_layout: tiles of (2k+1) x (2k+1) particles, their spheres (fixed or tight
 //   radius), boxes, duos (Z-ordered member slots) and bound check;
 // - fixdec_near_list: the near list kept across calls (skin) and its back-off rule;
-// - fixdec_tile_pairs: the tile pairs whose spheres and boxes overlap;
+// - fixdec_tile_pairs: the tile pairs whose spheres and boxes overlap (searched in one part per
+//   thread);
 // - fixdec_scheduler: the TBB arena and the per-worker states;
 // - fixdec_kernels: the float pair kernels (SSE2, with scalar twins behind one switch).
 //
@@ -127,6 +128,11 @@ private:
     // A tile pass at contact distance r: every non-neighbour pair closer than r, sorted.
     void tile_pass(double r, std::vector<ParticlePair>& out, BroadphaseStats& stats)
     {
+        m_scheduler.execute([&] { tile_pass_in_arena(r, out, stats); });
+    }
+
+    void tile_pass_in_arena(double r, std::vector<ParticlePair>& out, BroadphaseStats& stats)
+    {
         const BroadphaseInput& in = *m_in;
         const auto count = static_cast<std::uint32_t>(in.x->cols());
         m_r = r;
@@ -142,7 +148,13 @@ private:
         stats.clusters = m_layout.size();
         stats.bound_violations += m_layout.bound_violations();
 
-        m_search.find(m_layout, m_r);
+        // The tile-pair search in one part per thread (the same pairs in the same order).
+        const std::size_t parts = m_scheduler.threads();
+        m_search.prepare(m_layout, m_r, parts);
+        m_scheduler.for_ranges(parts, 1, [&](std::size_t p0, std::size_t p1) {
+            for (std::size_t p = p0; p < p1; ++p) m_search.find_part(m_layout, m_r, p);
+        });
+        m_search.finish(m_layout, m_r);
         const std::vector<char>& border = m_search.border();
         for (std::size_t t = 0; t < m_layout.size(); ++t)
             if (!border[t])
@@ -166,16 +178,13 @@ private:
         m_sorter.sort(out, count);
     }
 
-    // More than one worker: each state sorts its own contacts (in parallel); two non-empty sorted
-    // lists are then merged in two halves at once (Scheduler::merge); more are concatenated and
+    // More than one worker: each state's contacts are sorted (process_pairs); two non-empty
+    // sorted lists are merged in two halves at once (Scheduler::merge); more are concatenated and
     // sorted. Either way: the pairs of every list, ascending, which is what sorting their
     // concatenation gives.
     void merge_workers(std::uint32_t count, std::vector<ParticlePair>& out)
     {
         const std::vector<ThreadState*>& states = m_scheduler.states();
-        m_scheduler.for_ranges(states.size(), 1, [&](std::size_t s0, std::size_t s1) {
-            for (std::size_t s = s0; s < s1; ++s) states[s]->sorter.sort(states[s]->contacts, count);
-        });
         const std::vector<ParticlePair>* lists[2] = {nullptr, nullptr};
         std::size_t filled = 0;
         for (const ThreadState* s : states)
@@ -210,13 +219,22 @@ private:
             s.contacts.clear();
             s.candidates = 0;
         };
-        m_scheduler.for_states(pairs.size(), 256, reset, [&](ThreadState& s, std::size_t begin, std::size_t end) {
-            reserve_buffers(s);
-            for (std::size_t k = begin; k < end; ++k) {
-                if (k + 2 < end) prefetch_tile(m_layout.tile(pairs[k + 2].j));
-                process_pair(s, pairs[k]);
-            }
-        });
+        // With workers each sorts its own contacts when it has no pair left (merge_workers then
+        // merges them); the single state's are sorted by tile_pass.
+        const auto count = static_cast<std::uint32_t>(m_in->x->cols());
+        const auto finish = [&](ThreadState& s) {
+            if (m_scheduler.parallel()) s.sorter.sort(s.contacts, count);
+        };
+        m_scheduler.for_states(
+            pairs.size(), 256, reset,
+            [&](ThreadState& s, std::size_t begin, std::size_t end) {
+                reserve_buffers(s);
+                for (std::size_t k = begin; k < end; ++k) {
+                    if (k + 2 < end) prefetch_tile(m_layout.tile(pairs[k + 2].j));
+                    process_pair(s, pairs[k]);
+                }
+            },
+            finish);
     }
 
     // Survivor lists and duo boxes at their largest size (a whole tile survives): the pair
