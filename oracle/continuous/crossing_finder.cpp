@@ -117,6 +117,11 @@ float float_above(double x)
 // motion each D_m is affine in t, so the sum is convex and its largest value is at x_t0 or
 // x_t1: both below g keep the pair apart on the whole call.
 //
+// The shape is kept in floats b (64-byte certificates): R_m(c) = b + (b's distance from it),
+// and the certificate's budget is the gap less that distance's certified sum (shape_budget:
+// the double difference r's own rounding, u |r|, and |b - r|), so the test below bounds the
+// change against b as if b were the exact shape.
+//
 // Rounding (u = 2^-53), per component: a = fl(x_m - x_0), the stored b, d = fl(a - b): |D| <=
 // |d| (1 + 2u) + 1.0001 u (|a| + |b|), and |a| <= |d| (1 + u) + |b|, so |D| <= |d| (1 + 3.01 u)
 // + 2.0002 u |b|. With S = fl(sum |d|) and B = fl(sum |b|) (nine terms each: true sums within
@@ -124,15 +129,22 @@ float float_above(double x)
 // g - 2.3e-16 B - 1e-300 rounded down (the last term for underflowing products), and the test
 // is fl(S (1 + 1.5e-15)) < budget. Coordinates are finite and within 1e150
 // (check_crossing_input): nothing overflows; a difference that underflows is exact.
-double shape_budget(const Positions& x, const std::array<std::uint32_t, 4>& ids, double gap, double* shape)
+double shape_budget(const Positions& x, const std::array<std::uint32_t, 4>& ids, double gap, float* shape)
 {
-    double B = 0.0;
+    double B = 0.0, C = 0.0, R = 0.0;
     for (int m = 0; m < 3; ++m)
         for (int k = 0; k < 3; ++k) {
-            shape[3 * m + k] = x(k, ids[m + 1]) - x(k, ids[0]);
-            B += std::abs(shape[3 * m + k]);
+            const double r = x(k, ids[m + 1]) - x(k, ids[0]);
+            if (!(std::abs(r) <= 1e30)) return 0.0;  // beyond what a float holds: no certificate
+            shape[3 * m + k] = static_cast<float>(r);
+            const double b = shape[3 * m + k];
+            B += std::abs(b);
+            C += std::abs(b - r);
+            R += std::abs(r);
         }
-    const double budget = (gap - 2.3e-16 * B - 1e-300) * (1.0 - 1e-15);
+    // sum |b - R_exact| <= C (1 + 2u) + u (1 + 2u) R, each sum of nine within 1 + 8.08 u.
+    const double stored = (C * (1.0 + 3e-16) + 1.12e-16 * R) * (1.0 + 1e-15) + 1e-300;
+    const double budget = (gap - stored - 2.3e-16 * B - 1e-300) * (1.0 - 1e-15);
     return budget > 0.0 ? budget : 0.0;
 }
 
@@ -142,7 +154,7 @@ double shape_budget(const Positions& x, const std::array<std::uint32_t, 4>& ids,
 // along one fixed axis at both ends of a linear motion holds in between (each vertex pair's
 // projected distance is linear in t), so the end's test alone decides the call.
 bool shape_still_apart(const Positions& x_t0, const Positions& x_t1, const std::array<std::uint32_t, 4>& ids,
-                       const double* shape, double budget, bool start)
+                       const float* shape, double budget, bool start)
 {
     for (const Positions* x : {&x_t0, &x_t1}) {
         if (x == &x_t0 && !start) continue;

@@ -177,9 +177,11 @@ private:
     struct StillApart {
         double threshold = 0.0;       // the gap plus the four vertices' travel then (rounded down)
         double budget = 0.0;          // the certified gap at t = 1 of the call that found it, less rounding
-        double shape[9] = {};         // then: the pair's other three vertices less its first, at t = 1
+                                      // and the floats' distance from the shape
+        float shape[9] = {};          // then: the pair's other three vertices less its first, at t = 1 (floats)
         std::uint64_t confirmed = 0;  // the last call it kept the pair apart in (or was made in)
     };
+    static_assert(sizeof(StillApart) == 64, "one cache line per certificate");
     std::vector<StillApart> m_vf_apart, m_ee_apart;
     // A full rebuild's previous list, and carry_over's buffers.
     std::vector<IndexPair> m_old_vf, m_old_ee;
