@@ -699,6 +699,26 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
     const std::vector<double>& travel = m_travel;
     const std::uint64_t call = m_stats.calls;
     const bool continued = m_continued;
+    // The still-apart step, the same for both kinds (ids: the pair's four vertices, the first
+    // one the shape's origin): the path that kept the pair apart without a test, or 0.
+    using Ids = std::array<std::uint32_t, 4>;
+    const auto still_apart = [&](StillApart& apart, const Ids& ids) -> std::uint8_t {
+        const bool by_travel =
+            sum_above(travel[ids[0]], travel[ids[1]], travel[ids[2]], travel[ids[3]]) < apart.threshold;
+        if (!by_travel && !(apart.budget > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.budget,
+                                                                    !continued || apart.confirmed + 1 != call)))
+            return 0;
+        apart.confirmed = call;
+        return by_travel ? kStillApart : kStillApartShape;
+    };
+    // A new certificate from a decided pair's certified gap at t = 1 (none for gap 0).
+    const auto certify = [&](StillApart& apart, const Ids& ids, double gap) {
+        apart.threshold = apart.budget = 0.0;
+        if (!(gap > 0.0)) return;
+        apart.threshold = gap_plus_sum_below(gap, travel[ids[0]], travel[ids[1]], travel[ids[2]], travel[ids[3]]);
+        apart.budget = shape_budget(x_t1, ids, gap, apart.shape);
+        apart.confirmed = call;
+    };
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, m_vf_kept.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t k = r.begin(); k < r.end(); ++k) {
@@ -706,28 +726,19 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 const auto [v, f] = m_vf[c];
                 const Triangle& t = F[f];
                 StillApart& apart = m_vf_apart[c];
-                const std::array<std::uint32_t, 4> ids{v, t[0], t[1], t[2]};
-                const bool by_travel = sum_above(travel[v], travel[t[0]], travel[t[1]], travel[t[2]]) < apart.threshold;
-                if (by_travel || (apart.budget > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.budget,
-                                                                          !continued || apart.confirmed + 1 != call))) {
-                    apart.confirmed = call;
+                const Ids ids{v, t[0], t[1], t[2]};
+                if (const std::uint8_t kept = still_apart(apart, ids)) {
                     m_vf_hit[k] = kNoContact;
-                    m_vf_path[k] = by_travel ? kStillApart : kStillApartShape;
+                    m_vf_path[k] = kept;
                     continue;
                 }
                 const Vec3 p0 = col(x_t0, v), a0 = col(x_t0, t[0]), b0 = col(x_t0, t[1]), c0 = col(x_t0, t[2]);
                 const Vec3 p1 = col(x_t1, v), a1 = col(x_t1, t[0]), b1 = col(x_t1, t[1]), c1 = col(x_t1, t[2]);
                 const PairContact contact = vertex_face_contact(p0, a0, b0, c0, p1, a1, b1, c1, m_vf_hint[c]);
                 record(contact, m_vf_hit[k], m_vf_path[k], m_vf_hint[c]);
-                apart.threshold = apart.budget = 0.0;
-                if (const int axis = margin_axis(contact, kVertexFaceNormalAtEnd); axis >= 0) {
-                    const double gap = separation_margin_vertex_face(p0, a0, b0, c0, p1, a1, b1, c1, axis);
-                    if (gap > 0.0) {
-                        apart.threshold = gap_plus_sum_below(gap, travel[v], travel[t[0]], travel[t[1]], travel[t[2]]);
-                        apart.budget = shape_budget(x_t1, ids, gap, apart.shape);
-                        apart.confirmed = call;
-                    }
-                }
+                const int axis = margin_axis(contact, kVertexFaceNormalAtEnd);
+                certify(apart, ids,
+                        axis >= 0 ? separation_margin_vertex_face(p0, a0, b0, c0, p1, a1, b1, c1, axis) : 0.0);
             }
         });
     tbb::parallel_for(
@@ -738,30 +749,19 @@ void CrossingFinder::find(const Positions& x_t0, const Positions& x_t1, const st
                 const Edge& p = m_edges[e];
                 const Edge& q = m_edges[g];
                 StillApart& apart = m_ee_apart[c];
-                const std::array<std::uint32_t, 4> ids{p[0], p[1], q[0], q[1]};
-                const bool by_travel =
-                    sum_above(travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]) < apart.threshold;
-                if (by_travel || (apart.budget > 0.0 && shape_still_apart(x_t0, x_t1, ids, apart.shape, apart.budget,
-                                                                          !continued || apart.confirmed + 1 != call))) {
-                    apart.confirmed = call;
+                const Ids ids{p[0], p[1], q[0], q[1]};
+                if (const std::uint8_t kept = still_apart(apart, ids)) {
                     m_ee_hit[k] = kNoContact;
-                    m_ee_path[k] = by_travel ? kStillApart : kStillApartShape;
+                    m_ee_path[k] = kept;
                     continue;
                 }
                 const Vec3 p0 = col(x_t0, p[0]), p1 = col(x_t0, p[1]), q0 = col(x_t0, q[0]), q1 = col(x_t0, q[1]);
                 const Vec3 r0 = col(x_t1, p[0]), r1 = col(x_t1, p[1]), s0 = col(x_t1, q[0]), s1 = col(x_t1, q[1]);
                 const PairContact contact = edge_edge_contact(p0, p1, q0, q1, r0, r1, s0, s1, m_ee_hint[c]);
                 record(contact, m_ee_hit[k], m_ee_path[k], m_ee_hint[c]);
-                apart.threshold = apart.budget = 0.0;
-                if (const int axis = margin_axis(contact, kEdgeEdgeNormalAtEnd); axis >= 0) {
-                    const double gap = separation_margin_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, axis);
-                    if (gap > 0.0) {
-                        apart.threshold =
-                            gap_plus_sum_below(gap, travel[p[0]], travel[p[1]], travel[q[0]], travel[q[1]]);
-                        apart.budget = shape_budget(x_t1, ids, gap, apart.shape);
-                        apart.confirmed = call;
-                    }
-                }
+                const int axis = margin_axis(contact, kEdgeEdgeNormalAtEnd);
+                certify(apart, ids,
+                        axis >= 0 ? separation_margin_edge_edge(p0, p1, q0, q1, r0, r1, s0, s1, axis) : 0.0);
             }
         });
     std::uint64_t paths[kStillApartShape + 1] = {};

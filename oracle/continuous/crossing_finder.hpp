@@ -35,8 +35,12 @@
 // (rounded up) stays below it, their displacements since that end sum to less than the gap, so
 // the pair is still apart on the whole call: no contact, without a test. Exact: the same answer
 // the other steps would give. A pair found never coplanar gets one the same way from its normal
-// at t = 1 when that separates its points at t = 1 (stacked layers). A full rebuild drops every
-// threshold and restarts the travel.
+// at t = 1 when that separates its points at t = 1 (stacked layers). The same certificate keeps
+// the pair's shape at t = 1 (its other three vertices less its first, in floats): while the
+// shape's change since stays below the gap (less the rounding) at both ends of a call, the pair
+// is still apart too, whatever common translation the four vertices made (the travel counts
+// that; the shape does not). A full rebuild restarts the travel and drops the thresholds, and
+// carries the shape certificates of the pairs it finds again.
 #pragma once
 
 #include "core/types.hpp"
