@@ -46,6 +46,17 @@ void expect_same(const std::vector<Crossing>& got, const std::vector<Crossing>& 
     }
 }
 
+// One substep of a sequence: the finder's answer against find_crossings'; returns the latter.
+std::vector<Crossing> judged_substep(CrossingFinder& finder, const Positions& x0, const Positions& x1, const Mesh& m,
+                                     int s)
+{
+    std::vector<Crossing> got;
+    finder.find(x0, x1, m.F, got);
+    std::vector<Crossing> want = find_crossings(x0, x1, m.F);
+    expect_same(got, want, "substep " + std::to_string(s));
+    return want;
+}
+
 // Two 4 x 4 sheets 0.3 apart with jittered vertices, moved by random displacements of up to
 // `step` per axis: both finders on the same substep.
 TEST(CrossingFinder, AgreesWithFindCrossingsOnRandomMeshes)
@@ -83,16 +94,13 @@ TEST(CrossingFinder, ReusedCandidatesAgreeAlongASequenceOfSubsteps)
     // The upper sheet sinks through the lower one over the sequence.
     const auto lower = Eigen::Index(25);
     CrossingFinder finder;
-    std::vector<Crossing> got;
     Positions x0 = m.x;
     std::size_t total = 0;
     for (int s = 0; s < 60; ++s) {
         Positions x1 = x0;
         for (Eigen::Index v = 0; v < x1.cols(); ++v)
             x1.col(v) += Vec3(move(rng), move(rng), move(rng)) + (v >= lower ? Vec3(0, 0, -0.01) : Vec3::Zero());
-        finder.find(x0, x1, m.F, got);
-        const std::vector<Crossing> want = find_crossings(x0, x1, m.F);
-        expect_same(got, want, "substep " + std::to_string(s));
+        const std::vector<Crossing> want = judged_substep(finder, x0, x1, m, s);
         total += want.size();
         x0 = x1;
     }
@@ -154,7 +162,6 @@ TEST(CrossingFinder, PartialRebuildsAgreeWithFindCrossings)
     // by earlier ones (their grid entries stale).
     std::uniform_int_distribution<int> pick(0, 15);
     CrossingFinder finder;
-    std::vector<Crossing> got;
     Positions x0 = m.x;
     std::size_t total = 0, jumped = 0;
     for (int s = 0; s < 80; ++s) {
@@ -168,9 +175,7 @@ TEST(CrossingFinder, PartialRebuildsAgreeWithFindCrossings)
             const double z = x1(2, v);
             x1.col(v) += Vec3(jump(rng), jump(rng), z > 0.0 ? -0.5 - z : 0.5 - z);
         }
-        finder.find(x0, x1, m.F, got);
-        const std::vector<Crossing> want = find_crossings(x0, x1, m.F);
-        expect_same(got, want, "substep " + std::to_string(s));
+        const std::vector<Crossing> want = judged_substep(finder, x0, x1, m, s);
         if (testing::Test::HasFailure()) return;
         total += want.size();
         for (const Crossing& c : want)
@@ -200,7 +205,6 @@ TEST(CrossingFinder, StillApartThresholdsAgreeWithFindCrossings)
     add_sheet(m, 5, 1.0, Vec3(5.4, 0.5, 0));
     const auto second = Eigen::Index(36);
     CrossingFinder finder(0.5);
-    std::vector<Crossing> got;
     Positions x0 = m.x;
     std::size_t total = 0;
     for (int s = 0; s < 90; ++s) {
@@ -211,9 +215,7 @@ TEST(CrossingFinder, StillApartThresholdsAgreeWithFindCrossings)
             x1(0, v) += wobble(rng) + (v >= second ? -0.01 : 0.0);
             x1(1, v) += wobble(rng);
         }
-        finder.find(x0, x1, m.F, got);
-        const std::vector<Crossing> want = find_crossings(x0, x1, m.F);
-        expect_same(got, want, "substep " + std::to_string(s));
+        const std::vector<Crossing> want = judged_substep(finder, x0, x1, m, s);
         if (testing::Test::HasFailure()) return;
         total += want.size();
         x0 = x1;
@@ -243,7 +245,6 @@ TEST(CrossingFinder, ShapeCertificatesAgreeWithFindCrossings)
     for (Eigen::Index v = 0; v < m.x.cols(); ++v) m.x(2, v) += m.x(0, v);  // tilted: boxes meet
     const auto upper = Eigen::Index(36);
     CrossingFinder finder(0.5);
-    std::vector<Crossing> got;
     Positions x0 = m.x;
     std::size_t total = 0;
     for (int s = 0; s < 60; ++s) {
@@ -257,9 +258,7 @@ TEST(CrossingFinder, ShapeCertificatesAgreeWithFindCrossings)
         // not (and it crosses).
         if (s % 7 == 4 && s < 30)
             for (Eigen::Index v = upper; v < x0.cols(); ++v) x0(2, v) -= 0.4;
-        finder.find(x0, x1, m.F, got);
-        const std::vector<Crossing> want = find_crossings(x0, x1, m.F);
-        expect_same(got, want, "substep " + std::to_string(s));
+        const std::vector<Crossing> want = judged_substep(finder, x0, x1, m, s);
         if (testing::Test::HasFailure()) return;
         total += want.size();
         x0 = x1;
