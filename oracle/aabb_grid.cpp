@@ -1,5 +1,7 @@
 #include "oracle/aabb_grid.hpp"
 
+#include "oracle/details/ulp.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -36,12 +38,11 @@ Aabb aabb_of(const Vec3& a, const Vec3& b, const Vec3& c)
 
 Aabb inflated(const Aabb& box, double r)
 {
-    constexpr double inf = std::numeric_limits<double>::infinity();
     Aabb out;
     for (int k = 0; k < 3; ++k) {
         // One ulp outward covers the rounding of the subtraction and the addition.
-        out.lo[k] = std::nextafter(box.lo[k] - r, -inf);
-        out.hi[k] = std::nextafter(box.hi[k] + r, inf);
+        out.lo[k] = next_down(box.lo[k] - r);
+        out.hi[k] = next_up(box.hi[k] + r);
     }
     return out;
 }

@@ -107,6 +107,7 @@ struct ContactWorkspace {
     NeighbourRule rule;
     std::vector<ParticlePair> truth;
     std::vector<ParticlePair> engine;  // canonical (i < j) and sorted, copies kept
+    std::vector<char> chunk_has_copy;  // per chunk of the sorted engine pairs: a pair equal to its predecessor
     std::vector<ParticlePair> unique_engine;
     std::vector<ParticlePair> missed;
     std::vector<ParticlePair> extra;
@@ -173,8 +174,11 @@ void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerd
 {
     const Positions& x = *in.x;
     const auto n = static_cast<std::uint32_t>(x.cols());
-    const std::string where = in.substep < 0 ? std::string("the end-of-frame detection")
-                                             : "the detection of substep " + std::to_string(in.substep);
+    // Named only in records (the string is built only for one).
+    const auto where = [&] {
+        return in.substep < 0 ? std::string("the end-of-frame detection")
+                              : "the detection of substep " + std::to_string(in.substep);
+    };
     std::vector<ParticlePair>& engine = work.engine;
     const std::vector<ParticlePair>& given = *in.engine_contacts;
     engine.resize(given.size());
@@ -183,20 +187,36 @@ void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerd
     });
     parallel_sort(work.pool, engine, work.sort_tmp);
 
-    // Every copy beyond the first of a pair ((i, j) and (j, i) are one pair) is a duplicate.
-    work.unique_engine.clear();
-    for (std::size_t k = 0; k < engine.size();) {
-        std::size_t end = k + 1;
-        while (end < engine.size() && engine[end] == engine[k]) ++end;
-        work.unique_engine.push_back(engine[k]);
-        const std::size_t copies = end - k;
-        for (std::size_t c = 1; c < copies; ++c) {
-            Discrepancy& d = new_record(in, DiscrepancyKind::duplicate_contact, engine[k], verdict);
-            d.detail = "pair returned " + std::to_string(copies) + " times by " + where;
-            ++verdict.duplicate_contacts;
+    // Every copy beyond the first of a pair ((i, j) and (j, i) are one pair) is a duplicate. The
+    // copies are neighbours once sorted: looked for in parallel chunks, and the list is used as
+    // it is when there are none.
+    const std::size_t chunks = (engine.size() + kCandidateGrain - 1) / kCandidateGrain;
+    work.chunk_has_copy.assign(chunks, 0);
+    work.pool.for_chunks(engine.size(), kCandidateGrain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = std::max<std::size_t>(begin, 1); k < end; ++k)
+            if (engine[k] == engine[k - 1]) {
+                work.chunk_has_copy[begin / kCandidateGrain] = 1;
+                return;
+            }
+    });
+    const bool has_copies =
+        std::find(work.chunk_has_copy.begin(), work.chunk_has_copy.end(), char{1}) != work.chunk_has_copy.end();
+    if (has_copies) {
+        work.unique_engine.clear();
+        for (std::size_t k = 0; k < engine.size();) {
+            std::size_t end = k + 1;
+            while (end < engine.size() && engine[end] == engine[k]) ++end;
+            work.unique_engine.push_back(engine[k]);
+            const std::size_t copies = end - k;
+            for (std::size_t c = 1; c < copies; ++c) {
+                Discrepancy& d = new_record(in, DiscrepancyKind::duplicate_contact, engine[k], verdict);
+                d.detail = "pair returned " + std::to_string(copies) + " times by " + where();
+                ++verdict.duplicate_contacts;
+            }
+            k = end;
         }
-        k = end;
     }
+    const std::vector<ParticlePair>& unique = has_copies ? work.unique_engine : engine;
 
     const std::vector<ParticlePair>& truth = work.truth;
     work.missed.clear();
@@ -204,10 +224,10 @@ void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerd
     // The two differences at once.
     work.pool.for_tasks(2, [&](std::size_t which) {
         if (which == 0)
-            std::set_difference(truth.begin(), truth.end(), work.unique_engine.begin(), work.unique_engine.end(),
+            std::set_difference(truth.begin(), truth.end(), unique.begin(), unique.end(),
                                 std::back_inserter(work.missed));
         else
-            std::set_difference(work.unique_engine.begin(), work.unique_engine.end(), truth.begin(), truth.end(),
+            std::set_difference(unique.begin(), unique.end(), truth.begin(), truth.end(),
                                 std::back_inserter(work.extra));
     });
     verdict.missed_contacts += work.missed.size();
@@ -216,7 +236,7 @@ void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerd
         Discrepancy& d = new_record(in, DiscrepancyKind::missed_contact, p, verdict);
         d.coordinates = {x.col(p.i), x.col(p.j)};
         d.distance = (x.col(p.i) - x.col(p.j)).norm();
-        d.detail = "ground-truth contact (distance < thickness) absent from " + where;
+        d.detail = "ground-truth contact (distance < thickness) absent from " + where();
     }
     for (const ParticlePair& p : work.extra) {
         Discrepancy& d = new_record(in, DiscrepancyKind::extra_contact, p, verdict);

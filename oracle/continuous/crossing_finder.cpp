@@ -2,6 +2,7 @@
 
 #include "oracle/continuous/pair_contact.hpp"
 #include "oracle/continuous/separation_filter.hpp"
+#include "oracle/details/ulp.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -287,7 +288,7 @@ void CrossingFinder::SortedBoxes::build(const std::vector<std::uint32_t>& ids, c
     }
     std::sort(items.begin(), items.end());
     // At least every box's exact width (the difference was rounded to nearest).
-    width = std::nextafter(width, std::numeric_limits<double>::infinity());
+    width = next_up(width);
 }
 
 // A box j overlapping b along x has lo_j <= b.hi and lo_j >= b.lo - (hi_j - lo_j) >= b.lo -
@@ -295,7 +296,7 @@ void CrossingFinder::SortedBoxes::build(const std::vector<std::uint32_t>& ids, c
 template <class F>
 void CrossingFinder::SortedBoxes::query(const Aabb& b, const std::vector<Aabb>& boxes, F&& f) const
 {
-    const double key = std::nextafter(b.lo[0] - width, -std::numeric_limits<double>::infinity());
+    const double key = next_down(b.lo[0] - width);
     auto it = std::lower_bound(items.begin(), items.end(), key,
                                [](const std::pair<double, std::uint32_t>& item, double x) { return item.first < x; });
     for (; it != items.end() && it->first <= b.hi[0]; ++it)

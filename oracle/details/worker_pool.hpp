@@ -9,7 +9,10 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <concepts>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -104,24 +107,90 @@ void parallel_merge(WorkerPool& pool, std::size_t pieces, It a, std::size_t na, 
     });
 }
 
-// Sorts `v` ascending: one part per thread sorted in parallel, then merged pairwise, each merge
-// cut into one piece per thread (parallel_merge). The result is std::sort's for any thread
-// count when equal elements are indistinguishable (the oracles sort plain index pairs). `tmp` is
-// scratch, kept by the caller.
+// Index pairs (ParticlePair, std::pair<uint32, uint32>) as one 64-bit key whose order is theirs:
+// the first index in the high half.
+template <class T>
+std::uint64_t pair_key(const T& p)
+{
+    if constexpr (requires { p.first; })
+        return std::uint64_t{p.first} << 32 | p.second;
+    else
+        return std::uint64_t{p.i} << 32 | p.j;
+}
+template <class T>
+concept IndexPairLike = requires(const T& p) {
+    { pair_key(p) } -> std::same_as<std::uint64_t>;
+};
+
+// Sorts [first, first + n) ascending: index pairs by a stable LSD radix sort of pair_key over the
+// bits in use (11 bits a pass; two passes per index below 2^22, e.g. 4.2 M particles), with
+// scratch[0, n) as the other buffer; anything else by std::sort. Equal index pairs are
+// indistinguishable, so the result is std::sort's either way.
+template <class T>
+void sort_run(T* first, std::size_t n, T* scratch)
+{
+    if constexpr (IndexPairLike<T>) {
+        if (n < 64) {
+            std::sort(first, first + n);
+            return;
+        }
+        std::uint64_t any = 0;
+        for (std::size_t k = 0; k < n; ++k) any |= pair_key(first[k]);
+        const auto bits_of = [](std::uint64_t v) {
+            int b = 0;
+            while (b < 32 && (v >> b) != 0) ++b;
+            return b;
+        };
+        const int low_bits = bits_of(any & 0xffffffffu), high_bits = bits_of(any >> 32);
+        T* from = first;
+        T* to = scratch;
+        const auto pass = [&](int shift) {
+            std::size_t count[2049] = {0};
+            for (std::size_t k = 0; k < n; ++k) ++count[((pair_key(from[k]) >> shift) & 2047) + 1];
+            for (int d = 0; d < 2048; ++d) count[d + 1] += count[d];
+            for (std::size_t k = 0; k < n; ++k) to[count[(pair_key(from[k]) >> shift) & 2047]++] = from[k];
+            std::swap(from, to);
+        };
+        for (int shift = 0; shift < low_bits; shift += 11) pass(shift);
+        for (int shift = 0; shift < high_bits; shift += 11) pass(32 + shift);
+        if (from != first) std::copy(from, from + n, first);
+    } else {
+        (void)scratch;
+        std::sort(first, first + n);
+    }
+}
+
+// Sorts `v` ascending: one part per thread sorted in parallel (sort_run), then merged pairwise,
+// each merge cut into one piece per thread (parallel_merge). The result is std::sort's for any
+// thread count when equal elements are indistinguishable (the oracles sort plain index pairs).
+// `tmp` is scratch, kept by the caller.
 template <class T>
 void parallel_sort(WorkerPool& pool, std::vector<T>& v, std::vector<T>& tmp)
 {
     const auto parts = static_cast<std::size_t>(pool.threads());
+    const auto bound = [&](std::size_t p, std::size_t of) { return p * v.size() / of; };
+    // Already ascending (as an engine's canonical pair list usually is): nothing to do. Checked
+    // in one piece per thread, each from the last element of the piece before it; an unsorted
+    // list is usually told at once.
+    {
+        constexpr std::size_t kMaxPieces = 64;
+        const std::size_t pieces = v.size() < 4096 ? 1 : std::min(parts, kMaxPieces);
+        std::array<char, kMaxPieces> unsorted{};
+        pool.for_tasks(pieces, [&](std::size_t p) {
+            const std::size_t b = bound(p, pieces), e = bound(p + 1, pieces);
+            unsorted[p] = !std::is_sorted(v.begin() + static_cast<std::ptrdiff_t>(b > 0 ? b - 1 : 0),
+                                          v.begin() + static_cast<std::ptrdiff_t>(e));
+        });
+        if (std::find(unsorted.begin(), unsorted.begin() + pieces, char{1}) == unsorted.begin() + pieces) return;
+    }
+    tmp.resize(v.size());  // exactly: the merge rounds swap the two
     if (parts == 1 || v.size() < 4096) {
-        std::sort(v.begin(), v.end());
+        sort_run(v.data(), v.size(), tmp.data());
         return;
     }
-    const auto bound = [&](std::size_t p, std::size_t of) { return p * v.size() / of; };
     pool.for_tasks(parts, [&](std::size_t p) {
-        std::sort(v.begin() + static_cast<std::ptrdiff_t>(bound(p, parts)),
-                  v.begin() + static_cast<std::ptrdiff_t>(bound(p + 1, parts)));
+        sort_run(v.data() + bound(p, parts), bound(p + 1, parts) - bound(p, parts), tmp.data() + bound(p, parts));
     });
-    tmp.resize(v.size());
     // Sorted runs of `width` parts; each round merges neighbouring runs (a run without a
     // partner is copied).
     for (std::size_t width = 1; width < parts; width *= 2) {

@@ -302,6 +302,63 @@ TEST(OracleThreads, ParallelSortIsStdSort)
         }
 }
 
+// The radix sort of index pairs (sort_run) over the bits in use: ids of one to 32 bits in either
+// half, in and above the part sizes where it takes over from std::sort, std::pair ids included.
+TEST(OracleThreads, RadixSortOfIndexPairsIsStdSort)
+{
+    std::mt19937_64 rng(17);
+    for (int threads : {1, 2, 3})
+        for (const int bits_i : {1, 11, 12, 22, 23, 32})
+            for (const int bits_j : {1, 11, 14, 32})
+                for (const std::size_t n : {63u, 64u, 1000u, 9000u}) {
+                    const auto draw = [&](int bits) {
+                        return static_cast<std::uint32_t>(rng() & ((std::uint64_t{1} << bits) - 1));
+                    };
+                    std::vector<ParticlePair> v(n), tmp(3);
+                    std::vector<std::pair<std::uint32_t, std::uint32_t>> w(n), wtmp;
+                    for (std::size_t k = 0; k < n; ++k) {
+                        v[k] = {draw(bits_i), draw(bits_j)};
+                        w[k] = {v[k].i, v[k].j};
+                    }
+                    std::vector<ParticlePair> expected = v;
+                    std::sort(expected.begin(), expected.end());
+                    std::vector<std::pair<std::uint32_t, std::uint32_t>> wexpected = w;
+                    std::sort(wexpected.begin(), wexpected.end());
+                    WorkerPool pool(threads);
+                    parallel_sort(pool, v, tmp);
+                    parallel_sort(pool, w, wtmp);
+                    EXPECT_EQ(v, expected) << threads << " threads, " << bits_i << "/" << bits_j << " bits, " << n;
+                    EXPECT_EQ(w, wexpected) << threads << " threads, " << bits_i << "/" << bits_j << " bits, " << n;
+                }
+}
+
+// A sorted list is left as it is; one out of order only across the seam of two checked pieces
+// (each piece sorted by itself) is still sorted.
+TEST(OracleThreads, ParallelSortTellsASeamOutOfOrder)
+{
+    for (int threads : {1, 2, 3})
+        for (const std::size_t n : {100u, 4096u, 9001u}) {
+            std::vector<ParticlePair> sorted(n), tmp;
+            for (std::size_t k = 0; k < n; ++k) sorted[k] = {static_cast<std::uint32_t>(k / 3), static_cast<std::uint32_t>(k)};
+            WorkerPool pool(threads);
+            std::vector<ParticlePair> v = sorted;
+            parallel_sort(pool, v, tmp);
+            EXPECT_EQ(v, sorted);
+            const std::size_t pieces = n < 4096 ? 1 : static_cast<std::size_t>(threads);
+            for (std::size_t p = 1; p < pieces; ++p) {
+                // The first element of piece p made the largest: piece p - 1 and piece p are
+                // each ascending, the seam is not.
+                v = sorted;
+                const std::size_t seam = p * n / pieces;
+                std::rotate(v.begin() + static_cast<std::ptrdiff_t>(seam - 1), v.begin() + static_cast<std::ptrdiff_t>(seam),
+                            v.begin() + static_cast<std::ptrdiff_t>(seam + 1));
+                ASSERT_FALSE(std::is_sorted(v.begin(), v.end()));
+                parallel_sort(pool, v, tmp);
+                EXPECT_EQ(v, sorted) << threads << " threads, " << n << " pairs, seam " << seam;
+            }
+        }
+}
+
 // Equal keys told apart by a tag: the pieces must reproduce std::merge's order of ties too.
 struct Tagged {
     int key = 0, tag = 0;
