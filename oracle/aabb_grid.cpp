@@ -98,9 +98,12 @@ CellRange range_of(const Grid& g, const Aabb& b)
     return r;
 }
 
-// Cell size near the mean box size, grown until the boxes occupy a bounded number of cells in
+// Cell size twice the mean box size, grown until the boxes occupy a bounded number of cells in
 // total (a few huge boxes then cost no more than a coarser grid; in the limit one cell holds
-// every box, which is brute force) and the cell count fits a 32-bit key.
+// every box, which is brute force) and the cell count fits a 32-bit key. Twice: with the sweep
+// axis chosen per cell, the finder's instructions (callgrind, the boxes of BM_judge at 128 x 128)
+// were 0.84x (cgal, crumpled), 0.48x (cgal, accordion), 0.71x and 0.24x (contacts) those of the
+// mean size with x sweeps; 1.5x, 3x and 4x the mean were each worse on some of the four.
 Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets)
 {
     Grid g;
@@ -125,7 +128,7 @@ Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets)
     for (int k = 0; k < 3; ++k) extent = std::max(extent, hi[k] - lo[k]);
     g.origin = lo;
     if (!(extent > 0.0) || !std::isfinite(extent)) return g;  // inv_cell 0: one cell
-    double cell = side_sum / static_cast<double>(n);
+    double cell = 2.0 * side_sum / static_cast<double>(n);
     if (!(cell > 0.0)) cell = extent / std::cbrt(static_cast<double>(n));
     const std::uint64_t budget = 8 * n + 1024;
     for (;;) {
@@ -240,23 +243,51 @@ void OverlapFinder::run(const std::vector<const std::vector<Aabb>*>& sets, std::
             it.id = ids[p];
             it.home = (lo[0] == cell[0] ? 1u : 0u) | (lo[1] == cell[1] ? 2u : 0u) | (lo[2] == cell[2] ? 4u : 0u);
         }
-        // No NaN here (has_nan boxes are in no cell), so < on lo[0] is a strict weak order.
-        const auto by_lo_x = [](const Item& a, const Item& b) { return a.lo[0] < b.lo[0]; };
+        // The sweep axis: the one along which the fewest pairs are expected to overlap, about
+        // count^2 x (mean side) / (spread of the lower bounds + mean side) (stacked layers of flat
+        // triangles overlap along the sweep's x in every layer pair, but hardly at all along the
+        // stacking axis). Any axis finds the same pairs; only the number compared differs.
+        int ax = 0;
+        if (count > 4) {
+            double best = std::numeric_limits<double>::infinity();
+            for (int k = 0; k < 3; ++k) {
+                double side = 0.0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+                for (std::size_t p = 0; p < count; ++p) {
+                    side += m_items[p].hi[k] - m_items[p].lo[k];
+                    lo = std::min(lo, m_items[p].lo[k]);
+                    hi = std::max(hi, m_items[p].lo[k]);
+                }
+                const double mean = side / static_cast<double>(count);
+                const double expected = mean / (hi - lo + mean);  // NaN (all equal and flat): not taken
+                if (expected < best) {
+                    best = expected;
+                    ax = k;
+                }
+            }
+        }
+        const int ay = ax == 0 ? 1 : 0, az = ax == 2 ? 1 : 2;
+        // No NaN here (has_nan boxes are in no cell), so < on lo[ax] is a strict weak order.
+        const auto by_lo = [ax](const Item& a, const Item& b) { return a.lo[ax] < b.lo[ax]; };
         if (count <= 24) {
             for (std::size_t p = 1; p < count; ++p) {
                 const Item x = m_items[p];
                 std::size_t q = p;
-                for (; q > 0 && by_lo_x(x, m_items[q - 1]); --q) m_items[q] = m_items[q - 1];
+                for (; q > 0 && by_lo(x, m_items[q - 1]); --q) m_items[q] = m_items[q - 1];
                 m_items[q] = x;
             }
         } else {
-            std::sort(m_items.begin(), m_items.end(), by_lo_x);
+            std::sort(m_items.begin(), m_items.end(), by_lo);
         }
+        // The rest of the overlap test: the two other axes and the home rule.
+        const auto others = [ay, az](const Item& a, const Item& b) {
+            return ((a.home | b.home) == 7u) & (a.lo[ay] <= b.hi[ay]) & (b.lo[ay] <= a.hi[ay]) &
+                   (a.lo[az] <= b.hi[az]) & (b.lo[az] <= a.hi[az]);
+        };
         if constexpr (Bipartite) {
-            // The two sets apart (each still sorted by lo x), swept against each other: the box
-            // that starts first (a tie: the first set's) meets the other set's boxes that start
-            // within its x extent, so each pair overlapping in x is compared once and no pair
-            // of one set is compared at all.
+            // The two sets apart (each still sorted by lo along the axis), swept against each
+            // other: the box that starts first (a tie: the first set's) meets the other set's
+            // boxes that start within its extent, so each pair overlapping along the axis is
+            // compared once and no pair of one set is compared at all.
             m_first.clear();
             m_second.clear();
             for (const Item& it : m_items) ((it.id & set_bit) ? m_second : m_first).push_back(it);
@@ -265,38 +296,34 @@ void OverlapFinder::run(const std::vector<const std::vector<Aabb>*>& sets, std::
                 out.resize(std::max(2 * out.size(), w + m_first.size() * m_second.size() + 4096));
             IndexPair* const dst = out.data();
             const auto test = [&](const Item& a, const Item& b) {
-                const bool keep = ((a.home | b.home) == 7u) & (a.lo[1] <= b.hi[1]) & (b.lo[1] <= a.hi[1]) &
-                                  (a.lo[2] <= b.hi[2]) & (b.lo[2] <= a.hi[2]);
                 dst[w] = IndexPair(a.id, b.id & ~set_bit);
-                w += keep ? 1 : 0;
+                w += others(a, b) ? 1 : 0;
             };
             std::size_t i = 0, j = 0;
             const std::size_t na = m_first.size(), nb = m_second.size();
             while (i < na && j < nb) {
-                if (m_first[i].lo[0] <= m_second[j].lo[0]) {
+                if (m_first[i].lo[ax] <= m_second[j].lo[ax]) {
                     const Item& a = m_first[i++];
-                    for (std::size_t q = j; q < nb && m_second[q].lo[0] <= a.hi[0]; ++q) test(a, m_second[q]);
+                    for (std::size_t q = j; q < nb && m_second[q].lo[ax] <= a.hi[ax]; ++q) test(a, m_second[q]);
                 } else {
                     const Item& b = m_second[j++];
-                    for (std::size_t q = i; q < na && m_first[q].lo[0] <= b.hi[0]; ++q) test(m_first[q], b);
+                    for (std::size_t q = i; q < na && m_first[q].lo[ax] <= b.hi[ax]; ++q) test(m_first[q], b);
                 }
             }
             return;
         }
-        // Sorted by lo x: q after p overlaps p along x iff q.lo x <= p.hi x. The rest of the test
-        // is evaluated without branches (it is true for a near-random half of the pairs) and
-        // the pair written unconditionally, kept by advancing w.
+        // Sorted by lo along the axis: q after p overlaps p along it iff q.lo <= p.hi. The rest
+        // of the test is evaluated without branches (it is true for a near-random half of the
+        // pairs) and the pair written unconditionally, kept by advancing w.
         for (std::size_t p = 0; p < count; ++p) {
             // At most every later box of the cell pairs with this one.
             if (out.size() < w + count) out.resize(std::max(2 * out.size(), w + count + 4096));
             IndexPair* const dst = out.data();
             const Item& a = m_items[p];
-            for (std::size_t q = p + 1; q < count && m_items[q].lo[0] <= a.hi[0]; ++q) {
+            for (std::size_t q = p + 1; q < count && m_items[q].lo[ax] <= a.hi[ax]; ++q) {
                 const Item& b = m_items[q];
-                const bool keep = ((a.home | b.home) == 7u) & (a.lo[1] <= b.hi[1]) & (b.lo[1] <= a.hi[1]) &
-                                  (a.lo[2] <= b.hi[2]) & (b.lo[2] <= a.hi[2]);
                 dst[w] = IndexPair(std::min(a.id, b.id), std::max(a.id, b.id));
-                w += keep ? 1 : 0;
+                w += others(a, b) ? 1 : 0;
             }
         }
     };
