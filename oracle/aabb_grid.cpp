@@ -104,7 +104,7 @@ CellRange range_of(const Grid& g, const Aabb& b)
 // axis chosen per cell, the finder's instructions (callgrind, the boxes of BM_judge at 128 x 128)
 // were 0.84x (cgal, crumpled), 0.48x (cgal, accordion), 0.71x and 0.24x (contacts) those of the
 // mean size with x sweeps; 1.5x, 3x and 4x the mean were each worse on some of the four.
-Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets)
+Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets, const GridFrame* frame)
 {
     Grid g;
     std::array<double, 3> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
@@ -124,11 +124,12 @@ Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets)
             ++n;
         }
     if (n == 0) return g;
+    if (frame) lo = frame->origin;  // at or below this set's lower bounds
     double extent = 0.0;
     for (int k = 0; k < 3; ++k) extent = std::max(extent, hi[k] - lo[k]);
     g.origin = lo;
     if (!(extent > 0.0) || !std::isfinite(extent)) return g;  // inv_cell 0: one cell
-    double cell = 2.0 * side_sum / static_cast<double>(n);
+    double cell = frame ? frame->cell : 2.0 * side_sum / static_cast<double>(n);
     if (!(cell > 0.0)) cell = extent / std::cbrt(static_cast<double>(n));
     const std::uint64_t budget = 8 * n + 1024;
     for (;;) {
@@ -182,12 +183,13 @@ bool has_nan(const Aabb& b)
 // (monotone cells). Both boxes cover that cell, so their lowest cell on axis k is at most the
 // cell's; the maximum equals it iff one of the two does, which is the `home` bit of an item.
 template <bool Bipartite>
-void OverlapFinder::run(const std::vector<const std::vector<Aabb>*>& sets, std::vector<IndexPair>& out)
+void OverlapFinder::run(const std::vector<const std::vector<Aabb>*>& sets, std::vector<IndexPair>& out,
+                        const GridFrame* frame)
 {
     // `out` is used as scratch up to its current size (written at `w`, never value-initialized
     // again) and cut to the pairs found at the end.
     std::size_t w = 0;
-    const Grid g = make_grid(sets);
+    const Grid g = make_grid(sets, frame);
     std::size_t n = 0;
     for (const auto* set : sets) n += set->size();
     m_lo_cells.resize(3 * n);
@@ -385,6 +387,16 @@ void OverlapFinder::self_pairs(const std::vector<Aabb>& boxes, std::vector<Index
         return;
     }
     run<false>({&boxes}, out);
+}
+
+void OverlapFinder::self_pairs(const std::vector<Aabb>& boxes, std::vector<IndexPair>& out, const GridFrame& frame)
+{
+    check_size(boxes.size());
+    if (boxes.size() < 2) {
+        out.clear();
+        return;
+    }
+    run<false>({&boxes}, out, &frame);
 }
 
 void OverlapFinder::pairs(const std::vector<Aabb>& a, const std::vector<Aabb>& b, std::vector<IndexPair>& out)

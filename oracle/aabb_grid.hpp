@@ -43,12 +43,24 @@ std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& boxes);
 // Every (i, j), i indexing `a` and j indexing `b`, whose boxes overlap; each pair once.
 std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& a, const std::vector<Aabb>& b);
 
+// Where a finder's grid starts and the cell size it tries first: a slab of a threaded search
+// (details/slab_overlap.hpp) takes those of the whole set, so its cells are the whole set's
+// (unless its own budget makes it coarsen them) and each box covers the cells it covers on one
+// thread.
+struct GridFrame {
+    std::array<double, 3> origin{0, 0, 0};  // at or below every box's lower bounds
+    double cell = 0.0;                      // > 0 and finite
+};
+
 // The same pairs as overlapping_pairs, written to `out` (cleared first) with buffers kept from
 // one call to the next, for callers that run every frame. Within a cell the boxes are sorted by
-// their lower x bound and swept, so only pairs overlapping in x are compared further.
+// their lower bound along one axis (the cell's, chosen from the boxes' spread) and swept, so only
+// pairs overlapping along it are compared further.
 class OverlapFinder {
 public:
     void self_pairs(const std::vector<Aabb>& boxes, std::vector<IndexPair>& out);
+    // The same pairs, in cells of `frame`.
+    void self_pairs(const std::vector<Aabb>& boxes, std::vector<IndexPair>& out, const GridFrame& frame);
     void pairs(const std::vector<Aabb>& a, const std::vector<Aabb>& b, std::vector<IndexPair>& out);
 
     struct Item {
@@ -60,7 +72,8 @@ public:
 
 private:
     template <bool Bipartite>
-    void run(const std::vector<const std::vector<Aabb>*>& sets, std::vector<IndexPair>& out);
+    void run(const std::vector<const std::vector<Aabb>*>& sets, std::vector<IndexPair>& out,
+             const GridFrame* frame = nullptr);
 
     std::vector<std::uint32_t> m_lo_cells;    // 3 per box: its lowest cell on each axis
     std::vector<std::uint32_t> m_hi_cells;    // 3 per box: its highest cell on each axis

@@ -16,12 +16,25 @@ void SlabOverlapFinder::self_pairs(const std::vector<Aabb>& boxes, std::vector<I
     // The axis of the largest spread of the lower bounds (NaN bounds are skipped: such a box
     // overlaps nothing and is in no slab's result, as in OverlapFinder).
     constexpr double inf = std::numeric_limits<double>::infinity();
+    // In the same pass, the one-thread finder's grid frame (its origin and first cell size,
+    // computed as OverlapFinder computes them, in the same order): every slab's cells are the
+    // one-thread search's, so each box covers the same cells (a slab's own grid would start and
+    // size its cells anew: on the accordion's lattice of boxes the one-thread cells happened to
+    // hold about a quarter of the entries that the slabs' own did).
     double lo[3] = {inf, inf, inf}, hi[3] = {-inf, -inf, -inf};
-    for (const Aabb& b : boxes)
+    double side_sum = 0.0;
+    for (const Aabb& b : boxes) {
+        double side = 0.0;
         for (int k = 0; k < 3; ++k) {
             lo[k] = std::min(lo[k], b.lo[k]);
             hi[k] = std::max(hi[k], b.lo[k]);
+            side = std::max(side, b.hi[k] - b.lo[k]);
         }
+        side_sum += side;
+    }
+    GridFrame frame{{lo[0], lo[1], lo[2]}, 2.0 * side_sum / static_cast<double>(boxes.size())};
+    const bool framed = frame.cell > 0.0 && std::isfinite(frame.cell) && std::isfinite(lo[0]) &&
+                        std::isfinite(lo[1]) && std::isfinite(lo[2]);
     int axis = 0;
     for (int k = 1; k < 3; ++k)
         if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
@@ -56,7 +69,10 @@ void SlabOverlapFinder::self_pairs(const std::vector<Aabb>& boxes, std::vector<I
                 s.ids.push_back(static_cast<std::uint32_t>(i));
             }
         }
-        s.finder.self_pairs(s.boxes, s.pairs);
+        if (framed)
+            s.finder.self_pairs(s.boxes, s.pairs, frame);
+        else
+            s.finder.self_pairs(s.boxes, s.pairs);
         // Local indices ascend with the caller's, so (i < j) stays (i < j).
         std::size_t w = 0;
         for (const auto& [i, j] : s.pairs) {
