@@ -33,8 +33,8 @@ void SlabOverlapFinder::self_pairs(const std::vector<Aabb>& boxes, std::vector<I
         side_sum += side;
     }
     GridFrame frame{{lo[0], lo[1], lo[2]}, 2.0 * side_sum / static_cast<double>(boxes.size())};
-    const bool framed = frame.cell > 0.0 && std::isfinite(frame.cell) && std::isfinite(lo[0]) &&
-                        std::isfinite(lo[1]) && std::isfinite(lo[2]);
+    const bool framed = frame.cell > 0.0 && std::isfinite(frame.cell) && std::isfinite(lo[0]) && std::isfinite(lo[1]) &&
+                        std::isfinite(lo[2]);
     int axis = 0;
     for (int k = 1; k < 3; ++k)
         if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;

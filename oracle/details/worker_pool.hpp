@@ -118,8 +118,11 @@ std::uint64_t pair_key(const T& p)
         return std::uint64_t{p.i} << 32 | p.j;
 }
 template <class T>
-concept IndexPairLike = requires(const T& p) {
-    { pair_key(p) } -> std::same_as<std::uint64_t>;
+concept IndexPairLike = requires(const T& p)
+{
+    {
+        pair_key(p)
+        } -> std::same_as<std::uint64_t>;
 };
 
 // Sorts [first, first + n) ascending: index pairs by a stable LSD radix sort of pair_key over the

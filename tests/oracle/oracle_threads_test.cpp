@@ -339,7 +339,8 @@ TEST(OracleThreads, ParallelSortTellsASeamOutOfOrder)
     for (int threads : {1, 2, 3})
         for (const std::size_t n : {100u, 4096u, 9001u}) {
             std::vector<ParticlePair> sorted(n), tmp;
-            for (std::size_t k = 0; k < n; ++k) sorted[k] = {static_cast<std::uint32_t>(k / 3), static_cast<std::uint32_t>(k)};
+            for (std::size_t k = 0; k < n; ++k)
+                sorted[k] = {static_cast<std::uint32_t>(k / 3), static_cast<std::uint32_t>(k)};
             WorkerPool pool(threads);
             std::vector<ParticlePair> v = sorted;
             parallel_sort(pool, v, tmp);
@@ -350,7 +351,8 @@ TEST(OracleThreads, ParallelSortTellsASeamOutOfOrder)
                 // each ascending, the seam is not.
                 v = sorted;
                 const std::size_t seam = p * n / pieces;
-                std::rotate(v.begin() + static_cast<std::ptrdiff_t>(seam - 1), v.begin() + static_cast<std::ptrdiff_t>(seam),
+                std::rotate(v.begin() + static_cast<std::ptrdiff_t>(seam - 1),
+                            v.begin() + static_cast<std::ptrdiff_t>(seam),
                             v.begin() + static_cast<std::ptrdiff_t>(seam + 1));
                 ASSERT_FALSE(std::is_sorted(v.begin(), v.end()));
                 parallel_sort(pool, v, tmp);

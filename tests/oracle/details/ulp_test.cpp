@@ -23,10 +23,29 @@ TEST(Ulp, NextUpAndDownAreNextafterOnEveryKindOfDouble)
 {
     using L = std::numeric_limits<double>;
     const double inf = L::infinity();
-    std::vector<double> xs = {0.0,         -0.0,         L::denorm_min(), -L::denorm_min(), L::min(),  -L::min(),
-                              L::max(),    -L::max(),    inf,             -inf,             1.0,       -1.0,
-                              0.5,         -0.5,         1e-310,          -1e-310,          0x1p-1022, -0x1p-1022,
-                              L::epsilon(), 3.0e300,     -3.0e300,        0.1,              -0.1};
+    std::vector<double> xs = {0.0,
+                              -0.0,
+                              L::denorm_min(),
+                              -L::denorm_min(),
+                              L::min(),
+                              -L::min(),
+                              L::max(),
+                              -L::max(),
+                              inf,
+                              -inf,
+                              1.0,
+                              -1.0,
+                              0.5,
+                              -0.5,
+                              1e-310,
+                              -1e-310,
+                              0x1p-1022,
+                              -0x1p-1022,
+                              L::epsilon(),
+                              3.0e300,
+                              -3.0e300,
+                              0.1,
+                              -0.1};
     std::mt19937_64 rng(21);
     for (int k = 0; k < 20000; ++k) {
         const double x = std::bit_cast<double>(rng());
