@@ -1,8 +1,10 @@
 #include "oracle/aabb_grid.hpp"
 
+#include "oracle/details/radix_sort.hpp"
 #include "oracle/details/ulp.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -107,29 +109,20 @@ CellRange range_of(const Grid& g, const Aabb& b)
 Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets, const GridFrame* frame)
 {
     Grid g;
-    std::array<double, 3> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                             std::numeric_limits<double>::infinity()};
-    std::array<double, 3> hi{-lo[0], -lo[1], -lo[2]};
-    double side_sum = 0.0;
-    std::uint64_t n = 0;
+    BoxSpread spread;
     for (const auto* set : sets)
-        for (const Aabb& b : *set) {
-            double side = 0.0;
-            for (int k = 0; k < 3; ++k) {
-                lo[k] = std::min(lo[k], b.lo[k]);
-                hi[k] = std::max(hi[k], b.hi[k]);
-                side = std::max(side, b.hi[k] - b.lo[k]);
-            }
-            side_sum += side;
-            ++n;
-        }
+        for (const Aabb& b : *set) spread.add(b);
+    const std::uint64_t n = spread.n;
     if (n == 0) return g;
-    if (frame) lo = frame->origin;  // at or below this set's lower bounds
+    // A given frame's origin is at or below these boxes' lower bounds.
+    const GridFrame f = frame ? *frame : spread.frame();
+    const std::array<double, 3>& lo = f.origin;
+    const std::array<double, 3>& hi = spread.hi;
     double extent = 0.0;
     for (int k = 0; k < 3; ++k) extent = std::max(extent, hi[k] - lo[k]);
     g.origin = lo;
     if (!(extent > 0.0) || !std::isfinite(extent)) return g;  // inv_cell 0: one cell
-    double cell = frame ? frame->cell : 2.0 * side_sum / static_cast<double>(n);
+    double cell = f.cell;
     if (!(cell > 0.0)) cell = extent / std::cbrt(static_cast<double>(n));
     const std::uint64_t budget = 8 * n + 1024;
     for (;;) {
@@ -148,17 +141,12 @@ Grid make_grid(const std::vector<const std::vector<Aabb>*>& sets, const GridFram
     }
 }
 
-// Stable LSD radix sort on the key (high 32 bits), 11 bits per pass over the bits in use.
+// Stable LSD radix sort on the key (high 32 bits), over the bits in use (details/radix_sort.hpp).
 void sort_by_key(std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& tmp, std::uint32_t max_key)
 {
     tmp.resize(v.size());
-    int bits = 0;
-    while (bits < 32 && (std::uint64_t{max_key} >> bits) != 0) ++bits;
-    for (int shift = 0; shift < bits; shift += 11) {
-        std::uint32_t count[2049] = {0};
-        for (std::uint64_t e : v) ++count[((e >> 32 >> shift) & 2047) + 1];
-        for (int d = 0; d < 2048; ++d) count[d + 1] += count[d];
-        for (std::uint64_t e : v) tmp[count[(e >> 32 >> shift) & 2047]++] = e;
+    for (int shift = 0; shift < std::bit_width(max_key); shift += kRadixBits) {
+        radix_pass(v.data(), tmp.data(), v.size(), shift, [](std::uint64_t e) { return e >> 32; });
         v.swap(tmp);
     }
 }

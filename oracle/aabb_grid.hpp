@@ -9,8 +9,10 @@
 
 #include "core/types.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -49,7 +51,34 @@ std::vector<IndexPair> overlapping_pairs(const std::vector<Aabb>& a, const std::
 // thread.
 struct GridFrame {
     std::array<double, 3> origin{0, 0, 0};  // at or below every box's lower bounds
-    double cell = 0.0;                      // > 0 and finite
+    double cell = 0.0;                      // > 0 and finite to be used
+};
+
+// What one pass over a set of boxes measures for a search of it: the grid frame a one-thread
+// search takes (frame()) and the spread of the lower bounds (the slabs' axis). NaN bounds are
+// skipped by the min and max (such a box overlaps nothing).
+struct BoxSpread {
+    static constexpr double kInf = std::numeric_limits<double>::infinity();
+    std::array<double, 3> lo{kInf, kInf, kInf};         // least lower bound per axis
+    std::array<double, 3> lo_max{-kInf, -kInf, -kInf};  // greatest lower bound per axis
+    std::array<double, 3> hi{-kInf, -kInf, -kInf};      // greatest upper bound per axis
+    double side_sum = 0.0;                              // of each box's largest side, in order
+    std::uint64_t n = 0;
+
+    void add(const Aabb& b)
+    {
+        double side = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], b.lo[k]);
+            lo_max[k] = std::max(lo_max[k], b.lo[k]);
+            hi[k] = std::max(hi[k], b.hi[k]);
+            side = std::max(side, b.hi[k] - b.lo[k]);
+        }
+        side_sum += side;
+        ++n;
+    }
+    // The least lower bounds, and cells twice the mean largest side (see make_grid).
+    GridFrame frame() const { return {lo, 2.0 * side_sum / static_cast<double>(n)}; }
 };
 
 // The same pairs as overlapping_pairs, written to `out` (cleared first) with buffers kept from

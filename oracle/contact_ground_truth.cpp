@@ -107,7 +107,6 @@ struct ContactWorkspace {
     NeighbourRule rule;
     std::vector<ParticlePair> truth;
     std::vector<ParticlePair> engine;  // canonical (i < j) and sorted, copies kept
-    std::vector<char> chunk_has_copy;  // per chunk of the sorted engine pairs: a pair equal to its predecessor
     std::vector<ParticlePair> unique_engine;
     std::vector<ParticlePair> missed;
     std::vector<ParticlePair> extra;
@@ -188,19 +187,8 @@ void compare_with_engine(const FrameInput& in, ContactWorkspace& work, FrameVerd
     parallel_sort(work.pool, engine, work.sort_tmp);
 
     // Every copy beyond the first of a pair ((i, j) and (j, i) are one pair) is a duplicate. The
-    // copies are neighbours once sorted: looked for in parallel chunks, and the list is used as
-    // it is when there are none.
-    const std::size_t chunks = (engine.size() + kCandidateGrain - 1) / kCandidateGrain;
-    work.chunk_has_copy.assign(chunks, 0);
-    work.pool.for_chunks(engine.size(), kCandidateGrain, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t k = std::max<std::size_t>(begin, 1); k < end; ++k)
-            if (engine[k] == engine[k - 1]) {
-                work.chunk_has_copy[begin / kCandidateGrain] = 1;
-                return;
-            }
-    });
-    const bool has_copies =
-        std::find(work.chunk_has_copy.begin(), work.chunk_has_copy.end(), char{1}) != work.chunk_has_copy.end();
+    // copies are neighbours once sorted; without any, the list is used as it is.
+    const bool has_copies = std::adjacent_find(engine.begin(), engine.end()) != engine.end();
     if (has_copies) {
         work.unique_engine.clear();
         for (std::size_t k = 0; k < engine.size();) {

@@ -9,7 +9,6 @@
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -81,25 +80,12 @@ double gap_plus_sum_below(double gap, double a, double b, double c, double d)
 constexpr float kFloatMax = std::numeric_limits<float>::max();
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// The next float toward -inf (+inf) of a finite float, by its bits (what std::nextafter
-// returns, without the library call): one step of the magnitude away from (toward) zero for a
-// negative (positive) x, and the smallest subnormal of the sign for 0.
-float float_down(float f)
-{
-    if (f == 0.0f) return -std::numeric_limits<float>::denorm_min();
-    std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
-    bits = f > 0.0f ? bits - 1 : bits + 1;
-    return std::bit_cast<float>(bits);
-}
-
-float float_up(float f) { return -float_down(-f); }
-
 float float_below(double x)
 {
     if (x < -double(kFloatMax)) return -kInf;
     if (x > double(kFloatMax)) return kFloatMax;
     const float f = static_cast<float>(x);
-    return double(f) > x ? float_down(f) : f;
+    return double(f) > x ? next_down(f) : f;
 }
 
 float float_above(double x)
@@ -107,7 +93,7 @@ float float_above(double x)
     if (x > double(kFloatMax)) return kInf;
     if (x < -double(kFloatMax)) return -kFloatMax;
     const float f = static_cast<float>(x);
-    return double(f) < x ? float_up(f) : f;
+    return double(f) < x ? next_up(f) : f;
 }
 
 // Still apart by the change of the pair's shape since a certificate (gap g along a fixed unit
@@ -572,8 +558,7 @@ void CrossingFinder::update_travel(const Positions& x_t0, const Positions& x_t1,
         for (std::size_t v = 0; v < n; ++v) {
             const auto i = static_cast<Eigen::Index>(v);
             const double step = distance_above(m_prev_x1, x_t0, i) + distance_above(x_t0, x_t1, i);
-            // The next double up of a positive finite sum, by its bits (std::nextafter's value).
-            if (step > 0.0) m_travel[v] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(m_travel[v] + step) + 1);
+            if (step > 0.0) m_travel[v] = next_up(m_travel[v] + step);
         }
     }
     m_prev_x1 = x_t1;

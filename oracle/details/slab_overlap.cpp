@@ -14,30 +14,20 @@ void SlabOverlapFinder::self_pairs(const std::vector<Aabb>& boxes, std::vector<I
         return;
     }
     // The axis of the largest spread of the lower bounds (NaN bounds are skipped: such a box
-    // overlaps nothing and is in no slab's result, as in OverlapFinder).
+    // overlaps nothing and is in no slab's result, as in OverlapFinder), and from the same pass
+    // the one-thread search's grid frame: every slab's cells are the one-thread search's, so each
+    // box covers the same cells (a slab's own grid would start and size its cells anew: on the
+    // accordion's lattice of boxes the one-thread cells happened to hold about a quarter of the
+    // entries that the slabs' own did).
     constexpr double inf = std::numeric_limits<double>::infinity();
-    // In the same pass, the one-thread finder's grid frame (its origin and first cell size,
-    // computed as OverlapFinder computes them, in the same order): every slab's cells are the
-    // one-thread search's, so each box covers the same cells (a slab's own grid would start and
-    // size its cells anew: on the accordion's lattice of boxes the one-thread cells happened to
-    // hold about a quarter of the entries that the slabs' own did).
-    double lo[3] = {inf, inf, inf}, hi[3] = {-inf, -inf, -inf};
-    double side_sum = 0.0;
-    for (const Aabb& b : boxes) {
-        double side = 0.0;
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], b.lo[k]);
-            hi[k] = std::max(hi[k], b.lo[k]);
-            side = std::max(side, b.hi[k] - b.lo[k]);
-        }
-        side_sum += side;
-    }
-    GridFrame frame{{lo[0], lo[1], lo[2]}, 2.0 * side_sum / static_cast<double>(boxes.size())};
-    const bool framed = frame.cell > 0.0 && std::isfinite(frame.cell) && std::isfinite(lo[0]) && std::isfinite(lo[1]) &&
-                        std::isfinite(lo[2]);
+    BoxSpread spread;
+    for (const Aabb& b : boxes) spread.add(b);
+    const GridFrame frame = spread.frame();
+    const bool framed = frame.cell > 0.0 && std::isfinite(frame.cell) && std::isfinite(frame.origin[0]) &&
+                        std::isfinite(frame.origin[1]) && std::isfinite(frame.origin[2]);
     int axis = 0;
     for (int k = 1; k < 3; ++k)
-        if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
+        if (spread.lo_max[k] - spread.lo[k] > spread.lo_max[axis] - spread.lo[axis]) axis = k;
     // Cuts at quantiles of a regular sample of the lower bounds.
     const std::size_t stride = std::max<std::size_t>(1, boxes.size() / 4096);
     m_sample.clear();

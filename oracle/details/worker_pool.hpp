@@ -8,8 +8,10 @@
 // need themselves (Protect_FPU_rounding), in whichever thread they run.
 #pragma once
 
+#include "oracle/details/radix_sort.hpp"
+
 #include <algorithm>
-#include <array>
+#include <bit>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
@@ -139,23 +141,14 @@ void sort_run(T* first, std::size_t n, T* scratch)
         }
         std::uint64_t any = 0;
         for (std::size_t k = 0; k < n; ++k) any |= pair_key(first[k]);
-        const auto bits_of = [](std::uint64_t v) {
-            int b = 0;
-            while (b < 32 && (v >> b) != 0) ++b;
-            return b;
-        };
-        const int low_bits = bits_of(any & 0xffffffffu), high_bits = bits_of(any >> 32);
         T* from = first;
         T* to = scratch;
         const auto pass = [&](int shift) {
-            std::size_t count[2049] = {0};
-            for (std::size_t k = 0; k < n; ++k) ++count[((pair_key(from[k]) >> shift) & 2047) + 1];
-            for (int d = 0; d < 2048; ++d) count[d + 1] += count[d];
-            for (std::size_t k = 0; k < n; ++k) to[count[(pair_key(from[k]) >> shift) & 2047]++] = from[k];
+            radix_pass(from, to, n, shift, [](const T& p) { return pair_key(p); });
             std::swap(from, to);
         };
-        for (int shift = 0; shift < low_bits; shift += 11) pass(shift);
-        for (int shift = 0; shift < high_bits; shift += 11) pass(32 + shift);
+        for (int shift = 0; shift < std::bit_width(any & 0xffffffffu); shift += kRadixBits) pass(shift);
+        for (int shift = 0; shift < std::bit_width(any >> 32); shift += kRadixBits) pass(32 + shift);
         if (from != first) std::copy(from, from + n, first);
     } else {
         (void)scratch;
@@ -172,20 +165,8 @@ void parallel_sort(WorkerPool& pool, std::vector<T>& v, std::vector<T>& tmp)
 {
     const auto parts = static_cast<std::size_t>(pool.threads());
     const auto bound = [&](std::size_t p, std::size_t of) { return p * v.size() / of; };
-    // Already ascending (as an engine's canonical pair list usually is): nothing to do. Checked
-    // in one piece per thread, each from the last element of the piece before it; an unsorted
-    // list is usually told at once.
-    {
-        constexpr std::size_t kMaxPieces = 64;
-        const std::size_t pieces = v.size() < 4096 ? 1 : std::min(parts, kMaxPieces);
-        std::array<char, kMaxPieces> unsorted{};
-        pool.for_tasks(pieces, [&](std::size_t p) {
-            const std::size_t b = bound(p, pieces), e = bound(p + 1, pieces);
-            unsorted[p] = !std::is_sorted(v.begin() + static_cast<std::ptrdiff_t>(b > 0 ? b - 1 : 0),
-                                          v.begin() + static_cast<std::ptrdiff_t>(e));
-        });
-        if (std::find(unsorted.begin(), unsorted.begin() + pieces, char{1}) == unsorted.begin() + pieces) return;
-    }
+    // Already ascending (as an engine's canonical pair list usually is): nothing to do.
+    if (std::is_sorted(v.begin(), v.end())) return;
     tmp.resize(v.size());  // exactly: the merge rounds swap the two
     if (parts == 1 || v.size() < 4096) {
         sort_run(v.data(), v.size(), tmp.data());

@@ -59,5 +59,36 @@ TEST(Ulp, NextUpAndDownAreNextafterOnEveryKindOfDouble)
     EXPECT_TRUE(std::isnan(next_down(L::quiet_NaN())));
 }
 
+TEST(Ulp, NextUpAndDownAreNextafterOnEveryKindOfFloat)
+{
+    using L = std::numeric_limits<float>;
+    const float inf = L::infinity();
+    std::vector<float> xs = {0.0f,
+                             -0.0f,
+                             L::denorm_min(),
+                             -L::denorm_min(),
+                             L::min(),
+                             -L::min(),
+                             L::max(),
+                             -L::max(),
+                             inf,
+                             -inf,
+                             1.0f,
+                             -1.0f,
+                             0.1f,
+                             -0.1f};
+    std::mt19937 rng(23);
+    for (int k = 0; k < 20000; ++k) {
+        const float x = std::bit_cast<float>(static_cast<std::uint32_t>(rng()));
+        if (!std::isnan(x)) xs.push_back(x);
+    }
+    for (const float x : xs) {
+        EXPECT_EQ(std::bit_cast<std::uint32_t>(next_up(x)), std::bit_cast<std::uint32_t>(std::nextafter(x, inf)))
+            << "next_up(" << x << ")";
+        EXPECT_EQ(std::bit_cast<std::uint32_t>(next_down(x)), std::bit_cast<std::uint32_t>(std::nextafter(x, -inf)))
+            << "next_down(" << x << ")";
+    }
+}
+
 }  // namespace
 }  // namespace fixdec::oracle
