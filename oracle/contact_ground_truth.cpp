@@ -1,9 +1,7 @@
 #include "oracle/contact_ground_truth.hpp"
 
-#include "oracle/aabb_grid.hpp"
-#include "oracle/details/slab_overlap.hpp"
+#include "oracle/details/point_grid.hpp"
 #include "oracle/details/worker_pool.hpp"
-#include "oracle/exact_closer_than.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -89,8 +87,7 @@ private:
     std::vector<Triangle> m_mesh_triangles;
 };
 
-// Chunk sizes of the parallel loops (particles; candidate pairs).
-constexpr std::size_t kParticleGrain = 4096;
+// Chunk size of the parallel loops over candidate pairs.
 constexpr std::size_t kCandidateGrain = 8192;
 
 // Buffers reused from one call to the next by the oracle (it runs on every detection), and the
@@ -98,12 +95,8 @@ constexpr std::size_t kCandidateGrain = 8192;
 struct ContactWorkspace {
     explicit ContactWorkspace(int threads = 1) : pool(threads) {}
     WorkerPool pool;
-    std::vector<Aabb> boxes;
-    std::vector<IndexPair> candidates;
-    std::vector<char> closer;          // per candidate: 1 when it is a contact
-    std::vector<std::size_t> offsets;  // per chunk of candidates: where its contacts go
+    PointGrid grid;
     std::vector<ParticlePair> sort_tmp;
-    SlabOverlapFinder finder;
     NeighbourRule rule;
     std::vector<ParticlePair> truth;
     std::vector<ParticlePair> engine;  // canonical (i < j) and sorted, copies kept
@@ -116,29 +109,11 @@ struct ContactWorkspace {
 void contacts_with(const FrameInput& in, const NeighbourRule& rule, ContactWorkspace& work,
                    std::vector<ParticlePair>& out)
 {
-    const Positions& x = *in.x;
-    const double r = in.thickness;
     out.clear();
-    if (r == 0.0) return;
-    std::vector<Aabb>& boxes = work.boxes;
-    boxes.resize(static_cast<std::size_t>(x.cols()));
-    work.pool.for_chunks(boxes.size(), kParticleGrain, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i)
-            boxes[i] = inflated(aabb_of(x.col(static_cast<Eigen::Index>(i))), 0.5 * r);
-    });
-    work.finder.self_pairs(boxes, work.candidates, work.pool);
-    // Each candidate's verdict in its own slot, collected in candidate order, then sorted.
-    work.closer.resize(work.candidates.size());
-    work.pool.for_chunks(work.candidates.size(), kCandidateGrain, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t k = begin; k < end; ++k) {
-            const auto [i, j] = work.candidates[k];
-            work.closer[k] = !rule.neighbours(i, j) && point_point_closer(x.col(i), x.col(j), r);
-        }
-    });
-    collect_marked(work.pool, work.closer, kCandidateGrain, work.offsets, out, [&](std::size_t k) {
-        return make_pair_canonical(work.candidates[k].first, work.candidates[k].second);
-    });
-    parallel_sort(work.pool, out, work.sort_tmp);
+    if (in.thickness == 0.0) return;
+    work.grid.closer_pairs(
+        *in.x, in.thickness, work.pool, [&rule](std::uint32_t i, std::uint32_t j) { return !rule.neighbours(i, j); },
+        out);
 }
 
 void check_input(const FrameInput& in)

@@ -2,9 +2,9 @@
 // whose exact distance is strictly less than the thickness r. Neighbours follow the engine's
 // rule: on a grid cloth (grid.nx > 0) the Chebyshev grid distance is at most neighbour_rings; on
 // a mesh (grid.nx == 0) the two vertices share a triangle. Candidates come from the oracle's own
-// grid over boxes of half-width r/2 (rounded outward, so no pair closer than r is lost); every
-// candidate is decided by point_point_closer (exact_closer_than.hpp), never by the engine's
-// core/geometry code.
+// point grid (details/point_grid.hpp: cells a little wider than r, so no pair closer than r is
+// lost, each cell against its 13 forward neighbours); every candidate is decided by
+// point_point_closer (exact_closer_than.hpp), never by the engine's core/geometry code.
 #pragma once
 
 #include "oracle/oracle.hpp"

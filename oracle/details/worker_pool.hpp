@@ -190,6 +190,40 @@ void parallel_sort(WorkerPool& pool, std::vector<T>& v, std::vector<T>& tmp)
     }
 }
 
+// radix_pass (details/radix_sort.hpp) on the pool's threads: each of one chunk per thread counts
+// its digits, the offsets are laid out digit by digit and chunk by chunk within a digit (so the
+// pass stays stable: the same result as radix_pass), and each chunk scatters its own elements.
+// `counts` is scratch kept by the caller.
+template <class T, class Key>
+void parallel_radix_pass(WorkerPool& pool, const T* from, T* to, std::size_t n, int shift, Key&& key,
+                         std::vector<std::size_t>& counts)
+{
+    constexpr std::size_t digits = std::size_t{1} << kRadixBits;
+    constexpr std::uint64_t mask = digits - 1;
+    const std::size_t chunks = pool.threads() == 1 || n < 8192 ? 1 : static_cast<std::size_t>(pool.threads());
+    if (chunks == 1) {
+        radix_pass(from, to, n, shift, key);
+        return;
+    }
+    counts.assign(chunks * digits, 0);
+    const auto bound = [&](std::size_t c) { return c * n / chunks; };
+    pool.for_tasks(chunks, [&](std::size_t c) {
+        std::size_t* count = counts.data() + c * digits;
+        for (std::size_t k = bound(c); k < bound(c + 1); ++k) ++count[(key(from[k]) >> shift) & mask];
+    });
+    std::size_t sum = 0;
+    for (std::size_t d = 0; d < digits; ++d)
+        for (std::size_t c = 0; c < chunks; ++c) {
+            const std::size_t v = counts[c * digits + d];
+            counts[c * digits + d] = sum;
+            sum += v;
+        }
+    pool.for_tasks(chunks, [&](std::size_t c) {
+        std::size_t* offset = counts.data() + c * digits;
+        for (std::size_t k = bound(c); k < bound(c + 1); ++k) to[offset[(key(from[k]) >> shift) & mask]++] = from[k];
+    });
+}
+
 // out = make(k) for every k in [0, marked.size()) with marked[k], in k order (appended), counted
 // and written in parallel chunks of `grain`; `offsets` is scratch kept by the caller.
 template <class T, class Make>

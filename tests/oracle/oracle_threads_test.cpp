@@ -332,6 +332,40 @@ TEST(OracleThreads, RadixSortOfIndexPairsIsStdSort)
                 }
 }
 
+// The threaded radix pass is the one-thread pass, element for element: stable (equal digits keep
+// their order, told apart by a payload), at every digit position, below and above the size where
+// it splits.
+TEST(OracleThreads, ParallelRadixPassIsTheStablePass)
+{
+    struct Item {
+        std::uint64_t key;
+        std::uint32_t id;
+        bool operator==(const Item&) const = default;
+    };
+    std::mt19937_64 rng(23);
+    std::vector<std::size_t> counts;
+    for (int threads : {1, 2, 3})
+        for (const std::size_t n : {100u, 8191u, 8192u, 50000u})
+            for (const int shift : {0, 11, 22, 53}) {
+                std::vector<Item> from(n), to(n), expected(n);
+                for (std::size_t k = 0; k < n; ++k)
+                    from[k] = {rng() & 0xfffff0f0f0f0f0ffu, static_cast<std::uint32_t>(k)};
+                radix_pass(from.data(), expected.data(), n, shift, [](const Item& e) { return e.key; });
+                WorkerPool pool(threads);
+                pool.execute([&] {
+                    parallel_radix_pass(
+                        pool, from.data(), to.data(), n, shift, [](const Item& e) { return e.key; }, counts);
+                });
+                EXPECT_EQ(to, expected) << threads << " threads, " << n << ", shift " << shift;
+                // Stable: within one digit, by the original position.
+                const auto digit = [shift](const Item& e) { return (e.key >> shift) & ((1u << kRadixBits) - 1); };
+                for (std::size_t k = 1; k < n; ++k)
+                    ASSERT_TRUE(digit(to[k - 1]) < digit(to[k]) ||
+                                (digit(to[k - 1]) == digit(to[k]) && to[k - 1].id < to[k].id))
+                        << k;
+            }
+}
+
 // A sorted list is left as it is; one out of order only across the seam of two checked pieces
 // (each piece sorted by itself) is still sorted.
 TEST(OracleThreads, ParallelSortTellsASeamOutOfOrder)
