@@ -1,5 +1,6 @@
 #include "oracle/triangle_intersections.hpp"
 
+#include "oracle/details/planar_rule.hpp"
 #include "oracle/exact_triangle_test.hpp"
 #include "oracle/mesh_validation.hpp"
 
@@ -88,8 +89,13 @@ TriTriResult find_intersecting_triangles(const Positions& V, const std::vector<T
     pool.for_chunks(c.regular.size(), kCandidateGrain, [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             const auto [a, b] = c.regular[k];
-            work.hit[k] =
-                !certainly_apart(V, F[a], F[b], work.planes[a], work.planes[b]) && triangles_intersect(V, F[a], F[b]);
+            if (certainly_apart(V, F[a], F[b], work.planes[a], work.planes[b])) {
+                work.hit[k] = 0;
+                continue;
+            }
+            // A pair lying flat in an axis-aligned plane in exact 2D orientations, the rest by the rule.
+            const std::optional<bool> planar = planar_triangles_intersect(V, F[a], F[b]);
+            work.hit[k] = planar ? *planar : triangles_intersect(V, F[a], F[b]);
         }
     });
     collect_marked(pool, work.hit, kCandidateGrain, work.offsets, r.pairs, [&](std::size_t k) { return c.regular[k]; });
