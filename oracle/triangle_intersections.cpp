@@ -1,6 +1,7 @@
 #include "oracle/triangle_intersections.hpp"
 
 #include "oracle/details/planar_rule.hpp"
+#include "oracle/details/shared_vertices.hpp"
 #include "oracle/exact_triangle_test.hpp"
 #include "oracle/mesh_validation.hpp"
 
@@ -26,31 +27,21 @@ bool certainly_apart(const Positions& V, const Triangle& a, const Triangle& b, c
     auto side = [&](const FilteredPlane& plane, std::uint32_t i) {
         return filtered_orientation(plane, V(0, i), V(1, i), V(2, i));
     };
-    int in_b[3];
-    int shared = 0;
-    for (int i = 0; i < 3; ++i) {
-        in_b[i] = a[i] == b[0] ? 0 : a[i] == b[1] ? 1 : a[i] == b[2] ? 2 : -1;
-        if (in_b[i] >= 0) ++shared;
-    }
-    if (shared == 0) {
+    const SharedVertices sv = shared_vertices(a, b);
+    if (sv.count == 0) {
         const int s0 = side(pa, b[0]);
         if (s0 != 0 && side(pa, b[1]) == s0 && side(pa, b[2]) == s0) return true;
         const int t0 = side(pb, a[0]);
         return t0 != 0 && side(pb, a[1]) == t0 && side(pb, a[2]) == t0;
     }
-    if (shared == 1) {
-        const int ia = in_b[0] >= 0 ? 0 : in_b[1] >= 0 ? 1 : 2;
-        const int ib = in_b[ia];
+    const int ia = sv.ia, ib = sv.ib;
+    if (sv.count == 1) {
         const int s1 = side(pa, b[(ib + 1) % 3]);
         if (s1 != 0 && side(pa, b[(ib + 2) % 3]) == s1) return true;
         const int t1 = side(pb, a[(ia + 1) % 3]);
         return t1 != 0 && side(pb, a[(ia + 2) % 3]) == t1;
     }
-    if (shared == 2) {
-        const int ia = in_b[0] < 0 ? 0 : in_b[1] < 0 ? 1 : 2;
-        const int ib = 3 - in_b[(ia + 1) % 3] - in_b[(ia + 2) % 3];
-        return side(pa, b[ib]) != 0 || side(pb, a[ia]) != 0;
-    }
+    if (sv.count == 2) return side(pa, b[ib]) != 0 || side(pb, a[ia]) != 0;
     return false;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "core/types.hpp"
+#include "oracle/details/shared_vertices.hpp"
 
 #include <CGAL/Intersections_3/Point_3_Segment_3.h>
 #include <CGAL/Intersections_3/Point_3_Triangle_3.h>
@@ -53,26 +54,16 @@ bool overlap_beyond_edge(const typename K::Point_3& u, const typename K::Point_3
 template <class K, class PointOf>
 bool triangles_intersect(const Triangle& a, const Triangle& b, PointOf&& point)
 {
-    // Position in b of each vertex of a (-1: not shared).
-    int in_b[3];
-    int shared = 0;
-    for (int i = 0; i < 3; ++i) {
-        in_b[i] = a[i] == b[0] ? 0 : a[i] == b[1] ? 1 : a[i] == b[2] ? 2 : -1;
-        if (in_b[i] >= 0) ++shared;
-    }
-    if (shared == 0)
+    const SharedVertices sv = shared_vertices(a, b);
+    if (sv.count == 0)
         return CGAL::do_intersect(typename K::Triangle_3(point(a[0]), point(a[1]), point(a[2])),
                                   typename K::Triangle_3(point(b[0]), point(b[1]), point(b[2])));
-    if (shared == 3) return true;  // the same (non-degenerate) face twice: full overlap
-    if (shared == 1) {
-        const int ia = in_b[0] >= 0 ? 0 : in_b[1] >= 0 ? 1 : 2;
-        const int ib = in_b[ia];
+    if (sv.count == 3) return true;  // the same (non-degenerate) face twice: full overlap
+    const int ia = sv.ia, ib = sv.ib;
+    if (sv.count == 1)
         return meet_beyond_vertex<K>(point(a[ia]), point(a[(ia + 1) % 3]), point(a[(ia + 2) % 3]),
                                      point(b[(ib + 1) % 3]), point(b[(ib + 2) % 3]));
-    }
     // Shared edge: the unshared vertex of each.
-    const int ia = in_b[0] < 0 ? 0 : in_b[1] < 0 ? 1 : 2;
-    const int ib = 3 - in_b[(ia + 1) % 3] - in_b[(ia + 2) % 3];
     return overlap_beyond_edge<K>(point(a[(ia + 1) % 3]), point(a[(ia + 2) % 3]), point(a[ia]), point(b[ib]));
 }
 

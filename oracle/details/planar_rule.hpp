@@ -22,6 +22,7 @@
 
 #include "core/types.hpp"
 #include "oracle/details/plane_filter.hpp"
+#include "oracle/details/shared_vertices.hpp"
 
 #include <cmath>
 #include <optional>
@@ -143,26 +144,18 @@ inline std::optional<bool> planar_triangles_intersect(const Positions& V, const 
         const int o = orient(p, q, t[0]);
         return !(o != 0 && orient(p, q, t[1]) == o && orient(p, q, t[2]) == o);
     };
-    int in_b[3];
-    int shared = 0;
-    for (int i = 0; i < 3; ++i) {
-        in_b[i] = a[i] == b[0] ? 0 : a[i] == b[1] ? 1 : a[i] == b[2] ? 2 : -1;
-        if (in_b[i] >= 0) ++shared;
-    }
-    if (shared == 0) {
+    const SharedVertices sv = shared_vertices(a, b);
+    const int ia = sv.ia, ib = sv.ib;
+    if (sv.count == 0) {
         const std::uint32_t bs[3] = {b[0], b[1], b[2]}, as[3] = {a[0], a[1], a[2]};
         return !edge_separates(a, bs, 3) && !edge_separates(b, as, 3);
     }
-    if (shared == 1) {
-        const int ia = in_b[0] >= 0 ? 0 : in_b[1] >= 0 ? 1 : 2;
-        const int ib = in_b[ia];
+    if (sv.count == 1) {
         const std::uint32_t s = a[ia], a1 = a[(ia + 1) % 3], a2 = a[(ia + 2) % 3];
         const std::uint32_t b1 = b[(ib + 1) % 3], b2 = b[(ib + 2) % 3];
         return segment_meets(a1, a2, Triangle{s, b1, b2}) || segment_meets(b1, b2, Triangle{s, a1, a2});
     }
-    if (shared == 2) {
-        const int ia = in_b[0] < 0 ? 0 : in_b[1] < 0 ? 1 : 2;
-        const int ib = 3 - in_b[(ia + 1) % 3] - in_b[(ia + 2) % 3];
+    if (sv.count == 2) {
         const std::uint32_t p = a[(ia + 1) % 3], q = a[(ia + 2) % 3];
         return orient(p, q, a[ia]) == orient(p, q, b[ib]);
     }
