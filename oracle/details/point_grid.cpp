@@ -126,8 +126,7 @@ void PointGrid::sweep_cells(std::size_t first, std::size_t last, double r, Decid
     }
     // exact_closer_than's filter: a pair it certainly finds apart (squared distance in doubles
     // above r^2 by more than the rounding) is dropped; every other one is decided exactly.
-    constexpr double c = 1e-15, a = 1e-300;
-    const double rr = r * r * (1.0 + c) + a;
+    const double rr = r * r;
     const double *px = m_px.data(), *py = m_py.data(), *pz = m_pz.data();
     hits.resize(m_px.size() + 1);
     std::uint32_t* hit = hits.data();
@@ -153,7 +152,7 @@ void PointGrid::sweep_cells(std::size_t first, std::size_t last, double r, Decid
                     const double dx = xs - px[t], dy = ys - py[t], dzz = zs - pz[t];
                     const double d2 = dx * dx + dy * dy + dzz * dzz;
                     hit[kept] = t;
-                    kept += !(d2 * (1.0 - c) - a > rr) ? 1u : 0u;
+                    kept += point_point_certainly_apart(d2, rr) ? 0u : 1u;
                 }
             for (std::uint32_t h = 0; h < kept; ++h) {
                 const std::uint32_t t = hit[h];
