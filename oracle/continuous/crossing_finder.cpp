@@ -2,6 +2,7 @@
 
 #include "oracle/continuous/pair_contact.hpp"
 #include "oracle/continuous/separation_filter.hpp"
+#include "oracle/details/float_lanes.hpp"
 #include "oracle/details/ulp.hpp"
 
 #include <tbb/blocked_range.h>
@@ -18,6 +19,11 @@
 
 namespace fixdec::oracle {
 namespace {
+
+using lanes::LaneMask;
+using lanes::Lanes;
+using lanes::load;
+using lanes::store;
 
 void extend(Aabb& a, const Aabb& b)
 {
@@ -72,28 +78,6 @@ double sum_above(double a, double b, double c, double d) { return (a + b + c + d
 double gap_plus_sum_below(double gap, double a, double b, double c, double d)
 {
     return (gap + (a + b + c + d)) * (1.0 - 1e-15);
-}
-
-// Float bounds that never cut into the double box: the nearest float at or below (above) x.
-// |x| <= 1e150 (check_crossing_input), so x beyond the float range maps to -inf (+inf) or to
-// the largest float, without an overflowing conversion.
-constexpr float kFloatMax = std::numeric_limits<float>::max();
-constexpr float kInf = std::numeric_limits<float>::infinity();
-
-float float_below(double x)
-{
-    if (x < -double(kFloatMax)) return -kInf;
-    if (x > double(kFloatMax)) return kFloatMax;
-    const float f = static_cast<float>(x);
-    return double(f) > x ? next_down(f) : f;
-}
-
-float float_above(double x)
-{
-    if (x > double(kFloatMax)) return kInf;
-    if (x < -double(kFloatMax)) return -kFloatMax;
-    const float f = static_cast<float>(x);
-    return double(f) < x ? next_up(f) : f;
 }
 
 // Still apart by the change of the pair's shape since a certificate (gap g along a fixed unit
@@ -566,25 +550,6 @@ void CrossingFinder::update_travel(const Positions& x_t0, const Positions& x_t1,
 
 // The indices of the pairs (i into a, j into b) whose boxes overlap (closed boxes), in order.
 // Branch-free: every pair is written, and the count advances only past the overlapping ones.
-namespace {
-
-// Four float lanes (GCC/Clang vector extension, no instruction set named): a FloatBox's lo or
-// hi, loaded whole, so a box test or a union is a few vector operations; lane 3 is 0 in every
-// box, which compares equal and stays 0 under min and max.
-using Lanes = float __attribute__((vector_size(16)));
-using LaneMask = std::int32_t __attribute__((vector_size(16)));
-
-Lanes load(const float* p)
-{
-    Lanes v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-
-void store(float* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
-
-}  // namespace
-
 template <class Pairs>
 void CrossingFinder::keep_overlapping(const Pairs& pairs, const FloatBoxes& a, const FloatBoxes& b,
                                       std::vector<std::uint32_t>& kept)
@@ -607,14 +572,18 @@ void CrossingFinder::swept_boxes(const Positions& x_t0, const Positions& x_t1, c
 {
     const std::size_t n = m_vertices;
     m_vertex_box.resize(n);
+    // Two coordinates at a time, (x, y) and (z, 0): lane 3 gets the bounds of 0, which are 0.
+    const double* start = x_t0.data();
+    const double* end = x_t1.data();
     for (std::size_t v = 0; v < n; ++v) {
-        FloatBox& b = m_vertex_box[v];
-        for (int k = 0; k < 3; ++k) {
-            const double p = x_t0(k, static_cast<Eigen::Index>(v)), q = x_t1(k, static_cast<Eigen::Index>(v));
-            b.lo[k] = float_below(std::min(p, q));
-            b.hi[k] = float_above(std::max(p, q));
-        }
-        b.lo[3] = b.hi[3] = 0.0f;
+        using lanes::Doubles;
+        const Doubles pxy{start[3 * v], start[3 * v + 1]}, qxy{end[3 * v], end[3 * v + 1]};
+        const Doubles pz{start[3 * v + 2], 0.0}, qz{end[3 * v + 2], 0.0};
+        FloatBox& box = m_vertex_box[v];
+        lanes::store(box.lo, lanes::floats_at_or_below(lanes::min(pxy, qxy)));
+        lanes::store(box.lo + 2, lanes::floats_at_or_below(lanes::min(pz, qz)));
+        lanes::store(box.hi, lanes::floats_at_or_above(lanes::max(pxy, qxy)));
+        lanes::store(box.hi + 2, lanes::floats_at_or_above(lanes::max(pz, qz)));
     }
     // Lane-wise min and max (no NaN: finite input, outward rounding keeps infinities ordered).
     const auto join = [](FloatBox& out, const FloatBox& a, const FloatBox& b) {
