@@ -193,14 +193,21 @@ void parallel_sort(WorkerPool& pool, std::vector<T>& v, std::vector<T>& tmp)
 // radix_pass (details/radix_sort.hpp) on the pool's threads: each of one chunk per thread counts
 // its digits, the offsets are laid out digit by digit and chunk by chunk within a digit (so the
 // pass stays stable: the same result as radix_pass), and each chunk scatters its own elements.
-// `counts` is scratch kept by the caller.
+// `counts` is scratch kept by the caller. Below 65,536 elements it is radix_pass on the caller:
+// the two parallel regions of a threaded pass cost more than they save there (each region's
+// start was 15-20 us on the 2-core VM, against ~25 us for a whole pass of 16,384 points; the
+// contacts oracle at 128 x 128 on two threads took 0.91x (accordion) and 0.97x (crumpled) of
+// the time with the threshold at 8,192).
+inline constexpr std::size_t kParallelRadixMin = 65536;
+
 template <class T, class Key>
 void parallel_radix_pass(WorkerPool& pool, const T* from, T* to, std::size_t n, int shift, Key&& key,
                          std::vector<std::size_t>& counts)
 {
     constexpr std::size_t digits = std::size_t{1} << kRadixBits;
     constexpr std::uint64_t mask = digits - 1;
-    const std::size_t chunks = pool.threads() == 1 || n < 8192 ? 1 : static_cast<std::size_t>(pool.threads());
+    const std::size_t chunks =
+        pool.threads() == 1 || n < kParallelRadixMin ? 1 : static_cast<std::size_t>(pool.threads());
     if (chunks == 1) {
         radix_pass(from, to, n, shift, key);
         return;

@@ -345,7 +345,8 @@ TEST(OracleThreads, ParallelRadixPassIsTheStablePass)
     std::mt19937_64 rng(23);
     std::vector<std::size_t> counts;
     for (int threads : {1, 2, 3})
-        for (const std::size_t n : {100u, 8191u, 8192u, 50000u})
+        for (const std::size_t n :
+             {std::size_t{100}, kParallelRadixMin - 1, kParallelRadixMin, 3 * kParallelRadixMin / 2})
             for (const int shift : {0, 11, 22, 53}) {
                 std::vector<Item> from(n), to(n), expected(n);
                 for (std::size_t k = 0; k < n; ++k)
