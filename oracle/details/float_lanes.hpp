@@ -4,9 +4,10 @@
 //    compares equal and stays 0 under min and max), so a box test or a union is a few vector
 //    operations.
 //  - Doubles: two doubles, and their float bounds as two floats (floats_at_or_below /
-//    floats_at_or_above: lane by lane what float_at_or_below / float_at_or_above in ulp.hpp
-//    give). Selects, not branches: the conversion rounds either way about half the time, and
-//    written as scalar code with -frounding-math (the oracle's flag) GCC branches on each.
+//    floats_at_or_above: lane by lane the nearest float at or below / above, the float box
+//    bounds that never cut into a double box). Selects, not branches: the conversion rounds
+//    either way about half the time, and written as scalar code with -frounding-math (the
+//    oracle's flag) GCC branches on each.
 #pragma once
 
 #include <bit>

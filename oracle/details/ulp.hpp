@@ -6,7 +6,6 @@
 // Unlike nextafter they raise no floating-point flag.
 #pragma once
 
-#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <concepts>
@@ -30,35 +29,6 @@ template <std::floating_point T>
 T next_down(T x)
 {
     return -next_up(-x);
-}
-
-// The nearest float at or below (above) a finite double x: the float box bounds that never cut
-// into a double box. Beyond the float range x maps to -inf (+inf) or to the largest float of its
-// sign. The same value as converting and stepping with next_down (next_up) when the conversion
-// rounded the wrong way, but with selects instead of branches: half the conversions round each
-// way, so a branch on it mispredicts on every other coordinate.
-inline float float_at_or_below(double x)
-{
-    constexpr double kMax = std::numeric_limits<float>::max();
-    const float f = static_cast<float>(std::min(std::max(x, -kMax), kMax));
-    const auto u = std::bit_cast<std::uint32_t>(f);
-    // f's next float down (f finite), needed only when f > x: towards zero from a positive, away
-    // from it from a negative (-max goes to -inf; -0 to the smallest negative subnormal). f is +0
-    // only for x >= 0 (rounding keeps the sign), which never steps.
-    const std::uint32_t d = static_cast<std::int32_t>(u) > 0 ? u - 1 : u + 1;
-    return static_cast<double>(f) > x ? std::bit_cast<float>(d) : f;
-}
-
-inline float float_at_or_above(double x)
-{
-    constexpr double kMax = std::numeric_limits<float>::max();
-    const float f = static_cast<float>(std::min(std::max(x, -kMax), kMax));
-    const auto u = std::bit_cast<std::uint32_t>(f);
-    // f's next float up (f finite), needed only when f < x: away from zero from a positive or +0
-    // (max goes to +inf; +0 to the smallest subnormal), towards it from a negative. f is -0 only
-    // for x <= 0, which never steps.
-    const std::uint32_t d = static_cast<std::int32_t>(u) >= 0 ? u + 1 : u - 1;
-    return static_cast<double>(f) < x ? std::bit_cast<float>(d) : f;
 }
 
 }  // namespace fixdec::oracle

@@ -98,32 +98,21 @@ std::vector<double> float_boundary_doubles()
     return xs;
 }
 
-TEST(Ulp, FloatAtOrBelowAndAboveAreTheNearestFloatsOnEachSide)
-{
-    for (const double x : float_boundary_doubles()) {
-        const float lo = float_at_or_below(x), hi = float_at_or_above(x);
-        EXPECT_EQ(std::bit_cast<std::uint32_t>(lo), std::bit_cast<std::uint32_t>(reference_at_or_below(x)))
-            << "below " << x;
-        EXPECT_EQ(std::bit_cast<std::uint32_t>(hi), std::bit_cast<std::uint32_t>(reference_at_or_above(x)))
-            << "above " << x;
-        EXPECT_LE(static_cast<double>(lo), x);
-        EXPECT_GE(static_cast<double>(hi), x);
-    }
-}
-
-// The two-lane versions (float_lanes.hpp) give each lane what the scalar ones give, whatever
-// the other lane holds.
-TEST(Ulp, FloatLanesAreTheScalarBoundsLaneByLane)
+// The two-lane float bounds (float_lanes.hpp) give each lane the nearest float on its side, as
+// the reference does, whatever the other lane holds; and never cut into the double.
+TEST(Ulp, FloatLanesAreTheNearestFloatsOnEachSideLaneByLane)
 {
     const std::vector<double> xs = float_boundary_doubles();
     for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
         const lanes::Doubles x{xs[k], xs[k + 1]};
         const lanes::Floats lo = lanes::floats_at_or_below(x), hi = lanes::floats_at_or_above(x);
         for (int i = 0; i < 2; ++i) {
-            EXPECT_EQ(std::bit_cast<std::uint32_t>(lo[i]), std::bit_cast<std::uint32_t>(float_at_or_below(x[i])))
+            EXPECT_EQ(std::bit_cast<std::uint32_t>(lo[i]), std::bit_cast<std::uint32_t>(reference_at_or_below(x[i])))
                 << "below " << x[i];
-            EXPECT_EQ(std::bit_cast<std::uint32_t>(hi[i]), std::bit_cast<std::uint32_t>(float_at_or_above(x[i])))
+            EXPECT_EQ(std::bit_cast<std::uint32_t>(hi[i]), std::bit_cast<std::uint32_t>(reference_at_or_above(x[i])))
                 << "above " << x[i];
+            EXPECT_LE(static_cast<double>(lo[i]), x[i]);
+            EXPECT_GE(static_cast<double>(hi[i]), x[i]);
         }
     }
 }
