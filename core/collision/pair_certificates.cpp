@@ -7,6 +7,8 @@ namespace fixdec {
 PairCertificates::PairCertificates(std::uint32_t particles)
 {
     m_travel.assign(particles, 0.0);
+    m_step_plain.assign(particles, 0.0);
+    m_step_relative.assign(particles, 0.0);
     m_prev0.resize(3, particles);
     m_prev1.resize(3, particles);
     for (auto* v : {&m_vf, &m_ee, &m_scratch}) v->reserve(32 * static_cast<std::size_t>(particles));
@@ -67,12 +69,37 @@ void PairCertificates::update(const PrimitiveBroadphase& broadphase, const Posit
             carry_over(m_ee_keys, m_ee, broadphase.cached_edge_edges(), m_scratch);
         }
         ++m_updates;
-        // Rounded up: the norm's relative error is a few units in the last place. A NaN makes the
-        // travel NaN, which no certificate passes, until the next start-over.
+        // Each end's mean motion (the header: any vector is sound; a NaN or Inf one is not used).
+        Vec3 c0 = Vec3::Zero(), c1 = Vec3::Zero();
         for (std::uint32_t p = 0; p < n; ++p) {
-            const double d = std::max((x0.col(p) - m_prev0.col(p)).norm(), (x1.col(p) - m_prev1.col(p)).norm());
-            if (d != 0.0) m_travel[p] += d * (1.0 + 1e-13) + 1e-300;
+            c0 += x0.col(p) - m_prev0.col(p);
+            c1 += x1.col(p) - m_prev1.col(p);
         }
+        c0 /= static_cast<double>(std::max<std::uint32_t>(n, 1));
+        c1 /= static_cast<double>(std::max<std::uint32_t>(n, 1));
+        const bool common = c0.allFinite() && c1.allFinite();
+        // Upper bounds, both ways. Plain: the norm's relative error is a few units in the last
+        // place. Relative: a = fl(x - prev) is within u |a| of the exact motion per coordinate and
+        // b = fl(a - c) within u |b| of a - c, so |motion - c| <= |b| (1 + 1.0001 u) + 1.0001 u |a|
+        // in norm; with the norms' own rounding, |b| (1 + 1e-13) + 1e-15 |a|. A NaN makes a
+        // travel NaN, which no certificate passes, until the next start-over.
+        double plain = 0.0, relative = 0.0;
+        for (std::uint32_t p = 0; p < n; ++p) {
+            const Vec3 a0 = x0.col(p) - m_prev0.col(p), a1 = x1.col(p) - m_prev1.col(p);
+            const double n0 = a0.norm(), n1 = a1.norm();
+            const double d = std::max(n0, n1);
+            m_step_plain[p] = d != 0.0 ? d * (1.0 + 1e-13) + 1e-300 : 0.0;
+            plain += m_step_plain[p];
+            if (common) {
+                const double r0 = (a0 - c0).norm() * (1.0 + 1e-13) + 1e-15 * n0;
+                const double r1 = (a1 - c1).norm() * (1.0 + 1e-13) + 1e-15 * n1;
+                const double r = std::max(r0, r1);
+                m_step_relative[p] = r != 0.0 ? r + 1e-300 : 0.0;
+                relative += m_step_relative[p];
+            }
+        }
+        const std::vector<double>& step = common && relative < plain ? m_step_relative : m_step_plain;
+        for (std::uint32_t p = 0; p < n; ++p) m_travel[p] += step[p];
     }
     if (x0.cols() == n && x1.cols() == n) {
         m_prev0 = x0;

@@ -13,6 +13,14 @@
 // order starts every certificate over). Certificates and travel start over after 4096 calls
 // (which bounds the rounding of the travel sums by 2e-12 of the sum, the allowance `holds` takes
 // off).
+//
+// Distances do not change under a common translation, so a call may take one vector c_e off
+// every particle's motion of each end e (x0, x1) before measuring it: with C_e the sum of those
+// vectors since the certificate, the pair now is the certified configuration moved by C_e (no
+// change of distance) plus per-corner displacements of at most the travel, and at every t of a
+// call the common part (1 - t) C_0 + t C_1 is again one translation. Any c is sound; update
+// takes the mean motion of each end when that makes the call's summed travel smaller (a cloth
+// falling, swinging or carried by wind), and none otherwise (a few particles moved by impulses).
 #pragma once
 
 #include "core/collision/primitive_broadphase.hpp"
@@ -64,6 +72,7 @@ private:
         return kind == PrimitivePair::vertex_face ? m_vf[source] : m_ee[source];
     }
     std::vector<double> m_travel;
+    std::vector<double> m_step_plain, m_step_relative;  // this call's travel per particle, both ways
     Positions m_prev0, m_prev1;
     template <class Pair>
     static void carry_over(std::vector<Pair>& keys, std::vector<Slot>& slots, const std::vector<Pair>& now,

@@ -144,6 +144,74 @@ TEST(PairCertificates, TravelOfX0AndX1BoundsTheCertificate)
     EXPECT_FALSE(c.holds(PrimitivePair::vertex_face, src, std::nan("")));
 }
 
+// Distances do not change under a common translation: a call's mean motion is taken off the
+// travel when that makes it smaller, so a certificate outlives a cloth carried far as a whole,
+// but not a pair that closes up; and whatever the motions, a certificate that holds is right.
+TEST(PairCertificates, ACommonMotionIsTakenOffTheTravel)
+{
+    ThreeTriangles s;
+    PrimitiveBroadphase bp(s.tris, 9, PrimitiveCull::tiles);
+    PairCertificates c(9);
+    const std::array<std::uint32_t, 4> ids{3, 0, 1, 2};
+    const auto vf = PrimitivePair::vertex_face;
+    const auto call = [&](const Positions& x0, const Positions& x1) {
+        bp.find(x0, x1, 0.3);
+        c.update(bp, x0, x1);
+        return source_of(bp);
+    };
+    // Vertex 3 is 0.5 above triangle 0: beyond a threshold of 0.3 by 0.2, certified as 0.1.
+    std::uint32_t src = call(s.x, s.x);
+    c.set(vf, src, 0.1, c.travel(ids));
+    // Everything carried by 4.1 at both ends (the plain travel of the pair would be 16.4).
+    Positions x0 = s.x, x1 = s.x;
+    x0.colwise() += Vec3(3, -2, 1);
+    x1.colwise() += Vec3(3.5, -2, 1);
+    src = call(x0, x1);
+    EXPECT_TRUE(c.holds(vf, src, c.travel(ids)));
+    // The vertex alone comes 0.15 closer at t = 1: its own motion counts (the mean of one
+    // particle's motion would spread it over all nine), and the certificate no longer holds.
+    Positions x2 = x1;
+    x2(2, 3) -= 0.15;
+    src = call(x1, x2);
+    EXPECT_FALSE(c.holds(vf, src, c.travel(ids)));
+
+    // Random certified configurations moved by random common motions and small deformations
+    // over five calls: whenever the certificate holds, the motion stays beyond the threshold.
+    std::mt19937_64 g(31);
+    const double sep = 0.3;
+    int held = 0, refused = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        PrimitiveBroadphase bpt(s.tris, 9, PrimitiveCull::tiles);
+        PairCertificates ct(9);
+        Positions a = s.x;
+        for (Eigen::Index p = 0; p < 9; ++p) a.col(p) += rnd(g, 0.05);
+        const auto corners = [&](const Positions& x) { return PairCorners{x.col(3), x.col(0), x.col(1), x.col(2)}; };
+        bpt.find(a, a, sep);
+        ct.update(bpt, a, a);
+        const SweptCheck r = swept_check(vf, corners(a), corners(a), sep);
+        ASSERT_GT(r.slack, 0.0);
+        ct.set(vf, source_of(bpt), r.slack, ct.travel(ids));
+        for (int k = 0; k < 5; ++k) {
+            const Vec3 carry = rnd(g, 2.0);
+            std::uniform_real_distribution<double> size(0.0, 0.03);
+            const double noise = size(g);
+            Positions b = a;
+            for (Eigen::Index p = 0; p < 9; ++p) b.col(p) += carry + rnd(g, noise);
+            bpt.find(a, b, sep);
+            ct.update(bpt, a, b);
+            if (ct.holds(vf, source_of(bpt), ct.travel(ids))) {
+                ++held;
+                EXPECT_GT(sampled_min(vf, corners(a), corners(b)), sep) << "trial " << trial << " call " << k;
+            } else {
+                ++refused;
+            }
+            a = b;
+        }
+    }
+    EXPECT_GT(held, 200);
+    EXPECT_GT(refused, 100);
+}
+
 TEST(PairCertificates, CarriedOverARebuildAndStartedOverAfter4096Calls)
 {
     ThreeTriangles s;
