@@ -194,10 +194,11 @@ void parallel_sort(WorkerPool& pool, std::vector<T>& v, std::vector<T>& tmp)
 // its digits, the offsets are laid out digit by digit and chunk by chunk within a digit (so the
 // pass stays stable: the same result as radix_pass), and each chunk scatters its own elements.
 // `counts` is scratch kept by the caller. Below 65,536 elements it is radix_pass on the caller:
-// the two parallel regions of a threaded pass cost more than they save there (each region's
-// start was 15-20 us on the 2-core VM, against ~25 us for a whole pass of 16,384 points; the
-// contacts oracle at 128 x 128 on two threads took 0.91x (accordion) and 0.97x (crumpled) of
-// the time with the threshold at 8,192).
+// a threaded pass costs more than it saves there (two parallel regions, 1-18 us each on the
+// 2-core VM depending on how long the workers waited, and the other core's share of the
+// elements to move, against ~25 us for a whole pass of 16,384 points; the contacts oracle at
+// 128 x 128 on two threads took 0.91x (accordion) and 0.97x (crumpled) of the time with the
+// threshold at 8,192).
 inline constexpr std::size_t kParallelRadixMin = 65536;
 
 template <class T, class Key>
