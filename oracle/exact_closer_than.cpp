@@ -143,8 +143,7 @@ int point_point_filter(const Vec3& p, const Vec3& q, double r)
     const double s = dx * dx + dy * dy + dz * dz;
     const double rr = r * r;
     if (!(s < 1e300 && rr < 1e300)) return -1;  // also NaN
-    constexpr double c = 1e-15, a = 1e-300;
-    if (s * (1.0 + c) + a < rr * (1.0 - c) - a) return 1;
+    if (point_point_certainly_closer(s, rr)) return 1;
     if (point_point_certainly_apart(s, rr)) return 0;
     return -1;
 }

@@ -11,14 +11,24 @@
 namespace fixdec::oracle {
 
 bool point_point_closer(const Vec3& p, const Vec3& q, double r);
-// point_point_closer's filter bound (its margins are derived in exact_closer_than.cpp): with s the
-// squared distance computed in doubles (dx * dx + dy * dy + dz * dz, finite) and rr = r * r, true
-// when the exact distance is certainly not below r. The contacts oracle's point grid drops the
-// pairs it rejects before asking point_point_closer.
+// point_point_closer's filter bounds (their margins are derived in exact_closer_than.cpp): with s
+// the squared distance computed in doubles (dx * dx + dy * dy + dz * dz) and rr = r * r, both
+// below 1e300, whether the exact distance is certainly below r, or certainly not. The contacts
+// oracle's point grid drops the pairs the second rejects before asking point_point_closer.
+namespace details {
+inline constexpr double kPointFilterRelative = 1e-15, kPointFilterAbsolute = 1e-300;
+}
+inline bool point_point_certainly_closer(double s, double rr)
+{
+    using namespace details;
+    return s * (1.0 + kPointFilterRelative) + kPointFilterAbsolute <
+           rr * (1.0 - kPointFilterRelative) - kPointFilterAbsolute;
+}
 inline bool point_point_certainly_apart(double s, double rr)
 {
-    constexpr double c = 1e-15, a = 1e-300;
-    return s * (1.0 - c) - a > rr * (1.0 + c) + a;
+    using namespace details;
+    return s * (1.0 - kPointFilterRelative) - kPointFilterAbsolute >
+           rr * (1.0 + kPointFilterRelative) + kPointFilterAbsolute;
 }
 bool point_segment_closer(const Vec3& p, const Vec3& a, const Vec3& b, double r);
 // A zero-area triangle is its covering segments (its three edges).

@@ -8,8 +8,7 @@
 namespace fixdec::oracle {
 
 struct SharedVertices {
-    int in_b[3] = {-1, -1, -1};  // per vertex of a: its position in b, -1 when not shared
-    int count = 0;               // how many vertices of a are in b
+    int count = 0;  // how many vertices of a are in b
     // count 1: the shared vertex's position in a and in b; count 2: the unshared vertex's.
     int ia = -1, ib = -1;
 };
@@ -17,16 +16,17 @@ struct SharedVertices {
 inline SharedVertices shared_vertices(const Triangle& a, const Triangle& b)
 {
     SharedVertices s;
+    int in_b[3];  // per vertex of a: its position in b, -1 when not shared
     for (int i = 0; i < 3; ++i) {
-        s.in_b[i] = a[i] == b[0] ? 0 : a[i] == b[1] ? 1 : a[i] == b[2] ? 2 : -1;
-        if (s.in_b[i] >= 0) ++s.count;
+        in_b[i] = a[i] == b[0] ? 0 : a[i] == b[1] ? 1 : a[i] == b[2] ? 2 : -1;
+        if (in_b[i] >= 0) ++s.count;
     }
     if (s.count == 1) {
-        s.ia = s.in_b[0] >= 0 ? 0 : s.in_b[1] >= 0 ? 1 : 2;
-        s.ib = s.in_b[s.ia];
+        s.ia = in_b[0] >= 0 ? 0 : in_b[1] >= 0 ? 1 : 2;
+        s.ib = in_b[s.ia];
     } else if (s.count == 2) {
-        s.ia = s.in_b[0] < 0 ? 0 : s.in_b[1] < 0 ? 1 : 2;
-        s.ib = 3 - s.in_b[(s.ia + 1) % 3] - s.in_b[(s.ia + 2) % 3];
+        s.ia = in_b[0] < 0 ? 0 : in_b[1] < 0 ? 1 : 2;
+        s.ib = 3 - in_b[(s.ia + 1) % 3] - in_b[(s.ia + 2) % 3];
     }
     return s;
 }

@@ -175,11 +175,13 @@ TEST(PairCertificates, ACommonMotionIsTakenOffTheTravel)
     src = call(x1, x2);
     EXPECT_FALSE(c.holds(vf, src, c.travel(ids)));
 
-    // Random certified configurations moved by random common motions and small deformations
-    // over five calls: whenever the certificate holds, the motion stays beyond the threshold.
+    // Random certified configurations moved by random common motions, small deformations and a
+    // drift of the vertex towards the triangle (up to 0.3 in five calls, against 0.2 beyond the
+    // threshold, so that a certificate that holds too long is caught): whenever the certificate
+    // holds, the motion stays beyond the threshold.
     std::mt19937_64 g(31);
     const double sep = 0.3;
-    int held = 0, refused = 0;
+    int held = 0, refused = 0, close = 0;
     for (int trial = 0; trial < 300; ++trial) {
         PrimitiveBroadphase bpt(s.tris, 9, PrimitiveCull::tiles);
         PairCertificates ct(9);
@@ -195,10 +197,13 @@ TEST(PairCertificates, ACommonMotionIsTakenOffTheTravel)
             const Vec3 carry = rnd(g, 2.0);
             std::uniform_real_distribution<double> size(0.0, 0.03);
             const double noise = size(g);
+            std::uniform_real_distribution<double> drift(0.0, 0.06);
             Positions b = a;
             for (Eigen::Index p = 0; p < 9; ++p) b.col(p) += carry + rnd(g, noise);
+            b(2, 3) -= drift(g);
             bpt.find(a, b, sep);
             ct.update(bpt, a, b);
+            close += sampled_min(vf, corners(a), corners(b)) <= sep ? 1 : 0;
             if (ct.holds(vf, source_of(bpt), ct.travel(ids))) {
                 ++held;
                 EXPECT_GT(sampled_min(vf, corners(a), corners(b)), sep) << "trial " << trial << " call " << k;
@@ -210,6 +215,7 @@ TEST(PairCertificates, ACommonMotionIsTakenOffTheTravel)
     }
     EXPECT_GT(held, 200);
     EXPECT_GT(refused, 100);
+    EXPECT_GT(close, 20);  // motions a wrong certificate would let through exist
 }
 
 TEST(PairCertificates, CarriedOverARebuildAndStartedOverAfter4096Calls)
