@@ -21,6 +21,10 @@
 // call the common part (1 - t) C_0 + t C_1 is again one translation. Any c is sound; update
 // takes the mean motion of each end when that makes the call's summed travel smaller (a cloth
 // falling, swinging or carried by wind), and none otherwise (a few particles moved by impulses).
+//
+// Each slot also keeps the plane that proved its pair (axis(); set() replaces it): a hint only,
+// which the ccd response re-checks on every new motion with plane_slack (swept_ccd.hpp) before it
+// trusts it, so it needs no travel and no rounding argument of its own.
 #pragma once
 
 #include "core/collision/primitive_broadphase.hpp"
@@ -51,17 +55,28 @@ public:
         const Slot& s = slot(kind, source);
         return (travel - s.at) + 2e-12 * travel < s.slack;  // a NaN travel holds nothing
     }
-    // The pair was tested now: `slack` > 0 certifies it (0 or less: no certificate).
-    void set(PrimitivePair kind, std::uint32_t source, double slack, double travel)
+    // The pair was tested now: `slack` > 0 certifies it (0 or less: no certificate). `axis`: the
+    // plane that proved it (SweptCheck::axis; zero: none), kept for axis() while no later set()
+    // replaces it.
+    void set(PrimitivePair kind, std::uint32_t source, double slack, double travel, const Vec3& axis = Vec3::Zero())
     {
         Slot& s = slot(kind, source);
         s.slack = slack > 0.0 ? slack : 0.0;
         s.at = travel;
+        for (int k = 0; k < 3; ++k) s.axis[k] = static_cast<float>(axis[k]);
+    }
+    // The plane that last proved the pair apart (zero: none), rounded to float: still a valid
+    // plane to try (plane_slack takes any normal as given).
+    Vec3 axis(PrimitivePair kind, std::uint32_t source) const
+    {
+        const Slot& s = slot(kind, source);
+        return {s.axis[0], s.axis[1], s.axis[2]};
     }
 
 private:
     struct Slot {
         double slack = 0.0, at = 0.0;
+        float axis[3] = {0.0f, 0.0f, 0.0f};
     };
     const Slot& slot(PrimitivePair kind, std::uint32_t source) const
     {

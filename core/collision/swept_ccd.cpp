@@ -172,6 +172,32 @@ ClosestPoints closest_points(PrimitivePair kind, const PairCorners& x)
     return r;
 }
 
+double plane_slack(PrimitivePair kind, const PairCorners& x0, const PairCorners& x1, double sep, const Vec3& axis)
+{
+    // The same translation, extent and rounding bound as swept_check's fixed axes (n as given).
+    const double n1 = axis.cwiseAbs().sum();
+    if (!(n1 > 0.0) || !std::isfinite(n1) || !(sep >= 0.0) || !std::isfinite(sep)) return 0.0;
+    for (std::size_t k = 0; k < 4; ++k)
+        if (!x0[k].allFinite() || !x1[k].allFinite()) return 0.0;
+    const std::size_t na = kind == PrimitivePair::vertex_face ? 1 : 2;
+    double m = 0.0, min_a = 1e300, max_b = -1e300;
+    for (std::size_t k = 0; k < 4; ++k) {
+        const Vec3 a = x0[k] - x0[0], b = x1[k] - x0[0];
+        m = std::max({m, a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff()});
+        const double ea = axis.dot(a), eb = axis.dot(b);
+        if (k < na)
+            min_a = std::min({min_a, ea, eb});
+        else
+            max_b = std::max({max_b, ea, eb});
+    }
+    if (!(m <= 1e150)) return 0.0;
+    const double err = 40.0 * kU * m * n1 * (1.0 + 1e-12) + 1e-300;
+    const double nn = axis.norm() * (1.0 + 1e-14);
+    const double gap = min_a - max_b - err;
+    if (!(gap > sep * nn)) return 0.0;
+    return slack_of(gap / nn * (1.0 - 1e-14), sep);
+}
+
 double swept_separation(PrimitivePair kind, const PairCorners& x0, double sep)
 {
     PairCorners a;
@@ -223,6 +249,7 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
                 out.close = false;
                 out.nodes = 1;
                 out.slack = slack_of(gap * (1.0 - 1e-14), sep);
+                out.axis[ax] = lo_a - hi_b >= lo_b - hi_a ? 1.0 : -1.0;
                 return out;
             }
         }
@@ -257,7 +284,8 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
             axes[n_axes++] = nrm;
         }
         bool apart = false;
-        double bound = 0.0;  // apart: a certified lower bound on the distance over the interval
+        double bound = 0.0;         // apart: a certified lower bound on the distance over the interval
+        Vec3 proof = Vec3::Zero();  // apart by a fixed axis: that axis
         for (int q = 0; q < n_axes && !apart; ++q) {
             const double scale = axes[q].cwiseAbs().maxCoeff();
             if (!(scale > 0.0) || !std::isfinite(scale)) continue;
@@ -277,7 +305,10 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
             const double nn = n.norm() * (1.0 + 1e-14);
             const double need = s * nn;
             apart = gap - err > need;
-            if (apart) bound = (gap - err) / nn * (1.0 - 1e-14);
+            if (apart) {
+                bound = (gap - err) / nn * (1.0 - 1e-14);
+                proof = n;
+            }
         }
         // The moving axis: the closest-point directions at ta and tb, interpolated linearly
         // (n(t) = (1 - s) na + s nb). For each pair of corners (i of the first primitive, k of
@@ -297,7 +328,10 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
         }
         if (apart) {
             // One plane for the whole motion at the full separation: the certificate.
-            if (nd.depth == 0 && s == sep) out.slack = slack_of(bound, sep);
+            if (nd.depth == 0 && s == sep) {
+                out.slack = slack_of(bound, sep);
+                out.axis = proof;  // zero when the moving axis proved it (no fixed plane to keep)
+            }
             continue;
         }
         if (!s_final) {

@@ -62,12 +62,25 @@ struct SweptCheck {
     // by at most slack) and the pair is still farther apart than sep: the ccd response keeps it
     // as a certificate across detections (response/ccd.hpp).
     double slack = 0.0;
+    // With a slack: the plane's normal (the axis that proved it, oriented from the second
+    // primitive towards the first), for plane_slack on a later motion of the same pair.
+    Vec3 axis = Vec3::Zero();
 };
 
 inline constexpr int kSweptMaxDepth = 14;
 inline constexpr int kSweptNodeBudget = 256;
 
 SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorners& x1, double sep);
+
+// The slack of the pair's motion against one given plane: min over the first primitive's corners
+// at t = 0 and 1 of n.x, less max over the second's, is a certified bound on the distance over
+// the whole motion (every point at every t is in the hull of those corners, as in swept_check);
+// its excess over sep with every rounding bounded, when positive (the pair is then farther than
+// sep apart at every t), else 0. Any n gives a valid plane: the ccd response keeps the axis that
+// proved a pair (SweptCheck::axis) and tries it first on the pair's next motion, which a cloth
+// moving coherently keeps separated by the same plane, at the cost of the coordinate-axes test
+// instead of closest points and subdivision.
+double plane_slack(PrimitivePair kind, const PairCorners& x0, const PairCorners& x1, double sep, const Vec3& axis);
 
 // The separation swept_check proves: min(sep, dist0 / 2), dist0 the pair's distance at t = 0
 // computed on the corners translated by x0[0] (the same numbers swept_check uses).

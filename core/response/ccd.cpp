@@ -38,8 +38,17 @@ const std::vector<CcdResponse::Hit>& CcdResponse::detect(const Positions& x0, co
             still = still && c0[k] == c1[k];
         }
         if (still) return;
+        // The plane that proved the pair apart last time, on this motion first.
+        const Vec3 axis = m_certificates.axis(kind, source);
+        if (axis != Vec3::Zero()) {
+            const double slack = plane_slack(kind, c0, c1, sep, axis);
+            if (slack > 0.0) {
+                m_certificates.set(kind, source, slack, travel, axis);
+                return;
+            }
+        }
         const SweptCheck r = swept_check(kind, c0, c1, sep);
-        m_certificates.set(kind, source, r.slack, travel);
+        m_certificates.set(kind, source, r.slack, travel, r.axis);
         if (r.close) m_hits.push_back({kind, ids, r.t});
     };
     m_broadphase.for_each_pair(test);

@@ -18,7 +18,10 @@
 // Certificates (collision/pair_certificates.hpp): a pair the swept check proves apart by one
 // plane over the whole motion comes with a slack (SweptCheck::slack); while its particles' travel
 // since then stays below it, the pair is still farther apart than the separation and later
-// detections do not test it again.
+// detections do not test it again. When the travel has outgrown the slack, the plane that
+// proved the pair (SweptCheck::axis, kept with the certificate) is tried first on the new motion
+// (plane_slack: the coordinate-axes test's cost, no closest points); a pair it still separates by
+// more than the separation gets a new certificate from it, any other one the swept check.
 // Termination and the guarantee: a detection in the fail-safe skips only pairs whose four
 // particles do not move at all (x1 == x0 exactly), which keep their touch-free start distance,
 // pairs a certificate still proves apart,

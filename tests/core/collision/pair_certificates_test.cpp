@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <tuple>
@@ -83,6 +84,79 @@ TEST(SweptCheck, SlackIsALowerBoundOnTheDistanceBeyondTheSeparation)
     }
     EXPECT_GT(certified, 500);
     EXPECT_GT(tight, 30);  // bounds that are nearly the distance: a slack too large shows
+}
+
+// The plane that proved a pair (SweptCheck::axis) proves the same motion again, and on a later
+// motion plane_slack is a lower bound on the distance beyond the separation, as the swept check's
+// slack is: random pairs moved on from where a swept check certified them, with the kept axis and
+// with random axes; a pair moved through the plane is refused.
+TEST(SweptCheck, AKeptPlaneBoundsTheDistanceOfALaterMotion)
+{
+    std::mt19937_64 g(23);
+    const double sep = 0.05;
+    int kept = 0, proven_again = 0, later = 0, random_axes = 0, refused = 0;
+    const auto bound_holds = [&](PrimitivePair kind, const PairCorners& x0, const PairCorners& x1, const Vec3& n) {
+        const double slack = plane_slack(kind, x0, x1, sep, n);
+        EXPECT_GE(slack, 0.0);
+        if (!(slack > 0.0)) return false;
+        const double excess = sampled_min(kind, x0, x1) - sep;
+        EXPECT_LE(slack, excess * (1.0 + 1e-9)) << "plane slack " << slack << " beyond the sampled excess " << excess;
+        return true;
+    };
+    for (int trial = 0; trial < 3000; ++trial)
+        for (const PrimitivePair kind : {PrimitivePair::vertex_face, PrimitivePair::edge_edge}) {
+            PairCorners x0, x1;
+            for (std::size_t k = 0; k < 4; ++k) {
+                x0[k] = rnd(g, 1.0);
+                x1[k] = x0[k] + rnd(g, 0.2);
+            }
+            const SweptCheck r = swept_check(kind, x0, x1, sep);
+            if (!(r.slack > 0.0)) {
+                EXPECT_EQ(r.axis, Vec3::Zero());
+                continue;
+            }
+            if (r.axis == Vec3::Zero()) continue;  // proven by the moving axis: no plane kept
+            ++kept;
+            proven_again += bound_holds(kind, x0, x1, r.axis) ? 1 : 0;
+            // The next motion: from x1, each corner on by up to 0.3, the first primitive's corners
+            // drawn towards the second's half the time (so that the plane is often crossed).
+            PairCorners y0 = x1, y1;
+            const std::size_t na = kind == PrimitivePair::vertex_face ? 1 : 2;
+            Vec3 towards = Vec3::Zero();
+            for (std::size_t k = na; k < 4; ++k) towards += x1[k] / static_cast<double>(4 - na);
+            for (std::size_t k = 0; k < 4; ++k) {
+                y1[k] = y0[k] + rnd(g, 0.15);
+                if (k < na && trial % 2 == 0) y1[k] += 0.5 * (towards - y0[k]);
+            }
+            if (bound_holds(kind, y0, y1, r.axis))
+                ++later;
+            else
+                ++refused;
+            random_axes += bound_holds(kind, y0, y1, rnd(g, 1.0)) ? 1 : 0;
+        }
+    EXPECT_GT(kept, 500);
+    EXPECT_EQ(proven_again, kept);  // the axis that proved a motion proves it again
+    EXPECT_GT(later, 200);          // kept planes that still separate the next motion
+    EXPECT_GT(refused, 200);        // and ones it moved through
+    EXPECT_GT(random_axes, 50);
+    // A vertex sliding over a flat triangle at height z: the kept plane (the normal) gives nearly
+    // z - sep; once the vertex moves below the triangle's plane, nothing.
+    const PairCorners vf0{Vec3(0.2, 0.2, 0.3), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+    PairCorners vf1 = vf0;
+    vf1[0] += Vec3(0.1, 0.05, 0.0);
+    const SweptCheck r = swept_check(PrimitivePair::vertex_face, vf0, vf1, sep);
+    ASSERT_GT(r.slack, 0.0);
+    ASSERT_NE(r.axis, Vec3::Zero());
+    PairCorners later0 = vf1, later1 = vf1;
+    later1[0] += Vec3(0.1, 0.0, -0.1);  // down to z = 0.2
+    EXPECT_NEAR(plane_slack(PrimitivePair::vertex_face, later0, later1, sep, r.axis), 0.2 - sep, 1e-9);
+    later1[0] = Vec3(0.3, 0.3, -0.01);  // through the plane
+    EXPECT_EQ(plane_slack(PrimitivePair::vertex_face, later0, later1, sep, r.axis), 0.0);
+    // No plane or a non-finite corner: no proof.
+    EXPECT_EQ(plane_slack(PrimitivePair::vertex_face, vf0, vf1, sep, Vec3::Zero()), 0.0);
+    PairCorners bad = vf1;
+    bad[2].x() = std::nan("");
+    EXPECT_EQ(plane_slack(PrimitivePair::vertex_face, vf0, bad, sep, r.axis), 0.0);
 }
 
 // Two far-apart triangles (a pair certified between them) and a third one far away that moves.
