@@ -18,6 +18,7 @@
 #include <random>
 #include <set>
 #include <tuple>
+#include <utility>
 
 namespace fixdec {
 namespace {
@@ -38,6 +39,17 @@ Vec3 rnd(std::mt19937_64& g, double scale)
 {
     std::uniform_real_distribution<double> u(-scale, scale);
     return {u(g), u(g), u(g)};
+}
+
+// Four corners in [-1, 1]^3, each moving by up to 0.2 per coordinate.
+std::pair<PairCorners, PairCorners> random_motion(std::mt19937_64& g)
+{
+    PairCorners x0, x1;
+    for (std::size_t k = 0; k < 4; ++k) {
+        x0[k] = rnd(g, 1.0);
+        x1[k] = x0[k] + rnd(g, 0.2);
+    }
+    return {x0, x1};
 }
 
 TEST(SweptCheck, SlackIsALowerBoundOnTheDistanceBeyondTheSeparation)
@@ -61,11 +73,7 @@ TEST(SweptCheck, SlackIsALowerBoundOnTheDistanceBeyondTheSeparation)
     };
     for (int trial = 0; trial < 2000; ++trial)
         for (const PrimitivePair kind : {PrimitivePair::vertex_face, PrimitivePair::edge_edge}) {
-            PairCorners x0, x1;
-            for (std::size_t k = 0; k < 4; ++k) {
-                x0[k] = rnd(g, 1.0);
-                x1[k] = x0[k] + rnd(g, 0.2);
-            }
+            const auto [x0, x1] = random_motion(g);
             check(kind, x0, x1);
         }
     // A vertex above a flat triangle sliding sideways, and parallel edges one above the other:
@@ -105,11 +113,7 @@ TEST(SweptCheck, AKeptPlaneBoundsTheDistanceOfALaterMotion)
     };
     for (int trial = 0; trial < 3000; ++trial)
         for (const PrimitivePair kind : {PrimitivePair::vertex_face, PrimitivePair::edge_edge}) {
-            PairCorners x0, x1;
-            for (std::size_t k = 0; k < 4; ++k) {
-                x0[k] = rnd(g, 1.0);
-                x1[k] = x0[k] + rnd(g, 0.2);
-            }
+            const auto [x0, x1] = random_motion(g);
             const SweptCheck r = swept_check(kind, x0, x1, sep);
             if (!(r.slack > 0.0)) {
                 EXPECT_EQ(r.axis, Vec3::Zero());
