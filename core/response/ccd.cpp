@@ -85,6 +85,13 @@ void CcdResponse::impulse(const Hit& h, const Positions& x0, Positions& x1, cons
     for (std::size_t k = 0; k < 4; ++k) x1.col(h.ids[k]) += (j * cp.w[k] * inv_mass[h.ids[k]]) * n;
 }
 
+void CcdResponse::keep_proven(const Positions& x0, const Positions& x1)
+{
+    m_last_x0 = x0;  // the same sizes every call: no allocation after the first
+    m_last_x1 = x1;
+    m_proven = true;
+}
+
 void CcdResponse::group_by_zone(std::uint32_t n)
 {
     m_by_zone.clear();
@@ -97,7 +104,18 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
                         const Eigen::VectorXd& inv_mass, CcdStats& stats)
 {
     const auto n = static_cast<std::uint32_t>(x0.cols());
-    detect(x0, x1, false);
+    // The same substep again (x0 as the previous call's, whose output every pair was proven apart
+    // in), after something moved some x1 (a strain-limiting round, engine.cpp): only the pairs of
+    // the particles whose x1 changed since can have changed, and the first detection tests only
+    // those, with the broad phase's and the certificates' view of the others as they were.
+    const bool again = m_proven && m_last_x0.cols() == x0.cols() && m_last_x1.cols() == x1.cols() && m_last_x0 == x0;
+    m_proven = false;
+    if (again) {
+        for (std::uint32_t p = 0; p < n; ++p) m_dirty[p] = x1.col(p) != m_last_x1.col(p) ? 1 : 0;  // NaN: changed
+        detect(x0, x1, false, &m_dirty);
+    } else {
+        detect(x0, x1, false);
+    }
     stats.colliding_pairs += m_hits.size();
     // Later detections test only the pairs with a dirty particle (one of a pair found by the
     // previous detection: the impulses move no other): every other pair kept its four x1 since a
@@ -113,7 +131,10 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
         detect(x0, x1, false, &m_dirty);
     }
     stats.impulse_iterations += static_cast<std::uint64_t>(it);
-    if (m_hits.empty()) return;
+    if (m_hits.empty()) {
+        keep_proven(x0, x1);
+        return;
+    }
 
     // Fail-safe: rigid impact zones.
     m_zones.reset(n);
@@ -121,9 +142,11 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
     std::fill(m_in_zone.begin(), m_in_zone.end(), std::uint8_t{0});
     const std::uint64_t round_cap = 4 * static_cast<std::uint64_t>(n) + 8;  // the proof bounds it by 2n
     std::uint64_t rounds = 0;
+    bool proven = true;
     while (!m_hits.empty()) {
         if (++rounds > round_cap) {  // unreachable by the argument in ccd.hpp; still x0 is safe
             x1 = x0;
+            proven = false;  // not by a detection: the next call starts afresh
             break;
         }
         // A pair left inside a zone that moved rigidly (as the zones were before this round's
@@ -166,6 +189,7 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
         detect(x0, x1, true, &m_in_zone);
     }
     stats.failsafe_rounds += rounds;
+    if (proven) keep_proven(x0, x1);
     // The zones formed: groups of members, their sizes and how many were frozen.
     group_by_zone(n);
     for (std::size_t b = 0; b < m_by_zone.size();) {

@@ -88,6 +88,8 @@ private:
     // Fills m_by_zone with (root << 32 | particle) of every particle in a zone, sorted: each zone's
     // members contiguous.
     void group_by_zone(std::uint32_t n);
+    // The call ended on a detection that found nothing: its x0 and x1, for the next call.
+    void keep_proven(const Positions& x0, const Positions& x1);
 
     CcdParams m_params;
     PrimitiveBroadphase m_broadphase;
@@ -100,6 +102,10 @@ private:
     std::vector<std::uint32_t> m_members;     // one zone's members
     std::vector<std::uint8_t> m_zone_frozen;  // per root, scratch
     PairCertificates m_certificates;
+    // The previous call's x0 and output x1, when a detection proved every pair of that output
+    // apart (m_proven); apply() then tests only the pairs of particles moved since.
+    Positions m_last_x0, m_last_x1;
+    bool m_proven = false;
 };
 
 }  // namespace fixdec

@@ -364,6 +364,51 @@ TEST(CcdResponse, DetectionsWithCertificatesFindWhatAFreshDetectionFinds)
     EXPECT_LT(extra_checked, hits / 10 + 1);
 }
 
+// A second call on the same substep (the same x0) after some x1 moved, as a strain-limiting
+// round does (engine.cpp): the response tests only the pairs of the moved particles, and ends
+// exactly where a fresh response given the same motion ends.
+TEST(CcdResponse, ASecondCallOnTheSameSubstepEndsAsAFreshOne)
+{
+    const SyntheticConfiguration cfg = crumpled_ball(16, 3);
+    const auto tris = grid_triangles(cfg.grid);
+    const auto n = static_cast<std::uint32_t>(cfg.x.cols());
+    const CcdParams params{kCcdSeparation * cfg.thickness, 4};
+    const Eigen::VectorXd mass = Eigen::VectorXd::Ones(n), inv_mass = Eigen::VectorXd::Ones(n);
+    std::mt19937_64 g(9);
+    std::uniform_int_distribution<std::uint32_t> pick(0, n - 1);
+    CcdResponse again(tris, n, params);
+    Positions x0 = cfg.x;
+    std::uint64_t second_hits = 0;
+    int unchanged = 0;
+    for (int step = 0; step < 12; ++step) {
+        Positions x1 = x0;
+        for (std::uint32_t p = 0; p < n; ++p) x1.col(p) += rnd(g, 0.1 * cfg.h);
+        CcdStats st;
+        again.apply(x0, x1, mass, inv_mass, st);
+        // Some particles moved on (by up to a spacing, so into other primitives), the rest kept.
+        for (int round = 0; round < 2; ++round) {
+            for (int k = 0; k < 12; ++k) x1.col(pick(g)) += rnd(g, cfg.h);
+            Positions fresh_x1 = x1;
+            CcdStats st_again, st_fresh;
+            again.apply(x0, x1, mass, inv_mass, st_again);
+            CcdResponse fresh(tris, n, params);
+            fresh.apply(x0, fresh_x1, mass, inv_mass, st_fresh);
+            EXPECT_EQ(st_again.colliding_pairs, st_fresh.colliding_pairs) << "step " << step;
+            EXPECT_EQ(st_again.impact_zones, st_fresh.impact_zones) << "step " << step;
+            EXPECT_TRUE(x1 == fresh_x1) << "step " << step << ", round " << round;
+            second_hits += st_again.colliding_pairs;
+        }
+        // Nothing moved since: the same positions again, nothing to do.
+        const Positions kept = x1;
+        CcdStats st_still;
+        again.apply(x0, x1, mass, inv_mass, st_still);
+        unchanged += x1 == kept && st_still.colliding_pairs == 0 ? 1 : 0;
+        x0 = x1;
+    }
+    EXPECT_GT(second_hits, 50u);  // the moved particles do run into other primitives
+    EXPECT_EQ(unchanged, 12);
+}
+
 }  // namespace
 }  // namespace fixdec
 
