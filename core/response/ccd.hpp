@@ -57,6 +57,14 @@ struct CcdStats {
 // The minimum separation of the ccd response as a fraction of the cloth's thickness.
 inline constexpr double kCcdSeparation = 0.1;
 
+// The Verlet skin of the response's broad phase, as a fraction of the default
+// (primitive_broadphase.hpp). Half the default keeps about half the pairs for a few more
+// rebuilds (hanging-1 at 64 x 64, 100 frames: 128k kept pairs against 252k, 130 rebuilds against
+// 120): the ccd step at 64 x 64 0.83-0.94x on six shipped cases, 1.01x on crumple-squeeze, and at
+// 128 x 128 0.89-0.92x (crumple-squeeze, drop-on-sphere, hanging-1); a quarter cost more again
+// (at 64 x 64 0.83-0.99x, crumple-squeeze 1.12x).
+inline constexpr double kCcdSkinScale = 0.5;
+
 struct CcdParams {
     double separation = 0.0;  // minimum separation (m), > 0
     int iterations = 4;       // impulse passes before the fail-safe
