@@ -6,7 +6,9 @@
 namespace fixdec {
 
 CcdResponse::CcdResponse(const std::vector<Triangle>& triangles, std::uint32_t particles, const CcdParams& params)
-    : m_params(params), m_broadphase(triangles, particles, PrimitiveCull::tiles, true, kCcdSkinScale), m_certificates(particles)
+    : m_params(params),
+      m_broadphase(triangles, particles, PrimitiveCull::tiles, true, kCcdSkinScale),
+      m_certificates(particles)
 {
     m_hits.reserve(4 * static_cast<std::size_t>(particles));
     m_frozen.assign(particles, 0);
