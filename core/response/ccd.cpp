@@ -22,6 +22,7 @@ CcdResponse::CcdResponse(const std::vector<Triangle>& triangles, std::uint32_t p
 const std::vector<CcdResponse::Hit>& CcdResponse::detect(const Positions& x0, const Positions& x1, bool skip_still,
                                                          const std::vector<std::uint8_t>* dirty)
 {
+    ++m_detections;
     const double sep = m_params.separation;
     // The flagged particles are the only ones moved since the previous detection (detect's
     // contract), the broad phase's promise.
@@ -92,6 +93,7 @@ void CcdResponse::keep_proven(const Positions& x0, const Positions& x1)
     m_last_x0 = x0;  // the same sizes every call: no allocation after the first
     m_last_x1 = x1;
     m_proven = true;
+    m_proven_at = m_detections;
 }
 
 void CcdResponse::group_by_zone(std::uint32_t n)
@@ -110,7 +112,8 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
     // in), after something moved some x1 (a strain-limiting round, engine.cpp): only the pairs of
     // the particles whose x1 changed since can have changed, and the first detection tests only
     // those, with the broad phase's and the certificates' view of the others as they were.
-    const bool again = m_proven && m_last_x0.cols() == x0.cols() && m_last_x1.cols() == x1.cols() && m_last_x0 == x0;
+    const bool again = m_proven && m_detections == m_proven_at && m_last_x0.cols() == x0.cols() &&
+                       m_last_x1.cols() == x1.cols() && m_last_x0 == x0;
     m_proven = false;
     if (again) {
         for (std::uint32_t p = 0; p < n; ++p) m_dirty[p] = x1.col(p) != m_last_x1.col(p) ? 1 : 0;  // NaN: changed

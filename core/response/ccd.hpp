@@ -111,9 +111,12 @@ private:
     std::vector<std::uint8_t> m_zone_frozen;  // per root, scratch
     PairCertificates m_certificates;
     // The previous call's x0 and output x1, when a detection proved every pair of that output
-    // apart (m_proven); apply() then tests only the pairs of particles moved since.
+    // apart (m_proven) and that detection is still the last one (m_proven_at: no detect() call
+    // since moved the broad phase's or the certificates' view); apply() then tests only the pairs
+    // of particles moved since.
     Positions m_last_x0, m_last_x1;
     bool m_proven = false;
+    std::uint64_t m_detections = 0, m_proven_at = 0;
 };
 
 }  // namespace fixdec

@@ -366,7 +366,8 @@ TEST(CcdResponse, DetectionsWithCertificatesFindWhatAFreshDetectionFinds)
 
 // A second call on the same substep (the same x0) after some x1 moved, as a strain-limiting
 // round does (engine.cpp): the response tests only the pairs of the moved particles, and ends
-// exactly where a fresh response given the same motion ends.
+// exactly where a fresh response given the same motion ends; after a detect() call of its own in
+// between, too.
 TEST(CcdResponse, ASecondCallOnTheSameSubstepEndsAsAFreshOne)
 {
     const SyntheticConfiguration cfg = crumpled_ball(16, 3);
@@ -397,6 +398,21 @@ TEST(CcdResponse, ASecondCallOnTheSameSubstepEndsAsAFreshOne)
             EXPECT_EQ(st_again.impact_zones, st_fresh.impact_zones) << "step " << step;
             EXPECT_TRUE(x1 == fresh_x1) << "step " << step << ", round " << round;
             second_hits += st_again.colliding_pairs;
+        }
+        // A detect() call between two calls (on other positions) moves the broad phase's view:
+        // the next call starts afresh, and still ends as a fresh response.
+        {
+            Positions elsewhere = x1;
+            for (std::uint32_t p = 0; p < n; ++p) elsewhere.col(p) += rnd(g, 2.0 * cfg.h);
+            again.detect(x0, elsewhere, false);
+            for (int k = 0; k < 12; ++k) x1.col(pick(g)) += rnd(g, cfg.h);
+            Positions fresh_x1 = x1;
+            CcdStats st_again, st_fresh;
+            again.apply(x0, x1, mass, inv_mass, st_again);
+            CcdResponse fresh(tris, n, params);
+            fresh.apply(x0, fresh_x1, mass, inv_mass, st_fresh);
+            EXPECT_EQ(st_again.colliding_pairs, st_fresh.colliding_pairs) << "step " << step;
+            EXPECT_TRUE(x1 == fresh_x1) << "step " << step << ", after a detect() call";
         }
         // Nothing moved since: the same positions again, nothing to do.
         const Positions kept = x1;
