@@ -386,34 +386,28 @@ TEST(CcdResponse, ASecondCallOnTheSameSubstepEndsAsAFreshOne)
         for (std::uint32_t p = 0; p < n; ++p) x1.col(p) += rnd(g, 0.1 * cfg.h);
         CcdStats st;
         again.apply(x0, x1, mass, inv_mass, st);
-        // Some particles moved on (by up to a spacing, so into other primitives), the rest kept.
-        for (int round = 0; round < 2; ++round) {
+        // Some particles moved on (by up to a spacing, so into other primitives), the rest kept;
+        // the call on that motion ends as a fresh response's.
+        const auto move_some_and_compare = [&](const char* when) {
             for (int k = 0; k < 12; ++k) x1.col(pick(g)) += rnd(g, cfg.h);
             Positions fresh_x1 = x1;
             CcdStats st_again, st_fresh;
             again.apply(x0, x1, mass, inv_mass, st_again);
             CcdResponse fresh(tris, n, params);
             fresh.apply(x0, fresh_x1, mass, inv_mass, st_fresh);
-            EXPECT_EQ(st_again.colliding_pairs, st_fresh.colliding_pairs) << "step " << step;
-            EXPECT_EQ(st_again.impact_zones, st_fresh.impact_zones) << "step " << step;
-            EXPECT_TRUE(x1 == fresh_x1) << "step " << step << ", round " << round;
+            EXPECT_EQ(st_again.colliding_pairs, st_fresh.colliding_pairs) << "step " << step << ", " << when;
+            EXPECT_EQ(st_again.impact_zones, st_fresh.impact_zones) << "step " << step << ", " << when;
+            EXPECT_TRUE(x1 == fresh_x1) << "step " << step << ", " << when;
             second_hits += st_again.colliding_pairs;
-        }
+        };
+        move_some_and_compare("first round");
+        move_some_and_compare("second round");
         // A detect() call between two calls (on other positions) moves the broad phase's view:
         // the next call starts afresh, and still ends as a fresh response.
-        {
-            Positions elsewhere = x1;
-            for (std::uint32_t p = 0; p < n; ++p) elsewhere.col(p) += rnd(g, 2.0 * cfg.h);
-            again.detect(x0, elsewhere, false);
-            for (int k = 0; k < 12; ++k) x1.col(pick(g)) += rnd(g, cfg.h);
-            Positions fresh_x1 = x1;
-            CcdStats st_again, st_fresh;
-            again.apply(x0, x1, mass, inv_mass, st_again);
-            CcdResponse fresh(tris, n, params);
-            fresh.apply(x0, fresh_x1, mass, inv_mass, st_fresh);
-            EXPECT_EQ(st_again.colliding_pairs, st_fresh.colliding_pairs) << "step " << step;
-            EXPECT_TRUE(x1 == fresh_x1) << "step " << step << ", after a detect() call";
-        }
+        Positions elsewhere = x1;
+        for (std::uint32_t p = 0; p < n; ++p) elsewhere.col(p) += rnd(g, 2.0 * cfg.h);
+        again.detect(x0, elsewhere, false);
+        move_some_and_compare("after a detect() call");
         // Nothing moved since: the same positions again, nothing to do.
         const Positions kept = x1;
         CcdStats st_still;
