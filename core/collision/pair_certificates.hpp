@@ -65,6 +65,9 @@ public:
         s.at = travel;
         for (int k = 0; k < 3; ++k) s.axis[k] = static_cast<float>(axis[k]);
     }
+    // The x0 and x1 of the last update() (empty before the first).
+    const Positions& previous_x0() const { return m_prev0; }
+    const Positions& previous_x1() const { return m_prev1; }
     // The plane that last proved the pair apart (zero: none), rounded to float: still a valid
     // plane to try (plane_slack takes any normal as given).
     Vec3 axis(PrimitivePair kind, std::uint32_t source) const

@@ -142,6 +142,31 @@ double slack_of(double dist, double sep)
     return d > 0.0 ? d - 4.0 * kU * (dist + sep) : 0.0;
 }
 
+// A fixed plane n.x = const between the hulls of the corners at an interval's two ends (pa, pb;
+// the first na corners the first primitive's, translated as in swept_check, extent m): the
+// whether it proves the pair farther than s apart over the interval, and then in `bound` a
+// certified lower bound on the distance (min over the first primitive's corners of n.x less max
+// over the second's, less the rounding bound 40 u M |n|_1, divided by |n| rounded up). The fixed
+// axes of swept_check and plane_slack.
+bool fixed_plane_apart(std::size_t na, const PairCorners& pa, const PairCorners& pb, const Vec3& n, double m, double s,
+                       double& bound)
+{
+    double min_a = 1e300, max_b = -1e300;
+    for (std::size_t k = 0; k < 4; ++k) {
+        const double ea = n.dot(pa[k]), eb = n.dot(pb[k]);
+        if (k < na)
+            min_a = std::min({min_a, ea, eb});
+        else
+            max_b = std::max({max_b, ea, eb});
+    }
+    const double gap = min_a - max_b;
+    const double err = 40.0 * kU * m * n.cwiseAbs().sum() * (1.0 + 1e-12) + 1e-300;
+    const double nn = n.norm() * (1.0 + 1e-14);
+    if (!(gap - err > s * nn)) return false;
+    bound = (gap - err) / nn * (1.0 - 1e-14);
+    return true;
+}
+
 // An interval and the closest points at its ends when already computed (a parent's middle is
 // its children's end: the same corner positions, the same numbers).
 struct Node {
@@ -174,28 +199,22 @@ ClosestPoints closest_points(PrimitivePair kind, const PairCorners& x)
 
 double plane_slack(PrimitivePair kind, const PairCorners& x0, const PairCorners& x1, double sep, const Vec3& axis)
 {
-    // The same translation, extent and rounding bound as swept_check's fixed axes (n as given).
+    // The same translation, extent and bound as swept_check's fixed axes (n as given).
     const double n1 = axis.cwiseAbs().sum();
     if (!(n1 > 0.0) || !std::isfinite(n1) || !(sep >= 0.0) || !std::isfinite(sep)) return 0.0;
     for (std::size_t k = 0; k < 4; ++k)
         if (!x0[k].allFinite() || !x1[k].allFinite()) return 0.0;
-    const std::size_t na = kind == PrimitivePair::vertex_face ? 1 : 2;
-    double m = 0.0, min_a = 1e300, max_b = -1e300;
+    PairCorners a, b;
+    double m = 0.0;
     for (std::size_t k = 0; k < 4; ++k) {
-        const Vec3 a = x0[k] - x0[0], b = x1[k] - x0[0];
-        m = std::max({m, a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff()});
-        const double ea = axis.dot(a), eb = axis.dot(b);
-        if (k < na)
-            min_a = std::min({min_a, ea, eb});
-        else
-            max_b = std::max({max_b, ea, eb});
+        a[k] = x0[k] - x0[0];
+        b[k] = x1[k] - x0[0];
+        m = std::max({m, a[k].cwiseAbs().maxCoeff(), b[k].cwiseAbs().maxCoeff()});
     }
     if (!(m <= 1e150)) return 0.0;
-    const double err = 40.0 * kU * m * n1 * (1.0 + 1e-12) + 1e-300;
-    const double nn = axis.norm() * (1.0 + 1e-14);
-    const double gap = min_a - max_b - err;
-    if (!(gap > sep * nn)) return 0.0;
-    return slack_of(gap / nn * (1.0 - 1e-14), sep);
+    double bound = 0.0;
+    const std::size_t na = kind == PrimitivePair::vertex_face ? 1 : 2;
+    return fixed_plane_apart(na, a, b, axis, m, sep, bound) ? slack_of(bound, sep) : 0.0;
 }
 
 double swept_separation(PrimitivePair kind, const PairCorners& x0, double sep)
@@ -290,25 +309,8 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
             const double scale = axes[q].cwiseAbs().maxCoeff();
             if (!(scale > 0.0) || !std::isfinite(scale)) continue;
             const Vec3 n = axes[q] / scale;  // |n|_inf = 1 up to rounding
-            double min_a = 1e300, max_b = -1e300;
-            for (std::size_t k = 0; k < 4; ++k) {
-                const double ea = n.dot(pa[k]), eb = n.dot(pb[k]);
-                if (k < na) {
-                    min_a = std::min({min_a, ea, eb});
-                } else {
-                    max_b = std::max({max_b, ea, eb});
-                }
-            }
-            const double gap = min_a - max_b;
-            const double n1 = n.cwiseAbs().sum();
-            const double err = 40.0 * kU * m * n1 * (1.0 + 1e-12) + 1e-300;
-            const double nn = n.norm() * (1.0 + 1e-14);
-            const double need = s * nn;
-            apart = gap - err > need;
-            if (apart) {
-                bound = (gap - err) / nn * (1.0 - 1e-14);
-                proof = n;
-            }
+            apart = fixed_plane_apart(na, pa, pb, n, m, s, bound);
+            if (apart) proof = n;
         }
         // The moving axis: the closest-point directions at ta and tb, interpolated linearly
         // (n(t) = (1 - s) na + s nb). For each pair of corners (i of the first primitive, k of

@@ -88,10 +88,8 @@ void CcdResponse::impulse(const Hit& h, const Positions& x0, Positions& x1, cons
     for (std::size_t k = 0; k < 4; ++k) x1.col(h.ids[k]) += (j * cp.w[k] * inv_mass[h.ids[k]]) * n;
 }
 
-void CcdResponse::keep_proven(const Positions& x0, const Positions& x1)
+void CcdResponse::keep_proven()
 {
-    m_last_x0 = x0;  // the same sizes every call: no allocation after the first
-    m_last_x1 = x1;
     m_proven = true;
     m_proven_at = m_detections;
 }
@@ -112,11 +110,13 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
     // in), after something moved some x1 (a strain-limiting round, engine.cpp): only the pairs of
     // the particles whose x1 changed since can have changed, and the first detection tests only
     // those, with the broad phase's and the certificates' view of the others as they were.
-    const bool again = m_proven && m_detections == m_proven_at && m_last_x0.cols() == x0.cols() &&
-                       m_last_x1.cols() == x1.cols() && m_last_x0 == x0;
+    const Positions& last_x0 = m_certificates.previous_x0();  // the last detection's motion
+    const Positions& last_x1 = m_certificates.previous_x1();
+    const bool again = m_proven && m_detections == m_proven_at && last_x0.cols() == x0.cols() &&
+                       last_x1.cols() == x1.cols() && last_x0 == x0;
     m_proven = false;
     if (again) {
-        for (std::uint32_t p = 0; p < n; ++p) m_dirty[p] = x1.col(p) != m_last_x1.col(p) ? 1 : 0;  // NaN: changed
+        for (std::uint32_t p = 0; p < n; ++p) m_dirty[p] = x1.col(p) != last_x1.col(p) ? 1 : 0;  // NaN: changed
         detect(x0, x1, false, &m_dirty);
     } else {
         detect(x0, x1, false);
@@ -137,7 +137,7 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
     }
     stats.impulse_iterations += static_cast<std::uint64_t>(it);
     if (m_hits.empty()) {
-        keep_proven(x0, x1);
+        keep_proven();
         return;
     }
 
@@ -194,7 +194,7 @@ void CcdResponse::apply(const Positions& x0, Positions& x1, const Eigen::VectorX
         detect(x0, x1, true, &m_in_zone);
     }
     stats.failsafe_rounds += rounds;
-    if (proven) keep_proven(x0, x1);
+    if (proven) keep_proven();
     // The zones formed: groups of members, their sizes and how many were frozen.
     group_by_zone(n);
     for (std::size_t b = 0; b < m_by_zone.size();) {

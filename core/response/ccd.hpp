@@ -96,8 +96,9 @@ private:
     // Fills m_by_zone with (root << 32 | particle) of every particle in a zone, sorted: each zone's
     // members contiguous.
     void group_by_zone(std::uint32_t n);
-    // The call ended on a detection that found nothing: its x0 and x1, for the next call.
-    void keep_proven(const Positions& x0, const Positions& x1);
+    // The call ended on a detection that found nothing, on the call's output: the next call may
+    // start from that detection's motion (the certificates keep its x0 and x1).
+    void keep_proven();
 
     CcdParams m_params;
     PrimitiveBroadphase m_broadphase;
@@ -110,11 +111,10 @@ private:
     std::vector<std::uint32_t> m_members;     // one zone's members
     std::vector<std::uint8_t> m_zone_frozen;  // per root, scratch
     PairCertificates m_certificates;
-    // The previous call's x0 and output x1, when a detection proved every pair of that output
-    // apart (m_proven) and that detection is still the last one (m_proven_at: no detect() call
-    // since moved the broad phase's or the certificates' view); apply() then tests only the pairs
-    // of particles moved since.
-    Positions m_last_x0, m_last_x1;
+    // A detection proved every pair of the previous call's output apart (m_proven) and is still
+    // the last one (m_proven_at: no detect() call since moved the broad phase's or the
+    // certificates' view, whose previous_x0/x1 are then that call's x0 and output); apply() then
+    // tests only the pairs of particles moved since.
     bool m_proven = false;
     std::uint64_t m_detections = 0, m_proven_at = 0;
 };
