@@ -197,21 +197,32 @@ ClosestPoints closest_points(PrimitivePair kind, const PairCorners& x)
     return r;
 }
 
-double plane_slack(PrimitivePair kind, const PairCorners& x0, const PairCorners& x1, double sep, const Vec3& axis)
+namespace {
+// The corners translated by the first corner's t = 0 position (error of each difference <= u of
+// its magnitude) and their extent m, the largest translated coordinate; false when a corner is
+// NaN or Inf or the extent is over 1e150 (no proof is tried then).
+bool translate_corners(const PairCorners& x0, const PairCorners& x1, PairCorners& a, PairCorners& b, double& m)
 {
-    // The same translation, extent and bound as swept_check's fixed axes (n as given).
-    const double n1 = axis.cwiseAbs().sum();
-    if (!(n1 > 0.0) || !std::isfinite(n1) || !(sep >= 0.0) || !std::isfinite(sep)) return 0.0;
     for (std::size_t k = 0; k < 4; ++k)
-        if (!x0[k].allFinite() || !x1[k].allFinite()) return 0.0;
-    PairCorners a, b;
-    double m = 0.0;
+        if (!x0[k].allFinite() || !x1[k].allFinite()) return false;
+    m = 0.0;
     for (std::size_t k = 0; k < 4; ++k) {
         a[k] = x0[k] - x0[0];
         b[k] = x1[k] - x0[0];
         m = std::max({m, a[k].cwiseAbs().maxCoeff(), b[k].cwiseAbs().maxCoeff()});
     }
-    if (!(m <= 1e150)) return 0.0;
+    return m <= 1e150;
+}
+}  // namespace
+
+double plane_slack(PrimitivePair kind, const PairCorners& x0, const PairCorners& x1, double sep, const Vec3& axis)
+{
+    // The same translation, extent and bound as swept_check's fixed axes (n as given).
+    const double n1 = axis.cwiseAbs().sum();
+    if (!(n1 > 0.0) || !std::isfinite(n1) || !(sep >= 0.0) || !std::isfinite(sep)) return 0.0;
+    PairCorners a, b;
+    double m = 0.0;
+    if (!translate_corners(x0, x1, a, b, m)) return 0.0;
     double bound = 0.0;
     const std::size_t na = kind == PrimitivePair::vertex_face ? 1 : 2;
     return fixed_plane_apart(na, a, b, axis, m, sep, bound) ? slack_of(bound, sep) : 0.0;
@@ -228,17 +239,10 @@ SweptCheck swept_check(PrimitivePair kind, const PairCorners& x0, const PairCorn
 {
     SweptCheck out;
     out.close = true;
-    // Translate by the first corner (error of each difference <= u of its magnitude).
-    for (std::size_t k = 0; k < 4; ++k)
-        if (!x0[k].allFinite() || !x1[k].allFinite()) return out;  // NaN or Inf: "close"
     PairCorners a, b;
     double m = 0.0;
-    for (std::size_t k = 0; k < 4; ++k) {
-        a[k] = x0[k] - x0[0];
-        b[k] = x1[k] - x0[0];
-        m = std::max({m, a[k].cwiseAbs().maxCoeff(), b[k].cwiseAbs().maxCoeff()});
-    }
-    if (!(m <= 1e150) || !(sep >= 0.0) || !std::isfinite(sep)) return out;  // huge: "close"
+    // NaN, Inf or huge corners, or no valid separation: "close".
+    if (!translate_corners(x0, x1, a, b, m) || !(sep >= 0.0) || !std::isfinite(sep)) return out;
     // The separation min(sep, dist0 / 2) is computed only when a first interval is not proven
     // farther than sep apart (most pairs are proven at once; an interval proven with the larger
     // value is proven with the smaller one).
