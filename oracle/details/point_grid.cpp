@@ -16,6 +16,9 @@ constexpr double kMaxCellsPerAxis = 0x1p20;
 // Tasks per thread of the sweep (the cells' work is uneven); points per chunk of the binning.
 constexpr std::size_t kTasksPerThread = 4;
 constexpr std::size_t kPointGrain = 4096;
+// From this many points on, two threads sort a half each and merge: at 128 x 128 (16,384 points,
+// 16 key bits) the serial sort was a third of the two-thread call, the merge is a pass of moves.
+constexpr std::size_t kSplitSortMin = 4096;
 
 }  // namespace
 
@@ -54,9 +57,17 @@ void PointGrid::bin(const Positions& x, double r, WorkerPool& pool)
     }
     m_entries.resize(n);
     m_tmp.resize(n);
+    m_px.resize(n);
+    m_py.resize(n);
+    m_pz.resize(n);
+    m_id.resize(n);
     const std::uint64_t dz = m_dims[2], dyz = m_dims[1] * m_dims[2];
-    m_chunk_bits.assign(chunks, 0);
-    pool.for_chunks(n, kPointGrain, [&](std::size_t begin, std::size_t end) {
+    // Each part's keys, then the part sorted by key, stably (so by index within a cell): a serial
+    // LSD radix sort over the bits its keys use, kRadixBits a pass, on the part's own thread.
+    const std::size_t parts = pool.threads() > 1 && n >= kSplitSortMin ? 2 : 1;
+    const Entry* run[2] = {nullptr, nullptr};
+    pool.for_tasks(parts, [&](std::size_t part) {
+        const std::size_t begin = part * n / parts, end = (part + 1) * n / parts;
         std::uint64_t any = 0;
         for (std::size_t k = begin; k < end; ++k) {
             std::uint64_t c[3];
@@ -69,32 +80,41 @@ void PointGrid::bin(const Positions& x, double r, WorkerPool& pool)
             m_entries[k] = {c[0] * dyz + c[1] * dz + c[2], static_cast<std::uint32_t>(k)};
             any |= m_entries[k].key;
         }
-        m_chunk_bits[begin / kPointGrain] = any;
+        Entry* from = m_entries.data() + begin;
+        Entry* to = m_tmp.data() + begin;
+        for (int shift = 0; shift < std::bit_width(any); shift += kRadixBits) {
+            radix_pass(from, to, end - begin, shift, [](const Entry& e) { return e.key; });
+            std::swap(from, to);
+        }
+        run[part] = from;
     });
-    // By key, stably (so by index within a cell): the bits in use, kRadixBits a pass.
-    std::uint64_t any = 0;
-    for (const std::uint64_t b : m_chunk_bits) any |= b;
-    Entry* from = m_entries.data();
-    Entry* to = m_tmp.data();
-    for (int shift = 0; shift < std::bit_width(any); shift += kRadixBits) {
-        parallel_radix_pass(
-            pool, from, to, n, shift, [](const Entry& e) { return e.key; }, m_counts);
-        std::swap(from, to);
-    }
-    const Entry* sorted = from;
-    m_px.resize(n);
-    m_py.resize(n);
-    m_pz.resize(n);
-    m_id.resize(n);
-    pool.for_chunks(n, kPointGrain, [&](std::size_t begin, std::size_t end) {
+    // The points gathered in cell order: from the one sorted part, or from the merge of the two
+    // (the first part's entries first among equal keys, so still by index within a cell), in
+    // pieces of equal output length, each gathering its own.
+    const Entry* sorted = run[0];
+    const auto gather = [&](const Entry* e, std::size_t begin, std::size_t end) {
         for (std::size_t s = begin; s < end; ++s) {
-            const std::uint32_t id = sorted[s].id;
+            const std::uint32_t id = e[s].id;
             m_px[s] = p[3 * id];
             m_py[s] = p[3 * id + 1];
             m_pz[s] = p[3 * id + 2];
             m_id[s] = id;
         }
-    });
+    };
+    if (parts == 1) {
+        pool.for_chunks(n, kPointGrain, [&](std::size_t begin, std::size_t end) { gather(sorted, begin, end); });
+    } else {
+        m_merged.resize(n);
+        const std::size_t na = n / 2, nb = n - na, pieces = static_cast<std::size_t>(pool.threads());
+        pool.for_tasks(pieces, [&](std::size_t q) {
+            const std::size_t d0 = q * n / pieces, d1 = (q + 1) * n / pieces;
+            const std::size_t i0 = merge_split(run[0], na, run[1], nb, d0),
+                              i1 = merge_split(run[0], na, run[1], nb, d1);
+            std::merge(run[0] + i0, run[0] + i1, run[1] + (d0 - i0), run[1] + (d1 - i1), m_merged.data() + d0);
+            gather(m_merged.data(), d0, d1);
+        });
+        sorted = m_merged.data();
+    }
     m_cell_key.clear();
     m_cell_begin.clear();
     for (std::size_t s = 0; s < n; ++s)
@@ -190,13 +210,7 @@ void PointGrid::sweep(double r, WorkerPool& pool, Decide decide, const void* kee
         const std::size_t first = t == 0 ? 0 : cut(t), last = cut(t + 1);
         sweep_cells(first, last, r, decide, keep, m_found[t], m_hits[t]);
     });
-    m_offsets.assign(tasks + 1, 0);
-    for (std::size_t t = 0; t < tasks; ++t) m_offsets[t + 1] = m_offsets[t] + m_found[t].size();
-    out.resize(m_offsets[tasks]);
-    pool.for_tasks(tasks, [&](std::size_t t) {
-        std::copy(m_found[t].begin(), m_found[t].end(), out.begin() + static_cast<std::ptrdiff_t>(m_offsets[t]));
-    });
-    parallel_sort(pool, out, m_sort_tmp);
+    parallel_sort_concat(pool, m_found, tasks, out, m_sort_tmp);
 }
 
 }  // namespace fixdec::oracle

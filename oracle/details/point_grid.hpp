@@ -14,15 +14,16 @@
 //
 // Sweep. The cells are keyed (x * dims_y + y) * dims_z + z (one padding cell on each side, so a
 // neighbour's key never wraps), the points sorted by key (LSD radix sort; within a cell by index)
-// and gathered in that order (the bounds, the keys, each radix pass and the gathering in chunks on
-// the pool's threads), and each occupied cell meets its forward neighbours as five runs of
+// and gathered in that order (the bounds in chunks on the pool's threads; from 4,096 points on two
+// threads, each half keyed and sorted on its own thread, then merged and gathered in one piece per
+// thread), and each occupied cell meets its forward neighbours as five runs of
 // contiguous keys: its own cell with the next in z, and four rows of three cells. A pair is kept
 // when its squared distance in doubles is not certainly above r^2 (the bound of
 // exact_closer_than's filter), keep(i, j) holds and the exact point_point_closer says so.
 //
 // Threads: the occupied cells are cut at quantiles of the points into tasks (4 per thread), each
-// writing its own pairs; the pairs are then put together and sorted (parallel_sort), so the output
-// is the same for every thread count. Buffers are kept from one call to the next.
+// writing its own pairs; the pairs are then put together and sorted in the same parts
+// (parallel_sort_concat), so the output is the same for every thread count. Buffers are kept from one call to the next.
 #pragma once
 
 #include "core/types.hpp"
@@ -46,6 +47,7 @@ private:
     struct Entry {
         std::uint64_t key;
         std::uint32_t id;
+        bool operator<(const Entry& o) const { return key < o.key; }  // by key only (the merge keeps ties in order)
     };
     using Decide = bool (*)(const void* keep, std::uint32_t i, std::uint32_t j);
     void bin(const Positions& x, double r, WorkerPool& pool);
@@ -57,17 +59,14 @@ private:
         double lo[3], hi[3];
     };
     std::uint64_t m_dims[3] = {0, 0, 0};
-    std::vector<Bounds> m_chunk_bounds;       // per chunk of points: its quarter coordinates' bounds
-    std::vector<std::uint64_t> m_chunk_bits;  // per chunk: the key bits in use
-    std::vector<std::size_t> m_counts;        // the radix passes' per-chunk digit counts
-    std::vector<Entry> m_entries, m_tmp;
+    std::vector<Bounds> m_chunk_bounds;  // per chunk of points: its quarter coordinates' bounds
+    std::vector<Entry> m_entries, m_tmp, m_merged;
     std::vector<double> m_px, m_py, m_pz;   // in cell order
     std::vector<std::uint32_t> m_id;        // in cell order
     std::vector<std::uint64_t> m_cell_key;  // occupied cells ascending, then a sentinel
     std::vector<std::uint32_t> m_cell_begin;
     std::vector<std::vector<ParticlePair>> m_found;  // per task
     std::vector<std::vector<std::uint32_t>> m_hits;  // per task
-    std::vector<std::size_t> m_offsets;
     std::vector<ParticlePair> m_sort_tmp;
 };
 

@@ -156,32 +156,19 @@ void sort_run(T* first, std::size_t n, T* scratch)
     }
 }
 
-// Sorts `v` ascending: one part per thread sorted in parallel (sort_run), then merged pairwise,
-// each merge cut into one piece per thread (parallel_merge). The result is std::sort's for any
-// thread count when equal elements are indistinguishable (the oracles sort plain index pairs).
-// `tmp` is scratch, kept by the caller.
+// The merge rounds of parallel_sort: v holds `parts` sorted parts (part p is [p n / parts,
+// (p + 1) n / parts)); neighbouring runs are merged pairwise, each merge cut into one piece per
+// part (parallel_merge), a run without a partner copied, until v is one sorted run.
 template <class T>
-void parallel_sort(WorkerPool& pool, std::vector<T>& v, std::vector<T>& tmp)
+void merge_sorted_parts(WorkerPool& pool, std::size_t parts, std::vector<T>& v, std::vector<T>& tmp)
 {
-    const auto parts = static_cast<std::size_t>(pool.threads());
-    const auto bound = [&](std::size_t p, std::size_t of) { return p * v.size() / of; };
-    // Already ascending (as an engine's canonical pair list usually is): nothing to do.
-    if (std::is_sorted(v.begin(), v.end())) return;
+    const auto bound = [&](std::size_t p) { return p * v.size() / parts; };
     tmp.resize(v.size());  // exactly: the merge rounds swap the two
-    if (parts == 1 || v.size() < 4096) {
-        sort_run(v.data(), v.size(), tmp.data());
-        return;
-    }
-    pool.for_tasks(parts, [&](std::size_t p) {
-        sort_run(v.data() + bound(p, parts), bound(p + 1, parts) - bound(p, parts), tmp.data() + bound(p, parts));
-    });
-    // Sorted runs of `width` parts; each round merges neighbouring runs (a run without a
-    // partner is copied).
     for (std::size_t width = 1; width < parts; width *= 2) {
         const std::size_t runs = (parts + 2 * width - 1) / (2 * width);
         for (std::size_t r = 0; r < runs; ++r) {
-            const std::size_t a = bound(2 * r * width, parts), m = bound(std::min(parts, (2 * r + 1) * width), parts),
-                              e = bound(std::min(parts, (2 * r + 2) * width), parts);
+            const std::size_t a = bound(2 * r * width), m = bound(std::min(parts, (2 * r + 1) * width)),
+                              e = bound(std::min(parts, (2 * r + 2) * width));
             parallel_merge(pool, parts, v.begin() + static_cast<std::ptrdiff_t>(a), m - a,
                            v.begin() + static_cast<std::ptrdiff_t>(m), e - m,
                            tmp.begin() + static_cast<std::ptrdiff_t>(a));
@@ -190,46 +177,54 @@ void parallel_sort(WorkerPool& pool, std::vector<T>& v, std::vector<T>& tmp)
     }
 }
 
-// radix_pass (details/radix_sort.hpp) on the pool's threads: each of one chunk per thread counts
-// its digits, the offsets are laid out digit by digit and chunk by chunk within a digit (so the
-// pass stays stable: the same result as radix_pass), and each chunk scatters its own elements.
-// `counts` is scratch kept by the caller. Below 65,536 elements it is radix_pass on the caller:
-// a threaded pass costs more than it saves there (two parallel regions, 1-18 us each on the
-// 2-core VM depending on how long the workers waited, and the other core's share of the
-// elements to move, against ~25 us for a whole pass of 16,384 points; the contacts oracle at
-// 128 x 128 on two threads took 0.91x (accordion) and 0.97x (crumpled) of the time with the
-// threshold at 8,192).
-inline constexpr std::size_t kParallelRadixMin = 65536;
-
-template <class T, class Key>
-void parallel_radix_pass(WorkerPool& pool, const T* from, T* to, std::size_t n, int shift, Key&& key,
-                         std::vector<std::size_t>& counts)
+// The parts parallel_sort and parallel_sort_concat cut `n` elements into: one per thread, or
+// one below 4,096 elements.
+inline std::size_t sort_parts(const WorkerPool& pool, std::size_t n)
 {
-    constexpr std::size_t digits = std::size_t{1} << kRadixBits;
-    constexpr std::uint64_t mask = digits - 1;
-    const std::size_t chunks =
-        pool.threads() == 1 || n < kParallelRadixMin ? 1 : static_cast<std::size_t>(pool.threads());
-    if (chunks == 1) {
-        radix_pass(from, to, n, shift, key);
-        return;
-    }
-    counts.assign(chunks * digits, 0);
-    const auto bound = [&](std::size_t c) { return c * n / chunks; };
-    pool.for_tasks(chunks, [&](std::size_t c) {
-        std::size_t* count = counts.data() + c * digits;
-        for (std::size_t k = bound(c); k < bound(c + 1); ++k) ++count[(key(from[k]) >> shift) & mask];
-    });
-    std::size_t sum = 0;
-    for (std::size_t d = 0; d < digits; ++d)
-        for (std::size_t c = 0; c < chunks; ++c) {
-            const std::size_t v = counts[c * digits + d];
-            counts[c * digits + d] = sum;
-            sum += v;
+    return pool.threads() == 1 || n < 4096 ? 1 : static_cast<std::size_t>(pool.threads());
+}
+
+// Sorts `v` ascending: one part per thread sorted in parallel (sort_run), then merged pairwise
+// (merge_sorted_parts). The result is std::sort's for any thread count when equal elements are
+// indistinguishable (the oracles sort plain index pairs). `tmp` is scratch, kept by the caller.
+template <class T>
+void parallel_sort(WorkerPool& pool, std::vector<T>& v, std::vector<T>& tmp)
+{
+    // Already ascending (as an engine's canonical pair list usually is): nothing to do.
+    if (std::is_sorted(v.begin(), v.end())) return;
+    const std::size_t parts = sort_parts(pool, v.size());
+    tmp.resize(v.size());
+    const auto bound = [&](std::size_t p) { return p * v.size() / parts; };
+    pool.for_tasks(
+        parts, [&](std::size_t p) { sort_run(v.data() + bound(p), bound(p + 1) - bound(p), tmp.data() + bound(p)); });
+    merge_sorted_parts(pool, parts, v, tmp);
+}
+
+// v = the concatenation of lists[0, count), sorted ascending, as parallel_sort would leave it:
+// each part copies its share of the concatenation and sorts it in the same task.
+template <class T>
+void parallel_sort_concat(WorkerPool& pool, const std::vector<std::vector<T>>& lists, std::size_t count,
+                          std::vector<T>& v, std::vector<T>& tmp)
+{
+    std::size_t n = 0;
+    for (std::size_t l = 0; l < count; ++l) n += lists[l].size();
+    v.resize(n);
+    tmp.resize(n);
+    const std::size_t parts = sort_parts(pool, n);
+    const auto bound = [&](std::size_t p) { return p * n / parts; };
+    pool.for_tasks(parts, [&](std::size_t p) {
+        const std::size_t b0 = bound(p), b1 = bound(p + 1);
+        std::size_t at = 0;  // the first element of list l in the concatenation
+        for (std::size_t l = 0; l < count && at < b1; at += lists[l].size(), ++l) {
+            const std::size_t lo = std::max(at, b0), hi = std::min(at + lists[l].size(), b1);
+            if (lo < hi)
+                std::copy(lists[l].begin() + static_cast<std::ptrdiff_t>(lo - at),
+                          lists[l].begin() + static_cast<std::ptrdiff_t>(hi - at),
+                          v.begin() + static_cast<std::ptrdiff_t>(lo));
         }
-    pool.for_tasks(chunks, [&](std::size_t c) {
-        std::size_t* offset = counts.data() + c * digits;
-        for (std::size_t k = bound(c); k < bound(c + 1); ++k) to[offset[(key(from[k]) >> shift) & mask]++] = from[k];
+        sort_run(v.data() + b0, b1 - b0, tmp.data() + b0);
     });
+    merge_sorted_parts(pool, parts, v, tmp);
 }
 
 // out = make(k) for every k in [0, marked.size()) with marked[k], in k order (appended), counted

@@ -332,39 +332,31 @@ TEST(OracleThreads, RadixSortOfIndexPairsIsStdSort)
                 }
 }
 
-// The threaded radix pass is the one-thread pass, element for element: stable (equal digits keep
-// their order, told apart by a payload), at every digit position, below and above the size where
-// it splits.
-TEST(OracleThreads, ParallelRadixPassIsTheStablePass)
+// The sorted concatenation of a few lists (the contact search's per-task pairs) is std::sort of
+// their concatenation, for lists of every size (empty ones too) below and above the size where
+// the sort splits into one part per thread, the parts' bounds falling inside lists and between.
+TEST(OracleThreads, ParallelSortConcatIsStdSortOfTheConcatenation)
 {
-    struct Item {
-        std::uint64_t key;
-        std::uint32_t id;
-        bool operator==(const Item&) const = default;
-    };
-    std::mt19937_64 rng(23);
-    std::vector<std::size_t> counts;
+    std::mt19937 rng(31);
+    std::uniform_int_distribution<std::uint32_t> id(0, 5000);
+    const std::vector<std::vector<std::size_t>> shapes = {
+        {}, {0}, {7}, {4095}, {4096}, {3, 0, 5000, 1, 0}, {2048, 2048}, {1, 9000, 0, 0, 4321, 17}, {0, 0, 0}};
     for (int threads : {1, 2, 3})
-        for (const std::size_t n :
-             {std::size_t{100}, kParallelRadixMin - 1, kParallelRadixMin, 3 * kParallelRadixMin / 2})
-            for (const int shift : {0, 11, 22, 53}) {
-                std::vector<Item> from(n), to(n), expected(n);
-                for (std::size_t k = 0; k < n; ++k)
-                    from[k] = {rng() & 0xfffff0f0f0f0f0ffu, static_cast<std::uint32_t>(k)};
-                radix_pass(from.data(), expected.data(), n, shift, [](const Item& e) { return e.key; });
-                WorkerPool pool(threads);
-                pool.execute([&] {
-                    parallel_radix_pass(
-                        pool, from.data(), to.data(), n, shift, [](const Item& e) { return e.key; }, counts);
-                });
-                EXPECT_EQ(to, expected) << threads << " threads, " << n << ", shift " << shift;
-                // Stable: within one digit, by the original position.
-                const auto digit = [shift](const Item& e) { return (e.key >> shift) & ((1u << kRadixBits) - 1); };
-                for (std::size_t k = 1; k < n; ++k)
-                    ASSERT_TRUE(digit(to[k - 1]) < digit(to[k]) ||
-                                (digit(to[k - 1]) == digit(to[k]) && to[k - 1].id < to[k].id))
-                        << k;
+        for (const std::vector<std::size_t>& sizes : shapes) {
+            std::vector<std::vector<ParticlePair>> lists(sizes.size() + 1);  // one more, left out
+            std::vector<ParticlePair> expected;
+            for (std::size_t l = 0; l < sizes.size(); ++l) {
+                lists[l].resize(sizes[l]);
+                for (ParticlePair& p : lists[l]) p = {id(rng), id(rng)};
+                expected.insert(expected.end(), lists[l].begin(), lists[l].end());
             }
+            lists.back() = {{1, 2}, {3, 4}};
+            std::sort(expected.begin(), expected.end());
+            std::vector<ParticlePair> v = {{9, 9}}, tmp;  // replaced
+            WorkerPool pool(threads);
+            pool.execute([&] { parallel_sort_concat(pool, lists, sizes.size(), v, tmp); });
+            EXPECT_EQ(v, expected) << threads << " threads, " << sizes.size() << " lists, " << expected.size();
+        }
 }
 
 // A sorted list is left as it is; one out of order only across the seam of two checked pieces
