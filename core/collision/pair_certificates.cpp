@@ -24,27 +24,37 @@ void make_room(std::vector<T>& v, std::size_t n)
 {
     if (n > v.capacity()) v.reserve(std::max(n, 2 * v.capacity()));
 }
-}  // namespace
 
 template <class Pair>
-void PairCertificates::carry_over(std::vector<Pair>& keys, std::vector<Slot>& slots, const std::vector<Pair>& now,
-                                  std::vector<Slot>& scratch)
+bool strictly_ascending(const std::vector<Pair>& v)
+{
+    return std::adjacent_find(v.begin(), v.end(), [](const Pair& a, const Pair& b) { return !(a < b); }) == v.end();
+}
+}  // namespace
+
+// The slots of the pairs of `now` found in `keys` (both ascending: one merge pass), new ones for
+// the rest. A slot moves only to the same pair, so a list out of order would only lose
+// certificates; it starts them all over, as documented. `keys` was the `now` of the previous
+// carry (or a start-over's list), whose order that pass checked (keys_sorted).
+template <class Pair>
+void PairCertificates::carry_over(std::vector<Pair>& keys, bool& keys_sorted, std::vector<Slot>& slots,
+                                  const std::vector<Pair>& now, std::vector<Slot>& scratch)
 {
     make_room(scratch, now.size());
     make_room(slots, now.size());
     make_room(keys, now.size());
-    scratch.assign(now.size(), Slot{});
-    bool sorted = true;
+    scratch.resize(now.size());
+    bool sorted = keys_sorted;
     std::size_t j = 0;
     for (std::size_t i = 0; i < now.size() && sorted; ++i) {
         if (i > 0 && !(now[i - 1] < now[i])) sorted = false;
         while (j < keys.size() && keys[j] < now[i]) ++j;
-        if (j < keys.size() && keys[j] == now[i]) scratch[i] = slots[j];
+        scratch[i] = j < keys.size() && keys[j] == now[i] ? slots[j] : Slot{};
     }
-    for (std::size_t j2 = 1; j2 < keys.size() && sorted; ++j2) sorted = keys[j2 - 1] < keys[j2];
     if (!sorted) std::fill(scratch.begin(), scratch.end(), Slot{});
     slots.swap(scratch);
     keys.assign(now.begin(), now.end());
+    keys_sorted = sorted || strictly_ascending(keys);
 }
 
 void PairCertificates::update(const PrimitiveBroadphase& broadphase, const Positions& x0, const Positions& x1)
@@ -62,11 +72,13 @@ void PairCertificates::update(const PrimitiveBroadphase& broadphase, const Posit
         m_ee_keys.assign(broadphase.cached_edge_edges().begin(), broadphase.cached_edge_edges().end());
         m_vf.assign(m_vf_keys.size(), Slot{});
         m_ee.assign(m_ee_keys.size(), Slot{});
+        m_vf_keys_sorted = strictly_ascending(m_vf_keys);
+        m_ee_keys_sorted = strictly_ascending(m_ee_keys);
     } else {
         if (broadphase.list_version() != m_seen_rebuilds) {  // a new kept list: carry the certificates over
             m_seen_rebuilds = broadphase.list_version();
-            carry_over(m_vf_keys, m_vf, broadphase.cached_vertex_faces(), m_scratch);
-            carry_over(m_ee_keys, m_ee, broadphase.cached_edge_edges(), m_scratch);
+            carry_over(m_vf_keys, m_vf_keys_sorted, m_vf, broadphase.cached_vertex_faces(), m_scratch);
+            carry_over(m_ee_keys, m_ee_keys_sorted, m_ee, broadphase.cached_edge_edges(), m_scratch);
         }
         ++m_updates;
         // Each end's mean motion (the header: any vector is sound; a NaN or Inf one is not used).

@@ -93,11 +93,12 @@ private:
     std::vector<double> m_step_plain, m_step_relative;  // this call's travel per particle, both ways
     Positions m_prev0, m_prev1;
     template <class Pair>
-    static void carry_over(std::vector<Pair>& keys, std::vector<Slot>& slots, const std::vector<Pair>& now,
-                           std::vector<Slot>& scratch);
+    static void carry_over(std::vector<Pair>& keys, bool& keys_sorted, std::vector<Slot>& slots,
+                           const std::vector<Pair>& now, std::vector<Slot>& scratch);
     std::vector<Slot> m_vf, m_ee, m_scratch;
     std::vector<VertexFaceCandidate> m_vf_keys;  // the kept list the slots are for
     std::vector<EdgeEdgeCandidate> m_ee_keys;
+    bool m_vf_keys_sorted = true, m_ee_keys_sorted = true;  // strictly ascending (carry_over)
     std::uint64_t m_seen_rebuilds = ~std::uint64_t{0};
     int m_updates = 4096;  // calls since the last start-over (the first call starts over)
 };

@@ -128,10 +128,15 @@ PrimitiveTiles::PrimitiveTiles(const std::vector<Triangle>& triangles, const std
         s->e.reserve(3 * static_cast<std::size_t>(cap));
         s->t.reserve(cap);
     }
+    m_fv.reserve(m_v.size());
+    m_fe.reserve(m_e.size());
+    m_ft.reserve(m_t.size());
+    m_flags.resize(3 * static_cast<std::size_t>(cap));
+    m_filter_flags.resize(3 * static_cast<std::size_t>(cap));
 }
 
 void PrimitiveTiles::measure(Tile& tile, const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
-                             const std::vector<PrimitiveBox>& tbox) const
+                             const std::vector<PrimitiveBox>& tbox)
 {
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     bool finite = true;
@@ -145,9 +150,13 @@ void PrimitiveTiles::measure(Tile& tile, const std::vector<PrimitiveBox>& vbox, 
         lo = lo.cwiseMin(b.lo);
         hi = hi.cwiseMax(b.hi);
     });
+    for (std::uint32_t i = tile.v0; i < tile.v1; ++i) m_fv.set(i, FloatBox::of(vbox[m_v[i]]), m_v[i]);
+    for (std::uint32_t i = tile.e0; i < tile.e1; ++i) m_fe.set(i, FloatBox::of(ebox[m_e[i]]), m_e[i]);
+    for (std::uint32_t i = tile.t0; i < tile.t1; ++i) m_ft.set(i, FloatBox::of(tbox[m_t[i]]), m_t[i]);
     tile.wide = !finite;
     if (tile.wide) return;
     tile.box = {lo, hi};
+    tile.fbox = FloatBox::of(tile.box);
     tile.c = 0.5 * lo + 0.5 * hi;
     double r2 = 0.0;
     over([&](const PrimitiveBox& b) { r2 = std::max(r2, far_corner_sq(b, tile.c)); });
@@ -155,53 +164,70 @@ void PrimitiveTiles::measure(Tile& tile, const std::vector<PrimitiveBox>& vbox, 
     tile.wide = !(tile.radius <= kWideRadius);
 }
 
+// The float test first (it rejects exactly: box_lanes.hpp), then the double box and sphere tests.
 void PrimitiveTiles::filter(const Tile& own, const Tile& other, Survivors& s, const std::vector<PrimitiveBox>& vbox,
-                            const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox) const
+                            const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox)
 {
     s.v.clear();
     s.e.clear();
     s.t.clear();
-    const auto keep = [&](const PrimitiveBox& b) {
-        return other.wide || (boxes_overlap(b, other.box) && within(near_point_sq(b, other.c), other.radius));
+    std::uint8_t* flags = m_filter_flags.data();
+    const auto side = [&](const BoxLanes& lanes, std::uint32_t begin, std::uint32_t end,
+                          const std::vector<PrimitiveBox>& boxes, BoxLanes& out) {
+        if (other.wide) {
+            for (std::uint32_t i = begin; i < end; ++i) out.push_from(lanes, i);
+            return;
+        }
+        lanes.overlap_flags(other.fbox, begin, end, flags);
+        for (std::uint32_t i = begin; i < end; ++i) {
+            if (!flags[i - begin]) continue;
+            const PrimitiveBox& b = boxes[lanes.id(i)];
+            if (boxes_overlap(b, other.box) && within(near_point_sq(b, other.c), other.radius)) out.push_from(lanes, i);
+        }
     };
-    for (std::uint32_t i = own.v0; i < own.v1; ++i)
-        if (keep(vbox[m_v[i]])) s.v.push_back({vbox[m_v[i]], m_v[i]});
-    for (std::uint32_t i = own.e0; i < own.e1; ++i)
-        if (keep(ebox[m_e[i]])) s.e.push_back({ebox[m_e[i]], m_e[i]});
-    for (std::uint32_t i = own.t0; i < own.t1; ++i)
-        if (keep(tbox[m_t[i]])) s.t.push_back({tbox[m_t[i]], m_t[i]});
+    side(m_fv, own.v0, own.v1, vbox, s.v);
+    side(m_fe, own.e0, own.e1, ebox, s.e);
+    side(m_ft, own.t0, own.t1, tbox, s.t);
 }
 
-void PrimitiveTiles::pair(const Survivors& a, const Survivors& b, std::vector<VertexFaceCandidate>& vf,
-                          std::vector<EdgeEdgeCandidate>& ee)
+// Each box [a0, a1) of `a` against the boxes [b0, b1) of `b` (with later_only, the same lanes and
+// only the boxes after it): the float tests of one box in one vectorized pass, then the double
+// test of each that passed; on(id, id) for those that overlap.
+template <class On>
+void PrimitiveTiles::each_overlap(const BoxLanes& a, std::size_t a0, std::size_t a1,
+                                  const std::vector<PrimitiveBox>& abox, const BoxLanes& b, std::size_t b0,
+                                  std::size_t b1, const std::vector<PrimitiveBox>& bbox, bool later_only, On&& on)
 {
-    const auto vertex_face = [&](const std::vector<Member>& vs, const std::vector<Member>& ts) {
-        m_box_tests += vs.size() * ts.size();
-        for (const Member& v : vs)
-            for (const Member& t : ts)
-                if (boxes_overlap(v.box, t.box)) emit_vf(v.id, t.id, vf);
-    };
-    vertex_face(a.v, b.t);
-    vertex_face(b.v, a.t);
-    m_box_tests += a.e.size() * b.e.size();
-    for (const Member& p : a.e)
-        for (const Member& q : b.e)
-            if (boxes_overlap(p.box, q.box)) emit_ee(p.id, q.id, ee);
+    for (std::size_t i = a0; i < a1; ++i) {
+        const std::size_t begin = later_only ? i + 1 : b0;
+        if (begin >= b1) continue;
+        m_box_tests += b1 - begin;
+        b.overlap_flags(a.box(i), begin, b1, m_flags.data());
+        const PrimitiveBox& p = abox[a.id(i)];
+        for (std::size_t k = begin; k < b1; ++k)
+            if (m_flags[k - begin] && boxes_overlap(p, bbox[b.id(k)])) on(a.id(i), b.id(k));
+    }
+}
+
+void PrimitiveTiles::pair(const Survivors& a, const Survivors& b, const std::vector<PrimitiveBox>& vbox,
+                          const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
+                          std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee)
+{
+    const auto on_vf = [&](std::uint32_t v, std::uint32_t f) { emit_vf(v, f, vf); };
+    each_overlap(a.v, 0, a.v.size(), vbox, b.t, 0, b.t.size(), tbox, false, on_vf);
+    each_overlap(b.v, 0, b.v.size(), vbox, a.t, 0, a.t.size(), tbox, false, on_vf);
+    each_overlap(a.e, 0, a.e.size(), ebox, b.e, 0, b.e.size(), ebox, false,
+                 [&](std::uint32_t p, std::uint32_t q) { emit_ee(p, q, ee); });
 }
 
 void PrimitiveTiles::self_pair(const Tile& tile, const std::vector<PrimitiveBox>& vbox,
                                const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
                                std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee)
 {
-    m_box_tests += static_cast<std::uint64_t>(tile.v1 - tile.v0) * (tile.t1 - tile.t0);
-    for (std::uint32_t i = tile.v0; i < tile.v1; ++i)
-        for (std::uint32_t k = tile.t0; k < tile.t1; ++k)
-            if (boxes_overlap(vbox[m_v[i]], tbox[m_t[k]])) emit_vf(m_v[i], m_t[k], vf);
-    const std::uint64_t ne = tile.e1 - tile.e0;
-    m_box_tests += ne * (ne - (ne > 0)) / 2;
-    for (std::uint32_t i = tile.e0; i < tile.e1; ++i)
-        for (std::uint32_t k = i + 1; k < tile.e1; ++k)
-            if (boxes_overlap(ebox[m_e[i]], ebox[m_e[k]])) emit_ee(m_e[i], m_e[k], ee);
+    each_overlap(m_fv, tile.v0, tile.v1, vbox, m_ft, tile.t0, tile.t1, tbox, false,
+                 [&](std::uint32_t v, std::uint32_t f) { emit_vf(v, f, vf); });
+    each_overlap(m_fe, tile.e0, tile.e1, ebox, m_fe, tile.e0, tile.e1, ebox, true,
+                 [&](std::uint32_t p, std::uint32_t q) { emit_ee(p, q, ee); });
 }
 
 void PrimitiveTiles::find(const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
@@ -224,7 +250,7 @@ void PrimitiveTiles::find(const std::vector<PrimitiveBox>& vbox, const std::vect
         filter(a, b, m_sa, vbox, ebox, tbox);
         if (m_sa.v.empty() && m_sa.e.empty() && m_sa.t.empty()) return;
         filter(b, a, m_sb, vbox, ebox, tbox);
-        pair(m_sa, m_sb, vf, ee);
+        pair(m_sa, m_sb, vbox, ebox, tbox, vf, ee);
     };
     for (std::size_t i = 0; i < m_sweep.size(); ++i) {
         const Tile& a = m_tiles[m_sweep[i]];

@@ -24,6 +24,7 @@
 // tests decide those pairs as they would elsewhere (a NaN overlaps nothing).
 #pragma once
 
+#include "core/collision/details/box_lanes.hpp"
 #include "core/collision/primitive_candidates.hpp"
 
 #include <cstdint>
@@ -51,25 +52,29 @@ public:
 private:
     struct Tile {
         PrimitiveBox box{Vec3::Zero(), Vec3::Zero()};
+        FloatBox fbox;  // box in floats (box_lanes.hpp)
         Vec3 c = Vec3::Zero();
         double radius = 0.0;
         bool wide = false;
         std::uint32_t v0 = 0, v1 = 0, e0 = 0, e1 = 0, t0 = 0, t1 = 0;  // member ranges in m_v, m_e, m_t
     };
-    struct Member {
-        PrimitiveBox box{Vec3::Zero(), Vec3::Zero()};
-        std::uint32_t id;
-    };
+    // One side's members that pass the other tile's box and sphere, as float boxes with their ids.
     struct Survivors {
-        std::vector<Member> v, e, t;
+        BoxLanes v, e, t;
     };
 
+    // The tile's box and sphere, and its members' float boxes (m_fv, m_fe, m_ft).
     void measure(Tile& tile, const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
-                 const std::vector<PrimitiveBox>& tbox) const;
+                 const std::vector<PrimitiveBox>& tbox);
     void filter(const Tile& own, const Tile& other, Survivors& s, const std::vector<PrimitiveBox>& vbox,
-                const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox) const;
-    void pair(const Survivors& a, const Survivors& b, std::vector<VertexFaceCandidate>& vf,
-              std::vector<EdgeEdgeCandidate>& ee);
+                const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox);
+    template <class On>
+    void each_overlap(const BoxLanes& a, std::size_t a0, std::size_t a1, const std::vector<PrimitiveBox>& abox,
+                      const BoxLanes& b, std::size_t b0, std::size_t b1, const std::vector<PrimitiveBox>& bbox,
+                      bool later_only, On&& on);
+    void pair(const Survivors& a, const Survivors& b, const std::vector<PrimitiveBox>& vbox,
+              const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
+              std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee);
     void self_pair(const Tile& tile, const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
                    const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf,
                    std::vector<EdgeEdgeCandidate>& ee);
@@ -89,6 +94,9 @@ private:
     std::vector<Edge> m_edges;
     std::vector<Tile> m_tiles;
     std::vector<std::uint32_t> m_v, m_e, m_t;  // members, tile by tile
+    BoxLanes m_fv, m_fe, m_ft;                 // their float boxes of this call, in the same slots
+    std::vector<std::uint8_t> m_flags;         // one box's float tests against a run of boxes
+    std::vector<std::uint8_t> m_filter_flags;  // filter()'s, against the other tile's box
     std::vector<std::uint32_t> m_sweep, m_wide;
     Survivors m_sa, m_sb;
     std::uint64_t m_box_tests = 0, m_tile_pairs = 0;

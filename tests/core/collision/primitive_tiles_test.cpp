@@ -135,6 +135,32 @@ TEST(PrimitiveTiles, SamePairsAsTheGridOnDegenerateInputs)
     }
 }
 
+// The tile cull tests boxes in floats first and decides in doubles the pairs that pass: a vertex
+// box and a triangle box 1e-12 apart in x, the same float, are no pair (the grid's doubles), and
+// the same boxes touching exactly are one. Each tile reaches past the other's member (so both pass
+// the other tile's box and sphere, and only the member test decides).
+TEST(PrimitiveTiles, FloatBoxesThatTieAreDecidedInDoubles)
+{
+    for (const double gap : {1e-12, 0.0}) {
+        Positions x(3, 7);
+        x.col(0) = Vec3(0.1, 0.1, 0.1);  // the vertex
+        x.col(1) = Vec3(0.3, 5.0, 0.1);  // (so the vertex's tile reaches past the triangle's lowest x)
+        x.col(2) = Vec3(0.0, 0.2, 0.1);
+        x.col(3) = Vec3(0.1 + gap, 0.0, 0.0);  // the triangle's lowest x
+        x.col(4) = Vec3(0.2, 0.0, 1.0);
+        x.col(5) = Vec3(0.2, 1.0, 0.0);
+        x.col(6) = Vec3(0.05, 0.1, 2.0);  // its neighbour's far corner
+        ASSERT_EQ(static_cast<float>(x(0, 0)), static_cast<float>(x(0, 3)));
+        const std::vector<Triangle> tris = {{0, 1, 2}, {3, 4, 5}, {3, 5, 6}};
+        PrimitiveBroadphase tiles(tris, 7, PrimitiveCull::tiles, false);  // the cull alone: no Verlet skin
+        tiles.find(x, x, 0.0);
+        const auto& vf = tiles.vertex_face();
+        EXPECT_EQ(std::count(vf.begin(), vf.end(), VertexFaceCandidate{0, 1}), gap == 0.0 ? 1 : 0) << "gap " << gap;
+        EXPECT_EQ(std::count(vf.begin(), vf.end(), VertexFaceCandidate{0, 2}), 1) << "gap " << gap;
+        expect_same_pairs(tris, {x, x}, 0.0, "gap " + std::to_string(gap));
+    }
+}
+
 // Two one-triangle tiles (disconnected triangles are tiles of their own) whose boxes are equal
 // cubes meeting corner to corner on their diagonal: the spheres touch exactly (|ca - cb| =
 // Ra + Rb) and the touching vertex box reaches the other tile's sphere at exactly its radius, so a
