@@ -154,8 +154,6 @@ int margin_axis(const PairContact& c, int normal_at_end)
 
 // Pairs per parallel task: enough work to amortize the scheduling.
 constexpr std::size_t kGrain = 64;
-// Vertices per chunk of a full rebuild's search (edges: twice as many).
-constexpr std::size_t kRebuildGrain = 256;
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point start)
@@ -403,45 +401,31 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
     m_dirty_faces.clear();
     m_dirty_edges.clear();
 
-    // Vertex-face (the vertex is no corner of the face): each vertex's box against the face grid;
-    // edge-edge (no shared vertex, each unordered pair once as (low, high)): each edge's box
-    // against the edge grid, keeping the later edges (each pair is met from both sides). In
-    // chunks of vertices and of edges spread over the threads, each chunk's pairs in its own list,
-    // the lists then joined in chunk order (so the list does not depend on scheduling, and each
-    // edge's pairs are contiguous, which carry_over's look-ups walk in order).
-    const std::size_t ne = m_edges.size();
-    const std::size_t vf_chunks = (n + kRebuildGrain - 1) / kRebuildGrain;
-    const std::size_t ee_chunks = (ne + 2 * kRebuildGrain - 1) / (2 * kRebuildGrain);
-    if (m_chunk_pairs.size() < vf_chunks + ee_chunks) m_chunk_pairs.resize(vf_chunks + ee_chunks);
-    tbb::parallel_for(std::size_t{0}, vf_chunks + ee_chunks, [&](std::size_t c) {
-        std::vector<IndexPair>& out = m_chunk_pairs[c];
-        out.clear();
-        if (c < vf_chunks) {
-            const auto v0 = static_cast<std::uint32_t>(c * kRebuildGrain);
-            const auto v1 = static_cast<std::uint32_t>(std::min(n, (c + 1) * kRebuildGrain));
-            for (std::uint32_t v = v0; v < v1; ++v)
+    // Vertex-face (the vertex is no corner of the face): each vertex's box against the face
+    // grid; edge-edge (no shared vertex, each unordered pair once as (low, high)): one
+    // OverlapFinder pass over the edge boxes (a grid query per edge would meet each pair from
+    // both sides, and costs twice its instructions). Side by side.
+    tbb::parallel_invoke(
+        [&] {
+            m_vf.clear();
+            for (std::uint32_t v = 0; v < n; ++v)
                 m_face_grid.query(m_cached_vertex[v], m_cached_face, m_dirty_face, [&](std::uint32_t f) {
                     const Triangle& t = F[f];
-                    if (v != t[0] && v != t[1] && v != t[2]) out.push_back({v, f});
+                    if (v != t[0] && v != t[1] && v != t[2]) m_vf.push_back({v, f});
                 });
-            return;
-        }
-        const std::size_t k = c - vf_chunks;
-        const auto e0 = static_cast<std::uint32_t>(k * 2 * kRebuildGrain);
-        const auto e1 = static_cast<std::uint32_t>(std::min(ne, (k + 1) * 2 * kRebuildGrain));
-        for (std::uint32_t e = e0; e < e1; ++e) {
-            const Edge& a = m_edges[e];
-            m_edge_grid.query(m_cached_edge[e], m_cached_edge, m_dirty_edge, [&](std::uint32_t g) {
-                const Edge& b = m_edges[g];
-                if (g > e && a[0] != b[0] && a[0] != b[1] && a[1] != b[0] && a[1] != b[1]) out.push_back({e, g});
-            });
-        }
-    });
-    m_vf.clear();
-    m_ee.clear();
-    for (std::size_t c = 0; c < vf_chunks + ee_chunks; ++c)
-        (c < vf_chunks ? m_vf : m_ee)
-            .insert((c < vf_chunks ? m_vf : m_ee).end(), m_chunk_pairs[c].begin(), m_chunk_pairs[c].end());
+        },
+        [&] {
+            m_ee_finder.self_pairs(m_cached_edge, m_ee);
+            m_ee.erase(std::remove_if(m_ee.begin(), m_ee.end(),
+                                      [&](const IndexPair& p) {
+                                          const Edge& a = m_edges[p.first];
+                                          const Edge& b = m_edges[p.second];
+                                          return a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1];
+                                      }),
+                       m_ee.end());
+            for (IndexPair& p : m_ee)
+                if (p.first > p.second) std::swap(p.first, p.second);
+        });
     m_stats.carried_over +=
         carry_over(m_old_vf, m_old_vf_apart, m_old_vf_hint, n, m_vf, m_vf_apart, m_vf_hint) +
         carry_over(m_old_ee, m_old_ee_apart, m_old_ee_hint, m_edges.size(), m_ee, m_ee_apart, m_ee_hint);

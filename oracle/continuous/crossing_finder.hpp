@@ -10,9 +10,9 @@
 // edge plus its own motion), and a triangle's or an edge's cached box is the union of its
 // vertices'. The pairs whose cached boxes overlap, less the pairs that share a vertex, are kept:
 // each vertex's box against a uniform grid of the faces' (BoxGrid: each box binned in the cells
-// it covers, a pair reported from one cell only; exact comparisons), each edge's against the
-// grid of the edges' (the later ones), in chunks on the threads. A later call reuses them while
-// every vertex's start and end position lie in its cached box (exact comparisons): then every swept box lies in its cached
+// it covers, a pair reported from one cell only; exact comparisons), the edges' among themselves
+// by OverlapFinder. A later call reuses them while every vertex's start and
+// end position lie in its cached box (exact comparisons): then every swept box lies in its cached
 // box, so no pair whose swept boxes overlap is missing from the list. When a few vertices leave
 // their boxes (at most kPartialShare of them since the last full rebuild), only those get new
 // boxes, with their faces and edges, and only the pairs of those primitives are found again
@@ -169,8 +169,8 @@ private:
     SortedBoxes m_sorted_dirty_vertices, m_sorted_dirty_faces, m_sorted_dirty_edges;
     // Cached boxes (vertices, triangles, edges) and the candidate pairs they give.
     std::vector<Aabb> m_cached_vertex, m_cached_face, m_cached_edge;
-    std::vector<IndexPair> m_vf, m_ee;                  // (vertex, face), (edge, edge) with first < second
-    std::vector<std::vector<IndexPair>> m_chunk_pairs;  // a full rebuild's, per chunk
+    std::vector<IndexPair> m_vf, m_ee;  // (vertex, face), (edge, edge) with first < second
+    OverlapFinder m_ee_finder;
     // Per candidate: what decided it when its boxes last overlapped (pair_contact.hpp).
     std::vector<PairHint> m_vf_hint, m_ee_hint;
     // Per vertex, its travel since the last full rebuild (an upper bound), and the previous
