@@ -214,22 +214,15 @@ void CrossingFinder::set_mesh(std::size_t n, const std::vector<Triangle>& F)
 }
 
 // The certificates and hints of the pairs that a full rebuild finds again, from the list it
-// replaces (grouped by first index: counting sort), and new ones for the rest: a shape
-// certificate does not depend on the travel, which restarts, so it holds on; its travel
-// threshold is dropped. A hint only orders the steps. Returns how many certificates were carried.
+// replaces (grouped by first index: counting sort): a shape certificate does not depend on the
+// travel, which restarts, so it holds on; its travel threshold is dropped. A hint only orders
+// the steps. Returns how many certificates were carried.
 std::uint64_t CrossingFinder::carry_over(const std::vector<IndexPair>& old, const std::vector<StillApart>& old_apart,
                                          const std::vector<PairHint>& old_hint, std::size_t firsts,
                                          const std::vector<IndexPair>& now, std::vector<StillApart>& apart,
                                          std::vector<PairHint>& hint)
 {
-    // Every slot written once: carried, or new (resize keeps the old values it does not cut off).
-    apart.resize(now.size());
-    hint.resize(now.size());
-    if (old.empty()) {
-        std::fill(apart.begin(), apart.end(), StillApart{});
-        std::fill(hint.begin(), hint.end(), PairHint{});
-        return 0;
-    }
+    if (old.empty() || now.empty()) return 0;
     m_carry_begin.assign(firsts + 1, 0);
     for (const IndexPair& p : old) ++m_carry_begin[p.first + 1];
     for (std::size_t i = 0; i < firsts; ++i) m_carry_begin[i + 1] += m_carry_begin[i];
@@ -238,23 +231,18 @@ std::uint64_t CrossingFinder::carry_over(const std::vector<IndexPair>& old, cons
     for (std::size_t i = firsts; i > 0; --i) m_carry_begin[i] = m_carry_begin[i - 1];  // back to the starts
     m_carry_begin[0] = 0;
     std::uint64_t carried = 0;
-    for (std::size_t k = 0; k < now.size(); ++k) {
-        StillApart a{};
-        PairHint h{};
+    for (std::size_t k = 0; k < now.size(); ++k)
         for (std::uint32_t i = m_carry_begin[now[k].first]; i < m_carry_begin[now[k].first + 1]; ++i) {
             const std::uint32_t o = m_carry_order[i];
             if (old[o].second != now[k].second) continue;
-            h = old_hint[o];
+            hint[k] = old_hint[o];
             if (old_apart[o].budget > 0.0) {
-                a = old_apart[o];
-                a.threshold = 0.0;
+                apart[k] = old_apart[o];
+                apart[k].threshold = 0.0;
                 ++carried;
             }
             break;
         }
-        apart[k] = a;
-        hint[k] = h;
-    }
     return carried;
 }
 
@@ -426,6 +414,10 @@ void CrossingFinder::rebuild(const Positions& x_t0, const Positions& x_t1, const
             for (IndexPair& p : m_ee)
                 if (p.first > p.second) std::swap(p.first, p.second);
         });
+    m_vf_hint.assign(m_vf.size(), PairHint{});
+    m_ee_hint.assign(m_ee.size(), PairHint{});
+    m_vf_apart.assign(m_vf.size(), StillApart{});
+    m_ee_apart.assign(m_ee.size(), StillApart{});
     m_stats.carried_over +=
         carry_over(m_old_vf, m_old_vf_apart, m_old_vf_hint, n, m_vf, m_vf_apart, m_vf_hint) +
         carry_over(m_old_ee, m_old_ee_apart, m_old_ee_hint, m_edges.size(), m_ee, m_ee_apart, m_ee_hint);
