@@ -3,8 +3,7 @@
 // so two double boxes that overlap have float boxes that overlap: a float test that rejects is
 // exact, and the caller decides those that pass in doubles (floats that tie where the doubles do
 // not overlap). A NaN bound fails every float comparison, as it fails the double ones. The test of
-// one box against a run of boxes is a plain loop over contiguous floats that the compiler
-// vectorizes (SSE2 on the baseline, wider with FIXDEC_NATIVE).
+// one box against a run of boxes takes four boxes a step (overlap_bits).
 #pragma once
 
 #include "core/collision/primitive_candidates.hpp"
@@ -15,6 +14,10 @@
 #include <cstdint>
 #include <limits>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace fixdec::primitive_details {
 
@@ -46,9 +49,9 @@ public:
     void reserve(std::size_t n)
     {
         if (m_id.size() >= n) return;
-        for (int k = 0; k < 3; ++k) {
-            m_lo[k].resize(n);
-            m_hi[k].resize(n);
+        for (int k = 0; k < 3; ++k) {  // padded: overlap_bits reads whole groups of four
+            m_lo[k].resize(n + 4);
+            m_hi[k].resize(n + 4);
         }
         m_id.resize(n);
     }
@@ -72,19 +75,49 @@ public:
         m_id[m_n++] = other.m_id[i];
     }
     std::uint32_t id(std::size_t i) const { return m_id[i]; }
-    // flags[i - begin] = whether box i overlaps b, for i in [begin, end): branch-free, vectorized.
-    void overlap_flags(const FloatBox& b, std::size_t begin, std::size_t end, std::uint8_t* flags) const
+    // Bit k of words[k / 64] = whether box begin + k overlaps b (closed boxes), for begin + k < end;
+    // words[0, (end - begin + 63) / 64) are overwritten. Four boxes a step and no branch: SSE2
+    // where the target has it (every x86-64), else one at a time; the twins give the same bits
+    // (tests/core/collision/primitive_tiles_test.cpp).
+    void overlap_bits(const FloatBox& b, std::size_t begin, std::size_t end, std::uint64_t* words) const
     {
-        const float* lx = m_lo[0].data();
-        const float* ly = m_lo[1].data();
-        const float* lz = m_lo[2].data();
-        const float* hx = m_hi[0].data();
-        const float* hy = m_hi[1].data();
-        const float* hz = m_hi[2].data();
-        for (std::size_t i = begin; i < end; ++i)
-            flags[i - begin] = static_cast<std::uint8_t>((lx[i] <= b.hi[0]) & (b.lo[0] <= hx[i]) & (ly[i] <= b.hi[1]) &
-                                                         (b.lo[1] <= hy[i]) & (lz[i] <= b.hi[2]) & (b.lo[2] <= hz[i]));
+#if defined(__SSE2__)
+        overlap_bits_sse2(b, begin, end, words);
+#else
+        overlap_bits_scalar(b, begin, end, words);
+#endif
     }
+    void overlap_bits_scalar(const FloatBox& b, std::size_t begin, std::size_t end, std::uint64_t* words) const
+    {
+        const std::size_t count = clear_words(begin, end, words);
+        for (std::size_t k = 0; k < count; ++k) {
+            const std::size_t i = begin + k;
+            const bool o = (m_lo[0][i] <= b.hi[0]) & (b.lo[0] <= m_hi[0][i]) & (m_lo[1][i] <= b.hi[1]) &
+                           (b.lo[1] <= m_hi[1][i]) & (m_lo[2][i] <= b.hi[2]) & (b.lo[2] <= m_hi[2][i]);
+            words[k / 64] |= static_cast<std::uint64_t>(o) << (k % 64);
+        }
+    }
+#if defined(__SSE2__)
+    void overlap_bits_sse2(const FloatBox& b, std::size_t begin, std::size_t end, std::uint64_t* words) const
+    {
+        const std::size_t count = clear_words(begin, end, words);
+        const float *lx = m_lo[0].data(), *ly = m_lo[1].data(), *lz = m_lo[2].data();
+        const float *hx = m_hi[0].data(), *hy = m_hi[1].data(), *hz = m_hi[2].data();
+        const __m128 bhx = _mm_set1_ps(b.hi[0]), bhy = _mm_set1_ps(b.hi[1]), bhz = _mm_set1_ps(b.hi[2]);
+        const __m128 blx = _mm_set1_ps(b.lo[0]), bly = _mm_set1_ps(b.lo[1]), blz = _mm_set1_ps(b.lo[2]);
+        const auto axis = [](const float* lo, const float* hi, std::size_t i, __m128 bl, __m128 bh) {
+            return _mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(lo + i), bh), _mm_cmple_ps(bl, _mm_loadu_ps(hi + i)));
+        };
+        for (std::size_t k = 0; k < count; k += 4) {  // the storage is padded by four
+            const std::size_t i = begin + k;
+            const __m128 m =
+                _mm_and_ps(_mm_and_ps(axis(lx, hx, i, blx, bhx), axis(ly, hy, i, bly, bhy)), axis(lz, hz, i, blz, bhz));
+            std::uint64_t bits = static_cast<std::uint64_t>(_mm_movemask_ps(m));
+            if (count - k < 4) bits &= (std::uint64_t{1} << (count - k)) - 1;  // the padding lanes
+            words[k / 64] |= bits << (k % 64);
+        }
+    }
+#endif
     FloatBox box(std::size_t i) const
     {
         FloatBox b;
@@ -96,6 +129,12 @@ public:
     }
 
 private:
+    static std::size_t clear_words(std::size_t begin, std::size_t end, std::uint64_t* words)
+    {
+        const std::size_t count = end > begin ? end - begin : 0;
+        for (std::size_t w = 0; w < (count + 63) / 64; ++w) words[w] = 0;
+        return count;
+    }
     std::array<std::vector<float>, 3> m_lo, m_hi;
     std::vector<std::uint32_t> m_id;
     std::size_t m_n = 0;

@@ -131,8 +131,7 @@ PrimitiveTiles::PrimitiveTiles(const std::vector<Triangle>& triangles, const std
     m_fv.reserve(m_v.size());
     m_fe.reserve(m_e.size());
     m_ft.reserve(m_t.size());
-    m_flags.resize(3 * static_cast<std::size_t>(cap));
-    m_filter_flags.resize(3 * static_cast<std::size_t>(cap));
+    m_bits.resize((3 * static_cast<std::size_t>(cap) + 63) / 64);
 }
 
 void PrimitiveTiles::measure(Tile& tile, const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
@@ -171,19 +170,18 @@ void PrimitiveTiles::filter(const Tile& own, const Tile& other, Survivors& s, co
     s.v.clear();
     s.e.clear();
     s.t.clear();
-    std::uint8_t* flags = m_filter_flags.data();
     const auto side = [&](const BoxLanes& lanes, std::uint32_t begin, std::uint32_t end,
                           const std::vector<PrimitiveBox>& boxes, BoxLanes& out) {
         if (other.wide) {
             for (std::uint32_t i = begin; i < end; ++i) out.push_from(lanes, i);
             return;
         }
-        lanes.overlap_flags(other.fbox, begin, end, flags);
-        for (std::uint32_t i = begin; i < end; ++i) {
-            if (!flags[i - begin]) continue;
+        lanes.overlap_bits(other.fbox, begin, end, m_bits.data());
+        for_each_bit(end - begin, [&](std::size_t k) {
+            const std::size_t i = begin + k;
             const PrimitiveBox& b = boxes[lanes.id(i)];
             if (boxes_overlap(b, other.box) && within(near_point_sq(b, other.c), other.radius)) out.push_from(lanes, i);
-        }
+        });
     };
     side(m_fv, own.v0, own.v1, vbox, s.v);
     side(m_fe, own.e0, own.e1, ebox, s.e);
@@ -202,10 +200,11 @@ void PrimitiveTiles::each_overlap(const BoxLanes& a, std::size_t a0, std::size_t
         const std::size_t begin = later_only ? i + 1 : b0;
         if (begin >= b1) continue;
         m_box_tests += b1 - begin;
-        b.overlap_flags(a.box(i), begin, b1, m_flags.data());
+        b.overlap_bits(a.box(i), begin, b1, m_bits.data());
         const PrimitiveBox& p = abox[a.id(i)];
-        for (std::size_t k = begin; k < b1; ++k)
-            if (m_flags[k - begin] && boxes_overlap(p, bbox[b.id(k)])) on(a.id(i), b.id(k));
+        for_each_bit(b1 - begin, [&](std::size_t k) {
+            if (boxes_overlap(p, bbox[b.id(begin + k)])) on(a.id(i), b.id(begin + k));
+        });
     }
 }
 

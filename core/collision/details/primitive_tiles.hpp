@@ -27,6 +27,7 @@
 #include "core/collision/details/box_lanes.hpp"
 #include "core/collision/primitive_candidates.hpp"
 
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -95,8 +96,15 @@ private:
     std::vector<Tile> m_tiles;
     std::vector<std::uint32_t> m_v, m_e, m_t;  // members, tile by tile
     BoxLanes m_fv, m_fe, m_ft;                 // their float boxes of this call, in the same slots
-    std::vector<std::uint8_t> m_flags;         // one box's float tests against a run of boxes
-    std::vector<std::uint8_t> m_filter_flags;  // filter()'s, against the other tile's box
+    std::vector<std::uint64_t> m_bits;         // one box's float tests against a run of boxes (bits)
+    // f(k) for every set bit k < count of m_bits, ascending.
+    template <class F>
+    void for_each_bit(std::size_t count, F&& f) const
+    {
+        for (std::size_t w = 0; w < (count + 63) / 64; ++w)
+            for (std::uint64_t bits = m_bits[w]; bits != 0; bits &= bits - 1)
+                f(64 * w + static_cast<std::size_t>(std::countr_zero(bits)));
+    }
     std::vector<std::uint32_t> m_sweep, m_wide;
     Survivors m_sa, m_sb;
     std::uint64_t m_box_tests = 0, m_tile_pairs = 0;

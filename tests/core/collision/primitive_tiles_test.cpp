@@ -3,6 +3,7 @@
 // element by element the same pairs, the tiles' already in the canonical order, on crumpled and
 // accordion frames and on degenerate inputs, over calls that rebuild and calls that reuse.
 #include "core/cloth/synthetic_configurations.hpp"
+#include "core/collision/details/box_lanes.hpp"
 #include "core/collision/primitive_broadphase.hpp"
 #include "core/collision/swept_ccd.hpp"
 #include "core/response/proximity.hpp"
@@ -133,6 +134,58 @@ TEST(PrimitiveTiles, SamePairsAsTheGridOnDegenerateInputs)
         expect_same_pairs({}, {x, x}, m, "no triangles");
         expect_same_pairs({{0, 1, 2}}, {x, x}, m, "one triangle");
     }
+}
+
+// BoxLanes::overlap_bits: the SSE2 twin gives the scalar one's bits, which are the float test's,
+// on random boxes with ties, NaN and infinite bounds, for runs of every length from every offset
+// (the padding lanes of the last group of four masked off).
+TEST(PrimitiveTiles, BoxLaneBitsAreTheFloatTest)
+{
+    using primitive_details::BoxLanes;
+    using primitive_details::FloatBox;
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> grid(0, 6);
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const auto random_box = [&] {
+        FloatBox b;
+        for (int k = 0; k < 3; ++k) {
+            const float a = 0.5f * static_cast<float>(grid(rng)), c = 0.5f * static_cast<float>(grid(rng));
+            b.lo[k] = std::min(a, c);
+            b.hi[k] = std::max(a, c);
+        }
+        const int odd = grid(rng);
+        if (odd == 0) b.lo[grid(rng) % 3] = nan;
+        if (odd == 1) b.hi[grid(rng) % 3] = inf;
+        return b;
+    };
+    BoxLanes lanes;
+    lanes.reserve(150);
+    for (std::uint32_t i = 0; i < 150; ++i) lanes.push(random_box(), i);
+    std::uint64_t scalar[3];
+    std::size_t hits = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const FloatBox q = random_box();
+        for (std::size_t begin = 0; begin < 150; begin += 7)
+            for (std::size_t end = begin; end <= 150; end += 13) {
+                lanes.overlap_bits_scalar(q, begin, end, scalar);
+                for (std::size_t k = 0; begin + k < end; ++k) {
+                    const FloatBox b = lanes.box(begin + k);
+                    bool o = true;
+                    for (int a = 0; a < 3; ++a) o = o && b.lo[a] <= q.hi[a] && q.lo[a] <= b.hi[a];
+                    ASSERT_EQ(((scalar[k / 64] >> (k % 64)) & 1) != 0, o) << begin << " " << k;
+                    hits += o ? 1 : 0;
+                }
+                for (std::size_t k = end - begin; k < 64 * ((end - begin + 63) / 64); ++k)
+                    ASSERT_EQ((scalar[k / 64] >> (k % 64)) & 1, 0u);  // nothing past the run
+#if defined(__SSE2__)
+                std::uint64_t simd[3] = {~std::uint64_t{0}, ~std::uint64_t{0}, ~std::uint64_t{0}};
+                lanes.overlap_bits_sse2(q, begin, end, simd);
+                for (std::size_t w = 0; w < (end - begin + 63) / 64; ++w)
+                    ASSERT_EQ(simd[w], scalar[w]) << begin << " " << end << " word " << w;
+#endif
+            }
+    }
+    EXPECT_GT(hits, 1000u);
 }
 
 // The tile cull tests boxes in floats first and decides in doubles the pairs that pass: a vertex
