@@ -17,11 +17,13 @@
 // member of tile B overlaps B's box and comes within R_B of c_B. Tile pairs are kept when their
 // boxes overlap (a sweep over the boxes' low x) and their spheres do; in each kept pair, each
 // side's primitives are filtered against the other tile's box and sphere, and the survivors are
-// tested box against box, exactly as the grid does. Every test that rejects is widened by 2^-30
-// relative (the rounding of the distances is far below that), so no overlapping pair is lost. A
-// tile with a non-finite box or a radius above 2^500 (a NaN or flung vertex) is `wide`: paired with
-// every tile and filtering nothing, so a non-finite coordinate changes only the cost; the box
-// tests decide those pairs as they would elsewhere (a NaN overlaps nothing).
+// tested box against box, exactly as the grid does: in floats first, four boxes a step
+// (box_lanes.hpp: a float test that rejects is exact), the doubles deciding those that pass.
+// Every sphere test that rejects is widened by 2^-30 relative (the rounding of the distances is
+// far below that), so no overlapping pair is lost. A tile with a non-finite box or a radius above
+// 2^500 (a NaN or flung vertex) is `wide`: paired with every tile and filtering nothing, so a
+// non-finite coordinate changes only the cost; the box tests decide those pairs as they would
+// elsewhere (a NaN overlaps nothing).
 #pragma once
 
 #include "core/collision/details/box_lanes.hpp"
