@@ -1,6 +1,5 @@
 #include "core/collision/primitive_broadphase.hpp"
 
-#include "core/collision/details/box_grid.hpp"
 #include "core/collision/details/candidate_sort.hpp"
 #include "core/collision/details/primitive_tiles.hpp"
 
@@ -47,12 +46,6 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
     m_vf_src.reserve(8 * static_cast<std::size_t>(vertices));
     m_ee_src.reserve(8 * static_cast<std::size_t>(vertices));
     if (m_cull == PrimitiveCull::tiles && m_verlet) {
-        m_vgrid = std::make_unique<primitive_details::BoxGrid>();
-        m_egrid = std::make_unique<primitive_details::BoxGrid>();
-        m_tgrid = std::make_unique<primitive_details::BoxGrid>();
-        m_vgrid->reserve(vertices);
-        m_egrid->reserve(m_edges.size());
-        m_tgrid->reserve(m_tris.size());
         m_cebox.resize(m_edges.size());
         m_ctbox.resize(m_tris.size());
         // Each vertex's triangles (a triangle repeating a vertex lists it once) and edges.
@@ -77,12 +70,9 @@ PrimitiveBroadphase::PrimitiveBroadphase(const std::vector<Triangle>& triangles,
             if (m_edges[e].a < vertices) add(m_edges[e].a);
             if (m_edges[e].b < vertices) add(m_edges[e].b);
         });
-        for (auto* f : {&m_dirty_v, &m_now_v}) f->assign(vertices, 0);
-        for (auto* f : {&m_dirty_e, &m_now_e}) f->assign(m_edges.size(), 0);
-        for (auto* f : {&m_dirty_t, &m_now_t}) f->assign(m_tris.size(), 0);
-        for (auto* l : {&m_dirty_vs, &m_escaped}) l->reserve(vertices);
-        for (auto* l : {&m_dirty_es, &m_now_es}) l->reserve(m_edges.size());
-        for (auto* l : {&m_dirty_ts, &m_now_ts}) l->reserve(m_tris.size());
+        m_tile_dirty.assign(m_tiles->size(), 0);
+        m_dirty_tiles.reserve(m_tiles->size());
+        m_escaped.reserve(vertices);
         m_new_vf.reserve(4 * static_cast<std::size_t>(vertices));
         m_new_ee.reserve(8 * static_cast<std::size_t>(vertices));
         m_merged_vf.reserve(m_cvf.capacity());
@@ -220,11 +210,14 @@ bool PrimitiveBroadphase::find_changed(const Positions& x0, const Positions& x1,
         if (!in_cached_box(p, m_shift)) {
             // Out of its cached box: a partial rebuild for the few, else the whole search (the
             // boxes computed so far are current).
-            if (!partial_allowed() || m_dirty_vs.size() + m_escaped.size() >= n / kPartialShare) return false;
+            if (!partial_allowed()) return false;
             m_escaped.push_back(p);
         }
     }
-    if (!m_escaped.empty()) partial_rebuild(m_shift);
+    if (!m_escaped.empty()) {
+        if (!mark_dirty_tiles()) return false;
+        partial_rebuild(m_shift);
+    }
     const auto unite = [&](std::uint32_t i, std::uint32_t j) {
         return Box{m_vbox[i].lo.cwiseMin(m_vbox[j].lo), m_vbox[i].hi.cwiseMax(m_vbox[j].hi)};
     };
@@ -293,8 +286,7 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
         m_prev_mean = mean;
         m_have_prev = mean.allFinite();
     }
-    if (reuse &&
-        (m_escaped.empty() || (partial_allowed() && m_dirty_vs.size() + m_escaped.size() <= n / kPartialShare))) {
+    if (reuse && (m_escaped.empty() || (partial_allowed() && mark_dirty_tiles()))) {
         m_shift = shift;
         if (!m_escaped.empty()) partial_rebuild(shift);
     } else {
@@ -333,24 +325,41 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
         }
 }
 
-bool PrimitiveBroadphase::partial_allowed() const { return m_vgrid != nullptr && m_skin > 0.0; }
+bool PrimitiveBroadphase::partial_allowed() const
+{
+    return m_tiles != nullptr && m_verlet && m_skin > 0.0 && m_tiles->measured();
+}
+
+bool PrimitiveBroadphase::mark_dirty_tiles()
+{
+    const auto mark = [&](std::uint32_t t) {
+        if (!m_tile_dirty[t]) m_dirty_tiles.push_back(t);
+        m_tile_dirty[t] = 1;
+    };
+    const auto clear = [&] {
+        for (const std::uint32_t t : m_dirty_tiles) m_tile_dirty[t] = 0;
+        m_dirty_tiles.clear();
+    };
+    clear();
+    const std::size_t limit = std::max<std::size_t>(m_tiles->size() / kPartialTileShare, kPartialTilesMin);
+    for (const std::uint32_t v : m_escaped) {
+        mark(m_tiles->tile_of_vertex(v));
+        for (std::uint32_t i = m_vt_begin[v]; i < m_vt_begin[v + 1]; ++i) mark(m_tiles->tile_of_triangle(m_vt[i]));
+        for (std::uint32_t i = m_ve_begin[v]; i < m_ve_begin[v + 1]; ++i) mark(m_tiles->tile_of_edge(m_ve[i]));
+        if (m_dirty_tiles.size() > limit) {
+            clear();
+            return false;
+        }
+    }
+    return true;
+}
 
 void PrimitiveBroadphase::partial_rebuild(const Vec3& shift)
 {
     ++m_partial_rebuilds;
-    if (!m_grids_built) {  // the cached boxes as the last rebuild left them (nothing dirty yet)
-        m_vgrid->build(m_cbox);
-        m_egrid->build(m_cebox);
-        m_tgrid->build(m_ctbox);
-        m_grids_built = true;
-    }
     // The escaped vertices' new cached boxes (their swept boxes translated back by the shift,
     // rounded outward as in in_cached_box, grown by the skin), then their triangles' and edges'.
     const Eigen::Array3d err = 4e-16 * shift.array().abs();
-    const auto mark = [](std::vector<std::uint8_t>& flags, std::vector<std::uint32_t>& list, std::uint32_t i) {
-        if (!flags[i]) list.push_back(i);
-        flags[i] = 1;
-    };
     for (const std::uint32_t v : m_escaped) {
         const Box& b = m_vbox[v];
         const Vec3 lo = b.lo.array() - shift.array() - 4e-16 * b.lo.array().abs() - err;
@@ -358,76 +367,36 @@ void PrimitiveBroadphase::partial_rebuild(const Vec3& shift)
         const Vec3 ahead = m_ahead.col(v);
         m_cbox[v].lo = lo.cwiseMin(lo + ahead).array() - m_skin;
         m_cbox[v].hi = hi.cwiseMax(hi + ahead).array() + m_skin;
-        m_now_v[v] = 1;
-        mark(m_dirty_v, m_dirty_vs, v);
     }
-    m_now_ts.clear();
-    m_now_es.clear();
     for (const std::uint32_t v : m_escaped) {
         for (std::uint32_t i = m_vt_begin[v]; i < m_vt_begin[v + 1]; ++i) {
-            const std::uint32_t f = m_vt[i];
-            if (m_now_t[f]) continue;
-            mark(m_now_t, m_now_ts, f);
-            mark(m_dirty_t, m_dirty_ts, f);
-            const Box& p = m_cbox[m_tris[f][0]];
-            const Box& q = m_cbox[m_tris[f][1]];
-            const Box& r = m_cbox[m_tris[f][2]];
-            m_ctbox[f] = {p.lo.cwiseMin(q.lo).cwiseMin(r.lo), p.hi.cwiseMax(q.hi).cwiseMax(r.hi)};
+            const Triangle& t = m_tris[m_vt[i]];
+            const Box& p = m_cbox[t[0]];
+            const Box& q = m_cbox[t[1]];
+            const Box& r = m_cbox[t[2]];
+            m_ctbox[m_vt[i]] = {p.lo.cwiseMin(q.lo).cwiseMin(r.lo), p.hi.cwiseMax(q.hi).cwiseMax(r.hi)};
         }
         for (std::uint32_t i = m_ve_begin[v]; i < m_ve_begin[v + 1]; ++i) {
-            const std::uint32_t e = m_ve[i];
-            if (m_now_e[e]) continue;
-            mark(m_now_e, m_now_es, e);
-            mark(m_dirty_e, m_dirty_es, e);
-            const Box& p = m_cbox[m_edges[e].a];
-            const Box& q = m_cbox[m_edges[e].b];
-            m_cebox[e] = {p.lo.cwiseMin(q.lo), p.hi.cwiseMax(q.hi)};
+            const Edge& e = m_edges[m_ve[i]];
+            m_cebox[m_ve[i]] = {m_cbox[e.a].lo.cwiseMin(m_cbox[e.b].lo), m_cbox[e.a].hi.cwiseMax(m_cbox[e.b].hi)};
         }
     }
-    // Drop the changed primitives' pairs (the order stays canonical).
+    // Drop the pairs with a member of a dirty tile (the order stays canonical), find them again
+    // (the tiles' own partial pass: primitive_tiles.hpp), and merge them in, in the canonical order.
+    const primitive_details::PrimitiveTiles& tiles = *m_tiles;
     std::size_t kept = 0;
     for (const VertexFaceCandidate c : m_cvf)
-        if (!m_now_v[c.v] && !m_now_t[c.f]) m_cvf[kept++] = c;
+        if (!m_tile_dirty[tiles.tile_of_vertex(c.v)] && !m_tile_dirty[tiles.tile_of_triangle(c.f)]) m_cvf[kept++] = c;
     m_cvf.resize(kept);
     kept = 0;
     for (const EdgeEdgeCandidate c : m_cee)
-        if (!m_now_e[c.e0] && !m_now_e[c.e1]) m_cee[kept++] = c;
+        if (!m_tile_dirty[tiles.tile_of_edge(c.e0)] && !m_tile_dirty[tiles.tile_of_edge(c.e1)]) m_cee[kept++] = c;
     m_cee.resize(kept);
-    // Their pairs again: against the primitives the grids hold as they are, through the grids,
-    // and against the dirty ones directly; a pair of two changed primitives from one side only.
     m_new_vf.clear();
     m_new_ee.clear();
-    const auto add_vf = [&](std::uint32_t v, std::uint32_t f) {
-        const Triangle& t = m_tris[f];
-        if (t[0] != v && t[1] != v && t[2] != v) m_new_vf.push_back({v, f});
-    };
-    const auto add_ee = [&](std::uint32_t i, std::uint32_t j) {
-        const Edge& p = m_edges[i];
-        const Edge& q = m_edges[j];
-        if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b) m_new_ee.push_back({std::min(i, j), std::max(i, j)});
-    };
-    for (const std::uint32_t v : m_escaped) {  // against every triangle
-        const Box& b = m_cbox[v];
-        m_tgrid->query(b, m_ctbox, m_dirty_t, [&](std::uint32_t f) { add_vf(v, f); });
-        for (const std::uint32_t f : m_dirty_ts)
-            if (boxes_overlap(b, m_ctbox[f])) add_vf(v, f);
-    }
-    for (const std::uint32_t f : m_now_ts) {  // against every vertex that did not escape
-        const Box& b = m_ctbox[f];
-        m_vgrid->query(b, m_cbox, m_dirty_v, [&](std::uint32_t v) { add_vf(v, f); });
-        for (const std::uint32_t v : m_dirty_vs)
-            if (!m_now_v[v] && boxes_overlap(b, m_cbox[v])) add_vf(v, f);
-    }
-    for (const std::uint32_t e : m_now_es) {
-        const Box& b = m_cebox[e];
-        m_egrid->query(b, m_cebox, m_dirty_e, [&](std::uint32_t g) { add_ee(e, g); });
-        for (const std::uint32_t g : m_dirty_es)
-            if ((!m_now_e[g] || e < g) && boxes_overlap(b, m_cebox[g])) add_ee(e, g);
-    }
-    for (const std::uint32_t v : m_escaped) m_now_v[v] = 0;
-    for (const std::uint32_t f : m_now_ts) m_now_t[f] = 0;
-    for (const std::uint32_t e : m_now_es) m_now_e[e] = 0;
-    // Merged into the kept list in the canonical order.
+    m_tiles->find_partial(m_dirty_tiles, m_tile_dirty, m_cbox, m_cebox, m_ctbox, m_new_vf, m_new_ee);
+    for (const std::uint32_t t : m_dirty_tiles) m_tile_dirty[t] = 0;
+    m_dirty_tiles.clear();
     const auto merge_in = [](auto& list, auto& fresh, auto& merged) {
         std::sort(fresh.begin(), fresh.end());
         if (merged.capacity() < list.size() + fresh.size())
@@ -478,16 +447,9 @@ void PrimitiveBroadphase::rebuild(double margin)
         const auto edges = static_cast<std::uint32_t>(m_edges.size());
         m_vf_sorter->sort(m_cvf, n, static_cast<std::uint32_t>(m_tris.size()));
         m_ee_sorter->sort(m_cee, edges, edges);
-        if (m_vgrid) {  // the partial rebuilds' grids, and nothing dirty
+        if (m_verlet) {  // the cached boxes of the edges and triangles, for the partial rebuilds
             m_cebox.assign(m_ebox.begin(), m_ebox.end());
             m_ctbox.assign(m_tbox.begin(), m_tbox.end());
-            m_grids_built = false;  // at the first partial rebuild (when one comes)
-            for (const std::uint32_t v : m_dirty_vs) m_dirty_v[v] = 0;
-            for (const std::uint32_t e : m_dirty_es) m_dirty_e[e] = 0;
-            for (const std::uint32_t f : m_dirty_ts) m_dirty_t[f] = 0;
-            m_dirty_vs.clear();
-            m_dirty_es.clear();
-            m_dirty_ts.clear();
         }
         return;
     }

@@ -18,16 +18,17 @@
 // swept box, translated back by how far the mean of x1 moved since the rebuild (a common
 // translation changes no pair's overlap; rounded outward), lies in its grown box, filtered by
 // the overlap of the current swept boxes. With the tiles cull, a call where a few vertices' boxes
-// left their cached boxes (with the earlier such vertices since the last rebuild, at most
-// 1/kPartialShare of the vertices) does a partial rebuild instead (the continuous oracle's idea):
-// only those vertices get new cached boxes (their swept boxes, translated back, extended ahead
-// and grown by the skin), and only the pairs of their vertices, edges and triangles are found again, through grids
-// of the cached boxes the last rebuild left (details/box_grid.hpp; built at the first partial
-// rebuild after it, before that rebuild changes a box) and directly against the
-// primitives whose cached boxes changed since; the kept list stays every pair whose cached boxes
-// overlap, in the canonical order (the pairs found again are sorted and merged in), so the output
-// is the one a rebuild would give. Buffers are kept: after warm-up a call allocates nothing unless
-// the candidates or the grid entries outgrow every earlier call.
+// left their cached boxes does a partial rebuild instead (the continuous oracle's idea): only
+// those vertices get new cached boxes (their swept boxes, translated back, extended ahead and
+// grown by the skin), which changes the cached boxes of their edges and triangles; the tiles
+// holding any of these primitives are dirty, and when they are at most 1/kPartialTileShare of the
+// tiles (or kPartialTilesMin), the kept pairs with a member in a dirty tile are dropped and found again by the tiles'
+// own partial pass (details/primitive_tiles.hpp, find_partial: the dirty tiles measured again and
+// paired with every tile, the others as the last pass measured them, which is exact because none
+// of their members' cached boxes changed); so the kept list stays every pair whose cached boxes
+// overlap, in the canonical order (the pairs found again are sorted and merged in), and the output
+// is the one a rebuild would give. More dirty tiles: a rebuild. Buffers are kept: after warm-up a
+// call allocates nothing unless the candidates or the grid entries outgrow every earlier call.
 //
 // The cull of a rebuild (PrimitiveCull): `grid`, the uniform grid above, whose order is the grid's
 // (deterministic); or `tiles`, FixDeC's fixed clusters of triangles, edges and vertices with their
@@ -50,7 +51,6 @@ namespace fixdec {
 
 namespace primitive_details {
 class PrimitiveTiles;
-class BoxGrid;
 template <class Pair, std::uint32_t Pair::*First, std::uint32_t Pair::*Second>
 class CandidateSorter;
 }  // namespace primitive_details
@@ -59,9 +59,10 @@ enum class PrimitiveCull { grid, tiles };
 
 class PrimitiveBroadphase {
 public:
-    static constexpr std::uint32_t kPartialShare = 16;  // a partial rebuild for at most 1/16 of the vertices
-    static constexpr double kAheadCalls = 2.0;          // cached boxes reach two calls' motion ahead
-    static constexpr double kAheadCap = 8.0;            // at most 8 skins
+    static constexpr std::uint32_t kPartialTileShare = 16;  // a partial rebuild for at most 1/16 of the tiles,
+    static constexpr std::uint32_t kPartialTilesMin = 8;    // or 8 tiles when that is more
+    static constexpr double kAheadCalls = 2.0;              // cached boxes reach two calls' motion ahead
+    static constexpr double kAheadCap = 8.0;                // at most 8 skins
     PrimitiveBroadphase(const std::vector<Triangle>& triangles, std::uint32_t vertices,
                         PrimitiveCull cull = PrimitiveCull::grid, bool verlet_list = true, double skin_scale = 1.0);
     ~PrimitiveBroadphase();
@@ -133,6 +134,7 @@ private:
     void rebuild(double margin);
     void partial_rebuild(const Vec3& shift);
     bool partial_allowed() const;
+    bool mark_dirty_tiles();
     void set_swept_box(std::uint32_t p, const Positions& x0, const Positions& x1, double margin);
     bool in_cached_box(std::uint32_t p, const Vec3& shift) const;
     bool find_changed(const Positions& x0, const Positions& x1, const std::vector<std::uint8_t>& changed);
@@ -157,16 +159,13 @@ private:
     double m_cached_margin = 0.0, m_skin = 0.0;
     std::uint64_t m_rebuilds = 0, m_partial_rebuilds = 0, m_box_tests = 0;
     // The partial rebuilds (tiles cull with a Verlet list): the cached boxes of the edges and
-    // triangles (unions of m_cbox), each vertex's triangles and edges (compressed rows), grids of
-    // the cached boxes as the last rebuild left them, and the primitives whose cached boxes
-    // changed since (dirty: flags and lists); the vertices that left their boxes at this call
-    // and their primitives (now: flags and lists); scratch for the pairs found again.
+    // triangles (unions of m_cbox), each vertex's triangles and edges (compressed rows), the
+    // vertices that left their boxes at this call, the tiles of their primitives (dirty: flags
+    // and list), and scratch for the pairs found again.
     std::vector<Box> m_cebox, m_ctbox;
     std::vector<std::uint32_t> m_vt_begin, m_vt, m_ve_begin, m_ve;
-    std::unique_ptr<primitive_details::BoxGrid> m_vgrid, m_egrid, m_tgrid;
-    bool m_grids_built = false;
-    std::vector<std::uint8_t> m_dirty_v, m_dirty_e, m_dirty_t, m_now_v, m_now_e, m_now_t;
-    std::vector<std::uint32_t> m_dirty_vs, m_dirty_es, m_dirty_ts, m_escaped, m_now_es, m_now_ts;
+    std::vector<std::uint8_t> m_tile_dirty;
+    std::vector<std::uint32_t> m_dirty_tiles, m_escaped;
     std::vector<VertexFaceCandidate> m_new_vf, m_merged_vf;
     std::vector<EdgeEdgeCandidate> m_new_ee, m_merged_ee;
     Vec3 m_origin = Vec3::Zero();

@@ -119,6 +119,9 @@ PrimitiveTiles::PrimitiveTiles(const std::vector<Triangle>& triangles, const std
     };
     bucket(v_tile, m_v, &Tile::v0, &Tile::v1);
     bucket(e_tile, m_e, &Tile::e0, &Tile::e1);
+    m_tile_of_v = std::move(v_tile);
+    m_tile_of_e = std::move(e_tile);
+    m_tile_of_t = std::move(tile_of);
     m_sweep.reserve(m_tiles.size());
     m_wide.reserve(m_tiles.size());
     // A tile holds at most cap triangles, 3 cap edges and 3 cap vertices (cap for a tile of
@@ -244,30 +247,58 @@ void PrimitiveTiles::find(const std::vector<PrimitiveBox>& vbox, const std::vect
         const double la = m_tiles[a].box.lo.x(), lb = m_tiles[b].box.lo.x();
         return la < lb || (la == lb && a < b);
     });
-    const auto tile_pair = [&](const Tile& a, const Tile& b) {
-        ++m_tile_pairs;
-        filter(a, b, m_sa, vbox, ebox, tbox);
-        if (m_sa.v.empty() && m_sa.e.empty() && m_sa.t.empty()) return;
-        filter(b, a, m_sb, vbox, ebox, tbox);
-        pair(m_sa, m_sb, vbox, ebox, tbox, vf, ee);
-    };
     for (std::size_t i = 0; i < m_sweep.size(); ++i) {
         const Tile& a = m_tiles[m_sweep[i]];
         for (std::size_t j = i + 1; j < m_sweep.size(); ++j) {
             const Tile& b = m_tiles[m_sweep[j]];
             if (b.box.lo.x() > a.box.hi.x()) break;
-            if (!boxes_overlap(a.box, b.box)) continue;
-            const double reach = a.radius + b.radius;
-            if (!within((a.c - b.c).squaredNorm(), reach)) continue;
-            tile_pair(a, b);
+            if (tiles_meet(a, b)) tile_pair(a, b, vbox, ebox, tbox, vf, ee);
         }
     }
     for (std::size_t w = 0; w < m_wide.size(); ++w)
         for (std::uint32_t t = 0; t < m_tiles.size(); ++t)
-            if (t != m_wide[w] && (!m_tiles[t].wide || t > m_wide[w])) tile_pair(m_tiles[m_wide[w]], m_tiles[t]);
+            if (t != m_wide[w] && (!m_tiles[t].wide || t > m_wide[w]))
+                tile_pair(m_tiles[m_wide[w]], m_tiles[t], vbox, ebox, tbox, vf, ee);
     for (const Tile& t : m_tiles) {
         ++m_tile_pairs;
         self_pair(t, vbox, ebox, tbox, vf, ee);
+    }
+    m_measured = true;
+}
+
+bool PrimitiveTiles::tiles_meet(const Tile& a, const Tile& b) const
+{
+    if (a.wide || b.wide) return true;
+    return boxes_overlap(a.box, b.box) && within((a.c - b.c).squaredNorm(), a.radius + b.radius);
+}
+
+void PrimitiveTiles::tile_pair(const Tile& a, const Tile& b, const std::vector<PrimitiveBox>& vbox,
+                               const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
+                               std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee)
+{
+    ++m_tile_pairs;
+    filter(a, b, m_sa, vbox, ebox, tbox);
+    if (m_sa.v.empty() && m_sa.e.empty() && m_sa.t.empty()) return;
+    filter(b, a, m_sb, vbox, ebox, tbox);
+    pair(m_sa, m_sb, vbox, ebox, tbox, vf, ee);
+}
+
+void PrimitiveTiles::find_partial(const std::vector<std::uint32_t>& dirty, const std::vector<std::uint8_t>& is_dirty,
+                                  const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
+                                  const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf,
+                                  std::vector<EdgeEdgeCandidate>& ee)
+{
+    m_box_tests = m_tile_pairs = 0;
+    for (const std::uint32_t d : dirty) measure(m_tiles[d], vbox, ebox, tbox);
+    for (const std::uint32_t d : dirty) {
+        const Tile& a = m_tiles[d];
+        for (std::uint32_t t = 0; t < m_tiles.size(); ++t) {
+            if (t == d || (is_dirty[t] && t < d)) continue;  // two dirty tiles once, from the lower id
+            const Tile& b = m_tiles[t];
+            if (tiles_meet(a, b)) tile_pair(a, b, vbox, ebox, tbox, vf, ee);
+        }
+        ++m_tile_pairs;
+        self_pair(a, vbox, ebox, tbox, vf, ee);
     }
 }
 

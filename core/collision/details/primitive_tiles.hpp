@@ -48,6 +48,22 @@ public:
               const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf,
               std::vector<EdgeEdgeCandidate>& ee);
 
+    // After a find() on boxes that have since changed only for members of the `dirty` tiles
+    // (is_dirty: one flag per tile, set for exactly those): appends every pair the same find()
+    // would append that has a member of a dirty tile, each once, and no other pair. The dirty
+    // tiles are measured again; every other tile's sphere, box and float boxes stay as the
+    // earlier call measured them, which is why their members' boxes must not have changed.
+    void find_partial(const std::vector<std::uint32_t>& dirty, const std::vector<std::uint8_t>& is_dirty,
+                      const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
+                      const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf,
+                      std::vector<EdgeEdgeCandidate>& ee);
+    // find() has run (find_partial needs its measurements).
+    bool measured() const { return m_measured; }
+    // The tile of each vertex, edge and triangle (every primitive is in exactly one).
+    std::uint32_t tile_of_vertex(std::uint32_t v) const { return m_tile_of_v[v]; }
+    std::uint32_t tile_of_edge(std::uint32_t e) const { return m_tile_of_e[e]; }
+    std::uint32_t tile_of_triangle(std::uint32_t f) const { return m_tile_of_t[f]; }
+
     std::size_t size() const { return m_tiles.size(); }
     std::uint64_t box_tests() const { return m_box_tests; }    // primitive pair box tests, last find
     std::uint64_t tile_pairs() const { return m_tile_pairs; }  // kept tile pairs (self pairs included)
@@ -78,6 +94,11 @@ private:
     void pair(const Survivors& a, const Survivors& b, const std::vector<PrimitiveBox>& vbox,
               const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
               std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee);
+    // The tile pair test: both boxes and spheres meet (always, with a wide tile).
+    bool tiles_meet(const Tile& a, const Tile& b) const;
+    void tile_pair(const Tile& a, const Tile& b, const std::vector<PrimitiveBox>& vbox,
+                   const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
+                   std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee);
     void self_pair(const Tile& tile, const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
                    const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf,
                    std::vector<EdgeEdgeCandidate>& ee);
@@ -97,8 +118,10 @@ private:
     std::vector<Edge> m_edges;
     std::vector<Tile> m_tiles;
     std::vector<std::uint32_t> m_v, m_e, m_t;  // members, tile by tile
-    BoxLanes m_fv, m_fe, m_ft;                 // their float boxes of this call, in the same slots
-    std::vector<std::uint64_t> m_bits;         // one box's float tests against a run of boxes (bits)
+    std::vector<std::uint32_t> m_tile_of_v, m_tile_of_e, m_tile_of_t;
+    bool m_measured = false;
+    BoxLanes m_fv, m_fe, m_ft;          // their float boxes of this call, in the same slots
+    std::vector<std::uint64_t> m_bits;  // one box's float tests against a run of boxes (bits)
     // f(k) for every set bit k < count of m_bits, ascending.
     template <class F>
     void for_each_bit(std::size_t count, F&& f) const

@@ -305,16 +305,23 @@ TEST(PairCertificates, CarriedOverARebuildAndStartedOverAfter4096Calls)
     bp.find(s.x, s.x, 0.3);
     c.update(bp, s.x, s.x);
     c.set(PrimitivePair::vertex_face, source_of(bp), 0.1, c.travel(ids));
-    // The far triangle jumps: the list is rebuilt; the pair's certificate is carried over.
+    // The far triangle jumps: its tile's pairs are found again (a partial rebuild); the pair's
+    // certificate is carried over.
     Positions x = s.x;
     x.row(1).segment(6, 3).array() += 30.0;
     const auto before = bp.rebuilds();
     bp.find(x, x, 0.3);
     c.update(bp, x, x);
-    ASSERT_GT(bp.rebuilds(), before);
+    ASSERT_EQ(bp.rebuilds(), before);
+    ASSERT_EQ(bp.partial_rebuilds(), 1u);
+    EXPECT_TRUE(c.holds(PrimitivePair::vertex_face, source_of(bp), c.travel(ids)));
+    // Another margin: the list is rebuilt in full; carried over again.
+    bp.find(x, x, 0.31);
+    c.update(bp, x, x);
+    ASSERT_EQ(bp.rebuilds(), before + 1);
     EXPECT_TRUE(c.holds(PrimitivePair::vertex_face, source_of(bp), c.travel(ids)));
     for (int i = 0; i < 4096; ++i) {
-        bp.find(x, x, 0.3);
+        bp.find(x, x, 0.31);
         c.update(bp, x, x);
     }
     EXPECT_FALSE(c.holds(PrimitivePair::vertex_face, source_of(bp), c.travel(ids)));
