@@ -192,21 +192,26 @@ void PrimitiveTiles::filter(const Tile& own, const Tile& other, Survivors& s, co
 }
 
 // Each box [a0, a1) of `a` against the boxes [b0, b1) of `b` (with later_only, the same lanes and
-// only the boxes after it): the float tests of one box in one vectorized pass, then the double
-// test of each that passed; on(id, id) for those that overlap.
-template <class On>
+// only the boxes after it): the float tests of one box in one vectorized pass, then for each that
+// passed the admissibility of the pair (no shared vertex: ids only, cheaper than the boxes, and
+// most pairs of neighbouring primitives that pass share one) and the double test; on(id, id) for
+// the admissible pairs whose boxes overlap.
+template <class Admissible, class On>
 void PrimitiveTiles::each_overlap(const BoxLanes& a, std::size_t a0, std::size_t a1,
                                   const std::vector<PrimitiveBox>& abox, const BoxLanes& b, std::size_t b0,
-                                  std::size_t b1, const std::vector<PrimitiveBox>& bbox, bool later_only, On&& on)
+                                  std::size_t b1, const std::vector<PrimitiveBox>& bbox, bool later_only,
+                                  Admissible&& admissible, On&& on)
 {
     for (std::size_t i = a0; i < a1; ++i) {
         const std::size_t begin = later_only ? i + 1 : b0;
         if (begin >= b1) continue;
         m_box_tests += b1 - begin;
         b.overlap_bits(a.box(i), begin, b1, m_bits.data());
-        const PrimitiveBox& p = abox[a.id(i)];
+        const std::uint32_t ia = a.id(i);
+        const PrimitiveBox& p = abox[ia];
         for_each_bit(b1 - begin, [&](std::size_t k) {
-            if (boxes_overlap(p, bbox[b.id(begin + k)])) on(a.id(i), b.id(begin + k));
+            const std::uint32_t ib = b.id(begin + k);
+            if (admissible(ia, ib) && boxes_overlap(p, bbox[ib])) on(ia, ib);
         });
     }
 }
@@ -215,21 +220,31 @@ void PrimitiveTiles::pair(const Survivors& a, const Survivors& b, const std::vec
                           const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
                           std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee)
 {
-    const auto on_vf = [&](std::uint32_t v, std::uint32_t f) { emit_vf(v, f, vf); };
-    each_overlap(a.v, 0, a.v.size(), vbox, b.t, 0, b.t.size(), tbox, false, on_vf);
-    each_overlap(b.v, 0, b.v.size(), vbox, a.t, 0, a.t.size(), tbox, false, on_vf);
-    each_overlap(a.e, 0, a.e.size(), ebox, b.e, 0, b.e.size(), ebox, false,
-                 [&](std::uint32_t p, std::uint32_t q) { emit_ee(p, q, ee); });
+    const auto vf_ok = [&](std::uint32_t v, std::uint32_t f) { return admissible_vf(v, f); };
+    const auto ee_ok = [&](std::uint32_t p, std::uint32_t q) { return admissible_ee(p, q); };
+    const auto on_vf = [&](std::uint32_t v, std::uint32_t f) { vf.push_back({v, f}); };
+    const auto on_ee = [&](std::uint32_t p, std::uint32_t q) { ee.push_back({std::min(p, q), std::max(p, q)}); };
+    each_overlap(a.v, 0, a.v.size(), vbox, b.t, 0, b.t.size(), tbox, false, vf_ok, on_vf);
+    each_overlap(b.v, 0, b.v.size(), vbox, a.t, 0, a.t.size(), tbox, false, vf_ok, on_vf);
+    each_overlap(a.e, 0, a.e.size(), ebox, b.e, 0, b.e.size(), ebox, false, ee_ok, on_ee);
 }
 
 void PrimitiveTiles::self_pair(const Tile& tile, const std::vector<PrimitiveBox>& vbox,
                                const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
                                std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee)
 {
-    each_overlap(m_fv, tile.v0, tile.v1, vbox, m_ft, tile.t0, tile.t1, tbox, false,
-                 [&](std::uint32_t v, std::uint32_t f) { emit_vf(v, f, vf); });
-    each_overlap(m_fe, tile.e0, tile.e1, ebox, m_fe, tile.e0, tile.e1, ebox, true,
-                 [&](std::uint32_t p, std::uint32_t q) { emit_ee(p, q, ee); });
+    each_overlap(
+        m_fv, tile.v0, tile.v1, vbox, m_ft, tile.t0, tile.t1, tbox, false,
+        [&](std::uint32_t v, std::uint32_t f) { return admissible_vf(v, f); },
+        [&](std::uint32_t v, std::uint32_t f) {
+            vf.push_back({v, f});
+        });
+    each_overlap(
+        m_fe, tile.e0, tile.e1, ebox, m_fe, tile.e0, tile.e1, ebox, true,
+        [&](std::uint32_t p, std::uint32_t q) { return admissible_ee(p, q); },
+        [&](std::uint32_t p, std::uint32_t q) {
+            ee.push_back({std::min(p, q), std::max(p, q)});
+        });
 }
 
 void PrimitiveTiles::find(const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,

@@ -87,10 +87,10 @@ private:
                  const std::vector<PrimitiveBox>& tbox);
     void filter(const Tile& own, const Tile& other, Survivors& s, const std::vector<PrimitiveBox>& vbox,
                 const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox);
-    template <class On>
+    template <class Admissible, class On>
     void each_overlap(const BoxLanes& a, std::size_t a0, std::size_t a1, const std::vector<PrimitiveBox>& abox,
                       const BoxLanes& b, std::size_t b0, std::size_t b1, const std::vector<PrimitiveBox>& bbox,
-                      bool later_only, On&& on);
+                      bool later_only, Admissible&& admissible, On&& on);
     void pair(const Survivors& a, const Survivors& b, const std::vector<PrimitiveBox>& vbox,
               const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
               std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee);
@@ -102,16 +102,18 @@ private:
     void self_pair(const Tile& tile, const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
                    const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf,
                    std::vector<EdgeEdgeCandidate>& ee);
-    void emit_vf(std::uint32_t v, std::uint32_t f, std::vector<VertexFaceCandidate>& vf) const
+    // The pairs the broad phase reports at all: a vertex not a corner of the face, edges sharing
+    // no vertex.
+    bool admissible_vf(std::uint32_t v, std::uint32_t f) const
     {
         const Triangle& t = m_tris[f];
-        if (t[0] != v && t[1] != v && t[2] != v) vf.push_back({v, f});
+        return t[0] != v && t[1] != v && t[2] != v;
     }
-    void emit_ee(std::uint32_t i, std::uint32_t j, std::vector<EdgeEdgeCandidate>& ee) const
+    bool admissible_ee(std::uint32_t i, std::uint32_t j) const
     {
         const Edge& p = m_edges[i];
         const Edge& q = m_edges[j];
-        if (p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b) ee.push_back({std::min(i, j), std::max(i, j)});
+        return p.a != q.a && p.a != q.b && p.b != q.a && p.b != q.b;
     }
 
     std::vector<Triangle> m_tris;
