@@ -22,13 +22,14 @@
 // those vertices get new cached boxes (their swept boxes, translated back, extended ahead and
 // grown by the skin), which changes the cached boxes of their edges and triangles; the tiles
 // holding any of these primitives are dirty, and when they are at most 1/kPartialTileShare of the
-// tiles (or kPartialTilesMin), the kept pairs with a member in a dirty tile are dropped and found again by the tiles'
-// own partial pass (details/primitive_tiles.hpp, find_partial: the dirty tiles measured again and
-// paired with every tile, the others as the last pass measured them, which is exact because none
-// of their members' cached boxes changed); so the kept list stays every pair whose cached boxes
-// overlap, in the canonical order (the pairs found again are sorted and merged in), and the output
-// is the one a rebuild would give. More dirty tiles: a rebuild. Buffers are kept: after warm-up a
-// call allocates nothing unless the candidates or the grid entries outgrow every earlier call.
+// tiles (or kPartialTilesMin), the kept pairs with a member in a dirty tile are dropped and found
+// again by the tiles' own partial pass (details/primitive_tiles.hpp, find_partial: the dirty
+// tiles measured again and paired with every tile, the others as the last pass measured them,
+// which is exact because none of their members' cached boxes changed); so the kept list stays
+// every pair whose cached boxes overlap, in the canonical order (the pairs found again are sorted
+// and merged in), and the output is the one a rebuild would give. More dirty tiles: a rebuild.
+// Buffers are kept: after warm-up a call allocates nothing unless the candidates or the grid
+// entries outgrow every earlier call.
 //
 // The cull of a rebuild (PrimitiveCull): `grid`, the uniform grid above, whose order is the grid's
 // (deterministic); or `tiles`, FixDeC's fixed clusters of triangles, edges and vertices with their

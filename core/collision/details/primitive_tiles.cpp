@@ -216,35 +216,45 @@ void PrimitiveTiles::each_overlap(const BoxLanes& a, std::size_t a0, std::size_t
     }
 }
 
+void PrimitiveTiles::vf_overlaps(const BoxLanes& vl, std::size_t v0, std::size_t v1, const BoxLanes& tl, std::size_t t0,
+                                 std::size_t t1, const std::vector<PrimitiveBox>& vbox,
+                                 const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf)
+{
+    each_overlap(
+        vl, v0, v1, vbox, tl, t0, t1, tbox, false,
+        [&](std::uint32_t v, std::uint32_t f) { return admissible_vf(v, f); },
+        [&](std::uint32_t v, std::uint32_t f) {
+            vf.push_back({v, f});
+        });
+}
+
+void PrimitiveTiles::ee_overlaps(const BoxLanes& a, std::size_t a0, std::size_t a1, const BoxLanes& b, std::size_t b0,
+                                 std::size_t b1, bool later_only, const std::vector<PrimitiveBox>& ebox,
+                                 std::vector<EdgeEdgeCandidate>& ee)
+{
+    each_overlap(
+        a, a0, a1, ebox, b, b0, b1, ebox, later_only,
+        [&](std::uint32_t p, std::uint32_t q) { return admissible_ee(p, q); },
+        [&](std::uint32_t p, std::uint32_t q) {
+            ee.push_back({std::min(p, q), std::max(p, q)});
+        });
+}
+
 void PrimitiveTiles::pair(const Survivors& a, const Survivors& b, const std::vector<PrimitiveBox>& vbox,
                           const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
                           std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee)
 {
-    const auto vf_ok = [&](std::uint32_t v, std::uint32_t f) { return admissible_vf(v, f); };
-    const auto ee_ok = [&](std::uint32_t p, std::uint32_t q) { return admissible_ee(p, q); };
-    const auto on_vf = [&](std::uint32_t v, std::uint32_t f) { vf.push_back({v, f}); };
-    const auto on_ee = [&](std::uint32_t p, std::uint32_t q) { ee.push_back({std::min(p, q), std::max(p, q)}); };
-    each_overlap(a.v, 0, a.v.size(), vbox, b.t, 0, b.t.size(), tbox, false, vf_ok, on_vf);
-    each_overlap(b.v, 0, b.v.size(), vbox, a.t, 0, a.t.size(), tbox, false, vf_ok, on_vf);
-    each_overlap(a.e, 0, a.e.size(), ebox, b.e, 0, b.e.size(), ebox, false, ee_ok, on_ee);
+    vf_overlaps(a.v, 0, a.v.size(), b.t, 0, b.t.size(), vbox, tbox, vf);
+    vf_overlaps(b.v, 0, b.v.size(), a.t, 0, a.t.size(), vbox, tbox, vf);
+    ee_overlaps(a.e, 0, a.e.size(), b.e, 0, b.e.size(), false, ebox, ee);
 }
 
 void PrimitiveTiles::self_pair(const Tile& tile, const std::vector<PrimitiveBox>& vbox,
                                const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
                                std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee)
 {
-    each_overlap(
-        m_fv, tile.v0, tile.v1, vbox, m_ft, tile.t0, tile.t1, tbox, false,
-        [&](std::uint32_t v, std::uint32_t f) { return admissible_vf(v, f); },
-        [&](std::uint32_t v, std::uint32_t f) {
-            vf.push_back({v, f});
-        });
-    each_overlap(
-        m_fe, tile.e0, tile.e1, ebox, m_fe, tile.e0, tile.e1, ebox, true,
-        [&](std::uint32_t p, std::uint32_t q) { return admissible_ee(p, q); },
-        [&](std::uint32_t p, std::uint32_t q) {
-            ee.push_back({std::min(p, q), std::max(p, q)});
-        });
+    vf_overlaps(m_fv, tile.v0, tile.v1, m_ft, tile.t0, tile.t1, vbox, tbox, vf);
+    ee_overlaps(m_fe, tile.e0, tile.e1, m_fe, tile.e0, tile.e1, true, ebox, ee);
 }
 
 void PrimitiveTiles::find(const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,

@@ -91,6 +91,15 @@ private:
     void each_overlap(const BoxLanes& a, std::size_t a0, std::size_t a1, const std::vector<PrimitiveBox>& abox,
                       const BoxLanes& b, std::size_t b0, std::size_t b1, const std::vector<PrimitiveBox>& bbox,
                       bool later_only, Admissible&& admissible, On&& on);
+    // Vertex boxes [v0, v1) of vl against triangle boxes [t0, t1) of tl, and edge boxes of a
+    // against edge boxes of b (later_only as in each_overlap): the admissible pairs whose boxes
+    // overlap, appended.
+    void vf_overlaps(const BoxLanes& vl, std::size_t v0, std::size_t v1, const BoxLanes& tl, std::size_t t0,
+                     std::size_t t1, const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& tbox,
+                     std::vector<VertexFaceCandidate>& vf);
+    void ee_overlaps(const BoxLanes& a, std::size_t a0, std::size_t a1, const BoxLanes& b, std::size_t b0,
+                     std::size_t b1, bool later_only, const std::vector<PrimitiveBox>& ebox,
+                     std::vector<EdgeEdgeCandidate>& ee);
     void pair(const Survivors& a, const Survivors& b, const std::vector<PrimitiveBox>& vbox,
               const std::vector<PrimitiveBox>& ebox, const std::vector<PrimitiveBox>& tbox,
               std::vector<VertexFaceCandidate>& vf, std::vector<EdgeEdgeCandidate>& ee);
