@@ -35,8 +35,12 @@ inline constexpr double kProximityBoxMargin = 0.5;
 
 // The Verlet skin of the stage's broad phase, as a fraction of the default
 // (primitive_broadphase.hpp): the stage's margin (h / 2) is large beside its motion per substep,
-// and a thinner skin keeps fewer pairs for the same number of rebuilds.
-inline constexpr double kProximitySkinScale = 0.5;
+// and a thinner skin keeps fewer pairs for the same number of rebuilds. A quarter since the
+// partial rebuilds go through the tiles (session 18; against a half, the proximity rung at
+// 64 x 64 took 0.87-0.975x on six shipped cases and 1.02x on crumple-squeeze, min of 2
+// interleaved, the same trajectories; the ccd stage's skin stays a half: 0.35 measured 0.96x and
+// 0.99x on drop-on-sphere and hanging-1 and 1.025x on crumple-twist, single runs).
+inline constexpr double kProximitySkinScale = 0.25;
 
 struct ProximityStats {
     std::uint64_t pairs = 0;  // pairs closer than the thickness, over the frame's substeps
