@@ -305,8 +305,9 @@ TEST(PairCertificates, CarriedOverARebuildAndStartedOverAfter4096Calls)
     bp.find(s.x, s.x, 0.3);
     c.update(bp, s.x, s.x);
     c.set(PrimitivePair::vertex_face, source_of(bp), 0.1, c.travel(ids));
-    // The far triangle jumps: its tile's pairs are found again (a partial rebuild); the pair's
-    // certificate is carried over.
+    // The far triangle jumps: the mean of x1 moves with it, every vertex leaves its cached box,
+    // and the three tiles' pairs are found again (a partial rebuild: three tiles are within its
+    // limit of eight); the pair's certificate is carried over.
     Positions x = s.x;
     x.row(1).segment(6, 3).array() += 30.0;
     const auto before = bp.rebuilds();
