@@ -325,10 +325,9 @@ void PrimitiveBroadphase::find(const Positions& x0, const Positions& x1, double 
         }
 }
 
-bool PrimitiveBroadphase::partial_allowed() const
-{
-    return m_tiles != nullptr && m_verlet && m_skin > 0.0 && m_tiles->measured();
-}
+// Called with a kept list (m_verlet and m_cached): with the tiles cull, a rebuild has measured
+// every tile, which find_partial needs.
+bool PrimitiveBroadphase::partial_allowed() const { return m_tiles != nullptr && m_skin > 0.0; }
 
 bool PrimitiveBroadphase::mark_dirty_tiles()
 {
@@ -340,7 +339,7 @@ bool PrimitiveBroadphase::mark_dirty_tiles()
         for (const std::uint32_t t : m_dirty_tiles) m_tile_dirty[t] = 0;
         m_dirty_tiles.clear();
     };
-    clear();
+    // No tile is dirty here: partial_rebuild clears them, and so does a refusal below.
     const std::size_t limit = std::max<std::size_t>(m_tiles->size() / kPartialTileShare, kPartialTilesMin);
     for (const std::uint32_t v : m_escaped) {
         mark(m_tiles->tile_of_vertex(v));

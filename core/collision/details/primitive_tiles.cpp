@@ -288,7 +288,6 @@ void PrimitiveTiles::find(const std::vector<PrimitiveBox>& vbox, const std::vect
         ++m_tile_pairs;
         self_pair(t, vbox, ebox, tbox, vf, ee);
     }
-    m_measured = true;
 }
 
 bool PrimitiveTiles::tiles_meet(const Tile& a, const Tile& b) const

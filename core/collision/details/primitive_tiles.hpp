@@ -57,8 +57,6 @@ public:
                       const std::vector<PrimitiveBox>& vbox, const std::vector<PrimitiveBox>& ebox,
                       const std::vector<PrimitiveBox>& tbox, std::vector<VertexFaceCandidate>& vf,
                       std::vector<EdgeEdgeCandidate>& ee);
-    // find() has run (find_partial needs its measurements).
-    bool measured() const { return m_measured; }
     // The tile of each vertex, edge and triangle (every primitive is in exactly one).
     std::uint32_t tile_of_vertex(std::uint32_t v) const { return m_tile_of_v[v]; }
     std::uint32_t tile_of_edge(std::uint32_t e) const { return m_tile_of_e[e]; }
@@ -130,7 +128,6 @@ private:
     std::vector<Tile> m_tiles;
     std::vector<std::uint32_t> m_v, m_e, m_t;  // members, tile by tile
     std::vector<std::uint32_t> m_tile_of_v, m_tile_of_e, m_tile_of_t;
-    bool m_measured = false;
     BoxLanes m_fv, m_fe, m_ft;          // their float boxes of this call, in the same slots
     std::vector<std::uint64_t> m_bits;  // one box's float tests against a run of boxes (bits)
     // f(k) for every set bit k < count of m_bits, ascending.
